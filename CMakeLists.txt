@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(vkphong LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VKPHONG_TESTS "Build the test suite" ON)
+option(VKPHONG_BENCH "Build the benchmarks" OFF)
+
+include(cmake/Warnings.cmake)
+include(cmake/Shaders.cmake)
+
+# Threads before glslang: Debian's glslang package needs Threads::Threads (PITFALLS.md).
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Set once here, never per file (DESIGN.md).
+add_library(vkphong_glm INTERFACE)
+target_link_libraries(vkphong_glm INTERFACE glm::glm)
+target_compile_definitions(vkphong_glm INTERFACE
+  GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+
+# The header shared by C++ and GLSL (shaders/shared.h).
+add_library(vkphong_shader_interface INTERFACE)
+target_include_directories(vkphong_shader_interface INTERFACE ${CMAKE_SOURCE_DIR}/shaders)
+target_link_libraries(vkphong_shader_interface INTERFACE vkphong_glm)
+
+add_subdirectory(shaders)
+add_subdirectory(src/scene)
+add_subdirectory(src/gpu)
+add_subdirectory(src/render)
+add_subdirectory(src/app)
+
+if(VKPHONG_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VKPHONG_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+# Benchmarks print figures; they are not tests (cmake --preset bench).
+add_executable(capture_bench capture_bench.cpp)
+target_compile_definitions(capture_bench PRIVATE
+  VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
+  VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(capture_bench PRIVATE vkphong_warnings)
+add_dependencies(capture_bench vkphong)

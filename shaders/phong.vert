@@ -1,0 +1,18 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared.h"
+
+layout(location = LOCATION_POSITION) in vec3 inPosition;
+layout(location = LOCATION_NORMAL) in vec3 inNormal;
+
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec3 worldNormal;
+
+void main() {
+    vec4 world = draw.model * vec4(inPosition, 1.0);
+    worldPosition = world.xyz;
+    // The normal matrix is the inverse transpose of the model matrix's 3x3 part,
+    // computed on the CPU, so non-uniform and negative scales keep N perpendicular.
+    worldNormal = draw.normalMatrix * inNormal;
+    gl_Position = frame.projection * frame.view * world;
+}

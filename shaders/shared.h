@@ -1,0 +1,86 @@
+// The interface between host and shaders, defined once: included by C++ (src/render)
+// and by GLSL (#include "shared.h"). Every struct uses only 16-byte members, so its
+// std140/std430 layout equals the C++ layout; C++ checks that with static_asserts.
+#ifndef VKPHONG_SHARED_H
+#define VKPHONG_SHARED_H
+
+#define VKPHONG_MAX_LIGHTS 8
+
+// Shading modes: the lecture's iterations, in order.
+#define SHADING_EMISSIVE 0u  // I = ke
+#define SHADING_AMBIENT 1u   // I = ke + ka La
+#define SHADING_DIFFUSE 2u   // I = ke + ka La + sum kd Ld max(0, L.N)
+
+// Descriptor bindings, set 0.
+#define BINDING_FRAME 0
+#define BINDING_MATERIALS 1
+
+// Vertex input locations.
+#define LOCATION_POSITION 0
+#define LOCATION_NORMAL 1
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace vkphong::shader {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+#endif
+
+struct GpuLight {
+    vec4 toLight;    // xyz: unit vector from the surface towards the light (world)
+    vec4 intensity;  // rgb: Ld
+};
+
+struct GpuMaterial {
+    vec4 ke;
+    vec4 ka;
+    vec4 kd;
+    vec4 ks;  // rgb: ks, a: shininess n (specular terms, later iterations)
+};
+
+struct FrameUniforms {
+    mat4 view;
+    mat4 projection;
+    vec4 eye;       // xyz: camera position (world)
+    vec4 ambient;   // rgb: La
+    uvec4 counts;   // x: number of lights, y: shading mode
+    GpuLight lights[VKPHONG_MAX_LIGHTS];
+};
+
+#ifdef __cplusplus
+// Per-draw push constants. GLSL declares the same block below; mat3 columns are
+// vec4-aligned in std430, hence three vec4 here. lavapipe offers exactly 128 bytes.
+struct DrawPush {
+    mat4 model;
+    vec4 normalMatrix[3];  // columns of inverse(transpose(mat3(model)))
+    std::uint32_t material;
+    std::uint32_t pad[3];
+};
+static_assert(sizeof(DrawPush) <= 128, "push constants must fit lavapipe's 128 bytes");
+static_assert(offsetof(DrawPush, normalMatrix) == 64);
+static_assert(offsetof(DrawPush, material) == 112);
+static_assert(sizeof(GpuLight) == 32);
+static_assert(sizeof(GpuMaterial) == 64);
+static_assert(offsetof(FrameUniforms, counts) == 160);
+static_assert(offsetof(FrameUniforms, lights) == 176);
+}  // namespace vkphong::shader
+#else
+layout(push_constant, std430) uniform DrawPush {
+    layout(offset = 0) mat4 model;
+    layout(offset = 64) mat3 normalMatrix;
+    layout(offset = 112) uint material;
+} draw;
+
+layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
+    FrameUniforms frame;
+};
+
+layout(set = 0, binding = BINDING_MATERIALS, std430) readonly buffer Materials {
+    GpuMaterial materials[];
+};
+#endif
+
+#endif

@@ -1,0 +1,58 @@
+#include "capture.h"
+
+#include "errors.h"
+#include "scene_input.h"
+#include "timings.h"
+
+#include "gpu/device.h"
+#include "gpu/instance.h"
+#include "render/frame.h"
+#include "render/png_file.h"
+#include "render/renderer.h"
+#include "scene/traverse.h"
+
+#include <cstdio>
+
+namespace vkphong::app {
+
+int runCapture(const CaptureOptions& options) {
+    PhaseTimer timer(options.timings);
+    const RenderOptions& ro = options.render;
+    // Everything about the input is checked before any Vulkan object exists.
+    const render::ShadingMode mode = shadingModeOption(ro.shading);
+    const scene::Scene scene = loadSceneWithOverrides(ro);
+    scene::MatrixStack stack;
+    const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack);
+    const float aspect = float(ro.width) / float(ro.height);
+    const shader::FrameUniforms frame = render::makeFrameUniforms(scene, aspect, mode);
+    render::RendererConfig config;
+    config.extent = {ro.width, ro.height};
+    config.samples = ro.samples;
+    config.shaders = shaderOptions(ro);
+    timer.mark("scene");
+
+    gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
+    std::vector<uint8_t> pixels;
+    {
+        gpu::Device device(instance, {ro.device, {}});
+        timer.mark("device");
+
+        render::Renderer renderer(device, config);
+        renderer.setScene(scene);
+        timer.mark("pipeline");
+
+        renderer.render(draws, frame);
+        pixels = renderer.readback();
+        timer.mark("draw_readback");
+    }  // all device objects are gone: the layer has reported any leak by now
+    if (instance.validationMessages() > 0) {
+        std::fprintf(stderr, "vkphong: error: %d validation messages\n", instance.validationMessages());
+        return kExitFailure;
+    }
+
+    render::writePng(options.output, ro.width, ro.height, pixels);
+    timer.mark("png");
+    return kExitOk;
+}
+
+}  // namespace vkphong::app

@@ -1,0 +1,31 @@
+// `vkphong capture`: render one frame of a scene headlessly and write a PNG.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vkphong::app {
+
+// Options shared by capture and the viewer.
+struct RenderOptions {
+    std::filesystem::path scene;
+    uint32_t width = 1280, height = 720;
+    std::vector<std::string> assignments;  // --set NAME=VALUE
+    std::string shading = "diffuse";
+    std::filesystem::path vert, frag;      // custom shaders; empty = built-in
+    std::string device;                    // --device NAME substring
+    uint32_t samples = 1;
+    bool validate = false;                 // --validate (or VKPHONG_VALIDATION)
+};
+
+struct CaptureOptions {
+    RenderOptions render;
+    std::filesystem::path output;
+    bool timings = false;
+};
+
+int runCapture(const CaptureOptions& options);
+
+}  // namespace vkphong::app

@@ -1,0 +1,39 @@
+#include "errors.h"
+
+#include "gpu/check.h"
+#include "gpu/device.h"
+#include "gpu/glsl_compiler.h"
+#include "render/png_file.h"
+#include "scene/loader.h"
+
+#include <cstdio>
+
+namespace vkphong::app {
+namespace {
+
+int report(const std::exception& e, int status) {
+    std::fprintf(stderr, "vkphong: error: %s\n", e.what());
+    return status;
+}
+
+}  // namespace
+
+int runReportingErrors(const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const scene::SceneError& e) {
+        return report(e, kExitBadInput);
+    } catch (const gpu::ShaderError& e) {
+        return report(e, kExitBadInput);
+    } catch (const UsageError& e) {
+        return report(e, kExitBadInput);
+    } catch (const gpu::DeviceNotFoundError& e) {
+        return report(e, kExitBadInput);
+    } catch (const std::invalid_argument& e) {  // input the renderer cannot take
+        return report(e, kExitBadInput);
+    } catch (const std::exception& e) {  // no device, device lost, unwritable file, ...
+        return report(e, kExitFailure);
+    }
+}
+
+}  // namespace vkphong::app

@@ -1,0 +1,23 @@
+// Exit statuses (CLI.md): 0 success; 2 bad usage or bad input; 1 anything else.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+
+namespace vkphong::app {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+// Bad usage or input found by the app itself (exit status 2).
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Runs `body`, turning exceptions into one "vkphong: error: ..." line on stderr
+// and the exit status their class calls for.
+int runReportingErrors(const std::function<int()>& body);
+
+}  // namespace vkphong::app

@@ -1,0 +1,59 @@
+// vkphong: the command line (CLI.md). Each subcommand's work lives in its own file;
+// this file only declares the options and dispatches.
+#include "capture.h"
+#include "errors.h"
+#include "info.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+namespace {
+
+using namespace vkphong::app;
+
+void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
+    cmd.add_option("scene", o.scene, "Scene file (vkphong-scene/1 JSON)")->required()->check(CLI::ExistingFile);
+    cmd.add_option("--width", o.width, "Image width in pixels")->check(CLI::Range(1u, 16384u));
+    cmd.add_option("--height", o.height, "Image height in pixels")->check(CLI::Range(1u, 16384u));
+    cmd.add_option("--set", o.assignments, "Override a scene parameter: NAME=VALUE (clamped to min/max)")
+        ->allow_extra_args(false);
+    cmd.add_option("--shading", o.shading, "Shading mode: emissive, ambient, diffuse");
+    cmd.add_option("--vert", o.vert, "Custom vertex shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
+    cmd.add_option("--frag", o.frag, "Custom fragment shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
+    cmd.add_option("--device", o.device, "Use the Vulkan device whose name contains this");
+    cmd.add_option("--samples", o.samples, "Multisample count (1 = none)");
+    cmd.add_flag("--validate", o.validate, "Enable the Khronos validation layer; any message fails the run");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"vkphong: hierarchical modelling and Phong shading on Vulkan"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "vkphong 0.1");
+
+    CaptureOptions capture;
+    CLI::App* captureCmd = app.add_subcommand("capture", "Render one frame headlessly to a PNG");
+    addRenderOptions(*captureCmd, capture.render);
+    captureCmd->add_option("-o,--output", capture.output, "Output PNG file")->required();
+    captureCmd->add_flag("--timings", capture.timings, "Print phase timings to stderr (for bench/)");
+
+    std::string infoDevice;
+    CLI::App* infoCmd = app.add_subcommand("info", "List Vulkan devices, the one chosen, and its limits");
+    infoCmd->add_option("--device", infoDevice, "Device name substring to choose");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);  // --help, --version
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "vkphong: error: %s (see vkphong --help)\n", e.what());
+        return kExitBadInput;
+    }
+
+    return runReportingErrors([&] {
+        if (*captureCmd) return runCapture(capture);
+        return runInfo(infoDevice);
+    });
+}

@@ -1,0 +1,21 @@
+// Loading the scene a command names, with its --set overrides applied, and
+// reading the options every rendering command shares.
+#pragma once
+
+#include "capture.h"
+
+#include "render/renderer.h"
+#include "render/shading.h"
+#include "scene/scene.h"
+
+namespace vkphong::app {
+
+scene::Scene loadSceneWithOverrides(const RenderOptions& options);
+
+// --shading MODE; throws UsageError naming the modes for an unknown one.
+render::ShadingMode shadingModeOption(const std::string& name);
+
+// The built-in shaders, with --vert/--frag compiled in their place where given.
+render::ShaderCode shaderOptions(const RenderOptions& options);
+
+}  // namespace vkphong::app

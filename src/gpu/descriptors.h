@@ -1,0 +1,25 @@
+// Descriptor set layouts, a pool sized for them, and writes of whole buffers.
+#pragma once
+
+#include "handle.h"
+
+#include <span>
+
+namespace vkphong::gpu {
+
+struct Binding {
+    uint32_t binding;
+    VkDescriptorType type;
+    VkShaderStageFlags stages;
+};
+
+UniqueDescriptorSetLayout makeDescriptorSetLayout(VkDevice device, std::span<const Binding> bindings);
+
+// A pool with room for `sets` sets of `bindings` each.
+UniqueDescriptorPool makeDescriptorPool(VkDevice device, std::span<const Binding> bindings, uint32_t sets);
+
+VkDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
+
+void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, const Binding& binding, VkBuffer buffer);
+
+}  // namespace vkphong::gpu

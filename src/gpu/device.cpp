@@ -1,0 +1,123 @@
+#include "device.h"
+
+#include "check.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <optional>
+
+namespace vkphong::gpu {
+namespace {
+
+std::optional<uint32_t> graphicsQueueFamily(VkPhysicalDevice device) {
+    uint32_t count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+    for (uint32_t i = 0; i < count; ++i)
+        if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) return i;
+    return std::nullopt;
+}
+
+std::string lower(std::string_view s) {
+    std::string out(s);
+    std::transform(out.begin(), out.end(), out.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return out;
+}
+
+std::string namesOf(std::span<const DeviceCandidate> devices) {
+    std::string names;
+    for (const auto& d : devices) names += (names.empty() ? "" : ", ") + ("\"" + d.name + "\"");
+    return names.empty() ? "none" : names;
+}
+
+}  // namespace
+
+std::vector<DeviceCandidate> listDevices(VkInstance instance) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+    std::vector<VkPhysicalDevice> handles(count);
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, handles.data()));
+    std::vector<DeviceCandidate> devices;
+    for (VkPhysicalDevice handle : handles) {
+        VkPhysicalDeviceProperties props;
+        vkGetPhysicalDeviceProperties(handle, &props);
+        devices.push_back({handle, props.deviceName, props.deviceType, props.apiVersion,
+                           props.apiVersion >= VK_API_VERSION_1_3 && graphicsQueueFamily(handle)});
+    }
+    return devices;
+}
+
+const char* deviceTypeName(VkPhysicalDeviceType type) {
+    switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+    }
+}
+
+std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_view nameFilter) {
+    if (!nameFilter.empty()) {
+        for (std::size_t i = 0; i < devices.size(); ++i)
+            if (devices[i].usable && lower(devices[i].name).find(lower(nameFilter)) != std::string::npos)
+                return i;
+        throw DeviceNotFoundError("--device \"" + std::string(nameFilter) +
+                                  "\": no usable Vulkan device matches (devices: " + namesOf(devices) + ")");
+    }
+    constexpr std::array preference{VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU,
+                                    VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU, VK_PHYSICAL_DEVICE_TYPE_CPU,
+                                    VK_PHYSICAL_DEVICE_TYPE_OTHER};
+    for (VkPhysicalDeviceType type : preference)
+        for (std::size_t i = 0; i < devices.size(); ++i)
+            if (devices[i].usable && devices[i].type == type) return i;
+    if (devices.empty())
+        throw NoDeviceError("no Vulkan device found (is a driver installed? Debian: mesa-vulkan-drivers)");
+    throw NoDeviceError("no Vulkan 1.3 device with a graphics queue (devices: " + namesOf(devices) + ")");
+}
+
+Device::Device(const Instance& instance, const DeviceOptions& options) {
+    const auto devices = listDevices(instance.get());
+    physical_ = devices[chooseDevice(devices, options.nameFilter)].handle;
+    queueFamily_ = *graphicsQueueFamily(physical_);
+    vkGetPhysicalDeviceProperties(physical_, &properties_);
+    vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queue.queueFamilyIndex = queueFamily_;
+    queue.queueCount = 1;
+    queue.pQueuePriorities = &priority;
+
+    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    features13.dynamicRendering = VK_TRUE;
+    features13.synchronization2 = VK_TRUE;
+
+    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    info.pNext = &features13;
+    info.queueCreateInfoCount = 1;
+    info.pQueueCreateInfos = &queue;
+    info.enabledExtensionCount = static_cast<uint32_t>(options.extensions.size());
+    info.ppEnabledExtensionNames = options.extensions.data();
+    VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
+    vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+}
+
+Device::~Device() {
+    vkDestroyDevice(device_, nullptr);
+}
+
+uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const {
+    for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
+        if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & flags) == flags) return i;
+    throw std::runtime_error("no Vulkan memory type with the required properties");
+}
+
+void Device::waitIdle() const {
+    VK_CHECK(vkDeviceWaitIdle(device_));
+}
+
+}  // namespace vkphong::gpu

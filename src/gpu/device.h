@@ -1,0 +1,69 @@
+// Physical device choice and the logical device: one graphics queue, Vulkan 1.3
+// with dynamic rendering and synchronization2. Needs no window or surface.
+#pragma once
+
+#include "instance.h"
+
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+#include <vulkan/vulkan.h>
+
+namespace vkphong::gpu {
+
+// `--device NAME` matched none of the devices (bad option: exit status 2).
+class DeviceNotFoundError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct DeviceCandidate {
+    VkPhysicalDevice handle = VK_NULL_HANDLE;
+    std::string name;
+    VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+    uint32_t apiVersion = 0;
+    bool usable = false;  // Vulkan 1.3 and a graphics queue
+};
+
+std::vector<DeviceCandidate> listDevices(VkInstance instance);
+const char* deviceTypeName(VkPhysicalDeviceType type);
+
+// Index of the device to use: with a filter, the first usable device whose name
+// contains it (case-insensitive); else the first usable by preference: discrete,
+// integrated, virtual GPU, then CPU (lavapipe). Throws the errors above.
+std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_view nameFilter);
+
+struct DeviceOptions {
+    std::string nameFilter;                // --device
+    std::vector<const char*> extensions;   // e.g. VK_KHR_swapchain for the viewer
+};
+
+class Device {
+public:
+    Device(const Instance& instance, const DeviceOptions& options);
+    ~Device();
+    Device(const Device&) = delete;
+    Device& operator=(const Device&) = delete;
+
+    VkDevice get() const { return device_; }
+    VkPhysicalDevice physical() const { return physical_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queueFamily() const { return queueFamily_; }
+    const VkPhysicalDeviceProperties& properties() const { return properties_; }
+
+    // A memory type index allowed by `typeBits` with all `flags`; throws if none.
+    uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const;
+    void waitIdle() const;
+
+private:
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queueFamily_ = 0;
+    VkPhysicalDeviceProperties properties_{};
+    VkPhysicalDeviceMemoryProperties memory_{};
+};
+
+}  // namespace vkphong::gpu

@@ -1,0 +1,56 @@
+#include "image.h"
+
+#include "check.h"
+#include "memory.h"
+
+namespace vkphong::gpu {
+
+Image::Image(const Device& device, const ImageDesc& desc) : desc_(desc) {
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = desc.format;
+    info.extent = {desc.extent.width, desc.extent.height, 1};
+    info.mipLevels = 1;
+    info.arrayLayers = 1;
+    info.samples = desc.samples;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = desc.usage;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImage image;
+    VK_CHECK(vkCreateImage(device.get(), &info, nullptr, &image));
+    image_ = UniqueImage(device.get(), image);
+
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device.get(), image, &req);
+    memory_ = allocateMemory(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    VK_CHECK(vkBindImageMemory(device.get(), image, memory_.get(), 0));
+
+    VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    viewInfo.image = image;
+    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.format = desc.format;
+    viewInfo.subresourceRange = {desc.aspect, 0, 1, 0, 1};
+    VkImageView view;
+    VK_CHECK(vkCreateImageView(device.get(), &viewInfo, nullptr, &view));
+    view_ = UniqueImageView(device.get(), view);
+}
+
+void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t) {
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = t.srcStage;
+    barrier.srcAccessMask = t.srcAccess;
+    barrier.dstStageMask = t.dstStage;
+    barrier.dstAccessMask = t.dstAccess;
+    barrier.oldLayout = t.from;
+    barrier.newLayout = t.to;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = image;
+    barrier.subresourceRange = {aspect, 0, 1, 0, 1};
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = 1;
+    dep.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace vkphong::gpu

@@ -1,0 +1,46 @@
+// A 2D image in device memory with one view: render targets and their resolves.
+#pragma once
+
+#include "device.h"
+#include "handle.h"
+
+namespace vkphong::gpu {
+
+struct ImageDesc {
+    VkExtent2D extent{};
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkImageUsageFlags usage = 0;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+class Image {
+public:
+    Image() = default;
+    Image(const Device& device, const ImageDesc& desc);
+    Image(Image&&) noexcept = default;
+    Image& operator=(Image&&) noexcept = default;
+
+    VkImage get() const { return image_.get(); }
+    VkImageView view() const { return view_.get(); }
+    const ImageDesc& desc() const { return desc_; }
+
+private:
+    // Declared in dependency order: destroyed view, image, then memory.
+    ImageDesc desc_;
+    UniqueMemory memory_;
+    UniqueImage image_;
+    UniqueImageView view_;
+};
+
+// A full-subresource image layout transition (synchronization2).
+struct Transition {
+    VkImageLayout from, to;
+    VkPipelineStageFlags2 srcStage;
+    VkAccessFlags2 srcAccess;
+    VkPipelineStageFlags2 dstStage;
+    VkAccessFlags2 dstAccess;
+};
+void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t);
+
+}  // namespace vkphong::gpu

@@ -1,0 +1,10 @@
+add_library(vkphong_render STATIC
+  shading.cpp
+  frame.cpp
+  scene_buffers.cpp
+  renderer.cpp
+  png_file.cpp)
+target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(vkphong_render
+  PUBLIC vkphong_gpu vkphong_scene vkphong_shader_interface
+  PRIVATE vkphong_builtin_shaders vkphong_warnings PkgConfig::STB)

@@ -1,0 +1,29 @@
+#include "frame.h"
+
+#include "scene/matrix_stack.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace vkphong::render {
+
+shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingMode mode) {
+    if (scene.lights.size() > VKPHONG_MAX_LIGHTS)
+        throw std::invalid_argument("the scene has " + std::to_string(scene.lights.size()) +
+                                    " lights; at most " + std::to_string(VKPHONG_MAX_LIGHTS) + " are supported");
+    const scene::Camera& cam = scene.camera;
+    shader::FrameUniforms frame{};
+    frame.view = scene::lookAt(cam.eye, cam.center, cam.up);
+    frame.projection = scene::perspective(cam.fovy, aspect, cam.near, cam.far);
+    frame.eye = glm::vec4(cam.eye, 1.0f);
+    frame.ambient = glm::vec4(scene.ambient, 0.0f);
+    frame.counts = glm::uvec4(static_cast<std::uint32_t>(scene.lights.size()), static_cast<std::uint32_t>(mode), 0, 0);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        // Lights are fixed in world space; the loader has normalised to_light.
+        frame.lights[i].toLight = glm::vec4(scene.lights[i].toLight, 0.0f);
+        frame.lights[i].intensity = glm::vec4(scene.lights[i].intensity, 0.0f);
+    }
+    return frame;
+}
+
+}  // namespace vkphong::render

@@ -1,0 +1,13 @@
+// Per-frame uniforms from the scene: camera matrices, La, the lights, the mode.
+#pragma once
+
+#include "shading.h"
+#include "shared.h"
+
+#include "scene/scene.h"
+
+namespace vkphong::render {
+
+shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingMode mode);
+
+}  // namespace vkphong::render

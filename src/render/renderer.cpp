@@ -1,0 +1,240 @@
+#include "renderer.h"
+
+#include "gpu/buffer.h"
+#include "gpu/check.h"
+#include "gpu/commands.h"
+#include "gpu/pipeline.h"
+#include "gpu/shader.h"
+
+#include "phong.frag.h"
+#include "phong.vert.h"
+
+#include <array>
+#include <cstddef>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace vkphong::render {
+namespace {
+
+VkSampleCountFlagBits sampleCount(const gpu::Device& device, uint32_t samples) {
+    const VkPhysicalDeviceLimits& limits = device.properties().limits;
+    const VkSampleCountFlags supported = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
+    std::string list;
+    for (uint32_t n = 1; n <= 64; n *= 2)
+        if (supported & n) list += (list.empty() ? "" : ", ") + std::to_string(n);
+    if (samples == 0 || (samples & (samples - 1)) != 0 || !(supported & samples))
+        throw std::invalid_argument("--samples " + std::to_string(samples) + ": not supported by " +
+                                    device.properties().deviceName + " (supported: " + list + ")");
+    return static_cast<VkSampleCountFlagBits>(samples);
+}
+
+VkFormat chooseDepthFormat(const gpu::Device& device) {
+    for (VkFormat format : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM}) {
+        VkFormatProperties props;
+        vkGetPhysicalDeviceFormatProperties(device.physical(), format, &props);
+        if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return format;
+    }
+    throw std::runtime_error("the device offers no depth attachment format");
+}
+
+gpu::VertexLayout vertexLayout() {
+    return {sizeof(scene::Vertex),
+            {{LOCATION_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
+             {LOCATION_NORMAL, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)}}};
+}
+
+shader::DrawPush pushFor(const scene::Draw& draw) {
+    shader::DrawPush push{};
+    push.model = draw.model;
+    for (int c = 0; c < 3; ++c) push.normalMatrix[c] = glm::vec4(draw.normal[c], 0.0f);
+    push.material = draw.material;
+    return push;
+}
+
+}  // namespace
+
+ShaderCode builtinShaders() {
+    return {{std::begin(phong_vert_spv), std::end(phong_vert_spv)},
+            {std::begin(phong_frag_spv), std::end(phong_frag_spv)}};
+}
+
+Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
+    : device_(device),
+      extent_(config.extent),
+      samples_(sampleCount(device, config.samples)),
+      depthFormat_(chooseDepthFormat(device)),
+      bindings_{{BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+                {BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}} {
+    VkDevice vk = device.get();
+    setLayout_ = gpu::makeDescriptorSetLayout(vk, bindings_);
+    const VkDescriptorSetLayout setLayout = setLayout_.get();
+    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                   sizeof(shader::DrawPush)};
+    pipelineLayout_ = gpu::makePipelineLayout(vk, {&setLayout, 1}, {&push, 1});
+
+    const gpu::UniqueShaderModule vert = gpu::makeShaderModule(vk, config.shaders.vertex);
+    const gpu::UniqueShaderModule frag = gpu::makeShaderModule(vk, config.shaders.fragment);
+    pipeline_ = gpu::makeGraphicsPipeline(
+        vk, {vert.get(), frag.get(), pipelineLayout_.get(), vertexLayout(), kColorFormat, depthFormat_, samples_});
+
+    descriptorPool_ = gpu::makeDescriptorPool(vk, bindings_, config.framesInFlight);
+    for (uint32_t i = 0; i < config.framesInFlight; ++i)
+        slots_.push_back({gpu::Buffer(device, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
+                          gpu::allocateDescriptorSet(vk, descriptorPool_.get(), setLayout)});
+
+    createTargets();
+    commandPool_ = gpu::makeCommandPool(device);
+    cmd_ = gpu::allocateCommandBuffer(vk, commandPool_.get());
+}
+
+void Renderer::createTargets() {
+    constexpr VkImageUsageFlags colorUsage =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    color_ = gpu::Image(device_, {extent_, kColorFormat, colorUsage});
+    msaa_ = samples_ == VK_SAMPLE_COUNT_1_BIT
+                ? gpu::Image()
+                : gpu::Image(device_, {extent_, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples_});
+    depth_ = gpu::Image(device_, {extent_, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
+                                  VK_IMAGE_ASPECT_DEPTH_BIT});
+}
+
+void Renderer::resize(VkExtent2D extent) {
+    extent_ = extent;
+    createTargets();
+}
+
+void Renderer::setScene(const scene::Scene& scene) {
+    scene_.reset();  // the device is idle between frames here; free the old buffers first
+    scene_.emplace(device_, scene);
+    background_ = scene.background;
+    writeDescriptors();
+}
+
+void Renderer::writeDescriptors() {
+    for (const Slot& slot : slots_) {
+        gpu::writeBufferDescriptor(device_.get(), slot.set, bindings_[0], slot.uniforms.get());
+        gpu::writeBufferDescriptor(device_.get(), slot.set, bindings_[1], scene_->materials().get());
+    }
+}
+
+void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background) const {
+    const bool resolve = samples_ != VK_SAMPLE_COUNT_1_BIT;
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = resolve ? msaa_.view() : color_.view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = resolve ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{background.r, background.g, background.b, 1.0f}};
+    if (resolve) {
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = color_.view();
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, extent_};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &color;
+    info.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &info);
+}
+
+void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &slots_[slot].set,
+                            0, nullptr);
+    const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent_};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    const VkBuffer vertices = scene_->vertices().get();
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
+    vkCmdBindIndexBuffer(cmd, scene_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
+
+    for (const scene::Draw& draw : draws) {
+        const MeshRange& mesh = scene_->mesh(draw.mesh);
+        // A mirrored model matrix (det < 0) reverses the winding on screen.
+        vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        vkCmdSetCullMode(cmd, mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        const shader::DrawPush push = pushFor(draw);
+        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(push), &push);
+        vkCmdDrawIndexed(cmd, mesh.indexCount, 1, mesh.firstIndex, mesh.vertexOffset, 0);
+    }
+}
+
+void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
+                      const shader::FrameUniforms& frame) {
+    if (!scene_) throw std::logic_error("Renderer::record before setScene");
+    slots_.at(slot).uniforms.write(std::as_bytes(std::span(&frame, 1)));
+
+    // Previous contents are discarded (we clear); wait only for earlier copies out of
+    // the colour target and earlier depth writes.
+    const VkPipelineStageFlags2 attachmentStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0, attachmentStages,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    if (msaa_.get())
+        gpu::transition(cmd, msaa_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, attachmentStages,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, attachmentStages,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    const VkPipelineStageFlags2 depthStages =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    gpu::transition(cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStages,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStages,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+
+    beginRendering(cmd, background_);
+    drawAll(cmd, slot, draws);
+    vkCmdEndRendering(cmd);
+
+    gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                    {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     attachmentStages, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+}
+
+void Renderer::render(const scene::DrawList& draws, const shader::FrameUniforms& frame) {
+    gpu::beginCommands(cmd_);
+    record(cmd_, 0, draws, frame);
+    gpu::endCommands(cmd_);
+    gpu::submitAndWait(device_, cmd_);
+}
+
+std::vector<uint8_t> Renderer::readback() {
+    const VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
+    gpu::Buffer host(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    gpu::beginCommands(cmd_);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent_.width, extent_.height, 1};
+    vkCmdCopyImageToBuffer(cmd_, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, host.get(), 1, &region);
+    VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    toHost.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &toHost;
+    vkCmdPipelineBarrier2(cmd_, &dep);
+    gpu::endCommands(cmd_);
+    gpu::submitAndWait(device_, cmd_);
+    const auto* bytes = reinterpret_cast<const uint8_t*>(host.data());
+    return {bytes, bytes + size};
+}
+
+}  // namespace vkphong::render

@@ -1,0 +1,88 @@
+// The renderer core shared by capture and the viewer: it owns an offscreen
+// R8G8B8A8_UNORM colour target (plus depth, plus a multisampled target when
+// samples > 1), draws a DrawList into it with dynamic rendering, and leaves it
+// ready to be read back (capture) or copied to a swapchain image (viewer).
+#pragma once
+
+#include "scene_buffers.h"
+#include "shared.h"
+
+#include "gpu/descriptors.h"
+#include "gpu/device.h"
+#include "gpu/image.h"
+#include "scene/traverse.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace vkphong::render {
+
+struct ShaderCode {
+    std::vector<uint32_t> vertex, fragment;  // SPIR-V words
+};
+ShaderCode builtinShaders();  // shaders/phong.vert and phong.frag, built in
+
+struct RendererConfig {
+    VkExtent2D extent{1280, 720};
+    uint32_t samples = 1;  // 1 = no multisampling
+    ShaderCode shaders = builtinShaders();
+    uint32_t framesInFlight = 1;  // uniform buffer slots: one per frame in flight
+};
+
+class Renderer {
+public:
+    static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+
+    // Throws std::invalid_argument if the device cannot do `samples`.
+    Renderer(const gpu::Device& device, const RendererConfig& config);
+
+    void setScene(const scene::Scene& scene);  // uploads meshes and materials
+    SceneBuffers& sceneBuffers() { return *scene_; }
+    void resize(VkExtent2D extent);            // the device must be idle
+
+    // Records the frame into `cmd` using uniform slot `slot`; on completion the colour
+    // target is in TRANSFER_SRC_OPTIMAL layout.
+    void record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
+                const shader::FrameUniforms& frame);
+
+    // Headless: records, submits and waits for one frame.
+    void render(const scene::DrawList& draws, const shader::FrameUniforms& frame);
+
+    // The colour target as RGBA8 bytes, top row first, rows tightly packed.
+    std::vector<uint8_t> readback();
+
+    VkImage colorImage() const { return color_.get(); }
+    VkExtent2D extent() const { return extent_; }
+
+private:
+    void createTargets();
+    void writeDescriptors();
+    void beginRendering(VkCommandBuffer cmd, const glm::vec3& background) const;
+    void drawAll(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws) const;
+
+    struct Slot {
+        gpu::Buffer uniforms;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+    };
+
+    const gpu::Device& device_;
+    VkExtent2D extent_;
+    VkSampleCountFlagBits samples_;
+    VkFormat depthFormat_;
+    std::vector<gpu::Binding> bindings_;
+    gpu::UniqueDescriptorSetLayout setLayout_;
+    gpu::UniquePipelineLayout pipelineLayout_;
+    gpu::UniquePipeline pipeline_;
+    gpu::UniqueDescriptorPool descriptorPool_;
+    std::vector<Slot> slots_;
+    std::optional<SceneBuffers> scene_;
+    glm::vec3 background_{0.0f};
+    gpu::Image color_;  // single-sampled: what is read back or presented
+    gpu::Image msaa_;   // samples > 1 only: resolved into color_
+    gpu::Image depth_;
+    gpu::UniqueCommandPool commandPool_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+};
+
+}  // namespace vkphong::render

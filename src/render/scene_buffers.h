@@ -1,0 +1,40 @@
+// The scene's meshes and materials on the GPU: all meshes in one vertex and one
+// index buffer, each mesh a range; materials in a storage buffer the fragment
+// shader indexes with the push constant's material index.
+#pragma once
+
+#include "gpu/buffer.h"
+#include "scene/scene.h"
+
+#include <span>
+#include <vector>
+
+namespace vkphong::render {
+
+struct MeshRange {
+    uint32_t firstIndex = 0;
+    uint32_t indexCount = 0;
+    int32_t vertexOffset = 0;
+    bool twoSided = false;
+};
+
+class SceneBuffers {
+public:
+    SceneBuffers(const gpu::Device& device, const scene::Scene& scene);
+
+    // Rewrites the material buffer in place (same count), e.g. from UI colour edits.
+    void updateMaterials(std::span<const scene::Material> materials);
+
+    const gpu::Buffer& vertices() const { return vertices_; }
+    const gpu::Buffer& indices() const { return indices_; }
+    const gpu::Buffer& materials() const { return materials_; }
+    const MeshRange& mesh(uint32_t index) const { return ranges_.at(index); }
+
+private:
+    std::vector<MeshRange> ranges_;
+    gpu::Buffer vertices_;
+    gpu::Buffer indices_;
+    gpu::Buffer materials_;
+};
+
+}  // namespace vkphong::render

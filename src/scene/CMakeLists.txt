@@ -1,0 +1,13 @@
+add_library(vkphong_scene STATIC
+  matrix_stack.cpp
+  mesh.cpp
+  obj.cpp
+  scene.cpp
+  loader.cpp
+  traverse.cpp)
+target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# Searched before the system paths: a Vulkan or GLFW include here fails to compile.
+target_include_directories(vkphong_scene BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
+target_link_libraries(vkphong_scene
+  PUBLIC vkphong_glm
+  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)

@@ -1,0 +1,35 @@
+// Reads a scene file, strictly: every error names the file, the JSON path of the bad
+// element and what is wrong, e.g.
+//   robot.json: root.children[1].transform[0].rotate.axis: axis must not be zero
+#pragma once
+
+#include "scene.h"
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace vkphong::scene {
+
+class SceneError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Loads and validates; obj meshes resolve relative to the file's folder.
+Scene loadScene(const std::filesystem::path& file);
+
+// The same from text; `origin` names the file in messages and anchors obj paths.
+Scene parseScene(std::string_view json, const std::filesystem::path& origin);
+
+// `--set name=value`: sets the parameter, clamped to its min/max. An unknown name
+// throws SceneError naming it.
+void setParameter(Scene& scene, std::string_view name, float value);
+
+// Parses "name=value" as given on the command line; throws SceneError if malformed.
+std::pair<std::string, float> parseAssignment(std::string_view text);
+
+}  // namespace vkphong::scene

@@ -1,0 +1,86 @@
+// The scene as the loader reads it (SCENE_FORMAT.md): a tree whose edges hold
+// transforms and whose nodes hold geometry, plus parameters, materials, lights and
+// the camera. Plain data; no Vulkan.
+#pragma once
+
+#include "mesh.h"
+
+#include <array>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkphong::scene {
+
+// A number, or a parameter (by index into Scene::parameters) optionally negated.
+struct Value {
+    float number = 0.0f;
+    std::optional<std::uint32_t> parameter;
+    bool negate = false;
+};
+
+struct TransformOp {
+    enum class Kind { Translate, Rotate, Scale, Matrix };
+    Kind kind = Kind::Translate;
+    std::array<Value, 3> vector{};   // translate, scale: x y z; rotate: the axis
+    Value angle{};                   // rotate: degrees
+    std::array<Value, 16> matrix{};  // matrix: column-major
+};
+using Transform = std::vector<TransformOp>;
+
+struct Parameter {
+    std::string name;
+    float value = 0.0f;
+    std::optional<float> min, max;
+};
+
+struct Material {
+    std::string name;
+    glm::vec3 ke{0.0f}, ka{0.0f}, kd{0.0f};
+    glm::vec3 ks{0.0f};     // specular (project addition), default 0
+    float shininess = 1.0f;  // specular exponent n, default 1
+};
+
+struct Light {
+    enum class Type { Directional };
+    Type type = Type::Directional;
+    glm::vec3 toLight{0.0f, 0.0f, 1.0f};  // unit vector, world space
+    glm::vec3 intensity{1.0f};            // Ld
+};
+
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 5.0f}, center{0.0f}, up{0.0f, 1.0f, 0.0f};
+    float fovy = 45.0f, near = 0.1f, far = 100.0f;
+};
+
+struct Geometry {
+    std::uint32_t mesh = 0;      // index into Scene::meshes
+    std::uint32_t material = 0;  // index into Scene::materials
+    Transform transform;         // local to this geometry, not inherited
+};
+
+struct Node {
+    std::string name;
+    Transform transform;  // the edge from the parent
+    std::vector<Geometry> geometry;
+    std::vector<Node> children;
+};
+
+struct Scene {
+    Camera camera;
+    glm::vec3 background{0.0f};
+    glm::vec3 ambient{0.0f};  // La
+    std::vector<Light> lights;
+    std::vector<Parameter> parameters;  // in file order
+    std::vector<Material> materials;    // in file order
+    std::vector<Mesh> meshes;           // each distinct mesh once, in first-use order
+    std::vector<std::string> meshNames; // "box", ... or the obj path as written
+    Node root;
+
+    // Current parameter values, in Scene::parameters order.
+    std::vector<float> parameterValues() const;
+};
+
+}  // namespace vkphong::scene

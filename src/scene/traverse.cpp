@@ -1,0 +1,96 @@
+#include "traverse.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace vkphong::scene {
+namespace {
+
+glm::vec3 resolve3(const std::array<Value, 3>& v, std::span<const float> parameters) {
+    return {resolve(v[0], parameters), resolve(v[1], parameters), resolve(v[2], parameters)};
+}
+
+glm::mat4 resolveMatrix(const std::array<Value, 16>& v, std::span<const float> parameters) {
+    glm::mat4 m(1.0f);
+    for (int column = 0; column < 4; ++column) {
+        for (int row = 0; row < 4; ++row) m[column][row] = resolve(v[4 * column + row], parameters);
+    }
+    return m;
+}
+
+// A parameter can make a rotation axis zero only at traversal time; name the node.
+void applyNamed(const Transform& t, std::span<const float> parameters, MatrixStack& stack,
+                const std::string& node) {
+    try {
+        apply(t, parameters, stack);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument((node.empty() ? std::string("unnamed node") : "node \"" + node + "\"") + ": " +
+                                    e.what());
+    }
+}
+
+void visit(const Node& node, std::span<const float> parameters, MatrixStack& stack, DrawList& out) {
+    stack.push();
+    applyNamed(node.transform, parameters, stack, node.name);
+    for (const Geometry& g : node.geometry) {
+        stack.push();
+        applyNamed(g.transform, parameters, stack, node.name);
+        const glm::mat4& model = stack.top();
+        out.push_back({g.mesh, g.material, model, normalMatrix(model), glm::determinant(glm::mat3(model)) < 0.0f});
+        stack.pop();
+    }
+    for (const Node& child : node.children) visit(child, parameters, stack, out);
+    stack.pop();
+}
+
+}  // namespace
+
+float resolve(const Value& v, std::span<const float> parameters) {
+    float x = v.number;
+    if (v.parameter) {
+        if (*v.parameter >= parameters.size()) {
+            throw std::out_of_range("parameter index " + std::to_string(*v.parameter) + " out of range (" +
+                                    std::to_string(parameters.size()) + " values)");
+        }
+        x = parameters[*v.parameter];
+    }
+    return v.negate ? -x : x;
+}
+
+void apply(const Transform& t, std::span<const float> parameters, MatrixStack& stack) {
+    for (const TransformOp& op : t) {
+        switch (op.kind) {
+        case TransformOp::Kind::Translate: stack.translate(resolve3(op.vector, parameters)); break;
+        case TransformOp::Kind::Rotate:
+            stack.rotate(resolve(op.angle, parameters), resolve3(op.vector, parameters));
+            break;
+        case TransformOp::Kind::Scale: stack.scale(resolve3(op.vector, parameters)); break;
+        case TransformOp::Kind::Matrix: stack.multiply(resolveMatrix(op.matrix, parameters)); break;
+        }
+    }
+}
+
+DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixStack& stack) {
+    DrawList draws;
+    const std::size_t depth = stack.depth();
+    try {
+        visit(scene.root, parameters, stack, draws);
+    } catch (...) {
+        while (stack.depth() > depth) stack.pop();  // the stack is as on entry, even then
+        throw;
+    }
+    return draws;
+}
+
+// A singular matrix (a zero scale) has no inverse; its cofactor matrix, which is
+// det * inverse-transpose, still maps the surviving faces' normals the right way.
+glm::mat3 normalMatrix(const glm::mat4& model) {
+    const glm::mat3 m(model);
+    const float det = glm::determinant(m);
+    if (det != 0.0f) return glm::inverse(glm::transpose(m));
+    glm::mat3 cofactor;
+    for (int c = 0; c < 3; ++c) cofactor[c] = glm::cross(m[(c + 1) % 3], m[(c + 2) % 3]);
+    return cofactor;
+}
+
+}  // namespace vkphong::scene

@@ -1,0 +1,38 @@
+// Walks the scene tree with a matrix stack, the lecture's way: push before a child,
+// apply its edge transform on the right, draw, recurse, pop. Emits one Draw per
+// piece of geometry as plain data for the renderer.
+#pragma once
+
+#include "matrix_stack.h"
+#include "scene.h"
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <span>
+#include <vector>
+
+namespace vkphong::scene {
+
+struct Draw {
+    std::uint32_t mesh = 0;
+    std::uint32_t material = 0;
+    glm::mat4 model{1.0f};
+    glm::mat3 normal{1.0f};  // inverse transpose of mat3(model)
+    bool mirrored = false;   // det(model) < 0: the winding flips
+};
+using DrawList = std::vector<Draw>;
+
+// The value with parameters looked up in `parameters` (Scene::parameters order).
+float resolve(const Value& v, std::span<const float> parameters);
+
+// Applies each op of `t` to the stack's top, in order (concatenated on the right).
+void apply(const Transform& t, std::span<const float> parameters, MatrixStack& stack);
+
+// The stack's top on entry is the root's parent matrix (normally identity); on
+// return the stack is as it was.
+DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixStack& stack);
+
+// The normal matrix of a model matrix: inverse(transpose(mat3(model))).
+glm::mat3 normalMatrix(const glm::mat4& model);
+
+}  // namespace vkphong::scene

@@ -1,0 +1,180 @@
+// vkphong as outside tools call it (CLI.md): exit statuses 0/1/2, one clear
+// message on stderr, no output file after a failure, byte-identical captures.
+#include "run_command.h"
+
+#include <stb_image.h>
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <unistd.h>
+
+namespace vkphong::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenes = VKPHONG_SCENES;
+const std::string kRobot = kScenes + "/robot_arm.json";
+
+std::string readBytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+class Cli : public ::testing::Test {
+protected:
+    fs::path dir = fs::temp_directory_path() /
+                   ("vkphong-cli-" + std::to_string(::getpid()) + "-" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    void SetUp() override { fs::create_directories(dir); }
+    void TearDown() override { fs::remove_all(dir); }
+
+    static RunResult vkphong(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+        return runCommand(VKPHONG_BINARY, args, env);
+    }
+    fs::path write(const std::string& name, const std::string& text) const {
+        std::ofstream(dir / name) << text;
+        return dir / name;
+    }
+    std::size_t filesInDir() const {
+        return std::distance(fs::directory_iterator(dir), fs::directory_iterator());
+    }
+    // A failed run: the status, a one-line "vkphong: error:" message holding `needle`.
+    static void expectFailure(const RunResult& r, int status, const std::string& needle) {
+        EXPECT_EQ(r.status, status) << r.err;
+        EXPECT_EQ(r.err.rfind("vkphong: error: ", 0), 0u) << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find("validation:"), std::string::npos) << r.err;
+    }
+};
+
+TEST_F(Cli, captureWritesAnRgbaPngOfTheRequestedSize) {
+    const fs::path out = dir / "robot.png";
+    const RunResult r = vkphong({"capture", kRobot, "-o", out.string(), "--width", "320", "--height", "180"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");  // validation is on in tests: nothing to report
+    int w = 0, h = 0, channels = 0;
+    ASSERT_TRUE(stbi_info(out.c_str(), &w, &h, &channels));
+    EXPECT_EQ(w, 320);
+    EXPECT_EQ(h, 180);
+    EXPECT_EQ(channels, 4);
+    EXPECT_EQ(filesInDir(), 1u);
+}
+
+TEST_F(Cli, twoCapturesOfTheSameInputsAreByteIdentical) {
+    const std::vector<std::string> common{"--width", "200", "--height", "150", "--samples", "4", "--set", "phi=10"};
+    std::vector<std::string> a{"capture", kRobot, "-o", (dir / "a.png").string()}, b = a;
+    b[3] = (dir / "b.png").string();
+    a.insert(a.end(), common.begin(), common.end());
+    b.insert(b.end(), common.begin(), common.end());
+    ASSERT_EQ(vkphong(a).status, 0);
+    ASSERT_EQ(vkphong(b).status, 0);
+    EXPECT_EQ(readBytes(dir / "a.png"), readBytes(dir / "b.png"));
+}
+
+TEST_F(Cli, setOverridesAreClampedToTheParameterRange) {
+    auto capture = [&](const std::string& name, const std::string& set) {
+        const fs::path out = dir / name;
+        EXPECT_EQ(vkphong({"capture", kRobot, "-o", out.string(), "--width", "96", "--height", "64", "--set", set})
+                      .status,
+                  0);
+        return readBytes(out);
+    };
+    EXPECT_EQ(capture("huge.png", "theta=1000"), capture("max.png", "theta=180"));  // max 180
+    EXPECT_NE(capture("max2.png", "theta=180"), capture("default.png", "theta=30"));
+}
+
+TEST_F(Cli, missingSceneFileIsBadInput) {
+    const RunResult r = vkphong({"capture", (dir / "nope.json").string(), "-o", (dir / "x.png").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("nope.json"), std::string::npos) << r.err;
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(Cli, brokenSceneNamesFileAndJsonPathAndWritesNothing) {
+    const fs::path scene = write("bad.json", readBytes(kRobot).replace(readBytes(kRobot).find("\"axis\": [0, 0, 1]"),
+                                                                      17, "\"axis\": [0, 0, 0]"));
+    const fs::path out = dir / "out.png";
+    const RunResult r = vkphong({"capture", scene.string(), "-o", out.string()});
+    expectFailure(r, 2, "bad.json: root.children[1].children[0].transform[1].rotate.axis");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, failedCaptureLeavesAnExistingOutputUntouched) {
+    const fs::path out = write("keep.png", "previous contents");
+    const fs::path scene = write("syntax.json", "{ \"format\": \"vkphong-scene/1\",\n  \"camera\": [ }");
+    const RunResult r = vkphong({"capture", scene.string(), "-o", out.string()});
+    expectFailure(r, 2, "syntax.json:2:");
+    EXPECT_EQ(readBytes(out), "previous contents");
+    EXPECT_EQ(filesInDir(), 2u);
+}
+
+TEST_F(Cli, unknownShadingModeIsBadUsage) {
+    expectFailure(vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--shading", "gooch"}), 2,
+                  "--shading gooch: unknown mode (modes: emissive, ambient, diffuse");
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(Cli, unknownParameterInSetIsBadInput) {
+    expectFailure(vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--set", "elbow=3"}), 2,
+                  "elbow: unknown parameter");
+}
+
+TEST_F(Cli, malformedSetIsBadUsage) {
+    expectFailure(vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--set", "theta"}), 2, "NAME=VALUE");
+}
+
+TEST_F(Cli, unsupportedSampleCountIsBadInput) {
+    expectFailure(vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--samples", "3"}), 2,
+                  "--samples 3: not supported");
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(Cli, unwritableOutputIsAFailureAndLeavesNothing) {
+    const fs::path out = dir / "missing-folder" / "x.png";
+    expectFailure(vkphong({"capture", kRobot, "-o", out.string(), "--width", "64", "--height", "64"}), 1,
+                  "cannot write");
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(Cli, noVulkanDeviceIsAFailureWithAClearMessage) {
+    const RunResult r = vkphong({"capture", kRobot, "-o", (dir / "x.png").string()},
+                                {"VK_ICD_FILENAMES=" + (dir / "no-driver.json").string(), "VKPHONG_VALIDATION=0"});
+    expectFailure(r, 1, "no Vulkan device");
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(Cli, deviceNameThatMatchesNothingIsBadUsage) {
+    expectFailure(vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--device", "voodoo"}), 2,
+                  "--device \"voodoo\": no usable Vulkan device matches (devices: \"llvmpipe");
+}
+
+TEST_F(Cli, brokenCustomShaderReportsFileAndLine) {
+    const fs::path frag = write("bad.frag", "#version 460\nlayout(location = 0) out vec4 c;\nvoid main() { c = nope; }\n");
+    const RunResult r = vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--frag", frag.string()});
+    expectFailure(r, 2, frag.string() + ":3: ");
+    EXPECT_EQ(filesInDir(), 1u);  // only bad.frag
+}
+
+TEST_F(Cli, infoShowsTheChosenDeviceAndPushConstantLimit) {
+    const RunResult r = vkphong({"info"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("chosen: [0] llvmpipe"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("maxPushConstantsSize           128"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("validation layer: on"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, helpSucceedsAndNoSubcommandIsBadUsage) {
+    const RunResult help = vkphong({"capture", "--help"});
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("--samples"), std::string::npos);
+    EXPECT_EQ(vkphong({}).status, 2);
+    EXPECT_EQ(vkphong({"capture", kRobot}).status, 2);  // -o is required
+}
+
+}  // namespace
+}  // namespace vkphong::test

@@ -1,0 +1,9 @@
+# Renderer probes on lavapipe: pixels checked against the equation on the CPU.
+add_executable(render_tests
+  gpu_environment.cpp
+  shading_probe_test.cpp
+  geometry_probe_test.cpp
+  image_test.cpp
+  shader_compile_test.cpp)
+target_link_libraries(render_tests PRIVATE vkphong_render GTest::gtest PkgConfig::STB vkphong_warnings)
+gtest_discover_tests(render_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")

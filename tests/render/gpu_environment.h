@@ -1,0 +1,56 @@
+// One Vulkan instance (validation on) and device for the whole render test binary,
+// a way to render a scene given as JSON text, and the CPU side of the equation.
+#pragma once
+
+#include "gpu/device.h"
+#include "gpu/instance.h"
+#include "render/renderer.h"
+#include "render/shading.h"
+#include "scene/scene.h"
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
+
+namespace vkphong::test {
+
+const gpu::Device& device();
+int validationMessages();
+
+struct Pixels {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;  // top row first
+    glm::ivec3 at(uint32_t x, uint32_t y) const;  // (r, g, b) of column x, row y
+    glm::ivec3 center() const { return at(width / 2, height / 2); }
+};
+
+struct RenderRequest {
+    uint32_t width = 64, height = 64;
+    render::ShadingMode mode = render::ShadingMode::Diffuse;
+    uint32_t samples = 1;
+    render::ShaderCode shaders = render::builtinShaders();
+};
+
+Pixels renderJson(const std::string& json, const RenderRequest& request = {});
+Pixels renderScene(const scene::Scene& scene, const RenderRequest& request = {});
+
+// The lecture's equation on the CPU, per RGB channel, for unit N:
+// I = ke + ka La + sum kd Ld max(0, L.N), then what the UNORM target stores.
+glm::vec3 phongDiffuse(const scene::Material& m, const scene::Scene& s, glm::vec3 N);
+glm::ivec3 toUnorm8(glm::vec3 I);
+
+// Passes when every channel is within `tolerance` of `expected` (1/255 by default).
+::testing::AssertionResult near(glm::ivec3 actual, glm::ivec3 expected, int tolerance = 1);
+
+// Fails the running test if the validation layer reported anything during it.
+class ValidatedTest : public ::testing::Test {
+protected:
+    void SetUp() override { before_ = validationMessages(); }
+    void TearDown() override { EXPECT_EQ(validationMessages(), before_) << "validation messages"; }
+
+private:
+    int before_ = 0;
+};
+
+}  // namespace vkphong::test

@@ -1,0 +1,11 @@
+# Scene library tests: no GPU, no window; they run in milliseconds.
+add_executable(unit_tests
+  matrix_stack_test.cpp
+  mesh_test.cpp
+  obj_test.cpp
+  loader_test.cpp
+  traverse_test.cpp)
+target_link_libraries(unit_tests PRIVATE vkphong_scene GTest::gtest_main vkphong_warnings)
+gtest_discover_tests(unit_tests)
+# The shipped sample meshes are loaded by a test, so a broken asset fails here.
+target_compile_definitions(unit_tests PRIVATE VKPHONG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -1,0 +1,94 @@
+// Wavefront OBJ loading through tinyobjloader: triangulation, flat normals where the
+// file has none, normals from the file where it has them, errors naming the file.
+#include "scene/mesh.h"
+
+#include "test_util.h"
+
+#include <stdexcept>
+
+namespace vkphong::scene {
+namespace {
+
+using test::expectNear;
+
+std::string errorOf(const std::filesystem::path& file) {
+    try {
+        (void)loadObj(file);
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(LoadObj, quadWithoutNormalsIsTriangulatedWithFlatCounterClockwiseNormals) {
+    const test::TempDir dir;
+    // A unit quad in the xy plane, counter-clockwise seen from +z.
+    const auto file = dir.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    const Mesh mesh = loadObj(file);
+    ASSERT_EQ(mesh.indices.size(), 6u);
+    for (const Vertex& v : mesh.vertices) EXPECT_TRUE(v.normal == glm::vec3(0, 0, 1));
+    for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
+        const glm::vec3 a = mesh.vertices[mesh.indices[i]].position;
+        const glm::vec3 b = mesh.vertices[mesh.indices[i + 1]].position;
+        const glm::vec3 c = mesh.vertices[mesh.indices[i + 2]].position;
+        expectNear(glm::cross(b - a, c - a), glm::vec3(0, 0, 1), 1e-6);
+    }
+    EXPECT_FALSE(mesh.twoSided);
+}
+
+TEST(LoadObj, fileNormalsAreNormalisedAndSharedCornersShareVertices) {
+    const test::TempDir dir;
+    const auto file = dir.write("tris.obj",
+                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                "vn 0 0 2\nvn 0 3 4\n"
+                                "f 1//1 2//1 3//2\nf 2//1 4//1 3//2\n");
+    const Mesh mesh = loadObj(file);
+    ASSERT_EQ(mesh.indices.size(), 6u);
+    EXPECT_EQ(mesh.vertices.size(), 4u) << "(position, normal) pairs 1/1 2/1 3/2 4/1";
+    expectNear(mesh.vertices[mesh.indices[0]].normal, glm::vec3(0, 0, 1), 1e-6);
+    expectNear(mesh.vertices[mesh.indices[2]].normal, glm::vec3(0, 0.6f, 0.8f), 1e-6);
+    EXPECT_EQ(mesh.indices[2], mesh.indices[5]);
+}
+
+TEST(LoadObj, negativeIndicesCountFromTheEnd) {
+    const test::TempDir dir;
+    const auto file = dir.write("neg.obj", "v 0 0 0\nv 0 0 -1\nv 0 1 0\nf -3 -2 -1\n");
+    const Mesh mesh = loadObj(file);
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    expectNear(mesh.vertices[0].normal, glm::vec3(1, 0, 0), 1e-6);
+}
+
+TEST(LoadObj, shippedTetrahedronHasFourOutwardFlatFaces) {
+    const Mesh mesh = loadObj(std::filesystem::path(VKPHONG_ASSETS_DIR) / "meshes/tetrahedron.obj");
+    ASSERT_EQ(mesh.indices.size(), 12u);
+    EXPECT_EQ(mesh.vertices.size(), 12u) << "flat normals: one vertex per face corner";
+    for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[i]];
+        const glm::vec3 centroid =
+            (a.position + mesh.vertices[mesh.indices[i + 1]].position + mesh.vertices[mesh.indices[i + 2]].position) / 3.0f;
+        EXPECT_NEAR(glm::dot(a.normal, glm::normalize(centroid)), 1.0, 1e-6) << "face " << i / 3;
+    }
+}
+
+TEST(LoadObj, missingFileThrowsRuntimeErrorNamingTheFile) {
+    const test::TempDir dir;
+    const std::string message = errorOf(dir.path() / "nope.obj");
+    EXPECT_NE(message.find("nope.obj"), std::string::npos) << message;
+}
+
+TEST(LoadObj, fileWithoutFacesThrowsNamingTheFile) {
+    const test::TempDir dir;
+    const auto file = dir.write("points.obj", "v 0 0 0\nv 1 0 0\n");
+    const std::string message = errorOf(file);
+    EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+}
+
+TEST(LoadObj, outOfRangeIndexThrowsNamingTheFile) {
+    const test::TempDir dir;
+    const auto file = dir.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+    const std::string message = errorOf(file);
+    EXPECT_NE(message.find("bad.obj"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace vkphong::scene
