@@ -15,3 +15,4 @@ set(VKPHONG_TEST_ENV
 add_subdirectory(unit)
 add_subdirectory(render)
 add_subdirectory(cli)
+add_subdirectory(glref)

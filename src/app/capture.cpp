@@ -32,6 +32,7 @@ int runCapture(const CaptureOptions& options) {
     timer.mark("scene");
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
+    timer.mark("instance");
     std::vector<uint8_t> pixels;
     {
         gpu::Device device(instance, {ro.device, {}});

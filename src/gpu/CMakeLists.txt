@@ -15,3 +15,6 @@ target_link_libraries(vkphong_gpu
   PUBLIC Vulkan::Vulkan
   PRIVATE vkphong_warnings glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 target_compile_definitions(vkphong_gpu PRIVATE VKPHONG_SOURCE_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+# Debian's glslang is built without RTTI: UBSan's vptr check on calls into its classes
+# would need typeinfo the library does not have (a no-op flag outside the asan preset).
+set_source_files_properties(glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)

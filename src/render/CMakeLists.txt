@@ -7,4 +7,4 @@ add_library(vkphong_render STATIC
 target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_render
   PUBLIC vkphong_gpu vkphong_scene vkphong_shader_interface
-  PRIVATE vkphong_builtin_shaders vkphong_warnings PkgConfig::STB)
+  PRIVATE vkphong_builtin_shaders vkphong_warnings PNG::PNG)

@@ -8,9 +8,8 @@
 namespace vkphong::render {
 
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingMode mode) {
-    if (scene.lights.size() > VKPHONG_MAX_LIGHTS)
-        throw std::invalid_argument("the scene has " + std::to_string(scene.lights.size()) +
-                                    " lights; at most " + std::to_string(VKPHONG_MAX_LIGHTS) + " are supported");
+    static_assert(scene::kMaxLights == VKPHONG_MAX_LIGHTS, "the loader's limit is the shader's");
+    if (scene.lights.size() > VKPHONG_MAX_LIGHTS) throw std::invalid_argument("more lights than the renderer has slots for");
     const scene::Camera& cam = scene.camera;
     shader::FrameUniforms frame{};
     frame.view = scene::lookAt(cam.eye, cam.center, cam.up);

@@ -1,6 +1,6 @@
 #include "png_file.h"
 
-#include <stb_image_write.h>
+#include <png.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -12,18 +12,38 @@
 namespace vkphong::render {
 namespace {
 
-void append(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<uint8_t>*>(context);
-    const auto* bytes = static_cast<const uint8_t*>(data);
-    out->insert(out->end(), bytes, bytes + size);
+void append(png_structp png, png_bytep data, png_size_t size) {
+    auto* out = static_cast<std::vector<uint8_t>*>(png_get_io_ptr(png));
+    out->insert(out->end(), data, data + size);
+}
+
+void flush(png_structp) {}
+
+// libpng reports errors by longjmp, so this frame holds no C++ objects to unwind.
+bool encodeRows(png_structp png, png_infop info, uint32_t width, uint32_t height, const uint8_t* rgba) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    // Rendered images are long flat spans: the "up" filter with light deflate is
+    // ~15x faster than libpng's defaults (and stb's) for a file ~2x larger (bench/).
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_compression_level(png, 3);
+    png_write_info(png, info);
+    for (uint32_t y = 0; y < height; ++y) png_write_row(png, rgba + std::size_t(y) * width * 4);
+    png_write_end(png, info);
+    return true;
 }
 
 std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba) {
-    std::vector<uint8_t> png;
-    const int w = static_cast<int>(width), h = static_cast<int>(height);
-    if (!stbi_write_png_to_func(append, &png, w, h, 4, rgba.data(), w * 4))
-        throw WriteError("cannot encode the PNG");
-    return png;
+    std::vector<uint8_t> out;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) throw WriteError("cannot start the PNG encoder (out of memory)");
+    png_set_write_fn(png, &out, append, flush);
+    const bool encoded = encodeRows(png, info, width, height, rgba.data());
+    png_destroy_write_struct(&png, &info);
+    if (!encoded) throw WriteError("cannot encode the PNG");
+    return out;
 }
 
 void writeAll(const std::filesystem::path& path, std::span<const uint8_t> bytes) {

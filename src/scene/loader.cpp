@@ -233,6 +233,9 @@ private:
         if (auto a = r.find("ambient")) scene_.ambient = a->colour();
         if (auto lights = r.find("lights")) {
             for (const Reader& light : lights->items()) scene_.lights.push_back(readLight(light));
+            if (scene_.lights.size() > kMaxLights)
+                lights->fail("at most " + std::to_string(kMaxLights) + " lights are supported, got " +
+                             std::to_string(scene_.lights.size()));
         }
     }
 

@@ -50,6 +50,9 @@ struct Light {
     glm::vec3 intensity{1.0f};            // Ld
 };
 
+// The renderer's per-frame light array has this many slots (shaders/shared.h).
+inline constexpr std::size_t kMaxLights = 8;
+
 struct Camera {
     glm::vec3 eye{0.0f, 0.0f, 5.0f}, center{0.0f}, up{0.0f, 1.0f, 0.0f};
     float fovy = 45.0f, near = 0.1f, far = 100.0f;

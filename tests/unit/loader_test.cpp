@@ -255,6 +255,8 @@ std::vector<BadScene> badScenes() {
          R"(x.json: root.geometry[0].mesh: unknown mesh "cube" (built-in: box, plane, sphere, cylinder, or {"obj": path}))"},
         {"mesh of the wrong type", withRoot(R"({"geometry": [{"mesh": 3, "material": "red"}]})"),
          R"(x.json: root.geometry[0].mesh: expected a mesh name or {"obj": path}, got a number)"},
+        {"more lights than the renderer has", withLight(R"({"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]})"),
+         "x.json: lighting.lights: at most 8 lights are supported, got 9"},
         {"unknown material", withRoot(R"({"geometry": [{"mesh": "box", "material": "blue"}]})"),
          R"(x.json: root.geometry[0].material: unknown material "blue")"},
         {"unknown parameter", withRoot(R"({"transform": [{"translate": [0, "-h9", 0]}]})"),

@@ -1,0 +1,130 @@
+#include "gl_reference.h"
+
+#include "scene/matrix_stack.h"
+#include "scene/traverse.h"
+
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/type_ptr.hpp>
+#include <memory>
+#include <stdexcept>
+
+#include <GL/osmesa.h>
+
+namespace vkphong::test {
+namespace {
+
+// The classic gluPerspective: OpenGL clip space (depth -1..1, +y up, no flip).
+glm::mat4 gluPerspective(float fovyDegrees, float aspect, float near, float far) {
+    const float f = 1.0f / std::tan(fovyDegrees * 3.14159265358979f / 360.0f);
+    glm::mat4 m(0.0f);
+    m[0][0] = f / aspect;
+    m[1][1] = f;
+    m[2][2] = (far + near) / (near - far);
+    m[3][2] = 2.0f * far * near / (near - far);
+    m[2][3] = -1.0f;
+    return m;
+}
+
+void setRgb(GLenum face, GLenum what, glm::vec3 c) {
+    const GLfloat v[4] = {c.r, c.g, c.b, 1.0f};
+    glMaterialfv(face, what, v);
+}
+
+void setLightRgb(GLenum light, GLenum what, glm::vec3 c) {
+    const GLfloat v[4] = {c.r, c.g, c.b, 1.0f};
+    glLightfv(light, what, v);
+}
+
+struct ContextDeleter {
+    void operator()(osmesa_context* c) const {
+        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // not current while destroyed
+        OSMesaDestroyContext(c);
+    }
+};
+
+}  // namespace
+
+std::vector<std::uint8_t> renderFixedFunctionGl(const scene::Scene& scene, std::uint32_t width,
+                                                std::uint32_t height) {
+    std::unique_ptr<osmesa_context, ContextDeleter> context(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr));
+    if (!context) throw std::runtime_error("OSMesaCreateContextExt failed");
+    std::vector<std::uint8_t> bottomUp(std::size_t(width) * height * 4);
+    if (!OSMesaMakeCurrent(context.get(), bottomUp.data(), GL_UNSIGNED_BYTE, GLsizei(width), GLsizei(height)))
+        throw std::runtime_error("OSMesaMakeCurrent failed");
+
+    const scene::Camera& cam = scene.camera;
+    glViewport(0, 0, GLsizei(width), GLsizei(height));
+    glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_NORMALIZE);  // scaled boxes: GL's normal matrix keeps N perpendicular, not unit
+    // Flat per-face normals and directional lights make every vertex of a face the same
+    // colour; GL_SMOOTH would interpolate that constant with +-1/255 rounding noise.
+    glShadeModel(GL_FLAT);
+
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(gluPerspective(cam.fovy, float(width) / float(height), cam.near, cam.far)));
+
+    // Lights are placed while the modelview holds only the view: fixed in world space.
+    const glm::mat4 view = scene::lookAt(cam.eye, cam.center, cam.up);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(glm::value_ptr(view));
+    const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    const GLfloat ambient[4] = {scene.ambient.r, scene.ambient.g, scene.ambient.b, 1.0f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    GLint maxLights = 0;
+    glGetIntegerv(GL_MAX_LIGHTS, &maxLights);
+    if (scene.lights.size() > std::size_t(maxLights)) throw std::runtime_error("more lights than GL_MAX_LIGHTS");
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const GLenum light = GLenum(GL_LIGHT0 + i);
+        const scene::Light& l = scene.lights[i];
+        const GLfloat position[4] = {l.toLight.x, l.toLight.y, l.toLight.z, 0.0f};  // w = 0: directional
+        glEnable(light);
+        glLightfv(light, GL_POSITION, position);
+        setLightRgb(light, GL_DIFFUSE, l.intensity);
+        glLightfv(light, GL_AMBIENT, black);
+        glLightfv(light, GL_SPECULAR, black);
+    }
+
+    scene::MatrixStack stack;
+    for (const scene::Draw& draw : scene::traverse(scene, scene.parameterValues(), stack)) {
+        const scene::Mesh& mesh = scene.meshes.at(draw.mesh);
+        const scene::Material& m = scene.materials.at(draw.material);
+        setRgb(GL_FRONT_AND_BACK, GL_EMISSION, m.ke);
+        setRgb(GL_FRONT_AND_BACK, GL_AMBIENT, m.ka);
+        setRgb(GL_FRONT_AND_BACK, GL_DIFFUSE, m.kd);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, black);
+
+        // A closed mesh is culled from behind; a mirroring model matrix reverses the
+        // winding, which GL leaves to the program (decided here from det, not Draw::mirrored).
+        if (mesh.twoSided) {
+            glDisable(GL_CULL_FACE);
+        } else {
+            glEnable(GL_CULL_FACE);
+            glFrontFace(glm::determinant(glm::mat3(draw.model)) < 0.0f ? GL_CW : GL_CCW);
+        }
+        glLoadMatrixf(glm::value_ptr(view));
+        glMultMatrixf(glm::value_ptr(draw.model));  // GL derives its own normal matrix
+        glBegin(GL_TRIANGLES);
+        for (std::uint32_t index : mesh.indices) {
+            const scene::Vertex& v = mesh.vertices.at(index);
+            glNormal3f(v.normal.x, v.normal.y, v.normal.z);
+            glVertex3f(v.position.x, v.position.y, v.position.z);
+        }
+        glEnd();
+    }
+    glFinish();
+    if (glGetError() != GL_NO_ERROR) throw std::runtime_error("OpenGL reported an error");
+
+    // GL's window origin is bottom-left: flip to top row first.
+    std::vector<std::uint8_t> topDown(bottomUp.size());
+    const std::size_t row = std::size_t(width) * 4;
+    for (std::uint32_t y = 0; y < height; ++y)
+        std::memcpy(topDown.data() + y * row, bottomUp.data() + (height - 1 - y) * row, row);
+    return topDown;
+}
+
+}  // namespace vkphong::test

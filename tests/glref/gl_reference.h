@@ -1,0 +1,21 @@
+// The reference the CLI contract names: the same scene drawn by OpenGL's
+// fixed-function pipeline (Mesa's OSMesa, software, no window), so a test can
+// compare vkphong's pixels with what a legacy GL program would show.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace vkphong::test {
+
+// Draws `scene` (its current parameter values) with glLight/glMaterial lighting:
+// GL_PROJECTION = gluPerspective, GL_MODELVIEW = gluLookAt * model, directional
+// lights placed under the view matrix alone (fixed in world space). Returns RGBA8
+// bytes, top row first, rows tightly packed. Throws std::runtime_error if OSMesa
+// cannot make a context.
+std::vector<std::uint8_t> renderFixedFunctionGl(const scene::Scene& scene, std::uint32_t width,
+                                                std::uint32_t height);
+
+}  // namespace vkphong::test
