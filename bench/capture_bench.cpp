@@ -96,7 +96,7 @@ void print(const char* label, const Summary& s, const Summary* baseline) {
     std::printf("%-10s wall %7.1f ms", label, s.wall * 1e3);
     if (baseline) std::printf(" (%.2fx baseline)", s.wall / baseline->wall);
     std::printf("   peak RSS %6.1f MiB\n", s.peak);
-    for (const char* phase : {"scene", "instance", "device", "pipeline", "draw_readback", "png"})
+    for (const char* phase : {"scene", "instance", "device", "pipeline", "render", "readback", "png", "teardown", "write"})
         if (s.phases.count(phase)) std::printf("    %-14s %7.1f ms\n", phase, s.phases.at(phase) * 1e3);
 }
 

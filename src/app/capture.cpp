@@ -33,7 +33,7 @@ int runCapture(const CaptureOptions& options) {
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
     timer.mark("instance");
-    std::vector<uint8_t> pixels;
+    std::vector<uint8_t> png;
     {
         gpu::Device device(instance, {ro.device, {}});
         timer.mark("device");
@@ -43,16 +43,20 @@ int runCapture(const CaptureOptions& options) {
         timer.mark("pipeline");
 
         renderer.render(draws, frame);
-        pixels = renderer.readback();
-        timer.mark("draw_readback");
+        timer.mark("render");
+        const std::span<const uint8_t> pixels = renderer.readback();
+        timer.mark("readback");
+        png = render::encodePng(ro.width, ro.height, pixels);
+        timer.mark("png");
     }  // all device objects are gone: the layer has reported any leak by now
+    timer.mark("teardown");
     if (instance.validationMessages() > 0) {
         std::fprintf(stderr, "vkphong: error: %d validation messages\n", instance.validationMessages());
         return kExitFailure;
     }
 
-    render::writePng(options.output, ro.width, ro.height, pixels);
-    timer.mark("png");
+    render::writeFileAtomically(options.output, png);
+    timer.mark("write");
     return kExitOk;
 }
 

@@ -34,18 +34,6 @@ bool encodeRows(png_structp png, png_infop info, uint32_t width, uint32_t height
     return true;
 }
 
-std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba) {
-    std::vector<uint8_t> out;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) throw WriteError("cannot start the PNG encoder (out of memory)");
-    png_set_write_fn(png, &out, append, flush);
-    const bool encoded = encodeRows(png, info, width, height, rgba.data());
-    png_destroy_write_struct(&png, &info);
-    if (!encoded) throw WriteError("cannot encode the PNG");
-    return out;
-}
-
 void writeAll(const std::filesystem::path& path, std::span<const uint8_t> bytes) {
     std::FILE* file = std::fopen(path.c_str(), "wb");
     if (!file) throw WriteError(path.string() + ": cannot write: " + std::strerror(errno));
@@ -61,13 +49,23 @@ void writeAll(const std::filesystem::path& path, std::span<const uint8_t> bytes)
 
 }  // namespace
 
-void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
-              std::span<const uint8_t> rgba) {
-    if (rgba.size() != size_t(width) * height * 4) throw std::invalid_argument("writePng: wrong pixel count");
-    const std::vector<uint8_t> png = encodePng(width, height, rgba);
+std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba) {
+    if (rgba.size() != size_t(width) * height * 4) throw std::invalid_argument("encodePng: wrong pixel count");
+    std::vector<uint8_t> out;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) throw WriteError("cannot start the PNG encoder (out of memory)");
+    png_set_write_fn(png, &out, append, flush);
+    const bool encoded = encodeRows(png, info, width, height, rgba.data());
+    png_destroy_write_struct(&png, &info);
+    if (!encoded) throw WriteError("cannot encode the PNG");
+    return out;
+}
+
+void writeFileAtomically(const std::filesystem::path& path, std::span<const uint8_t> bytes) {
     std::filesystem::path temporary = path;
     temporary += ".tmp-" + std::to_string(::getpid());
-    writeAll(temporary, png);
+    writeAll(temporary, bytes);
     std::error_code error;
     std::filesystem::rename(temporary, path, error);
     if (error) {
@@ -75,6 +73,11 @@ void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height
         std::filesystem::remove(temporary, ignored);
         throw WriteError(path.string() + ": cannot write: " + error.message());
     }
+}
+
+void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
+              std::span<const uint8_t> rgba) {
+    writeFileAtomically(path, encodePng(width, height, rgba));
 }
 
 }  // namespace vkphong::render

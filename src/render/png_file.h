@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <span>
 #include <stdexcept>
+#include <vector>
 
 namespace vkphong::render {
 
@@ -15,6 +16,12 @@ class WriteError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// The PNG file's bytes, in memory.
+std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba);
+
+// Writes `bytes` to a temporary name beside `path`, then renames it over `path`.
+void writeFileAtomically(const std::filesystem::path& path, std::span<const uint8_t> bytes);
 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba);

@@ -214,14 +214,14 @@ void Renderer::render(const scene::DrawList& draws, const shader::FrameUniforms&
     gpu::submitAndWait(device_, cmd_);
 }
 
-std::vector<uint8_t> Renderer::readback() {
+std::span<const uint8_t> Renderer::readback() {
     const VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
-    gpu::Buffer host(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    if (readback_.size() != size) readback_ = gpu::Buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     gpu::beginCommands(cmd_);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent_.width, extent_.height, 1};
-    vkCmdCopyImageToBuffer(cmd_, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, host.get(), 1, &region);
+    vkCmdCopyImageToBuffer(cmd_, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
     VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
     toHost.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
     toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
@@ -233,8 +233,7 @@ std::vector<uint8_t> Renderer::readback() {
     vkCmdPipelineBarrier2(cmd_, &dep);
     gpu::endCommands(cmd_);
     gpu::submitAndWait(device_, cmd_);
-    const auto* bytes = reinterpret_cast<const uint8_t*>(host.data());
-    return {bytes, bytes + size};
+    return {reinterpret_cast<const uint8_t*>(readback_.data()), size};
 }
 
 }  // namespace vkphong::render

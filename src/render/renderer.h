@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace vkphong::render {
@@ -49,8 +50,9 @@ public:
     // Headless: records, submits and waits for one frame.
     void render(const scene::DrawList& draws, const shader::FrameUniforms& frame);
 
-    // The colour target as RGBA8 bytes, top row first, rows tightly packed.
-    std::vector<uint8_t> readback();
+    // The colour target as RGBA8 bytes, top row first, rows tightly packed. The bytes
+    // live in a host buffer the renderer keeps: valid until the next readback or resize.
+    std::span<const uint8_t> readback();
 
     VkImage colorImage() const { return color_.get(); }
     VkExtent2D extent() const { return extent_; }
@@ -81,6 +83,7 @@ private:
     gpu::Image color_;  // single-sampled: what is read back or presented
     gpu::Image msaa_;   // samples > 1 only: resolved into color_
     gpu::Image depth_;
+    gpu::Buffer readback_;  // host copy of color_, made on first readback
     gpu::UniqueCommandPool commandPool_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
 };

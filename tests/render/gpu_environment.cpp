@@ -48,7 +48,8 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     render::Renderer renderer(device(), config);
     renderer.setScene(scene);
     renderer.render(draws, render::makeFrameUniforms(scene, float(request.width) / float(request.height), request.mode));
-    return {request.width, request.height, renderer.readback()};
+    const std::span<const uint8_t> rgba = renderer.readback();
+    return {request.width, request.height, {rgba.begin(), rgba.end()}};
 }
 
 Pixels renderJson(const std::string& json, const RenderRequest& request) {
