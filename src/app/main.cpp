@@ -3,6 +3,7 @@
 #include "capture.h"
 #include "errors.h"
 #include "info.h"
+#include "view.h"
 
 #include <CLI/CLI.hpp>
 
@@ -39,6 +40,16 @@ int main(int argc, char** argv) {
     captureCmd->add_option("-o,--output", capture.output, "Output PNG file")->required();
     captureCmd->add_flag("--timings", capture.timings, "Print phase timings to stderr (for bench/)");
 
+    ViewOptions view;
+    CLI::App* viewCmd = app.add_subcommand("view", "Open the scene in a window (orbit camera, sliders, reload)");
+    addRenderOptions(*viewCmd, view.render);
+    viewCmd->add_option("--frames", view.frames, "Quit after this many presented frames");
+    viewCmd->add_option("--screenshot", view.screenshot, "Write the last presented frame to this PNG");
+    viewCmd->add_flag("--no-ui", view.noUi, "Start with the panel hidden (F1 toggles it)");
+    viewCmd->add_flag("--no-vsync", view.noVsync, "Present with MAILBOX or IMMEDIATE instead of FIFO");
+    viewCmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
+    viewCmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames");
+
     std::string infoDevice;
     CLI::App* infoCmd = app.add_subcommand("info", "List Vulkan devices, the one chosen, and its limits");
     infoCmd->add_option("--device", infoDevice, "Device name substring to choose");
@@ -54,6 +65,7 @@ int main(int argc, char** argv) {
 
     return runReportingErrors([&] {
         if (*captureCmd) return runCapture(capture);
+        if (*viewCmd) return runView(view);
         return runInfo(infoDevice);
     });
 }

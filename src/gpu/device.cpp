@@ -10,13 +10,17 @@
 namespace vkphong::gpu {
 namespace {
 
-std::optional<uint32_t> graphicsQueueFamily(VkPhysicalDevice device) {
+// A family that draws (and presents to `surface`, when one is given).
+std::optional<uint32_t> graphicsQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface = VK_NULL_HANDLE) {
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
     vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
-    for (uint32_t i = 0; i < count; ++i)
-        if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) return i;
+    for (uint32_t i = 0; i < count; ++i) {
+        VkBool32 presents = VK_TRUE;
+        if (surface) VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &presents));
+        if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && presents) return i;
+    }
     return std::nullopt;
 }
 
@@ -81,8 +85,11 @@ std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_v
 
 Device::Device(const Instance& instance, const DeviceOptions& options) {
     const auto devices = listDevices(instance.get());
-    physical_ = devices[chooseDevice(devices, options.nameFilter)].handle;
-    queueFamily_ = *graphicsQueueFamily(physical_);
+    const DeviceCandidate& chosen = devices[chooseDevice(devices, options.nameFilter)];
+    physical_ = chosen.handle;
+    const std::optional<uint32_t> family = graphicsQueueFamily(physical_, options.presentSurface);
+    if (!family) throw NoDeviceError(chosen.name + " cannot present to this window");
+    queueFamily_ = *family;
     vkGetPhysicalDeviceProperties(physical_, &properties_);
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 

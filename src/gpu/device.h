@@ -38,6 +38,7 @@ std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_v
 struct DeviceOptions {
     std::string nameFilter;                // --device
     std::vector<const char*> extensions;   // e.g. VK_KHR_swapchain for the viewer
+    VkSurfaceKHR presentSurface = VK_NULL_HANDLE;  // the queue must also present to it
 };
 
 class Device {

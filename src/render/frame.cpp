@@ -8,9 +8,13 @@
 namespace vkphong::render {
 
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingMode mode) {
+    return makeFrameUniforms(scene, scene.camera, aspect, mode);
+}
+
+shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::Camera& cam, float aspect,
+                                        ShadingMode mode) {
     static_assert(scene::kMaxLights == VKPHONG_MAX_LIGHTS, "the loader's limit is the shader's");
     if (scene.lights.size() > VKPHONG_MAX_LIGHTS) throw std::invalid_argument("more lights than the renderer has slots for");
-    const scene::Camera& cam = scene.camera;
     shader::FrameUniforms frame{};
     frame.view = scene::lookAt(cam.eye, cam.center, cam.up);
     frame.projection = scene::perspective(cam.fovy, aspect, cam.near, cam.far);

@@ -10,4 +10,8 @@ namespace vkphong::render {
 
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingMode mode);
 
+// The same seen through `camera` instead of the scene's (the viewer's orbit camera).
+shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::Camera& camera, float aspect,
+                                        ShadingMode mode);
+
 }  // namespace vkphong::render

@@ -14,6 +14,8 @@ enum class ShadingMode : std::uint32_t {
     Diffuse = 2,   // I = ke + ka La + sum kd Ld max(0, L.N)
 };
 
+inline constexpr std::uint32_t kShadingModeCount = 3;
+
 std::optional<ShadingMode> parseShadingMode(std::string_view name);
 const char* shadingModeName(ShadingMode mode);
 std::string shadingModeList();  // "emissive, ambient, diffuse"

@@ -4,7 +4,9 @@ add_library(vkphong_scene STATIC
   obj.cpp
   scene.cpp
   loader.cpp
-  traverse.cpp)
+  traverse.cpp
+  orbit_camera.cpp
+  controls.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_scene BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)

@@ -4,7 +4,9 @@ add_executable(unit_tests
   mesh_test.cpp
   obj_test.cpp
   loader_test.cpp
-  traverse_test.cpp)
+  traverse_test.cpp
+  orbit_camera_test.cpp
+  controls_test.cpp)
 target_link_libraries(unit_tests PRIVATE vkphong_scene GTest::gtest_main vkphong_warnings)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.

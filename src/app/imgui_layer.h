@@ -1,0 +1,45 @@
+// Dear ImGui on the swapchain: its GLFW and Vulkan backends (compiled from the sources
+// Debian ships), a render pass that draws the panel over the copied frame, and one
+// framebuffer per swapchain image.
+#pragma once
+
+#include "gpu/device.h"
+#include "gpu/handle.h"
+#include "platform/swapchain.h"
+#include "platform/window.h"
+
+#include <vector>
+
+namespace vkphong::app {
+
+using UniqueRenderPass = gpu::DeviceHandle<VkRenderPass, vkDestroyRenderPass>;
+using UniqueFramebuffer = gpu::DeviceHandle<VkFramebuffer, vkDestroyFramebuffer>;
+
+class ImguiLayer {
+public:
+    ImguiLayer(VkInstance instance, const gpu::Device& device, const platform::Window& window,
+               const platform::Swapchain& swapchain);
+    ~ImguiLayer();
+    ImguiLayer(const ImguiLayer&) = delete;
+    ImguiLayer& operator=(const ImguiLayer&) = delete;
+
+    void onSwapchainRecreated(const platform::Swapchain& swapchain);
+    void newFrame();     // then build widgets with ImGui::...
+    void cancelFrame();  // a frame that will not be drawn (no swapchain image this time)
+    // Draws the frame's widgets over swapchain image `image`, which must be in
+    // COLOR_ATTACHMENT_OPTIMAL; leaves it in PRESENT_SRC_KHR.
+    void record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent);
+    bool wantsMouse() const;
+    bool wantsKeyboard() const;
+
+private:
+    void createFramebuffers(const platform::Swapchain& swapchain);
+    void uploadFonts();
+
+    const gpu::Device& device_;
+    gpu::UniqueDescriptorPool pool_;
+    UniqueRenderPass renderPass_;
+    std::vector<UniqueFramebuffer> framebuffers_;
+};
+
+}  // namespace vkphong::app

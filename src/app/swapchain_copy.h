@@ -1,0 +1,33 @@
+// The copies around a swapchain image: the renderer's RGBA8 target blitted into it
+// (the blit swizzles to the surface's BGRA; 8-bit UNORM to UNORM is exact), and, for
+// --screenshot, the finished image back to a host buffer.
+#pragma once
+
+#include "gpu/buffer.h"
+#include "gpu/device.h"
+
+#include <vector>
+
+namespace vkphong::app {
+
+class SwapchainCopy {
+public:
+    explicit SwapchainCopy(const gpu::Device& device) : device_(device) {}
+
+    // `source` in TRANSFER_SRC_OPTIMAL; leaves `image` in COLOR_ATTACHMENT_OPTIMAL.
+    void toSwapchain(VkCommandBuffer cmd, VkImage source, VkImage image, VkExtent2D extent) const;
+    // `image` in PRESENT_SRC_KHR, and back there after the copy to the host buffer.
+    void toHost(VkCommandBuffer cmd, VkImage image, VkExtent2D extent);
+
+    uint32_t width() const { return extent_.width; }
+    uint32_t height() const { return extent_.height; }
+    // The last copied frame as RGBA8, top row first (BGRA formats swapped back).
+    std::vector<uint8_t> rgba(VkFormat format) const;
+
+private:
+    const gpu::Device& device_;
+    gpu::Buffer host_;
+    VkExtent2D extent_{};
+};
+
+}  // namespace vkphong::app

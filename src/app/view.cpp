@@ -1,0 +1,183 @@
+#include "view.h"
+
+#include "errors.h"
+#include "file_watch.h"
+#include "imgui_layer.h"
+#include "presenter.h"
+#include "scene_input.h"
+#include "swapchain_copy.h"
+#include "viewer_input.h"
+#include "viewer_panel.h"
+
+#include "gpu/instance.h"
+#include "render/frame.h"
+#include "render/png_file.h"
+#include "render/renderer.h"
+#include "scene/loader.h"
+#include "scene/traverse.h"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+
+namespace vkphong::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// "WxH" from --resize-script.
+VkExtent2D parseSize(const std::string& text) {
+    unsigned w = 0, h = 0;
+    if (std::sscanf(text.c_str(), "%ux%u", &w, &h) != 2 || w == 0 || h == 0)
+        throw UsageError("--resize-script " + text + ": expected WIDTHxHEIGHT");
+    return {w, h};
+}
+
+void printFrameTimes(std::vector<double> ms) {
+    if (ms.empty()) return;
+    std::sort(ms.begin(), ms.end());
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("vkphong view: %zu frames, median %.3f ms, p99 %.3f ms (LP_NUM_THREADS=%s)\n", ms.size(),
+                ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], threads ? threads : "unset");
+}
+
+// What the window shows: the scene as loaded, edited by the panel, and its controllers.
+struct ViewerState {
+    scene::Scene scene;
+    scene::Controls controls;
+    scene::OrbitCamera camera;
+    std::string error;  // the last failed reload
+
+    ViewerState(scene::Scene s, uint32_t shading)
+        : scene(std::move(s)), controls(scene, render::kShadingModeCount, shading), camera(scene.camera) {}
+};
+
+// Reloads the scene file after a change; keeps the last good scene on failure.
+bool reloadScene(ViewerState& state, const RenderOptions& options) {
+    try {
+        scene::Scene next = loadSceneWithOverrides(options);
+        state.controls.adoptScene(next);
+        state.scene = std::move(next);
+        state.error.clear();
+        return true;
+    } catch (const std::exception& e) {
+        state.error = e.what();
+        std::fprintf(stderr, "vkphong: error: %s (keeping the last good scene)\n", e.what());
+        return false;
+    }
+}
+
+}  // namespace
+
+int runView(const ViewOptions& options) {
+    const RenderOptions& ro = options.render;
+    std::vector<VkExtent2D> resizes;
+    for (const std::string& s : options.resizes) resizes.push_back(parseSize(s));
+    const render::ShadingMode mode = shadingModeOption(ro.shading);
+    ViewerState state(loadSceneWithOverrides(ro), static_cast<uint32_t>(mode));
+    state.controls.setPanelVisible(!options.noUi);
+    render::RendererConfig config;
+    config.samples = ro.samples;
+    config.shaders = shaderOptions(ro);
+    config.framesInFlight = Presenter::kFramesInFlight;
+
+    platform::Window window(static_cast<int>(ro.width), static_cast<int>(ro.height), "vkphong");
+    gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(),
+                            platform::Window::requiredInstanceExtensions()});
+    std::vector<uint8_t> screenshot;  // PNG bytes, written once the device is gone
+    {
+        const platform::Surface surface(instance.get(), window);
+        const gpu::Device device(instance, {ro.device, {VK_KHR_SWAPCHAIN_EXTENSION_NAME}, surface.get()});
+        Presenter presenter(device, window, surface.get(), !options.noVsync);
+        config.extent = presenter.swapchain().extent();
+        render::Renderer renderer(device, config);
+        renderer.setScene(state.scene);
+
+        ViewerInput input{&state.camera, &state.controls};
+        installInputCallbacks(window, input);
+        ImguiLayer ui(instance.get(), device, window, presenter.swapchain());
+        input.ui = &ui;
+        SwapchainCopy copy(device);
+
+        const std::string surfaceInfo = std::string(platform::formatName(presenter.swapchain().format())) + ", " +
+                                        (options.noVsync ? "no vsync" : "FIFO");
+        window.setTitle("vkphong: " + ro.scene.filename().string() + " (" + surfaceInfo + ")");
+        std::printf("vkphong view: surface format %s\n", surfaceInfo.c_str());
+
+        FileWatch sceneWatch({ro.scene});
+        uint64_t generation = presenter.generation();
+        std::vector<double> frameMs;
+        float smoothedMs = 0.0f;
+        Clock::time_point last = Clock::now();
+        int presented = 0;
+        scene::MatrixStack stack;
+
+        while (!window.shouldClose() && (options.frames == 0 || presented < options.frames)) {
+            glfwPollEvents();
+            if (sceneWatch.changed() && reloadScene(state, ro)) {
+                device.waitIdle();
+                renderer.setScene(state.scene);
+            }
+            ui.newFrame();
+            const PanelChanges changes = state.controls.panelVisible()
+                                             ? drawPanel(state.scene, state.controls,
+                                                         {ro.scene.filename().string(), surfaceInfo, state.error, smoothedMs})
+                                             : PanelChanges{};
+            if (changes.materials) {
+                presenter.waitForFrames();  // the material buffer is shared by the frames in flight
+                renderer.sceneBuffers().updateMaterials(state.scene.materials);
+            }
+
+            const std::optional<Presenter::Frame> frame = presenter.begin();
+            if (presenter.generation() != generation) {
+                generation = presenter.generation();
+                renderer.resize(presenter.swapchain().extent());
+                ui.onSwapchainRecreated(presenter.swapchain());
+            }
+            if (!frame) {
+                ui.cancelFrame();
+                if (window.framebufferSize().width == 0) glfwWaitEvents();  // minimised: sleep, don't spin
+                continue;
+            }
+
+            const VkExtent2D extent = presenter.swapchain().extent();
+            const scene::DrawList draws = scene::traverse(state.scene, state.controls.parameterValues(), stack);
+            const auto shading = static_cast<render::ShadingMode>(state.controls.shading());
+            renderer.record(frame->cmd, frame->slot, draws,
+                            render::makeFrameUniforms(state.scene, state.camera.camera(),
+                                                      float(extent.width) / float(extent.height), shading));
+            const VkImage target = presenter.swapchain().images()[frame->image];
+            copy.toSwapchain(frame->cmd, renderer.colorImage(), target, extent);
+            ui.record(frame->cmd, frame->image, extent);
+            if (!options.screenshot.empty()) copy.toHost(frame->cmd, target, extent);
+            presenter.end(*frame);
+            ++presented;
+
+            const Clock::time_point now = Clock::now();
+            const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+            last = now;
+            if (options.bench && presented > 1) frameMs.push_back(ms);
+            smoothedMs = smoothedMs == 0.0f ? float(ms) : 0.95f * smoothedMs + 0.05f * float(ms);
+            if (!resizes.empty() && presented % 10 == 0) {
+                const VkExtent2D size = resizes[std::size_t(presented / 10 - 1) % resizes.size()];
+                window.setSize(int(size.width), int(size.height));
+            }
+        }
+        device.waitIdle();
+        if (options.bench) printFrameTimes(frameMs);
+        if (!options.screenshot.empty() && presented > 0)
+            screenshot = render::encodePng(copy.width(), copy.height(), copy.rgba(presenter.swapchain().format()));
+    }
+    if (instance.validationMessages() > 0) {
+        std::fprintf(stderr, "vkphong: error: %d validation messages\n", instance.validationMessages());
+        return kExitFailure;
+    }
+    if (!screenshot.empty()) render::writeFileAtomically(options.screenshot, screenshot);
+    return kExitOk;
+}
+
+}  // namespace vkphong::app

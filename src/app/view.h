@@ -1,0 +1,25 @@
+// `vkphong view`: the scene in a window, with an orbit camera, joint sliders, the
+// shading iterations, and reload of the scene file when it changes on disk.
+#pragma once
+
+#include "capture.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vkphong::app {
+
+struct ViewOptions {
+    RenderOptions render;
+    int frames = 0;                      // quit after this many presented frames (0: run until closed)
+    std::filesystem::path screenshot;    // write the last presented frame here
+    bool noUi = false;                   // start with the panel hidden
+    bool noVsync = false;                // MAILBOX or IMMEDIATE instead of FIFO
+    bool bench = false;                  // print median and p99 frame time at exit
+    std::vector<std::string> resizes;    // test hook: WxH sizes applied one every 10 frames
+};
+
+int runView(const ViewOptions& options);
+
+}  // namespace vkphong::app

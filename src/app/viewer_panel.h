@@ -1,0 +1,26 @@
+// The viewer's Dear ImGui panel: a slider per scene parameter (through Controls, the
+// same path as the keys), the shading mode, La, each light, each material's ke/ka/kd,
+// frame time, and the last scene/shader error.
+#pragma once
+
+#include "scene/controls.h"
+#include "scene/scene.h"
+
+#include <string>
+
+namespace vkphong::app {
+
+struct PanelStatus {
+    std::string sceneName;
+    std::string surface;   // e.g. "B8G8R8A8_UNORM, FIFO"
+    std::string error;     // the last reload error, empty when none
+    float frameMs = 0.0f;  // smoothed CPU time per frame
+};
+
+struct PanelChanges {
+    bool materials = false;  // the material buffer must be rewritten
+};
+
+PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, const PanelStatus& status);
+
+}  // namespace vkphong::app

@@ -1,0 +1,8 @@
+find_package(glfw3 CONFIG REQUIRED)
+
+add_library(vkphong_platform STATIC
+  window.cpp
+  swapchain.cpp)
+target_include_directories(vkphong_platform PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(vkphong_platform PUBLIC vkphong_gpu glfw PRIVATE vkphong_warnings)
+target_compile_definitions(vkphong_platform PUBLIC GLFW_INCLUDE_NONE)

@@ -1,0 +1,85 @@
+#include "orbit_camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vkphong::scene {
+namespace {
+
+// Any unit vector perpendicular to `n` (unit): only for an eye straight above the
+// centre, where the horizontal direction the camera faces is undefined.
+glm::vec3 anyPerpendicular(glm::vec3 n) {
+    const glm::vec3 other = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    return glm::normalize(glm::cross(n, other));
+}
+
+bool finite(float a, float b = 0.0f) { return std::isfinite(a) && std::isfinite(b); }
+
+}  // namespace
+
+OrbitCamera::OrbitCamera(const Camera& initial) : initial_(initial) {
+    up_ = glm::normalize(initial.up);
+    const glm::vec3 offset = initial.eye - initial.center;
+    const float along = glm::dot(offset, up_);
+    const glm::vec3 horizontal = offset - along * up_;
+    const float across = glm::length(horizontal);
+    front_ = across > 0.0f ? horizontal / across : anyPerpendicular(up_);
+    side_ = glm::cross(up_, front_);  // front_ turned +90 degrees about up_
+    // atan2 rather than asin: accurate near the poles, so reset() gives the eye back.
+    initialPitch_ = glm::degrees(std::atan2(along, across));
+    initialDistance_ = glm::length(offset);
+    minDistance_ = std::min(initialDistance_, std::max(1e-3f, 0.01f * initialDistance_));
+    maxDistance_ = std::max(initialDistance_, std::min(100.0f * initialDistance_, 0.5f * initial.far));
+    reset();
+}
+
+void OrbitCamera::reset() {
+    center_ = initial_.center;
+    yaw_ = 0.0f;
+    pitch_ = initialPitch_;
+    distance_ = initialDistance_;
+}
+
+void OrbitCamera::orbit(float dxPixels, float dyPixels) {
+    if (!finite(dxPixels, dyPixels)) return;
+    // Wrapped to [-180, 180] so long spins keep float precision.
+    yaw_ = std::remainder(yaw_ + dxPixels * kDegreesPerPixel, 360.0f);
+    pitch_ = std::clamp(pitch_ - dyPixels * kDegreesPerPixel, -kMaxPitchDegrees, kMaxPitchDegrees);
+}
+
+void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeightPixels) {
+    if (!finite(dxPixels, dyPixels) || !(viewportHeightPixels > 0.0f)) return;
+    // The height of the view at the centre's depth, spread over the viewport's rows.
+    const float worldPerPixel =
+        2.0f * distance_ * std::tan(glm::radians(initial_.fovy) * 0.5f) / viewportHeightPixels;
+    const glm::vec3 s = right();
+    const glm::vec3 u = glm::cross(direction(), s);  // the view's up, as lookAt computes it
+    // The scene follows the cursor, so the camera moves the opposite way; y is down.
+    center_ += (-dxPixels * s + dyPixels * u) * worldPerPixel;
+}
+
+void OrbitCamera::dolly(float steps) {
+    if (!finite(steps)) return;
+    distance_ = std::clamp(distance_ * std::pow(kDollyPerStep, steps), minDistance_, maxDistance_);
+}
+
+Camera OrbitCamera::camera() const {
+    Camera c = initial_;
+    c.center = center_;
+    c.eye = center_ + distance_ * direction();
+    return c;
+}
+
+glm::vec3 OrbitCamera::direction() const {
+    const float yaw = glm::radians(yaw_), pitch = glm::radians(pitch_);
+    const glm::vec3 horizontal = std::cos(yaw) * front_ + std::sin(yaw) * side_;
+    return std::cos(pitch) * horizontal + std::sin(pitch) * up_;
+}
+
+// normalize(cross(center - eye, up)) written out: a unit vector even at any pitch.
+glm::vec3 OrbitCamera::right() const {
+    const float yaw = glm::radians(yaw_);
+    return std::cos(yaw) * side_ - std::sin(yaw) * front_;
+}
+
+}  // namespace vkphong::scene
