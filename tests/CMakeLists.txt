@@ -12,7 +12,9 @@ set(VKPHONG_TEST_ENV
   "XDG_RUNTIME_DIR=${VKPHONG_TEST_XDG}"
   "LP_NUM_THREADS=1")
 
+add_subdirectory(support)
 add_subdirectory(unit)
 add_subdirectory(render)
 add_subdirectory(cli)
+add_subdirectory(viewer)
 add_subdirectory(glref)

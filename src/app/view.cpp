@@ -19,6 +19,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,10 @@ namespace vkphong::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// SIGINT/SIGTERM end the loop like closing the window, so --screenshot is still written.
+volatile std::sig_atomic_t gStop = 0;
+void requestStop(int) { gStop = 1; }
 
 // "WxH" from --resize-script.
 VkExtent2D parseSize(const std::string& text) {
@@ -63,6 +68,8 @@ bool reloadScene(ViewerState& state, const RenderOptions& options) {
         state.controls.adoptScene(next);
         state.scene = std::move(next);
         state.error.clear();
+        std::printf("vkphong view: reloaded %s\n", options.scene.string().c_str());
+        std::fflush(stdout);
         return true;
     } catch (const std::exception& e) {
         state.error = e.what();
@@ -107,6 +114,9 @@ int runView(const ViewOptions& options) {
                                         (options.noVsync ? "no vsync" : "FIFO");
         window.setTitle("vkphong: " + ro.scene.filename().string() + " (" + surfaceInfo + ")");
         std::printf("vkphong view: surface format %s\n", surfaceInfo.c_str());
+        std::fflush(stdout);
+        std::signal(SIGINT, requestStop);
+        std::signal(SIGTERM, requestStop);
 
         FileWatch sceneWatch({ro.scene});
         uint64_t generation = presenter.generation();
@@ -116,7 +126,7 @@ int runView(const ViewOptions& options) {
         int presented = 0;
         scene::MatrixStack stack;
 
-        while (!window.shouldClose() && (options.frames == 0 || presented < options.frames)) {
+        while (!gStop && !window.shouldClose() && (options.frames == 0 || presented < options.frames)) {
             glfwPollEvents();
             if (sceneWatch.changed() && reloadScene(state, ro)) {
                 device.waitIdle();
@@ -140,7 +150,7 @@ int runView(const ViewOptions& options) {
             }
             if (!frame) {
                 ui.cancelFrame();
-                if (window.framebufferSize().width == 0) glfwWaitEvents();  // minimised: sleep, don't spin
+                if (window.framebufferSize().width == 0) glfwWaitEventsTimeout(0.1);  // minimised: sleep, don't spin
                 continue;
             }
 

@@ -32,9 +32,14 @@ std::optional<scene::Key> keyOf(int key, int mods) {
     }
 }
 
+bool repeats(int key) {  // held arrows keep moving the joint; toggles must not flicker
+    return key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT || key == GLFW_KEY_UP || key == GLFW_KEY_DOWN;
+}
+
 void onKey(GLFWwindow* window, int key, int, int action, int mods) {
     ViewerInput& in = inputOf(window);
-    if (action == GLFW_RELEASE || (in.ui && in.ui->wantsKeyboard())) return;
+    if (action == GLFW_RELEASE || (action == GLFW_REPEAT && !repeats(key))) return;
+    if (in.ui && in.ui->wantsKeyboard()) return;
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
     if (const auto k = keyOf(key, mods)) {
         const scene::KeyAction result = in.controls->handleKey(*k);
@@ -58,7 +63,8 @@ void onCursor(GLFWwindow* window, double x, double y) {
     in.lastY = y;
     int width = 0, height = 0;
     glfwGetWindowSize(window, &width, &height);
-    if (in.rotating) in.camera->orbit(dx, dy);
+    // Grab and turn: the scene follows the cursor, so the eye moves the other way.
+    if (in.rotating) in.camera->orbit(-dx, -dy);
     if (in.panning) in.camera->pan(dx, dy, static_cast<float>(height));
 }
 

@@ -67,8 +67,9 @@ bool materialEditors(scene::Scene& scene) {
 PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, const PanelStatus& status) {
     PanelChanges changes;
     ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize({340, 0}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({360, 0}, ImGuiCond_FirstUseEver);
     ImGui::Begin("vkphong");
+    ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.5f);  // room for the parameter names
     ImGui::Text("%s", status.sceneName.c_str());
     ImGui::Text("%.2f ms/frame (%.0f fps), %s", status.frameMs, status.frameMs > 0 ? 1000.0f / status.frameMs : 0.0f,
                 status.surface.c_str());
@@ -77,8 +78,9 @@ PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, const Pan
     if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen)) parameterSliders(controls);
     if (ImGui::CollapsingHeader("lights")) lightEditors(scene);
     if (ImGui::CollapsingHeader("materials")) changes.materials = materialEditors(scene);
-    ImGui::TextDisabled("drag: orbit  right/middle drag: pan  wheel: dolly  R: reset");
+    ImGui::TextDisabled("drag: orbit  right drag: pan  wheel: dolly  R: reset");
     ImGui::TextDisabled("0-3: shading  Tab [ ]: joint  arrows: move it  F1: panel");
+    ImGui::PopItemWidth();
     ImGui::End();
     return changes;
 }

@@ -64,6 +64,10 @@ void OrbitCamera::dolly(float steps) {
 }
 
 Camera OrbitCamera::camera() const {
+    // Untouched (or reset), the scene's camera itself: recomputing its eye from angles
+    // rounds differently and would move edge pixels against `capture`.
+    if (center_ == initial_.center && yaw_ == 0.0f && pitch_ == initialPitch_ && distance_ == initialDistance_)
+        return initial_;
     Camera c = initial_;
     c.center = center_;
     c.eye = center_ + distance_ * direction();

@@ -1,6 +1,6 @@
 # End to end: build/vkphong run as outside tools run it (CLI.md).
-add_executable(cli_tests cli_test.cpp run_command.cpp)
-target_link_libraries(cli_tests PRIVATE GTest::gtest_main PkgConfig::STB vkphong_warnings)
+add_executable(cli_tests cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main vkphong_test_support vkphong_warnings)
 target_compile_definitions(cli_tests PRIVATE
   VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
   VKPHONG_SCENES="${CMAKE_SOURCE_DIR}/assets/scenes")

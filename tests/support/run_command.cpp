@@ -35,10 +35,8 @@ std::vector<std::string> mergedEnvironment(const std::vector<std::string>& extra
 
 }  // namespace
 
-RunResult runCommand(const std::string& program, const std::vector<std::string>& args,
-                     const std::vector<std::string>& env) {
-    char outName[] = "/tmp/vkphong-cli-out-XXXXXX", errName[] = "/tmp/vkphong-cli-err-XXXXXX";
-    const int outFd = ::mkstemp(outName), errFd = ::mkstemp(errName);
+pid_t spawn(const std::string& program, const std::vector<std::string>& args, const std::vector<std::string>& env,
+            const std::string& outPath, const std::string& errPath) {
     std::vector<std::string> argStrings{program};
     argStrings.insert(argStrings.end(), args.begin(), args.end());
     std::vector<char*> argv, envp;
@@ -50,17 +48,23 @@ RunResult runCommand(const std::string& program, const std::vector<std::string>&
 
     const pid_t pid = ::fork();
     if (pid == 0) {
-        ::dup2(outFd, 1);
-        ::dup2(errFd, 2);
-        const int devNull = ::open("/dev/null", O_RDONLY);
-        ::dup2(devNull, 0);
+        ::dup2(::open(outPath.c_str(), O_WRONLY | O_TRUNC), 1);
+        ::dup2(::open(errPath.c_str(), O_WRONLY | O_TRUNC), 2);
+        ::dup2(::open("/dev/null", O_RDONLY), 0);
         ::execve(program.c_str(), argv.data(), envp.data());
         std::_Exit(127);
     }
+    return pid;
+}
+
+RunResult runCommand(const std::string& program, const std::vector<std::string>& args,
+                     const std::vector<std::string>& env) {
+    char outName[] = "/tmp/vkphong-cli-out-XXXXXX", errName[] = "/tmp/vkphong-cli-err-XXXXXX";
+    ::close(::mkstemp(outName));
+    ::close(::mkstemp(errName));
+    const pid_t pid = spawn(program, args, env, outName, errName);
     int wstatus = 0;
     ::waitpid(pid, &wstatus, 0);
-    ::close(outFd);
-    ::close(errFd);
     RunResult result{WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1, slurp(outName), slurp(errName)};
     std::remove(outName);
     std::remove(errName);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <sys/types.h>
 #include <vector>
 
 namespace vkphong::test {
@@ -12,7 +13,12 @@ struct RunResult {
     std::string out, err;
 };
 
+// Starts `program` with stdin from /dev/null and stdout/stderr into the given files.
 // `env` entries are NAME=VALUE; they override the inherited environment.
+pid_t spawn(const std::string& program, const std::vector<std::string>& args, const std::vector<std::string>& env,
+            const std::string& outPath, const std::string& errPath);
+
+// Runs `program` to completion (see spawn for `env`).
 RunResult runCommand(const std::string& program, const std::vector<std::string>& args,
                      const std::vector<std::string>& env = {});
 

@@ -1,0 +1,147 @@
+// `vkphong view` under Xvfb: what it presents equals what `capture` writes, the panel
+// changes only its own region, resizes keep it presenting, edits reload.
+#include "png_compare.h"
+#include "process.h"
+#include "run_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <unistd.h>
+
+namespace vkphong::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenes = VKPHONG_SCENES;
+const std::vector<std::string> kSize{"--width", "640", "--height", "360"};
+
+std::string readText(const fs::path& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Writes like an editor that saves to a temporary file and renames it over the original.
+void saveAs(const fs::path& path, const std::string& text) {
+    const fs::path temporary = path.string() + ".swp";
+    std::ofstream(temporary) << text;
+    fs::rename(temporary, path);
+}
+
+class Viewer : public ::testing::Test {
+protected:
+    Xvfb xvfb;
+    fs::path dir = fs::temp_directory_path() /
+                   ("vkphong-viewer-" + std::to_string(::getpid()) + "-" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    void SetUp() override { fs::create_directories(dir); }
+    void TearDown() override { fs::remove_all(dir); }
+
+    std::vector<std::string> env() const { return {"DISPLAY=" + xvfb.display()}; }
+    RunResult vkphong(std::vector<std::string> args) const {
+        args.insert(args.end(), kSize.begin(), kSize.end());
+        return runCommand(VKPHONG_BINARY, args, env());
+    }
+    // The same scene captured headlessly, at 640 x 360 unless `size` says otherwise.
+    Image capture(const std::string& scene, std::vector<std::string> size = kSize) const {
+        const fs::path out = dir / "capture.png";
+        std::vector<std::string> args{"capture", scene, "-o", out.string()};
+        args.insert(args.end(), size.begin(), size.end());
+        const RunResult r = runCommand(VKPHONG_BINARY, args, env());
+        EXPECT_EQ(r.status, 0) << r.err;
+        return readPng(out.string());
+    }
+    static void expectClean(const RunResult& r) {
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    }
+};
+
+class LectureScene : public Viewer, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(LectureScene, viewWithPanelHiddenPresentsExactlyWhatCaptureWrites) {
+    const std::string scene = kScenes + "/" + GetParam();
+    const fs::path shot = dir / "view.png";
+    expectClean(vkphong({"view", scene, "--frames", "30", "--no-ui", "--screenshot", shot.string()}));
+    const Image viewed = readPng(shot.string()), captured = capture(scene);
+    ASSERT_EQ(viewed.width, 640);
+    ASSERT_EQ(viewed.height, 360);
+    EXPECT_EQ(compare(viewed, captured, 0).pixels, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, LectureScene,
+                         ::testing::Values("connecting_primitives.json", "robot_arm.json", "human_figure.json"));
+
+TEST_F(Viewer, shownPanelChangesItsOwnRegionAndNothingElse) {
+    const std::string scene = kScenes + "/robot_arm.json";
+    const fs::path shot = dir / "view.png";
+    expectClean(vkphong({"view", scene, "--frames", "30", "--screenshot", shot.string()}));
+    const Difference d = compare(readPng(shot.string()), capture(scene), 0);
+    EXPECT_GT(d.pixels, 20000);  // the panel is there
+    // Everything that differs lies in the panel's box at the top left (x from 8).
+    EXPECT_GE(d.minX, 8);
+    EXPECT_GE(d.minY, 8);
+    EXPECT_LT(d.maxX, 8 + 360 + 2);
+    EXPECT_LT(d.maxY, 360);
+}
+
+TEST_F(Viewer, resizedWindowKeepsPresentingAtTheNewSize) {
+    const fs::path shot = dir / "view.png";
+    const RunResult r = runCommand(VKPHONG_BINARY,
+                                   {"view", kScenes + "/human_figure.json", "--width", "640", "--height", "360",
+                                    "--frames", "55", "--no-ui", "--resize-script", "500x300", "--resize-script", "900x500",
+                                    "--resize-script", "320x240", "--screenshot", shot.string()},
+                                   env());
+    expectClean(r);
+    // Sizes change after frames 10, 20, 30, 40, 50: the last one is 900 x 500.
+    const Image image = readPng(shot.string());
+    EXPECT_EQ(image.width, 900);
+    EXPECT_EQ(image.height, 500);
+    const Image captured = capture(kScenes + "/human_figure.json", {"--width", "900", "--height", "500"});
+    EXPECT_EQ(compare(image, captured, 0).pixels, 0);
+}
+
+TEST_F(Viewer, editedSceneIsReloadedAndABrokenEditKeepsTheLastGoodScene) {
+    const fs::path scene = dir / "arm.json";
+    const std::string original = readText(kScenes + "/robot_arm.json");
+    std::ofstream(scene) << original;
+    const fs::path shot = dir / "view.png";
+    std::vector<std::string> args{"view", scene.string(), "--no-ui", "--screenshot", shot.string()};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    Process viewer(VKPHONG_BINARY, args, env());
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+
+    std::string edited = original;
+    // A new colour for the upper arm (slider values are kept across reloads, colours are not).
+    edited.replace(edited.find("[0.80, 0.20, 0.20]"), 18, "[0.20, 0.80, 0.20]");
+    saveAs(scene, edited);
+    ASSERT_TRUE(viewer.waitForOutput("reloaded", 10)) << viewer.err();
+    saveAs(scene, edited.substr(0, edited.size() / 2));  // broken: cut in half
+    ASSERT_TRUE(viewer.waitForError("keeping the last good scene", 10)) << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+
+    std::ofstream(dir / "good.json") << edited;
+    EXPECT_EQ(compare(readPng(shot.string()), capture((dir / "good.json").string()), 0).pixels, 0);
+    EXPECT_EQ(viewer.err().find("validation"), std::string::npos) << viewer.err();
+}
+
+TEST_F(Viewer, brokenSceneIsRefusedBeforeAnyWindowOpens) {
+    std::ofstream(dir / "bad.json") << "{ \"format\": \"vkphong-scene/1\" }";
+    const RunResult r = vkphong({"view", (dir / "bad.json").string(), "--frames", "1"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("bad.json: missing field \"camera\""), std::string::npos) << r.err;
+}
+
+TEST(ViewerWithoutDisplay, failsWithOneClearMessage) {
+    const RunResult r = runCommand(VKPHONG_BINARY, {"view", kScenes + "/robot_arm.json", "--frames", "1"},
+                                   {"DISPLAY=", "WAYLAND_DISPLAY="});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err.rfind("vkphong: error: cannot open a window", 0), 0u) << r.err;
+}
+
+}  // namespace
+}  // namespace vkphong::test
