@@ -17,12 +17,6 @@
 namespace vkphong::test {
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::string tempPath(const char* pattern) {
     std::string path = std::string("/tmp/") + pattern + "-XXXXXX";
@@ -53,8 +47,8 @@ int Process::wait() {
     return status_;
 }
 
-std::string Process::out() const { return slurp(outPath_); }
-std::string Process::err() const { return slurp(errPath_); }
+std::string Process::out() const { return readFile(outPath_); }
+std::string Process::err() const { return readFile(errPath_); }
 
 int Process::stop() {
     ::kill(pid_, SIGTERM);
@@ -66,7 +60,7 @@ namespace {
 bool waitForText(const std::string& path, const std::string& text, double seconds) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (std::chrono::steady_clock::now() < end) {
-        if (slurp(path).find(text) != std::string::npos) return true;
+        if (readFile(path).find(text) != std::string::npos) return true;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return false;

@@ -13,12 +13,6 @@ extern char** environ;
 namespace vkphong::test {
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::vector<std::string> mergedEnvironment(const std::vector<std::string>& extra) {
     std::vector<std::string> env;
@@ -34,6 +28,14 @@ std::vector<std::string> mergedEnvironment(const std::vector<std::string>& extra
 }
 
 }  // namespace
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 
 pid_t spawn(const std::string& program, const std::vector<std::string>& args, const std::vector<std::string>& env,
             const std::string& outPath, const std::string& errPath) {
@@ -65,7 +67,7 @@ RunResult runCommand(const std::string& program, const std::vector<std::string>&
     const pid_t pid = spawn(program, args, env, outName, errName);
     int wstatus = 0;
     ::waitpid(pid, &wstatus, 0);
-    RunResult result{WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1, slurp(outName), slurp(errName)};
+    RunResult result{WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1, readFile(outName), readFile(errName)};
     std::remove(outName);
     std::remove(errName);
     return result;

@@ -13,6 +13,9 @@ struct RunResult {
     std::string out, err;
 };
 
+// The whole file as text ("" if it cannot be read).
+std::string readFile(const std::string& path);
+
 // Starts `program` with stdin from /dev/null and stdout/stderr into the given files.
 // `env` entries are NAME=VALUE; they override the inherited environment.
 pid_t spawn(const std::string& program, const std::vector<std::string>& args, const std::vector<std::string>& env,
