@@ -16,14 +16,16 @@ vec3 diffuse(GpuMaterial m, vec3 Ld, vec3 L, vec3 N) {
     return m.kd.rgb * Ld * max(0.0, dot(L, N));
 }
 
-// The iterations: each mode adds the next term of the equation.
-vec3 illuminate(GpuMaterial m, vec3 N, uint mode) {
+// The iterations: each mode adds the next term of the equation. SHADING_MODE and
+// LIGHT_COUNT are specialization constants, so the branches and the loop are resolved
+// when the pipeline is built.
+vec3 illuminate(GpuMaterial m, vec3 N) {
     vec3 I = emissive(m);
-    if (mode >= SHADING_AMBIENT) {
+    if (SHADING_MODE >= SHADING_AMBIENT) {
         I += ambient(m, frame.ambient.rgb);
     }
-    if (mode >= SHADING_DIFFUSE) {
-        for (uint i = 0u; i < frame.counts.x; ++i) {
+    if (SHADING_MODE >= SHADING_DIFFUSE) {
+        for (uint i = 0u; i < LIGHT_COUNT; ++i) {
             GpuLight light = frame.lights[i];
             I += diffuse(m, light.intensity.rgb, light.toLight.xyz, N);
         }

@@ -5,12 +5,12 @@
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
+layout(location = 2) flat in GpuMaterial material;
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
     vec3 N = normalize(worldNormal);
-    GpuMaterial m = materials[draw.material];
     // The UNORM target clamps to [0, 1]; no gamma curve is applied.
-    outColor = vec4(illuminate(m, N, frame.counts.y), 1.0);
+    outColor = vec4(illuminate(material, N), 1.0);
 }

@@ -7,6 +7,9 @@ layout(location = LOCATION_NORMAL) in vec3 inNormal;
 
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
+// The material is the same for the whole draw: fetched once per vertex here rather than
+// once per fragment (on a CPU rasteriser, per-fragment buffer loads dominate).
+layout(location = 2) flat out GpuMaterial material;
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
@@ -14,5 +17,6 @@ void main() {
     // The normal matrix is the inverse transpose of the model matrix's 3x3 part,
     // computed on the CPU, so non-uniform and negative scales keep N perpendicular.
     worldNormal = draw.normalMatrix * inNormal;
+    material = materials[draw.material];
     gl_Position = frame.projection * frame.view * world;
 }

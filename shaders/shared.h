@@ -11,6 +11,12 @@
 #define SHADING_AMBIENT 1u   // I = ke + ka La
 #define SHADING_DIFFUSE 2u   // I = ke + ka La + sum kd Ld max(0, L.N)
 
+// Specialization constants: the light count and the shading mode are compiled into
+// each pipeline. llvmpipe runs a loop with a uniform trip count lane by lane, several
+// times slower than the unrolled loop a constant count gives (docs/performance.md).
+#define SPEC_LIGHT_COUNT 0
+#define SPEC_SHADING_MODE 1
+
 // Descriptor bindings, set 0.
 #define BINDING_FRAME 0
 #define BINDING_MATERIALS 1
@@ -46,7 +52,7 @@ struct FrameUniforms {
     mat4 projection;
     vec4 eye;       // xyz: camera position (world)
     vec4 ambient;   // rgb: La
-    uvec4 counts;   // x: number of lights, y: shading mode
+    uvec4 counts;   // x: number of lights, y: shading mode (also specialization constants)
     GpuLight lights[VKPHONG_MAX_LIGHTS];
 };
 
@@ -73,6 +79,9 @@ layout(push_constant, std430) uniform DrawPush {
     layout(offset = 64) mat3 normalMatrix;
     layout(offset = 112) uint material;
 } draw;
+
+layout(constant_id = SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
+layout(constant_id = SPEC_SHADING_MODE) const uint SHADING_MODE = SHADING_DIFFUSE;
 
 layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
     FrameUniforms frame;

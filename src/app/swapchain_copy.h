@@ -1,5 +1,6 @@
-// The copies around a swapchain image: the renderer's RGBA8 target blitted into it
-// (the blit swizzles to the surface's BGRA; 8-bit UNORM to UNORM is exact), and, for
+// The copies around a swapchain image: the renderer's target copied into it (a plain
+// copy when the formats match, else a blit, which swizzles RGBA to BGRA exactly for
+// 8-bit UNORM), and, for
 // --screenshot, the finished image back to a host buffer.
 #pragma once
 
@@ -15,7 +16,8 @@ public:
     explicit SwapchainCopy(const gpu::Device& device) : device_(device) {}
 
     // `source` in TRANSFER_SRC_OPTIMAL; leaves `image` in COLOR_ATTACHMENT_OPTIMAL.
-    void toSwapchain(VkCommandBuffer cmd, VkImage source, VkImage image, VkExtent2D extent) const;
+    void toSwapchain(VkCommandBuffer cmd, VkImage source, VkFormat sourceFormat, VkImage image, VkFormat format,
+                     VkExtent2D extent) const;
     // `image` in PRESENT_SRC_KHR, and back there after the copy to the host buffer.
     void toHost(VkCommandBuffer cmd, VkImage image, VkExtent2D extent);
 

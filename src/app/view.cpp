@@ -101,6 +101,9 @@ int runView(const ViewOptions& options) {
         const gpu::Device device(instance, {ro.device, {VK_KHR_SWAPCHAIN_EXTENSION_NAME}, surface.get()});
         Presenter presenter(device, window, surface.get(), !options.noVsync);
         config.extent = presenter.swapchain().extent();
+        const VkFormat surfaceFormat = presenter.swapchain().format();
+        if (surfaceFormat == VK_FORMAT_B8G8R8A8_UNORM || surfaceFormat == VK_FORMAT_R8G8B8A8_UNORM)
+            config.colorFormat = surfaceFormat;  // then the final copy needs no conversion
         render::Renderer renderer(device, config);
         renderer.setScene(state.scene);
 
@@ -161,7 +164,7 @@ int runView(const ViewOptions& options) {
                             render::makeFrameUniforms(state.scene, state.camera.camera(),
                                                       float(extent.width) / float(extent.height), shading));
             const VkImage target = presenter.swapchain().images()[frame->image];
-            copy.toSwapchain(frame->cmd, renderer.colorImage(), target, extent);
+            copy.toSwapchain(frame->cmd, renderer.colorImage(), renderer.colorFormat(), target, surfaceFormat, extent);
             ui.record(frame->cmd, frame->image, extent);
             if (!options.screenshot.empty()) copy.toHost(frame->cmd, target, extent);
             presenter.end(*frame);

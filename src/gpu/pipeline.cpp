@@ -7,11 +7,17 @@
 namespace vkphong::gpu {
 
 UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc) {
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t id = 0; id < desc.specialization.size(); ++id)
+        entries.push_back({id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
+    const VkSpecializationInfo specialization{static_cast<uint32_t>(entries.size()), entries.data(),
+                                              desc.specialization.size() * sizeof(uint32_t),
+                                              desc.specialization.data()};
     std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
-                 VK_SHADER_STAGE_VERTEX_BIT, desc.vertex, "main", nullptr};
+                 VK_SHADER_STAGE_VERTEX_BIT, desc.vertex, "main", &specialization};
     stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
-                 VK_SHADER_STAGE_FRAGMENT_BIT, desc.fragment, "main", nullptr};
+                 VK_SHADER_STAGE_FRAGMENT_BIT, desc.fragment, "main", &specialization};
 
     VkVertexInputBindingDescription binding{0, desc.vertexLayout.stride, VK_VERTEX_INPUT_RATE_VERTEX};
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};

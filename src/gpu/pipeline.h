@@ -24,6 +24,8 @@ struct PipelineDesc {
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    // Values of specialization constants 0, 1, 2, ... (32-bit each), for both stages.
+    std::vector<uint32_t> specialization;
 };
 
 UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc);

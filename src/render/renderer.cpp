@@ -3,7 +3,6 @@
 #include "gpu/buffer.h"
 #include "gpu/check.h"
 #include "gpu/commands.h"
-#include "gpu/pipeline.h"
 #include "gpu/shader.h"
 
 #include "phong.frag.h"
@@ -64,9 +63,11 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
     : device_(device),
       extent_(config.extent),
       samples_(sampleCount(device, config.samples)),
+      colorFormat_(config.colorFormat),
       depthFormat_(chooseDepthFormat(device)),
       bindings_{{BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                {BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}} {
+                {BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                 VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}} {
     VkDevice vk = device.get();
     setLayout_ = gpu::makeDescriptorSetLayout(vk, bindings_);
     const VkDescriptorSetLayout setLayout = setLayout_.get();
@@ -74,10 +75,8 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
                                    sizeof(shader::DrawPush)};
     pipelineLayout_ = gpu::makePipelineLayout(vk, {&setLayout, 1}, {&push, 1});
 
-    const gpu::UniqueShaderModule vert = gpu::makeShaderModule(vk, config.shaders.vertex);
-    const gpu::UniqueShaderModule frag = gpu::makeShaderModule(vk, config.shaders.fragment);
-    pipeline_ = gpu::makeGraphicsPipeline(
-        vk, {vert.get(), frag.get(), pipelineLayout_.get(), vertexLayout(), kColorFormat, depthFormat_, samples_});
+    vertex_ = gpu::makeShaderModule(vk, config.shaders.vertex);
+    fragment_ = gpu::makeShaderModule(vk, config.shaders.fragment);
 
     descriptorPool_ = gpu::makeDescriptorPool(vk, bindings_, config.framesInFlight);
     for (uint32_t i = 0; i < config.framesInFlight; ++i)
@@ -92,10 +91,10 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
 void Renderer::createTargets() {
     constexpr VkImageUsageFlags colorUsage =
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    color_ = gpu::Image(device_, {extent_, kColorFormat, colorUsage});
+    color_ = gpu::Image(device_, {extent_, colorFormat_, colorUsage});
     msaa_ = samples_ == VK_SAMPLE_COUNT_1_BIT
                 ? gpu::Image()
-                : gpu::Image(device_, {extent_, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples_});
+                : gpu::Image(device_, {extent_, colorFormat_, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples_});
     depth_ = gpu::Image(device_, {extent_, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
                                   VK_IMAGE_ASPECT_DEPTH_BIT});
 }
@@ -148,8 +147,21 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background) 
     vkCmdBeginRendering(cmd, &info);
 }
 
-void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws) const {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+VkPipeline Renderer::pipelineFor(const shader::FrameUniforms& frame) {
+    const uint32_t lights = frame.counts.x, mode = frame.counts.y;
+    const uint64_t key = (uint64_t(mode) << 32) | lights;
+    auto found = pipelines_.find(key);
+    if (found == pipelines_.end()) {
+        gpu::PipelineDesc desc{vertex_.get(), fragment_.get(), pipelineLayout_.get(), vertexLayout(), colorFormat_,
+                               depthFormat_, samples_};
+        desc.specialization = {lights, mode};  // SPEC_LIGHT_COUNT, SPEC_SHADING_MODE
+        found = pipelines_.emplace(key, gpu::makeGraphicsPipeline(device_.get(), desc)).first;
+    }
+    return found->second.get();
+}
+
+void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &slots_[slot].set,
                             0, nullptr);
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
@@ -197,8 +209,9 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList&
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStages,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
 
+    const VkPipeline pipeline = pipelineFor(frame);
     beginRendering(cmd, background_);
-    drawAll(cmd, slot, draws);
+    drawAll(cmd, slot, pipeline, draws);
     vkCmdEndRendering(cmd);
 
     gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,

@@ -10,9 +10,11 @@
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
 #include "gpu/image.h"
+#include "gpu/pipeline.h"
 #include "scene/traverse.h"
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <vector>
@@ -29,12 +31,13 @@ struct RendererConfig {
     uint32_t samples = 1;  // 1 = no multisampling
     ShaderCode shaders = builtinShaders();
     uint32_t framesInFlight = 1;  // uniform buffer slots: one per frame in flight
+    // An 8-bit UNORM format; the viewer asks for its swapchain's (B8G8R8A8) so the final
+    // copy is a plain copy, not a converting blit. Same bytes per channel either way.
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 };
 
 class Renderer {
 public:
-    static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
-
     // Throws std::invalid_argument if the device cannot do `samples`.
     Renderer(const gpu::Device& device, const RendererConfig& config);
 
@@ -50,18 +53,23 @@ public:
     // Headless: records, submits and waits for one frame.
     void render(const scene::DrawList& draws, const shader::FrameUniforms& frame);
 
-    // The colour target as RGBA8 bytes, top row first, rows tightly packed. The bytes
+    // The colour target's bytes (RGBA8 with the default format), top row first, rows
+    // tightly packed. The bytes
     // live in a host buffer the renderer keeps: valid until the next readback or resize.
     std::span<const uint8_t> readback();
 
     VkImage colorImage() const { return color_.get(); }
+    VkFormat colorFormat() const { return colorFormat_; }
     VkExtent2D extent() const { return extent_; }
 
 private:
     void createTargets();
     void writeDescriptors();
     void beginRendering(VkCommandBuffer cmd, const glm::vec3& background) const;
-    void drawAll(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws) const;
+    // The pipeline specialised for the frame's light count and shading mode, built on
+    // first use and kept (a mode switch in the viewer then costs nothing).
+    VkPipeline pipelineFor(const shader::FrameUniforms& frame);
+    void drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const;
 
     struct Slot {
         gpu::Buffer uniforms;
@@ -71,11 +79,13 @@ private:
     const gpu::Device& device_;
     VkExtent2D extent_;
     VkSampleCountFlagBits samples_;
+    VkFormat colorFormat_;
     VkFormat depthFormat_;
     std::vector<gpu::Binding> bindings_;
     gpu::UniqueDescriptorSetLayout setLayout_;
     gpu::UniquePipelineLayout pipelineLayout_;
-    gpu::UniquePipeline pipeline_;
+    gpu::UniqueShaderModule vertex_, fragment_;
+    std::map<uint64_t, gpu::UniquePipeline> pipelines_;  // key: mode << 32 | light count
     gpu::UniqueDescriptorPool descriptorPool_;
     std::vector<Slot> slots_;
     std::optional<SceneBuffers> scene_;
