@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <optional>
 
 namespace vkphong::app {
@@ -40,6 +41,12 @@ VkExtent2D parseSize(const std::string& text) {
     if (std::sscanf(text.c_str(), "%ux%u", &w, &h) != 2 || w == 0 || h == 0)
         throw UsageError("--resize-script " + text + ": expected WIDTHxHEIGHT");
     return {w, h};
+}
+
+double median(const std::deque<double>& values) {
+    std::vector<double> sorted(values.begin(), values.end());
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+    return sorted[sorted.size() / 2];
 }
 
 void printFrameTimes(std::vector<double> ms) {
@@ -123,8 +130,9 @@ int runView(const ViewOptions& options) {
 
         FileWatch sceneWatch({ro.scene});
         uint64_t generation = presenter.generation();
-        std::vector<double> frameMs;
-        float smoothedMs = 0.0f;
+        std::vector<double> frameMs;  // every frame, for --bench
+        std::deque<double> recentMs;  // the last 60, for the panel
+        float medianMs = 0.0f;
         Clock::time_point last = Clock::now();
         int presented = 0;
         scene::MatrixStack stack;
@@ -138,7 +146,7 @@ int runView(const ViewOptions& options) {
             ui.newFrame();
             const PanelChanges changes = state.controls.panelVisible()
                                              ? drawPanel(state.scene, state.controls,
-                                                         {ro.scene.filename().string(), surfaceInfo, state.error, smoothedMs})
+                                                         {ro.scene.filename().string(), surfaceInfo, state.error, medianMs})
                                              : PanelChanges{};
             if (changes.materials) {
                 presenter.waitForFrames();  // the material buffer is shared by the frames in flight
@@ -173,8 +181,12 @@ int runView(const ViewOptions& options) {
             const Clock::time_point now = Clock::now();
             const double ms = std::chrono::duration<double, std::milli>(now - last).count();
             last = now;
-            if (options.bench && presented > 1) frameMs.push_back(ms);
-            smoothedMs = smoothedMs == 0.0f ? float(ms) : 0.95f * smoothedMs + 0.05f * float(ms);
+            if (presented > 1) {  // the first frame includes lavapipe's shader compilation
+                if (options.bench) frameMs.push_back(ms);
+                recentMs.push_back(ms);
+                if (recentMs.size() > 60) recentMs.pop_front();
+                medianMs = float(median(recentMs));
+            }
             if (!resizes.empty() && presented % 10 == 0) {
                 const VkExtent2D size = resizes[std::size_t(presented / 10 - 1) % resizes.size()];
                 window.setSize(int(size.width), int(size.height));

@@ -78,8 +78,9 @@ PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, const Pan
     if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen)) parameterSliders(controls);
     if (ImGui::CollapsingHeader("lights")) lightEditors(scene);
     if (ImGui::CollapsingHeader("materials")) changes.materials = materialEditors(scene);
-    ImGui::TextDisabled("drag: orbit  right drag: pan  wheel: dolly  R: reset");
-    ImGui::TextDisabled("0-3: shading  Tab [ ]: joint  arrows: move it  F1: panel");
+    ImGui::TextDisabled("drag: orbit   right drag: pan   wheel: dolly");
+    ImGui::TextDisabled("R: reset camera   0-3: shading   F1: panel");
+    ImGui::TextDisabled("Tab or [ ]: pick a joint   arrows: move it");
     ImGui::PopItemWidth();
     ImGui::End();
     return changes;

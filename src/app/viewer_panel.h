@@ -14,7 +14,7 @@ struct PanelStatus {
     std::string sceneName;
     std::string surface;   // e.g. "B8G8R8A8_UNORM, FIFO"
     std::string error;     // the last reload error, empty when none
-    float frameMs = 0.0f;  // smoothed CPU time per frame
+    float frameMs = 0.0f;  // median time per frame over the last 60 frames
 };
 
 struct PanelChanges {
