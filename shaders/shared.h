@@ -16,6 +16,8 @@
 // times slower than the unrolled loop a constant count gives (docs/performance.md).
 #define SPEC_LIGHT_COUNT 0
 #define SPEC_SHADING_MODE 1
+#define SPEC_INTERPOLATION 2
+#define SPEC_TERM 3
 
 // Descriptor bindings, set 0.
 #define BINDING_FRAME 0
@@ -52,7 +54,8 @@ struct FrameUniforms {
     mat4 projection;
     vec4 eye;       // xyz: camera position (world)
     vec4 ambient;   // rgb: La
-    uvec4 counts;   // x: number of lights, y: shading mode (also specialization constants)
+    uvec4 counts;   // x: lights, y: shading mode, z: interpolation, w: term; each also a
+                    // specialization constant (SPEC_*), so every pipeline has them fixed
     GpuLight lights[VKPHONG_MAX_LIGHTS];
 };
 
@@ -82,6 +85,8 @@ layout(push_constant, std430) uniform DrawPush {
 
 layout(constant_id = SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 layout(constant_id = SPEC_SHADING_MODE) const uint SHADING_MODE = SHADING_DIFFUSE;
+layout(constant_id = SPEC_INTERPOLATION) const uint INTERPOLATION = 0u;
+layout(constant_id = SPEC_TERM) const uint TERM = 0u;
 
 layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
     FrameUniforms frame;

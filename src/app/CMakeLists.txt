@@ -12,6 +12,7 @@ add_executable(vkphong
   scene_input.cpp
   capture.cpp
   info.cpp
+  shader_check.cpp
   file_watch.cpp
   presenter.cpp
   swapchain_copy.cpp

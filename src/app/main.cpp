@@ -3,6 +3,7 @@
 #include "capture.h"
 #include "errors.h"
 #include "info.h"
+#include "shader_check.h"
 #include "view.h"
 
 #include <CLI/CLI.hpp>
@@ -50,6 +51,12 @@ int main(int argc, char** argv) {
     viewCmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
     viewCmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames");
 
+    std::vector<std::filesystem::path> shaderFiles;
+    CLI::App* shaderCmd = app.add_subcommand("shader", "Work with GLSL shaders");
+    shaderCmd->require_subcommand(1);
+    CLI::App* checkCmd = shaderCmd->add_subcommand("check", "Compile shaders and check their interface against the host");
+    checkCmd->add_option("files", shaderFiles, "GLSL files (.vert, .frag)")->required();
+
     std::string infoDevice;
     CLI::App* infoCmd = app.add_subcommand("info", "List Vulkan devices, the one chosen, and its limits");
     infoCmd->add_option("--device", infoDevice, "Device name substring to choose");
@@ -66,6 +73,7 @@ int main(int argc, char** argv) {
     return runReportingErrors([&] {
         if (*captureCmd) return runCapture(capture);
         if (*viewCmd) return runView(view);
+        if (*checkCmd) return runShaderCheck(shaderFiles);
         return runInfo(infoDevice);
     });
 }

@@ -148,13 +148,13 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background) 
 }
 
 VkPipeline Renderer::pipelineFor(const shader::FrameUniforms& frame) {
-    const uint32_t lights = frame.counts.x, mode = frame.counts.y;
-    const uint64_t key = (uint64_t(mode) << 32) | lights;
+    // counts = (lights, mode, interpolation, term): SPEC_LIGHT_COUNT .. SPEC_TERM.
+    const std::array<uint32_t, 4> key{frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w};
     auto found = pipelines_.find(key);
     if (found == pipelines_.end()) {
         gpu::PipelineDesc desc{vertex_.get(), fragment_.get(), pipelineLayout_.get(), vertexLayout(), colorFormat_,
                                depthFormat_, samples_};
-        desc.specialization = {lights, mode};  // SPEC_LIGHT_COUNT, SPEC_SHADING_MODE
+        desc.specialization.assign(key.begin(), key.end());
         found = pipelines_.emplace(key, gpu::makeGraphicsPipeline(device_.get(), desc)).first;
     }
     return found->second.get();

@@ -13,6 +13,7 @@
 #include "gpu/pipeline.h"
 #include "scene/traverse.h"
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -66,8 +67,8 @@ private:
     void createTargets();
     void writeDescriptors();
     void beginRendering(VkCommandBuffer cmd, const glm::vec3& background) const;
-    // The pipeline specialised for the frame's light count and shading mode, built on
-    // first use and kept (a mode switch in the viewer then costs nothing).
+    // The pipeline specialised for the frame's counts (lights, mode, interpolation,
+    // term), built on first use and kept (a mode switch in the viewer then costs nothing).
     VkPipeline pipelineFor(const shader::FrameUniforms& frame);
     void drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const;
 
@@ -85,7 +86,7 @@ private:
     gpu::UniqueDescriptorSetLayout setLayout_;
     gpu::UniquePipelineLayout pipelineLayout_;
     gpu::UniqueShaderModule vertex_, fragment_;
-    std::map<uint64_t, gpu::UniquePipeline> pipelines_;  // key: mode << 32 | light count
+    std::map<std::array<uint32_t, 4>, gpu::UniquePipeline> pipelines_;  // by FrameUniforms::counts
     gpu::UniqueDescriptorPool descriptorPool_;
     std::vector<Slot> slots_;
     std::optional<SceneBuffers> scene_;
