@@ -5,3 +5,10 @@ target_compile_definitions(capture_bench PRIVATE
   VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(capture_bench PRIVATE vkphong_warnings)
 add_dependencies(capture_bench vkphong)
+
+add_executable(reload_bench reload_bench.cpp)
+target_compile_definitions(reload_bench PRIVATE
+  VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
+  VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(reload_bench PRIVATE vkphong_test_support vkphong_warnings)
+add_dependencies(reload_bench vkphong)

@@ -1,6 +1,9 @@
 // The Phong illumination model, one named function per term of the lecture's line
-//     I = ke + ka La + sum over lights of kd Ld max(0, L.N)
-// evaluated per RGB channel. N and L are unit vectors.
+//     I = ke + ka La + sum over lights of (kd Ld max(0, L.N) + specular)
+//     specular = ks Ld max(0, R.V)^n   (phong; R = reflect(-L, N))
+//              = ks Ld max(0, N.H)^n   (blinn; H = normalize(L + V))
+// evaluated per RGB channel. N, L and V (towards the eye) are unit vectors; n is the
+// material's shininess. tests/render/specular_test.cpp computes the same on the CPU.
 #ifndef VKPHONG_LIGHTING_GLSL
 #define VKPHONG_LIGHTING_GLSL
 
@@ -16,18 +19,53 @@ vec3 diffuse(GpuMaterial m, vec3 Ld, vec3 L, vec3 N) {
     return m.kd.rgb * Ld * max(0.0, dot(L, N));
 }
 
-// The iterations: each mode adds the next term of the equation. SHADING_MODE and
-// LIGHT_COUNT are specialization constants, so the branches and the loop are resolved
-// when the pipeline is built.
-vec3 illuminate(GpuMaterial m, vec3 N) {
-    vec3 I = emissive(m);
-    if (SHADING_MODE >= SHADING_AMBIENT) {
+// max(0, c)^n with 0^n defined (GLSL leaves pow(0, n) undefined for n <= 0): 0 for
+// n > 0, 1 for n == 0, the limit of c^0 as c -> 0.
+float specularPower(float c, float n) {
+    if (c > 0.0) return pow(c, n);
+    return n == 0.0 ? 1.0 : 0.0;
+}
+
+// No specular from a light behind the surface (N.L <= 0): otherwise R.V or N.H can be
+// positive there and light a highlight the diffuse term says is in shadow.
+vec3 specularPhong(GpuMaterial m, vec3 Ld, vec3 L, vec3 N, vec3 V) {
+    if (dot(N, L) <= 0.0) return vec3(0.0);
+    vec3 R = reflect(-L, N);
+    return m.ks.rgb * Ld * specularPower(dot(R, V), m.ks.a);
+}
+
+vec3 specularBlinn(GpuMaterial m, vec3 Ld, vec3 L, vec3 N, vec3 V) {
+    vec3 LV = L + V;
+    // L == -V cannot face the light and the eye at once: no highlight (and no NaN).
+    if (dot(N, L) <= 0.0 || dot(LV, LV) == 0.0) return vec3(0.0);
+    vec3 H = normalize(LV);
+    return m.ks.rgb * Ld * specularPower(dot(N, H), m.ks.a);
+}
+
+// Whether the image shows `term` (TERM, a specialization constant, picks one or all).
+bool shows(uint term) {
+    return TERM == TERM_ALL || TERM == term;
+}
+
+// The iterations: each mode adds the next term of the equation (phong and blinn both
+// add a specular term to diffuse). SHADING_MODE, TERM and LIGHT_COUNT are
+// specialization constants, so the branches and the loop are resolved when the
+// pipeline is built.
+vec3 illuminate(GpuMaterial m, vec3 N, vec3 V) {
+    vec3 I = vec3(0.0);
+    if (shows(TERM_EMISSIVE)) {
+        I += emissive(m);
+    }
+    if (SHADING_MODE >= SHADING_AMBIENT && shows(TERM_AMBIENT)) {
         I += ambient(m, frame.ambient.rgb);
     }
     if (SHADING_MODE >= SHADING_DIFFUSE) {
         for (uint i = 0u; i < LIGHT_COUNT; ++i) {
             GpuLight light = frame.lights[i];
-            I += diffuse(m, light.intensity.rgb, light.toLight.xyz, N);
+            vec3 Ld = light.intensity.rgb, L = light.toLight.xyz;
+            if (shows(TERM_DIFFUSE)) I += diffuse(m, Ld, L, N);
+            if (SHADING_MODE == SHADING_PHONG && shows(TERM_SPECULAR)) I += specularPhong(m, Ld, L, N, V);
+            if (SHADING_MODE == SHADING_BLINN && shows(TERM_SPECULAR)) I += specularBlinn(m, Ld, L, N, V);
         }
     }
     return I;

@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
+#include "lighting.glsl"
 
 layout(location = LOCATION_POSITION) in vec3 inPosition;
 layout(location = LOCATION_NORMAL) in vec3 inNormal;
@@ -9,7 +10,10 @@ layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 // The material is the same for the whole draw: fetched once per vertex here rather than
 // once per fragment (on a CPU rasteriser, per-fragment buffer loads dominate).
-layout(location = 2) flat out GpuMaterial material;
+layout(location = 2) flat out GpuMaterial material;  // locations 2..5
+// Gouraud: the equation evaluated here, per vertex, and interpolated across the face.
+// Zero in the other interpolation modes (INTERPOLATION is a constant: no work).
+layout(location = 6) out vec3 gouraudColor;
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
@@ -18,5 +22,12 @@ void main() {
     // computed on the CPU, so non-uniform and negative scales keep N perpendicular.
     worldNormal = draw.normalMatrix * inNormal;
     material = materials[draw.material];
+    gouraudColor = vec3(0.0);
+    if (INTERPOLATION == INTERPOLATION_GOURAUD) {
+        vec3 N = normalize(worldNormal);
+        vec3 V = normalize(frame.eye.xyz - worldPosition);
+        // Clamped per vertex, as OpenGL's fixed-function lighting does before smoothing.
+        gouraudColor = clamp(illuminate(material, N, V), 0.0, 1.0);
+    }
     gl_Position = frame.projection * frame.view * world;
 }

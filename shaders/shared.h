@@ -6,13 +6,28 @@
 
 #define VKPHONG_MAX_LIGHTS 8
 
-// Shading modes: the lecture's iterations, in order.
+// Shading modes: the lecture's iterations, in order; phong and blinn are both the
+// diffuse line plus one specular term (docs/scene_format.md, "Shading").
 #define SHADING_EMISSIVE 0u  // I = ke
 #define SHADING_AMBIENT 1u   // I = ke + ka La
 #define SHADING_DIFFUSE 2u   // I = ke + ka La + sum kd Ld max(0, L.N)
+#define SHADING_PHONG 3u     // ... + sum ks Ld max(0, R.V)^n
+#define SHADING_BLINN 4u     // ... + sum ks Ld max(0, N.H)^n
 
-// Specialization constants: the light count and the shading mode are compiled into
-// each pipeline. llvmpipe runs a loop with a uniform trip count lane by lane, several
+// Where the equation is evaluated.
+#define INTERPOLATION_PHONG 0u    // per fragment, with the interpolated vertex normal
+#define INTERPOLATION_GOURAUD 1u  // per vertex; the colour is interpolated
+#define INTERPOLATION_FLAT 2u     // per fragment, with the face's own normal
+
+// Which term the image shows (TERM_ALL: the whole equation of the shading mode).
+#define TERM_ALL 0u
+#define TERM_EMISSIVE 1u  // ke
+#define TERM_AMBIENT 2u   // ka La
+#define TERM_DIFFUSE 3u   // sum kd Ld max(0, L.N)
+#define TERM_SPECULAR 4u  // sum ks Ld (R.V or N.H)^n
+
+// Specialization constants: the light count, shading mode, interpolation and term are
+// compiled into each pipeline. llvmpipe runs a loop with a uniform trip count lane by lane, several
 // times slower than the unrolled loop a constant count gives (docs/performance.md).
 #define SPEC_LIGHT_COUNT 0
 #define SPEC_SHADING_MODE 1
@@ -46,7 +61,7 @@ struct GpuMaterial {
     vec4 ke;
     vec4 ka;
     vec4 kd;
-    vec4 ks;  // rgb: ks, a: shininess n (specular terms, later iterations)
+    vec4 ks;  // rgb: ks, a: shininess n (the specular terms)
 };
 
 struct FrameUniforms {
@@ -85,8 +100,8 @@ layout(push_constant, std430) uniform DrawPush {
 
 layout(constant_id = SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 layout(constant_id = SPEC_SHADING_MODE) const uint SHADING_MODE = SHADING_DIFFUSE;
-layout(constant_id = SPEC_INTERPOLATION) const uint INTERPOLATION = 0u;
-layout(constant_id = SPEC_TERM) const uint TERM = 0u;
+layout(constant_id = SPEC_INTERPOLATION) const uint INTERPOLATION = INTERPOLATION_PHONG;
+layout(constant_id = SPEC_TERM) const uint TERM = TERM_ALL;
 
 layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
     FrameUniforms frame;

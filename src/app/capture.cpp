@@ -19,12 +19,12 @@ int runCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
     // Everything about the input is checked before any Vulkan object exists.
-    const render::ShadingMode mode = shadingModeOption(ro.shading);
+    const render::ShadingOptions shading = shadingFromOptions(ro);
     const scene::Scene scene = loadSceneWithOverrides(ro);
     scene::MatrixStack stack;
     const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack);
     const float aspect = float(ro.width) / float(ro.height);
-    const shader::FrameUniforms frame = render::makeFrameUniforms(scene, aspect, mode);
+    const shader::FrameUniforms frame = render::makeFrameUniforms(scene, aspect, shading);
     render::RendererConfig config;
     config.extent = {ro.width, ro.height};
     config.samples = ro.samples;

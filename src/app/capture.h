@@ -14,6 +14,8 @@ struct RenderOptions {
     uint32_t width = 1280, height = 720;
     std::vector<std::string> assignments;  // --set NAME=VALUE
     std::string shading = "diffuse";
+    std::string interpolation = "phong";  // --interpolation flat|gouraud|phong
+    std::string term = "all";             // --term ke|ambient|diffuse|specular
     std::filesystem::path vert, frag;      // custom shaders; empty = built-in
     std::string device;                    // --device NAME substring
     uint32_t samples = 1;

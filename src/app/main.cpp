@@ -20,7 +20,9 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--height", o.height, "Image height in pixels")->check(CLI::Range(1u, 16384u));
     cmd.add_option("--set", o.assignments, "Override a scene parameter: NAME=VALUE (clamped to min/max)")
         ->allow_extra_args(false);
-    cmd.add_option("--shading", o.shading, "Shading mode: emissive, ambient, diffuse");
+    cmd.add_option("--shading", o.shading, "Shading mode: emissive, ambient, diffuse, phong, blinn");
+    cmd.add_option("--interpolation", o.interpolation, "Where lighting is computed: flat, gouraud, phong (per fragment)");
+    cmd.add_option("--term", o.term, "Show one term only: ke, ambient, diffuse, specular (default all)");
     cmd.add_option("--vert", o.vert, "Custom vertex shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
     cmd.add_option("--frag", o.frag, "Custom fragment shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
     cmd.add_option("--device", o.device, "Use the Vulkan device whose name contains this");

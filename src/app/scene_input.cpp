@@ -21,6 +21,20 @@ render::ShadingMode shadingModeOption(const std::string& name) {
     throw UsageError("--shading " + name + ": unknown mode (modes: " + render::shadingModeList() + ")");
 }
 
+render::Interpolation interpolationOption(const std::string& name) {
+    if (auto interpolation = render::parseInterpolation(name)) return *interpolation;
+    throw UsageError("--interpolation " + name + ": unknown mode (modes: " + render::interpolationList() + ")");
+}
+
+render::Term termOption(const std::string& name) {
+    if (auto term = render::parseTerm(name)) return *term;
+    throw UsageError("--term " + name + ": unknown term (terms: " + render::termList() + ")");
+}
+
+render::ShadingOptions shadingFromOptions(const RenderOptions& options) {
+    return {shadingModeOption(options.shading), interpolationOption(options.interpolation), termOption(options.term)};
+}
+
 render::ShaderCode shaderOptions(const RenderOptions& options) {
     render::ShaderCode code = render::builtinShaders();
     if (!options.vert.empty()) code.vertex = gpu::compileGlslFileOrThrow(options.vert);

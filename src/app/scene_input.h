@@ -14,6 +14,11 @@ scene::Scene loadSceneWithOverrides(const RenderOptions& options);
 
 // --shading MODE; throws UsageError naming the modes for an unknown one.
 render::ShadingMode shadingModeOption(const std::string& name);
+// --interpolation MODE and --term TERM, likewise.
+render::Interpolation interpolationOption(const std::string& name);
+render::Term termOption(const std::string& name);
+// All three from the options.
+render::ShadingOptions shadingFromOptions(const RenderOptions& options);
 
 // The built-in shaders, with --vert/--frag compiled in their place where given.
 render::ShaderCode shaderOptions(const RenderOptions& options);

@@ -5,15 +5,64 @@
 #include "gpu/glsl_compiler.h"
 
 #include <cstdio>
+#include <map>
+#include <optional>
 
 namespace vkphong::app {
+namespace fs = std::filesystem;
+namespace {
 
-int runShaderCheck(const std::vector<std::filesystem::path>& files) {
+struct Checked {
+    fs::path file;
+    std::optional<gpu::ShaderStage> stage;  // none: not a .vert or .frag
+    gpu::CompileResult result;
+};
+
+Checked check(const fs::path& file) {
+    Checked checked{file, std::nullopt, {}};
+    try {
+        checked.stage = gpu::stageOf(file);
+        checked.result = gpu::compileGlslFile(file);
+    } catch (const gpu::ShaderError& e) {  // an unknown extension: one error, keep checking the rest
+        checked.result.errors.push_back(e.what());
+    }
+    return checked;
+}
+
+}  // namespace
+
+// A .frag is checked against the vertex shader it would run with: the .vert of the same
+// name in the same command (foo.vert with foo.frag), else the built-in phong.vert, which
+// is what `capture --frag` alone pairs it with.
+int runShaderCheck(const std::vector<fs::path>& files) {
+    std::vector<Checked> checked;
+    std::map<fs::path, const Checked*> vertices;  // by path without extension
+    for (const fs::path& file : files) checked.push_back(check(file));
+    for (const Checked& c : checked)
+        if (c.stage == gpu::ShaderStage::Vertex) vertices.emplace(fs::path(c.file).replace_extension(), &c);
+
+    std::optional<Checked> builtinVertex;
     int status = kExitOk;
-    for (const auto& file : files) {
-        const gpu::CompileResult result = gpu::compileGlslFile(file);
-        for (const std::string& error : result.errors) std::fprintf(stderr, "%s\n", error.c_str());
-        if (!result.ok()) status = kExitBadInput;
+    auto print = [&](const std::vector<std::string>& errors) {
+        for (const std::string& error : errors) std::fprintf(stderr, "%s\n", error.c_str());
+        if (!errors.empty()) status = kExitBadInput;
+    };
+    for (const Checked& c : checked) {
+        print(c.result.errors);
+        if (!c.result.ok() || c.stage != gpu::ShaderStage::Fragment) continue;
+        const Checked* vertex = nullptr;
+        if (auto paired = vertices.find(fs::path(c.file).replace_extension()); paired != vertices.end()) {
+            vertex = paired->second;
+        } else {
+            if (!builtinVertex) {
+                builtinVertex = check(gpu::builtinShaderDir() / "phong.vert");
+                print(builtinVertex->result.errors);
+            }
+            vertex = &*builtinVertex;
+        }
+        if (!vertex->result.ok()) continue;  // its errors are printed already
+        print(gpu::checkVaryings(c.file, c.result.shaderInterface, vertex->file.filename().string(),
+                                 vertex->result.shaderInterface));
     }
     return status;
 }

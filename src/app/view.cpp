@@ -9,10 +9,12 @@
 #include "viewer_input.h"
 #include "viewer_panel.h"
 
+#include "gpu/glsl_compiler.h"
 #include "gpu/instance.h"
 #include "render/frame.h"
 #include "render/png_file.h"
 #include "render/renderer.h"
+#include "render/shader_files.h"
 #include "scene/loader.h"
 #include "scene/traverse.h"
 
@@ -62,7 +64,9 @@ struct ViewerState {
     scene::Scene scene;
     scene::Controls controls;
     scene::OrbitCamera camera;
-    std::string error;  // the last failed reload
+    std::string error;        // the last failed scene reload
+    std::string shaderError;  // the last failed shader reload
+    bool announcePresent = false;  // print the time of the next present (reload latency)
 
     ViewerState(scene::Scene s, uint32_t shading)
         : scene(std::move(s)), controls(scene, render::kShadingModeCount, shading), camera(scene.camera) {}
@@ -85,14 +89,40 @@ bool reloadScene(ViewerState& state, const RenderOptions& options) {
     }
 }
 
+// Realtime clock in microseconds: comparable with file modification times (bench/).
+long long realtimeMicros() {
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+// Recompiles the shaders after an edit (or F5); keeps the last good ones on failure.
+void reloadShaders(ViewerState& state, render::ShaderFiles& files, FileWatch& watch, render::Renderer& renderer,
+                   const gpu::Device& device) {
+    const std::optional<std::string> error = files.reloadInto(renderer, device);
+    watch.watch(files.dependencies());  // includes may have changed
+    if (error) {
+        state.shaderError = *error;
+        std::fprintf(stderr, "vkphong: error: %s\n(keeping the last good shaders)\n", error->c_str());
+        return;
+    }
+    state.shaderError.clear();
+    state.announcePresent = true;
+    std::printf("vkphong view: shaders reloaded\n");
+    std::fflush(stdout);
+}
+
+std::filesystem::path shaderPath(const std::filesystem::path& custom, const char* builtin) {
+    return custom.empty() ? gpu::builtinShaderDir() / builtin : custom;
+}
+
 }  // namespace
 
 int runView(const ViewOptions& options) {
     const RenderOptions& ro = options.render;
     std::vector<VkExtent2D> resizes;
     for (const std::string& s : options.resizes) resizes.push_back(parseSize(s));
-    const render::ShadingMode mode = shadingModeOption(ro.shading);
-    ViewerState state(loadSceneWithOverrides(ro), static_cast<uint32_t>(mode));
+    const render::ShadingOptions initialShading = shadingFromOptions(ro);  // the panel and keys change the mode
+    ViewerState state(loadSceneWithOverrides(ro), static_cast<uint32_t>(initialShading.mode));
     state.controls.setPanelVisible(!options.noUi);
     render::RendererConfig config;
     config.samples = ro.samples;
@@ -129,6 +159,10 @@ int runView(const ViewOptions& options) {
         std::signal(SIGTERM, requestStop);
 
         FileWatch sceneWatch({ro.scene});
+        // Built-in shaders are watched too, in the source tree's shaders/ folder. Checked
+        // every frame: a few stat calls cost microseconds, and edits show up a poll sooner.
+        render::ShaderFiles shaderFiles(shaderPath(ro.vert, "phong.vert"), shaderPath(ro.frag, "phong.frag"));
+        FileWatch shaderWatch(shaderFiles.dependencies(), std::chrono::milliseconds(0));
         uint64_t generation = presenter.generation();
         std::vector<double> frameMs;  // every frame, for --bench
         std::deque<double> recentMs;  // the last 60, for the panel
@@ -143,10 +177,16 @@ int runView(const ViewOptions& options) {
                 device.waitIdle();
                 renderer.setScene(state.scene);
             }
+            if (shaderWatch.changed() || input.pending == scene::KeyAction::ReloadShaders) {
+                input.pending = scene::KeyAction::None;
+                reloadShaders(state, shaderFiles, shaderWatch, renderer, device);
+            }
             ui.newFrame();
             const PanelChanges changes = state.controls.panelVisible()
                                              ? drawPanel(state.scene, state.controls,
-                                                         {ro.scene.filename().string(), surfaceInfo, state.error, medianMs})
+                                                         {ro.scene.filename().string(), surfaceInfo,
+                                                          state.error + (state.error.empty() ? "" : "\n") + state.shaderError,
+                                                          medianMs})
                                              : PanelChanges{};
             if (changes.materials) {
                 presenter.waitForFrames();  // the material buffer is shared by the frames in flight
@@ -167,7 +207,8 @@ int runView(const ViewOptions& options) {
 
             const VkExtent2D extent = presenter.swapchain().extent();
             const scene::DrawList draws = scene::traverse(state.scene, state.controls.parameterValues(), stack);
-            const auto shading = static_cast<render::ShadingMode>(state.controls.shading());
+            render::ShadingOptions shading = initialShading;
+            shading.mode = static_cast<render::ShadingMode>(state.controls.shading());
             renderer.record(frame->cmd, frame->slot, draws,
                             render::makeFrameUniforms(state.scene, state.camera.camera(),
                                                       float(extent.width) / float(extent.height), shading));
@@ -177,6 +218,17 @@ int runView(const ViewOptions& options) {
             if (!options.screenshot.empty()) copy.toHost(frame->cmd, target, extent);
             presenter.end(*frame);
             ++presented;
+            if (presented == 1 && options.bench) {
+                std::printf("vkphong view: first frame presented at %lld us\n", realtimeMicros());
+                std::fflush(stdout);
+            }
+            if (state.announcePresent) {
+                state.announcePresent = false;
+                if (options.bench) {
+                    std::printf("vkphong view: new shaders presented at %lld us\n", realtimeMicros());
+                    std::fflush(stdout);
+                }
+            }
 
             const Clock::time_point now = Clock::now();
             const double ms = std::chrono::duration<double, std::milli>(now - last).count();

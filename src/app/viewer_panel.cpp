@@ -73,7 +73,11 @@ PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, const Pan
     ImGui::Text("%s", status.sceneName.c_str());
     ImGui::Text("%.2f ms/frame (%.0f fps), %s", status.frameMs, status.frameMs > 0 ? 1000.0f / status.frameMs : 0.0f,
                 status.surface.c_str());
-    if (!status.error.empty()) ImGui::TextColored({1.0f, 0.35f, 0.3f, 1.0f}, "%s", status.error.c_str());
+    if (!status.error.empty()) {
+        ImGui::PushTextWrapPos(0.0f);  // wrap at the window's edge: errors are long
+        ImGui::TextColored({1.0f, 0.35f, 0.3f, 1.0f}, "%s", status.error.c_str());
+        ImGui::PopTextWrapPos();
+    }
     shadingCombo(controls);
     if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen)) parameterSliders(controls);
     if (ImGui::CollapsingHeader("lights")) lightEditors(scene);

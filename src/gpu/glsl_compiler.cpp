@@ -4,6 +4,8 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
@@ -16,6 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::optional<std::string> readText(const fs::path& file) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) return std::nullopt;
     std::ifstream in(file, std::ios::binary);
     if (!in) return std::nullopt;
     std::ostringstream text;
@@ -56,18 +60,41 @@ private:
     std::vector<fs::path>& opened_;
 };
 
-// glslang logs "ERROR: file:line: message"; keep those as "file:line: message" and
-// drop the summary lines ("ERROR: 1 compilation errors.  No code generated.").
-void collectErrors(const char* log, std::vector<std::string>& errors) {
+// Whether `message` starts with "file:LINE:".
+bool startsWithPlace(const std::string& message, const std::string& file) {
+    if (message.compare(0, file.size() + 1, file + ":") != 0) return false;
+    std::size_t i = file.size() + 1;
+    while (i < message.size() && std::isdigit(static_cast<unsigned char>(message[i]))) ++i;
+    return i > file.size() + 1 && i < message.size() && message[i] == ':';
+}
+
+// glslang logs "ERROR: file:line: message"; keep those as "file:line: message", give
+// the ones without a place ("ERROR: Linking fragment stage: ...") the shader's name, and
+// drop the summary ("ERROR: 1 compilation errors.  No code generated.") and the
+// "compilation terminated" glslang adds after the error that stopped it, so the first
+// line is the real error. `files`: the shader and the files it included.
+void collectErrors(const char* log, const std::string& name, const std::vector<fs::path>& files,
+                   std::vector<std::string>& errors) {
+    auto located = [&](const std::string& message) {
+        return startsWithPlace(message, name) || std::any_of(files.begin(), files.end(), [&](const fs::path& file) {
+                   return startsWithPlace(message, file.string());
+               });
+    };
+    std::vector<std::string> found;
     std::istringstream lines(log);
     for (std::string line; std::getline(lines, line);) {
         if (line.rfind("ERROR: ", 0) != 0) continue;
         std::string message = line.substr(7);
+        message.erase(message.find_last_not_of(" \t\r") + 1);
         if (message.find("compilation errors") != std::string::npos ||
             message.find("No code generated") != std::string::npos)
             continue;
-        errors.push_back(message);
+        found.push_back(located(message) ? message : name + ": " + message);
     }
+    const auto terminated = [](const std::string& e) { return e.ends_with("'' : compilation terminated"); };
+    if (std::any_of(found.begin(), found.end(), [&](const std::string& e) { return !terminated(e); }))
+        std::erase_if(found, terminated);
+    errors.insert(errors.end(), found.begin(), found.end());
 }
 
 void initializeGlslangOnce() {
@@ -111,19 +138,25 @@ CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderS
     const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
     Includer includer(includeDirs, result.dependencies);
     if (!shader.parse(GetDefaultResources(), 100, false, messages, includer)) {
-        collectErrors(shader.getInfoLog(), result.errors);
+        collectErrors(shader.getInfoLog(), nameText, result.dependencies, result.errors);
         if (result.errors.empty()) result.errors.push_back(nameText + ": " + shader.getInfoLog());
         return result;
     }
     glslang::TProgram program;
     program.addShader(&shader);
     if (!program.link(messages)) {
-        collectErrors(program.getInfoLog(), result.errors);
+        collectErrors(program.getInfoLog(), nameText, result.dependencies, result.errors);
         if (result.errors.empty()) result.errors.push_back(nameText + ": link failed: " + program.getInfoLog());
         return result;
     }
     glslang::SpvOptions options;
     glslang::GlslangToSpv(*program.getIntermediate(language), result.spirv, &options);
+    if (std::optional<ShaderInterface> reflected = reflectInterface(program)) {
+        result.shaderInterface = std::move(*reflected);
+    } else {
+        result.errors.push_back(nameText + ": glslang could not reflect the shader's interface");
+        result.spirv.clear();
+    }
     return result;
 }
 
@@ -135,7 +168,12 @@ CompileResult compileGlslFile(const fs::path& file) {
         result.errors.push_back(file.string() + ": cannot read file");
         return result;
     }
-    return compileGlsl(*text, file, stage, {builtinShaderDir()});
+    CompileResult result = compileGlsl(*text, file, stage, {builtinShaderDir()});
+    if (result.ok()) {
+        result.errors = checkInterface(file, stage, result.shaderInterface);
+        if (!result.ok()) result.spirv.clear();
+    }
+    return result;
 }
 
 std::vector<uint32_t> compileGlslFileOrThrow(const fs::path& file) {

@@ -1,8 +1,11 @@
 // GLSL to SPIR-V with libglslang, with the flags the build's glslangValidator step
 // uses (cmake/Shaders.cmake): Vulkan 1.3, SPIR-V 1.6, #include resolved against the
 // including file's folder, then the include directories. Serves custom shaders
-// (--vert/--frag), `shader check` and hot reload alike.
+// (--vert/--frag), `shader check` and hot reload alike; compileGlslFile also checks the
+// shader's interface against the host's (shader_interface.h).
 #pragma once
+
+#include "shader_interface.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -13,17 +16,16 @@
 
 namespace vkphong::gpu {
 
-enum class ShaderStage { Vertex, Fragment };
-
 struct CompileResult {
     std::vector<uint32_t> spirv;                      // empty on failure
-    std::vector<std::string> errors;                  // "file:line: message"
+    std::vector<std::string> errors;                  // "file:line: message" or "file: message"; the real one first
     std::vector<std::filesystem::path> dependencies;  // the source and every file it included
+    ShaderInterface shaderInterface;                  // what the shader uses, once it compiled
     bool ok() const { return errors.empty(); }
 };
 
-// A shader that did not compile (bad input: exit status 2). what() holds every
-// "file:line: message", one per line.
+// A shader that did not compile or does not fit the host (bad input: exit status 2).
+// what() holds every error, one per line.
 class ShaderError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
@@ -35,10 +37,13 @@ std::filesystem::path builtinShaderDir();
 // Stage from the extension: .vert or .frag; throws ShaderError otherwise.
 ShaderStage stageOf(const std::filesystem::path& file);
 
+// Compiles and reflects; no interface check.
 CompileResult compileGlsl(std::string_view source, const std::filesystem::path& name, ShaderStage stage,
                           const std::vector<std::filesystem::path>& includeDirs);
 
-// Reads and compiles `file`; includes search its folder, then builtinShaderDir().
+// Reads and compiles `file`; includes search its folder, then builtinShaderDir(). A
+// shader that compiles is then checked against the host (checkInterface): any mismatch
+// is an error too, and leaves spirv empty.
 CompileResult compileGlslFile(const std::filesystem::path& file);
 
 // compileGlslFile, throwing ShaderError with all errors if it fails.

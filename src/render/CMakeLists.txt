@@ -3,7 +3,8 @@ add_library(vkphong_render STATIC
   frame.cpp
   scene_buffers.cpp
   renderer.cpp
-  png_file.cpp)
+  png_file.cpp
+  shader_files.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_render
   PUBLIC vkphong_gpu vkphong_scene vkphong_shader_interface

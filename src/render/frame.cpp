@@ -7,12 +7,12 @@
 
 namespace vkphong::render {
 
-shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingMode mode) {
-    return makeFrameUniforms(scene, scene.camera, aspect, mode);
+shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingOptions shading) {
+    return makeFrameUniforms(scene, scene.camera, aspect, shading);
 }
 
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::Camera& cam, float aspect,
-                                        ShadingMode mode) {
+                                        ShadingOptions shading) {
     static_assert(scene::kMaxLights == VKPHONG_MAX_LIGHTS, "the loader's limit is the shader's");
     if (scene.lights.size() > VKPHONG_MAX_LIGHTS) throw std::invalid_argument("more lights than the renderer has slots for");
     shader::FrameUniforms frame{};
@@ -20,7 +20,9 @@ shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::
     frame.projection = scene::perspective(cam.fovy, aspect, cam.near, cam.far);
     frame.eye = glm::vec4(cam.eye, 1.0f);
     frame.ambient = glm::vec4(scene.ambient, 0.0f);
-    frame.counts = glm::uvec4(static_cast<std::uint32_t>(scene.lights.size()), static_cast<std::uint32_t>(mode), 0, 0);
+    frame.counts = glm::uvec4(static_cast<std::uint32_t>(scene.lights.size()), static_cast<std::uint32_t>(shading.mode),
+                              static_cast<std::uint32_t>(shading.interpolation),
+                              static_cast<std::uint32_t>(shading.term));
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         // Lights are fixed in world space; the loader has normalised to_light.
         frame.lights[i].toLight = glm::vec4(scene.lights[i].toLight, 0.0f);

@@ -1,4 +1,5 @@
-// Per-frame uniforms from the scene: camera matrices, La, the lights, the mode.
+// Per-frame uniforms from the scene: camera matrices, La, the lights, and the shading
+// choices (mode, interpolation, term), which also select the specialised pipeline.
 #pragma once
 
 #include "shading.h"
@@ -8,10 +9,10 @@
 
 namespace vkphong::render {
 
-shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingMode mode);
+shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingOptions shading);
 
 // The same seen through `camera` instead of the scene's (the viewer's orbit camera).
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::Camera& camera, float aspect,
-                                        ShadingMode mode);
+                                        ShadingOptions shading);
 
 }  // namespace vkphong::render

@@ -147,17 +147,32 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background) 
     vkCmdBeginRendering(cmd, &info);
 }
 
+gpu::UniquePipeline Renderer::makePipeline(VkShaderModule vertex, VkShaderModule fragment,
+                                          const std::array<uint32_t, 4>& key) const {
+    gpu::PipelineDesc desc{vertex, fragment, pipelineLayout_.get(), vertexLayout(), colorFormat_, depthFormat_, samples_};
+    desc.specialization.assign(key.begin(), key.end());  // SPEC_LIGHT_COUNT .. SPEC_TERM
+    return gpu::makeGraphicsPipeline(device_.get(), desc);
+}
+
 VkPipeline Renderer::pipelineFor(const shader::FrameUniforms& frame) {
-    // counts = (lights, mode, interpolation, term): SPEC_LIGHT_COUNT .. SPEC_TERM.
+    // counts = (lights, mode, interpolation, term): the specialization constants.
     const std::array<uint32_t, 4> key{frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w};
+    lastKey_ = key;
     auto found = pipelines_.find(key);
-    if (found == pipelines_.end()) {
-        gpu::PipelineDesc desc{vertex_.get(), fragment_.get(), pipelineLayout_.get(), vertexLayout(), colorFormat_,
-                               depthFormat_, samples_};
-        desc.specialization.assign(key.begin(), key.end());
-        found = pipelines_.emplace(key, gpu::makeGraphicsPipeline(device_.get(), desc)).first;
-    }
+    if (found == pipelines_.end())
+        found = pipelines_.emplace(key, makePipeline(vertex_.get(), fragment_.get(), key)).first;
     return found->second.get();
+}
+
+void Renderer::setShaders(const ShaderCode& shaders) {
+    gpu::UniqueShaderModule vertex = gpu::makeShaderModule(device_.get(), shaders.vertex);
+    gpu::UniqueShaderModule fragment = gpu::makeShaderModule(device_.get(), shaders.fragment);
+    std::map<std::array<uint32_t, 4>, gpu::UniquePipeline> pipelines;
+    if (lastKey_) pipelines.emplace(*lastKey_, makePipeline(vertex.get(), fragment.get(), *lastKey_));
+    // Nothing has thrown: commit. Old pipelines go before the modules they were built from.
+    pipelines_ = std::move(pipelines);
+    vertex_ = std::move(vertex);
+    fragment_ = std::move(fragment);
 }
 
 void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const {

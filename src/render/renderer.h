@@ -43,6 +43,9 @@ public:
     Renderer(const gpu::Device& device, const RendererConfig& config);
 
     void setScene(const scene::Scene& scene);  // uploads meshes and materials
+    // Swaps in new shaders. It builds their pipeline for the last frame's counts first,
+    // so if that fails (throws) the renderer keeps its old shaders. The device must be idle.
+    void setShaders(const ShaderCode& shaders);
     SceneBuffers& sceneBuffers() { return *scene_; }
     void resize(VkExtent2D extent);            // the device must be idle
 
@@ -70,6 +73,8 @@ private:
     // The pipeline specialised for the frame's counts (lights, mode, interpolation,
     // term), built on first use and kept (a mode switch in the viewer then costs nothing).
     VkPipeline pipelineFor(const shader::FrameUniforms& frame);
+    gpu::UniquePipeline makePipeline(VkShaderModule vertex, VkShaderModule fragment,
+                                     const std::array<uint32_t, 4>& key) const;
     void drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const;
 
     struct Slot {
@@ -87,6 +92,7 @@ private:
     gpu::UniquePipelineLayout pipelineLayout_;
     gpu::UniqueShaderModule vertex_, fragment_;
     std::map<std::array<uint32_t, 4>, gpu::UniquePipeline> pipelines_;  // by FrameUniforms::counts
+    std::optional<std::array<uint32_t, 4>> lastKey_;                     // the last frame's counts
     gpu::UniqueDescriptorPool descriptorPool_;
     std::vector<Slot> slots_;
     std::optional<SceneBuffers> scene_;

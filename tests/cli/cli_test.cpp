@@ -176,5 +176,119 @@ TEST_F(Cli, helpSucceedsAndNoSubcommandIsBadUsage) {
     EXPECT_EQ(vkphong({"capture", kRobot}).status, 2);  // -o is required
 }
 
+// `vkphong shader check` and custom shaders against the host interface (docs/shaders.md).
+const fs::path kShaders = fs::path(VKPHONG_SCENES).parent_path().parent_path() / "shaders";
+
+const std::string kGlslHeader = "#version 460\n#extension GL_GOOGLE_include_directive : require\n";
+// A push-constant block without the normal matrix: material lands at 64, not 112.
+const std::string kMisplacedPush = kGlslHeader +
+                                   "layout(push_constant) uniform P { mat4 model; uint material; } p;\n"
+                                   "layout(location = 0) out vec4 outColor;\n"
+                                   "void main() { outColor = vec4(float(p.material)); }\n";
+
+TEST_F(Cli, shaderCheckPassesTheBuiltInShadersAndTheTemplatesSilently) {
+    const RunResult r = vkphong({"shader", "check", (kShaders / "phong.vert").string(), (kShaders / "phong.frag").string(),
+                                 (kShaders / "template.vert").string(), (kShaders / "template.frag").string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out, "");
+}
+
+TEST_F(Cli, shaderCheckOfABrokenIncludeNamesTheIncludedFileAndLine) {
+    write("terms.glsl", "// terms\nvec3 term() { return vec3(1.0) +; }\n");
+    const fs::path frag = write("main.frag", kGlslHeader + "#include \"terms.glsl\"\n"
+                                                           "layout(location = 0) out vec4 outColor;\n"
+                                                           "void main() { outColor = vec4(term(), 1.0); }\n");
+    const RunResult r = vkphong({"shader", "check", frag.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind((dir / "terms.glsl").string() + ":2: ", 0), 0u) << r.err;  // the first line
+}
+
+TEST_F(Cli, shaderCheckNamesTheMismatchedPushConstantMember) {
+    const fs::path frag = write("push.frag", kMisplacedPush);
+    const RunResult r = vkphong({"shader", "check", frag.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, frag.string() + ":3: push constant member \"material\" is at offset 64, the host puts it at 112\n");
+}
+
+TEST_F(Cli, shaderCheckReportsEveryBadFileAndKeepsGoing) {
+    const fs::path good = write("ok.frag", kGlslHeader + "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+    const fs::path odd = write("shader.glsl", "void main() {}\n");
+    const fs::path push = write("push.frag", kMisplacedPush);
+    const RunResult r = vkphong({"shader", "check", odd.string(), (dir / "missing.vert").string(), push.string(),
+                                 good.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(odd.string() + ": unknown shader stage"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find((dir / "missing.vert").string() + ": cannot read file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("push constant member \"material\""), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(good.string()), std::string::npos) << r.err;
+    EXPECT_EQ(vkphong({"shader", "check", good.string()}).status, 0);
+}
+
+TEST_F(Cli, shaderCheckPairsAFragmentShaderWithTheVertexShaderItRunsAfter) {
+    const std::string reads = kGlslHeader + "layout(location = 7) in vec3 tint;\n"
+                                            "layout(location = 0) out vec4 outColor;\n"
+                                            "void main() { outColor = vec4(tint, 1.0); }\n";
+    const fs::path frag = write("tint.frag", reads);
+    const RunResult alone = vkphong({"shader", "check", frag.string()});  // after the built-in phong.vert
+    EXPECT_EQ(alone.status, 2);
+    EXPECT_NE(alone.err.find(frag.string() + ": fragment input \"tint\" at location 7 is not written by phong.vert"),
+              std::string::npos)
+        << alone.err;
+    const fs::path vert = write("tint.vert", kGlslHeader + "layout(location = 0) in vec3 p;\n"
+                                                           "layout(location = 7) out vec3 tint;\n"
+                                                           "void main() { tint = p; gl_Position = vec4(p, 1.0); }\n");
+    const RunResult paired = vkphong({"shader", "check", frag.string(), vert.string()});
+    EXPECT_EQ(paired.status, 0) << paired.err;
+}
+
+TEST_F(Cli, captureWithAMismatchedFragmentShaderIsBadInputAndWritesNothing) {
+    const fs::path frag = write("push.frag", kMisplacedPush);
+    const fs::path out = dir / "x.png";
+    const RunResult r = vkphong({"capture", kRobot, "-o", out.string(), "--frag", frag.string()});
+    expectFailure(r, 2, frag.string() + ":3: push constant member \"material\" is at offset 64, the host puts it at 112");
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(filesInDir(), 1u);  // only push.frag
+}
+
+TEST_F(Cli, captureWithABrokenIncludeIsBadInputNamingTheIncludedFile) {
+    write("terms.glsl", "// terms\nvec3 term() { return vec3(1.0) +; }\n");
+    const fs::path frag = write("main.frag", kGlslHeader + "#include \"terms.glsl\"\n"
+                                                           "layout(location = 0) out vec4 outColor;\n"
+                                                           "void main() { outColor = vec4(term(), 1.0); }\n");
+    const RunResult r = vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--frag", frag.string()});
+    expectFailure(r, 2, "vkphong: error: " + (dir / "terms.glsl").string() + ":2: ");
+    EXPECT_EQ(filesInDir(), 2u);  // terms.glsl, main.frag
+}
+
+TEST_F(Cli, templateShadersRenderWhatTheBuiltInShadersDrawForDiffuse) {
+    const std::vector<std::string> size{"--width", "160", "--height", "120"};
+    std::vector<std::string> custom{"capture", kRobot, "-o", (dir / "template.png").string(),
+                                    "--vert", (kShaders / "template.vert").string(),
+                                    "--frag", (kShaders / "template.frag").string()};
+    std::vector<std::string> builtin{"capture", kRobot, "-o", (dir / "builtin.png").string(), "--shading", "diffuse"};
+    custom.insert(custom.end(), size.begin(), size.end());
+    builtin.insert(builtin.end(), size.begin(), size.end());
+    const RunResult a = vkphong(custom), b = vkphong(builtin);
+    ASSERT_EQ(a.status, 0) << a.err;
+    ASSERT_EQ(b.status, 0) << b.err;
+    EXPECT_EQ(a.err, "");  // validation is on: nothing to report
+    EXPECT_EQ(readBytes(dir / "template.png"), readBytes(dir / "builtin.png"));
+}
+
+// Every shader in shaders/experiments/, globbed when the test runs: a new experiment is
+// checked without a CMake change. Fragment shaders pair with a .vert of the same name.
+TEST_F(Cli, everyShaderInTheExperimentsFolderPassesShaderCheck) {
+    std::vector<std::string> args{"shader", "check"};
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(kShaders / "experiments", ec))
+        if (entry.path().extension() == ".vert" || entry.path().extension() == ".frag")
+            args.push_back(entry.path().string());
+    if (args.size() == 2) GTEST_SKIP() << "no shaders in " << (kShaders / "experiments").string();
+    const RunResult r = vkphong(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+}
+
 }  // namespace
 }  // namespace vkphong::test

@@ -2,8 +2,12 @@
 add_executable(render_tests
   gpu_environment.cpp
   shading_probe_test.cpp
+  specular_test.cpp
+  interpolation_test.cpp
   geometry_probe_test.cpp
   image_test.cpp
-  shader_compile_test.cpp)
+  shader_compile_test.cpp
+  shader_interface_test.cpp
+  hot_reload_test.cpp)
 target_link_libraries(render_tests PRIVATE vkphong_render GTest::gtest PkgConfig::STB vkphong_warnings)
 gtest_discover_tests(render_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")

@@ -47,7 +47,8 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     config.shaders = request.shaders;
     render::Renderer renderer(device(), config);
     renderer.setScene(scene);
-    renderer.render(draws, render::makeFrameUniforms(scene, float(request.width) / float(request.height), request.mode));
+    const render::ShadingOptions shading{request.mode, request.interpolation, request.term};
+    renderer.render(draws, render::makeFrameUniforms(scene, float(request.width) / float(request.height), shading));
     const std::span<const uint8_t> rgba = renderer.readback();
     return {request.width, request.height, {rgba.begin(), rgba.end()}};
 }

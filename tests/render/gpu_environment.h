@@ -8,9 +8,11 @@
 #include "render/shading.h"
 #include "scene/scene.h"
 
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace vkphong::test {
@@ -29,6 +31,8 @@ struct RenderRequest {
     uint32_t width = 64, height = 64;
     render::ShadingMode mode = render::ShadingMode::Diffuse;
     uint32_t samples = 1;
+    render::Interpolation interpolation = render::Interpolation::Phong;
+    render::Term term = render::Term::All;
     render::ShaderCode shaders = render::builtinShaders();
 };
 
@@ -51,6 +55,22 @@ protected:
 
 private:
     int before_ = 0;
+};
+
+// A ValidatedTest with a fresh temporary folder of its own, removed afterwards.
+class TempDirTest : public ValidatedTest {
+protected:
+    std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                ("vkphong-test-" + std::to_string(::getpid()) + "-" +
+                                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    void SetUp() override {
+        ValidatedTest::SetUp();
+        std::filesystem::create_directories(dir);
+    }
+    void TearDown() override {
+        std::filesystem::remove_all(dir);
+        ValidatedTest::TearDown();
+    }
 };
 
 }  // namespace vkphong::test

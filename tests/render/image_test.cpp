@@ -15,17 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class CaptureImage : public ValidatedTest {
+class CaptureImage : public TempDirTest {
 protected:
-    fs::path dir = fs::temp_directory_path() / ("vkphong-image-test-" + std::to_string(::getpid()));
-    void SetUp() override {
-        ValidatedTest::SetUp();
-        fs::create_directories(dir);
-    }
-    void TearDown() override {
-        fs::remove_all(dir);
-        ValidatedTest::TearDown();
-    }
     static std::string robotLike() {
         SceneText text;
         text.children = node(R"([ { "rotate": { "angle": 33, "axis": [1, 1, 0] } }, { "scale": [1.5, 1, 1] } ])") +

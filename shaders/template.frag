@@ -1,0 +1,25 @@
+// A fragment shader to start from (docs/shaders.md): the lecture's diffuse line,
+//     I = ke + ka La + sum over lights of kd Ld max(0, L.N)
+// written out with lighting.glsl's term functions. It draws what `--shading diffuse`
+// draws with the built-in shaders; change it and run `vkphong shader check` on it.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared.h"
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) flat in GpuMaterial material;
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    vec3 N = normalize(worldNormal);  // interpolation shortens it
+    vec3 I = emissive(material) + ambient(material, frame.ambient.rgb);
+    // LIGHT_COUNT is a specialization constant: the scene's light count.
+    for (uint i = 0u; i < LIGHT_COUNT; ++i) {
+        GpuLight light = frame.lights[i];
+        I += diffuse(material, light.intensity.rgb, light.toLight.xyz, N);
+    }
+    outColor = vec4(I, 1.0);  // the UNORM target clamps to [0, 1]
+}

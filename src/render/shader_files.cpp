@@ -1,0 +1,44 @@
+#include "shader_files.h"
+
+#include "gpu/glsl_compiler.h"
+
+#include <algorithm>
+
+namespace vkphong::render {
+namespace {
+
+void addUnique(std::vector<std::filesystem::path>& to, const std::vector<std::filesystem::path>& from) {
+    for (const auto& f : from)
+        if (std::find(to.begin(), to.end(), f) == to.end()) to.push_back(f);
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string text;
+    for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+    return text;
+}
+
+}  // namespace
+
+ShaderFiles::ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment)
+    : vertex_(std::move(vertex)), fragment_(std::move(fragment)), dependencies_{vertex_, fragment_} {}
+
+std::optional<std::string> ShaderFiles::reloadInto(Renderer& renderer, const gpu::Device& device) {
+    const gpu::CompileResult vertex = gpu::compileGlslFile(vertex_);
+    const gpu::CompileResult fragment = gpu::compileGlslFile(fragment_);
+    // Watch what was read even when it failed: fixing an include must trigger a reload.
+    addUnique(dependencies_, vertex.dependencies);
+    addUnique(dependencies_, fragment.dependencies);
+    std::vector<std::string> errors = vertex.errors;
+    errors.insert(errors.end(), fragment.errors.begin(), fragment.errors.end());
+    if (!errors.empty()) return joined(errors);
+    device.waitIdle();
+    try {
+        renderer.setShaders({vertex.spirv, fragment.spirv});
+    } catch (const std::exception& e) {
+        return fragment_.string() + ": the pipeline could not be built: " + e.what();
+    }
+    return std::nullopt;
+}
+
+}  // namespace vkphong::render

@@ -1,0 +1,31 @@
+// The shaders a renderer runs, as GLSL files: compiled with libglslang and checked
+// against the host interface, then swapped in only if both stages pass. On failure
+// the renderer keeps its last good pipeline and the errors are returned.
+#pragma once
+
+#include "renderer.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkphong::render {
+
+class ShaderFiles {
+public:
+    ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment);
+
+    // Compiles both files and, if they pass, waits for the device and swaps them into
+    // `renderer`. Returns the errors ("file:line: message" lines) when it did not.
+    std::optional<std::string> reloadInto(Renderer& renderer, const gpu::Device& device);
+
+    // Every file the last compile read, sources and includes: what to watch.
+    const std::vector<std::filesystem::path>& dependencies() const { return dependencies_; }
+
+private:
+    std::filesystem::path vertex_, fragment_;
+    std::vector<std::filesystem::path> dependencies_;
+};
+
+}  // namespace vkphong::render
