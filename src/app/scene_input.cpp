@@ -3,6 +3,7 @@
 #include "errors.h"
 
 #include "gpu/glsl_compiler.h"
+#include "render/shader_files.h"
 #include "scene/loader.h"
 
 namespace vkphong::app {
@@ -36,10 +37,14 @@ render::ShadingOptions shadingFromOptions(const RenderOptions& options) {
 }
 
 render::ShaderCode shaderOptions(const RenderOptions& options) {
-    render::ShaderCode code = render::builtinShaders();
-    if (!options.vert.empty()) code.vertex = gpu::compileGlslFileOrThrow(options.vert);
-    if (!options.frag.empty()) code.fragment = gpu::compileGlslFileOrThrow(options.frag);
-    return code;
+    if (options.vert.empty() && options.frag.empty()) return render::builtinShaders();
+    // A custom stage is checked against its partner, so the built-in one is compiled
+    // from source too.
+    render::ShaderFiles files(options.vert.empty() ? gpu::builtinShaderDir() / "phong.vert" : options.vert,
+                              options.frag.empty() ? gpu::builtinShaderDir() / "phong.frag" : options.frag);
+    render::ShaderFiles::Compiled compiled = files.compile();
+    if (!compiled.errors.empty()) throw gpu::ShaderError(compiled.errors);
+    return std::move(compiled.code);
 }
 
 }  // namespace vkphong::app

@@ -16,13 +16,15 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
                                               VkDebugUtilsMessageTypeFlagsEXT type,
                                               const VkDebugUtilsMessengerCallbackDataEXT* data,
                                               void* user) {
-    // GENERAL messages are loader chatter (PITFALLS.md); count what the layer finds.
-    const bool finding = type & (VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                                 VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT);
-    const bool serious = severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
-    if (finding && serious) {
+    // GENERAL messages are loader chatter (PITFALLS.md). VALIDATION findings are errors of
+    // ours and are counted; PERFORMANCE hints (e.g. a custom vertex shader that does not
+    // read the normal) are shown but do not fail a run.
+    if (severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) return VK_FALSE;
+    if (type & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT) {
         static_cast<std::atomic<int>*>(user)->fetch_add(1);
         std::fprintf(stderr, "vkphong: validation: %s\n", data->pMessage);
+    } else if (type & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) {
+        std::fprintf(stderr, "vkphong: performance hint: %s\n", data->pMessage);
     }
     return VK_FALSE;
 }

@@ -34,7 +34,7 @@ public:
 
     VkInstance get() const { return instance_; }
     bool validation() const { return messenger_ != VK_NULL_HANDLE; }
-    // Validation and performance messages of warning or error severity so far.
+    // Validation messages of warning or error severity so far (performance hints not counted).
     int validationMessages() const { return messages_->load(); }
 
 private:

@@ -1,6 +1,7 @@
 #include "shader_files.h"
 
 #include "gpu/glsl_compiler.h"
+#include "gpu/shader_interface.h"
 
 #include <algorithm>
 
@@ -23,7 +24,7 @@ std::string joined(const std::vector<std::string>& lines) {
 ShaderFiles::ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment)
     : vertex_(std::move(vertex)), fragment_(std::move(fragment)), dependencies_{vertex_, fragment_} {}
 
-std::optional<std::string> ShaderFiles::reloadInto(Renderer& renderer, const gpu::Device& device) {
+ShaderFiles::Compiled ShaderFiles::compile() {
     const gpu::CompileResult vertex = gpu::compileGlslFile(vertex_);
     const gpu::CompileResult fragment = gpu::compileGlslFile(fragment_);
     // Watch what was read even when it failed: fixing an include must trigger a reload.
@@ -31,10 +32,20 @@ std::optional<std::string> ShaderFiles::reloadInto(Renderer& renderer, const gpu
     addUnique(dependencies_, fragment.dependencies);
     std::vector<std::string> errors = vertex.errors;
     errors.insert(errors.end(), fragment.errors.begin(), fragment.errors.end());
-    if (!errors.empty()) return joined(errors);
+    if (errors.empty()) {
+        errors = gpu::checkVaryings(fragment_, fragment.shaderInterface, vertex_.filename().string(),
+                                    vertex.shaderInterface);
+    }
+    if (!errors.empty()) return {{}, joined(errors)};
+    return {{vertex.spirv, fragment.spirv}, {}};
+}
+
+std::optional<std::string> ShaderFiles::reloadInto(Renderer& renderer, const gpu::Device& device) {
+    Compiled compiled = compile();
+    if (!compiled.errors.empty()) return compiled.errors;
     device.waitIdle();
     try {
-        renderer.setShaders({vertex.spirv, fragment.spirv});
+        renderer.setShaders(compiled.code);
     } catch (const std::exception& e) {
         return fragment_.string() + ": the pipeline could not be built: " + e.what();
     }

@@ -16,6 +16,14 @@ class ShaderFiles {
 public:
     ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment);
 
+    // Compiles and checks both files, and the fragment shader's inputs against the vertex
+    // shader's outputs. Returns the SPIR-V, or the errors ("file:line: message" lines).
+    struct Compiled {
+        ShaderCode code;
+        std::string errors;  // empty when both passed
+    };
+    Compiled compile();
+
     // Compiles both files and, if they pass, waits for the device and swaps them into
     // `renderer`. Returns the errors ("file:line: message" lines) when it did not.
     std::optional<std::string> reloadInto(Renderer& renderer, const gpu::Device& device);

@@ -251,6 +251,15 @@ TEST_F(Cli, captureWithAMismatchedFragmentShaderIsBadInputAndWritesNothing) {
     EXPECT_EQ(filesInDir(), 1u);  // only push.frag
 }
 
+TEST_F(Cli, captureWithAFragmentShaderReadingAnUnwrittenInputIsBadInput) {
+    const fs::path frag = write("tint.frag", kGlslHeader + "layout(location = 7) in vec3 tint;\n"
+                                                           "layout(location = 0) out vec4 outColor;\n"
+                                                           "void main() { outColor = vec4(tint, 1.0); }\n");
+    const RunResult r = vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--frag", frag.string()});
+    expectFailure(r, 2, "fragment input \"tint\" at location 7 is not written by phong.vert");
+    EXPECT_EQ(filesInDir(), 1u);  // only tint.frag
+}
+
 TEST_F(Cli, captureWithABrokenIncludeIsBadInputNamingTheIncludedFile) {
     write("terms.glsl", "// terms\nvec3 term() { return vec3(1.0) +; }\n");
     const fs::path frag = write("main.frag", kGlslHeader + "#include \"terms.glsl\"\n"
