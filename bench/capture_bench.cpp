@@ -4,7 +4,9 @@
 // with no geometry (the fixed cost of a Vulkan process: instance, device, pipeline,
 // readback, PNG).
 //
-//   build-bench/capture_bench [--runs N] [--width W] [--height H] [SCENE]
+//   build/bench/capture_bench [--runs N] [--width W] [--height H] [--binary VKPHONG] [SCENE]
+//
+// --binary times another build of vkphong (an A/B comparison in one command).
 //
 // State LP_NUM_THREADS with every figure: lavapipe's timings depend on it.
 #include <algorithm>
@@ -106,20 +108,22 @@ int main(int argc, char** argv) {
     int runs = 15;
     std::string width = "1280", height = "720";
     std::string scene = VKPHONG_SOURCE_DIR "/assets/scenes/robot_arm.json";
+    std::string binary = VKPHONG_BINARY;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--runs" && i + 1 < argc) runs = std::atoi(argv[++i]);
         else if (a == "--width" && i + 1 < argc) width = argv[++i];
         else if (a == "--height" && i + 1 < argc) height = argv[++i];
+        else if (a == "--binary" && i + 1 < argc) binary = argv[++i];
         else scene = a;
     }
     const std::string out = "/tmp/vkphong-bench-" + std::to_string(::getpid()) + ".png";
     auto args = [&](const std::string& file) {
-        return std::vector<std::string>{VKPHONG_BINARY, "capture", file, "-o", out, "--width", width,
+        return std::vector<std::string>{binary, "capture", file, "-o", out, "--width", width,
                                         "--height", height, "--timings"};
     };
     const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("vkphong capture, %s x %s, median of %d processes, LP_NUM_THREADS=%s\n", width.c_str(),
+    std::printf("%s capture, %s x %s, median of %d processes, LP_NUM_THREADS=%s\n", binary.c_str(), width.c_str(),
                 height.c_str(), runs, threads ? threads : "(unset: lavapipe default)");
     const Summary baseline = measure(args(VKPHONG_SOURCE_DIR "/bench/empty.json"), runs);
     const Summary capture = measure(args(scene), runs);
