@@ -51,6 +51,25 @@ double median(const std::deque<double>& values) {
     return sorted[sorted.size() / 2];
 }
 
+// Time between presents: every frame for --bench, the median of the last 60 for the panel.
+struct FrameTimes {
+    std::vector<double> all;
+    std::deque<double> recent;
+    float medianMs = 0.0f;
+    Clock::time_point last = Clock::now();
+
+    void tick(int presented, bool keepAll) {
+        const Clock::time_point now = Clock::now();
+        const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+        last = now;
+        if (presented < 2) return;  // the first frame includes lavapipe's shader compilation
+        if (keepAll) all.push_back(ms);
+        recent.push_back(ms);
+        if (recent.size() > 60) recent.pop_front();
+        medianMs = float(median(recent));
+    }
+};
+
 void printFrameTimes(std::vector<double> ms) {
     if (ms.empty()) return;
     std::sort(ms.begin(), ms.end());
@@ -111,6 +130,14 @@ void reloadShaders(ViewerState& state, render::ShaderFiles& files, FileWatch& wa
     std::fflush(stdout);
 }
 
+// --bench: real-time stamps of the first frame and of the first frame after a shader
+// reload, which bench/reload_bench compares with process start and file mtimes.
+void announcePresent(int presented, const ViewerState& state) {
+    if (presented == 1) std::printf("vkphong view: first frame presented at %lld us\n", realtimeMicros());
+    if (state.announcePresent) std::printf("vkphong view: new shaders presented at %lld us\n", realtimeMicros());
+    std::fflush(stdout);
+}
+
 std::filesystem::path shaderPath(const std::filesystem::path& custom, const char* builtin) {
     return custom.empty() ? gpu::builtinShaderDir() / builtin : custom;
 }
@@ -164,10 +191,7 @@ int runView(const ViewOptions& options) {
         render::ShaderFiles shaderFiles(shaderPath(ro.vert, "phong.vert"), shaderPath(ro.frag, "phong.frag"));
         FileWatch shaderWatch(shaderFiles.dependencies(), std::chrono::milliseconds(0));
         uint64_t generation = presenter.generation();
-        std::vector<double> frameMs;  // every frame, for --bench
-        std::deque<double> recentMs;  // the last 60, for the panel
-        float medianMs = 0.0f;
-        Clock::time_point last = Clock::now();
+        FrameTimes times;
         int presented = 0;
         scene::MatrixStack stack;
 
@@ -186,7 +210,7 @@ int runView(const ViewOptions& options) {
                                              ? drawPanel(state.scene, state.controls,
                                                          {ro.scene.filename().string(), surfaceInfo,
                                                           state.error + (state.error.empty() ? "" : "\n") + state.shaderError,
-                                                          medianMs})
+                                                          times.medianMs})
                                              : PanelChanges{};
             if (changes.materials) {
                 presenter.waitForFrames();  // the material buffer is shared by the frames in flight
@@ -218,34 +242,16 @@ int runView(const ViewOptions& options) {
             if (!options.screenshot.empty()) copy.toHost(frame->cmd, target, extent);
             presenter.end(*frame);
             ++presented;
-            if (presented == 1 && options.bench) {
-                std::printf("vkphong view: first frame presented at %lld us\n", realtimeMicros());
-                std::fflush(stdout);
-            }
-            if (state.announcePresent) {
-                state.announcePresent = false;
-                if (options.bench) {
-                    std::printf("vkphong view: new shaders presented at %lld us\n", realtimeMicros());
-                    std::fflush(stdout);
-                }
-            }
-
-            const Clock::time_point now = Clock::now();
-            const double ms = std::chrono::duration<double, std::milli>(now - last).count();
-            last = now;
-            if (presented > 1) {  // the first frame includes lavapipe's shader compilation
-                if (options.bench) frameMs.push_back(ms);
-                recentMs.push_back(ms);
-                if (recentMs.size() > 60) recentMs.pop_front();
-                medianMs = float(median(recentMs));
-            }
+            if (options.bench) announcePresent(presented, state);
+            state.announcePresent = false;
+            times.tick(presented, options.bench);
             if (!resizes.empty() && presented % 10 == 0) {
                 const VkExtent2D size = resizes[std::size_t(presented / 10 - 1) % resizes.size()];
                 window.setSize(int(size.width), int(size.height));
             }
         }
         device.waitIdle();
-        if (options.bench) printFrameTimes(frameMs);
+        if (options.bench) printFrameTimes(times.all);
         if (!options.screenshot.empty() && presented > 0)
             screenshot = render::encodePng(copy.width(), copy.height(), copy.rgba(presenter.swapchain().format()));
     }

@@ -87,6 +87,7 @@ Xvfb::Xvfb() {
         ::dup2(devNull, 1);
         ::dup2(devNull, 2);
         const std::string fd = std::to_string(fds[1]);
+        ::unsetenv("LD_PRELOAD");  // the asan preset preloads its runtime: not for the X server
         ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1080x24", "-nolisten", "tcp",
                  static_cast<char*>(nullptr));
         std::_Exit(127);
