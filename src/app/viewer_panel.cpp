@@ -57,6 +57,8 @@ bool materialEditors(scene::Scene& scene) {
         changed |= ImGui::ColorEdit3("ke", &m.ke.x);
         changed |= ImGui::ColorEdit3("ka", &m.ka.x);
         changed |= ImGui::ColorEdit3("kd", &m.kd.x);
+        changed |= ImGui::ColorEdit3("ks", &m.ks.x);  // the specular modes' coefficient
+        changed |= ImGui::DragFloat("shininess", &m.shininess, 0.5f, 0.0f, 1000.0f);
         ImGui::TreePop();
     }
     return changed;

@@ -1,6 +1,6 @@
 // The viewer's Dear ImGui panel: a slider per scene parameter (through Controls, the
-// same path as the keys), the shading mode, La, each light, each material's ke/ka/kd,
-// frame time, and the last scene/shader error.
+// same path as the keys), the shading mode, La, each light, each material's ke/ka/kd/ks
+// and shininess, frame time, and the last scene/shader error.
 #pragma once
 
 #include "scene/controls.h"
