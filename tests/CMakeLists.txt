@@ -12,6 +12,17 @@ set(VKPHONG_TEST_ENV
   "XDG_RUNTIME_DIR=${VKPHONG_TEST_XDG}"
   "LP_NUM_THREADS=1")
 
+# A gtest binary that runs build/vkphong as outside tools do (tests/cli, tests/viewer).
+function(vkphong_add_binary_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main vkphong_test_support vkphong_warnings)
+  target_compile_definitions(${name} PRIVATE
+    VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
+    VKPHONG_SCENES="${CMAKE_SOURCE_DIR}/assets/scenes")
+  add_dependencies(${name} vkphong)
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")
+endfunction()
+
 add_subdirectory(support)
 add_subdirectory(unit)
 add_subdirectory(render)

@@ -11,7 +11,6 @@
 #include "render/renderer.h"
 #include "scene/traverse.h"
 
-#include <cstdio>
 
 namespace vkphong::app {
 
@@ -50,10 +49,7 @@ int runCapture(const CaptureOptions& options) {
         timer.mark("png");
     }  // all device objects are gone: the layer has reported any leak by now
     timer.mark("teardown");
-    if (instance.validationMessages() > 0) {
-        std::fprintf(stderr, "vkphong: error: %d validation messages\n", instance.validationMessages());
-        return kExitFailure;
-    }
+    if (validationFailed(instance)) return kExitFailure;
 
     render::writeFileAtomically(options.output, png);
     timer.mark("write");

@@ -18,6 +18,12 @@ int report(const std::exception& e, int status) {
 
 }  // namespace
 
+bool validationFailed(const gpu::Instance& instance) {
+    if (instance.validationMessages() == 0) return false;
+    std::fprintf(stderr, "vkphong: error: %d validation messages\n", instance.validationMessages());
+    return true;
+}
+
 int runReportingErrors(const std::function<int()>& body) {
     try {
         return body();

@@ -1,6 +1,8 @@
 // Exit statuses (CLI.md): 0 success; 2 bad usage or bad input; 1 anything else.
 #pragma once
 
+#include "gpu/instance.h"
+
 #include <functional>
 #include <stdexcept>
 
@@ -15,6 +17,10 @@ class UsageError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// After all device objects are gone: true, having said how many, if the validation
+// layer reported anything (the run then fails with status 1 and writes no output).
+bool validationFailed(const gpu::Instance& instance);
 
 // Runs `body`, turning exceptions into one "vkphong: error: ..." line on stderr
 // and the exit status their class calls for.

@@ -255,10 +255,7 @@ int runView(const ViewOptions& options) {
         if (!options.screenshot.empty() && presented > 0)
             screenshot = render::encodePng(copy.width(), copy.height(), copy.rgba(presenter.swapchain().format()));
     }
-    if (instance.validationMessages() > 0) {
-        std::fprintf(stderr, "vkphong: error: %d validation messages\n", instance.validationMessages());
-        return kExitFailure;
-    }
+    if (validationFailed(instance)) return kExitFailure;
     if (!screenshot.empty()) render::writeFileAtomically(options.screenshot, screenshot);
     return kExitOk;
 }
