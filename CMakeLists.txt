@@ -36,6 +36,7 @@ target_include_directories(vkphong_shader_interface INTERFACE ${CMAKE_SOURCE_DIR
 target_link_libraries(vkphong_shader_interface INTERFACE vkphong_glm)
 
 add_subdirectory(shaders)
+add_subdirectory(src/io)
 add_subdirectory(src/scene)
 add_subdirectory(src/gpu)
 add_subdirectory(src/render)

@@ -13,7 +13,7 @@ add_library(vkphong_gpu STATIC
   shader_interface.cpp)
 target_include_directories(vkphong_gpu PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_gpu
-  PUBLIC Vulkan::Vulkan
+  PUBLIC Vulkan::Vulkan vkphong_io
   PRIVATE vkphong_warnings vkphong_shader_interface glslang::glslang glslang::SPIRV
           glslang::glslang-default-resource-limits)
 target_compile_definitions(vkphong_gpu PRIVATE VKPHONG_SOURCE_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")

@@ -1,0 +1,95 @@
+#include "input_file.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace vkphong::io {
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
+    throw InputFileError(path.string() + ": " + what);
+}
+
+std::string kindOf(mode_t mode) {
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a file";
+}
+
+std::string bytesText(std::uint64_t bytes) {
+    constexpr double kMiB = 1024.0 * 1024.0;
+    char text[64];
+    if (bytes >= (std::uint64_t(1) << 20))
+        std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / kMiB);
+    else
+        std::snprintf(text, sizeof text, "%llu bytes", static_cast<unsigned long long>(bytes));
+    return text;
+}
+
+void checkStat(const std::filesystem::path& path, const struct stat& st) {
+    if (!S_ISREG(st.st_mode)) fail(path, "not a regular file (" + kindOf(st.st_mode) + ")");
+    const std::uint64_t limit = inputSizeLimit();
+    if (std::uint64_t(st.st_size) > limit)
+        fail(path, bytesText(std::uint64_t(st.st_size)) + " is over the input size limit of " + bytesText(limit) +
+                       " (set VKPHONG_MAX_INPUT_BYTES to raise it)");
+}
+
+// Closes the descriptor on every path out of readInputFile.
+struct FdGuard {
+    int fd;
+    ~FdGuard() { ::close(fd); }
+};
+
+}  // namespace
+
+std::uint64_t inputSizeLimit() {
+    const char* text = std::getenv("VKPHONG_MAX_INPUT_BYTES");
+    if (!text || !*text) return kDefaultInputLimit;
+    std::uint64_t value = 0;
+    const char* end = text + std::strlen(text);
+    const auto [ptr, ec] = std::from_chars(text, end, value);
+    if (ec != std::errc() || ptr != end || value == 0)
+        throw InputFileError(std::string("VKPHONG_MAX_INPUT_BYTES: expected a positive integer (bytes), got \"") +
+                             text + "\"");
+    return value;
+}
+
+void checkInputFile(const std::filesystem::path& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) fail(path, std::strerror(errno));
+    checkStat(path, st);
+}
+
+std::string readInputFile(const std::filesystem::path& path) {
+    checkInputFile(path);  // before open(): opening a FIFO would block
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) fail(path, std::strerror(errno));
+    const FdGuard guard{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) fail(path, std::strerror(errno));
+    checkStat(path, st);  // the path may have been swapped between stat() and open()
+
+    const std::uint64_t limit = inputSizeLimit();
+    std::string bytes;
+    bytes.reserve(std::size_t(st.st_size));
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) fail(path, std::strerror(errno));
+        if (n == 0) break;
+        bytes.append(buffer, std::size_t(n));
+        if (bytes.size() > limit) fail(path, "grew past the input size limit of " + bytesText(limit) + " while read");
+    }
+    return bytes;
+}
+
+}  // namespace vkphong::io
