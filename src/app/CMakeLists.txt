@@ -11,6 +11,7 @@ add_executable(vkphong
   errors.cpp
   scene_input.cpp
   capture.cpp
+  output_check.cpp
   info.cpp
   shader_check.cpp
   file_watch.cpp

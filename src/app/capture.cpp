@@ -1,6 +1,7 @@
 #include "capture.h"
 
 #include "errors.h"
+#include "output_check.h"
 #include "scene_input.h"
 #include "timings.h"
 
@@ -17,7 +18,8 @@ namespace vkphong::app {
 int runCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
-    // Everything about the input is checked before any Vulkan object exists.
+    // Everything about the input and the output is checked before any Vulkan object exists.
+    const io::OutputFile output = checkedOutput(options.output, ro);
     const render::ShadingOptions shading = shadingFromOptions(ro);
     const scene::Scene scene = loadSceneWithOverrides(ro);
     scene::MatrixStack stack;
@@ -51,7 +53,7 @@ int runCapture(const CaptureOptions& options) {
     timer.mark("teardown");
     if (validationFailed(instance)) return kExitFailure;
 
-    render::writeFileAtomically(options.output, png);
+    output.write(png);
     timer.mark("write");
     return kExitOk;
 }

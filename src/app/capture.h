@@ -1,26 +1,11 @@
 // `vkphong capture`: render one frame of a scene headlessly and write a PNG.
 #pragma once
 
-#include <cstdint>
+#include "render_options.h"
+
 #include <filesystem>
-#include <string>
-#include <vector>
 
 namespace vkphong::app {
-
-// Options shared by capture and the viewer.
-struct RenderOptions {
-    std::filesystem::path scene;
-    uint32_t width = 1280, height = 720;
-    std::vector<std::string> assignments;  // --set NAME=VALUE
-    std::string shading = "diffuse";
-    std::string interpolation = "phong";  // --interpolation flat|gouraud|phong
-    std::string term = "all";             // --term ke|ambient|diffuse|specular
-    std::filesystem::path vert, frag;      // custom shaders; empty = built-in
-    std::string device;                    // --device NAME substring
-    uint32_t samples = 1;
-    bool validate = false;                 // --validate (or VKPHONG_VALIDATION)
-};
 
 struct CaptureOptions {
     RenderOptions render;

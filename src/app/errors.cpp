@@ -3,7 +3,7 @@
 #include "gpu/check.h"
 #include "gpu/device.h"
 #include "gpu/glsl_compiler.h"
-#include "render/png_file.h"
+#include "io/output_file.h"
 #include "scene/loader.h"
 
 #include <cstdio>
@@ -32,6 +32,8 @@ int runReportingErrors(const std::function<int()>& body) {
     } catch (const gpu::ShaderError& e) {
         return report(e, kExitBadInput);
     } catch (const UsageError& e) {
+        return report(e, kExitBadInput);
+    } catch (const io::OutputUsageError& e) {
         return report(e, kExitBadInput);
     } catch (const gpu::DeviceNotFoundError& e) {
         return report(e, kExitBadInput);

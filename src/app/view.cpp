@@ -2,6 +2,7 @@
 
 #include "errors.h"
 #include "file_watch.h"
+#include "output_check.h"
 #include "imgui_layer.h"
 #include "presenter.h"
 #include "scene_input.h"
@@ -35,6 +36,9 @@ using Clock = std::chrono::steady_clock;
 
 // SIGINT/SIGTERM end the loop like closing the window, so --screenshot is still written.
 volatile std::sig_atomic_t gStop = 0;
+
+// Where the viewer's progress lines go: stdout, unless `--screenshot -` puts the PNG there.
+std::FILE* gInfo = stdout;
 void requestStop(int) { gStop = 1; }
 
 // "WxH" from --resize-script.
@@ -74,7 +78,7 @@ void printFrameTimes(std::vector<double> ms) {
     if (ms.empty()) return;
     std::sort(ms.begin(), ms.end());
     const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("vkphong view: %zu frames, median %.3f ms, p99 %.3f ms (LP_NUM_THREADS=%s)\n", ms.size(),
+    std::fprintf(gInfo, "vkphong view: %zu frames, median %.3f ms, p99 %.3f ms (LP_NUM_THREADS=%s)\n", ms.size(),
                 ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], threads ? threads : "unset");
 }
 
@@ -98,8 +102,8 @@ bool reloadScene(ViewerState& state, const RenderOptions& options) {
         state.controls.adoptScene(next);
         state.scene = std::move(next);
         state.error.clear();
-        std::printf("vkphong view: reloaded %s\n", options.scene.string().c_str());
-        std::fflush(stdout);
+        std::fprintf(gInfo, "vkphong view: reloaded %s\n", options.scene.string().c_str());
+        std::fflush(gInfo);
         return true;
     } catch (const std::exception& e) {
         state.error = e.what();
@@ -126,16 +130,16 @@ void reloadShaders(ViewerState& state, render::ShaderFiles& files, FileWatch& wa
     }
     state.shaderError.clear();
     state.announcePresent = true;
-    std::printf("vkphong view: shaders reloaded\n");
-    std::fflush(stdout);
+    std::fprintf(gInfo, "vkphong view: shaders reloaded\n");
+    std::fflush(gInfo);
 }
 
 // --bench: real-time stamps of the first frame and of the first frame after a shader
 // reload, which bench/reload_bench compares with process start and file mtimes.
 void announcePresent(int presented, const ViewerState& state) {
-    if (presented == 1) std::printf("vkphong view: first frame presented at %lld us\n", realtimeMicros());
-    if (state.announcePresent) std::printf("vkphong view: new shaders presented at %lld us\n", realtimeMicros());
-    std::fflush(stdout);
+    if (presented == 1) std::fprintf(gInfo, "vkphong view: first frame presented at %lld us\n", realtimeMicros());
+    if (state.announcePresent) std::fprintf(gInfo, "vkphong view: new shaders presented at %lld us\n", realtimeMicros());
+    std::fflush(gInfo);
 }
 
 std::filesystem::path shaderPath(const std::filesystem::path& custom, const char* builtin) {
@@ -149,6 +153,10 @@ int runView(const ViewOptions& options) {
     std::vector<VkExtent2D> resizes;
     for (const std::string& s : options.resizes) resizes.push_back(parseSize(s));
     const render::ShadingOptions initialShading = shadingFromOptions(ro);  // the panel and keys change the mode
+    if (options.screenshot == "-") gInfo = stderr;
+    // Checked now, not at exit: a bad path must not cost the user the session.
+    const std::optional<io::OutputFile> screenshotFile =
+        options.screenshot.empty() ? std::nullopt : std::optional(checkedOutput(options.screenshot, ro));
     ViewerState state(loadSceneWithOverrides(ro), static_cast<uint32_t>(initialShading.mode));
     state.controls.setPanelVisible(!options.noUi);
     render::RendererConfig config;
@@ -180,8 +188,8 @@ int runView(const ViewOptions& options) {
         const std::string surfaceInfo = std::string(platform::formatName(presenter.swapchain().format())) + ", " +
                                         (options.noVsync ? "no vsync" : "FIFO");
         window.setTitle("vkphong: " + ro.scene.filename().string() + " (" + surfaceInfo + ")");
-        std::printf("vkphong view: surface format %s\n", surfaceInfo.c_str());
-        std::fflush(stdout);
+        std::fprintf(gInfo, "vkphong view: surface format %s\n", surfaceInfo.c_str());
+        std::fflush(gInfo);
         std::signal(SIGINT, requestStop);
         std::signal(SIGTERM, requestStop);
 
@@ -256,7 +264,7 @@ int runView(const ViewOptions& options) {
             screenshot = render::encodePng(copy.width(), copy.height(), copy.rgba(presenter.swapchain().format()));
     }
     if (validationFailed(instance)) return kExitFailure;
-    if (!screenshot.empty()) render::writeFileAtomically(options.screenshot, screenshot);
+    if (!screenshot.empty()) screenshotFile->write(screenshot);
     return kExitOk;
 }
 

@@ -1,6 +1,7 @@
 # vkphong_io: reading inputs and writing outputs without harming what is on disk.
 # Used by scene (which must stay free of Vulkan) and gpu, so it depends on neither.
 add_library(vkphong_io STATIC
-  input_file.cpp)
+  input_file.cpp
+  output_file.cpp)
 target_include_directories(vkphong_io PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_io PRIVATE vkphong_warnings)

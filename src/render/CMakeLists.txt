@@ -7,5 +7,5 @@ add_library(vkphong_render STATIC
   shader_files.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_render
-  PUBLIC vkphong_gpu vkphong_scene vkphong_shader_interface
+  PUBLIC vkphong_gpu vkphong_scene vkphong_shader_interface vkphong_io
   PRIVATE vkphong_builtin_shaders vkphong_warnings PNG::PNG)

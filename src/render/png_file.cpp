@@ -2,11 +2,6 @@
 
 #include <png.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace vkphong::render {
@@ -34,19 +29,6 @@ bool encodeRows(png_structp png, png_infop info, uint32_t width, uint32_t height
     return true;
 }
 
-void writeAll(const std::filesystem::path& path, std::span<const uint8_t> bytes) {
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (!file) throw WriteError(path.string() + ": cannot write: " + std::strerror(errno));
-    const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-    const int writeErrno = errno;
-    const bool closed = std::fclose(file) == 0;
-    if (!written || !closed) {
-        std::error_code ignored;
-        std::filesystem::remove(path, ignored);
-        throw WriteError(path.string() + ": cannot write: " + std::strerror(written ? errno : writeErrno));
-    }
-}
-
 }  // namespace
 
 std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba) {
@@ -62,22 +44,9 @@ std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const 
     return out;
 }
 
-void writeFileAtomically(const std::filesystem::path& path, std::span<const uint8_t> bytes) {
-    std::filesystem::path temporary = path;
-    temporary += ".tmp-" + std::to_string(::getpid());
-    writeAll(temporary, bytes);
-    std::error_code error;
-    std::filesystem::rename(temporary, path, error);
-    if (error) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw WriteError(path.string() + ": cannot write: " + error.message());
-    }
-}
-
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba) {
-    writeFileAtomically(path, encodePng(width, height, rgba));
+    io::OutputFile(path).write(encodePng(width, height, rgba));
 }
 
 }  // namespace vkphong::render

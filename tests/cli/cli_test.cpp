@@ -1,6 +1,6 @@
 // vkphong as outside tools call it (CLI.md): exit statuses 0/1/2, one clear
 // message on stderr, no output file after a failure, byte-identical captures.
-#include "run_command.h"
+#include "cli_fixture.h"
 
 #include <stb_image.h>
 
@@ -12,45 +12,6 @@
 
 namespace vkphong::test {
 namespace {
-
-namespace fs = std::filesystem;
-
-const std::string kScenes = VKPHONG_SCENES;
-const std::string kRobot = kScenes + "/robot_arm.json";
-
-std::string readBytes(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
-
-class Cli : public ::testing::Test {
-protected:
-    fs::path dir = fs::temp_directory_path() /
-                   ("vkphong-cli-" + std::to_string(::getpid()) + "-" +
-                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    void SetUp() override { fs::create_directories(dir); }
-    void TearDown() override { fs::remove_all(dir); }
-
-    static RunResult vkphong(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
-        return runCommand(VKPHONG_BINARY, args, env);
-    }
-    fs::path write(const std::string& name, const std::string& text) const {
-        std::ofstream(dir / name) << text;
-        return dir / name;
-    }
-    std::size_t filesInDir() const {
-        return std::distance(fs::directory_iterator(dir), fs::directory_iterator());
-    }
-    // A failed run: the status, a one-line "vkphong: error:" message holding `needle`.
-    static void expectFailure(const RunResult& r, int status, const std::string& needle) {
-        EXPECT_EQ(r.status, status) << r.err;
-        EXPECT_EQ(r.err.rfind("vkphong: error: ", 0), 0u) << r.err;
-        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-        EXPECT_EQ(r.err.find("validation:"), std::string::npos) << r.err;
-    }
-};
 
 TEST_F(Cli, captureWritesAnRgbaPngOfTheRequestedSize) {
     const fs::path out = dir / "robot.png";

@@ -76,6 +76,16 @@ TEST_P(LectureScene, viewWithPanelHiddenPresentsExactlyWhatCaptureWrites) {
 INSTANTIATE_TEST_SUITE_P(Scenes, LectureScene,
                          ::testing::Values("connecting_primitives.json", "robot_arm.json", "human_figure.json"));
 
+TEST_F(Viewer, screenshotToStandardOutputIsThePngAloneAndEqualsCapture) {
+    const std::string scene = kScenes + "/robot_arm.json";
+    const RunResult r = vkphong({"view", scene, "--frames", "3", "--no-ui", "--screenshot", "-"});
+    expectClean(r);
+    EXPECT_EQ(r.out.rfind("\x89PNG", 0), 0u);  // progress lines went to stderr
+    EXPECT_NE(r.err.find("vkphong view: surface format"), std::string::npos) << r.err;
+    std::ofstream(dir / "stdout.png", std::ios::binary) << r.out;
+    EXPECT_EQ(compare(readPng((dir / "stdout.png").string()), capture(scene), 0).pixels, 0);
+}
+
 TEST_F(Viewer, shownPanelChangesItsOwnRegionAndNothingElse) {
     const std::string scene = kScenes + "/robot_arm.json";
     const fs::path shot = dir / "view.png";
