@@ -6,8 +6,18 @@ add_library(vkphong_imgui STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_B
 target_include_directories(vkphong_imgui PUBLIC /usr/include/imgui/backends)
 target_link_libraries(vkphong_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
 
+# The version and git commit for --version, refreshed at every build.
+set(VKPHONG_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_custom_target(vkphong_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${VKPHONG_VERSION_CPP} -P ${CMAKE_SOURCE_DIR}/cmake/Version.cmake
+  BYPRODUCTS ${VKPHONG_VERSION_CPP}
+  COMMENT "version.cpp")
+
 add_executable(vkphong
+  ${VKPHONG_VERSION_CPP}
   main.cpp
+  cli_checks.cpp
   errors.cpp
   scene_input.cpp
   capture.cpp
@@ -23,4 +33,5 @@ add_executable(vkphong
   view.cpp)
 target_link_libraries(vkphong PRIVATE vkphong_render vkphong_platform vkphong_imgui vkphong_warnings CLI11::CLI11)
 # build/vkphong, as CLI.md promises.
+add_dependencies(vkphong vkphong_version)
 set_target_properties(vkphong PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

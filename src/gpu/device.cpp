@@ -31,6 +31,27 @@ std::string lower(std::string_view s) {
     return out;
 }
 
+bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; }
+
+// Whether `phrase` occurs in `name` (both lower case) with no letter or digit joined to
+// either end: "llvmpipe" and "llvm" match "llvmpipe (llvm 15.0.6)", "0" and "pipe" do not.
+bool containsWords(const std::string& name, const std::string& phrase) {
+    for (std::size_t at = name.find(phrase); at != std::string::npos; at = name.find(phrase, at + 1)) {
+        const std::size_t end = at + phrase.size();
+        const bool startsWord = at == 0 || !isWordChar(name[at - 1]) || !isWordChar(phrase.front());
+        const bool endsWord = end == name.size() || !isWordChar(name[end]) || !isWordChar(phrase.back());
+        if (startsWord && endsWord) return true;
+    }
+    return false;
+}
+
+// "--device 1": an index as `vkphong info` lists the devices.
+std::optional<std::size_t> indexOf(std::string_view text) {
+    const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+    if (text.empty() || text.size() > 4 || !std::all_of(text.begin(), text.end(), digit)) return std::nullopt;
+    return std::stoul(std::string(text));
+}
+
 std::string namesOf(std::span<const DeviceCandidate> devices) {
     std::string names;
     for (const auto& d : devices) names += (names.empty() ? "" : ", ") + ("\"" + d.name + "\"");
@@ -64,14 +85,24 @@ const char* deviceTypeName(VkPhysicalDeviceType type) {
     }
 }
 
-std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_view nameFilter) {
-    if (!nameFilter.empty()) {
-        for (std::size_t i = 0; i < devices.size(); ++i)
-            if (devices[i].usable && lower(devices[i].name).find(lower(nameFilter)) != std::string::npos)
-                return i;
-        throw DeviceNotFoundError("--device \"" + std::string(nameFilter) +
-                                  "\": no usable Vulkan device matches (devices: " + namesOf(devices) + ")");
+std::size_t chooseByFilter(std::span<const DeviceCandidate> devices, std::string_view filter) {
+    const std::string quoted = "--device \"" + std::string(filter) + "\": ";
+    if (const std::optional<std::size_t> index = indexOf(filter)) {
+        if (*index >= devices.size())
+            throw DeviceNotFoundError(quoted + "no device [" + std::to_string(*index) + "] (devices: " +
+                                      namesOf(devices) + ")");
+        if (!devices[*index].usable)
+            throw DeviceNotFoundError(quoted + "device [" + std::to_string(*index) + "] " + devices[*index].name +
+                                      " is not usable: it needs Vulkan 1.3 and a graphics queue");
+        return *index;
     }
+    for (std::size_t i = 0; i < devices.size(); ++i)
+        if (devices[i].usable && containsWords(lower(devices[i].name), lower(filter))) return i;
+    throw DeviceNotFoundError(quoted + "no usable Vulkan device matches (devices: " + namesOf(devices) + ")");
+}
+
+std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_view nameFilter) {
+    if (!nameFilter.empty()) return chooseByFilter(devices, nameFilter);
     constexpr std::array preference{VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU,
                                     VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU, VK_PHYSICAL_DEVICE_TYPE_CPU,
                                     VK_PHYSICAL_DEVICE_TYPE_OTHER};

@@ -30,8 +30,10 @@ struct DeviceCandidate {
 std::vector<DeviceCandidate> listDevices(VkInstance instance);
 const char* deviceTypeName(VkPhysicalDeviceType type);
 
-// Index of the device to use: with a filter, the first usable device whose name
-// contains it (case-insensitive); else the first usable by preference: discrete,
+// Index of the device to use. A filter of digits is an index as `vkphong info` lists
+// the devices; any other filter picks the first usable device whose name contains it
+// as whole words, case-insensitively ("llvmpipe", "LLVM 15"; not "pipe", not the "0"
+// of "15.0.6"). Without a filter, the first usable by preference: discrete,
 // integrated, virtual GPU, then CPU (lavapipe). Throws the errors above.
 std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_view nameFilter);
 

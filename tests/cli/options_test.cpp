@@ -1,0 +1,75 @@
+// Command-line options as a user types them (issue 7): integers that are not integers,
+// subcommands that do not exist, --help with defaults, --version with the commit,
+// --device by index or whole words.
+#include "cli_fixture.h"
+
+#include <regex>
+
+namespace vkphong::test {
+namespace {
+
+using Options = Cli;
+
+TEST_F(Options, aWidthThatIsNotAnIntegerIsSaidToBeNone) {
+    for (const std::string bad : {"abc", "12.5", "7px", ""}) {
+        const RunResult r = vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--width", bad});
+        expectFailure(r, 2, "--width: " + bad + " is not an integer");
+    }
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(Options, aWidthOutOfRangeNamesTheRange) {
+    expectFailure(vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--height", "0"}), 2,
+                  "--height: 0 is not in range 1 to 16384");
+    expectFailure(vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--width", "99999999999999999999"}), 2,
+                  "--width: 99999999999999999999 is not in range 1 to 16384");
+}
+
+TEST_F(Options, negativeViewFramesAreRefused) {
+    expectFailure(vkphong({"view", kRobot, "--frames", "-1"}, {"DISPLAY="}), 2, "--frames: -1 is not in range 0");
+}
+
+TEST_F(Options, anUnknownSubcommandIsNamed) {
+    const RunResult r = vkphong({"bogus"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "vkphong: error: unknown subcommand bogus (subcommands: capture, view, shader, info)\n");
+    const RunResult nested = vkphong({"shader", "bogus", "x.frag"});
+    EXPECT_EQ(nested.status, 2);
+    EXPECT_EQ(nested.err, "vkphong: error: unknown subcommand shader bogus (subcommands: check)\n");
+}
+
+TEST_F(Options, helpShowsTheDefaultsAndHidesTestHooks) {
+    const RunResult r = vkphong({"view", "--help"});
+    EXPECT_EQ(r.status, 0);
+    for (const std::string shown : {"=1280", "=720", "--shading TEXT=diffuse", "--samples", "]=1\n", "--no-ui"})
+        EXPECT_NE(r.out.find(shown), std::string::npos) << shown << "\n" << r.out;
+    EXPECT_EQ(r.out.find("--resize-script"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("=[]"), std::string::npos) << r.out;
+}
+
+TEST_F(Options, versionNamesTheGitCommit) {
+    const RunResult r = vkphong({"--version"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_TRUE(std::regex_match(r.out, std::regex("vkphong [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ([0-9a-f]{7,}(-dirty)?|unknown)\\)\n")))
+        << r.out;
+}
+
+TEST_F(Options, deviceDigitsAreAnIndexAsInfoListsThem) {
+    const RunResult r = vkphong({"info", "--device", "0"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("chosen: [0] llvmpipe"), std::string::npos) << r.out;
+    expectFailure(vkphong({"info", "--device", "9"}), 2, "--device \"9\": no device [9]");
+}
+
+TEST_F(Options, deviceNamesMatchWholeWordsOnly) {
+    EXPECT_EQ(vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--width", "8", "--height", "8",
+                       "--device", "LLVMpipe"})
+                  .status,
+              0);
+    expectFailure(vkphong({"capture", kRobot, "-o", (dir / "y.png").string(), "--device", "pipe"}), 2,
+                  "--device \"pipe\": no usable Vulkan device matches");
+    EXPECT_EQ(filesInDir(), 1u);
+}
+
+}  // namespace
+}  // namespace vkphong::test
