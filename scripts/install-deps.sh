@@ -11,7 +11,7 @@ packages=(
   libglm-dev libglfw3-dev nlohmann-json3-dev libcli11-dev libstb-dev
   libpng-dev libimgui-dev libtinyobjloader-dev libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
-  xvfb xauth
+  xvfb xauth xdotool
 )
 
 missing=()

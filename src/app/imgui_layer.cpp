@@ -150,6 +150,6 @@ void ImguiLayer::record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent) 
 }
 
 bool ImguiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
-bool ImguiLayer::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+bool ImguiLayer::typing() const { return ImGui::GetIO().WantTextInput; }
 
 }  // namespace vkphong::app

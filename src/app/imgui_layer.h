@@ -30,7 +30,9 @@ public:
     // COLOR_ATTACHMENT_OPTIMAL; leaves it in PRESENT_SRC_KHR.
     void record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent);
     bool wantsMouse() const;
-    bool wantsKeyboard() const;
+    // ImGui edits text (a slider Ctrl+clicked to type a value): keys are for it alone.
+    // Otherwise the viewer's keys work whether or not the panel has focus.
+    bool typing() const;
 
 private:
     void createFramebuffers(const platform::Swapchain& swapchain);

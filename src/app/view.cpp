@@ -89,6 +89,7 @@ struct ViewerState {
     scene::OrbitCamera camera;
     std::string error;        // the last failed scene reload
     std::string shaderError;  // the last failed shader reload
+    std::string note;         // where the last screenshot went
     bool announcePresent = false;  // print the time of the next present (reload latency)
 
     ViewerState(scene::Scene s, uint32_t shading)
@@ -146,6 +147,43 @@ std::filesystem::path shaderPath(const std::filesystem::path& custom, const char
     return custom.empty() ? gpu::builtinShaderDir() / builtin : custom;
 }
 
+// The first shaders, compiled through `files` so that its dependencies (every include)
+// are known before the first frame and watched from the start. Custom shaders that fail
+// are bad input; built-in ones whose source is missing or broken fall back to the
+// SPIR-V built into the binary, with the error shown.
+render::ShaderCode initialShaders(const RenderOptions& options, render::ShaderFiles& files, ViewerState& state) {
+    render::ShaderFiles::Compiled compiled = files.compile();
+    if (compiled.errors.empty()) return std::move(compiled.code);
+    if (!options.vert.empty() || !options.frag.empty()) throw gpu::ShaderError(compiled.errors);
+    state.shaderError = compiled.errors;
+    return render::builtinShaders();
+}
+
+// SCENE-NNNN.png beside the scene, the first number not taken: F12 never overwrites.
+std::filesystem::path nextScreenshotPath(const std::filesystem::path& scene) {
+    for (int n = 1;; ++n) {
+        char name[32];
+        std::snprintf(name, sizeof name, "-%04d.png", n);
+        const std::filesystem::path path = scene.parent_path() / (scene.stem().string() + name);
+        std::error_code ec;
+        if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return path;
+    }
+}
+
+// F12: the frame just presented (with the panel, if shown), written beside the scene.
+void writeScreenshot(ViewerState& state, const SwapchainCopy& copy, VkFormat format, const std::filesystem::path& scene) {
+    const std::filesystem::path path = nextScreenshotPath(scene);
+    try {
+        io::OutputFile(path).write(render::encodePng(copy.width(), copy.height(), copy.rgba(format)));
+        state.note = "screenshot: " + path.string();
+        std::fprintf(gInfo, "vkphong view: screenshot written to %s\n", path.string().c_str());
+        std::fflush(gInfo);
+    } catch (const std::exception& e) {
+        state.note = std::string("screenshot failed: ") + e.what();
+        std::fprintf(stderr, "vkphong: error: %s\n", e.what());
+    }
+}
+
 }  // namespace
 
 int runView(const ViewOptions& options) {
@@ -161,7 +199,9 @@ int runView(const ViewOptions& options) {
     state.controls.setPanelVisible(!options.noUi);
     render::RendererConfig config;
     config.samples = ro.samples;
-    config.shaders = shaderOptions(ro);
+    // Built-in shaders are watched too, in the source tree's shaders/ folder.
+    render::ShaderFiles shaderFiles(shaderPath(ro.vert, "phong.vert"), shaderPath(ro.frag, "phong.frag"));
+    config.shaders = initialShaders(ro, shaderFiles, state);
     config.framesInFlight = Presenter::kFramesInFlight;
 
     platform::Window window(static_cast<int>(ro.width), static_cast<int>(ro.height), "vkphong");
@@ -194,9 +234,8 @@ int runView(const ViewOptions& options) {
         std::signal(SIGTERM, requestStop);
 
         FileWatch sceneWatch({ro.scene});
-        // Built-in shaders are watched too, in the source tree's shaders/ folder. Checked
-        // every frame: a few stat calls cost microseconds, and edits show up a poll sooner.
-        render::ShaderFiles shaderFiles(shaderPath(ro.vert, "phong.vert"), shaderPath(ro.frag, "phong.frag"));
+        // Checked every frame: a few stat calls cost microseconds, and edits show up a
+        // poll sooner.
         FileWatch shaderWatch(shaderFiles.dependencies(), std::chrono::milliseconds(0));
         uint64_t generation = presenter.generation();
         FrameTimes times;
@@ -213,12 +252,14 @@ int runView(const ViewOptions& options) {
                 input.pending = scene::KeyAction::None;
                 reloadShaders(state, shaderFiles, shaderWatch, renderer, device);
             }
+            const bool shoot = input.pending == scene::KeyAction::Screenshot;
+            if (shoot) input.pending = scene::KeyAction::None;
             ui.newFrame();
             const PanelChanges changes = state.controls.panelVisible()
                                              ? drawPanel(state.scene, state.controls,
                                                          {ro.scene.filename().string(), surfaceInfo,
                                                           state.error + (state.error.empty() ? "" : "\n") + state.shaderError,
-                                                          times.medianMs})
+                                                          times.medianMs, state.note})
                                              : PanelChanges{};
             if (changes.materials) {
                 presenter.waitForFrames();  // the material buffer is shared by the frames in flight
@@ -247,8 +288,12 @@ int runView(const ViewOptions& options) {
             const VkImage target = presenter.swapchain().images()[frame->image];
             copy.toSwapchain(frame->cmd, renderer.colorImage(), renderer.colorFormat(), target, surfaceFormat, extent);
             ui.record(frame->cmd, frame->image, extent);
-            if (!options.screenshot.empty()) copy.toHost(frame->cmd, target, extent);
+            if (!options.screenshot.empty() || shoot) copy.toHost(frame->cmd, target, extent);
             presenter.end(*frame);
+            if (shoot) {
+                presenter.waitForFrames();  // the copy to the host buffer is done
+                writeScreenshot(state, copy, presenter.swapchain().format(), ro.scene);
+            }
             ++presented;
             if (options.bench) announcePresent(presented, state);
             state.announcePresent = false;

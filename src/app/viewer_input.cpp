@@ -28,6 +28,7 @@ std::optional<scene::Key> keyOf(int key, int mods) {
     case GLFW_KEY_R: return Key::R;
     case GLFW_KEY_F1: return Key::F1;
     case GLFW_KEY_F5: return Key::F5;
+    case GLFW_KEY_F12: return Key::F12;
     default: return std::nullopt;
     }
 }
@@ -39,7 +40,7 @@ bool repeats(int key) {  // held arrows keep moving the joint; toggles must not 
 void onKey(GLFWwindow* window, int key, int, int action, int mods) {
     ViewerInput& in = inputOf(window);
     if (action == GLFW_RELEASE || (action == GLFW_REPEAT && !repeats(key))) return;
-    if (in.ui && in.ui->wantsKeyboard()) return;
+    if (in.ui && in.ui->typing()) return;  // a value typed into a slider (Ctrl+click) owns the keys
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
     if (const auto k = keyOf(key, mods)) {
         const scene::KeyAction result = in.controls->handleKey(*k);

@@ -71,6 +71,9 @@ PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, const Pan
     ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize({360, 0}, ImGuiCond_FirstUseEver);
     ImGui::Begin("vkphong");
+    // Tab and Shift+Tab pick a joint (README): ImGui must not use them to move its focus,
+    // which activated a slider's text field and sent number keys into it.
+    ImGui::PushAllowKeyboardFocus(false);
     ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.5f);  // room for the parameter names
     ImGui::Text("%s", status.sceneName.c_str());
     ImGui::Text("%.2f ms/frame (%.0f fps), %s", status.frameMs, status.frameMs > 0 ? 1000.0f / status.frameMs : 0.0f,
@@ -87,7 +90,10 @@ PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, const Pan
     ImGui::TextDisabled("drag: orbit   right drag: pan   wheel: dolly");
     ImGui::TextDisabled("R: reset camera   0-3: shading   F1: panel");
     ImGui::TextDisabled("Tab or [ ]: pick a joint   arrows: move it");
+    ImGui::TextDisabled("F5: reload shaders   F12: screenshot");
+    if (!status.note.empty()) ImGui::TextColored({0.5f, 0.9f, 0.5f, 1.0f}, "%s", status.note.c_str());
     ImGui::PopItemWidth();
+    ImGui::PopAllowKeyboardFocus();
     ImGui::End();
     return changes;
 }

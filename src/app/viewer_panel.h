@@ -15,6 +15,7 @@ struct PanelStatus {
     std::string surface;   // e.g. "B8G8R8A8_UNORM, FIFO"
     std::string error;     // the last reload error, empty when none
     float frameMs = 0.0f;  // median time per frame over the last 60 frames
+    std::string note;      // e.g. where the last F12 screenshot went
 };
 
 struct PanelChanges {

@@ -56,6 +56,7 @@ KeyAction Controls::handleKey(Key key) {
         case Key::F1: panelVisible_ = !panelVisible_; break;
         case Key::R: return KeyAction::ResetCamera;
         case Key::F5: return KeyAction::ReloadShaders;
+        case Key::F12: return KeyAction::Screenshot;
     }
     return KeyAction::None;
 }

@@ -12,10 +12,10 @@
 namespace vkphong::scene {
 
 // The keys the viewer binds; the window layer maps GLFW keys onto these.
-enum class Key { Digit0, Digit1, Digit2, Digit3, Tab, ShiftTab, LeftBracket, RightBracket, Left, Right, Up, Down, R, F1, F5 };
+enum class Key { Digit0, Digit1, Digit2, Digit3, Tab, ShiftTab, LeftBracket, RightBracket, Left, Right, Up, Down, R, F1, F5, F12 };
 
 // What a key asks of the viewer beyond the state held here.
-enum class KeyAction { None, ResetCamera, ReloadShaders };
+enum class KeyAction { None, ResetCamera, ReloadShaders, Screenshot };
 
 class Controls {
 public:
@@ -47,7 +47,8 @@ public:
 
     // 0..3 pick that shading mode (if it exists); Tab and ']' select the next parameter,
     // ShiftTab and '[' the previous, wrapping; Right/Left add +-1 step, Up/Down +-10
-    // steps, clamped; F1 toggles the panel; R asks for ResetCamera, F5 ReloadShaders.
+    // steps, clamped; F1 toggles the panel; R asks for ResetCamera, F5 ReloadShaders,
+    // F12 Screenshot.
     KeyAction handleKey(Key key);
 
     // After a scene reload: parameters that still exist by name keep their values

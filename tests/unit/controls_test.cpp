@@ -175,6 +175,14 @@ TEST(Controls, f1TogglesThePanel) {
     EXPECT_FALSE(controls.panelVisible());
 }
 
+TEST(Controls, f12AsksForAScreenshot) {
+    const Scene scene = robotArm();
+    Controls controls(scene, kModes, 2);
+    EXPECT_EQ(controls.handleKey(Key::F12), KeyAction::Screenshot);
+    EXPECT_EQ(controls.parameterValues(), scene.parameterValues());
+    EXPECT_EQ(controls.shading(), 2u);
+}
+
 TEST(Controls, rAsksForACameraResetAndF5ForAShaderReload) {
     const Scene scene = robotArm();
     Controls controls(scene, kModes, 2);

@@ -1,65 +1,9 @@
 // `vkphong view` under Xvfb: what it presents equals what `capture` writes, the panel
 // changes only its own region, resizes keep it presenting, edits reload.
-#include "png_compare.h"
-#include "process.h"
-#include "run_command.h"
-
-#include <filesystem>
-#include <fstream>
-#include <gtest/gtest.h>
-#include <sstream>
-#include <unistd.h>
+#include "viewer_fixture.h"
 
 namespace vkphong::test {
 namespace {
-
-namespace fs = std::filesystem;
-
-const std::string kScenes = VKPHONG_SCENES;
-const std::vector<std::string> kSize{"--width", "640", "--height", "360"};
-
-std::string readText(const fs::path& path) {
-    std::ifstream in(path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-// Writes like an editor that saves to a temporary file and renames it over the original.
-void saveAs(const fs::path& path, const std::string& text) {
-    const fs::path temporary = path.string() + ".swp";
-    std::ofstream(temporary) << text;
-    fs::rename(temporary, path);
-}
-
-class Viewer : public ::testing::Test {
-protected:
-    Xvfb xvfb;
-    fs::path dir = fs::temp_directory_path() /
-                   ("vkphong-viewer-" + std::to_string(::getpid()) + "-" +
-                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    void SetUp() override { fs::create_directories(dir); }
-    void TearDown() override { fs::remove_all(dir); }
-
-    std::vector<std::string> env() const { return {"DISPLAY=" + xvfb.display()}; }
-    RunResult vkphong(std::vector<std::string> args) const {
-        args.insert(args.end(), kSize.begin(), kSize.end());
-        return runCommand(VKPHONG_BINARY, args, env());
-    }
-    // The same scene captured headlessly, at 640 x 360 unless `size` says otherwise.
-    Image capture(const std::string& scene, std::vector<std::string> size = kSize) const {
-        const fs::path out = dir / "capture.png";
-        std::vector<std::string> args{"capture", scene, "-o", out.string()};
-        args.insert(args.end(), size.begin(), size.end());
-        const RunResult r = runCommand(VKPHONG_BINARY, args, env());
-        EXPECT_EQ(r.status, 0) << r.err;
-        return readPng(out.string());
-    }
-    static void expectClean(const RunResult& r) {
-        EXPECT_EQ(r.status, 0) << r.err;
-        EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
-    }
-};
 
 class LectureScene : public Viewer, public ::testing::WithParamInterface<std::string> {};
 

@@ -1,0 +1,72 @@
+// The fixture of the viewer tests: `vkphong view` in a real window on an Xvfb display
+// of the test's own, and `capture` of the same scene to compare with.
+#pragma once
+
+#include "png_compare.h"
+#include "process.h"
+#include "run_command.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <unistd.h>
+
+namespace vkphong::test {
+
+namespace fs = std::filesystem;
+
+inline const std::string kScenes = VKPHONG_SCENES;
+inline const std::vector<std::string> kSize{"--width", "640", "--height", "360"};
+
+inline std::string readText(const fs::path& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Writes like an editor that saves to a temporary file and renames it over the original.
+inline void saveAs(const fs::path& path, const std::string& text) {
+    const fs::path temporary = path.string() + ".swp";
+    std::ofstream(temporary) << text;
+    fs::rename(temporary, path);
+}
+
+// build/vkphong, or VKPHONG_TEST_BINARY (an older build, to see a new test fail there).
+inline std::string vkphongBinary() {
+    const char* other = std::getenv("VKPHONG_TEST_BINARY");
+    return other && *other ? other : VKPHONG_BINARY;
+}
+
+class Viewer : public ::testing::Test {
+protected:
+    Xvfb xvfb;
+    fs::path dir = fs::temp_directory_path() /
+                   ("vkphong-viewer-" + std::to_string(::getpid()) + "-" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    void SetUp() override { fs::create_directories(dir); }
+    void TearDown() override { fs::remove_all(dir); }
+
+    std::vector<std::string> env() const { return {"DISPLAY=" + xvfb.display()}; }
+    RunResult vkphong(std::vector<std::string> args) const {
+        args.insert(args.end(), kSize.begin(), kSize.end());
+        return runCommand(vkphongBinary(), args, env());
+    }
+    // The same scene captured headlessly, at 640 x 360 unless `size` says otherwise.
+    Image capture(const std::string& scene, std::vector<std::string> size = kSize) const {
+        const fs::path out = dir / "capture.png";
+        std::vector<std::string> args{"capture", scene, "-o", out.string()};
+        args.insert(args.end(), size.begin(), size.end());
+        const RunResult r = runCommand(VKPHONG_BINARY, args, env());
+        EXPECT_EQ(r.status, 0) << r.err;
+        return readPng(out.string());
+    }
+    static void expectClean(const RunResult& r) {
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    }
+};
+
+}  // namespace vkphong::test

@@ -1,0 +1,78 @@
+// The viewer driven by real X key events (xdotool, XTEST): keys do what the README says
+// with the panel shown from the first press, F12 writes numbered screenshots, and edits
+// to every file a shader read are seen.
+#include "viewer_fixture.h"
+
+namespace vkphong::test {
+namespace {
+
+class ViewerKeys : public Viewer {
+protected:
+    fs::path scene = dir / "arm.json";
+    void SetUp() override {
+        Viewer::SetUp();
+        std::ofstream(scene) << readText(kScenes + "/robot_arm.json");
+    }
+    Process start(std::vector<std::string> extra = {}) const {
+        std::vector<std::string> args{"view", scene.string()};
+        args.insert(args.end(), kSize.begin(), kSize.end());
+        args.insert(args.end(), extra.begin(), extra.end());
+        return Process(vkphongBinary(), args, env());
+    }
+    // Focuses the viewer's window and types `keys` (xdotool names: Tab, shift+Tab, F12).
+    void type(const std::vector<std::string>& keys) const {
+        const RunResult found = runCommand("/usr/bin/xdotool", {"search", "--sync", "--name", "^vkphong"}, env());
+        ASSERT_EQ(found.status, 0) << found.err;
+        const std::string window = found.out.substr(0, found.out.find('\n'));
+        ASSERT_EQ(runCommand("/usr/bin/xdotool", {"windowfocus", "--sync", window}, env()).status, 0);
+        std::vector<std::string> args{"key", "--delay", "40"};
+        args.insert(args.end(), keys.begin(), keys.end());
+        const RunResult typed = runCommand("/usr/bin/xdotool", args, env());
+        ASSERT_EQ(typed.status, 0) << typed.err;
+    }
+};
+
+TEST_F(ViewerKeys, jointKeysWorkWithThePanelShownFromTheFirstTab) {
+    Process viewer = start();
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    // theta -> phi -> psi -> back to phi; Right +1 step and Up +10 steps of 3 degrees
+    // ((150 - -150) / 100): phi 30 -> 63. F1 hides the panel so F12 shoots the scene alone.
+    type({"Tab", "Tab", "shift+Tab", "Right", "Up", "F1", "F12"});
+    ASSERT_TRUE(viewer.waitForOutput("screenshot written to", 10)) << viewer.out() << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+    const Image shot = readPng((dir / "arm-0001.png").string());
+    EXPECT_EQ(compare(shot, capture(scene.string(), {"--width", "640", "--height", "360", "--set", "phi=63"}), 0).pixels,
+              0);
+    EXPECT_EQ(viewer.err().find("validation"), std::string::npos) << viewer.err();
+}
+
+TEST_F(ViewerKeys, f12WritesNumberedScreenshotsBesideTheSceneAndSaysWhere) {
+    std::ofstream(dir / "arm-0001.png") << "taken";  // an earlier one is never overwritten
+    Process viewer = start({"--no-ui"});
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    type({"F12"});
+    ASSERT_TRUE(viewer.waitForOutput("screenshot written to " + (dir / "arm-0002.png").string(), 10)) << viewer.out();
+    type({"F12"});
+    ASSERT_TRUE(viewer.waitForOutput("screenshot written to " + (dir / "arm-0003.png").string(), 10)) << viewer.out();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+    EXPECT_EQ(readText(dir / "arm-0001.png"), "taken");
+    const Image captured = capture(scene.string());
+    EXPECT_EQ(compare(readPng((dir / "arm-0002.png").string()), captured, 0).pixels, 0);
+    EXPECT_EQ(compare(readPng((dir / "arm-0003.png").string()), captured, 0).pixels, 0);
+}
+
+TEST_F(ViewerKeys, editingAnIncludeOfACustomShaderReloadsIt) {
+    // my.frag includes lib.glsl beside it; only lib.glsl is edited.
+    std::ofstream(dir / "lib.glsl") << "vec3 tint() { return vec3(1.0, 0.0, 0.0); }\n";
+    std::ofstream(dir / "my.frag") << "#version 460\n#extension GL_GOOGLE_include_directive : require\n"
+                                      "#include \"lib.glsl\"\nlayout(location = 0) out vec4 color;\n"
+                                      "void main() { color = vec4(tint(), 1.0); }\n";
+    Process viewer = start({"--no-ui", "--frag", (dir / "my.frag").string()});
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    saveAs(dir / "lib.glsl", "vec3 tint() { return vec3(0.0, 1.0, 0.0); }\n");
+    EXPECT_TRUE(viewer.waitForOutput("shaders reloaded", 10)) << viewer.out() << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+}
+
+}  // namespace
+}  // namespace vkphong::test
