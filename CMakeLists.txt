@@ -41,6 +41,7 @@ add_subdirectory(src/scene)
 add_subdirectory(src/gpu)
 add_subdirectory(src/render)
 add_subdirectory(src/platform)
+add_subdirectory(src/viewer)
 add_subdirectory(src/app)
 
 if(VKPHONG_TESTS)

@@ -1,11 +1,3 @@
-# Dear ImGui's GLFW and Vulkan backends, compiled from the sources Debian ships with
-# libimgui-dev (the library itself has the core only: PITFALLS.md).
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
-add_library(vkphong_imgui STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_vulkan.cpp)
-target_include_directories(vkphong_imgui PUBLIC /usr/include/imgui/backends)
-target_link_libraries(vkphong_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
-
 # The version and git commit for --version, refreshed at every build.
 set(VKPHONG_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 add_custom_target(vkphong_version
@@ -24,14 +16,8 @@ add_executable(vkphong
   output_check.cpp
   info.cpp
   shader_check.cpp
-  file_watch.cpp
-  presenter.cpp
-  swapchain_copy.cpp
-  imgui_layer.cpp
-  viewer_input.cpp
-  viewer_panel.cpp
   view.cpp)
-target_link_libraries(vkphong PRIVATE vkphong_render vkphong_platform vkphong_imgui vkphong_warnings CLI11::CLI11)
+target_link_libraries(vkphong PRIVATE vkphong_viewer vkphong_warnings CLI11::CLI11)
 # build/vkphong, as CLI.md promises.
 add_dependencies(vkphong vkphong_version)
 set_target_properties(vkphong PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

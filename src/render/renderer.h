@@ -46,7 +46,8 @@ public:
     // Swaps in new shaders. It builds their pipeline for the last frame's counts first,
     // so if that fails (throws) the renderer keeps its old shaders. The device must be idle.
     void setShaders(const ShaderCode& shaders);
-    SceneBuffers& sceneBuffers() { return *scene_; }
+    // Rewrites the material buffer (same count) after edits; the device must be idle.
+    void updateMaterials(std::span<const scene::Material> materials) { scene_->updateMaterials(materials); }
     void resize(VkExtent2D extent);            // the device must be idle
 
     // Records the frame into `cmd` using uniform slot `slot`; on completion the colour

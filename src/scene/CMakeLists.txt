@@ -6,7 +6,8 @@ add_library(vkphong_scene STATIC
   loader.cpp
   traverse.cpp
   orbit_camera.cpp
-  controls.cpp)
+  controls.cpp
+  edits.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_scene BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)

@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-namespace vkphong::app {
+namespace vkphong::viewer {
 
 class Presenter {
 public:
@@ -32,8 +32,9 @@ public:
     std::optional<Frame> begin();
     // Ends, submits and presents the frame.
     void end(const Frame& frame);
-    // Waits until every frame in flight has finished on the device.
-    void waitForFrames() const;
+    // Waits until the device has finished every frame in flight: the viewer's one way
+    // of waiting for the GPU (reloads, screenshots, swapchain recreation, teardown).
+    void waitIdle() const;
 
     const platform::Swapchain& swapchain() const { return *swapchain_; }
     // Incremented each time the swapchain is recreated, so users rebuild what depends on it.
@@ -58,4 +59,4 @@ private:
     uint64_t generation_ = 0;
 };
 
-}  // namespace vkphong::app
+}  // namespace vkphong::viewer

@@ -10,7 +10,7 @@
 #include <array>
 #include <stdexcept>
 
-namespace vkphong::app {
+namespace vkphong::viewer {
 namespace {
 
 void checkResult(VkResult result) {
@@ -26,18 +26,19 @@ UniqueRenderPass makeRenderPass(VkDevice device, VkFormat format) {
     color.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     color.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
     color.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    color.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;  // FrameComposer moves it on
     VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
     VkSubpassDescription subpass{};
     subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
     subpass.colorAttachmentCount = 1;
     subpass.pColorAttachments = &ref;
-    // The copy into the image (a transfer) must finish before the panel blends over it.
+    // FrameComposer's barrier has made the copied frame visible to colour attachment
+    // access; this orders the panel's blending after it within the pass.
     VkSubpassDependency dependency{};
     dependency.srcSubpass = VK_SUBPASS_EXTERNAL;
     dependency.dstSubpass = 0;
-    dependency.srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    dependency.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    dependency.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    dependency.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
     dependency.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     dependency.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
     VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
@@ -152,4 +153,4 @@ void ImguiLayer::record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent) 
 bool ImguiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool ImguiLayer::typing() const { return ImGui::GetIO().WantTextInput; }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::viewer

@@ -1,6 +1,6 @@
 #include "file_watch.h"
 
-namespace vkphong::app {
+namespace vkphong::viewer {
 namespace {
 
 std::filesystem::file_time_type mtime(const std::filesystem::path& file) {
@@ -36,4 +36,4 @@ bool FileWatch::changed() {
     return any;
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::viewer

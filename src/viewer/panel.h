@@ -1,14 +1,17 @@
 // The viewer's Dear ImGui panel: a slider per scene parameter (through Controls, the
 // same path as the keys), the shading mode, La, each light, each material's ke/ka/kd/ks
-// and shininess, frame time, and the last scene/shader error.
+// and shininess (through scene/edits.h), frame time, the last scene/shader error, and
+// the keys from the key table.
 #pragma once
+
+#include "view_state.h"
 
 #include "scene/controls.h"
 #include "scene/scene.h"
 
 #include <string>
 
-namespace vkphong::app {
+namespace vkphong::viewer {
 
 struct PanelStatus {
     std::string sceneName;
@@ -22,6 +25,6 @@ struct PanelChanges {
     bool materials = false;  // the material buffer must be rewritten
 };
 
-PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, const PanelStatus& status);
+PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState& view, const PanelStatus& status);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::viewer

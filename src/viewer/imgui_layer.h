@@ -10,7 +10,7 @@
 
 #include <vector>
 
-namespace vkphong::app {
+namespace vkphong::viewer {
 
 using UniqueRenderPass = gpu::DeviceHandle<VkRenderPass, vkDestroyRenderPass>;
 using UniqueFramebuffer = gpu::DeviceHandle<VkFramebuffer, vkDestroyFramebuffer>;
@@ -27,7 +27,7 @@ public:
     void newFrame();     // then build widgets with ImGui::...
     void cancelFrame();  // a frame that will not be drawn (no swapchain image this time)
     // Draws the frame's widgets over swapchain image `image`, which must be in
-    // COLOR_ATTACHMENT_OPTIMAL; leaves it in PRESENT_SRC_KHR.
+    // COLOR_ATTACHMENT_OPTIMAL and stays there (FrameComposer owns the layouts).
     void record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent);
     bool wantsMouse() const;
     // ImGui edits text (a slider Ctrl+clicked to type a value): keys are for it alone.
@@ -44,4 +44,4 @@ private:
     std::vector<UniqueFramebuffer> framebuffers_;
 };
 
-}  // namespace vkphong::app
+}  // namespace vkphong::viewer

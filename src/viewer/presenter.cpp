@@ -3,9 +3,8 @@
 #include "gpu/check.h"
 #include "gpu/commands.h"
 
-#include <array>
 
-namespace vkphong::app {
+namespace vkphong::viewer {
 
 Presenter::Presenter(const gpu::Device& device, const platform::Window& window, VkSurfaceKHR surface, bool vsync)
     : device_(device),
@@ -18,16 +17,12 @@ Presenter::Presenter(const gpu::Device& device, const platform::Window& window, 
     for (std::size_t i = 0; i < swapchain_->images().size(); ++i) rendered_.push_back(gpu::makeSemaphore(device.get()));
 }
 
-Presenter::~Presenter() { device_.waitIdle(); }
+Presenter::~Presenter() { waitIdle(); }
 
-void Presenter::waitForFrames() const {
-    std::array<VkFence, kFramesInFlight> fences{};
-    for (uint32_t i = 0; i < kFramesInFlight; ++i) fences[i] = slots_[i].done.get();
-    VK_CHECK(vkWaitForFences(device_.get(), kFramesInFlight, fences.data(), VK_TRUE, UINT64_MAX));
-}
+void Presenter::waitIdle() const { device_.waitIdle(); }
 
 void Presenter::recreate() {
-    device_.waitIdle();
+    waitIdle();
     swapchain_->recreate(window_.framebufferSize());
     rendered_.clear();
     for (std::size_t i = 0; i < swapchain_->images().size(); ++i) rendered_.push_back(gpu::makeSemaphore(device_.get()));
@@ -98,4 +93,4 @@ void Presenter::end(const Frame& frame) {
     VK_CHECK(presented);
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::viewer

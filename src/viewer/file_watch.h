@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace vkphong::app {
+namespace vkphong::viewer {
 
 class FileWatch {
 public:
@@ -25,4 +25,4 @@ private:
     std::chrono::steady_clock::time_point lastPoll_{};
 };
 
-}  // namespace vkphong::app
+}  // namespace vkphong::viewer

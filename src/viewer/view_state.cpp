@@ -1,0 +1,52 @@
+#include "view_state.h"
+
+#include <algorithm>
+
+namespace vkphong::viewer {
+namespace {
+
+void selectNext(ViewState& view, const scene::Controls& controls, std::ptrdiff_t delta) {
+    const auto n = static_cast<std::ptrdiff_t>(controls.parameters().size());
+    if (n == 0) return;
+    const auto current = static_cast<std::ptrdiff_t>(view.selectedJoint);
+    view.selectedJoint = static_cast<std::size_t>(((current + delta) % n + n) % n);
+}
+
+// The selected parameter by `steps` * its step, clamped.
+void nudge(const ViewState& view, scene::Controls& controls, float steps) {
+    const std::size_t i = view.selectedJoint;
+    if (i >= controls.parameters().size()) return;
+    controls.setParameter(i, controls.parameterValues()[i] + steps * controls.step(i));
+}
+
+}  // namespace
+
+Request apply(Action action, ViewState& view, scene::Controls& controls) {
+    switch (action) {
+    case Action::ShadingEmissive: view.shading = render::ShadingMode::Emissive; break;
+    case Action::ShadingAmbient: view.shading = render::ShadingMode::Ambient; break;
+    case Action::ShadingDiffuse: view.shading = render::ShadingMode::Diffuse; break;
+    case Action::ShadingPhong: view.shading = render::ShadingMode::Phong; break;
+    case Action::ShadingBlinn: view.shading = render::ShadingMode::Blinn; break;
+    case Action::NextJoint: selectNext(view, controls, +1); break;
+    case Action::PreviousJoint: selectNext(view, controls, -1); break;
+    case Action::JointStepUp: nudge(view, controls, +1.0f); break;
+    case Action::JointStepDown: nudge(view, controls, -1.0f); break;
+    case Action::JointBigStepUp: nudge(view, controls, +10.0f); break;
+    case Action::JointBigStepDown: nudge(view, controls, -10.0f); break;
+    case Action::TogglePanel: view.panelVisible = !view.panelVisible; break;
+    case Action::ResetCamera: return Request::ResetCamera;
+    case Action::ReloadShaders: return Request::ReloadShaders;
+    case Action::Screenshot: return Request::Screenshot;
+    case Action::Quit: return Request::Quit;
+    }
+    return Request::None;
+}
+
+void keepSelection(ViewState& view, const scene::Controls& controls, const std::string& oldName) {
+    const auto& params = controls.parameters();
+    const auto it = std::find_if(params.begin(), params.end(), [&](const scene::Parameter& p) { return p.name == oldName; });
+    view.selectedJoint = it == params.end() ? 0 : static_cast<std::size_t>(it - params.begin());
+}
+
+}  // namespace vkphong::viewer

@@ -1,0 +1,31 @@
+// What the viewer shows besides the scene's parameters: the shading mode, the panel,
+// the joint the arrow keys move. Keys and the panel change it through apply(), so the
+// bindings are unit tested without a window.
+#pragma once
+
+#include "key_bindings.h"
+
+#include "render/shading.h"
+#include "scene/controls.h"
+
+#include <cstddef>
+
+namespace vkphong::viewer {
+
+struct ViewState {
+    render::ShadingMode shading = render::ShadingMode::Diffuse;
+    bool panelVisible = true;
+    std::size_t selectedJoint = 0;  // index into the scene's parameters
+};
+
+// What an action asks of the viewer beyond the state changed here.
+enum class Request { None, ResetCamera, ReloadShaders, Screenshot, Quit };
+
+// Carries out `action` on the view state and the parameters (clamped, as the sliders).
+Request apply(Action action, ViewState& view, scene::Controls& controls);
+
+// After a scene reload: the selection stays on the parameter of the same name if it
+// still exists (`oldName`), else goes to the first.
+void keepSelection(ViewState& view, const scene::Controls& controls, const std::string& oldName);
+
+}  // namespace vkphong::viewer

@@ -1,0 +1,240 @@
+#include "viewer.h"
+
+#include "panel.h"
+
+#include "gpu/glsl_compiler.h"
+#include "io/output_file.h"
+#include "render/frame.h"
+#include "render/png_file.h"
+#include "scene/traverse.h"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <csignal>
+
+namespace vkphong::viewer {
+namespace {
+
+// SIGINT/SIGTERM end the loop like closing the window, so --screenshot is still written.
+volatile std::sig_atomic_t gStop = 0;
+void requestStop(int) { gStop = 1; }
+
+// Realtime clock in microseconds: comparable with file modification times (bench/).
+long long realtimeMicros() {
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+// SCENE-NNNN.png beside the scene, the first number not taken: F12 never overwrites.
+std::filesystem::path nextScreenshotPath(const std::filesystem::path& scene) {
+    for (int n = 1;; ++n) {
+        char suffix[32];
+        std::snprintf(suffix, sizeof suffix, "-%04d.png", n);
+        const std::filesystem::path path = scene.parent_path() / (scene.stem().string() + suffix);
+        std::error_code ec;
+        if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return path;
+    }
+}
+
+std::string surfaceDescription(const platform::Swapchain& swapchain, bool vsync) {
+    return std::string(platform::formatName(swapchain.format())) + ", " + (vsync ? "FIFO" : "no vsync");
+}
+
+}  // namespace
+
+Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerConfig config, scene::Scene scene)
+    : config_(std::move(config)),
+      window_(window),
+      scene_(std::move(scene)),
+      controls_(scene_),
+      view_{config_.shading.mode, config_.showPanel, 0},
+      camera_(scene_.camera),
+      shaderFiles_(config_.vertexShader, config_.fragmentShader),
+      surface_(instance.get(), window),
+      device_(instance, {config_.device, {VK_KHR_SWAPCHAIN_EXTENSION_NAME}, surface_.get()}),
+      presenter_(device_, window, surface_.get(), config_.vsync),
+      surfaceInfo_(surfaceDescription(presenter_.swapchain(), config_.vsync)),
+      renderer_(device_, rendererConfig()),
+      input_{&camera_, &controls_, &view_},
+      ui_(instance.get(), device_, window, presenter_.swapchain()),
+      composer_(device_),
+      sceneWatch_({config_.scenePath}),
+      // Checked every frame: a few stat calls cost microseconds, and edits show up a
+      // poll sooner. The first compile (rendererConfig) has listed every include.
+      shaderWatch_(shaderFiles_.dependencies(), std::chrono::milliseconds(0)),
+      times_(config_.bench),
+      generation_(presenter_.generation()) {
+    renderer_.setScene(scene_);
+    installInputCallbacks(window, input_);
+    input_.ui = &ui_;
+    window.setTitle("vkphong: " + config_.scenePath.filename().string() + " (" + surfaceInfo_ + ")");
+    std::fprintf(config_.info, "vkphong view: surface format %s\n", surfaceInfo_.c_str());
+    std::fflush(config_.info);
+}
+
+Viewer::~Viewer() { waitForGpu(); }
+
+// The first shaders are compiled through shaderFiles_ so that its dependencies (every
+// include) are known before the first frame. Custom shaders that fail are bad input;
+// built-in ones whose source is missing or broken fall back to the SPIR-V built into
+// the binary, with the error shown.
+render::RendererConfig Viewer::rendererConfig() {
+    render::RendererConfig config;
+    config.samples = config_.samples;
+    config.framesInFlight = Presenter::kFramesInFlight;
+    config.extent = presenter_.swapchain().extent();
+    const VkFormat format = presenter_.swapchain().format();
+    if (format == VK_FORMAT_B8G8R8A8_UNORM || format == VK_FORMAT_R8G8B8A8_UNORM)
+        config.colorFormat = format;  // then the final copy needs no conversion
+    render::ShaderFiles::Compiled compiled = shaderFiles_.compile();
+    if (compiled.errors.empty()) {
+        config.shaders = std::move(compiled.code);
+    } else {
+        if (config_.customShaders) throw gpu::ShaderError(compiled.errors);
+        shaderError_ = compiled.errors;
+    }
+    return config;
+}
+
+void Viewer::run() {
+    std::signal(SIGINT, requestStop);
+    std::signal(SIGTERM, requestStop);
+    while (!gStop && !window_.shouldClose() && (config_.frames == 0 || presented_ < config_.frames)) frame();
+    waitForGpu();
+    times_.print(config_.info);
+}
+
+void Viewer::frame() {
+    glfwPollEvents();
+    const bool reloadAsked = takeRequest(Request::ReloadShaders), screenshot = takeRequest(Request::Screenshot);
+    if (sceneWatch_.changed()) reloadScene();
+    if (shaderWatch_.changed() || reloadAsked) reloadShaders();
+
+    ui_.newFrame();
+    const PanelChanges changes =
+        view_.panelVisible ? drawPanel(scene_, controls_, view_,
+                                       {config_.scenePath.filename().string(), surfaceInfo_,
+                                        sceneError_ + (sceneError_.empty() ? "" : "\n") + shaderError_,
+                                        times_.recentMedianMs(), note_})
+                           : PanelChanges{};
+    if (changes.materials) {
+        waitForGpu();  // the material buffer is shared by the frames in flight
+        renderer_.updateMaterials(scene_.materials);
+    }
+
+    const std::optional<Presenter::Frame> frame = presenter_.begin();
+    if (presenter_.generation() != generation_) onSwapchainRecreated();
+    if (!frame) {
+        ui_.cancelFrame();
+        if (window_.framebufferSize().width == 0) glfwWaitEventsTimeout(0.1);  // minimised: sleep, don't spin
+        return;
+    }
+    recordAndPresent(*frame, screenshot);
+    if (screenshot) writeScreenshot();
+    if (!config_.resizes.empty() && presented_ % 10 == 0) {
+        const VkExtent2D size = config_.resizes[std::size_t(presented_ / 10 - 1) % config_.resizes.size()];
+        window_.setSize(int(size.width), int(size.height));
+    }
+}
+
+void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
+    const VkExtent2D extent = presenter_.swapchain().extent();
+    const scene::DrawList draws = scene::traverse(scene_, controls_.parameterValues(), stack_);
+    render::ShadingOptions shading = config_.shading;
+    shading.mode = view_.shading;
+    renderer_.record(frame.cmd, frame.slot, draws,
+                     render::makeFrameUniforms(scene_, camera_.camera(), float(extent.width) / float(extent.height),
+                                               shading));
+    const ComposeTarget target{presenter_.swapchain().images()[frame.image], frame.image,
+                               presenter_.swapchain().format(), extent};
+    composer_.record(frame.cmd, renderer_.colorImage(), renderer_.colorFormat(), target,
+                     view_.panelVisible ? &ui_ : nullptr, config_.keepLastFrame || screenshot);
+    if (!view_.panelVisible) ui_.cancelFrame();
+    presenter_.end(frame);
+    ++presented_;
+    if (config_.bench && presented_ == 1)
+        std::fprintf(config_.info, "vkphong view: first frame presented at %lld us\n", realtimeMicros());
+    if (config_.bench && announcePresent_)
+        std::fprintf(config_.info, "vkphong view: new shaders presented at %lld us\n", realtimeMicros());
+    std::fflush(config_.info);
+    announcePresent_ = false;
+    times_.tick(presented_);
+}
+
+bool Viewer::takeRequest(Request request) { return std::erase(input_.requests, request) > 0; }
+
+void Viewer::onSwapchainRecreated() {
+    generation_ = presenter_.generation();
+    renderer_.resize(presenter_.swapchain().extent());  // the presenter has waited for the device
+    ui_.onSwapchainRecreated(presenter_.swapchain());
+}
+
+// After a change on disk; the last good scene stays on failure.
+void Viewer::reloadScene() {
+    try {
+        scene::Scene next = config_.loadScene();
+        const std::size_t selected = view_.selectedJoint;
+        const std::string selectedName =
+            selected < controls_.parameters().size() ? controls_.parameters()[selected].name : "";
+        controls_.adoptScene(next);
+        keepSelection(view_, controls_, selectedName);
+        waitForGpu();
+        scene_ = std::move(next);
+        renderer_.setScene(scene_);
+        sceneError_.clear();
+        std::fprintf(config_.info, "vkphong view: reloaded %s\n", config_.scenePath.string().c_str());
+        std::fflush(config_.info);
+    } catch (const std::exception& e) {
+        sceneError_ = e.what();
+        std::fprintf(stderr, "vkphong: error: %s (keeping the last good scene)\n", e.what());
+    }
+}
+
+// After an edit (or F5); the last good shaders stay on failure.
+void Viewer::reloadShaders() {
+    render::ShaderFiles::Compiled compiled = shaderFiles_.compile();
+    shaderWatch_.watch(shaderFiles_.dependencies());  // includes may have changed
+    if (compiled.errors.empty()) {
+        waitForGpu();
+        try {
+            renderer_.setShaders(compiled.code);
+        } catch (const std::exception& e) {
+            compiled.errors = config_.fragmentShader.string() + ": the pipeline could not be built: " + e.what();
+        }
+    }
+    if (!compiled.errors.empty()) {
+        shaderError_ = compiled.errors;
+        std::fprintf(stderr, "vkphong: error: %s\n(keeping the last good shaders)\n", compiled.errors.c_str());
+        return;
+    }
+    shaderError_.clear();
+    announcePresent_ = true;
+    std::fprintf(config_.info, "vkphong view: shaders reloaded\n");
+    std::fflush(config_.info);
+}
+
+// F12: the frame just presented (with the panel, if shown), written beside the scene.
+void Viewer::writeScreenshot() {
+    waitForGpu();  // the copy to the host buffer is done
+    const std::filesystem::path path = nextScreenshotPath(config_.scenePath);
+    try {
+        io::OutputFile(path).write(render::encodePng(composer_.width(), composer_.height(),
+                                                     composer_.rgba(presenter_.swapchain().format())));
+        note_ = "screenshot: " + path.string();
+        std::fprintf(config_.info, "vkphong view: screenshot written to %s\n", path.string().c_str());
+        std::fflush(config_.info);
+    } catch (const std::exception& e) {
+        note_ = std::string("screenshot failed: ") + e.what();
+        std::fprintf(stderr, "vkphong: error: %s\n", e.what());
+    }
+}
+
+std::vector<uint8_t> Viewer::lastFramePng() const {
+    if (!config_.keepLastFrame || presented_ == 0) return {};
+    return render::encodePng(composer_.width(), composer_.height(), composer_.rgba(presenter_.swapchain().format()));
+}
+
+void Viewer::waitForGpu() { presenter_.waitIdle(); }
+
+}  // namespace vkphong::viewer

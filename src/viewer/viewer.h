@@ -1,0 +1,100 @@
+// The window-side program: a scene in a window, redrawn every frame with an orbit
+// camera, joint keys and sliders, shading modes, and reloads of the scene and shader
+// files when they change on disk. One method per frame and per reload kind; the GPU is
+// waited on only through waitForGpu().
+#pragma once
+
+#include "file_watch.h"
+#include "frame_composer.h"
+#include "frame_times.h"
+#include "imgui_layer.h"
+#include "input.h"
+#include "presenter.h"
+#include "view_state.h"
+
+#include "gpu/device.h"
+#include "gpu/instance.h"
+#include "platform/window.h"
+#include "render/renderer.h"
+#include "render/shader_files.h"
+#include "render/shading.h"
+#include "scene/controls.h"
+#include "scene/orbit_camera.h"
+#include "scene/scene.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkphong::viewer {
+
+struct ViewerConfig {
+    std::filesystem::path scenePath;          // watched; F12 screenshots go beside it
+    std::function<scene::Scene()> loadScene;  // the scene with the command's overrides; throws on bad input
+    std::filesystem::path vertexShader, fragmentShader;  // compiled, checked and watched
+    bool customShaders = false;  // their first compile failing is bad input (else the built-in SPIR-V runs)
+    render::ShadingOptions shading;
+    uint32_t samples = 1;
+    std::string device;  // --device
+    int frames = 0;      // quit after this many presented frames (0: until closed)
+    bool showPanel = true, vsync = true, bench = false;
+    bool keepLastFrame = false;      // --screenshot: read back every frame, keep the last
+    std::vector<VkExtent2D> resizes;  // test hook: window sizes, one every 10 frames
+    std::FILE* info = stdout;         // progress lines ("surface format ...", "reloaded ...")
+};
+
+class Viewer {
+public:
+    // Loads nothing itself: `scene` is the first one, already loaded (so a bad scene is
+    // refused before any window opens). `window` and `instance` outlive the viewer.
+    Viewer(const gpu::Instance& instance, platform::Window& window, ViewerConfig config, scene::Scene scene);
+    ~Viewer();
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+
+    // Until the window closes, SIGINT/SIGTERM, or `frames` presented frames.
+    void run();
+    // With keepLastFrame: the last presented frame as a PNG (empty if none was).
+    std::vector<uint8_t> lastFramePng() const;
+
+private:
+    render::RendererConfig rendererConfig();
+    void frame();
+    void reloadScene();
+    void reloadShaders();
+    bool takeRequest(Request request);  // true, once, if a key asked for it
+    void onSwapchainRecreated();
+    void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
+    void writeScreenshot();
+    void waitForGpu();
+
+    ViewerConfig config_;
+    platform::Window& window_;
+    scene::Scene scene_;
+    scene::Controls controls_;
+    ViewState view_;
+    scene::OrbitCamera camera_;
+    std::string sceneError_, shaderError_, note_;
+    bool announcePresent_ = false;  // --bench: stamp the next present (reload latency)
+
+    render::ShaderFiles shaderFiles_;
+    platform::Surface surface_;
+    gpu::Device device_;
+    Presenter presenter_;
+    std::string surfaceInfo_;
+    render::Renderer renderer_;
+    Input input_;
+    ImguiLayer ui_;
+    FrameComposer composer_;
+    FileWatch sceneWatch_, shaderWatch_;
+    FrameTimes times_;
+    uint64_t generation_ = 0;
+    int presented_ = 0;
+    scene::MatrixStack stack_;
+};
+
+}  // namespace vkphong::viewer
