@@ -13,20 +13,19 @@
 //  - Numbers must fit a 32-bit float; 1e999 is refused by the JSON parser itself.
 //  - A rotation axis of three literal zeros is refused here; one made of parameters is
 //    checked at traversal (rotation() throws std::invalid_argument).
+//  - Files are read with io::readInputFile: regular files within the input size limit.
 #include "loader.h"
+
+#include "io/input_file.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
-#include <memory>
 #include <optional>
 
 namespace vkphong::scene {
@@ -335,7 +334,7 @@ private:
         return meshIndex("obj:" + path, path, [&] {
             try {
                 return loadObj(folder_ / path);
-            } catch (const std::runtime_error& e) {
+            } catch (const std::runtime_error& e) {  // io::InputFileError among them
                 obj.fail(e.what());
             }
         });
@@ -489,21 +488,18 @@ Json parseJson(std::string_view text, const std::string& file) {
     }
 }
 
-std::string readFile(const std::filesystem::path& file) {
-    errno = 0;
-    const std::unique_ptr<std::FILE, decltype(&std::fclose)> f(std::fopen(file.c_str(), "rb"), &std::fclose);
-    if (!f) throw SceneError(file.string() + ": cannot read file: " + std::strerror(errno));
-    std::string text;
-    char buffer[1 << 16];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
-    if (std::ferror(f.get())) throw SceneError(file.string() + ": cannot read file: " + std::strerror(errno));
-    return text;
+// The scene file's text; a file that is not regular or too large is refused unread.
+std::string readSceneFile(const std::filesystem::path& file) {
+    try {
+        return io::readInputFile(file);
+    } catch (const io::InputFileError& e) {
+        throw SceneError(e.what());
+    }
 }
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) { return parseScene(readFile(file), file); }
+Scene loadScene(const std::filesystem::path& file) { return parseScene(readSceneFile(file), file); }
 
 Scene parseScene(std::string_view json, const std::filesystem::path& origin) {
     const Json document = parseJson(json, origin.string());

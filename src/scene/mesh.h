@@ -35,8 +35,10 @@ Mesh makeCylinder(int slices = 48);
 // The built-in mesh of that name (box, plane, sphere, cylinder), or nothing.
 std::optional<Mesh> builtinMesh(std::string_view name);
 
-// Loads a Wavefront OBJ (triangulated; faces without normals get flat normals).
-// Throws std::runtime_error naming the file on failure.
+// Loads a Wavefront OBJ (triangulated; faces without normals get flat normals). The file
+// is read with io::readInputFile (a regular file within the input size limit); its
+// mtllib lines are skipped, since materials come from the scene. Throws
+// std::runtime_error naming the file on failure.
 Mesh loadObj(const std::filesystem::path& path);
 
 }  // namespace vkphong::scene

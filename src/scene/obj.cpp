@@ -1,10 +1,16 @@
+// Wavefront OBJ through tinyobjloader, from text read safely: tinyobj's ParseFromFile
+// would open the path itself (reading /dev/zero until memory runs out, blocking on a
+// FIFO), and also each file mtllib names, whose materials vkphong never uses.
 #include "mesh.h"
+
+#include "io/input_file.h"
 
 #include <tiny_obj_loader.h>
 
 #include <array>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -80,19 +86,33 @@ private:
     std::map<std::pair<int, int>, std::uint32_t> vertexOf_;
 };
 
+// What tinyobj parsed from one file.
+struct ObjData {
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+};
+
+ObjData parseObj(const std::filesystem::path& path) {
+    std::istringstream text(io::readInputFile(path));
+    ObjData data;
+    std::vector<tinyobj::material_t> materials;
+    std::string warnings, errors;
+    // No MaterialReader: mtllib lines are skipped. usemtl then names no known material,
+    // so tinyobj does not start a new shape there; the builder walks every shape's faces
+    // in file order, so the triangles are the same as with the materials read.
+    if (!tinyobj::LoadObj(&data.attrib, &data.shapes, &materials, &warnings, &errors, &text, nullptr,
+                          /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
+        fail(path, "cannot load OBJ: " + trimmed(errors));
+    }
+    return data;
+}
+
 }  // namespace
 
 Mesh loadObj(const std::filesystem::path& path) {
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path.string(), config)) {
-        fail(path, "cannot load OBJ: " + trimmed(reader.Error()));
-    }
-
-    ObjBuilder builder(path, reader.GetAttrib());
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const ObjData data = parseObj(path);
+    ObjBuilder builder(path, data.attrib);
+    for (const tinyobj::shape_t& shape : data.shapes) {
         std::size_t offset = 0;
         for (const unsigned char count : shape.mesh.num_face_vertices) {
             // Triangulated already; a fan covers any polygon that was not.

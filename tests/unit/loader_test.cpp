@@ -2,6 +2,7 @@
 // input refused with "FILE: JSON.PATH: what is wrong", and the --set helpers.
 #include "scene/loader.h"
 
+#include "scene_json.h"
 #include "test_util.h"
 
 #include <cmath>
@@ -9,7 +10,10 @@
 namespace vkphong::scene {
 namespace {
 
+using test::errorOf;
 using test::expectNear;
+using test::replaced;
+using test::withRoot;
 
 // Everything the contract defines, and the project's additions (ks, shininess, the
 // curved meshes, comments), each set to a value that is not its default.
@@ -197,37 +201,12 @@ TEST(LoadScene, minimalSceneGetsTheDocumentedDefaults) {
     EXPECT_TRUE(s.root.transform.empty() && s.root.geometry.empty() && s.root.children.empty());
 }
 
-// A valid document around `root`, with `extra` top-level fields spliced in.
-std::string withRoot(const std::string& root, const std::string& extra = "") {
-    return R"({"format": "vkphong-scene/1",
-      "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
-      "parameters": {"h1": {"value": 1}, "theta": {"value": 30, "min": -90, "max": 90}},
-      "materials": {"red": {"kd": [1, 0, 0]}},)" +
-           extra + R"("root": )" + root + "}";
-}
-
-// `text` with the first `from` replaced by `to`.
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    return at == std::string::npos ? text : text.replace(at, from.size(), to);
-}
-
 std::string withCamera(const std::string& camera) {
     return R"({"format": "vkphong-scene/1", "camera": )" + camera + R"(, "root": {}})";
 }
 
 std::string withLight(const std::string& light) {
     return withRoot("{}", R"("lighting": {"lights": [)" + light + "]},");
-}
-
-std::string errorOf(const std::string& json) {
-    try {
-        (void)parseScene(json, "x.json");
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    return "(accepted)";
 }
 
 struct BadScene {
@@ -337,18 +316,8 @@ TEST(LoadSceneErrors, nonFiniteNumberIsRefusedWithLineAndColumn) {
 TEST(LoadSceneErrors, unreadableFileIsRefusedWithTheSystemsReason) {
     const test::TempDir dir;
     const std::filesystem::path missing = dir.path() / "missing.json";
-    try {
-        (void)loadScene(missing);
-        FAIL() << "accepted a missing file";
-    } catch (const SceneError& e) {
-        EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot read file: No such file or directory");
-    }
-    try {
-        (void)loadScene(dir.path());
-        FAIL() << "accepted a directory";
-    } catch (const SceneError& e) {
-        EXPECT_EQ(std::string(e.what()), dir.path().string() + ": cannot read file: Is a directory");
-    }
+    EXPECT_EQ(test::loadErrorOf(missing), missing.string() + ": No such file or directory");
+    EXPECT_EQ(test::loadErrorOf(dir.path()), dir.path().string() + ": not a regular file (a folder)");
 }
 
 TEST(LoadSceneErrors, messagesNameTheFileAsGiven) {

@@ -4,7 +4,12 @@
 
 #include "test_util.h"
 
+#include <chrono>
+#include <future>
+#include <memory>
 #include <stdexcept>
+#include <sys/stat.h>
+#include <thread>
 
 namespace vkphong::scene {
 namespace {
@@ -88,6 +93,29 @@ TEST(LoadObj, outOfRangeIndexThrowsNamingTheFile) {
     const auto file = dir.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
     const std::string message = errorOf(file);
     EXPECT_NE(message.find("bad.obj"), std::string::npos) << message;
+}
+
+TEST(LoadObj, onlyRegularFilesAreReadAndTheOthersAreNamedByKind) {
+    test::expectOnlyRegularFilesRead("pipe.obj", errorOf);
+}
+
+// vkphong's materials come from the scene, so a material library is never opened: a
+// FIFO named by mtllib (which nothing writes to) would otherwise block the load.
+TEST(LoadObj, materialLibrariesAreNotOpened) {
+    const test::TempDir dir;
+    ASSERT_EQ(::mkfifo((dir.path() / "looks.mtl").c_str(), 0600), 0);
+    const auto file = dir.write("tri.obj", "mtllib looks.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    auto loaded = std::make_shared<std::promise<std::size_t>>();
+    std::future<std::size_t> indices = loaded->get_future();
+    std::thread([loaded, file] {  // detached: if the load blocks, the test still ends
+        try {
+            loaded->set_value(loadObj(file).indices.size());
+        } catch (...) {
+            loaded->set_exception(std::current_exception());
+        }
+    }).detach();
+    ASSERT_EQ(indices.wait_for(std::chrono::seconds(10)), std::future_status::ready) << "blocked opening looks.mtl";
+    EXPECT_EQ(indices.get(), 3u);
 }
 
 }  // namespace

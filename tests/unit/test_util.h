@@ -1,6 +1,6 @@
 // Shared by the unit tests: closed-form matrices written out by hand (in double, so
-// they are independent of the float code under test), element-wise comparisons and
-// a temporary folder for files the loader reads.
+// they are independent of the float code under test), element-wise comparisons,
+// a temporary folder for files the loader reads and a check of refused file kinds.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <sys/stat.h>
 
 namespace vkphong::test {
 
@@ -107,5 +108,18 @@ public:
 private:
     std::filesystem::path path_;
 };
+
+// Expects `errorOf(path)`, the message loading `path` gives, to refuse a character
+// device, a FIFO (named `fifoName`, which nothing writes: reading it would block) and a
+// folder by kind, as io::readInputFile words it.
+template <typename ErrorOf>
+void expectOnlyRegularFilesRead(const std::string& fifoName, ErrorOf errorOf) {
+    const TempDir dir;
+    EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: not a regular file (a character device)");
+    const std::filesystem::path fifo = dir.path() / fifoName;
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(errorOf(fifo), fifo.string() + ": not a regular file (a FIFO)");
+    EXPECT_EQ(errorOf(dir.path()), dir.path().string() + ": not a regular file (a folder)");
+}
 
 }  // namespace vkphong::test

@@ -1,0 +1,71 @@
+// vkphong against scene inputs that would hang it or mislead silently (issue 7): mesh and
+// scene files that are not regular files. One line on stderr, exit status 2.
+#include "run_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace vkphong::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A scene whose root's children are `children` (JSON node objects, comma separated).
+std::string sceneWith(const std::string& children) {
+    return R"({"format": "vkphong-scene/1",
+      "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
+      "lighting": {"lights": [{"type": "directional", "to_light": [0, 0, 1]}]},
+      "materials": {"m": {"kd": [0.8, 0.8, 0.8]}},
+      "root": {"children": [)" + children + "]}}";
+}
+
+class SceneSafety : public ::testing::Test {
+protected:
+    fs::path dir = fs::temp_directory_path() / ("vkphong-safety-" + std::to_string(::getpid()) + "-" +
+                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::path out = dir / "out.png";
+    void SetUp() override { fs::create_directories(dir); }
+    void TearDown() override { fs::remove_all(dir); }
+
+    fs::path write(const std::string& name, const std::string& text) const {
+        std::ofstream(dir / name) << text;
+        return dir / name;
+    }
+    RunResult capture(const fs::path& scene, const std::vector<std::string>& extra = {}) const {
+        std::vector<std::string> args{"capture", scene.string(), "-o", out.string(), "--width", "64", "--height", "48"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return runCommand(VKPHONG_BINARY, args);
+    }
+    // Bad input: status 2, exactly one line "vkphong: error: MESSAGE", no image.
+    void expectRefused(const RunResult& r, const std::string& message) const {
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_EQ(r.err, "vkphong: error: " + message + "\n");
+        EXPECT_FALSE(fs::exists(out));
+    }
+};
+
+const std::string kObjAtDevZero = R"({"geometry": [{"mesh": {"obj": "/dev/zero"}, "material": "m"}]})";
+
+TEST_F(SceneSafety, objThatIsDevZeroIsRefusedBeforeReading) {
+    const fs::path scene = write("scene.json", sceneWith(kObjAtDevZero));
+    expectRefused(capture(scene),
+                  scene.string() + ": root.children[0].geometry[0].mesh.obj: /dev/zero: not a regular file (a character device)");
+}
+
+TEST_F(SceneSafety, objThatIsAFifoIsRefusedWithoutBlocking) {
+    ASSERT_EQ(::mkfifo((dir / "pipe.obj").c_str(), 0600), 0);
+    const fs::path scene = write("scene.json", sceneWith(R"({}, {"geometry": [{"mesh": {"obj": "pipe.obj"}, "material": "m"}]})"));
+    expectRefused(capture(scene), scene.string() + ": root.children[1].geometry[0].mesh.obj: " + (dir / "pipe.obj").string() +
+                                      ": not a regular file (a FIFO)");
+}
+
+TEST_F(SceneSafety, sceneThatIsAFifoIsRefusedWithoutBlocking) {
+    ASSERT_EQ(::mkfifo((dir / "pipe.json").c_str(), 0600), 0);
+    expectRefused(capture(dir / "pipe.json"), (dir / "pipe.json").string() + ": not a regular file (a FIFO)");
+}
+
+}  // namespace
+}  // namespace vkphong::test
