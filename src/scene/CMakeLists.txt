@@ -3,6 +3,8 @@ add_library(vkphong_scene STATIC
   mesh.cpp
   obj.cpp
   scene.cpp
+  json_path.cpp
+  json_parse.cpp
   loader.cpp
   traverse.cpp
   orbit_camera.cpp

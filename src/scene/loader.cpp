@@ -11,14 +11,16 @@
 //  - A parameter's value outside [min, max], or min > max, is an error (only --set
 //    clamps). Parameter names must not be empty, start with "-" or contain "=".
 //  - Numbers must fit a 32-bit float; 1e999 is refused by the JSON parser itself.
+//  - A key given twice in one object is refused (json_parse.cpp); comment keys may repeat.
 //  - A rotation axis of three literal zeros is refused here; one made of parameters is
 //    checked at traversal (rotation() throws std::invalid_argument).
 //  - Files are read with io::readInputFile: regular files within the input size limit.
 #include "loader.h"
 
-#include "io/input_file.h"
+#include "json_parse.h"
+#include "json_path.h"
 
-#include <nlohmann/json.hpp>
+#include "io/input_file.h"
 
 #include <algorithm>
 #include <array>
@@ -31,12 +33,7 @@
 namespace vkphong::scene {
 namespace {
 
-using Json = nlohmann::ordered_json;  // keeps file order for parameters and materials
-
 constexpr std::string_view kFormat = "vkphong-scene/1";
-constexpr int kMaxNodeDepth = 1000;  // deeper trees would exhaust the call stack
-
-bool isComment(std::string_view key) { return key.starts_with('_') || key == "comment"; }
 
 std::string describe(const Json& j) {
     switch (j.type()) {
@@ -66,23 +63,17 @@ std::string joined(const Names& names) {
     return out;
 }
 
-std::string inQuotes(std::string_view s) {
-    std::string out(1, '"');  // not "\"" + s + "\"": GCC 12 warns falsely (-Wrestrict) on that
-    out.append(s).push_back('"');
-    return out;
-}
-
 // One element of the document with the file name and its JSON path, for messages of the
 // form "FILE: PATH: what is wrong". Getters check the type and fail with the path.
 class Reader {
 public:
-    Reader(const Json& json, const std::string& file, std::string path)
+    Reader(const Json& json, const std::string& file, JsonPath path)
         : json_(&json), file_(&file), path_(std::move(path)) {}
 
     const Json& json() const { return *json_; }
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw SceneError(*file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
+        throw SceneError(*file_ + ": " + (path_.empty() ? "" : path_.text() + ": ") + what);
     }
     [[noreturn]] void expected(const std::string& what) const {
         fail("expected " + what + ", got " + describe(json()));
@@ -160,20 +151,20 @@ public:
 
 private:
     Reader member(const std::string& key, const Json& value) const {
-        return Reader(value, *file_, path_.empty() ? key : path_ + "." + key);
+        return Reader(value, *file_, path_.key(key));
     }
 
     std::vector<Reader> elements() const {
         std::vector<Reader> out;
         for (std::size_t i = 0; i < json().size(); ++i) {
-            out.emplace_back(json()[i], *file_, path_ + "[" + std::to_string(i) + "]");
+            out.emplace_back(json()[i], *file_, path_.index(i));
         }
         return out;
     }
 
     const Json* json_;
     const std::string* file_;
-    std::string path_;
+    JsonPath path_;
 };
 
 // Builds the Scene from the document; resolves names (parameters, materials, meshes)
@@ -184,7 +175,7 @@ public:
         : file_(origin.string()), folder_(origin.parent_path()) {}
 
     Scene read(const Json& document) {
-        const Reader top(document, file_, "");
+        const Reader top(document, file_, {});
         top.fields({"format", "camera", "background", "lighting", "parameters", "materials", "root"});
         readFormat(top.at("format"));
         readCamera(top.at("camera"));
@@ -428,65 +419,6 @@ private:
     Scene scene_;
     std::map<std::string, std::uint32_t> meshes_;  // "builtin:box" / "obj:path" -> index
 };
-
-// 1-based line and column of the 1-based byte position nlohmann reports (the last
-// character it read), as its own messages count them.
-std::string location(std::string_view text, std::size_t byte) {
-    const std::size_t before = std::min(byte > 0 ? byte - 1 : 0, text.size());
-    const std::string_view head = text.substr(0, before);
-    const auto line = 1 + std::count(head.begin(), head.end(), '\n');
-    const std::size_t lastNewline = head.rfind('\n');
-    const std::size_t column = lastNewline == std::string_view::npos ? byte : byte - (lastNewline + 1);
-    return std::to_string(line) + ":" + std::to_string(column);
-}
-
-// nlohmann reports a number overflow (1e999) without a position; a SAX pass over the
-// text finds where the number ends.
-class ErrorPosition : public nlohmann::json_sax<Json> {
-public:
-    std::size_t byte = 0;
-    bool null() override { return true; }
-    bool boolean(bool) override { return true; }
-    bool number_integer(number_integer_t) override { return true; }
-    bool number_unsigned(number_unsigned_t) override { return true; }
-    bool number_float(number_float_t, const string_t&) override { return true; }
-    bool string(string_t&) override { return true; }
-    bool binary(binary_t&) override { return true; }
-    bool start_object(std::size_t) override { return true; }
-    bool key(string_t&) override { return true; }
-    bool end_object() override { return true; }
-    bool start_array(std::size_t) override { return true; }
-    bool end_array() override { return true; }
-    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception&) override {
-        byte = position;
-        return false;
-    }
-};
-
-// nlohmann's message without its "[json.exception...] parse error at line L, column C: "
-// prefix and the "syntax error while parsing X - " part that the caller's prefix says.
-std::string syntaxMessage(const std::string& what) {
-    const std::size_t dash = what.find(" - ");
-    if (dash != std::string::npos) return what.substr(dash + 3);
-    const std::size_t colon = what.find(": ");
-    return colon == std::string::npos ? what : what.substr(colon + 2);
-}
-
-Json parseJson(std::string_view text, const std::string& file) {
-    try {
-        return Json::parse(text);
-    } catch (const Json::parse_error& e) {
-        throw SceneError(file + ":" + location(text, e.byte) + ": syntax error: " + syntaxMessage(e.what()));
-    } catch (const Json::out_of_range& e) {  // "number overflow parsing '1e999'"
-        ErrorPosition end;
-        [[maybe_unused]] const bool parsed = Json::sax_parse(text, &end);
-        const std::string what = e.what();
-        const std::size_t open = what.find('\''), close = what.rfind('\'');
-        const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
-        const std::size_t start = end.byte >= number.size() ? end.byte + 1 - number.size() : end.byte;
-        throw SceneError(file + ":" + location(text, start) + ": number out of range: " + number);
-    }
-}
 
 // The scene file's text; a file that is not regular or too large is refused unread.
 std::string readSceneFile(const std::filesystem::path& file) {

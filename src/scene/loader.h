@@ -19,6 +19,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Nodes nested deeper than this are refused: the loader and traversal recurse per level
+// and would exhaust the call stack.
+inline constexpr int kMaxNodeDepth = 1000;
+
 // Loads and validates; obj meshes resolve relative to the file's folder.
 Scene loadScene(const std::filesystem::path& file);
 

@@ -1,5 +1,6 @@
 // vkphong against scene inputs that would hang it or mislead silently (issue 7): mesh and
-// scene files that are not regular files. One line on stderr, exit status 2.
+// scene files that are not regular files, keys given twice. One line on stderr, exit
+// status 2.
 #include "run_command.h"
 
 #include <filesystem>
@@ -65,6 +66,11 @@ TEST_F(SceneSafety, objThatIsAFifoIsRefusedWithoutBlocking) {
 TEST_F(SceneSafety, sceneThatIsAFifoIsRefusedWithoutBlocking) {
     ASSERT_EQ(::mkfifo((dir / "pipe.json").c_str(), 0600), 0);
     expectRefused(capture(dir / "pipe.json"), (dir / "pipe.json").string() + ": not a regular file (a FIFO)");
+}
+
+TEST_F(SceneSafety, duplicateKeyIsRefusedWithItsPath) {
+    const fs::path scene = write("scene.json", sceneWith(R"({"name": "a", "name": "b"})"));
+    expectRefused(capture(scene), scene.string() + R"(: root.children[0].name: duplicate key "name")");
 }
 
 }  // namespace

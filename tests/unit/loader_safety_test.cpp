@@ -1,5 +1,7 @@
 // The loader against inputs that would hang it, exhaust memory or mislead: files that
-// are not regular or are too large.
+// are not regular or are too large, keys given twice, JSON nested too deep, paths too
+// long to print.
+#include "scene/json_path.h"
 #include "scene/loader.h"
 
 #include "scene_json.h"
@@ -11,7 +13,9 @@
 namespace vkphong::scene {
 namespace {
 
+using test::errorOf;
 using test::loadErrorOf;
+using test::replaced;
 using test::withRoot;
 
 // A scene whose first child draws the OBJ at `path` (as written in the file).
@@ -73,6 +77,58 @@ TEST(LoadSceneInputFiles, sceneFileOverTheInputSizeLimitIsRefused) {
     EXPECT_EQ(loadErrorOf(file), file.string() + ": " + std::to_string(json.size()) +
                                      " bytes is over the input size limit of " + std::to_string(json.size() - 1) +
                                      " bytes (set VKPHONG_MAX_INPUT_BYTES to raise it)");
+}
+
+TEST(LoadSceneDuplicateKeys, aKeyGivenTwiceIsRefusedWithItsPathAtAnyDepth) {
+    EXPECT_EQ(errorOf(withRoot("{}", R"("background": [0, 0, 0], "background": [1, 1, 1],)")),
+              R"(x.json: background: duplicate key "background")");
+    EXPECT_EQ(errorOf(withRoot(R"({"children": [{}, {"name": "a", "name": "b"}]})")),
+              R"(x.json: root.children[1].name: duplicate key "name")");
+    EXPECT_EQ(errorOf(withRoot(R"({"transform": [{"translate": [1, 0, 0], "translate": [0, 1, 0]}]})")),
+              R"(x.json: root.transform[0].translate: duplicate key "translate")");
+    EXPECT_EQ(errorOf(replaced(withRoot("{}"), R"("red": {"kd": [1, 0, 0]})", R"("red": {"kd": [1, 0, 0]}, "red": {})")),
+              R"(x.json: materials.red: duplicate key "red")");
+}
+
+TEST(LoadSceneDuplicateKeys, commentsMayRepeatAndWhatTheyHoldIsNotChecked) {
+    EXPECT_EQ(errorOf(withRoot(R"({"comment": "a", "comment": "b", "_": 1, "_": {"x": 1, "x": 2}})")), "(accepted)");
+}
+
+// `count` nodes each the only child of the one before, the innermost holding `inner`.
+std::string nested(std::size_t count, const std::string& inner = "") {
+    std::string json = "{" + inner + "}";
+    for (std::size_t i = 1; i < count; ++i) json = R"({"children": [)" + json + "]}";
+    return json;
+}
+
+TEST(LoadSceneLongPaths, theDepthLimitsMessageKeepsTheFirstThreeAndLastFiveParts) {
+    EXPECT_EQ(errorOf(withRoot(nested(1001))),
+              "x.json: root.children[0].children[0]...(993 more)..."
+              "children[0].children[0].children[0].children[0].children[0]: nodes nested deeper than 1000");
+}
+
+TEST(LoadSceneLongPaths, pathsOfTwelvePartsAreWrittenOutWhole) {
+    EXPECT_EQ(errorOf(withRoot(nested(11, R"("bogus": 1)"))),
+              "x.json: root.children[0].children[0].children[0].children[0].children[0].children[0].children[0]."
+              "children[0].children[0].children[0].bogus: unknown field (known: name, transform, geometry, children)");
+    EXPECT_EQ(errorOf(withRoot(nested(12, R"("bogus": 1)"))),
+              "x.json: root.children[0].children[0]...(5 more)..."
+              "children[0].children[0].children[0].children[0].bogus: "
+              "unknown field (known: name, transform, geometry, children)");
+}
+
+TEST(LoadSceneLimits, jsonNestedDeeperThan2100LevelsIsRefusedWhileParsing) {
+    const std::string deep = std::string(3000, '[') + std::string(3000, ']');
+    EXPECT_EQ(errorOf(withRoot("{}", R"("_deep": )" + deep + ",")),
+              "x.json: _deep[0][0][0]...(2091 more)...[0][0][0][0][0]: JSON nested deeper than 2100 levels");
+}
+
+TEST(JsonPathText, joinsKeysWithDotsAndKeepsLeadingIndicesAsParts) {
+    EXPECT_EQ(JsonPath().text(), "");
+    EXPECT_EQ(JsonPath().index(2).key("a").index(0).index(1).key("b").text(), "[2].a[0][1].b");
+    JsonPath deep = JsonPath().index(0);
+    for (int i = 0; i < 12; ++i) deep = deep.index(0);  // 13 parts
+    EXPECT_EQ(deep.text(), "[0][0][0]...(5 more)...[0][0][0][0][0]");
 }
 
 }  // namespace
