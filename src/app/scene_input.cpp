@@ -6,14 +6,27 @@
 #include "render/shader_files.h"
 #include "scene/loader.h"
 
-namespace vkphong::app {
+#include <cstdio>
 
+namespace vkphong::app {
+namespace {
+
+void printAll(const char* kind, const std::vector<std::string>& lines) {
+    for (const std::string& line : lines) std::fprintf(stderr, "vkphong: %s: %s\n", kind, line.c_str());
+}
+
+}  // namespace
+
+// Notes are printed once the scene has loaded with every override, so a run that fails
+// prints its one error alone; the viewer prints them again per reload, never per frame.
 scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
     scene::Scene scene = scene::loadScene(options.scene);
+    std::vector<std::string> notes;
     for (const std::string& text : options.assignments) {
         const auto [name, value] = scene::parseAssignment(text);
-        scene::setParameter(scene, name, value);
+        if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back("--set " + text + ": " + *clamped);
     }
+    printAll("note", notes);
     return scene;
 }
 

@@ -10,6 +10,8 @@
 
 namespace vkphong::app {
 
+// The scene file with the --set overrides applied. On stderr, once per call: a
+// "vkphong: note: --set NAME=VALUE: clamped to max M" per clamped override.
 scene::Scene loadSceneWithOverrides(const RenderOptions& options);
 
 // --shading MODE; throws UsageError naming the modes for an unknown one.

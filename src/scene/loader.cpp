@@ -438,15 +438,21 @@ Scene parseScene(std::string_view json, const std::filesystem::path& origin) {
     return SceneReader(origin).read(document);
 }
 
-void setParameter(Scene& scene, std::string_view name, float value) {
+std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value) {
     const std::string prefix = "--set " + std::string(name) + ": ";
     for (Parameter& p : scene.parameters) {
         if (p.name != name) continue;
         if (!std::isfinite(value)) throw SceneError(prefix + "value must be a finite number");
-        if (p.min) value = std::max(value, *p.min);
-        if (p.max) value = std::min(value, *p.max);
+        if (p.min && value < *p.min) {
+            p.value = *p.min;
+            return "clamped to min " + shortest(*p.min);
+        }
+        if (p.max && value > *p.max) {
+            p.value = *p.max;
+            return "clamped to max " + shortest(*p.max);
+        }
         p.value = value;
-        return;
+        return std::nullopt;
     }
     std::vector<std::string> names;
     for (const Parameter& p : scene.parameters) names.push_back(p.name);
@@ -454,16 +460,19 @@ void setParameter(Scene& scene, std::string_view name, float value) {
 }
 
 std::pair<std::string, float> parseAssignment(std::string_view text) {
-    const SceneError malformed("--set \"" + std::string(text) + "\": expected NAME=VALUE");
     const std::size_t eq = text.find('=');
-    if (eq == std::string_view::npos || eq == 0) throw malformed;
+    if (eq == std::string_view::npos || eq == 0) {
+        throw SceneError("--set \"" + std::string(text) + "\": expected NAME=VALUE");
+    }
+    const SceneError notANumber("--set " + std::string(text) + ": the value must be a finite number");
     std::string_view number = text.substr(eq + 1);
     const bool plus = number.starts_with('+');
     if (plus) number.remove_prefix(1);  // from_chars refuses a leading "+"
-    if (number.empty() || (plus && number.starts_with('-'))) throw malformed;
+    if (number.empty() || (plus && number.starts_with('-'))) throw notANumber;
     float value = 0.0f;
+    // Out of a float's range (1e400, 1e99) is result_out_of_range; "inf" and "nan" parse.
     const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
-    if (error != std::errc{} || end != number.data() + number.size() || !std::isfinite(value)) throw malformed;
+    if (error != std::errc{} || end != number.data() + number.size() || !std::isfinite(value)) throw notANumber;
     return {std::string(text.substr(0, eq)), value};
 }
 

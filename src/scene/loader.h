@@ -6,6 +6,7 @@
 #include "scene.h"
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -29,11 +30,13 @@ Scene loadScene(const std::filesystem::path& file);
 // The same from text; `origin` names the file in messages and anchors obj paths.
 Scene parseScene(std::string_view json, const std::filesystem::path& origin);
 
-// `--set name=value`: sets the parameter, clamped to its min/max. An unknown name
-// throws SceneError naming it.
-void setParameter(Scene& scene, std::string_view name, float value);
+// `--set name=value`: sets the parameter, clamped to its min/max. An unknown name or a
+// value that is not finite throws SceneError naming it. Returns a note when the value
+// was clamped: "clamped to max 180".
+std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value);
 
-// Parses "name=value" as given on the command line; throws SceneError if malformed.
+// Parses "name=value" as given on the command line; throws SceneError if malformed:
+// "--set \"theta\": expected NAME=VALUE", "--set theta=abc: the value must be a finite number".
 std::pair<std::string, float> parseAssignment(std::string_view text);
 
 }  // namespace vkphong::scene

@@ -1,6 +1,6 @@
 // vkphong against scene inputs that would hang it or mislead silently (issue 7): mesh and
-// scene files that are not regular files, keys given twice. One line on stderr, exit
-// status 2.
+// scene files that are not regular files, keys given twice, --set values that are not
+// numbers or get clamped. One line on stderr each, exit status 2 for bad input.
 #include "run_command.h"
 
 #include <filesystem>
@@ -13,6 +13,8 @@ namespace vkphong::test {
 namespace {
 
 namespace fs = std::filesystem;
+
+const std::string kRobot = std::string(VKPHONG_SCENES) + "/robot_arm.json";
 
 // A scene whose root's children are `children` (JSON node objects, comma separated).
 std::string sceneWith(const std::string& children) {
@@ -71,6 +73,31 @@ TEST_F(SceneSafety, sceneThatIsAFifoIsRefusedWithoutBlocking) {
 TEST_F(SceneSafety, duplicateKeyIsRefusedWithItsPath) {
     const fs::path scene = write("scene.json", sceneWith(R"({"name": "a", "name": "b"})"));
     expectRefused(capture(scene), scene.string() + R"(: root.children[0].name: duplicate key "name")");
+}
+
+TEST_F(SceneSafety, setThatClampsPrintsOneNote) {
+    const RunResult r = capture(kRobot, {"--set", "theta=200", "--set", "phi=-1e9", "--set", "psi=10"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "vkphong: note: --set theta=200: clamped to max 180\n"
+                     "vkphong: note: --set phi=-1e9: clamped to min -150\n");
+}
+
+TEST_F(SceneSafety, setOfANonNumberSaysTheValueMustBeAFiniteNumber) {
+    expectRefused(capture(kRobot, {"--set", "theta=abc"}), "--set theta=abc: the value must be a finite number");
+    expectRefused(capture(kRobot, {"--set", "theta=1e400"}), "--set theta=1e400: the value must be a finite number");
+}
+
+TEST_F(SceneSafety, anErrorAfterAClampPrintsOnlyTheError) {
+    expectRefused(capture(kRobot, {"--set", "theta=200", "--set", "elbow=1"}),
+                  "--set elbow: unknown parameter (parameters: theta, phi, psi, h1, h2, h3)");
+}
+
+TEST_F(SceneSafety, theShippedScenesLoadWithoutWarningsOrNotes) {
+    for (const auto& entry : fs::directory_iterator(VKPHONG_SCENES)) {
+        const RunResult r = capture(entry.path());
+        EXPECT_EQ(r.status, 0) << entry.path() << "\n" << r.err;
+        EXPECT_EQ(r.err, "") << entry.path();
+    }
 }
 
 }  // namespace

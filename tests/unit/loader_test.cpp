@@ -342,22 +342,23 @@ TEST(LoadSceneErrors, objPathsResolveRelativeToTheSceneFile) {
 
 TEST(SetParameter, setsAndClampsToMinAndMax) {
     Scene s = parseScene(withRoot("{}", R"("_": 0,)"), "x.json");
-    setParameter(s, "theta", 45.0f);
+    EXPECT_EQ(setParameter(s, "theta", 45.0f), std::nullopt);
     EXPECT_EQ(s.parameters[1].value, 45.0f);
-    setParameter(s, "theta", 1000.0f);
+    EXPECT_EQ(setParameter(s, "theta", 1000.0f), "clamped to max 90");
     EXPECT_EQ(s.parameters[1].value, 90.0f);
-    setParameter(s, "theta", -1000.0f);
+    EXPECT_EQ(setParameter(s, "theta", 90.0f), std::nullopt) << "at the bound: nothing clamped";
+    EXPECT_EQ(setParameter(s, "theta", -1000.0f), "clamped to min -90");
     EXPECT_EQ(s.parameters[1].value, -90.0f);
-    setParameter(s, "h1", -1e30f);
+    EXPECT_EQ(setParameter(s, "h1", -1e30f), std::nullopt);
     EXPECT_EQ(s.parameters[0].value, -1e30f) << "no bounds, no clamping";
     EXPECT_EQ(s.parameterValues(), (std::vector<float>{-1e30f, -90.0f}));
 }
 
 TEST(SetParameter, clampsWithOnlyOneBound) {
     Scene s = parseScene(replaced(withRoot("{}"), R"("value": 1})", R"("value": 1, "max": 2})"), "x.json");
-    setParameter(s, "h1", 5.0f);
+    EXPECT_EQ(setParameter(s, "h1", 5.0f), "clamped to max 2");
     EXPECT_EQ(s.parameters[0].value, 2.0f);
-    setParameter(s, "h1", -5.0f);
+    EXPECT_EQ(setParameter(s, "h1", -5.0f), std::nullopt);
     EXPECT_EQ(s.parameters[0].value, -5.0f);
 }
 
@@ -378,15 +379,25 @@ TEST(ParseAssignment, splitsNameAndFiniteValue) {
     EXPECT_EQ(parseAssignment("x=+0.25"), (std::pair<std::string, float>{"x", 0.25f}));
 }
 
-TEST(ParseAssignment, malformedTextIsRefusedQuotingIt) {
-    for (const char* text : {"theta", "=3", "theta=", "theta=abc", "theta=3x", "theta= 3", "theta=inf", "theta=nan",
-                             "theta=+-3", "theta=1e99", "a=b=1"}) {
-        try {
-            (void)parseAssignment(text);
-            ADD_FAILURE() << "accepted " << text;
-        } catch (const SceneError& e) {
-            EXPECT_EQ(std::string(e.what()), "--set \"" + std::string(text) + "\": expected NAME=VALUE");
-        }
+std::string assignmentError(const std::string& text) {
+    try {
+        (void)parseAssignment(text);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+TEST(ParseAssignment, textWithoutANameAndEqualsSignIsRefusedQuotingIt) {
+    for (const std::string text : {"theta", "=3", "", "=", "theta3"}) {
+        EXPECT_EQ(assignmentError(text), "--set \"" + text + "\": expected NAME=VALUE");
+    }
+}
+
+TEST(ParseAssignment, aValueThatIsNotAFiniteFloatSaysSo) {
+    for (const std::string text : {"theta=abc", "theta=nan", "theta=inf", "theta=-inf", "theta=1e400", "theta=1e99",
+                                   "theta=", "theta=3x", "theta= 3", "theta=+-3", "a=b=1"}) {
+        EXPECT_EQ(assignmentError(text), "--set " + text + ": the value must be a finite number");
     }
 }
 
