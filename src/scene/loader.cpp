@@ -15,6 +15,7 @@
 //  - A rotation axis of three literal zeros is refused here; one made of parameters is
 //    checked at traversal (rotation() throws std::invalid_argument).
 //  - Files are read with io::readInputFile: regular files within the input size limit.
+//  - Node depth, node and geometry counts and triangles are limited (Limits).
 #include "loader.h"
 
 #include "json_parse.h"
@@ -171,8 +172,8 @@ private:
 // to indices as it goes, so parameters and materials are read before the tree.
 class SceneReader {
 public:
-    explicit SceneReader(const std::filesystem::path& origin)
-        : file_(origin.string()), folder_(origin.parent_path()) {}
+    SceneReader(const std::filesystem::path& origin, const Limits& limits)
+        : file_(origin.string()), folder_(origin.parent_path()), limits_(limits) {}
 
     Scene read(const Json& document) {
         const Reader top(document, file_, {});
@@ -286,6 +287,7 @@ private:
 
     Node readNode(const Reader& r, int depth) {
         if (depth > kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(kMaxNodeDepth));
+        if (++nodes_ > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
         r.fields({"name", "transform", "geometry", "children"});
         Node node;
         if (auto n = r.find("name")) node.name = n->string();
@@ -300,6 +302,9 @@ private:
     }
 
     Geometry readGeometry(const Reader& r) {
+        if (++geometry_ > limits_.geometry) {
+            r.fail("at most " + std::to_string(limits_.geometry) + " geometry items are supported");
+        }
         r.fields({"mesh", "material", "transform"});
         Geometry g;
         g.mesh = readMesh(r.at("mesh"));
@@ -311,7 +316,7 @@ private:
     std::uint32_t readMesh(const Reader& r) {
         if (r.json().is_string()) {
             const std::string name = r.string();
-            return meshIndex("builtin:" + name, name, [&] {
+            return meshIndex(r, "builtin:" + name, name, [&] {
                 if (auto mesh = builtinMesh(name)) return *std::move(mesh);
                 r.fail("unknown mesh " + inQuotes(name) +
                        " (built-in: box, plane, sphere, cylinder, or {\"obj\": path})");
@@ -322,24 +327,34 @@ private:
         const Reader obj = r.at("obj");
         const std::string path = obj.string();
         if (path.empty()) obj.fail("expected a path to an OBJ file, got an empty string");
-        return meshIndex("obj:" + path, path, [&] {
+        return meshIndex(r, "obj:" + path, path, [&] {
             try {
-                return loadObj(folder_ / path);
+                return loadObj(folder_ / path, limits_.meshTriangles);
             } catch (const std::runtime_error& e) {  // io::InputFileError among them
                 obj.fail(e.what());
             }
         });
     }
 
-    // The index of the mesh under `key`, loading it with `make` on first use.
+    // The index of the mesh under `key`, loading it with `make` on first use; `r` is
+    // where the file first uses it.
     template <typename Make>
-    std::uint32_t meshIndex(const std::string& key, const std::string& name, Make make) {
+    std::uint32_t meshIndex(const Reader& r, const std::string& key, const std::string& name, Make make) {
         if (const auto found = meshes_.find(key); found != meshes_.end()) return found->second;
         scene_.meshes.push_back(make());
+        countTriangles(r, scene_.meshes.back());
         scene_.meshNames.push_back(name);
         const auto index = static_cast<std::uint32_t>(scene_.meshes.size() - 1);
         meshes_.emplace(key, index);
         return index;
+    }
+
+    void countTriangles(const Reader& r, const Mesh& mesh) {
+        triangles_ += mesh.indices.size() / 3;
+        if (triangles_ > limits_.sceneTriangles) {
+            r.fail("at most " + std::to_string(limits_.sceneTriangles) +
+                   " triangles in all meshes are supported, got " + std::to_string(triangles_) + " with this one");
+        }
     }
 
     std::uint32_t readMaterialName(const Reader& r) const {
@@ -416,8 +431,10 @@ private:
 
     std::string file_;
     std::filesystem::path folder_;
+    Limits limits_;
     Scene scene_;
     std::map<std::string, std::uint32_t> meshes_;  // "builtin:box" / "obj:path" -> index
+    std::size_t nodes_ = 0, geometry_ = 0, triangles_ = 0;  // read so far, against limits_
 };
 
 // The scene file's text; a file that is not regular or too large is refused unread.
@@ -431,11 +448,13 @@ std::string readSceneFile(const std::filesystem::path& file) {
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) { return parseScene(readSceneFile(file), file); }
+Scene loadScene(const std::filesystem::path& file, const Limits& limits) {
+    return parseScene(readSceneFile(file), file, limits);
+}
 
-Scene parseScene(std::string_view json, const std::filesystem::path& origin) {
+Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits) {
     const Json document = parseJson(json, origin.string());
-    return SceneReader(origin).read(document);
+    return SceneReader(origin, limits).read(document);
 }
 
 std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value) {

@@ -5,6 +5,7 @@
 
 #include "scene.h"
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -24,11 +25,21 @@ public:
 // and would exhaust the call stack.
 inline constexpr int kMaxNodeDepth = 1000;
 
+// How much one scene may hold, so that a broken or hostile file is refused with a
+// message instead of exhausting memory or time (docs/scene_format.md, "Limits"). The
+// input files themselves are limited in size by io::inputSizeLimit().
+struct Limits {
+    std::size_t nodes = 100'000;
+    std::size_t geometry = 100'000;               // geometry items in all nodes: draws per frame
+    std::size_t meshTriangles = kMaxObjTriangles;  // in one OBJ file
+    std::size_t sceneTriangles = 8'000'000;       // in all distinct meshes, each counted once
+};
+
 // Loads and validates; obj meshes resolve relative to the file's folder.
-Scene loadScene(const std::filesystem::path& file);
+Scene loadScene(const std::filesystem::path& file, const Limits& limits = {});
 
 // The same from text; `origin` names the file in messages and anchors obj paths.
-Scene parseScene(std::string_view json, const std::filesystem::path& origin);
+Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits = {});
 
 // `--set name=value`: sets the parameter, clamped to its min/max. An unknown name or a
 // value that is not finite throws SceneError naming it. Returns a note when the value

@@ -2,6 +2,7 @@
 // names with "mesh". Counter-clockwise triangles seen from outside are front faces.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <glm/glm.hpp>
@@ -35,10 +36,14 @@ Mesh makeCylinder(int slices = 48);
 // The built-in mesh of that name (box, plane, sphere, cylinder), or nothing.
 std::optional<Mesh> builtinMesh(std::string_view name);
 
+// The most triangles one OBJ may hold by default. Each has at most three vertices of
+// its own, so 12 million vertices: far inside what the uint32 indices can address.
+inline constexpr std::size_t kMaxObjTriangles = 4'000'000;
+
 // Loads a Wavefront OBJ (triangulated; faces without normals get flat normals). The file
 // is read with io::readInputFile (a regular file within the input size limit); its
 // mtllib lines are skipped, since materials come from the scene. Throws
-// std::runtime_error naming the file on failure.
-Mesh loadObj(const std::filesystem::path& path);
+// std::runtime_error naming the file on failure, also over `maxTriangles` triangles.
+Mesh loadObj(const std::filesystem::path& path, std::size_t maxTriangles = kMaxObjTriangles);
 
 }  // namespace vkphong::scene

@@ -107,10 +107,23 @@ ObjData parseObj(const std::filesystem::path& path) {
     return data;
 }
 
+// Triangles the fan triangulation makes of the faces, counted before any is built.
+std::size_t triangleCount(const std::vector<tinyobj::shape_t>& shapes) {
+    std::size_t triangles = 0;
+    for (const tinyobj::shape_t& shape : shapes) {
+        for (const unsigned char count : shape.mesh.num_face_vertices) triangles += count >= 3 ? count - 2u : 0u;
+    }
+    return triangles;
+}
+
 }  // namespace
 
-Mesh loadObj(const std::filesystem::path& path) {
+Mesh loadObj(const std::filesystem::path& path, std::size_t maxTriangles) {
     const ObjData data = parseObj(path);
+    if (const std::size_t triangles = triangleCount(data.shapes); triangles > maxTriangles) {
+        fail(path, "at most " + std::to_string(maxTriangles) + " triangles per mesh are supported, got " +
+                       std::to_string(triangles));
+    }
     ObjBuilder builder(path, data.attrib);
     for (const tinyobj::shape_t& shape : data.shapes) {
         std::size_t offset = 0;

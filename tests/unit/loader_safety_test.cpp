@@ -1,6 +1,6 @@
 // The loader against inputs that would hang it, exhaust memory or mislead: files that
-// are not regular or are too large, keys given twice, JSON nested too deep, paths too
-// long to print.
+// are not regular or are too large, keys given twice, paths too long to print, scenes
+// over the documented limits (docs/scene_format.md, "Limits").
 #include "scene/json_path.h"
 #include "scene/loader.h"
 
@@ -121,6 +121,68 @@ TEST(LoadSceneLimits, jsonNestedDeeperThan2100LevelsIsRefusedWhileParsing) {
     const std::string deep = std::string(3000, '[') + std::string(3000, ']');
     EXPECT_EQ(errorOf(withRoot("{}", R"("_deep": )" + deep + ",")),
               "x.json: _deep[0][0][0]...(2091 more)...[0][0][0][0][0]: JSON nested deeper than 2100 levels");
+}
+
+// A root with `children` empty children: 1 + children nodes.
+std::string wideRoot(std::size_t children) {
+    std::string list;
+    for (std::size_t i = 0; i < children; ++i) list += i ? ",{}" : "{}";
+    return withRoot(R"({"children": [)" + list + "]}");
+}
+
+TEST(LoadSceneLimits, atMost100000Nodes) {
+    EXPECT_EQ(errorOf(wideRoot(99'999)), "(accepted)");
+    EXPECT_EQ(errorOf(wideRoot(100'000)), "x.json: root.children[99999]: at most 100000 nodes are supported");
+}
+
+TEST(LoadSceneLimits, atMost100000GeometryItems) {
+    const auto drawing = [](std::size_t items) {
+        std::string list;
+        for (std::size_t i = 0; i < items; ++i) list += std::string(i ? "," : "") + R"({"mesh": "box", "material": "red"})";
+        return withRoot(R"({"geometry": [)" + list + "]}");
+    };
+    EXPECT_EQ(errorOf(drawing(100'000)), "(accepted)");
+    EXPECT_EQ(errorOf(drawing(100'001)), "x.json: root.geometry[100000]: at most 100000 geometry items are supported");
+}
+
+TEST(LoadSceneLimits, theDefaultsAreTheDocumentedOnes) {
+    const Limits defaults;
+    EXPECT_EQ(kMaxNodeDepth, 1000);
+    EXPECT_EQ(defaults.nodes, 100'000u);
+    EXPECT_EQ(defaults.geometry, 100'000u);
+    EXPECT_EQ(defaults.meshTriangles, 4'000'000u);
+    EXPECT_EQ(defaults.sceneTriangles, 8'000'000u);
+}
+
+TEST(LoadSceneLimits, trianglesPerObjAreLimitedAndTheMessageNamesTheFile) {
+    const test::TempDir dir;
+    const auto obj = dir.write("hexagon.obj", "v 1 0 0\nv 1 1 0\nv 0 2 0\nv -1 1 0\nv -1 0 0\nv 0 -1 0\nf 1 2 3 4 5 6\n");
+    const auto file = dir.write("scene.json", drawingObj("hexagon.obj"));
+    EXPECT_EQ(loadScene(file, Limits{.meshTriangles = 4}).meshes.at(0).indices.size(), 12u);
+    try {
+        (void)loadScene(file, Limits{.meshTriangles = 3});
+        FAIL() << "accepted 4 triangles over a limit of 3";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(std::string(e.what()), file.string() + ": root.children[0].geometry[0].mesh.obj: " + obj.string() +
+                                             ": at most 3 triangles per mesh are supported, got 4");
+    }
+}
+
+TEST(LoadSceneLimits, trianglesInAllMeshesAreLimitedCountingEachMeshOnce) {
+    const test::TempDir dir;
+    dir.write("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    dir.write("b.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const auto file = dir.write("scene.json", withRoot(R"({"geometry": [{"mesh": "box", "material": "red"},
+        {"mesh": {"obj": "a.obj"}, "material": "red"}, {"mesh": "box", "material": "red"},
+        {"mesh": {"obj": "b.obj"}, "material": "red"}]})"));
+    EXPECT_EQ(loadScene(file, Limits{.sceneTriangles = 14}).meshes.size(), 3u);  // 12 + 1 + 1
+    try {
+        (void)loadScene(file, Limits{.sceneTriangles = 13});
+        FAIL() << "accepted 14 triangles over a limit of 13";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  file.string() + ": root.geometry[3].mesh: at most 13 triangles in all meshes are supported, got 14 with this one");
+    }
 }
 
 TEST(JsonPathText, joinsKeysWithDotsAndKeepsLeadingIndicesAsParts) {

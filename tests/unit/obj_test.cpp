@@ -16,9 +16,9 @@ namespace {
 
 using test::expectNear;
 
-std::string errorOf(const std::filesystem::path& file) {
+std::string errorOf(const std::filesystem::path& file, std::size_t maxTriangles = kMaxObjTriangles) {
     try {
-        (void)loadObj(file);
+        (void)loadObj(file, maxTriangles);
     } catch (const std::runtime_error& e) {
         return e.what();
     }
@@ -96,7 +96,15 @@ TEST(LoadObj, outOfRangeIndexThrowsNamingTheFile) {
 }
 
 TEST(LoadObj, onlyRegularFilesAreReadAndTheOthersAreNamedByKind) {
-    test::expectOnlyRegularFilesRead("pipe.obj", errorOf);
+    test::expectOnlyRegularFilesRead("pipe.obj", [](const std::filesystem::path& file) { return errorOf(file); });
+}
+
+TEST(LoadObj, trianglesOverTheLimitAreRefusedBeforeTheMeshIsBuilt) {
+    const test::TempDir dir;
+    const auto file = dir.write("quads.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 4 3 2 1\n");
+    EXPECT_EQ(loadObj(file, 4).indices.size(), 12u);
+    EXPECT_EQ(errorOf(file, 3), file.string() + ": at most 3 triangles per mesh are supported, got 4");
+    EXPECT_EQ(kMaxObjTriangles, 4'000'000u);
 }
 
 // vkphong's materials come from the scene, so a material library is never opened: a
