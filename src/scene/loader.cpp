@@ -329,7 +329,9 @@ private:
         if (path.empty()) obj.fail("expected a path to an OBJ file, got an empty string");
         return meshIndex(r, "obj:" + path, path, [&] {
             try {
-                return loadObj(folder_ / path, limits_.meshTriangles);
+                Mesh mesh = loadObj(folder_ / path, limits_.meshTriangles);
+                scene_.inputFiles.push_back(folder_ / path);
+                return mesh;
             } catch (const std::runtime_error& e) {  // io::InputFileError among them
                 obj.fail(e.what());
             }
@@ -449,7 +451,9 @@ std::string readSceneFile(const std::filesystem::path& file) {
 }  // namespace
 
 Scene loadScene(const std::filesystem::path& file, const Limits& limits) {
-    return parseScene(readSceneFile(file), file, limits);
+    Scene scene = parseScene(readSceneFile(file), file, limits);
+    scene.inputFiles.insert(scene.inputFiles.begin(), file);
+    return scene;
 }
 
 Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits) {

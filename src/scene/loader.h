@@ -35,10 +35,12 @@ struct Limits {
     std::size_t sceneTriangles = 8'000'000;       // in all distinct meshes, each counted once
 };
 
-// Loads and validates; obj meshes resolve relative to the file's folder.
+// Loads and validates; obj meshes resolve relative to the file's folder. The scene's
+// inputFiles are the file itself, then each OBJ it read.
 Scene loadScene(const std::filesystem::path& file, const Limits& limits = {});
 
-// The same from text; `origin` names the file in messages and anchors obj paths.
+// The same from text; `origin` names the file in messages and anchors obj paths. The
+// scene's inputFiles are the OBJs it read (the text came from no file).
 Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits = {});
 
 // `--set name=value`: sets the parameter, clamped to its min/max. An unknown name or a

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <optional>
 #include <string>
@@ -81,6 +82,10 @@ struct Scene {
     std::vector<Mesh> meshes;           // each distinct mesh once, in first-use order
     std::vector<std::string> meshNames; // "box", ... or the obj path as written
     Node root;
+    // The files the scene was read from, each once: the scene file (unless parsed from
+    // text), then each OBJ in first-use order, as opened (relative to the working
+    // directory). A viewer watches these to reload when one changes.
+    std::vector<std::filesystem::path> inputFiles;
 
     // Current parameter values, in Scene::parameters order.
     std::vector<float> parameterValues() const;

@@ -1,6 +1,6 @@
 // The loader against inputs that would hang it, exhaust memory or mislead: files that
 // are not regular or are too large, keys given twice, paths too long to print, scenes
-// over the documented limits (docs/scene_format.md, "Limits").
+// over the documented limits (docs/scene_format.md, "Limits"), and the input file list.
 #include "scene/json_path.h"
 #include "scene/loader.h"
 
@@ -183,6 +183,23 @@ TEST(LoadSceneLimits, trianglesInAllMeshesAreLimitedCountingEachMeshOnce) {
         EXPECT_EQ(std::string(e.what()),
                   file.string() + ": root.geometry[3].mesh: at most 13 triangles in all meshes are supported, got 14 with this one");
     }
+}
+
+TEST(SceneInputFiles, areTheSceneFileThenEachObjOnceInFirstUseOrder) {
+    const test::TempDir dir;
+    dir.write("meshes/b.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    dir.write("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const std::string json = withRoot(R"({"geometry": [{"mesh": {"obj": "meshes/b.obj"}, "material": "red"},
+        {"mesh": "box", "material": "red"}],
+        "children": [{"geometry": [{"mesh": {"obj": "a.obj"}, "material": "red"},
+                                   {"mesh": {"obj": "meshes/b.obj"}, "material": "red"}]}]})");
+    const auto file = dir.write("scene.json", json);
+    EXPECT_EQ(loadScene(file).inputFiles,
+              (std::vector<std::filesystem::path>{file, dir.path() / "meshes/b.obj", dir.path() / "a.obj"}));
+    EXPECT_EQ(parseScene(json, dir.path() / "text.json").inputFiles,
+              (std::vector<std::filesystem::path>{dir.path() / "meshes/b.obj", dir.path() / "a.obj"}))
+        << "text read from no file: only the OBJs";
+    EXPECT_EQ(parseScene(withRoot("{}"), "x.json").inputFiles, std::vector<std::filesystem::path>{});
 }
 
 TEST(JsonPathText, joinsKeysWithDotsAndKeepsLeadingIndicesAsParts) {
