@@ -5,6 +5,7 @@
 #include "gpu/glsl_compiler.h"
 #include "render/shader_files.h"
 #include "scene/loader.h"
+#include "scene/transform_check.h"
 
 #include <cstdio>
 
@@ -17,8 +18,9 @@ void printAll(const char* kind, const std::vector<std::string>& lines) {
 
 }  // namespace
 
-// Notes are printed once the scene has loaded with every override, so a run that fails
-// prints its one error alone; the viewer prints them again per reload, never per frame.
+// Notes and warnings are printed once the scene has loaded with every override, so a
+// run that fails prints its one error alone; the viewer prints them again per reload,
+// never per frame.
 scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
     scene::Scene scene = scene::loadScene(options.scene);
     std::vector<std::string> notes;
@@ -27,6 +29,7 @@ scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
         if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back("--set " + text + ": " + *clamped);
     }
     printAll("note", notes);
+    printAll("warning", scene::singularTransformWarnings(scene, scene.parameterValues()));
     return scene;
 }
 

@@ -11,7 +11,8 @@
 namespace vkphong::app {
 
 // The scene file with the --set overrides applied. On stderr, once per call: a
-// "vkphong: note: --set NAME=VALUE: clamped to max M" per clamped override.
+// "vkphong: note: --set NAME=VALUE: clamped to max M" per clamped override and a
+// "vkphong: warning: ..." per singular transform (scene::singularTransformWarnings).
 scene::Scene loadSceneWithOverrides(const RenderOptions& options);
 
 // --shading MODE; throws UsageError naming the modes for an unknown one.

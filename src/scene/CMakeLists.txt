@@ -7,6 +7,7 @@ add_library(vkphong_scene STATIC
   json_parse.cpp
   loader.cpp
   traverse.cpp
+  transform_check.cpp
   orbit_camera.cpp
   controls.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)

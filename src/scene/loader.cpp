@@ -72,6 +72,7 @@ public:
         : json_(&json), file_(&file), path_(std::move(path)) {}
 
     const Json& json() const { return *json_; }
+    const JsonPath& path() const { return path_; }
 
     [[noreturn]] void fail(const std::string& what) const {
         throw SceneError(*file_ + ": " + (path_.empty() ? "" : path_.text() + ": ") + what);
@@ -173,7 +174,9 @@ private:
 class SceneReader {
 public:
     SceneReader(const std::filesystem::path& origin, const Limits& limits)
-        : file_(origin.string()), folder_(origin.parent_path()), limits_(limits) {}
+        : file_(origin.string()), folder_(origin.parent_path()), limits_(limits) {
+        scene_.file = origin;
+    }
 
     Scene read(const Json& document) {
         const Reader top(document, file_, {});
@@ -290,6 +293,7 @@ private:
         if (++nodes_ > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
         r.fields({"name", "transform", "geometry", "children"});
         Node node;
+        node.path = r.path();
         if (auto n = r.find("name")) node.name = n->string();
         if (auto t = r.find("transform")) node.transform = readTransform(*t);
         if (auto g = r.find("geometry")) {

@@ -3,6 +3,7 @@
 // the camera. Plain data; no Vulkan.
 #pragma once
 
+#include "json_path.h"
 #include "mesh.h"
 
 #include <array>
@@ -67,6 +68,7 @@ struct Geometry {
 
 struct Node {
     std::string name;
+    JsonPath path;        // where the file holds it ("root.children[1]"), for warnings
     Transform transform;  // the edge from the parent
     std::vector<Geometry> geometry;
     std::vector<Node> children;
@@ -82,6 +84,7 @@ struct Scene {
     std::vector<Mesh> meshes;           // each distinct mesh once, in first-use order
     std::vector<std::string> meshNames; // "box", ... or the obj path as written
     Node root;
+    std::filesystem::path file;  // the scene file as named to the loader; messages start with it
     // The files the scene was read from, each once: the scene file (unless parsed from
     // text), then each OBJ in first-use order, as opened (relative to the working
     // directory). A viewer watches these to reload when one changes.

@@ -1,6 +1,6 @@
 // vkphong against scene inputs that would hang it or mislead silently (issue 7): mesh and
-// scene files that are not regular files, keys given twice, --set values that are not
-// numbers or get clamped. One line on stderr each, exit status 2 for bad input.
+// scene files that are not regular files, singular transforms, --set values that are
+// not numbers or get clamped. One line on stderr each, exit status 2 for bad input.
 #include "run_command.h"
 
 #include <filesystem>
@@ -73,6 +73,17 @@ TEST_F(SceneSafety, sceneThatIsAFifoIsRefusedWithoutBlocking) {
 TEST_F(SceneSafety, duplicateKeyIsRefusedWithItsPath) {
     const fs::path scene = write("scene.json", sceneWith(R"({"name": "a", "name": "b"})"));
     expectRefused(capture(scene), scene.string() + R"(: root.children[0].name: duplicate key "name")");
+}
+
+TEST_F(SceneSafety, singularScaleIsWarnedOnceWithItsPathAndStillRendered) {
+    const std::string box = R"("geometry": [{"mesh": "box", "material": "m"}, {"mesh": "sphere", "material": "m"}])";
+    const fs::path scene = write("scene.json", sceneWith(R"({)" + box + R"(}, {"transform": [{"translate": [1, 0, 0]},
+        {"scale": [1, 0, 1]}], )" + box + R"(, "children": [{)" + box + "}]}"));
+    const RunResult r = capture(scene);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "vkphong: warning: " + scene.string() +
+                         ": root.children[1].transform[1].scale: singular transform (determinant 0): geometry below is flat\n");
+    EXPECT_TRUE(fs::exists(out));
 }
 
 TEST_F(SceneSafety, setThatClampsPrintsOneNote) {

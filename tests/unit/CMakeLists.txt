@@ -8,7 +8,8 @@ add_executable(unit_tests
   orbit_camera_test.cpp
   controls_test.cpp
   input_file_test.cpp
-  loader_safety_test.cpp)
+  loader_safety_test.cpp
+  transform_check_test.cpp)
 target_link_libraries(unit_tests PRIVATE vkphong_scene GTest::gtest_main vkphong_warnings)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.

@@ -202,6 +202,14 @@ TEST(SceneInputFiles, areTheSceneFileThenEachObjOnceInFirstUseOrder) {
     EXPECT_EQ(parseScene(withRoot("{}"), "x.json").inputFiles, std::vector<std::filesystem::path>{});
 }
 
+TEST(SceneNodes, rememberTheirJsonPathAndTheSceneItsFile) {
+    const Scene s = parseScene(withRoot(R"({"children": [{}, {"children": [{}]}]})"), "dir/x.json");
+    EXPECT_EQ(s.file, std::filesystem::path("dir/x.json"));
+    EXPECT_EQ(s.root.path.text(), "root");
+    EXPECT_EQ(s.root.children.at(1).path.text(), "root.children[1]");
+    EXPECT_EQ(s.root.children.at(1).children.at(0).path.text(), "root.children[1].children[0]");
+}
+
 TEST(JsonPathText, joinsKeysWithDotsAndKeepsLeadingIndicesAsParts) {
     EXPECT_EQ(JsonPath().text(), "");
     EXPECT_EQ(JsonPath().index(2).key("a").index(0).index(1).key("b").text(), "[2].a[0][1].b");
