@@ -92,7 +92,9 @@ bool DocumentCheck::open(bool array) {
         frame.path = parent.array ? parent.path.index(parent.next++) : parent.path.key(parent.lastKey);
         frame.ignored = parent.ignored || (!parent.array && isComment(parent.lastKey));
     }
-    if (frames_.size() == kMaxJsonDepth) fail(frame.path, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    if (frames_.size() == kMaxJsonDepth) {
+        fail(frame.path, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    }
     frames_.push_back(std::move(frame));
     return true;
 }

@@ -21,6 +21,7 @@ std::string determinantText(double det) {
     return std::string(text.data(), end);
 }
 
+// The operation's key in the file: readOp accepts exactly these.
 const char* keyOf(TransformOp::Kind kind) {
     switch (kind) {
     case TransformOp::Kind::Translate: return "translate";
@@ -31,13 +32,13 @@ const char* keyOf(TransformOp::Kind kind) {
     return "";
 }
 
-// The first operation of `t` (at `path`, the transform list) that is singular by itself:
-// its path and determinant.
+// An operation to blame: its JSON path and its own determinant.
 struct Culprit {
     JsonPath path;
     double determinant = 0.0;
 };
 
+// The first operation of `t` (at `path`, the transform list) that is singular by itself.
 std::optional<Culprit> firstSingular(const Transform& t, const JsonPath& path, std::span<const float> parameters) {
     for (std::size_t i = 0; i < t.size(); ++i) {
         MatrixStack alone;
@@ -72,7 +73,9 @@ private:
         }
         for (const Node& child : node.children) flat = visit(child, blamed || edge) || flat;
         stack_.pop();
-        if (flat && edge) warnings_.insert(warnings_.begin() + std::ptrdiff_t(at), message(*edge, "geometry below is flat"));
+        if (flat && edge) {  // before the messages from below it: file order
+            warnings_.insert(warnings_.begin() + std::ptrdiff_t(at), message(*edge, "geometry below is flat"));
+        }
         return flat;
     }
 
