@@ -3,8 +3,11 @@ add_library(vkphong_scene STATIC
   mesh.cpp
   obj.cpp
   scene.cpp
+  json_path.cpp
+  json_parse.cpp
   loader.cpp
   traverse.cpp
+  transform_check.cpp
   orbit_camera.cpp
   controls.cpp
   edits.cpp)

@@ -11,33 +11,30 @@
 //  - A parameter's value outside [min, max], or min > max, is an error (only --set
 //    clamps). Parameter names must not be empty, start with "-" or contain "=".
 //  - Numbers must fit a 32-bit float; 1e999 is refused by the JSON parser itself.
+//  - A key given twice in one object is refused (json_parse.cpp); comment keys may repeat.
 //  - A rotation axis of three literal zeros is refused here; one made of parameters is
 //    checked at traversal (rotation() throws std::invalid_argument).
+//  - Files are read with io::readInputFile: regular files within the input size limit.
+//  - Node depth, node and geometry counts and triangles are limited (Limits).
 #include "loader.h"
 
-#include <nlohmann/json.hpp>
+#include "json_parse.h"
+#include "json_path.h"
+
+#include "io/input_file.h"
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
-#include <memory>
 #include <optional>
 
 namespace vkphong::scene {
 namespace {
 
-using Json = nlohmann::ordered_json;  // keeps file order for parameters and materials
-
 constexpr std::string_view kFormat = "vkphong-scene/1";
-constexpr int kMaxNodeDepth = 1000;  // deeper trees would exhaust the call stack
-
-bool isComment(std::string_view key) { return key.starts_with('_') || key == "comment"; }
 
 std::string describe(const Json& j) {
     switch (j.type()) {
@@ -67,23 +64,18 @@ std::string joined(const Names& names) {
     return out;
 }
 
-std::string inQuotes(std::string_view s) {
-    std::string out(1, '"');  // not "\"" + s + "\"": GCC 12 warns falsely (-Wrestrict) on that
-    out.append(s).push_back('"');
-    return out;
-}
-
 // One element of the document with the file name and its JSON path, for messages of the
 // form "FILE: PATH: what is wrong". Getters check the type and fail with the path.
 class Reader {
 public:
-    Reader(const Json& json, const std::string& file, std::string path)
+    Reader(const Json& json, const std::string& file, JsonPath path)
         : json_(&json), file_(&file), path_(std::move(path)) {}
 
     const Json& json() const { return *json_; }
+    const JsonPath& path() const { return path_; }
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw SceneError(*file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
+        throw SceneError(*file_ + ": " + (path_.empty() ? "" : path_.text() + ": ") + what);
     }
     [[noreturn]] void expected(const std::string& what) const {
         fail("expected " + what + ", got " + describe(json()));
@@ -161,31 +153,33 @@ public:
 
 private:
     Reader member(const std::string& key, const Json& value) const {
-        return Reader(value, *file_, path_.empty() ? key : path_ + "." + key);
+        return Reader(value, *file_, path_.key(key));
     }
 
     std::vector<Reader> elements() const {
         std::vector<Reader> out;
         for (std::size_t i = 0; i < json().size(); ++i) {
-            out.emplace_back(json()[i], *file_, path_ + "[" + std::to_string(i) + "]");
+            out.emplace_back(json()[i], *file_, path_.index(i));
         }
         return out;
     }
 
     const Json* json_;
     const std::string* file_;
-    std::string path_;
+    JsonPath path_;
 };
 
 // Builds the Scene from the document; resolves names (parameters, materials, meshes)
 // to indices as it goes, so parameters and materials are read before the tree.
 class SceneReader {
 public:
-    explicit SceneReader(const std::filesystem::path& origin)
-        : file_(origin.string()), folder_(origin.parent_path()) {}
+    SceneReader(const std::filesystem::path& origin, const Limits& limits)
+        : file_(origin.string()), folder_(origin.parent_path()), limits_(limits) {
+        scene_.file = origin;
+    }
 
     Scene read(const Json& document) {
-        const Reader top(document, file_, "");
+        const Reader top(document, file_, {});
         top.fields({"format", "camera", "background", "lighting", "parameters", "materials", "root"});
         readFormat(top.at("format"));
         readCamera(top.at("camera"));
@@ -296,8 +290,10 @@ private:
 
     Node readNode(const Reader& r, int depth) {
         if (depth > kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(kMaxNodeDepth));
+        if (++nodes_ > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
         r.fields({"name", "transform", "geometry", "children"});
         Node node;
+        node.path = r.path();
         if (auto n = r.find("name")) node.name = n->string();
         if (auto t = r.find("transform")) node.transform = readTransform(*t);
         if (auto g = r.find("geometry")) {
@@ -310,6 +306,9 @@ private:
     }
 
     Geometry readGeometry(const Reader& r) {
+        if (++geometry_ > limits_.geometry) {
+            r.fail("at most " + std::to_string(limits_.geometry) + " geometry items are supported");
+        }
         r.fields({"mesh", "material", "transform"});
         Geometry g;
         g.mesh = readMesh(r.at("mesh"));
@@ -321,7 +320,7 @@ private:
     std::uint32_t readMesh(const Reader& r) {
         if (r.json().is_string()) {
             const std::string name = r.string();
-            return meshIndex("builtin:" + name, name, [&] {
+            return meshIndex(r, "builtin:" + name, name, [&] {
                 if (auto mesh = builtinMesh(name)) return *std::move(mesh);
                 r.fail("unknown mesh " + inQuotes(name) +
                        " (built-in: box, plane, sphere, cylinder, or {\"obj\": path})");
@@ -332,24 +331,36 @@ private:
         const Reader obj = r.at("obj");
         const std::string path = obj.string();
         if (path.empty()) obj.fail("expected a path to an OBJ file, got an empty string");
-        return meshIndex("obj:" + path, path, [&] {
+        return meshIndex(r, "obj:" + path, path, [&] {
             try {
-                return loadObj(folder_ / path);
-            } catch (const std::runtime_error& e) {
+                Mesh mesh = loadObj(folder_ / path, limits_.meshTriangles);
+                scene_.inputFiles.push_back(folder_ / path);
+                return mesh;
+            } catch (const std::runtime_error& e) {  // io::InputFileError among them
                 obj.fail(e.what());
             }
         });
     }
 
-    // The index of the mesh under `key`, loading it with `make` on first use.
+    // The index of the mesh under `key`, loading it with `make` on first use; `r` is
+    // where the file first uses it.
     template <typename Make>
-    std::uint32_t meshIndex(const std::string& key, const std::string& name, Make make) {
+    std::uint32_t meshIndex(const Reader& r, const std::string& key, const std::string& name, Make make) {
         if (const auto found = meshes_.find(key); found != meshes_.end()) return found->second;
         scene_.meshes.push_back(make());
+        countTriangles(r, scene_.meshes.back());
         scene_.meshNames.push_back(name);
         const auto index = static_cast<std::uint32_t>(scene_.meshes.size() - 1);
         meshes_.emplace(key, index);
         return index;
+    }
+
+    void countTriangles(const Reader& r, const Mesh& mesh) {
+        triangles_ += mesh.indices.size() / 3;
+        if (triangles_ > limits_.sceneTriangles) {
+            r.fail("at most " + std::to_string(limits_.sceneTriangles) +
+                   " triangles in all meshes are supported, got " + std::to_string(triangles_) + " with this one");
+        }
     }
 
     std::uint32_t readMaterialName(const Reader& r) const {
@@ -426,99 +437,49 @@ private:
 
     std::string file_;
     std::filesystem::path folder_;
+    Limits limits_;
     Scene scene_;
     std::map<std::string, std::uint32_t> meshes_;  // "builtin:box" / "obj:path" -> index
+    std::size_t nodes_ = 0, geometry_ = 0, triangles_ = 0;  // read so far, against limits_
 };
 
-// 1-based line and column of the 1-based byte position nlohmann reports (the last
-// character it read), as its own messages count them.
-std::string location(std::string_view text, std::size_t byte) {
-    const std::size_t before = std::min(byte > 0 ? byte - 1 : 0, text.size());
-    const std::string_view head = text.substr(0, before);
-    const auto line = 1 + std::count(head.begin(), head.end(), '\n');
-    const std::size_t lastNewline = head.rfind('\n');
-    const std::size_t column = lastNewline == std::string_view::npos ? byte : byte - (lastNewline + 1);
-    return std::to_string(line) + ":" + std::to_string(column);
-}
-
-// nlohmann reports a number overflow (1e999) without a position; a SAX pass over the
-// text finds where the number ends.
-class ErrorPosition : public nlohmann::json_sax<Json> {
-public:
-    std::size_t byte = 0;
-    bool null() override { return true; }
-    bool boolean(bool) override { return true; }
-    bool number_integer(number_integer_t) override { return true; }
-    bool number_unsigned(number_unsigned_t) override { return true; }
-    bool number_float(number_float_t, const string_t&) override { return true; }
-    bool string(string_t&) override { return true; }
-    bool binary(binary_t&) override { return true; }
-    bool start_object(std::size_t) override { return true; }
-    bool key(string_t&) override { return true; }
-    bool end_object() override { return true; }
-    bool start_array(std::size_t) override { return true; }
-    bool end_array() override { return true; }
-    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception&) override {
-        byte = position;
-        return false;
-    }
-};
-
-// nlohmann's message without its "[json.exception...] parse error at line L, column C: "
-// prefix and the "syntax error while parsing X - " part that the caller's prefix says.
-std::string syntaxMessage(const std::string& what) {
-    const std::size_t dash = what.find(" - ");
-    if (dash != std::string::npos) return what.substr(dash + 3);
-    const std::size_t colon = what.find(": ");
-    return colon == std::string::npos ? what : what.substr(colon + 2);
-}
-
-Json parseJson(std::string_view text, const std::string& file) {
+// The scene file's text; a file that is not regular or too large is refused unread.
+std::string readSceneFile(const std::filesystem::path& file) {
     try {
-        return Json::parse(text);
-    } catch (const Json::parse_error& e) {
-        throw SceneError(file + ":" + location(text, e.byte) + ": syntax error: " + syntaxMessage(e.what()));
-    } catch (const Json::out_of_range& e) {  // "number overflow parsing '1e999'"
-        ErrorPosition end;
-        [[maybe_unused]] const bool parsed = Json::sax_parse(text, &end);
-        const std::string what = e.what();
-        const std::size_t open = what.find('\''), close = what.rfind('\'');
-        const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
-        const std::size_t start = end.byte >= number.size() ? end.byte + 1 - number.size() : end.byte;
-        throw SceneError(file + ":" + location(text, start) + ": number out of range: " + number);
+        return io::readInputFile(file);
+    } catch (const io::InputFileError& e) {
+        throw SceneError(e.what());
     }
-}
-
-std::string readFile(const std::filesystem::path& file) {
-    errno = 0;
-    const std::unique_ptr<std::FILE, decltype(&std::fclose)> f(std::fopen(file.c_str(), "rb"), &std::fclose);
-    if (!f) throw SceneError(file.string() + ": cannot read file: " + std::strerror(errno));
-    std::string text;
-    char buffer[1 << 16];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
-    if (std::ferror(f.get())) throw SceneError(file.string() + ": cannot read file: " + std::strerror(errno));
-    return text;
 }
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) { return parseScene(readFile(file), file); }
-
-Scene parseScene(std::string_view json, const std::filesystem::path& origin) {
-    const Json document = parseJson(json, origin.string());
-    return SceneReader(origin).read(document);
+Scene loadScene(const std::filesystem::path& file, const Limits& limits) {
+    Scene scene = parseScene(readSceneFile(file), file, limits);
+    scene.inputFiles.insert(scene.inputFiles.begin(), file);
+    return scene;
 }
 
-void setParameter(Scene& scene, std::string_view name, float value) {
+Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits) {
+    const Json document = parseJson(json, origin.string());
+    return SceneReader(origin, limits).read(document);
+}
+
+std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value) {
     const std::string prefix = "--set " + std::string(name) + ": ";
     for (Parameter& p : scene.parameters) {
         if (p.name != name) continue;
         if (!std::isfinite(value)) throw SceneError(prefix + "value must be a finite number");
-        if (p.min) value = std::max(value, *p.min);
-        if (p.max) value = std::min(value, *p.max);
+        if (p.min && value < *p.min) {
+            p.value = *p.min;
+            return "clamped to min " + shortest(*p.min);
+        }
+        if (p.max && value > *p.max) {
+            p.value = *p.max;
+            return "clamped to max " + shortest(*p.max);
+        }
         p.value = value;
-        return;
+        return std::nullopt;
     }
     std::vector<std::string> names;
     for (const Parameter& p : scene.parameters) names.push_back(p.name);
@@ -526,16 +487,19 @@ void setParameter(Scene& scene, std::string_view name, float value) {
 }
 
 std::pair<std::string, float> parseAssignment(std::string_view text) {
-    const SceneError malformed("--set \"" + std::string(text) + "\": expected NAME=VALUE");
     const std::size_t eq = text.find('=');
-    if (eq == std::string_view::npos || eq == 0) throw malformed;
+    if (eq == std::string_view::npos || eq == 0) {
+        throw SceneError("--set \"" + std::string(text) + "\": expected NAME=VALUE");
+    }
+    const SceneError notANumber("--set " + std::string(text) + ": the value must be a finite number");
     std::string_view number = text.substr(eq + 1);
     const bool plus = number.starts_with('+');
     if (plus) number.remove_prefix(1);  // from_chars refuses a leading "+"
-    if (number.empty() || (plus && number.starts_with('-'))) throw malformed;
+    if (number.empty() || (plus && number.starts_with('-'))) throw notANumber;
     float value = 0.0f;
+    // Out of a float's range (1e400, 1e99) is result_out_of_range; "inf" and "nan" parse.
     const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
-    if (error != std::errc{} || end != number.data() + number.size() || !std::isfinite(value)) throw malformed;
+    if (error != std::errc{} || end != number.data() + number.size() || !std::isfinite(value)) throw notANumber;
     return {std::string(text.substr(0, eq)), value};
 }
 

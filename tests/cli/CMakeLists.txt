@@ -2,3 +2,4 @@
 vkphong_add_binary_test(cli_tests cli_test.cpp)
 vkphong_add_binary_test(output_tests output_test.cpp)
 vkphong_add_binary_test(options_tests options_test.cpp)
+vkphong_add_binary_test(scene_safety_tests scene_safety_test.cpp)

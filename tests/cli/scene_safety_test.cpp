@@ -1,0 +1,115 @@
+// vkphong against scene inputs that would hang it or mislead silently (issue 7): mesh and
+// scene files that are not regular files, singular transforms, --set values that are
+// not numbers or get clamped. One line on stderr each, exit status 2 for bad input.
+#include "run_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace vkphong::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kRobot = std::string(VKPHONG_SCENES) + "/robot_arm.json";
+
+// A scene whose root's children are `children` (JSON node objects, comma separated).
+std::string sceneWith(const std::string& children) {
+    return R"({"format": "vkphong-scene/1",
+      "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
+      "lighting": {"lights": [{"type": "directional", "to_light": [0, 0, 1]}]},
+      "materials": {"m": {"kd": [0.8, 0.8, 0.8]}},
+      "root": {"children": [)" + children + "]}}";
+}
+
+class SceneSafety : public ::testing::Test {
+protected:
+    fs::path dir = fs::temp_directory_path() / ("vkphong-safety-" + std::to_string(::getpid()) + "-" +
+                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::path out = dir / "out.png";
+    void SetUp() override { fs::create_directories(dir); }
+    void TearDown() override { fs::remove_all(dir); }
+
+    fs::path write(const std::string& name, const std::string& text) const {
+        std::ofstream(dir / name) << text;
+        return dir / name;
+    }
+    RunResult capture(const fs::path& scene, const std::vector<std::string>& extra = {}) const {
+        std::vector<std::string> args{"capture", scene.string(), "-o", out.string(), "--width", "64", "--height", "48"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return runCommand(VKPHONG_BINARY, args);
+    }
+    // Bad input: status 2, exactly one line "vkphong: error: MESSAGE", no image.
+    void expectRefused(const RunResult& r, const std::string& message) const {
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_EQ(r.err, "vkphong: error: " + message + "\n");
+        EXPECT_FALSE(fs::exists(out));
+    }
+};
+
+const std::string kObjAtDevZero = R"({"geometry": [{"mesh": {"obj": "/dev/zero"}, "material": "m"}]})";
+
+TEST_F(SceneSafety, objThatIsDevZeroIsRefusedBeforeReading) {
+    const fs::path scene = write("scene.json", sceneWith(kObjAtDevZero));
+    expectRefused(capture(scene),
+                  scene.string() + ": root.children[0].geometry[0].mesh.obj: /dev/zero: not a regular file (a character device)");
+}
+
+TEST_F(SceneSafety, objThatIsAFifoIsRefusedWithoutBlocking) {
+    ASSERT_EQ(::mkfifo((dir / "pipe.obj").c_str(), 0600), 0);
+    const fs::path scene = write("scene.json", sceneWith(R"({}, {"geometry": [{"mesh": {"obj": "pipe.obj"}, "material": "m"}]})"));
+    expectRefused(capture(scene), scene.string() + ": root.children[1].geometry[0].mesh.obj: " + (dir / "pipe.obj").string() +
+                                      ": not a regular file (a FIFO)");
+}
+
+TEST_F(SceneSafety, sceneThatIsAFifoIsRefusedWithoutBlocking) {
+    ASSERT_EQ(::mkfifo((dir / "pipe.json").c_str(), 0600), 0);
+    expectRefused(capture(dir / "pipe.json"), (dir / "pipe.json").string() + ": not a regular file (a FIFO)");
+}
+
+TEST_F(SceneSafety, duplicateKeyIsRefusedWithItsPath) {
+    const fs::path scene = write("scene.json", sceneWith(R"({"name": "a", "name": "b"})"));
+    expectRefused(capture(scene), scene.string() + R"(: root.children[0].name: duplicate key "name")");
+}
+
+TEST_F(SceneSafety, singularScaleIsWarnedOnceWithItsPathAndStillRendered) {
+    const std::string box = R"("geometry": [{"mesh": "box", "material": "m"}, {"mesh": "sphere", "material": "m"}])";
+    const fs::path scene = write("scene.json", sceneWith(R"({)" + box + R"(}, {"transform": [{"translate": [1, 0, 0]},
+        {"scale": [1, 0, 1]}], )" + box + R"(, "children": [{)" + box + "}]}"));
+    const RunResult r = capture(scene);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "vkphong: warning: " + scene.string() +
+                         ": root.children[1].transform[1].scale: singular transform (determinant 0): geometry below is flat\n");
+    EXPECT_TRUE(fs::exists(out));
+}
+
+TEST_F(SceneSafety, setThatClampsPrintsOneNote) {
+    const RunResult r = capture(kRobot, {"--set", "theta=200", "--set", "phi=-1e9", "--set", "psi=10"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "vkphong: note: --set theta=200: clamped to max 180\n"
+                     "vkphong: note: --set phi=-1e9: clamped to min -150\n");
+}
+
+TEST_F(SceneSafety, setOfANonNumberSaysTheValueMustBeAFiniteNumber) {
+    expectRefused(capture(kRobot, {"--set", "theta=abc"}), "--set theta=abc: the value must be a finite number");
+    expectRefused(capture(kRobot, {"--set", "theta=1e400"}), "--set theta=1e400: the value must be a finite number");
+}
+
+TEST_F(SceneSafety, anErrorAfterAClampPrintsOnlyTheError) {
+    expectRefused(capture(kRobot, {"--set", "theta=200", "--set", "elbow=1"}),
+                  "--set elbow: unknown parameter (parameters: theta, phi, psi, h1, h2, h3)");
+}
+
+TEST_F(SceneSafety, theShippedScenesLoadWithoutWarningsOrNotes) {
+    for (const auto& entry : fs::directory_iterator(VKPHONG_SCENES)) {
+        const RunResult r = capture(entry.path());
+        EXPECT_EQ(r.status, 0) << entry.path() << "\n" << r.err;
+        EXPECT_EQ(r.err, "") << entry.path();
+    }
+}
+
+}  // namespace
+}  // namespace vkphong::test
