@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
     viewCmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
     viewCmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames")
         ->group("");  // hidden from --help
+    viewCmd->add_option("--report-every", view.reportEvery, "Bench hook: frame count and resident memory every N frames")
+        ->check(integerIn(0, 1 << 30))
+        ->group("");
 
     std::vector<std::filesystem::path> shaderFiles;
     CLI::App* shaderCmd = app.add_subcommand("shader", "Work with GLSL shaders");

@@ -41,6 +41,7 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     config.vsync = !options.noVsync;
     config.bench = options.bench;
     config.keepLastFrame = !options.screenshot.empty();
+    config.reportEvery = options.reportEvery;
     for (const std::string& s : options.resizes) config.resizes.push_back(parseSize(s));
     // `--screenshot -` puts the PNG on stdout: the progress lines go to stderr.
     config.info = options.screenshot == "-" ? stderr : stdout;

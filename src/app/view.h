@@ -18,6 +18,7 @@ struct ViewOptions {
     bool noVsync = false;                // MAILBOX or IMMEDIATE instead of FIFO
     bool bench = false;                  // print median and p99 frame time at exit
     std::vector<std::string> resizes;    // test hook: WxH sizes applied one every 10 frames
+    int reportEvery = 0;                 // bench hook: frame count and resident memory every N frames
 };
 
 int runView(const ViewOptions& options);

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <unistd.h>
 
 namespace vkphong::viewer {
 namespace {
@@ -35,6 +36,17 @@ std::filesystem::path nextScreenshotPath(const std::filesystem::path& scene) {
         std::error_code ec;
         if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return path;
     }
+}
+
+// The process's resident set (the second field of /proc/self/statm, in pages).
+long residentKiB() {
+    std::FILE* statm = std::fopen("/proc/self/statm", "r");
+    long pages = 0, resident = 0;
+    if (statm) {
+        if (std::fscanf(statm, "%ld %ld", &pages, &resident) != 2) resident = 0;
+        std::fclose(statm);
+    }
+    return resident * (::sysconf(_SC_PAGESIZE) / 1024);
 }
 
 std::string surfaceDescription(const platform::Swapchain& swapchain, bool vsync) {
@@ -160,6 +172,10 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     std::fflush(config_.info);
     announcePresent_ = false;
     times_.tick(presented_);
+    if (config_.reportEvery > 0 && presented_ % config_.reportEvery == 0) {
+        std::fprintf(config_.info, "vkphong view: frame %d, resident %ld KiB\n", presented_, residentKiB());
+        std::fflush(config_.info);
+    }
 }
 
 bool Viewer::takeRequest(Request request) { return std::erase(input_.requests, request) > 0; }

@@ -44,6 +44,7 @@ struct ViewerConfig {
     bool showPanel = true, vsync = true, bench = false;
     bool keepLastFrame = false;      // --screenshot: read back every frame, keep the last
     std::vector<VkExtent2D> resizes;  // test hook: window sizes, one every 10 frames
+    int reportEvery = 0;              // bench hook: "frame N, resident R KiB" every N frames
     std::FILE* info = stdout;         // progress lines ("surface format ...", "reloaded ...")
 };
 

@@ -1,20 +1,12 @@
 // vkphong against scene inputs that would hang it or mislead silently (issue 7): mesh and
 // scene files that are not regular files, singular transforms, --set values that are
 // not numbers or get clamped. One line on stderr each, exit status 2 for bad input.
-#include "run_command.h"
+#include "cli_fixture.h"
 
-#include <filesystem>
-#include <fstream>
-#include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 namespace vkphong::test {
 namespace {
-
-namespace fs = std::filesystem;
-
-const std::string kRobot = std::string(VKPHONG_SCENES) + "/robot_arm.json";
 
 // A scene whose root's children are `children` (JSON node objects, comma separated).
 std::string sceneWith(const std::string& children) {
@@ -25,22 +17,14 @@ std::string sceneWith(const std::string& children) {
       "root": {"children": [)" + children + "]}}";
 }
 
-class SceneSafety : public ::testing::Test {
+class SceneSafety : public Cli {
 protected:
-    fs::path dir = fs::temp_directory_path() / ("vkphong-safety-" + std::to_string(::getpid()) + "-" +
-                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::path out = dir / "out.png";
-    void SetUp() override { fs::create_directories(dir); }
-    void TearDown() override { fs::remove_all(dir); }
 
-    fs::path write(const std::string& name, const std::string& text) const {
-        std::ofstream(dir / name) << text;
-        return dir / name;
-    }
     RunResult capture(const fs::path& scene, const std::vector<std::string>& extra = {}) const {
         std::vector<std::string> args{"capture", scene.string(), "-o", out.string(), "--width", "64", "--height", "48"};
         args.insert(args.end(), extra.begin(), extra.end());
-        return runCommand(VKPHONG_BINARY, args);
+        return vkphong(args);
     }
     // Bad input: status 2, exactly one line "vkphong: error: MESSAGE", no image.
     void expectRefused(const RunResult& r, const std::string& message) const {
