@@ -3,6 +3,7 @@
 #include "gpu/check.h"
 #include "gpu/device.h"
 #include "gpu/glsl_compiler.h"
+#include "io/input_file.h"
 #include "render/png_file.h"
 #include "scene/loader.h"
 
@@ -30,6 +31,8 @@ int runReportingErrors(const std::function<int()>& body) {
     } catch (const scene::SceneError& e) {
         return report(e, kExitBadInput);
     } catch (const gpu::ShaderError& e) {
+        return report(e, kExitBadInput);
+    } catch (const io::InputFileError& e) {  // not a regular file, too large, missing; a bad limit
         return report(e, kExitBadInput);
     } catch (const UsageError& e) {
         return report(e, kExitBadInput);

@@ -21,10 +21,12 @@ struct Checked {
 Checked check(const fs::path& file) {
     Checked checked{file, std::nullopt, {}};
     try {
-        checked.stage = gpu::stageOf(file);
+        // Compiled first: it checks the file before its extension, so /dev/zero is "not a
+        // regular file" (one error, not two).
         checked.result = gpu::compileGlslFile(file);
+        checked.stage = gpu::stageOf(file);
     } catch (const gpu::ShaderError& e) {  // an unknown extension: one error, keep checking the rest
-        checked.result.errors.push_back(e.what());
+        if (checked.result.ok()) checked.result.errors.push_back(e.what());
     }
     return checked;
 }

@@ -1,5 +1,7 @@
 #include "glsl_compiler.h"
 
+#include "io/input_file.h"
+
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
@@ -7,58 +9,156 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace vkphong::gpu {
 namespace fs = std::filesystem;
 namespace {
 
-std::optional<std::string> readText(const fs::path& file) {
+// How deep #include may nest: the root's own includes are at depth 1. Guarded includes
+// never come near it; an unguarded cycle reaches it after a few dozen copies.
+constexpr std::size_t kMaxIncludeDepth = 32;
+
+bool sameFile(const fs::path& a, const fs::path& b) {
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) return std::nullopt;
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return fs::equivalent(a, b, ec) || a.lexically_normal() == b.lexically_normal();
 }
 
 // Resolves "name" against the including file's folder, then the include dirs, and
-// records each file it opens so hot reload can watch them.
+// records each file it opens or looks for, so hot reload can watch them.
+//
+// Recursion: a file may appear on the include chain twice, because a guarded one
+// (#ifndef X / #define X) includes nothing the second time, and only the preprocessor
+// knows that. So the includer keeps the chain of open files and refuses nothing until
+// an include would go deeper than kMaxIncludeDepth. Then, if the file is already on the
+// chain, it reports the cycle from its last appearance ("include recursion: a -> b ->
+// a"), else the depth. Either error stops all further includes of this compile: they
+// would only repeat it, and a file that includes itself twice would repeat it 2^32 times.
+//
+// Errors reach glslang as an IncludeResult with no header name and the message as its
+// data; glslang logs it as "file:line: '#include' : MESSAGE for header name: NAME" at
+// the #include, and tidyIncludeErrors() makes that "file:line: MESSAGE".
 class Includer : public glslang::TShader::Includer {
 public:
-    Includer(const std::vector<fs::path>& dirs, std::vector<fs::path>& opened) : dirs_(dirs), opened_(opened) {}
+    Includer(const std::string& root, const std::vector<fs::path>& dirs, std::vector<fs::path>& watched)
+        : dirs_(dirs), watched_(watched), chain_{root} {}
+    ~Includer() override { releaseInclude(std::exchange(pending_, nullptr)); }
+    Includer(const Includer&) = delete;
+    Includer& operator=(const Includer&) = delete;
 
-    IncludeResult* includeLocal(const char* name, const char* includer, size_t) override {
-        return open(fs::path(includer).parent_path() / name);
+    IncludeResult* includeLocal(const char* name, const char* includer, std::size_t depth) override {
+        releaseInclude(std::exchange(pending_, nullptr));
+        tried_.clear();
+        IncludeResult* result = include(name, includer, depth, {fs::path(includer).parent_path() / name});
+        // glslang tries includeSystem next after anything but a success: hand a refusal on.
+        if (result && result->headerName.empty()) pending_ = std::exchange(result, nullptr);
+        return result;
     }
-    IncludeResult* includeSystem(const char* name, const char*, size_t) override {
-        for (const fs::path& dir : dirs_)
-            if (IncludeResult* result = open(dir / name)) return result;
-        return nullptr;
+    IncludeResult* includeSystem(const char* name, const char* includer, std::size_t depth) override {
+        if (pending_) return std::exchange(pending_, nullptr);
+        std::vector<fs::path> candidates;
+        for (const fs::path& dir : dirs_) candidates.push_back(dir / name);
+        IncludeResult* result = include(name, includer, depth, candidates);
+        if (!result) watchAll(tried_);  // found nowhere: creating it in any of those places fixes it
+        tried_.clear();
+        return result;
     }
     void releaseInclude(IncludeResult* result) override {
         if (!result) return;  // glslang also releases failed lookups
         delete static_cast<std::string*>(result->userData);
         delete result;
     }
+    // The refusals it gave glslang, to find in its log.
+    const std::vector<std::string>& refusals() const { return refusals_; }
+    // The recursion or depth error, once one happened; then the compile's only error.
+    const std::string& fatal() const { return fatal_; }
 
 private:
-    IncludeResult* open(const fs::path& path) {
-        std::optional<std::string> text = readText(path);
-        if (!text) return nullptr;
-        opened_.push_back(path.lexically_normal());
-        auto* owned = new std::string(std::move(*text));
-        return new IncludeResult(path.lexically_normal().string(), owned->data(), owned->size(), owned);
+    // nullptr: not found there; a result without a header name: refused.
+    IncludeResult* include(const char* name, const char* includer, std::size_t depth,
+                           const std::vector<fs::path>& candidates) {
+        if (!fatal_.empty()) return skip(name);
+        trimChain(includer, depth);
+        for (const fs::path& candidate : candidates) {
+            const fs::path path = candidate.lexically_normal();
+            std::error_code ec;
+            if (fs::status(path, ec).type() == fs::file_type::not_found) {
+                tried_.push_back(path);
+                continue;
+            }
+            watchAll({path});  // even if refused: replacing it must trigger a reload
+            if (depth > kMaxIncludeDepth) return stop(path);
+            try {
+                auto* text = new std::string(io::readInputFile(path));
+                chain_.push_back(path.string());
+                return new IncludeResult(path.string(), text->data(), text->size(), text);
+            } catch (const io::InputFileError& e) {
+                return refuse(e.what());
+            }
+        }
+        return nullptr;
+    }
+
+    // glslang asks with the depth the new file would have, so the includer is
+    // chain_[depth - 1]: forget the files whose text has ended since the last include.
+    void trimChain(const char* includer, std::size_t depth) {
+        if (chain_.size() > depth) chain_.resize(depth);
+        while (chain_.size() < depth) chain_.push_back(includer);  // not expected: keep it whole
+    }
+
+    IncludeResult* stop(const fs::path& path) {
+        fatal_ = "includes nested deeper than " + std::to_string(kMaxIncludeDepth);
+        for (std::size_t i = chain_.size(); i-- > 0;) {
+            if (!sameFile(chain_[i], path)) continue;
+            fatal_ = "include recursion: ";
+            for (std::size_t j = i; j < chain_.size(); ++j) fatal_ += chain_[j] + " -> ";
+            fatal_ += chain_[i];
+            break;
+        }
+        return refuse(fatal_);
+    }
+
+    IncludeResult* refuse(const std::string& message) {
+        refusals_.push_back(message);
+        auto* text = new std::string(message);
+        return new IncludeResult("", text->data(), text->size(), text);
+    }
+
+    // A found, empty include: glslang goes on without an error of its own.
+    static IncludeResult* skip(const char* name) { return new IncludeResult(name, nullptr, 0, nullptr); }
+
+    void watchAll(const std::vector<fs::path>& paths) {
+        for (const fs::path& path : paths)
+            if (std::find(watched_.begin(), watched_.end(), path) == watched_.end()) watched_.push_back(path);
     }
 
     const std::vector<fs::path>& dirs_;
-    std::vector<fs::path>& opened_;
+    std::vector<fs::path>& watched_;
+    std::vector<std::string> chain_;  // the names glslang gives the open files, the root first
+    std::vector<fs::path> tried_;     // where the current include was not found
+    std::vector<std::string> refusals_;
+    std::string fatal_;
+    IncludeResult* pending_ = nullptr;  // includeLocal's refusal, for the includeSystem call after it
 };
+
+// glslang's "file:line: '#include' : MESSAGE for header name: NAME" for a refusal of
+// the Includer, as "file:line: MESSAGE". After a recursion or depth error, that error
+// is the only one: the rest are the expanded copies' redefinitions and the like.
+void tidyIncludeErrors(const Includer& includer, std::vector<std::string>& errors) {
+    for (std::string& error : errors)
+        for (const std::string& refusal : includer.refusals()) {
+            const std::size_t at = error.find(": '#include' : " + refusal + " for header name: ");
+            if (at != std::string::npos) error = error.substr(0, at) + ": " + refusal;
+        }
+    if (includer.fatal().empty()) return;
+    const auto found = std::find_if(errors.begin(), errors.end(),
+                                    [&](const std::string& e) { return e.ends_with(": " + includer.fatal()); });
+    if (found != errors.end()) errors = {*found};
+}
 
 // Whether `message` starts with "file:LINE:".
 bool startsWithPlace(const std::string& message, const std::string& file) {
@@ -136,9 +236,10 @@ CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderS
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
 
     const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
-    Includer includer(includeDirs, result.dependencies);
+    Includer includer(nameText, includeDirs, result.dependencies);
     if (!shader.parse(GetDefaultResources(), 100, false, messages, includer)) {
         collectErrors(shader.getInfoLog(), nameText, result.dependencies, result.errors);
+        tidyIncludeErrors(includer, result.errors);
         if (result.errors.empty()) result.errors.push_back(nameText + ": " + shader.getInfoLog());
         return result;
     }
@@ -161,14 +262,20 @@ CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderS
 }
 
 CompileResult compileGlslFile(const fs::path& file) {
-    const ShaderStage stage = stageOf(file);
-    std::optional<std::string> text = readText(file);
-    if (!text) {
+    io::inputSizeLimit();  // a malformed VKPHONG_MAX_INPUT_BYTES is the run's error, not this file's
+    std::string text;
+    try {
+        io::checkInputFile(file);  // before the stage: /dev/zero is "not a regular file"
+        stageOf(file);
+        text = io::readInputFile(file);
+    } catch (const io::InputFileError& e) {
         CompileResult result;
-        result.errors.push_back(file.string() + ": cannot read file");
+        result.dependencies.push_back(file.lexically_normal());  // watched: it may become a good file
+        result.errors.push_back(e.what());
         return result;
     }
-    CompileResult result = compileGlsl(*text, file, stage, {builtinShaderDir()});
+    const ShaderStage stage = stageOf(file);
+    CompileResult result = compileGlsl(text, file, stage, {builtinShaderDir()});
     if (result.ok()) {
         result.errors = checkInterface(file, stage, result.shaderInterface);
         if (!result.ok()) result.spirv.clear();

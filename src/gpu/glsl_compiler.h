@@ -19,7 +19,9 @@ namespace vkphong::gpu {
 struct CompileResult {
     std::vector<uint32_t> spirv;                      // empty on failure
     std::vector<std::string> errors;                  // "file:line: message" or "file: message"; the real one first
-    std::vector<std::filesystem::path> dependencies;  // the source and every file it included
+    // What to watch: the source and every file it included or tried to, even when that
+    // failed (a refused include; one not found, at each place it was looked for).
+    std::vector<std::filesystem::path> dependencies;
     ShaderInterface shaderInterface;                  // what the shader uses, once it compiled
     bool ok() const { return errors.empty(); }
 };
@@ -41,9 +43,12 @@ ShaderStage stageOf(const std::filesystem::path& file);
 CompileResult compileGlsl(std::string_view source, const std::filesystem::path& name, ShaderStage stage,
                           const std::vector<std::filesystem::path>& includeDirs);
 
-// Reads and compiles `file`; includes search its folder, then builtinShaderDir(). A
+// Reads and compiles `file`; includes search its folder, then builtinShaderDir(). The
+// file and every include must be a regular file within io::inputSizeLimit(), and
+// includes nest at most 32 deep (a cycle says "include recursion: a -> b -> a"). A
 // shader that compiles is then checked against the host (checkInterface): any mismatch
-// is an error too, and leaves spirv empty.
+// is an error too, and leaves spirv empty. Throws io::InputFileError only for a
+// malformed VKPHONG_MAX_INPUT_BYTES, which no file can fix.
 CompileResult compileGlslFile(const std::filesystem::path& file);
 
 // compileGlslFile, throwing ShaderError with all errors if it fails.

@@ -1,2 +1,3 @@
 # End to end: build/vkphong run as outside tools run it (CLI.md).
 vkphong_add_binary_test(cli_tests cli_test.cpp)
+vkphong_add_binary_test(shader_safety_tests shader_safety_test.cpp)

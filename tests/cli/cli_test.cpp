@@ -219,7 +219,7 @@ TEST_F(Cli, shaderCheckReportsEveryBadFileAndKeepsGoing) {
                                  good.string()});
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find(odd.string() + ": unknown shader stage"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find((dir / "missing.vert").string() + ": cannot read file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find((dir / "missing.vert").string() + ": No such file or directory"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("push constant member \"material\""), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find(good.string()), std::string::npos) << r.err;
     EXPECT_EQ(vkphong({"shader", "check", good.string()}).status, 0);

@@ -8,6 +8,7 @@ add_executable(render_tests
   image_test.cpp
   shader_compile_test.cpp
   shader_interface_test.cpp
-  hot_reload_test.cpp)
+  hot_reload_test.cpp
+  shader_safety_test.cpp)
 target_link_libraries(render_tests PRIVATE vkphong_render GTest::gtest PkgConfig::STB vkphong_warnings)
 gtest_discover_tests(render_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")

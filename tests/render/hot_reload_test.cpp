@@ -1,6 +1,6 @@
 // Hot reload through the renderer's API, no window: rewrite the fragment shader, reload,
-// and the pixels change to what the new shader computes; a broken rewrite is refused
-// with its error and the last good pipeline keeps drawing.
+// and the pixels change to what the new shader computes; a broken rewrite (an error, an
+// include cycle) is refused with its error and the last good pipeline keeps drawing.
 #include "gpu_environment.h"
 #include "scene_text.h"
 
@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <unistd.h>
 
 namespace vkphong::test {
@@ -29,43 +30,77 @@ void writeShader(const fs::path& dir, const std::string& rgb) {
                                          "void main() { outColor = vec4(kColour, 1.0); }\n";
 }
 
-class HotReload : public TempDirTest {};
+// A box filling the centre of a 64 x 64 renderer, drawn with the built-in shaders until
+// a test reloads others.
+class HotReload : public TempDirTest {
+protected:
+    void SetUp() override {
+        TempDirTest::SetUp();
+        SceneText text;
+        text.children = node(R"([ { "scale": [2, 2, 2] } ])");
+        scene_ = scene::parseScene(text.json(), "test.json");
+        scene::MatrixStack stack;
+        draws_ = scene::traverse(scene_, scene_.parameterValues(), stack);
+        render::RendererConfig config;
+        config.extent = {64, 64};
+        renderer_ = std::make_unique<render::Renderer>(device(), config);
+        renderer_->setScene(scene_);
+    }
+    void TearDown() override {
+        renderer_.reset();
+        TempDirTest::TearDown();
+    }
 
-glm::ivec3 centre(render::Renderer& renderer, const scene::Scene& s, const scene::DrawList& draws) {
-    renderer.render(draws, render::makeFrameUniforms(s, 1.0f, render::ShadingMode::Diffuse));
-    const std::span<const uint8_t> rgba = renderer.readback();
-    const std::size_t i = (32 * 64 + 32) * 4;
-    return {rgba[i], rgba[i + 1], rgba[i + 2]};
-}
+    glm::ivec3 centre() {
+        renderer_->render(draws_, render::makeFrameUniforms(scene_, 1.0f, render::ShadingMode::Diffuse));
+        const std::span<const uint8_t> rgba = renderer_->readback();
+        const std::size_t i = (32 * 64 + 32) * 4;
+        return {rgba[i], rgba[i + 1], rgba[i + 2]};
+    }
+    std::optional<std::string> reload(render::ShaderFiles& files) { return files.reloadInto(*renderer_, device()); }
+    bool watches(const render::ShaderFiles& files, const fs::path& path) const {
+        const auto& deps = files.dependencies();
+        return std::find(deps.begin(), deps.end(), path.lexically_normal()) != deps.end();
+    }
+
+    scene::Scene scene_;
+    scene::DrawList draws_;
+    std::unique_ptr<render::Renderer> renderer_;
+};
 
 TEST_F(HotReload, rewrittenShaderChangesThePixelsAndABrokenOneKeepsTheLastGood) {
-    SceneText text;
-    text.children = node(R"([ { "scale": [2, 2, 2] } ])");
-    const scene::Scene s = scene::parseScene(text.json(), "test.json");
-    scene::MatrixStack stack;
-    const scene::DrawList draws = scene::traverse(s, s.parameterValues(), stack);
-    render::RendererConfig config;
-    config.extent = {64, 64};
-    render::Renderer renderer(device(), config);
-    renderer.setScene(s);
-    EXPECT_TRUE(near(centre(renderer, s, draws), toUnorm8(phongDiffuse(s.materials[0], s, {0, 0, 1}))));
+    EXPECT_TRUE(near(centre(), toUnorm8(phongDiffuse(scene_.materials[0], scene_, {0, 0, 1}))));
 
     writeShader(dir, "0.0, 1.0, 0.0");
     render::ShaderFiles files(gpu::builtinShaderDir() / "phong.vert", dir / "paint.frag");
-    ASSERT_EQ(files.reloadInto(renderer, device()), std::nullopt);
-    EXPECT_TRUE(near(centre(renderer, s, draws), {0, 255, 0}, 0));
-    const auto& deps = files.dependencies();
-    EXPECT_NE(std::find(deps.begin(), deps.end(), (dir / "colour.glsl").lexically_normal()), deps.end());
+    ASSERT_EQ(reload(files), std::nullopt);
+    EXPECT_TRUE(near(centre(), {0, 255, 0}, 0));
+    EXPECT_TRUE(watches(files, dir / "colour.glsl"));
 
     writeShader(dir, "1.0, 0.0, 0.0");
-    ASSERT_EQ(files.reloadInto(renderer, device()), std::nullopt);
-    EXPECT_TRUE(near(centre(renderer, s, draws), {255, 0, 0}, 0));
+    ASSERT_EQ(reload(files), std::nullopt);
+    EXPECT_TRUE(near(centre(), {255, 0, 0}, 0));
 
     std::ofstream(dir / "colour.glsl") << "const vec3 kColour = vec3(1.0, 0.0;\n";  // broken
-    const std::optional<std::string> error = files.reloadInto(renderer, device());
+    const std::optional<std::string> error = reload(files);
     ASSERT_TRUE(error.has_value());
     EXPECT_EQ(error->rfind((dir / "colour.glsl").lexically_normal().string() + ":1: ", 0), 0u) << *error;
-    EXPECT_TRUE(near(centre(renderer, s, draws), {255, 0, 0}, 0));  // still the last good one
+    EXPECT_TRUE(near(centre(), {255, 0, 0}, 0));  // still the last good one
+}
+
+// An edit that makes the include an unguarded cycle used to loop until memory ran out.
+TEST_F(HotReload, includeRecursionIsRefusedAndTheLastGoodPipelineKeepsDrawing) {
+    writeShader(dir, "0.0, 1.0, 0.0");
+    render::ShaderFiles files(gpu::builtinShaderDir() / "phong.vert", dir / "paint.frag");
+    ASSERT_EQ(reload(files), std::nullopt);
+
+    std::ofstream(dir / "colour.glsl") << "#include \"more.glsl\"\n";
+    std::ofstream(dir / "more.glsl") << "// more\n#include \"colour.glsl\"\n";
+    const std::string colour = (dir / "colour.glsl").string(), more = (dir / "more.glsl").string();
+    EXPECT_EQ(reload(files), more + ":2: include recursion: " + colour + " -> " + more + " -> " + colour);
+    EXPECT_TRUE(near(centre(), {0, 255, 0}, 0));
+    EXPECT_TRUE(watches(files, dir / "colour.glsl"));
+    EXPECT_TRUE(watches(files, dir / "more.glsl"));
 }
 
 }  // namespace

@@ -271,7 +271,7 @@ TEST_F(ShaderInterface, errorsWithoutALineStillNameTheFile) {
 
     const auto missing = gpu::compileGlslFile(dir / "missing.frag");
     ASSERT_EQ(missing.errors.size(), 1u);
-    EXPECT_EQ(missing.errors[0], (dir / "missing.frag").string() + ": cannot read file");
+    EXPECT_EQ(missing.errors[0], (dir / "missing.frag").string() + ": No such file or directory");
 }
 
 TEST_F(ShaderInterface, fragmentInputsMustBeWrittenByTheVertexShader) {
