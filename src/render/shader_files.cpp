@@ -27,7 +27,10 @@ ShaderFiles::ShaderFiles(std::filesystem::path vertex, std::filesystem::path fra
 ShaderFiles::Compiled ShaderFiles::compile() {
     const gpu::CompileResult vertex = gpu::compileGlslFile(vertex_);
     const gpu::CompileResult fragment = gpu::compileGlslFile(fragment_);
-    // Watch what was read even when it failed: fixing an include must trigger a reload.
+    // What this compile read or looked for, even when it failed: fixing or creating an
+    // include must trigger a reload, and one no longer included need not. Each result
+    // lists its source first, even one that could not be read.
+    dependencies_.clear();
     addUnique(dependencies_, vertex.dependencies);
     addUnique(dependencies_, fragment.dependencies);
     std::vector<std::string> errors = vertex.errors;

@@ -28,7 +28,8 @@ public:
     // `renderer`. Returns the errors ("file:line: message" lines) when it did not.
     std::optional<std::string> reloadInto(Renderer& renderer, const gpu::Device& device);
 
-    // Every file the last compile read, sources and includes: what to watch.
+    // What to watch: every file the last compile read, sources and includes, whether it
+    // succeeded or failed, and the places an include that was not found was looked for.
     const std::vector<std::filesystem::path>& dependencies() const { return dependencies_; }
 
 private:

@@ -1,6 +1,7 @@
 // Hot reload through the renderer's API, no window: rewrite the fragment shader, reload,
 // and the pixels change to what the new shader computes; a broken rewrite (an error, an
 // include cycle) is refused with its error and the last good pipeline keeps drawing.
+// What to watch is what the last compile read.
 #include "gpu_environment.h"
 #include "scene_text.h"
 
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace vkphong::test {
@@ -101,6 +103,41 @@ TEST_F(HotReload, includeRecursionIsRefusedAndTheLastGoodPipelineKeepsDrawing) {
     EXPECT_TRUE(near(centre(), {0, 255, 0}, 0));
     EXPECT_TRUE(watches(files, dir / "colour.glsl"));
     EXPECT_TRUE(watches(files, dir / "more.glsl"));
+}
+
+// What the viewer watches is what the last compile read, so that the edit that fixes a
+// failed compile triggers the next reload.
+TEST_F(HotReload, dependenciesAreWhatTheLastCompileReadOrLookedFor) {
+    const fs::path vertex = gpu::builtinShaderDir() / "phong.vert";
+    writeShader(dir, "0.0, 1.0, 0.0");
+    render::ShaderFiles files(vertex, dir / "paint.frag");
+    ASSERT_EQ(reload(files), std::nullopt);
+    EXPECT_TRUE(watches(files, gpu::builtinShaderDir() / "shared.h"));  // phong.vert's include
+
+    // An include that is not found: watched where it was looked for, so creating it counts.
+    std::ofstream(dir / "paint.frag") << "#version 460\n#extension GL_GOOGLE_include_directive : require\n"
+                                         "#include \"tint.glsl\"\n"
+                                         "layout(location = 0) out vec4 outColor;\n"
+                                         "void main() { outColor = vec4(kTint, 1.0); }\n";
+    ASSERT_TRUE(reload(files).has_value());
+    EXPECT_TRUE(watches(files, dir / "tint.glsl"));
+    EXPECT_TRUE(watches(files, gpu::builtinShaderDir() / "tint.glsl"));
+    EXPECT_FALSE(watches(files, dir / "colour.glsl"));  // no longer included
+    EXPECT_TRUE(watches(files, dir / "paint.frag"));
+    EXPECT_TRUE(watches(files, vertex));
+
+    // An include that fails to compile, and one refused unread, are watched too.
+    std::ofstream(dir / "tint.glsl") << "#include \"pipe.glsl\"\nconst vec3 kTint = vec3(1.0, 0.0;\n";
+    ASSERT_EQ(::mkfifo((dir / "pipe.glsl").c_str(), 0600), 0);
+    ASSERT_TRUE(reload(files).has_value());
+    EXPECT_TRUE(watches(files, dir / "tint.glsl"));
+    EXPECT_TRUE(watches(files, dir / "pipe.glsl"));
+    EXPECT_FALSE(watches(files, gpu::builtinShaderDir() / "tint.glsl"));  // found: not looked for there
+
+    std::ofstream(dir / "tint.glsl") << "const vec3 kTint = vec3(0.0, 0.0, 1.0);\n";
+    ASSERT_EQ(reload(files), std::nullopt);
+    EXPECT_TRUE(near(centre(), {0, 0, 255}, 0));
+    EXPECT_FALSE(watches(files, dir / "pipe.glsl"));
 }
 
 }  // namespace
