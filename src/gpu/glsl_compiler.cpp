@@ -252,7 +252,7 @@ CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderS
     }
     glslang::SpvOptions options;
     glslang::GlslangToSpv(*program.getIntermediate(language), result.spirv, &options);
-    if (std::optional<ShaderInterface> reflected = reflectInterface(program)) {
+    if (std::optional<ShaderInterface> reflected = reflectInterface(program, result.spirv)) {
         result.shaderInterface = std::move(*reflected);
     } else {
         result.errors.push_back(nameText + ": glslang could not reflect the shader's interface");

@@ -4,10 +4,12 @@
 
 #include <glslang/Include/Types.h>
 #include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/spirv.hpp>
 
 #include <algorithm>
 #include <cstddef>
 #include <map>
+#include <set>
 #include <utility>
 
 namespace vkphong::gpu {
@@ -176,6 +178,47 @@ void addVariable(std::vector<StageVariable>& into, const glslang::TObjectReflect
     into.push_back({variable.name, q.layoutLocation, typeName(type), locationCount(type)});
 }
 
+// Whether word `i` of an instruction in a function is a literal, for those that carry
+// small numbers an id could equal. Elsewhere a literal may pass for an id, which can
+// only count a variable as used: a shader is never refused for it.
+bool isLiteralWord(spv::Op op, std::size_t i) {
+    switch (op) {
+    case spv::OpExtInst: return i == 4;           // the GLSL.std.450 instruction's number
+    case spv::OpCompositeExtract: return i >= 4;  // indices
+    case spv::OpCompositeInsert: return i >= 5;
+    case spv::OpVectorShuffle: return i >= 5;     // components
+    default: return false;
+    }
+}
+
+// The locations of the Output variables that an instruction in a function (a store, an
+// access chain, a call taking it as an out argument, ...) or an initializer refers to.
+// A conservative "may be written": a reference that only reads still counts, but an
+// output nothing refers to is certainly never written.
+std::set<uint32_t> usedOutputLocations(std::span<const uint32_t> spirv) {
+    std::set<uint32_t> outputs, used;
+    std::map<uint32_t, uint32_t> locations;  // id -> Location decoration
+    bool inFunction = false;                 // functions come last in a module
+    for (std::size_t at = 5; at < spirv.size();) {  // after the header
+        const auto op = static_cast<spv::Op>(spirv[at] & spv::OpCodeMask);
+        const std::size_t count = spirv[at] >> spv::WordCountShift;
+        if (count == 0 || at + count > spirv.size()) break;  // malformed: glslang never writes that
+        const std::span<const uint32_t> words = spirv.subspan(at, count);
+        at += count;
+        inFunction = inFunction || op == spv::OpFunction;
+        if (op == spv::OpDecorate && count >= 4 && words[2] == spv::DecorationLocation) locations[words[1]] = words[3];
+        if (op == spv::OpVariable && count >= 4 && words[3] == spv::StorageClassOutput) outputs.insert(words[2]);
+        if (op == spv::OpVariable && count >= 5) used.insert(words[2]);  // initialized: written
+        if (!inFunction || op == spv::OpLine || op == spv::OpNoLine) continue;
+        for (std::size_t i = 1; i < count; ++i)
+            if (!isLiteralWord(op, i)) used.insert(words[i]);
+    }
+    std::set<uint32_t> result;
+    for (const uint32_t id : outputs)
+        if (used.count(id) && locations.count(id)) result.insert(locations[id]);
+    return result;
+}
+
 bool byLocation(const StageVariable& a, const StageVariable& b) {
     return a.location < b.location;
 }
@@ -308,6 +351,14 @@ void checkVertexInputs(const ShaderInterface& shader, const ShaderInterface& hos
 
 void checkColorOutputs(const ShaderInterface& shader, const ShaderInterface& host, Errors& errors) {
     const StageVariable& color = host.outputs.front();
+    const std::string mustWrite = "location " + std::to_string(color.location) +
+                                  " must be written (the host's colour attachment; else it holds undefined values)";
+    const auto written = std::find_if(shader.outputs.begin(), shader.outputs.end(),
+                                      [&](const StageVariable& v) { return v.location == color.location; });
+    if (written == shader.outputs.end())
+        errors.add("no fragment output at location " + std::to_string(color.location) + ": " + mustWrite);
+    else if (!written->used)
+        errors.add("fragment output " + quoted(written->name) + " is never written: " + mustWrite);
     for (const StageVariable& output : shader.outputs) {
         const std::string what = "fragment output " + quoted(output.name);
         if (output.location != color.location)
@@ -339,7 +390,7 @@ std::string_view describe(DescriptorType type) {
     return "descriptor";
 }
 
-std::optional<ShaderInterface> reflectInterface(glslang::TProgram& program) {
+std::optional<ShaderInterface> reflectInterface(glslang::TProgram& program, std::span<const uint32_t> spirv) {
     // All members of a used block (offsets need every one), all declared inputs and
     // outputs (Vulkan matches declared ones), inputs of a stage without a vertex stage.
     const int options = EShReflectionSeparateBuffers | EShReflectionAllBlockVariables | EShReflectionIntermediateIO |
@@ -401,6 +452,8 @@ std::optional<ShaderInterface> reflectInterface(glslang::TProgram& program) {
 
     for (int i = 0; i < program.getNumPipeInputs(); ++i) addVariable(result.inputs, program.getPipeInput(i));
     for (int i = 0; i < program.getNumPipeOutputs(); ++i) addVariable(result.outputs, program.getPipeOutput(i));
+    const std::set<uint32_t> used = usedOutputLocations(spirv);
+    for (StageVariable& output : result.outputs) output.used = used.count(output.location) > 0;
     std::sort(result.inputs.begin(), result.inputs.end(), byLocation);
     std::sort(result.outputs.begin(), result.outputs.end(), byLocation);
     return result;

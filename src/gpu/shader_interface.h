@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,6 +69,9 @@ struct StageVariable {
     uint32_t location = 0;
     std::string type;        // "vec3", "GpuMaterial"
     uint32_t locations = 1;  // how many locations it occupies (a GpuMaterial: 4)
+    // Outputs: some instruction in a function uses the variable (its SPIR-V), so it may
+    // be written. False means it never is: the attachment would get undefined values.
+    bool used = true;
 };
 
 struct ShaderInterface {
@@ -81,8 +85,9 @@ struct ShaderInterface {
 
 // What a linked single-stage program uses: blocks, samplers and images that main() can
 // reach (an unused declaration is not part of the pipeline's interface), and every
-// declared input and output. compileGlsl calls this; nullopt if glslang cannot reflect.
-std::optional<ShaderInterface> reflectInterface(glslang::TProgram& program);
+// declared input and output; `spirv`, the program's code, tells which outputs are used.
+// compileGlsl calls this; nullopt if glslang cannot reflect.
+std::optional<ShaderInterface> reflectInterface(glslang::TProgram& program, std::span<const uint32_t> spirv);
 
 // The host's side, from shared.h's C++ types: DrawPush's members and size, set 0's
 // bindings, the vertex attributes, and the colour attachment at location 0.

@@ -1,6 +1,6 @@
 // Shader inputs vkphong refuses, end to end (issue 7): `shader check` and
-// `capture --frag` exit 2 with one exact message for an include cycle, or a file that
-// is not a regular file or is over the input limit.
+// `capture --frag` exit 2 with one exact message for an include cycle, a file that is
+// not a regular file or is over the input limit, and a colour output never written.
 #include "run_command.h"
 
 #include <filesystem>
@@ -97,6 +97,18 @@ TEST_F(ShaderSafetyCli, malformedInputLimitIsBadInput) {
         EXPECT_EQ(r.status, 2);
         EXPECT_EQ(r.err, "vkphong: error: VKPHONG_MAX_INPUT_BYTES: expected a positive integer (bytes), got \"lots\"\n");
     }
+}
+
+const std::string kMustWrite = "location 0 must be written (the host's colour attachment; else it holds undefined values)";
+
+TEST_F(ShaderSafetyCli, fragmentShaderWithNoColourOutputIsRefused) {
+    const fs::path frag = write("none.frag", kHeader + "void main() {}\n");
+    expectRefused(frag.string(), frag.string() + ": no fragment output at location 0: " + kMustWrite);
+}
+
+TEST_F(ShaderSafetyCli, colourOutputNeverWrittenIsRefused) {
+    const fs::path frag = write("unwritten.frag", kHeader + "layout(location = 0) out vec4 outColor;\nvoid main() {}\n");
+    expectRefused(frag.string(), frag.string() + ": fragment output \"outColor\" is never written: " + kMustWrite);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// What the GLSL compiler refuses to read (issue 7): include cycles and includes nested
-// too deep, inputs that are not regular files or are over the size limit. Each is one
-// exact "file:line: message" instead of a hang or an endless read.
+// What the GLSL compiler refuses to read or pass on (issue 7): include cycles and
+// includes nested too deep, inputs that are not regular files or are over the size
+// limit, and fragment shaders that leave the colour attachment unwritten. Each is one
+// exact "file:line: message" instead of a hang, an endless read or garbage pixels.
 #include "gpu_environment.h"
 
 #include "gpu/glsl_compiler.h"
@@ -136,6 +137,37 @@ TEST_F(ShaderSafety, malformedInputLimitIsTheRunsErrorNotTheFiles) {
     const fs::path main = write("ok.frag", kHeader + kColor + kWhite);
     const ScopedEnv env("VKPHONG_MAX_INPUT_BYTES", "lots");
     EXPECT_THROW(gpu::compileGlslFile(main), io::InputFileError);
+}
+
+const std::string kMustWrite = "location 0 must be written (the host's colour attachment; else it holds undefined values)";
+
+TEST_F(ShaderSafety, fragmentShaderWithoutAColourOutputIsRefused) {
+    const fs::path frag = write("none.frag", kHeader + "void main() {}\n");
+    EXPECT_EQ(gpu::compileGlslFile(frag).errors, Errors{frag.string() + ": no fragment output at location 0: " + kMustWrite});
+    const fs::path depthOnly = write("depth.frag", kHeader + "void main() { gl_FragDepth = 0.5; }\n");
+    EXPECT_EQ(gpu::compileGlslFile(depthOnly).errors,
+              Errors{depthOnly.string() + ": no fragment output at location 0: " + kMustWrite});
+}
+
+TEST_F(ShaderSafety, colourOutputDeclaredButNeverWrittenIsRefused) {
+    // acos is GLSL.std.450 instruction 17, the id glslang 12 gives outColor here: that
+    // literal is not taken for a use of it.
+    const fs::path frag = write("unwritten.frag", kHeader + kColor +
+                                                      "layout(location = 0) in vec3 p;\n"
+                                                      "void main() { vec3 unused = acos(p).zyx; }\n");
+    EXPECT_EQ(gpu::compileGlslFile(frag).errors,
+              Errors{frag.string() + ": fragment output \"outColor\" is never written: " + kMustWrite});
+}
+
+TEST_F(ShaderSafety, colourWrittenThroughAHelperAnOutParameterOrOneComponentPasses) {
+    for (const std::string& body : {std::string("void paint() { outColor = vec4(1.0); }\nvoid main() { paint(); }\n"),
+                                    std::string("void set(out vec4 c) { c = vec4(1.0); }\nvoid main() { set(outColor); }\n"),
+                                    std::string("void main() { outColor.g = 1.0; }\n"),
+                                    std::string("layout(location = 0) in vec3 p;\n"
+                                                "void main() { if (p.x > 0.0) outColor = vec4(p, 1.0); }\n")}) {
+        const gpu::CompileResult result = gpu::compileGlslFile(write("ok.frag", kHeader + kColor + body));
+        EXPECT_EQ(result.errors, Errors{}) << body;
+    }
 }
 
 }  // namespace
