@@ -22,6 +22,9 @@ namespace {
 // How deep #include may nest: the root's own includes are at depth 1. Guarded includes
 // never come near it; an unguarded cycle reaches it after a few dozen copies.
 constexpr std::size_t kMaxIncludeDepth = 32;
+// How many files one compile may include in all: files that each include the next one
+// twice expand 2^depth times without any cycle; real shaders include a handful.
+constexpr std::size_t kMaxIncludes = 4096;
 
 bool sameFile(const fs::path& a, const fs::path& b) {
     std::error_code ec;
@@ -92,6 +95,7 @@ private:
             }
             watchAll({path});  // even if refused: replacing it must trigger a reload
             if (depth > kMaxIncludeDepth) return stop(path);
+            if (++included_ > kMaxIncludes) return tooMany();
             try {
                 auto* text = new std::string(io::readInputFile(path));
                 chain_.push_back(path.string());
@@ -122,6 +126,11 @@ private:
         return refuse(fatal_);
     }
 
+    IncludeResult* tooMany() {
+        fatal_ = "more than " + std::to_string(kMaxIncludes) + " includes in one compile";
+        return refuse(fatal_);
+    }
+
     IncludeResult* refuse(const std::string& message) {
         refusals_.push_back(message);
         auto* text = new std::string(message);
@@ -142,6 +151,7 @@ private:
     std::vector<fs::path> tried_;     // where the current include was not found
     std::vector<std::string> refusals_;
     std::string fatal_;
+    std::size_t included_ = 0;
     IncludeResult* pending_ = nullptr;  // includeLocal's refusal, for the includeSystem call after it
 };
 

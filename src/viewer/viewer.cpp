@@ -49,6 +49,15 @@ long residentKiB() {
     return resident * (::sysconf(_SC_PAGESIZE) / 1024);
 }
 
+// The scene file and every file it read (OBJ meshes): an edit to any reloads the scene.
+// After a failed reload the last good scene's list stays, so fixing the file is seen.
+std::vector<std::filesystem::path> watchedSceneFiles(const std::filesystem::path& file, const scene::Scene& scene) {
+    std::vector<std::filesystem::path> files{file};
+    for (const std::filesystem::path& input : scene.inputFiles)
+        if (input != file) files.push_back(input);
+    return files;
+}
+
 std::string surfaceDescription(const platform::Swapchain& swapchain, bool vsync) {
     return std::string(platform::formatName(swapchain.format())) + ", " + (vsync ? "FIFO" : "no vsync");
 }
@@ -71,7 +80,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       input_{&camera_, &controls_, &view_},
       ui_(instance.get(), device_, window, presenter_.swapchain()),
       composer_(device_),
-      sceneWatch_({config_.scenePath}),
+      sceneWatch_(watchedSceneFiles(config_.scenePath, scene_)),
       // Checked every frame: a few stat calls cost microseconds, and edits show up a
       // poll sooner. The first compile (rendererConfig) has listed every include.
       shaderWatch_(shaderFiles_.dependencies(), std::chrono::milliseconds(0)),
@@ -198,6 +207,7 @@ void Viewer::reloadScene() {
         waitForGpu();
         scene_ = std::move(next);
         renderer_.setScene(scene_);
+        sceneWatch_.watch(watchedSceneFiles(config_.scenePath, scene_));  // the OBJs may have changed
         sceneError_.clear();
         std::fprintf(config_.info, "vkphong view: reloaded %s\n", config_.scenePath.string().c_str());
         std::fflush(config_.info);

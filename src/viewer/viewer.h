@@ -33,7 +33,7 @@
 namespace vkphong::viewer {
 
 struct ViewerConfig {
-    std::filesystem::path scenePath;          // watched; F12 screenshots go beside it
+    std::filesystem::path scenePath;          // watched with the files it reads; F12 screenshots go beside it
     std::function<scene::Scene()> loadScene;  // the scene with the command's overrides; throws on bad input
     std::filesystem::path vertexShader, fragmentShader;  // compiled, checked and watched
     bool customShaders = false;  // their first compile failing is bad input (else the built-in SPIR-V runs)

@@ -104,6 +104,22 @@ TEST_F(ShaderSafety, includesNestAtMost32Deep) {
     EXPECT_EQ(compileIncluding("d1.glsl").errors, Errors{path("d32.glsl") + ":1: includes nested deeper than 32"});
 }
 
+// No cycle and only 13 deep, but each file includes the next twice: 2^13 - 2 includes.
+TEST_F(ShaderSafety, anIncludeBombIsStoppedAt4096Includes) {
+    auto name = [](int i) {  // appended: GCC 12 warns falsely (-Wrestrict) on "b" + std::string
+        std::string file = "b";
+        return file.append(std::to_string(i)).append(".glsl");
+    };
+    for (int i = 1; i < 13; ++i) {
+        const std::string next = std::string("#include \"").append(name(i + 1)).append("\"\n");
+        write(name(i), next + next);
+    }
+    write("b13.glsl", "// leaf\n");
+    const Errors errors = compileIncluding("b1.glsl").errors;
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_TRUE(errors[0].ends_with(".glsl:2: more than 4096 includes in one compile")) << errors[0];
+}
+
 TEST_F(ShaderSafety, shaderFileThatIsADeviceOrAFifoIsRefusedUnread) {
     fs::create_symlink("/dev/zero", dir / "zero.frag");
     EXPECT_EQ(gpu::compileGlslFile(dir / "zero.frag").errors,

@@ -83,6 +83,25 @@ TEST_F(Viewer, editedSceneIsReloadedAndABrokenEditKeepsTheLastGoodScene) {
     EXPECT_EQ(viewer.err().find("validation"), std::string::npos) << viewer.err();
 }
 
+TEST_F(Viewer, anEditedObjOfTheSceneReloadsIt) {
+    const std::string triangle = "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n";
+    std::ofstream(dir / "part.obj") << triangle;
+    std::ofstream(dir / "scene.json") << R"({ "format": "vkphong-scene/1",
+        "camera": { "eye": [0, 0, 4], "center": [0, 0, 0], "up": [0, 1, 0] },
+        "lighting": { "ambient": [0.2, 0.2, 0.2], "lights": [ { "type": "directional", "to_light": [0, 0, 1] } ] },
+        "materials": { "m": { "ka": [1, 1, 1], "kd": [0.7, 0.5, 0.3] } },
+        "root": { "geometry": [ { "mesh": { "obj": "part.obj" }, "material": "m" } ] } })";
+    const fs::path shot = dir / "view.png";
+    std::vector<std::string> args{"view", (dir / "scene.json").string(), "--no-ui", "--screenshot", shot.string()};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    Process viewer(vkphongBinary(), args, env());
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    saveAs(dir / "part.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n");  // now a square
+    ASSERT_TRUE(viewer.waitForOutput("reloaded", 10)) << viewer.out() << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+    EXPECT_EQ(compare(readPng(shot.string()), capture((dir / "scene.json").string()), 0).pixels, 0);
+}
+
 TEST_F(Viewer, brokenSceneIsRefusedBeforeAnyWindowOpens) {
     std::ofstream(dir / "bad.json") << "{ \"format\": \"vkphong-scene/1\" }";
     const RunResult r = vkphong({"view", (dir / "bad.json").string(), "--frames", "1"});
