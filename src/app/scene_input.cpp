@@ -53,11 +53,11 @@ render::ShadingOptions shadingFromOptions(const RenderOptions& options) {
 }
 
 render::ShaderCode shaderOptions(const RenderOptions& options) {
-    if (options.vert.empty() && options.frag.empty()) return render::builtinShaders();
+    const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
+    if (!paths.custom) return render::builtinShaders();
     // A custom stage is checked against its partner, so the built-in one is compiled
     // from source too.
-    render::ShaderFiles files(options.vert.empty() ? gpu::builtinShaderDir() / "phong.vert" : options.vert,
-                              options.frag.empty() ? gpu::builtinShaderDir() / "phong.frag" : options.frag);
+    render::ShaderFiles files(paths);
     render::ShaderFiles::Compiled compiled = files.compile();
     if (!compiled.errors.empty()) throw gpu::ShaderError(compiled.errors);
     return std::move(compiled.code);

@@ -3,6 +3,7 @@
 #include "errors.h"
 
 #include "gpu/glsl_compiler.h"
+#include "render/shader_files.h"
 
 #include <cstdio>
 #include <map>
@@ -57,7 +58,7 @@ int runShaderCheck(const std::vector<fs::path>& files) {
             vertex = paired->second;
         } else {
             if (!builtinVertex) {
-                builtinVertex = check(gpu::builtinShaderDir() / "phong.vert");
+                builtinVertex = check(render::shaderPaths().vertex);
                 print(builtinVertex->result.errors);
             }
             vertex = &*builtinVertex;

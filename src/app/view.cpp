@@ -21,18 +21,12 @@ VkExtent2D parseSize(const std::string& text) {
     return {w, h};
 }
 
-std::filesystem::path shaderPath(const std::filesystem::path& custom, const char* builtin) {
-    return custom.empty() ? gpu::builtinShaderDir() / builtin : custom;
-}
-
 viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     const RenderOptions& ro = options.render;
     viewer::ViewerConfig config;
     config.scenePath = ro.scene;
     config.loadScene = [ro] { return loadSceneWithOverrides(ro); };
-    config.vertexShader = shaderPath(ro.vert, "phong.vert");
-    config.fragmentShader = shaderPath(ro.frag, "phong.frag");
-    config.customShaders = !ro.vert.empty() || !ro.frag.empty();
+    config.shaders = render::shaderPaths(ro.vert, ro.frag);
     config.shading = shadingFromOptions(ro);
     config.samples = ro.samples;
     config.device = ro.device;

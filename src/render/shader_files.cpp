@@ -21,6 +21,12 @@ std::string joined(const std::vector<std::string>& lines) {
 
 }  // namespace
 
+ShaderPaths shaderPaths(const std::filesystem::path& vert, const std::filesystem::path& frag) {
+    const std::filesystem::path builtin = gpu::builtinShaderDir();
+    return {vert.empty() ? builtin / "phong.vert" : vert, frag.empty() ? builtin / "phong.frag" : frag,
+            !vert.empty() || !frag.empty()};
+}
+
 ShaderFiles::ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment)
     : vertex_(std::move(vertex)), fragment_(std::move(fragment)), dependencies_{vertex_, fragment_} {}
 
@@ -41,18 +47,6 @@ ShaderFiles::Compiled ShaderFiles::compile() {
     }
     if (!errors.empty()) return {{}, joined(errors)};
     return {{vertex.spirv, fragment.spirv}, {}};
-}
-
-std::optional<std::string> ShaderFiles::reloadInto(Renderer& renderer, const gpu::Device& device) {
-    Compiled compiled = compile();
-    if (!compiled.errors.empty()) return compiled.errors;
-    device.waitIdle();
-    try {
-        renderer.setShaders(compiled.code);
-    } catch (const std::exception& e) {
-        return fragment_.string() + ": the pipeline could not be built: " + e.what();
-    }
-    return std::nullopt;
 }
 
 }  // namespace vkphong::render

@@ -1,6 +1,7 @@
-// The shaders a renderer runs, as GLSL files: compiled with libglslang and checked
-// against the host interface, then swapped in only if both stages pass. On failure
-// the renderer keeps its last good pipeline and the errors are returned.
+// The shaders a renderer runs, as GLSL files: both stages compiled with libglslang and
+// checked against the host interface and each other, giving SPIR-V or the errors. The
+// caller swaps good code in (Renderer::setShaders), so a failure keeps the last good
+// pipeline; and it lists every file read, for hot reload to watch.
 #pragma once
 
 #include "renderer.h"
@@ -12,9 +13,19 @@
 
 namespace vkphong::render {
 
+// The GLSL files a command runs: --vert/--frag where given, else the built-in
+// phong.vert/phong.frag in the shader folder (gpu::builtinShaderDir()). The one place
+// that decides it, for capture, the viewer and `shader check`.
+struct ShaderPaths {
+    std::filesystem::path vertex, fragment;
+    bool custom = false;  // either stage was given
+};
+ShaderPaths shaderPaths(const std::filesystem::path& vert = {}, const std::filesystem::path& frag = {});
+
 class ShaderFiles {
 public:
     ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment);
+    explicit ShaderFiles(const ShaderPaths& paths) : ShaderFiles(paths.vertex, paths.fragment) {}
 
     // Compiles and checks both files, and the fragment shader's inputs against the vertex
     // shader's outputs. Returns the SPIR-V, or the errors ("file:line: message" lines).
@@ -23,10 +34,6 @@ public:
         std::string errors;  // empty when both passed
     };
     Compiled compile();
-
-    // Compiles both files and, if they pass, waits for the device and swaps them into
-    // `renderer`. Returns the errors ("file:line: message" lines) when it did not.
-    std::optional<std::string> reloadInto(Renderer& renderer, const gpu::Device& device);
 
     // What to watch: every file the last compile read, sources and includes, whether it
     // succeeded or failed, and the places an include that was not found was looked for.

@@ -71,7 +71,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       controls_(scene_),
       view_{config_.shading.mode, config_.showPanel, 0},
       camera_(scene_.camera),
-      shaderFiles_(config_.vertexShader, config_.fragmentShader),
+      shaderFiles_(config_.shaders),
       surface_(instance.get(), window),
       device_(instance, {config_.device, {VK_KHR_SWAPCHAIN_EXTENSION_NAME}, surface_.get()}),
       presenter_(device_, window, surface_.get(), config_.vsync),
@@ -112,7 +112,7 @@ render::RendererConfig Viewer::rendererConfig() {
     if (compiled.errors.empty()) {
         config.shaders = std::move(compiled.code);
     } else {
-        if (config_.customShaders) throw gpu::ShaderError(compiled.errors);
+        if (config_.shaders.custom) throw gpu::ShaderError(compiled.errors);
         shaderError_ = compiled.errors;
     }
     return config;
@@ -226,7 +226,7 @@ void Viewer::reloadShaders() {
         try {
             renderer_.setShaders(compiled.code);
         } catch (const std::exception& e) {
-            compiled.errors = config_.fragmentShader.string() + ": the pipeline could not be built: " + e.what();
+            compiled.errors = config_.shaders.fragment.string() + ": the pipeline could not be built: " + e.what();
         }
     }
     if (!compiled.errors.empty()) {

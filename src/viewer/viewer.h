@@ -35,8 +35,10 @@ namespace vkphong::viewer {
 struct ViewerConfig {
     std::filesystem::path scenePath;          // watched with the files it reads; F12 screenshots go beside it
     std::function<scene::Scene()> loadScene;  // the scene with the command's overrides; throws on bad input
-    std::filesystem::path vertexShader, fragmentShader;  // compiled, checked and watched
-    bool customShaders = false;  // their first compile failing is bad input (else the built-in SPIR-V runs)
+    // Compiled, checked and watched. Custom ones failing their first compile is bad
+    // input; built-in ones failing (a broken edit, a missing source tree) fall back to
+    // the SPIR-V built into the binary.
+    render::ShaderPaths shaders = render::shaderPaths();
     render::ShadingOptions shading;
     uint32_t samples = 1;
     std::string device;  // --device

@@ -59,7 +59,14 @@ protected:
         const std::size_t i = (32 * 64 + 32) * 4;
         return {rgba[i], rgba[i + 1], rgba[i + 2]};
     }
-    std::optional<std::string> reload(render::ShaderFiles& files) { return files.reloadInto(*renderer_, device()); }
+    // As the viewer reloads: compile and check, then wait for the device and swap in.
+    std::optional<std::string> reload(render::ShaderFiles& files) {
+        render::ShaderFiles::Compiled compiled = files.compile();
+        if (!compiled.errors.empty()) return compiled.errors;
+        device().waitIdle();
+        renderer_->setShaders(compiled.code);
+        return std::nullopt;
+    }
     bool watches(const render::ShaderFiles& files, const fs::path& path) const {
         const auto& deps = files.dependencies();
         return std::find(deps.begin(), deps.end(), path.lexically_normal()) != deps.end();
