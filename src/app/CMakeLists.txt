@@ -11,6 +11,7 @@ add_executable(vkphong
   main.cpp
   cli_checks.cpp
   errors.cpp
+  render_options.cpp
   scene_input.cpp
   capture.cpp
   output_check.cpp

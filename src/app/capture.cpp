@@ -6,14 +6,31 @@
 #include "timings.h"
 
 #include "gpu/device.h"
+#include "gpu/glsl_compiler.h"
 #include "gpu/instance.h"
 #include "render/frame.h"
 #include "render/png_file.h"
 #include "render/renderer.h"
+#include "render/shader_files.h"
 #include "scene/traverse.h"
 
 
 namespace vkphong::app {
+namespace {
+
+// The built-in shaders, with --vert/--frag compiled in their place where given.
+render::ShaderCode shaderOptions(const RenderOptions& options) {
+    const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
+    if (!paths.custom) return render::builtinShaders();
+    // A custom stage is checked against its partner, so the built-in one is compiled
+    // from source too.
+    render::ShaderFiles files(paths);
+    render::ShaderFiles::Compiled compiled = files.compile();
+    if (!compiled.errors.empty()) throw gpu::ShaderError(compiled.errors);
+    return std::move(compiled.code);
+}
+
+}  // namespace
 
 int runCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);

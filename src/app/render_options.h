@@ -1,6 +1,8 @@
 // The options every rendering command (capture, view) shares, as parsed from the
-// command line.
+// command line, and their shading words turned into the renderer's enums.
 #pragma once
+
+#include "render/shading.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -21,5 +23,14 @@ struct RenderOptions {
     uint32_t samples = 1;
     bool validate = false;                 // --validate (or VKPHONG_VALIDATION)
 };
+
+// --shading MODE; throws UsageError naming the modes for an unknown one.
+render::ShadingMode shadingModeOption(const std::string& name);
+// --interpolation MODE and --term TERM, likewise.
+render::Interpolation interpolationOption(const std::string& name);
+render::Term termOption(const std::string& name);
+// All three from the options.
+render::ShadingOptions shadingFromOptions(const RenderOptions& options);
+
 
 }  // namespace vkphong::app

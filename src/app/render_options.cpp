@@ -1,0 +1,26 @@
+#include "render_options.h"
+
+#include "errors.h"
+
+namespace vkphong::app {
+
+render::ShadingMode shadingModeOption(const std::string& name) {
+    if (auto mode = render::parseShadingMode(name)) return *mode;
+    throw UsageError("--shading " + name + ": unknown mode (modes: " + render::shadingModeList() + ")");
+}
+
+render::Interpolation interpolationOption(const std::string& name) {
+    if (auto interpolation = render::parseInterpolation(name)) return *interpolation;
+    throw UsageError("--interpolation " + name + ": unknown mode (modes: " + render::interpolationList() + ")");
+}
+
+render::Term termOption(const std::string& name) {
+    if (auto term = render::parseTerm(name)) return *term;
+    throw UsageError("--term " + name + ": unknown term (terms: " + render::termList() + ")");
+}
+
+render::ShadingOptions shadingFromOptions(const RenderOptions& options) {
+    return {shadingModeOption(options.shading), interpolationOption(options.interpolation), termOption(options.term)};
+}
+
+}  // namespace vkphong::app
