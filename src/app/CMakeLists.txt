@@ -12,6 +12,7 @@ add_executable(vkphong
   cli_checks.cpp
   errors.cpp
   render_options.cpp
+  camera_options.cpp
   scene_input.cpp
   capture.cpp
   output_check.cpp

@@ -29,6 +29,10 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--frag", o.frag, "Custom fragment shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
     cmd.add_option("--device", o.device, "Vulkan device: an index or whole words of a name, as `vkphong info` lists them");
     cmd.add_option("--samples", o.samples, "Multisample count (1 = none)")->check(integerIn(1, 64));
+    cmd.add_option("--eye", o.eye, "Camera eye X,Y,Z (replaces the scene's)");
+    cmd.add_option("--center", o.center, "Camera centre X,Y,Z, the point looked at");
+    cmd.add_option("--up", o.up, "Camera up X,Y,Z");
+    cmd.add_option("--fovy", o.fovy, "Vertical field of view in degrees");
     cmd.add_flag("--validate", o.validate, "Enable the Khronos validation layer; any message fails the run");
 }
 

@@ -5,6 +5,7 @@
 #include "render/shading.h"
 
 #include <cstdint>
+#include <optional>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ struct RenderOptions {
     std::string device;                    // --device NAME substring
     uint32_t samples = 1;
     bool validate = false;                 // --validate (or VKPHONG_VALIDATION)
+    std::string eye, center, up;           // camera overrides, "X,Y,Z"; empty = the scene's
+    std::optional<float> fovy;
 };
 
 // --shading MODE; throws UsageError naming the modes for an unknown one.

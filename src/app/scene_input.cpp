@@ -1,5 +1,7 @@
 #include "scene_input.h"
 
+#include "camera_options.h"
+
 #include "scene/loader.h"
 #include "scene/transform_check.h"
 
@@ -24,6 +26,7 @@ scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
         const auto [name, value] = scene::parseAssignment(text);
         if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back("--set " + text + ": " + *clamped);
     }
+    applyCameraOptions(options, scene.camera);
     printAll("note", notes);
     printAll("warning", scene::singularTransformWarnings(scene, scene.parameterValues()));
     return scene;

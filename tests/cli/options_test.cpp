@@ -73,3 +73,46 @@ TEST_F(Options, deviceNamesMatchWholeWordsOnly) {
 
 }  // namespace
 }  // namespace vkphong::test
+
+namespace vkphong::test {
+namespace {
+
+// --eye/--center/--up/--fovy give exactly the image of a scene file with that camera.
+TEST_F(Options, cameraOverridesEqualTheSameCameraInTheSceneFile) {
+    std::string text = readBytes(kRobot);
+    const std::string camera = R"("eye": [6, 5, 9], "center": [0, 2, 0], "up": [0, 1, 0],
+              "fovy": 40,)";
+    ASSERT_NE(text.find(camera), std::string::npos);
+    text.replace(text.find(camera), camera.size(), R"("eye": [-4, 1.5, 3.25], "center": [-0.75, 1, -0.5], "up": [0.1, 1, 0],
+              "fovy": 55,)");
+    const fs::path edited = write("edited.json", text);
+    const std::vector<std::string> size{"--width", "96", "--height", "64"};
+    auto capture = [&](std::vector<std::string> args) {
+        args.insert(args.end(), size.begin(), size.end());
+        const RunResult r = vkphong(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        return readBytes(args[3]);
+    };
+    const std::string fromFile = capture({"capture", edited.string(), "-o", (dir / "a.png").string()});
+    const std::string fromOptions =
+        capture({"capture", kRobot, "-o", (dir / "b.png").string(), "--eye", "-4,1.5,3.25", "--center",
+                 "-0.75,1,-0.5", "--up", "0.1,1,0", "--fovy", "55"});
+    EXPECT_EQ(fromFile, fromOptions);
+    EXPECT_NE(fromOptions, capture({"capture", kRobot, "-o", (dir / "c.png").string()}));
+}
+
+TEST_F(Options, badCameraOverridesAreNamed) {
+    const std::string out = (dir / "x.png").string();
+    expectFailure(vkphong({"capture", kRobot, "-o", out, "--eye", "1,2"}), 2,
+                  "--eye 1,2: expected X,Y,Z (three finite numbers)");
+    expectFailure(vkphong({"capture", kRobot, "-o", out, "--center", "0,nan,0"}), 2, "--center 0,nan,0: expected X,Y,Z");
+    expectFailure(vkphong({"capture", kRobot, "-o", out, "--eye", "0,2,0", "--center", "0,2,0"}), 2,
+                  "--eye/--center: the eye must differ from the centre");
+    expectFailure(vkphong({"capture", kRobot, "-o", out, "--up", "6,3,9"}), 2,
+                  "--up: must be non-zero and not parallel to the view direction");
+    expectFailure(vkphong({"capture", kRobot, "-o", out, "--fovy", "180"}), 2, "--fovy: must be in (0, 180) degrees");
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
+}  // namespace
+}  // namespace vkphong::test

@@ -1,0 +1,44 @@
+#include "camera_options.h"
+
+#include "errors.h"
+
+#include <charconv>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace vkphong::app {
+namespace {
+
+bool parseFloat(std::string_view text, float& value) {
+    if (text.starts_with('+')) text.remove_prefix(1);  // from_chars refuses a leading "+"
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return !text.empty() && error == std::errc() && end == text.data() + text.size() && std::isfinite(value);
+}
+
+}  // namespace
+
+glm::vec3 parseVector(const std::string& option, const std::string& text) {
+    glm::vec3 v{0.0f};
+    std::string_view rest = text;
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t comma = i < 2 ? rest.find(',') : std::string_view::npos;
+        if ((i < 2 && comma == std::string_view::npos) || !parseFloat(rest.substr(0, comma), v[i]))
+            throw UsageError(option + " " + text + ": expected X,Y,Z (three finite numbers)");
+        rest = i < 2 ? rest.substr(comma + 1) : std::string_view();
+    }
+    return v;
+}
+
+void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
+    if (!options.eye.empty()) camera.eye = parseVector("--eye", options.eye);
+    if (!options.center.empty()) camera.center = parseVector("--center", options.center);
+    if (!options.up.empty()) camera.up = parseVector("--up", options.up);
+    if (options.fovy) camera.fovy = *options.fovy;
+    if (!(camera.fovy > 0.0f && camera.fovy < 180.0f)) throw UsageError("--fovy: must be in (0, 180) degrees");
+    if (camera.eye == camera.center) throw UsageError("--eye/--center: the eye must differ from the centre");
+    const float sine = glm::length(glm::cross(glm::normalize(camera.center - camera.eye), camera.up));
+    if (!(sine > 1e-6f * glm::length(camera.up)))
+        throw UsageError("--up: must be non-zero and not parallel to the view direction");
+}
+
+}  // namespace vkphong::app
