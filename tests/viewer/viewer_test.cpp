@@ -2,6 +2,9 @@
 // changes only its own region, resizes keep it presenting, edits reload.
 #include "viewer_fixture.h"
 
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+
 namespace vkphong::test {
 namespace {
 
@@ -28,6 +31,23 @@ TEST_F(Viewer, screenshotToStandardOutputIsThePngAloneAndEqualsCapture) {
     EXPECT_NE(r.err.find("vkphong view: surface format"), std::string::npos) << r.err;
     std::ofstream(dir / "stdout.png", std::ios::binary) << r.out;
     EXPECT_EQ(compare(readPng((dir / "stdout.png").string()), capture(scene), 0).pixels, 0);
+}
+
+// The same output rules as capture -o (tests/cli/output_test.cpp): a device node stays
+// one, a symlink stays a link and its target gets the PNG.
+TEST_F(Viewer, screenshotToADeviceOrASymlinkKeepsThem) {
+    const fs::path null = dir / "null";
+    if (::mknod(null.c_str(), S_IFCHR | 0666, ::makedev(1, 3)) != 0) GTEST_SKIP() << "mknod needs root";
+    const std::string scene = kScenes + "/robot_arm.json";
+    expectClean(vkphong({"view", scene, "--frames", "2", "--no-ui", "--screenshot", null.string()}));
+    struct stat st {};
+    ASSERT_EQ(::lstat(null.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode));
+
+    fs::create_symlink("target.png", dir / "link.png");
+    expectClean(vkphong({"view", scene, "--frames", "2", "--no-ui", "--screenshot", (dir / "link.png").string()}));
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link.png")));
+    EXPECT_EQ(compare(readPng((dir / "target.png").string()), capture(scene), 0).pixels, 0);
 }
 
 TEST_F(Viewer, shownPanelChangesItsOwnRegionAndNothingElse) {
