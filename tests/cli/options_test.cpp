@@ -3,7 +3,7 @@
 // --device by index or whole words.
 #include "cli_fixture.h"
 
-#include <regex>
+#include <algorithm>
 
 namespace vkphong::test {
 namespace {
@@ -50,7 +50,18 @@ TEST_F(Options, helpShowsTheDefaultsAndHidesTestHooks) {
 TEST_F(Options, versionNamesTheGitCommit) {
     const RunResult r = vkphong({"--version"});
     EXPECT_EQ(r.status, 0);
-    EXPECT_TRUE(std::regex_match(r.out, std::regex("vkphong [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ([0-9a-f]{7,}(-dirty)?|unknown)\\)\n")))
+    // "vkphong X.Y.Z (git COMMIT)\n", COMMIT 7+ hex digits, maybe "-dirty", or "unknown".
+    // (No std::regex: GCC 12 warns falsely inside it under the asan preset.)
+    const std::size_t open = r.out.find(" (git ");
+    ASSERT_NE(open, std::string::npos) << r.out;
+    const std::string version = r.out.substr(0, open), commit = r.out.substr(open + 6);
+    EXPECT_EQ(version.rfind("vkphong ", 0), 0u) << r.out;
+    EXPECT_EQ(std::count(version.begin(), version.end(), '.'), 2) << r.out;
+    EXPECT_EQ(version.find_first_not_of("0123456789.", 8), std::string::npos) << r.out;
+    ASSERT_TRUE(commit.ends_with(")\n")) << r.out;
+    std::string hash = commit.substr(0, commit.size() - 2);
+    if (hash.ends_with("-dirty")) hash.resize(hash.size() - 6);
+    EXPECT_TRUE(hash == "unknown" || (hash.size() >= 7 && hash.find_first_not_of("0123456789abcdef") == std::string::npos))
         << r.out;
 }
 
