@@ -209,7 +209,7 @@ void initializeGlslangOnce() {
 
 fs::path builtinShaderDir() {
     if (const char* dir = std::getenv("VKPHONG_SHADER_DIR"); dir && *dir) return dir;
-    return VKPHONG_SOURCE_SHADER_DIR;
+    return VKPHONG_GLSL_INCLUDE_DIR;  // glslangValidator's -I (cmake/Shaders.cmake)
 }
 
 ShaderStage stageOf(const fs::path& file) {
@@ -232,9 +232,11 @@ CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderS
     const char* names[] = {nameText.c_str()};
     shader.setStringsWithLengthsAndNames(strings, lengths, names, 1);
     shader.setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientVulkan, 100);
-    shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
-    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
+    // glslangValidator's --target-env values (cmake/Shaders.cmake).
+    shader.setEnvClient(glslang::EShClientVulkan, glslang::VKPHONG_GLSL_CLIENT);
+    shader.setEnvTarget(glslang::EShTargetSpv, glslang::VKPHONG_GLSL_TARGET);
 
+    // What glslangValidator's --target-env vulkan turns on.
     const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
     Includer includer(nameText, includeDirs, result.dependencies);
     if (!shader.parse(GetDefaultResources(), 100, false, messages, includer)) {

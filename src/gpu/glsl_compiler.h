@@ -1,8 +1,9 @@
 // GLSL to SPIR-V with libglslang, with the flags the build's glslangValidator step
-// uses (cmake/Shaders.cmake): Vulkan 1.3, SPIR-V 1.6, #include resolved against the
-// including file's folder, then the include directories. Serves custom shaders
-// (--vert/--frag), `shader check` and hot reload alike; compileGlslFile also checks the
-// shader's interface against the host's (shader_interface.h).
+// uses, both defined once in cmake/Shaders.cmake (Vulkan 1.3, SPIR-V 1.6, shaders/ as
+// the include directory); #include resolves against the including file's folder
+// first. Serves custom shaders (--vert/--frag), `shader check` and hot reload alike;
+// compileGlslFile also checks the shader's interface against the host's
+// (shader_interface.h).
 #pragma once
 
 #include "shader_interface.h"
