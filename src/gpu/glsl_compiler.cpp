@@ -13,6 +13,7 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 namespace vkphong::gpu {
@@ -205,19 +206,7 @@ void initializeGlslangOnce() {
     });
 }
 
-}  // namespace
-
-fs::path builtinShaderDir() {
-    if (const char* dir = std::getenv("VKPHONG_SHADER_DIR"); dir && *dir) return dir;
-    return VKPHONG_GLSL_INCLUDE_DIR;  // glslangValidator's -I (cmake/Shaders.cmake)
-}
-
-ShaderStage stageOf(const fs::path& file) {
-    if (file.extension() == ".vert") return ShaderStage::Vertex;
-    if (file.extension() == ".frag") return ShaderStage::Fragment;
-    throw ShaderError(file.string() + ": unknown shader stage (use a .vert or .frag file)");
-}
-
+// Compiles and reflects; no interface check.
 CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderStage stage,
                           const std::vector<fs::path>& includeDirs) {
     initializeGlslangOnce();
@@ -263,6 +252,19 @@ CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderS
     return result;
 }
 
+}  // namespace
+
+fs::path builtinShaderDir() {
+    if (const char* dir = std::getenv("VKPHONG_SHADER_DIR"); dir && *dir) return dir;
+    return VKPHONG_GLSL_INCLUDE_DIR;  // glslangValidator's -I (cmake/Shaders.cmake)
+}
+
+ShaderStage stageOf(const fs::path& file) {
+    if (file.extension() == ".vert") return ShaderStage::Vertex;
+    if (file.extension() == ".frag") return ShaderStage::Fragment;
+    throw ShaderError(file.string() + ": unknown shader stage (use a .vert or .frag file)");
+}
+
 CompileResult compileGlslFile(const fs::path& file) {
     io::inputSizeLimit();  // a malformed VKPHONG_MAX_INPUT_BYTES is the run's error, not this file's
     std::string text;
@@ -283,14 +285,6 @@ CompileResult compileGlslFile(const fs::path& file) {
         if (!result.ok()) result.spirv.clear();
     }
     return result;
-}
-
-std::vector<uint32_t> compileGlslFileOrThrow(const fs::path& file) {
-    CompileResult result = compileGlslFile(file);
-    if (result.ok()) return std::move(result.spirv);
-    std::string message;
-    for (const std::string& error : result.errors) message += (message.empty() ? "" : "\n") + error;
-    throw ShaderError(message);
 }
 
 }  // namespace vkphong::gpu

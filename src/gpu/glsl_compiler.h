@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace vkphong::gpu {
@@ -40,10 +39,6 @@ std::filesystem::path builtinShaderDir();
 // Stage from the extension: .vert or .frag; throws ShaderError otherwise.
 ShaderStage stageOf(const std::filesystem::path& file);
 
-// Compiles and reflects; no interface check.
-CompileResult compileGlsl(std::string_view source, const std::filesystem::path& name, ShaderStage stage,
-                          const std::vector<std::filesystem::path>& includeDirs);
-
 // Reads and compiles `file`; includes search its folder, then builtinShaderDir(). The
 // file and every include must be a regular file within io::inputSizeLimit(), and
 // includes nest at most 32 deep (a cycle says "include recursion: a -> b -> a"). A
@@ -51,8 +46,5 @@ CompileResult compileGlsl(std::string_view source, const std::filesystem::path& 
 // is an error too, and leaves spirv empty. Throws io::InputFileError only for a
 // malformed VKPHONG_MAX_INPUT_BYTES, which no file can fix.
 CompileResult compileGlslFile(const std::filesystem::path& file);
-
-// compileGlslFile, throwing ShaderError with all errors if it fails.
-std::vector<uint32_t> compileGlslFileOrThrow(const std::filesystem::path& file);
 
 }  // namespace vkphong::gpu

@@ -5,7 +5,7 @@
 
 namespace vkphong::gpu {
 
-Image::Image(const Device& device, const ImageDesc& desc) : desc_(desc) {
+Image::Image(const Device& device, const ImageDesc& desc) {
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = desc.format;

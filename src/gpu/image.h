@@ -23,11 +23,9 @@ public:
 
     VkImage get() const { return image_.get(); }
     VkImageView view() const { return view_.get(); }
-    const ImageDesc& desc() const { return desc_; }
 
 private:
     // Declared in dependency order: destroyed view, image, then memory.
-    ImageDesc desc_;
     UniqueMemory memory_;
     UniqueImage image_;
     UniqueImageView view_;

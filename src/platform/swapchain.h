@@ -32,7 +32,6 @@ public:
 
     VkSwapchainKHR get() const { return swapchain_; }
     VkFormat format() const { return format_.format; }
-    VkPresentModeKHR presentMode() const { return presentMode_; }
     VkExtent2D extent() const { return extent_; }
     uint32_t minImageCount() const { return minImageCount_; }
     const std::vector<VkImage>& images() const { return images_; }

@@ -1,6 +1,7 @@
 # Renderer probes on lavapipe: pixels checked against the equation on the CPU.
 add_executable(render_tests
   gpu_environment.cpp
+  compile_shader.cpp
   shading_probe_test.cpp
   specular_test.cpp
   interpolation_test.cpp

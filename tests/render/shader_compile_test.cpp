@@ -1,5 +1,6 @@
 // The runtime compiler (libglslang) uses the build's glslangValidator flags, and
 // reports errors as file:line, through includes.
+#include "compile_shader.h"
 #include "gpu_environment.h"
 #include "scene_text.h"
 
@@ -64,7 +65,7 @@ TEST_F(CustomShader, customFragmentShaderReplacesTheBuiltIn) {
               "#version 460\nlayout(location = 0) in vec3 p;\nlayout(location = 1) in vec3 n;\n"
               "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(0.0, 1.0, 0.0, 1.0) + 0.0 * vec4(p + n, 0.0); }\n");
     render::ShaderCode shaders = render::builtinShaders();
-    shaders.fragment = gpu::compileGlslFileOrThrow(dir / "flat.frag");
+    shaders.fragment = compileGlslFileOrThrow(dir / "flat.frag");
     fs::remove_all(dir);
     SceneText text;
     text.children = node(R"([ { "scale": [2, 2, 2] } ])");

@@ -1,6 +1,7 @@
 // Interface checks by glslang's reflection: a shader that disagrees with the host
 // (shaders/shared.h) is refused with an error naming the member or binding and both
 // sides, before Vulkan sees it. Most tests need no GPU; the last renders the templates.
+#include "compile_shader.h"
 #include "gpu_environment.h"
 #include "scene_text.h"
 
@@ -301,7 +302,7 @@ TEST_F(ShaderInterface, refusedShaderThrowsShaderErrorWithTheMessage) {
                                                 "layout(set = 0, binding = 2) uniform sampler2D tex;\n"
                                                 "void main() { outColor = texture(tex, vec2(0.5)); }\n");
     try {
-        gpu::compileGlslFileOrThrow(file);
+        compileGlslFileOrThrow(file);
         FAIL() << "no ShaderError";
     } catch (const gpu::ShaderError& e) {
         EXPECT_NE(std::string(e.what()).find("binding 2"), std::string::npos) << e.what();
@@ -315,8 +316,8 @@ TEST_F(ShaderInterface, templatesRenderTheBuiltInDiffuseImage) {
     text.lights += R"(, { "type": "directional", "to_light": [0.6, 0.8, 0], "intensity": [0.3, 0.3, 0.6] })";
     text.children = node(R"([ { "rotate": { "angle": 30, "axis": [1, 1, 0] } }, { "scale": [2, 1.5, 1] } ])");
     RenderRequest templates;
-    templates.shaders = {gpu::compileGlslFileOrThrow(gpu::builtinShaderDir() / "template.vert"),
-                         gpu::compileGlslFileOrThrow(gpu::builtinShaderDir() / "template.frag")};
+    templates.shaders = {compileGlslFileOrThrow(gpu::builtinShaderDir() / "template.vert"),
+                         compileGlslFileOrThrow(gpu::builtinShaderDir() / "template.frag")};
     const Pixels expected = renderJson(text.json());  // built-in, diffuse
     const Pixels actual = renderJson(text.json(), templates);
     EXPECT_NE(expected.center(), glm::ivec3(28, 51, 107));  // the box covers the centre

@@ -1,0 +1,18 @@
+#include "compile_shader.h"
+
+#include "gpu/glsl_compiler.h"
+
+#include <string>
+#include <utility>
+
+namespace vkphong::test {
+
+std::vector<uint32_t> compileGlslFileOrThrow(const std::filesystem::path& file) {
+    gpu::CompileResult result = gpu::compileGlslFile(file);
+    if (result.ok()) return std::move(result.spirv);
+    std::string message;
+    for (const std::string& error : result.errors) message += (message.empty() ? "" : "\n") + error;
+    throw gpu::ShaderError(message);
+}
+
+}  // namespace vkphong::test
