@@ -7,6 +7,7 @@
 
 #include "gpu/device.h"
 #include "gpu/instance.h"
+#include "render/capture.h"
 #include "render/frame.h"
 #include "render/png_file.h"
 #include "render/renderer.h"
@@ -41,11 +42,12 @@ int runCapture(const CaptureOptions& options) {
 
         render::Renderer renderer(device, config);
         renderer.setScene(scene);
+        render::Capture capture(device);
         timer.mark("pipeline");
 
-        renderer.render(draws, frame);
+        capture.render(renderer, draws, frame);
         timer.mark("render");
-        const std::span<const uint8_t> pixels = renderer.readback();
+        const std::span<const uint8_t> pixels = capture.readback(renderer);
         timer.mark("readback");
         png = render::encodePng(ro.width, ro.height, pixels);
         timer.mark("png");

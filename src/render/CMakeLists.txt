@@ -3,6 +3,7 @@ add_library(vkphong_render STATIC
   frame.cpp
   scene_buffers.cpp
   renderer.cpp
+  capture.cpp
   png_file.cpp
   shader_files.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -1,8 +1,6 @@
 #include "renderer.h"
 
 #include "gpu/buffer.h"
-#include "gpu/check.h"
-#include "gpu/commands.h"
 #include "gpu/shader.h"
 
 #include "phong.frag.h"
@@ -10,7 +8,6 @@
 
 #include <array>
 #include <cstddef>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -84,8 +81,6 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
                           gpu::allocateDescriptorSet(vk, descriptorPool_.get(), setLayout)});
 
     createTargets();
-    commandPool_ = gpu::makeCommandPool(device);
-    cmd_ = gpu::allocateCommandBuffer(vk, commandPool_.get());
 }
 
 void Renderer::createTargets() {
@@ -233,23 +228,6 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList&
                     {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      attachmentStages, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
-}
-
-void Renderer::render(const scene::DrawList& draws, const shader::FrameUniforms& frame) {
-    gpu::beginCommands(cmd_);
-    record(cmd_, 0, draws, frame);
-    gpu::endCommands(cmd_);
-    gpu::submitAndWait(device_, cmd_);
-}
-
-std::span<const uint8_t> Renderer::readback() {
-    const VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
-    if (readback_.size() != size) readback_ = gpu::Buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    gpu::beginCommands(cmd_);
-    gpu::copyToHost(cmd_, color_.get(), extent_, readback_.get());
-    gpu::endCommands(cmd_);
-    gpu::submitAndWait(device_, cmd_);
-    return {reinterpret_cast<const uint8_t*>(readback_.data()), size};
 }
 
 }  // namespace vkphong::render

@@ -1,7 +1,8 @@
 // The renderer core shared by capture and the viewer: it owns an offscreen
 // R8G8B8A8_UNORM colour target (plus depth, plus a multisampled target when
-// samples > 1), draws a DrawList into it with dynamic rendering, and leaves it
-// ready to be read back (capture) or copied to a swapchain image (viewer).
+// samples > 1), records the drawing of a DrawList into it with dynamic rendering
+// into the caller's command buffer, and leaves it ready to be read back (capture.h)
+// or copied to a swapchain image (the viewer).
 #pragma once
 
 #include "scene_buffers.h"
@@ -55,14 +56,6 @@ public:
     void record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
                 const shader::FrameUniforms& frame);
 
-    // Headless: records, submits and waits for one frame.
-    void render(const scene::DrawList& draws, const shader::FrameUniforms& frame);
-
-    // The colour target's bytes (RGBA8 with the default format), top row first, rows
-    // tightly packed. The bytes
-    // live in a host buffer the renderer keeps: valid until the next readback or resize.
-    std::span<const uint8_t> readback();
-
     VkImage colorImage() const { return color_.get(); }
     VkFormat colorFormat() const { return colorFormat_; }
     VkExtent2D extent() const { return extent_; }
@@ -101,9 +94,6 @@ private:
     gpu::Image color_;  // single-sampled: what is read back or presented
     gpu::Image msaa_;   // samples > 1 only: resolved into color_
     gpu::Image depth_;
-    gpu::Buffer readback_;  // host copy of color_, made on first readback
-    gpu::UniqueCommandPool commandPool_;
-    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
 };
 
 }  // namespace vkphong::render

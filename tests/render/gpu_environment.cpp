@@ -1,5 +1,6 @@
 #include "gpu_environment.h"
 
+#include "render/capture.h"
 #include "render/frame.h"
 #include "scene/loader.h"
 #include "scene/traverse.h"
@@ -48,8 +49,10 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     render::Renderer renderer(device(), config);
     renderer.setScene(scene);
     const render::ShadingOptions shading{request.mode, request.interpolation, request.term};
-    renderer.render(draws, render::makeFrameUniforms(scene, float(request.width) / float(request.height), shading));
-    const std::span<const uint8_t> rgba = renderer.readback();
+    render::Capture capture(device());
+    capture.render(renderer, draws,
+                   render::makeFrameUniforms(scene, float(request.width) / float(request.height), shading));
+    const std::span<const uint8_t> rgba = capture.readback(renderer);
     return {request.width, request.height, {rgba.begin(), rgba.end()}};
 }
 

@@ -6,6 +6,7 @@
 #include "scene_text.h"
 
 #include "gpu/glsl_compiler.h"
+#include "render/capture.h"
 #include "render/frame.h"
 #include "render/shader_files.h"
 #include "scene/loader.h"
@@ -47,15 +48,17 @@ protected:
         config.extent = {64, 64};
         renderer_ = std::make_unique<render::Renderer>(device(), config);
         renderer_->setScene(scene_);
+        capture_ = std::make_unique<render::Capture>(device());
     }
     void TearDown() override {
+        capture_.reset();
         renderer_.reset();
         TempDirTest::TearDown();
     }
 
     glm::ivec3 centre() {
-        renderer_->render(draws_, render::makeFrameUniforms(scene_, 1.0f, render::ShadingMode::Diffuse));
-        const std::span<const uint8_t> rgba = renderer_->readback();
+        capture_->render(*renderer_, draws_, render::makeFrameUniforms(scene_, 1.0f, render::ShadingMode::Diffuse));
+        const std::span<const uint8_t> rgba = capture_->readback(*renderer_);
         const std::size_t i = (32 * 64 + 32) * 4;
         return {rgba[i], rgba[i + 1], rgba[i + 2]};
     }
@@ -68,6 +71,7 @@ protected:
     scene::Scene scene_;
     scene::DrawList draws_;
     std::unique_ptr<render::Renderer> renderer_;
+    std::unique_ptr<render::Capture> capture_;
 };
 
 TEST_F(HotReload, rewrittenShaderChangesThePixelsAndABrokenOneKeepsTheLastGood) {

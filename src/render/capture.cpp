@@ -1,0 +1,31 @@
+#include "capture.h"
+
+#include "gpu/commands.h"
+#include "gpu/image.h"
+
+namespace vkphong::render {
+
+Capture::Capture(const gpu::Device& device)
+    : device_(device),
+      commandPool_(gpu::makeCommandPool(device)),
+      cmd_(gpu::allocateCommandBuffer(device.get(), commandPool_.get())) {}
+
+void Capture::render(Renderer& renderer, const scene::DrawList& draws, const shader::FrameUniforms& frame) {
+    gpu::beginCommands(cmd_);
+    renderer.record(cmd_, 0, draws, frame);
+    gpu::endCommands(cmd_);
+    gpu::submitAndWait(device_, cmd_);
+}
+
+std::span<const uint8_t> Capture::readback(const Renderer& renderer) {
+    const VkExtent2D extent = renderer.extent();
+    const VkDeviceSize size = VkDeviceSize(extent.width) * extent.height * 4;
+    if (readback_.size() != size) readback_ = gpu::Buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    gpu::beginCommands(cmd_);
+    gpu::copyToHost(cmd_, renderer.colorImage(), extent, readback_.get());
+    gpu::endCommands(cmd_);
+    gpu::submitAndWait(device_, cmd_);
+    return {reinterpret_cast<const uint8_t*>(readback_.data()), size};
+}
+
+}  // namespace vkphong::render
