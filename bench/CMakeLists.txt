@@ -1,22 +1,15 @@
-# Benchmarks print figures; they are not tests (cmake --preset bench).
-add_executable(capture_bench capture_bench.cpp)
-target_compile_definitions(capture_bench PRIVATE
-  VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
-  VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(capture_bench PRIVATE vkphong_warnings)
-add_dependencies(capture_bench vkphong)
+# Benchmarks print figures; they are not tests (cmake --preset bench). Each runs
+# build/vkphong as a user would.
+function(vkphong_add_bench name)
+  add_executable(${name} ${name}.cpp)
+  target_compile_definitions(${name} PRIVATE
+    VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
+    VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE vkphong_test_support vkphong_warnings)
+  add_dependencies(${name} vkphong)
+endfunction()
 
-add_executable(reload_bench reload_bench.cpp)
-target_compile_definitions(reload_bench PRIVATE
-  VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
-  VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(reload_bench PRIVATE vkphong_test_support vkphong_warnings)
-add_dependencies(reload_bench vkphong)
-
-# Not in ctest: a 10000-frame run of the viewer with reloads and resizes, memory sampled.
-add_executable(soak_bench soak_bench.cpp)
-target_compile_definitions(soak_bench PRIVATE
-  VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
-  VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(soak_bench PRIVATE vkphong_test_support vkphong_warnings)
-add_dependencies(soak_bench vkphong)
+vkphong_add_bench(capture_bench)
+vkphong_add_bench(reload_bench)
+# A 10000-frame run of the viewer with reloads and resizes, resident memory sampled.
+vkphong_add_bench(soak_bench)
