@@ -1,6 +1,8 @@
 // The interface between host and shaders, defined once: included by C++ (src/render)
 // and by GLSL (#include "shared.h"). Every struct uses only 16-byte members, so its
 // std140/std430 layout equals the C++ layout; C++ checks that with static_asserts.
+// src/render/shader_interface_table.h lists the members and slots defined here, one row
+// each, for the renderer's layouts and the shader check.
 #ifndef VKPHONG_SHARED_H
 #define VKPHONG_SHARED_H
 

@@ -3,6 +3,7 @@
 #include "errors.h"
 
 #include "gpu/glsl_compiler.h"
+#include "render/shader_files.h"
 
 #include <cstdio>
 #include <map>
@@ -23,7 +24,7 @@ Checked check(const fs::path& file) {
     try {
         // Compiled first: it checks the file before its extension, so /dev/zero is "not a
         // regular file" (one error, not two).
-        checked.result = gpu::compileGlslFile(file);
+        checked.result = render::compileShaderFile(file);
         checked.stage = gpu::stageOf(file);
     } catch (const gpu::ShaderError& e) {  // an unknown extension: one error, keep checking the rest
         if (checked.result.ok()) checked.result.errors.push_back(e.what());

@@ -14,7 +14,7 @@ add_library(vkphong_gpu STATIC
 target_include_directories(vkphong_gpu PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_gpu
   PUBLIC Vulkan::Vulkan vkphong_io
-  PRIVATE vkphong_warnings vkphong_shader_interface vkphong_glsl_flags glslang::glslang glslang::SPIRV
+  PRIVATE vkphong_warnings vkphong_glsl_flags glslang::glslang glslang::SPIRV
           glslang::glslang-default-resource-limits)
 # Debian's glslang is built without RTTI: UBSan's vptr check on calls into its classes
 # would need typeinfo the library does not have (a no-op flag outside the asan preset).

@@ -265,7 +265,7 @@ ShaderStage stageOf(const fs::path& file) {
     throw ShaderError(file.string() + ": unknown shader stage (use a .vert or .frag file)");
 }
 
-CompileResult compileGlslFile(const fs::path& file) {
+CompileResult compileGlslFile(const fs::path& file, const ShaderInterface& host) {
     io::inputSizeLimit();  // a malformed VKPHONG_MAX_INPUT_BYTES is the run's error, not this file's
     std::string text;
     try {
@@ -281,7 +281,7 @@ CompileResult compileGlslFile(const fs::path& file) {
     const ShaderStage stage = stageOf(file);
     CompileResult result = compileGlsl(text, file, stage, {builtinShaderDir()});
     if (result.ok()) {
-        result.errors = checkInterface(file, stage, result.shaderInterface);
+        result.errors = checkInterface(file, stage, result.shaderInterface, host);
         if (!result.ok()) result.spirv.clear();
     }
     return result;

@@ -2,8 +2,8 @@
 // uses, both defined once in cmake/Shaders.cmake (Vulkan 1.3, SPIR-V 1.6, shaders/ as
 // the include directory); #include resolves against the including file's folder
 // first. Serves custom shaders (--vert/--frag), `shader check` and hot reload alike;
-// compileGlslFile also checks the shader's interface against the host's
-// (shader_interface.h).
+// compileGlslFile also checks the shader's interface against the host's, which it is
+// given as data (shader_interface.h).
 #pragma once
 
 #include "shader_interface.h"
@@ -42,9 +42,9 @@ ShaderStage stageOf(const std::filesystem::path& file);
 // Reads and compiles `file`; includes search its folder, then builtinShaderDir(). The
 // file and every include must be a regular file within io::inputSizeLimit(), and
 // includes nest at most 32 deep (a cycle says "include recursion: a -> b -> a"). A
-// shader that compiles is then checked against the host (checkInterface): any mismatch
+// shader that compiles is then checked against `host` (checkInterface): any mismatch
 // is an error too, and leaves spirv empty. Throws io::InputFileError only for a
 // malformed VKPHONG_MAX_INPUT_BYTES, which no file can fix.
-CompileResult compileGlslFile(const std::filesystem::path& file);
+CompileResult compileGlslFile(const std::filesystem::path& file, const ShaderInterface& host);
 
 }  // namespace vkphong::gpu

@@ -1,7 +1,5 @@
 #include "shader_interface.h"
 
-#include "shared.h"
-
 #include <glslang/Include/Types.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/spirv.hpp>
@@ -459,30 +457,8 @@ std::optional<ShaderInterface> reflectInterface(glslang::TProgram& program, std:
     return result;
 }
 
-const ShaderInterface& hostInterface() {
-    using shader::DrawPush;
-    static const ShaderInterface host = [] {
-        ShaderInterface h;
-        h.pushBlock = "DrawPush";
-        h.pushSize = sizeof(DrawPush);  // the range src/render pushes
-        // shared.h's GLSL block spells the types; the C++ struct gives the offsets (it
-        // holds mat3 as three vec4 columns, which is mat3's std430 layout).
-        h.push = {{"model", offsetof(DrawPush, model), "mat4", false, {}},
-                  {"normalMatrix", offsetof(DrawPush, normalMatrix), "mat3", false, {}},
-                  {"material", offsetof(DrawPush, material), "uint", false, {}}};
-        h.descriptors = {
-            {0, BINDING_FRAME, DescriptorType::UniformBuffer, "Frame", 1, sizeof(shader::FrameUniforms), {}},
-            {0, BINDING_MATERIALS, DescriptorType::StorageBuffer, "Materials", 1, sizeof(shader::GpuMaterial),
-             {{"materials", sizeof(shader::GpuMaterial)}}}};
-        h.inputs = {{"position", LOCATION_POSITION, "vec3", 1}, {"normal", LOCATION_NORMAL, "vec3", 1}};
-        h.outputs = {{"color", 0, "vec4", 1}};  // the colour attachment, R8G8B8A8_UNORM
-        return h;
-    }();
-    return host;
-}
-
-std::vector<std::string> checkInterface(const fs::path& file, ShaderStage stage, const ShaderInterface& shader) {
-    const ShaderInterface& host = hostInterface();
+std::vector<std::string> checkInterface(const fs::path& file, ShaderStage stage, const ShaderInterface& shader,
+                                        const ShaderInterface& host) {
     Errors errors(file);
     checkPush(shader, host, errors);
     checkDescriptors(shader, host, errors);

@@ -1,8 +1,9 @@
 // What a shader expects from the host (push constants, descriptors, vertex inputs,
 // varyings, colour outputs), read from glslang's reflection when it is compiled, and the
-// check of it against what the host provides: shaders/shared.h. A mismatch becomes a
-// "file: message" error naming the member or binding and both sides, instead of a
-// validation-layer message or undefined reads at draw time (docs/shaders.md).
+// check of it against what the host provides, given as the same plain data (vkphong's
+// is src/render/shader_interface_table.h). A mismatch becomes a "file: message" error
+// naming the member or binding and both sides, instead of a validation-layer message
+// or undefined reads at draw time (docs/shaders.md).
 #pragma once
 
 #include <cstdint>
@@ -89,14 +90,13 @@ struct ShaderInterface {
 // compileGlsl calls this; nullopt if glslang cannot reflect.
 std::optional<ShaderInterface> reflectInterface(glslang::TProgram& program, std::span<const uint32_t> spirv);
 
-// The host's side, from shared.h's C++ types: DrawPush's members and size, set 0's
-// bindings, the vertex attributes, and the colour attachment at location 0.
-const ShaderInterface& hostInterface();
-
-// Every way `shader` disagrees with hostInterface(), one "file: message" (or
-// "file:line: message") per mismatch. A shader may use a subset of the host interface.
+// Every way `shader` disagrees with `host`, one "file: message" (or "file:line:
+// message") per mismatch. A shader may use a subset of the host interface. `host` lists
+// the push block's name, size and members, the descriptors (a storage buffer's one
+// array member with its stride), the vertex attributes, and the colour attachment as
+// the first output.
 std::vector<std::string> checkInterface(const std::filesystem::path& file, ShaderStage stage,
-                                        const ShaderInterface& shader);
+                                        const ShaderInterface& shader, const ShaderInterface& host);
 
 // The fragment shader's inputs against what the vertex shader it runs with writes:
 // each input needs an output at the same location with the same type. `vertexName`

@@ -5,7 +5,8 @@ add_library(vkphong_render STATIC
   renderer.cpp
   capture.cpp
   png_file.cpp
-  shader_files.cpp)
+  shader_files.cpp
+  shader_interface_table.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_render
   PUBLIC vkphong_gpu vkphong_scene vkphong_shader_interface vkphong_io

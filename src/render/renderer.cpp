@@ -1,13 +1,15 @@
 #include "renderer.h"
 
+#include "shader_interface_table.h"
+
 #include "gpu/buffer.h"
+#include "gpu/descriptors.h"
 #include "gpu/shader.h"
 
 #include "phong.frag.h"
 #include "phong.vert.h"
 
 #include <array>
-#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -35,12 +37,6 @@ VkFormat chooseDepthFormat(const gpu::Device& device) {
     throw std::runtime_error("the device offers no depth attachment format");
 }
 
-gpu::VertexLayout vertexLayout() {
-    return {sizeof(scene::Vertex),
-            {{LOCATION_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
-             {LOCATION_NORMAL, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)}}};
-}
-
 shader::DrawPush pushFor(const scene::Draw& draw) {
     shader::DrawPush push{};
     push.model = draw.model;
@@ -61,21 +57,18 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
       extent_(config.extent),
       samples_(sampleCount(device, config.samples)),
       colorFormat_(config.colorFormat),
-      depthFormat_(chooseDepthFormat(device)),
-      bindings_{{BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                {BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                 VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}} {
+      depthFormat_(chooseDepthFormat(device)) {
     VkDevice vk = device.get();
-    setLayout_ = gpu::makeDescriptorSetLayout(vk, bindings_);
+    const std::vector<gpu::Binding> bindings = descriptorBindings();
+    setLayout_ = gpu::makeDescriptorSetLayout(vk, bindings);
     const VkDescriptorSetLayout setLayout = setLayout_.get();
-    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                                   sizeof(shader::DrawPush)};
+    const VkPushConstantRange push{kPushStages, 0, kPushSize};
     pipelineLayout_ = gpu::makePipelineLayout(vk, {&setLayout, 1}, {&push, 1});
 
     vertex_ = gpu::makeShaderModule(vk, config.shaders.vertex);
     fragment_ = gpu::makeShaderModule(vk, config.shaders.fragment);
 
-    descriptorPool_ = gpu::makeDescriptorPool(vk, bindings_, config.framesInFlight);
+    descriptorPool_ = gpu::makeDescriptorPool(vk, bindings, config.framesInFlight);
     for (uint32_t i = 0; i < config.framesInFlight; ++i)
         slots_.push_back({gpu::Buffer(device, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
                           gpu::allocateDescriptorSet(vk, descriptorPool_.get(), setLayout)});
@@ -108,8 +101,9 @@ void Renderer::setScene(const scene::Scene& scene) {
 
 void Renderer::writeDescriptors() {
     for (const Slot& slot : slots_) {
-        gpu::writeBufferDescriptor(device_.get(), slot.set, bindings_[0], slot.uniforms.get());
-        gpu::writeBufferDescriptor(device_.get(), slot.set, bindings_[1], scene_->materials().get());
+        gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kFrameBinding), slot.uniforms.get());
+        gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kMaterialsBinding),
+                                   scene_->materials().get());
     }
 }
 
@@ -172,8 +166,9 @@ void Renderer::setShaders(const ShaderCode& shaders) {
 
 void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &slots_[slot].set,
-                            0, nullptr);
+    static_assert(kDescriptorSet == 0, "the pipeline layout holds one set layout");
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kDescriptorSet, 1,
+                            &slots_[slot].set, 0, nullptr);
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, extent_};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -189,8 +184,7 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, 
         vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         vkCmdSetCullMode(cmd, mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
         const shader::DrawPush push = pushFor(draw);
-        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(push), &push);
+        vkCmdPushConstants(cmd, pipelineLayout_.get(), kPushStages, 0, kPushSize, &push);
         vkCmdDrawIndexed(cmd, mesh.indexCount, 1, mesh.firstIndex, mesh.vertexOffset, 0);
     }
 }

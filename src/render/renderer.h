@@ -8,7 +8,6 @@
 #include "scene_buffers.h"
 #include "shared.h"
 
-#include "gpu/descriptors.h"
 #include "gpu/device.h"
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
@@ -81,7 +80,6 @@ private:
     VkSampleCountFlagBits samples_;
     VkFormat colorFormat_;
     VkFormat depthFormat_;
-    std::vector<gpu::Binding> bindings_;
     gpu::UniqueDescriptorSetLayout setLayout_;
     gpu::UniquePipelineLayout pipelineLayout_;
     gpu::UniqueShaderModule vertex_, fragment_;

@@ -1,6 +1,7 @@
 #include "shader_files.h"
 
-#include "gpu/glsl_compiler.h"
+#include "shader_interface_table.h"
+
 #include "gpu/shader_interface.h"
 
 #include <algorithm>
@@ -21,12 +22,16 @@ std::string joined(const std::vector<std::string>& lines) {
 
 }  // namespace
 
+gpu::CompileResult compileShaderFile(const std::filesystem::path& file) {
+    return gpu::compileGlslFile(file, hostInterface());
+}
+
 ShaderFiles::ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment)
     : vertex_(std::move(vertex)), fragment_(std::move(fragment)), dependencies_{vertex_, fragment_} {}
 
 ShaderFiles::Compiled ShaderFiles::compile() {
-    const gpu::CompileResult vertex = gpu::compileGlslFile(vertex_);
-    const gpu::CompileResult fragment = gpu::compileGlslFile(fragment_);
+    const gpu::CompileResult vertex = compileShaderFile(vertex_);
+    const gpu::CompileResult fragment = compileShaderFile(fragment_);
     // What this compile read or looked for, even when it failed: fixing or creating an
     // include must trigger a reload, and one no longer included need not. Each result
     // lists its source first, even one that could not be read.

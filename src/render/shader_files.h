@@ -5,12 +5,17 @@
 
 #include "renderer.h"
 
+#include "gpu/glsl_compiler.h"
+
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace vkphong::render {
+
+// gpu::compileGlslFile checked against this renderer's interface (hostInterface()).
+gpu::CompileResult compileShaderFile(const std::filesystem::path& file);
 
 class ShaderFiles {
 public:

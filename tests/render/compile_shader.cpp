@@ -1,6 +1,7 @@
 #include "compile_shader.h"
 
 #include "gpu/glsl_compiler.h"
+#include "render/shader_files.h"
 
 #include <string>
 #include <utility>
@@ -8,7 +9,7 @@
 namespace vkphong::test {
 
 std::vector<uint32_t> compileGlslFileOrThrow(const std::filesystem::path& file) {
-    gpu::CompileResult result = gpu::compileGlslFile(file);
+    gpu::CompileResult result = render::compileShaderFile(file);
     if (result.ok()) return std::move(result.spirv);
     std::string message;
     for (const std::string& error : result.errors) message += (message.empty() ? "" : "\n") + error;

@@ -5,6 +5,7 @@
 #include "scene_text.h"
 
 #include "gpu/glsl_compiler.h"
+#include "render/shader_files.h"
 
 #include <filesystem>
 #include <fstream>
@@ -21,8 +22,8 @@ void writeFile(const fs::path& path, const std::string& text) {
 
 TEST(GlslCompiler, runtimeCompileOfBuiltinShadersEqualsTheBuildOutput) {
     const render::ShaderCode built = render::builtinShaders();
-    const auto vert = gpu::compileGlslFile(gpu::builtinShaderDir() / "phong.vert");
-    const auto frag = gpu::compileGlslFile(gpu::builtinShaderDir() / "phong.frag");
+    const auto vert = render::compileShaderFile(gpu::builtinShaderDir() / "phong.vert");
+    const auto frag = render::compileShaderFile(gpu::builtinShaderDir() / "phong.frag");
     ASSERT_TRUE(vert.ok()) << vert.errors.front();
     ASSERT_TRUE(frag.ok()) << frag.errors.front();
     EXPECT_EQ(vert.spirv, built.vertex);
@@ -36,7 +37,7 @@ TEST(GlslCompiler, errorInAnIncludedFileNamesThatFileAndLine) {
     writeFile(dir / "main.frag",
               "#version 460\n#extension GL_GOOGLE_include_directive : require\n#include \"broken.glsl\"\n"
               "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(f(), 1.0); }\n");
-    const auto result = gpu::compileGlslFile(dir / "main.frag");
+    const auto result = render::compileShaderFile(dir / "main.frag");
     fs::remove_all(dir);
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(result.errors.front().rfind((dir / "broken.glsl").string() + ":3: ", 0), 0u) << result.errors.front();
@@ -50,7 +51,7 @@ TEST(GlslCompiler, includesResolveAgainstTheProjectShaderFolder) {
               "#version 460\n#extension GL_GOOGLE_include_directive : require\n#include \"shared.h\"\n"
               "#include \"lighting.glsl\"\nlayout(location = 0) out vec4 c;\n"
               "void main() { c = vec4(emissive(materials[draw.material]), 1.0); }\n");
-    const auto result = gpu::compileGlslFile(dir / "custom.frag");
+    const auto result = render::compileShaderFile(dir / "custom.frag");
     fs::remove_all(dir);
     ASSERT_TRUE(result.ok()) << result.errors.front();
     EXPECT_EQ(result.dependencies.size(), 3u);  // custom.frag, shared.h, lighting.glsl

@@ -6,6 +6,8 @@
 #include "scene_text.h"
 
 #include "gpu/glsl_compiler.h"
+#include "render/shader_files.h"
+#include "render/shader_interface_table.h"
 
 #include <filesystem>
 #include <fstream>
@@ -41,10 +43,10 @@ protected:
         return dir / name;
     }
     gpu::CompileResult compile(const std::string& name, const std::string& text) const {
-        return gpu::compileGlslFile(write(name, text));
+        return render::compileShaderFile(write(name, text));
     }
     static gpu::CompileResult builtin(const std::string& name) {
-        return gpu::compileGlslFile(gpu::builtinShaderDir() / name);
+        return render::compileShaderFile(gpu::builtinShaderDir() / name);
     }
 };
 
@@ -108,7 +110,7 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
 }
 
 TEST_F(ShaderInterface, hostSideComesFromSharedHsCppTypes) {
-    const gpu::ShaderInterface& host = gpu::hostInterface();
+    const gpu::ShaderInterface& host = render::hostInterface();
     EXPECT_EQ(host.pushSize, 128u);
     ASSERT_EQ(host.push.size(), 3u);
     EXPECT_EQ(host.push[2].offset, 112u);
@@ -270,7 +272,7 @@ TEST_F(ShaderInterface, errorsWithoutALineStillNameTheFile) {
     EXPECT_EQ(noMain.errors.front().rfind((dir / "nomain.frag").string() + ": ", 0), 0u) << allErrors(noMain);
     EXPECT_NE(noMain.errors.front().find("entry point"), std::string::npos) << allErrors(noMain);
 
-    const auto missing = gpu::compileGlslFile(dir / "missing.frag");
+    const auto missing = render::compileShaderFile(dir / "missing.frag");
     ASSERT_EQ(missing.errors.size(), 1u);
     EXPECT_EQ(missing.errors[0], (dir / "missing.frag").string() + ": No such file or directory");
 }

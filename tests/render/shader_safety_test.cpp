@@ -5,6 +5,7 @@
 #include "gpu_environment.h"
 
 #include "gpu/glsl_compiler.h"
+#include "render/shader_files.h"
 #include "io/input_file.h"
 
 #include <cstdlib>
@@ -51,7 +52,8 @@ protected:
     std::string path(const std::string& name) const { return (dir / name).string(); }
     // main.frag: the header, then `include` on line 3, then a colour output and main().
     gpu::CompileResult compileIncluding(const std::string& include) const {
-        return gpu::compileGlslFile(write("main.frag", kHeader + "#include \"" + include + "\"\n" + kColor + kWhite));
+        return render::compileShaderFile(
+            write("main.frag", kHeader + "#include \"" + include + "\"\n" + kColor + kWhite));
     }
 };
 
@@ -75,14 +77,14 @@ TEST_F(ShaderSafety, fileThatIncludesItselfIsRecursionEvenWhenItDoesSoTwice) {
     // Without #version, whose second copy would stop glslang first.
     const fs::path root = write("root.frag", "#extension GL_GOOGLE_include_directive : require\n"
                                              "#include \"root.frag\"\n" + kColor + kWhite);
-    EXPECT_EQ(gpu::compileGlslFile(root).errors,
+    EXPECT_EQ(render::compileShaderFile(root).errors,
               Errors{root.string() + ":2: include recursion: " + root.string() + " -> " + root.string()});
 }
 
 TEST_F(ShaderSafety, guardedIncludeCycleCompiles) {
     write("a.glsl", "#ifndef A_GLSL\n#define A_GLSL\n#include \"b.glsl\"\nfloat a() { return 0.25; }\n#endif\n");
     write("b.glsl", "#ifndef B_GLSL\n#define B_GLSL\n#include \"a.glsl\"\nfloat b() { return 0.5; }\n#endif\n");
-    const gpu::CompileResult result = gpu::compileGlslFile(
+    const gpu::CompileResult result = render::compileShaderFile(
         write("main.frag", kHeader + "#include \"a.glsl\"\n" + kColor + "void main() { outColor = vec4(a() + b()); }\n"));
     EXPECT_EQ(result.errors, Errors{});
     EXPECT_FALSE(result.spirv.empty());
@@ -106,10 +108,10 @@ TEST_F(ShaderSafety, includesNestAtMost32Deep) {
 
 TEST_F(ShaderSafety, shaderFileThatIsADeviceOrAFifoIsRefusedUnread) {
     fs::create_symlink("/dev/zero", dir / "zero.frag");
-    EXPECT_EQ(gpu::compileGlslFile(dir / "zero.frag").errors,
+    EXPECT_EQ(render::compileShaderFile(dir / "zero.frag").errors,
               Errors{path("zero.frag") + ": not a regular file (a character device)"});
     ASSERT_EQ(::mkfifo((dir / "pipe.vert").c_str(), 0600), 0);
-    EXPECT_EQ(gpu::compileGlslFile(dir / "pipe.vert").errors, Errors{path("pipe.vert") + ": not a regular file (a FIFO)"});
+    EXPECT_EQ(render::compileShaderFile(dir / "pipe.vert").errors, Errors{path("pipe.vert") + ": not a regular file (a FIFO)"});
 }
 
 TEST_F(ShaderSafety, includeThatIsADeviceOrAFifoIsRefusedAtItsIncludeLine) {
@@ -127,25 +129,26 @@ TEST_F(ShaderSafety, shaderOrIncludeOverTheInputLimitIsRefused) {
     const ScopedEnv env("VKPHONG_MAX_INPUT_BYTES", std::to_string(limit));
     const std::string over = " bytes is over the input size limit of " + std::to_string(limit) +
                              " bytes (set VKPHONG_MAX_INPUT_BYTES to raise it)";
-    EXPECT_EQ(gpu::compileGlslFile(main).errors,
+    EXPECT_EQ(render::compileShaderFile(main).errors,
               Errors{main.string() + ":3: " + path("big.glsl") + ": " + std::to_string(limit + 3) + over});
     const fs::path bigger = write("bigger.frag", std::string(limit + 1, '\n'));
-    EXPECT_EQ(gpu::compileGlslFile(bigger).errors, Errors{bigger.string() + ": " + std::to_string(limit + 1) + over});
+    EXPECT_EQ(render::compileShaderFile(bigger).errors,
+              Errors{bigger.string() + ": " + std::to_string(limit + 1) + over});
 }
 
 TEST_F(ShaderSafety, malformedInputLimitIsTheRunsErrorNotTheFiles) {
     const fs::path main = write("ok.frag", kHeader + kColor + kWhite);
     const ScopedEnv env("VKPHONG_MAX_INPUT_BYTES", "lots");
-    EXPECT_THROW(gpu::compileGlslFile(main), io::InputFileError);
+    EXPECT_THROW(render::compileShaderFile(main), io::InputFileError);
 }
 
 const std::string kMustWrite = "location 0 must be written (the host's colour attachment; else it holds undefined values)";
 
 TEST_F(ShaderSafety, fragmentShaderWithoutAColourOutputIsRefused) {
     const fs::path frag = write("none.frag", kHeader + "void main() {}\n");
-    EXPECT_EQ(gpu::compileGlslFile(frag).errors, Errors{frag.string() + ": no fragment output at location 0: " + kMustWrite});
+    EXPECT_EQ(render::compileShaderFile(frag).errors, Errors{frag.string() + ": no fragment output at location 0: " + kMustWrite});
     const fs::path depthOnly = write("depth.frag", kHeader + "void main() { gl_FragDepth = 0.5; }\n");
-    EXPECT_EQ(gpu::compileGlslFile(depthOnly).errors,
+    EXPECT_EQ(render::compileShaderFile(depthOnly).errors,
               Errors{depthOnly.string() + ": no fragment output at location 0: " + kMustWrite});
 }
 
@@ -155,7 +158,7 @@ TEST_F(ShaderSafety, colourOutputDeclaredButNeverWrittenIsRefused) {
     const fs::path frag = write("unwritten.frag", kHeader + kColor +
                                                       "layout(location = 0) in vec3 p;\n"
                                                       "void main() { vec3 unused = acos(p).zyx; }\n");
-    EXPECT_EQ(gpu::compileGlslFile(frag).errors,
+    EXPECT_EQ(render::compileShaderFile(frag).errors,
               Errors{frag.string() + ": fragment output \"outColor\" is never written: " + kMustWrite});
 }
 
@@ -165,7 +168,7 @@ TEST_F(ShaderSafety, colourWrittenThroughAHelperAnOutParameterOrOneComponentPass
                                     std::string("void main() { outColor.g = 1.0; }\n"),
                                     std::string("layout(location = 0) in vec3 p;\n"
                                                 "void main() { if (p.x > 0.0) outColor = vec4(p, 1.0); }\n")}) {
-        const gpu::CompileResult result = gpu::compileGlslFile(write("ok.frag", kHeader + kColor + body));
+        const gpu::CompileResult result = render::compileShaderFile(write("ok.frag", kHeader + kColor + body));
         EXPECT_EQ(result.errors, Errors{}) << body;
     }
 }

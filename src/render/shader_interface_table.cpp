@@ -1,0 +1,79 @@
+#include "shader_interface_table.h"
+
+#include <stdexcept>
+
+namespace vkphong::render {
+namespace {
+
+// No two rows may claim one slot; a new row that does fails the build here.
+template <typename Rows, typename Key>
+constexpr bool distinct(const Rows& rows, Key key) {
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        for (std::size_t j = i + 1; j < rows.size(); ++j)
+            if (rows[i].*key == rows[j].*key) return false;
+    return true;
+}
+static_assert(distinct(kPushMembers, &PushMemberRow::offset));
+static_assert(distinct(kBindings, &BindingRow::binding));
+static_assert(distinct(kAttributes, &AttributeRow::location));
+
+VkDescriptorType vulkanType(gpu::DescriptorType type) {
+    switch (type) {
+    case gpu::DescriptorType::UniformBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    case gpu::DescriptorType::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case gpu::DescriptorType::CombinedImageSampler: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    case gpu::DescriptorType::SampledImage: return VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE;
+    case gpu::DescriptorType::Sampler: return VK_DESCRIPTOR_TYPE_SAMPLER;
+    case gpu::DescriptorType::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    case gpu::DescriptorType::UniformTexelBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    case gpu::DescriptorType::StorageTexelBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
+    case gpu::DescriptorType::InputAttachment: return VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT;
+    case gpu::DescriptorType::AccelerationStructure: return VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR;
+    case gpu::DescriptorType::Other: break;
+    }
+    throw std::logic_error("an interface row with no Vulkan descriptor type");
+}
+
+gpu::Descriptor descriptorOf(const BindingRow& row) {
+    gpu::Descriptor d{kDescriptorSet, row.binding, row.type, std::string(row.name), 1, row.size, {}};
+    if (!row.array.empty()) d.members.push_back({std::string(row.array), row.size});
+    return d;
+}
+
+gpu::ShaderInterface makeHostInterface() {
+    gpu::ShaderInterface host;
+    host.pushBlock = kPushBlock;
+    host.pushSize = kPushSize;
+    for (const PushMemberRow& m : kPushMembers)
+        host.push.push_back({std::string(m.name), m.offset, std::string(m.type), false, {}});
+    for (const BindingRow& b : kBindings) host.descriptors.push_back(descriptorOf(b));
+    for (const AttributeRow& a : kAttributes)
+        host.inputs.push_back({std::string(a.name), a.location, std::string(a.type), 1});
+    host.outputs.push_back({std::string(kColorOutput.name), kColorOutput.location, std::string(kColorOutput.type), 1});
+    return host;
+}
+
+}  // namespace
+
+gpu::Binding descriptorBinding(const BindingRow& row) {
+    return {row.binding, vulkanType(row.type), row.stages};
+}
+
+std::vector<gpu::Binding> descriptorBindings() {
+    std::vector<gpu::Binding> bindings;
+    for (const BindingRow& row : kBindings) bindings.push_back(descriptorBinding(row));
+    return bindings;
+}
+
+gpu::VertexLayout vertexLayout() {
+    gpu::VertexLayout layout{kVertexStride, {}};
+    for (const AttributeRow& a : kAttributes) layout.attributes.push_back({a.location, 0, a.format, a.offset});
+    return layout;
+}
+
+const gpu::ShaderInterface& hostInterface() {
+    static const gpu::ShaderInterface host = makeHostInterface();
+    return host;
+}
+
+}  // namespace vkphong::render

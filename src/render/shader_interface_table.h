@@ -1,0 +1,106 @@
+// The shader-host interface described once: one row per push-constant member,
+// descriptor binding and vertex attribute the host provides, plus the colour output.
+#pragma once
+
+// From these rows come the renderer's descriptor set layout, push range and vertex
+// layout, the shader check's expectations (hostInterface()), and the table in
+// docs/shaders.md (a test compares the two row for row). shared.h keeps what GLSL
+// must see too: the slot numbers (BINDING_*, LOCATION_*) and the struct layouts,
+// whose sizes and offsets the rows take from the C++ structs. Adding an attribute or a
+// binding is a row here (and its slot in shared.h, its row in the doc).
+
+#include "shared.h"
+
+#include "gpu/descriptors.h"
+#include "gpu/pipeline.h"
+#include "gpu/shader_interface.h"
+#include "scene/mesh.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace vkphong::render {
+
+// A member of the push-constant block (shared.h's DrawPush).
+struct PushMemberRow {
+    std::string_view name;  // as GLSL declares it
+    uint32_t offset;        // in shader::DrawPush, which is the std430 layout
+    std::string_view type;  // GLSL spelling, what a shader's member must be
+    std::string_view what;
+};
+
+// A descriptor binding of set kDescriptorSet.
+struct BindingRow {
+    std::string_view name;  // the GLSL block (or, for an image or sampler, variable) name
+    uint32_t binding;
+    gpu::DescriptorType type;
+    // Uniform buffer: the block's bytes, the most a shader's block may declare. Storage
+    // buffer: the stride of its one runtime-sized array, named `array`.
+    uint32_t size;
+    std::string_view array;
+    VkShaderStageFlags stages;
+    std::string_view what;
+};
+
+// A vertex attribute: a member of scene::Vertex, read at `location`.
+struct AttributeRow {
+    std::string_view name;
+    uint32_t location;
+    std::string_view type;  // GLSL; a shader may read any float vector there
+    VkFormat format;        // how scene::Vertex stores it
+    uint32_t offset;        // in scene::Vertex
+    std::string_view what;
+};
+
+// A fragment output the host has an attachment for.
+struct OutputRow {
+    std::string_view name;
+    uint32_t location;
+    std::string_view type;
+    std::string_view what;
+};
+
+// Both built-in shaders read the push constants, the frame and the materials.
+inline constexpr VkShaderStageFlags kAllStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+inline constexpr std::string_view kPushBlock = "DrawPush";
+inline constexpr uint32_t kPushSize = sizeof(shader::DrawPush);  // the range pushed, padding included
+inline constexpr VkShaderStageFlags kPushStages = kAllStages;
+inline constexpr std::array kPushMembers{
+    PushMemberRow{"model", offsetof(shader::DrawPush, model), "mat4", "object to world"},
+    PushMemberRow{"normalMatrix", offsetof(shader::DrawPush, normalMatrix), "mat3",
+                  "inverse(transpose(mat3(model))), from the CPU"},
+    PushMemberRow{"material", offsetof(shader::DrawPush, material), "uint", "index into materials[]"},
+};
+
+inline constexpr uint32_t kDescriptorSet = 0;  // the renderer binds this one set
+inline constexpr BindingRow kFrameBinding{
+    "Frame", BINDING_FRAME, gpu::DescriptorType::UniformBuffer, sizeof(shader::FrameUniforms), {}, kAllStages,
+    "FrameUniforms: view, projection, eye, La, counts, lights"};
+inline constexpr BindingRow kMaterialsBinding{
+    "Materials", BINDING_MATERIALS, gpu::DescriptorType::StorageBuffer, sizeof(shader::GpuMaterial), "materials",
+    kAllStages, "GpuMaterial: ke, ka, kd, ks (a: shininess)"};
+inline constexpr std::array kBindings{kFrameBinding, kMaterialsBinding};
+
+inline constexpr uint32_t kVertexStride = sizeof(scene::Vertex);
+inline constexpr std::array kAttributes{
+    AttributeRow{"position", LOCATION_POSITION, "vec3", VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position),
+                 "object space"},
+    AttributeRow{"normal", LOCATION_NORMAL, "vec3", VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal),
+                 "object space, unit length"},
+};
+
+inline constexpr OutputRow kColorOutput{"color", 0, "vec4", "the colour attachment, 8-bit UNORM, must be written"};
+
+// The rows as the renderer's Vulkan objects want them.
+gpu::Binding descriptorBinding(const BindingRow& row);
+std::vector<gpu::Binding> descriptorBindings();  // every row: set kDescriptorSet's layout
+gpu::VertexLayout vertexLayout();
+
+// The rows as the shader check's expectations (gpu::checkInterface).
+const gpu::ShaderInterface& hostInterface();
+
+}  // namespace vkphong::render
