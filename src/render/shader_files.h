@@ -6,6 +6,8 @@
 
 #include "renderer.h"
 
+#include "gpu/glsl_compiler.h"
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,6 +23,9 @@ struct ShaderPaths {
     bool custom = false;  // either stage was given
 };
 ShaderPaths shaderPaths(const std::filesystem::path& vert = {}, const std::filesystem::path& frag = {});
+
+// gpu::compileGlslFile checked against this renderer's interface (hostInterface()).
+gpu::CompileResult compileShaderFile(const std::filesystem::path& file);
 
 class ShaderFiles {
 public:
