@@ -10,10 +10,21 @@ add_library(vkphong_scene STATIC
   transform_check.cpp
   orbit_camera.cpp
   controls.cpp
-  edits.cpp)
+  edits.cpp
+  camera_fit.cpp
+  camera_reader.cpp
+  import_reader.cpp
+  model_scene.cpp
+  glb.cpp
+  gltf_check.cpp
+  gltf_file.cpp
+  gltf_accessor.cpp
+  gltf_primitive.cpp
+  gltf_material.cpp
+  gltf_import.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_scene BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_scene
   PUBLIC vkphong_glm vkphong_io
-  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
+  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)

@@ -20,6 +20,9 @@
 
 #include "json_parse.h"
 #include "json_path.h"
+#include "camera_reader.h"
+#include "import_reader.h"
+#include "json_reader.h"
 
 #include "io/input_file.h"
 
@@ -36,139 +39,6 @@ namespace {
 
 constexpr std::string_view kFormat = "vkphong-scene/1";
 
-std::string describe(const Json& j) {
-    switch (j.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::object: return "an object";
-    case Json::value_t::array: return "an array of " + std::to_string(j.size());
-    case Json::value_t::string: return "a string";
-    case Json::value_t::boolean: return "a boolean";
-    case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned:
-    case Json::value_t::number_float: return "a number";
-    default: return "binary data";
-    }
-}
-
-// The shortest text that reads back as x: 0.1f prints as "0.1".
-std::string shortest(float x) {
-    std::array<char, 32> text{};
-    const auto end = std::to_chars(text.data(), text.data() + text.size(), x).ptr;
-    return std::string(text.data(), end);
-}
-
-template <typename Names>
-std::string joined(const Names& names) {
-    std::string out;
-    for (const auto& name : names) out += (out.empty() ? "" : ", ") + std::string(name);
-    return out;
-}
-
-// One element of the document with the file name and its JSON path, for messages of the
-// form "FILE: PATH: what is wrong". Getters check the type and fail with the path.
-class Reader {
-public:
-    Reader(const Json& json, const std::string& file, JsonPath path)
-        : json_(&json), file_(&file), path_(std::move(path)) {}
-
-    const Json& json() const { return *json_; }
-    const JsonPath& path() const { return path_; }
-
-    [[noreturn]] void fail(const std::string& what) const {
-        throw SceneError(*file_ + ": " + (path_.empty() ? "" : path_.text() + ": ") + what);
-    }
-    [[noreturn]] void expected(const std::string& what) const {
-        fail("expected " + what + ", got " + describe(json()));
-    }
-
-    // Checks that this is an object with no keys but `known` ones and comments.
-    void fields(std::initializer_list<std::string_view> known) const {
-        if (!json().is_object()) expected("an object");
-        for (auto it = json().begin(); it != json().end(); ++it) {
-            if (isComment(it.key()) || std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
-            member(it.key(), it.value()).fail("unknown field (known: " + joined(known) + ")");
-        }
-    }
-
-    std::optional<Reader> find(std::string_view key) const {
-        if (!json().is_object()) expected("an object");
-        const auto it = json().find(std::string(key));
-        if (it == json().end()) return std::nullopt;
-        return member(std::string(key), *it);
-    }
-
-    Reader at(std::string_view key) const {
-        if (auto r = find(key)) return *r;
-        fail("missing field " + inQuotes(key));
-    }
-
-    // The members of an object that are not comments, in file order.
-    std::vector<std::pair<std::string, Reader>> members() const {
-        if (!json().is_object()) expected("an object");
-        std::vector<std::pair<std::string, Reader>> out;
-        for (auto it = json().begin(); it != json().end(); ++it) {
-            if (!isComment(it.key())) out.emplace_back(it.key(), member(it.key(), it.value()));
-        }
-        return out;
-    }
-
-    std::vector<Reader> items() const {
-        if (!json().is_array()) expected("an array");
-        return elements();
-    }
-
-    // An array of exactly `count` elements, described as `what` ("numbers", "values").
-    std::vector<Reader> items(std::size_t count, const std::string& what) const {
-        if (!json().is_array() || json().size() != count) expected(std::to_string(count) + " " + what);
-        return elements();
-    }
-
-    std::string string() const {
-        if (!json().is_string()) expected("a string");
-        return json().get<std::string>();
-    }
-
-    float number() const {
-        if (!json().is_number()) expected("a number");
-        const double d = json().get<double>();
-        if (!std::isfinite(d)) fail("expected a finite number");
-        if (std::abs(d) > std::numeric_limits<float>::max()) {
-            fail("number " + json().dump() + " is too large for a float");
-        }
-        return static_cast<float>(d);
-    }
-
-    glm::vec3 vec3() const {
-        const std::vector<Reader> v = items(3, "numbers");
-        return {v[0].number(), v[1].number(), v[2].number()};
-    }
-
-    glm::vec3 colour() const {
-        for (const Reader& c : items(3, "numbers")) {
-            const float x = c.number();
-            if (x < 0.0f || x > 1.0f) c.fail("colour component must be in [0, 1], got " + c.json().dump());
-        }
-        return vec3();
-    }
-
-private:
-    Reader member(const std::string& key, const Json& value) const {
-        return Reader(value, *file_, path_.key(key));
-    }
-
-    std::vector<Reader> elements() const {
-        std::vector<Reader> out;
-        for (std::size_t i = 0; i < json().size(); ++i) {
-            out.emplace_back(json()[i], *file_, path_.index(i));
-        }
-        return out;
-    }
-
-    const Json* json_;
-    const std::string* file_;
-    JsonPath path_;
-};
-
 // Builds the Scene from the document; resolves names (parameters, materials, meshes)
 // to indices as it goes, so parameters and materials are read before the tree.
 class SceneReader {
@@ -182,12 +52,14 @@ public:
         const Reader top(document, file_, {});
         top.fields({"format", "camera", "background", "lighting", "parameters", "materials", "root"});
         readFormat(top.at("format"));
-        readCamera(top.at("camera"));
+        const Reader camera = top.at("camera");
+        if (!placedAfterTree(camera)) scene_.camera = readLookAtCamera(camera);
         if (auto r = top.find("background")) scene_.background = r->colour();
         if (auto r = top.find("lighting")) readLighting(*r);
         if (auto r = top.find("parameters")) readParameters(*r);
         if (auto r = top.find("materials")) readMaterials(*r);
         scene_.root = readNode(top.at("root"), 1);
+        if (placedAfterTree(camera)) scene_.camera = readPlacedCamera(camera, scene_, imports_.first());
         return std::move(scene_);
     }
 
@@ -196,29 +68,6 @@ private:
         const std::string format = r.string();
         if (format != kFormat) {
             r.fail("unsupported format " + inQuotes(format) + " (expected " + inQuotes(kFormat) + ")");
-        }
-    }
-
-    void readCamera(const Reader& r) {
-        r.fields({"eye", "center", "up", "fovy", "near", "far"});
-        Camera& c = scene_.camera;
-        c.eye = r.at("eye").vec3();
-        c.center = r.at("center").vec3();
-        c.up = r.at("up").vec3();
-        if (auto f = r.find("fovy")) c.fovy = f->number();
-        if (auto f = r.find("near")) c.near = f->number();
-        if (auto f = r.find("far")) c.far = f->number();
-
-        if (!(c.fovy > 0.0f && c.fovy < 180.0f)) r.at("fovy").fail("fovy must be in (0, 180) degrees");
-        if (!(c.near > 0.0f)) r.at("near").fail("near must be greater than 0");
-        if (!(c.far > c.near)) {
-            r.find("far").value_or(r).fail("far (" + shortest(c.far) + ") must be greater than near (" +
-                                           shortest(c.near) + ")");
-        }
-        if (c.center == c.eye) r.at("center").fail("center must differ from eye");
-        const float sine = glm::length(glm::cross(glm::normalize(c.center - c.eye), c.up));
-        if (!(sine > 1e-6f * glm::length(c.up))) {
-            r.at("up").fail("up must be non-zero and not parallel to the view direction");
         }
     }
 
@@ -273,25 +122,20 @@ private:
 
     void readMaterials(const Reader& r) {
         for (const auto& [name, m] : r.members()) {
-            m.fields({"ke", "ka", "kd", "ks", "shininess"});
             Material material;
             material.name = name;
-            if (auto c = m.find("ke")) material.ke = c->colour();
-            if (auto c = m.find("ka")) material.ka = c->colour();
-            if (auto c = m.find("kd")) material.kd = c->colour();
-            if (auto c = m.find("ks")) material.ks = c->colour();
-            if (auto n = m.find("shininess")) {
-                material.shininess = n->number();
-                if (material.shininess < 0.0f) n->fail("shininess must not be negative");
-            }
+            readMaterialFields(m, material);
             scene_.materials.push_back(std::move(material));
         }
+        sceneMaterials_ = scene_.materials.size();
     }
 
     Node readNode(const Reader& r, int depth) {
         if (depth > kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(kMaxNodeDepth));
-        if (++nodes_ > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
-        r.fields({"name", "transform", "geometry", "children"});
+        if (++counts_.nodes > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
+        const bool imports = r.find("import").has_value();
+        if (imports) r.fields({"name", "transform", "geometry", "import", "joints", "materials"});
+        else r.fields({"name", "transform", "geometry", "children"});
         Node node;
         node.path = r.path();
         if (auto n = r.find("name")) node.name = n->string();
@@ -299,14 +143,20 @@ private:
         if (auto g = r.find("geometry")) {
             for (const Reader& item : g->items()) node.geometry.push_back(readGeometry(item));
         }
+        if (imports) imports_.read(r, node, depth, treePath_, counts_);
         if (auto c = r.find("children")) {
-            for (const Reader& child : c->items()) node.children.push_back(readNode(child, depth + 1));
+            const std::vector<Reader> children = c->items();
+            for (std::size_t i = 0; i < children.size(); ++i) {
+                treePath_.push_back(i);
+                node.children.push_back(readNode(children[i], depth + 1));
+                treePath_.pop_back();
+            }
         }
         return node;
     }
 
     Geometry readGeometry(const Reader& r) {
-        if (++geometry_ > limits_.geometry) {
+        if (++counts_.geometry > limits_.geometry) {
             r.fail("at most " + std::to_string(limits_.geometry) + " geometry items are supported");
         }
         r.fields({"mesh", "material", "transform"});
@@ -356,19 +206,15 @@ private:
     }
 
     void countTriangles(const Reader& r, const Mesh& mesh) {
-        triangles_ += mesh.indices.size() / 3;
-        if (triangles_ > limits_.sceneTriangles) {
+        counts_.triangles += mesh.indices.size() / 3;
+        if (counts_.triangles > limits_.sceneTriangles) {
             r.fail("at most " + std::to_string(limits_.sceneTriangles) +
-                   " triangles in all meshes are supported, got " + std::to_string(triangles_) + " with this one");
+                   " triangles in all meshes are supported, got " + std::to_string(counts_.triangles) + " with this one");
         }
     }
 
     std::uint32_t readMaterialName(const Reader& r) const {
-        const std::string name = r.string();
-        for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
-            if (scene_.materials[i].name == name) return static_cast<std::uint32_t>(i);
-        }
-        r.fail("unknown material " + inQuotes(name));
+        return sceneMaterialIndex(scene_, sceneMaterials_, r);
     }
 
     Transform readTransform(const Reader& r) const {
@@ -440,7 +286,10 @@ private:
     Limits limits_;
     Scene scene_;
     std::map<std::string, std::uint32_t> meshes_;  // "builtin:box" / "obj:path" -> index
-    std::size_t nodes_ = 0, geometry_ = 0, triangles_ = 0;  // read so far, against limits_
+    LoadCounts counts_;                            // read so far, against limits_
+    std::size_t sceneMaterials_ = 0;               // the scene's own; imported ones follow
+    std::vector<std::size_t> treePath_;            // child indices down to the node being read
+    ModelImports imports_{scene_, folder_, limits_, [this](const Reader& t) { return readTransform(t); }};
 };
 
 // The scene file's text; a file that is not regular or too large is refused unread.

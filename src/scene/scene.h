@@ -58,6 +58,9 @@ inline constexpr std::size_t kMaxLights = 8;
 struct Camera {
     glm::vec3 eye{0.0f, 0.0f, 5.0f}, center{0.0f}, up{0.0f, 1.0f, 0.0f};
     float fovy = 45.0f, near = 0.1f, far = 100.0f;
+    // Fitted to what the scene draws ("fit": true, or a model file as the scene), here at
+    // aspect 1: a program that knows the image's aspect fits it again (camera_fit.h).
+    bool fit = false;
 };
 
 struct Geometry {
@@ -86,9 +89,14 @@ struct Scene {
     Node root;
     std::filesystem::path file;  // the scene file as named to the loader; messages start with it
     // The files the scene was read from, each once: the scene file (unless parsed from
-    // text), then each OBJ in first-use order, as opened (relative to the working
-    // directory). A viewer watches these to reload when one changes.
+    // text), then each OBJ and each imported model followed by its buffers and images,
+    // in first-use order, as opened (relative to the working directory). A viewer
+    // watches these to reload when one changes.
     std::vector<std::filesystem::path> inputFiles;
+    // What loading found worth a warning, once each, "FILE: PATH: what", in file order:
+    // an imported model's skipped primitives, skins, morph targets, repaired normals.
+    // (singularTransformWarnings adds those that depend on the parameters' values.)
+    std::vector<std::string> loadWarnings;
 
     // Current parameter values, in Scene::parameters order.
     std::vector<float> parameterValues() const;

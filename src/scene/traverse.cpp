@@ -82,6 +82,17 @@ DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixS
     return draws;
 }
 
+glm::mat4 nodeMatrix(const Node& root, std::span<const std::size_t> childPath, std::span<const float> parameters) {
+    MatrixStack stack;
+    const Node* node = &root;
+    apply(node->transform, parameters, stack);
+    for (const std::size_t i : childPath) {
+        node = &node->children.at(i);
+        apply(node->transform, parameters, stack);
+    }
+    return stack.top();
+}
+
 // A singular matrix (a zero scale) has no inverse; its cofactor matrix, which is
 // det * inverse-transpose, still maps the surviving faces' normals the right way.
 glm::mat3 normalMatrix(const glm::mat4& model) {

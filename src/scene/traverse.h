@@ -32,6 +32,11 @@ void apply(const Transform& t, std::span<const float> parameters, MatrixStack& s
 // return the stack is as it was.
 DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixStack& stack);
 
+// The matrix of the node reached from the root by `childPath` (child indices, one per
+// level): the root's edge, then each child's on the right. Throws std::out_of_range for
+// a path that leaves the tree.
+glm::mat4 nodeMatrix(const Node& root, std::span<const std::size_t> childPath, std::span<const float> parameters);
+
 // The normal matrix of a model matrix: inverse(transpose(mat3(model))).
 glm::mat3 normalMatrix(const glm::mat4& model);
 

@@ -9,8 +9,13 @@ add_executable(unit_tests
   controls_test.cpp
   input_file_test.cpp
   loader_safety_test.cpp
-  transform_check_test.cpp)
-target_link_libraries(unit_tests PRIVATE vkphong_scene GTest::gtest_main vkphong_warnings)
+  transform_check_test.cpp
+  gltf_accessor_test.cpp
+  gltf_scene_test.cpp
+  gltf_refusal_test.cpp
+  camera_fit_test.cpp)
+target_link_libraries(unit_tests PRIVATE vkphong_scene GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.
-target_compile_definitions(unit_tests PRIVATE VKPHONG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(unit_tests PRIVATE VKPHONG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  VKPHONG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

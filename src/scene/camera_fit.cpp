@@ -1,0 +1,66 @@
+#include "camera_fit.h"
+
+#include "traverse.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vkphong::scene {
+namespace {
+
+constexpr float kSpare = 0.01f;             // near and far keep 1% clear of the sphere
+constexpr float kMinNearOverFar = 1e-4f;    // the depth range never spans more than this
+
+float radians(float degrees) { return degrees * 3.14159265358979f / 180.0f; }
+
+}  // namespace
+
+std::optional<BoundingSphere> drawnBounds(const Scene& scene, std::span<const float> parameters) {
+    MatrixStack stack;
+    const DrawList draws = traverse(scene, parameters, stack);
+    std::vector<glm::dvec3> points;  // each draw's vertices in world space, read twice below
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const Draw& d : draws) {
+        const glm::dmat4 model(d.model);
+        for (const Vertex& v : scene.meshes.at(d.mesh).vertices) {
+            const glm::dvec3 p(model * glm::dvec4(glm::dvec3(v.position), 1.0));
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+            points.push_back(p);
+        }
+    }
+    if (points.empty()) return std::nullopt;
+    const glm::dvec3 center = 0.5 * (lo + hi);
+    double radius = 0.0;
+    for (const glm::dvec3& p : points) radius = std::max(radius, glm::distance(p, center));
+    return BoundingSphere{glm::vec3(center), static_cast<float>(radius)};
+}
+
+Camera fitCamera(const Camera& camera, const BoundingSphere& sphere, float aspect) {
+    const float radius = sphere.radius > 0.0f ? sphere.radius : 1.0f;
+    const float halfV = radians(camera.fovy) / 2.0f;
+    const float halfH = std::atan(aspect * std::tan(halfV));
+    const float distance = radius / std::sin(std::min(halfV, halfH));
+    const glm::vec3 forward = glm::normalize(camera.center - camera.eye);
+    Camera out = camera;
+    out.center = sphere.center;
+    out.eye = sphere.center - forward * distance;
+    encloseSphere(out, BoundingSphere{sphere.center, radius});
+    return out;
+}
+
+void encloseSphere(Camera& camera, const BoundingSphere& sphere) {
+    const glm::vec3 forward = glm::normalize(camera.center - camera.eye);
+    const float depth = glm::dot(sphere.center - camera.eye, forward);  // of the centre
+    const float radius = sphere.radius > 0.0f ? sphere.radius : 1.0f;
+    camera.far = std::max((depth + radius) * (1.0f + kSpare), radius * kSpare);
+    camera.near = std::max((depth - radius) * (1.0f - kSpare), camera.far * kMinNearOverFar);
+}
+
+Camera fitSceneCamera(const Scene& scene, std::span<const float> parameters, float aspect) {
+    const std::optional<BoundingSphere> bounds = drawnBounds(scene, parameters);
+    return bounds ? fitCamera(scene.camera, *bounds, aspect) : scene.camera;
+}
+
+}  // namespace vkphong::scene

@@ -1,0 +1,26 @@
+// A .gltf or .glb file read into tinygltf's model (internal to the scene library): the
+// file and every external buffer and image it names are read through io::readInputFile
+// (regular files within the input size limit), and the JSON is checked first
+// (gltf_check.h), so tinygltf only ever sees bytes vkphong has read and checked.
+#pragma once
+
+#include <tiny_gltf.h>
+
+#include <filesystem>
+#include <vector>
+
+namespace vkphong::scene {
+
+struct GltfFile {
+    tinygltf::Model model;
+    // The file, then each external buffer and image in file order, as opened.
+    std::vector<std::filesystem::path> files;
+};
+
+// Throws std::runtime_error "PATH: ...": "model.gltf: buffers[0].uri: models/a.bin: No
+// such file or directory", "model.gltf: asset.version: glTF 1.0 is not supported ...".
+// The buffers' bytes are checked against their byteLength; images are read (so that a
+// missing one is refused and a viewer can watch it) but not decoded.
+GltfFile readGltfFile(const std::filesystem::path& path);
+
+}  // namespace vkphong::scene

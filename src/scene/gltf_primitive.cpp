@@ -1,0 +1,133 @@
+#include "gltf_primitive.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace vkphong::scene {
+namespace {
+
+std::size_t cornerCount(const AccessorReader& reader, const tinygltf::Primitive& p) {
+    if (p.indices >= 0) return reader.count(p.indices);
+    const auto position = p.attributes.find("POSITION");
+    return position == p.attributes.end() ? 0 : reader.count(position->second);
+}
+
+// The triangle list the mode makes of `corners`, in the specification's windings: a
+// strip's triangle i is (i, i+1, i+2) for even i and (i, i+2, i+1) for odd i; a fan's
+// is (i+1, i+2, 0).
+std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& corners, int mode) {
+    if (mode == TINYGLTF_MODE_TRIANGLES) return {corners.begin(), corners.begin() + std::ptrdiff_t(corners.size() / 3 * 3)};
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i + 2 < corners.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            const std::size_t odd = i % 2;
+            out.insert(out.end(), {corners[i], corners[i + 1 + odd], corners[i + 2 - odd]});
+        } else {
+            out.insert(out.end(), {corners[i + 1], corners[i + 2], corners[0]});
+        }
+    }
+    return out;
+}
+
+glm::vec3 faceNormal(const std::vector<glm::vec3>& p, const std::uint32_t* t) {
+    return glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+}
+
+bool usable(const glm::vec3& n) { return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) && glm::length(n) > 0.0f; }
+
+// Each triangle its own three vertices with its face normal.
+Mesh flatMesh(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& triangles) {
+    Mesh mesh;
+    for (std::size_t t = 0; t < triangles.size(); t += 3) {
+        const glm::vec3 n = faceNormal(positions, &triangles[t]);
+        if (!usable(n)) continue;
+        for (std::size_t k = 0; k < 3; ++k) {
+            mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
+            mesh.vertices.push_back({positions[triangles[t + k]], glm::normalize(n)});
+        }
+    }
+    return mesh;
+}
+
+// The vertices the triangles use, in first-use order, with the file's normals.
+PrimitiveMesh smoothMesh(const std::vector<glm::vec3>& positions, std::vector<glm::vec3> normals,
+                         const std::vector<std::uint32_t>& triangles) {
+    std::vector<glm::vec3> sums(positions.size(), glm::vec3(0.0f));
+    for (std::size_t t = 0; t < triangles.size(); t += 3) {
+        const glm::vec3 n = faceNormal(positions, &triangles[t]);
+        if (usable(n)) {
+            for (std::size_t k = 0; k < 3; ++k) sums[triangles[t + k]] += glm::normalize(n);
+        }
+    }
+    PrimitiveMesh out;
+    constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> remap(positions.size(), kUnused);
+    for (const std::uint32_t v : triangles) {
+        if (remap[v] == kUnused) {
+            remap[v] = static_cast<std::uint32_t>(out.mesh.vertices.size());
+            glm::vec3 n = normals[v];
+            if (!usable(n)) {
+                ++out.repairedNormals;
+                n = usable(sums[v]) ? sums[v] : glm::vec3(0.0f, 0.0f, 1.0f);
+            }
+            out.mesh.vertices.push_back({positions[v], glm::normalize(n)});
+        }
+        out.mesh.indices.push_back(remap[v]);
+    }
+    return out;
+}
+
+}  // namespace
+
+bool isTriangleMode(int mode) {
+    return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN;
+}
+
+std::size_t triangleCount(const AccessorReader& reader, const tinygltf::Primitive& p) {
+    const std::size_t corners = cornerCount(reader, p);
+    if (p.mode == TINYGLTF_MODE_TRIANGLES) return corners / 3;
+    return corners >= 3 ? corners - 2 : 0;
+}
+
+PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& where) {
+    const std::string& file = reader.file();
+    const auto position = p.attributes.find("POSITION");
+    if (position == p.attributes.end()) throw std::runtime_error(file + ": " + where + ".attributes: no POSITION");
+    const std::vector<glm::vec3> positions =
+        reader.vec3(position->second, AccessorUse::Position, where + ".attributes.POSITION");
+
+    std::vector<std::uint32_t> corners;
+    if (p.indices >= 0) {
+        corners = reader.indices(p.indices, where + ".indices");
+        for (std::size_t i = 0; i < corners.size(); ++i) {
+            if (corners[i] >= positions.size()) {
+                throw std::runtime_error(file + ": " + where + ".indices: accessors[" + std::to_string(p.indices) +
+                                         "]: index " + std::to_string(corners[i]) + " (element " + std::to_string(i) +
+                                         ") out of range (" + std::to_string(positions.size()) + " vertices)");
+            }
+        }
+    } else {
+        corners.reserve(positions.size());  // not resize(): GCC 12 warns falsely (-Wnull-dereference) on that
+        for (std::size_t i = 0; i < positions.size(); ++i) corners.push_back(static_cast<std::uint32_t>(i));
+    }
+    std::vector<std::uint32_t> triangles;
+    const std::vector<std::uint32_t> all = triangleList(corners, p.mode);
+    for (std::size_t t = 0; t < all.size(); t += 3) {
+        if (all[t] != all[t + 1] && all[t + 1] != all[t + 2] && all[t] != all[t + 2]) {
+            triangles.insert(triangles.end(), {all[t], all[t + 1], all[t + 2]});
+        }
+    }
+
+    const auto normal = p.attributes.find("NORMAL");
+    if (normal == p.attributes.end()) return {flatMesh(positions, triangles), 0};
+    std::vector<glm::vec3> normals = reader.vec3(normal->second, AccessorUse::Normal, where + ".attributes.NORMAL");
+    if (normals.size() != positions.size()) {
+        throw std::runtime_error(file + ": " + where + ".attributes.NORMAL: accessors[" + std::to_string(normal->second) +
+                                 "]: " + std::to_string(normals.size()) + " normals for " +
+                                 std::to_string(positions.size()) + " positions");
+    }
+    return smoothMesh(positions, std::move(normals), triangles);
+}
+
+}  // namespace vkphong::scene

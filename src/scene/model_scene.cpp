@@ -1,0 +1,77 @@
+#include "model_scene.h"
+
+#include "camera_fit.h"
+#include "gltf_import.h"
+#include "gltf_material.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace vkphong::scene {
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+// A key light from above, right and in front (the default camera's side), a dimmer fill
+// from the left, and ambient light so that faces turned from both are not black.
+void addDefaultLights(Scene& scene) {
+    scene.ambient = glm::vec3(0.2f);
+    scene.lights.push_back({Light::Type::Directional, glm::normalize(glm::vec3(1.0f, 2.0f, 1.5f)), glm::vec3(0.8f)});
+    scene.lights.push_back({Light::Type::Directional, glm::normalize(glm::vec3(-1.5f, 0.5f, 0.5f)), glm::vec3(0.3f)});
+}
+
+void addGltf(Scene& scene, const std::filesystem::path& path, const Limits& limits) {
+    ImportedModel model;
+    try {
+        model = importGltf(path, {}, ImportBudget{limits, 1, 0, 0, 1});
+    } catch (const ImportError& e) {
+        throw SceneError(e.what());
+    }
+    scene.meshes = std::move(model.meshes);
+    for (const std::string& name : model.meshNames) scene.meshNames.push_back(path.string() + ": " + name);
+    scene.materials = std::move(model.materials);
+    scene.root.children = std::move(model.roots);
+    scene.inputFiles = std::move(model.files);
+    scene.loadWarnings = std::move(model.warnings);
+}
+
+void addObj(Scene& scene, const std::filesystem::path& path, const Limits& limits) {
+    try {
+        scene.meshes.push_back(loadObj(path, std::min(limits.meshTriangles, limits.sceneTriangles)));
+    } catch (const std::runtime_error& e) {  // io::InputFileError among them
+        throw SceneError(e.what());
+    }
+    scene.meshNames.push_back(path.string());
+    scene.materials.push_back(defaultModelMaterial());
+    scene.root.geometry.push_back(Geometry{0, 0, {}});
+    scene.inputFiles.push_back(path);
+}
+
+}  // namespace
+
+bool isModelFile(const std::filesystem::path& path) {
+    const std::string ext = lowerExtension(path);
+    return ext == ".gltf" || ext == ".glb" || ext == ".obj";
+}
+
+Scene sceneForModel(const std::filesystem::path& path, const Limits& limits) {
+    Scene scene;
+    scene.file = path;
+    if (lowerExtension(path) == ".obj") addObj(scene, path, limits);
+    else addGltf(scene, path, limits);
+    addDefaultLights(scene);
+    const std::optional<BoundingSphere> bounds = drawnBounds(scene, {});
+    if (!bounds) throw SceneError(path.string() + ": the model draws no triangles");
+    Camera camera;
+    camera.eye = kDefaultFitDirection;
+    camera.center = glm::vec3(0.0f);
+    camera.fit = true;
+    scene.camera = fitCamera(camera, *bounds, 1.0f);
+    return scene;
+}
+
+}  // namespace vkphong::scene

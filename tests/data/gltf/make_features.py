@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""Writes the hand-made glTF files of this folder (see README.md): each a small
+.gltf with its buffer as a data URI, built to exercise one accessor feature with
+values the tests know in closed form. Run from this folder: python3 make_features.py"""
+import base64
+import json
+import math
+import struct
+
+
+def data_uri(data: bytes) -> str:
+    return "data:application/octet-stream;base64," + base64.b64encode(data).decode()
+
+
+class Buffer:
+    """One buffer; each view starts 4-byte aligned."""
+
+    def __init__(self):
+        self.data = b""
+        self.views = []
+
+    def view(self, data: bytes, stride=None) -> int:
+        self.data += b"\0" * (-len(self.data) % 4)
+        v = {"buffer": 0, "byteOffset": len(self.data), "byteLength": len(data)}
+        if stride:
+            v["byteStride"] = stride
+        self.data += data
+        self.views.append(v)
+        return len(self.views) - 1
+
+
+def document(buf, accessors, meshes, nodes, scenes, **extra):
+    doc = {"asset": {"version": "2.0", "generator": "vkphong tests/data/gltf/make_features.py"},
+           "buffers": [{"byteLength": len(buf.data), "uri": data_uri(buf.data)}],
+           "bufferViews": buf.views, "accessors": accessors, "meshes": meshes,
+           "nodes": nodes, "scenes": scenes, "scene": 0}
+    doc.update(extra)
+    return doc
+
+
+def floats(*values):
+    return struct.pack("<%df" % len(values), *values)
+
+
+def strided():
+    """A unit quad, positions and normals interleaved 32 bytes apart (8 of padding)."""
+    buf = Buffer()
+    quad = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
+    interleaved = b"".join(floats(*p, 0, 0, 1) + b"\xee" * 8 for p in quad)
+    v = buf.view(interleaved, stride=32)
+    i = buf.view(bytes([0, 1, 2, 0, 2, 3]))
+    accessors = [
+        {"bufferView": v, "componentType": 5126, "count": 4, "type": "VEC3",
+         "min": [0, 0, 0], "max": [1, 1, 0]},
+        {"bufferView": v, "byteOffset": 12, "componentType": 5126, "count": 4, "type": "VEC3"},
+        {"bufferView": i, "componentType": 5121, "count": 6, "type": "SCALAR"},
+    ]
+    meshes = [{"name": "Quad", "primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}]
+    return document(buf, accessors, meshes, [{"name": "quad", "mesh": 0}], [{"nodes": [0]}])
+
+
+def sparse():
+    """Mesh 0: vertex 3 moved from (5, 5, 5) to (1, 1, 0) by a sparse accessor.
+    Mesh 1: positions with no buffer view (zeros), two of them set sparsely."""
+    buf = Buffer()
+    base = buf.view(floats(0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 5, 5))
+    indices = buf.view(struct.pack("<6H", 0, 1, 2, 1, 3, 2))
+    sparse_index = buf.view(struct.pack("<H", 3))
+    sparse_value = buf.view(floats(1, 1, 0))
+    zero_index = buf.view(bytes([1, 2]))
+    zero_value = buf.view(floats(2, 0, 0, 0, 2, 0))
+    accessors = [
+        {"bufferView": base, "componentType": 5126, "count": 4, "type": "VEC3",
+         "min": [0, 0, 0], "max": [1, 1, 0],
+         "sparse": {"count": 1, "indices": {"bufferView": sparse_index, "componentType": 5123},
+                    "values": {"bufferView": sparse_value}}},
+        {"bufferView": indices, "componentType": 5123, "count": 6, "type": "SCALAR"},
+        {"componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [2, 2, 0],
+         "sparse": {"count": 2, "indices": {"bufferView": zero_index, "componentType": 5121},
+                    "values": {"bufferView": zero_value}}},
+    ]
+    meshes = [{"name": "Moved", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]},
+              {"name": "FromZeros", "primitives": [{"attributes": {"POSITION": 2}}]}]
+    nodes = [{"name": "moved", "mesh": 0}, {"name": "zeros", "mesh": 1}]
+    return document(buf, accessors, meshes, nodes, [{"nodes": [0, 1]}])
+
+
+def quantized():
+    """KHR_mesh_quantization. Mesh 0: normalized SHORT positions 8 bytes apart, one of
+    them -32768 (-1, as -32767 is), normalized BYTE normals 4 bytes apart, UNSIGNED_BYTE
+    indices. Mesh 1: UNSIGNED_BYTE positions, not normalized, under a node scale of 0.5."""
+    buf = Buffer()
+    p = buf.view(b"".join(struct.pack("<3hxx", *v) for v in
+                          [(0, 0, 0), (32767, 0, 0), (0, 32767, 0), (-32768, 0, 0)]), stride=8)
+    n = buf.view(b"".join(struct.pack("<3bx", 0, 0, 127) for _ in range(4)), stride=4)
+    i = buf.view(bytes([0, 1, 2, 0, 2, 3]))
+    u = buf.view(bytes([0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0]), stride=4)
+    accessors = [
+        {"bufferView": p, "componentType": 5122, "normalized": True, "count": 4, "type": "VEC3",
+         "min": [-32768, 0, 0], "max": [32767, 32767, 0]},
+        {"bufferView": n, "componentType": 5120, "normalized": True, "count": 4, "type": "VEC3"},
+        {"bufferView": i, "componentType": 5121, "count": 6, "type": "SCALAR"},
+        {"bufferView": u, "componentType": 5121, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [2, 2, 0]},
+    ]
+    meshes = [{"name": "Shorts", "primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]},
+              {"name": "Bytes", "primitives": [{"attributes": {"POSITION": 3}}]}]
+    nodes = [{"name": "shorts", "mesh": 0}, {"name": "bytes", "mesh": 1, "scale": [0.5, 0.5, 0.5]}]
+    return document(buf, accessors, meshes, nodes, [{"nodes": [0, 1]}],
+                    extensionsUsed=["KHR_mesh_quantization"], extensionsRequired=["KHR_mesh_quantization"])
+
+
+def strips_and_fans():
+    """Mesh 0: a TRIANGLE_STRIP quad. Mesh 1: a TRIANGLE_FAN around the origin (three
+    triangles). Mesh 2 "Wire": a LINES and a POINTS primitive beside a TRIANGLES one.
+    No normals anywhere: each triangle gets its flat normal."""
+    buf = Buffer()
+    strip = buf.view(floats(0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0))
+    fan = buf.view(floats(0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0))
+    accessors = [
+        {"bufferView": strip, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+        {"bufferView": fan, "componentType": 5126, "count": 5, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+    ]
+    meshes = [{"name": "Strip", "primitives": [{"attributes": {"POSITION": 0}, "mode": 5}]},
+              {"name": "Fan", "primitives": [{"attributes": {"POSITION": 1}, "mode": 6}]},
+              {"name": "Wire", "primitives": [{"attributes": {"POSITION": 0}, "mode": 1},
+                                              {"attributes": {"POSITION": 0}, "mode": 0},
+                                              {"attributes": {"POSITION": 0}, "mode": 4}]}]
+    nodes = [{"name": "strip", "mesh": 0}, {"name": "fan", "mesh": 1}, {"name": "wire", "mesh": 2}]
+    return document(buf, accessors, meshes, nodes, [{"nodes": [0, 1, 2]}])
+
+
+def hierarchy():
+    """Three levels of TRS and matrix edges, a camera, two materials and a second scene:
+    the default scene (1) holds only "base" and what hangs below it."""
+    buf = Buffer()
+    tri = buf.view(floats(0, 0, 0, 1, 0, 0, 0, 1, 0))
+    accessors = [{"bufferView": tri, "componentType": 5126, "count": 3, "type": "VEC3",
+                  "min": [0, 0, 0], "max": [1, 1, 0]}]
+    meshes = [{"name": "Triangle", "primitives": [{"attributes": {"POSITION": 0}, "material": 0}]},
+              {"name": "Plain", "primitives": [{"attributes": {"POSITION": 0}}]}]
+    c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    arm = [c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1]  # T(0, 1, 0) Rz(30), column-major
+    h45 = math.sqrt(0.5)
+    nodes = [
+        {"name": "base", "translation": [1, 2, 3], "rotation": [0, h45, 0, h45], "scale": [2, 2, 2],
+         "children": [1]},
+        {"name": "arm", "matrix": arm, "mesh": 1, "children": [2, 3]},
+        {"name": "hand", "translation": [0, 0.5, 0], "rotation": [math.sin(math.radians(22.5)), 0, 0,
+                                                                  math.cos(math.radians(22.5))],
+         "scale": [1, 0.5, 1], "mesh": 0},
+        {"name": "eye", "translation": [0, 0, 5], "camera": 0},
+        {"name": "other", "mesh": 0},
+    ]
+    materials = [{"name": "Gold", "doubleSided": True,
+                  "pbrMetallicRoughness": {"baseColorFactor": [1, 0.8, 0.2, 1], "metallicFactor": 1,
+                                           "roughnessFactor": 0.5},
+                  "emissiveFactor": [0.1, 0.2, 0.3],
+                  "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2}}}]
+    cameras = [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.05, "zfar": 50}}]
+    doc = document(buf, accessors, meshes, nodes, [{"nodes": [0, 4]}, {"nodes": [0]}],
+                   materials=materials, cameras=cameras,
+                   extensionsUsed=["KHR_materials_emissive_strength"])
+    doc["scene"] = 1
+    return doc
+
+
+for name, make in [("strided", strided), ("sparse", sparse), ("quantized", quantized),
+                   ("strips_and_fans", strips_and_fans), ("hierarchy", hierarchy)]:
+    with open(name + ".gltf", "w") as f:
+        json.dump(make(), f, indent=1)
+        f.write("\n")
