@@ -12,6 +12,7 @@ add_library(vkphong_viewer STATIC
   view_state.cpp
   file_watch.cpp
   frame_times.cpp
+  heap_policy.cpp
   presenter.cpp
   frame_composer.cpp
   imgui_layer.cpp

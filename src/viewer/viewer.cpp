@@ -1,5 +1,6 @@
 #include "viewer.h"
 
+#include "heap_policy.h"
 #include "panel.h"
 
 #include "gpu/glsl_compiler.h"
@@ -86,6 +87,9 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       shaderWatch_(shaderFiles_.dependencies(), std::chrono::milliseconds(0)),
       times_(config_.bench),
       generation_(presenter_.generation()) {
+    // Before the first resize frees an image (heap_policy.h): resident memory then stays
+    // flat over any number of resizes.
+    keepLargeAllocationsMapped();
     renderer_.setScene(scene_);
     installInputCallbacks(window, input_);
     input_.ui = &ui_;
