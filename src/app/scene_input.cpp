@@ -2,7 +2,9 @@
 
 #include "camera_options.h"
 
+#include "scene/camera_fit.h"
 #include "scene/loader.h"
+#include "scene/model_scene.h"
 #include "scene/transform_check.h"
 
 #include <cstdio>
@@ -20,14 +22,21 @@ void printAll(const char* kind, const std::vector<std::string>& lines) {
 // run that fails prints its one error alone; the viewer prints them again per reload,
 // never per frame.
 scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
-    scene::Scene scene = scene::loadScene(options.scene);
+    // A model file alone is a scene of its own (CLI.md, "Additions").
+    scene::Scene scene =
+        scene::isModelFile(options.scene) ? scene::sceneForModel(options.scene) : scene::loadScene(options.scene);
     std::vector<std::string> notes;
     for (const std::string& text : options.assignments) {
         const auto [name, value] = scene::parseAssignment(text);
         if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back("--set " + text + ": " + *clamped);
     }
+    // Fitted at the image's aspect, with the parameters' values after --set; an explicit
+    // --eye/--center then wins.
+    if (scene.camera.fit)
+        scene.camera = scene::fitSceneCamera(scene, scene.parameterValues(), float(options.width) / float(options.height));
     applyCameraOptions(options, scene.camera);
     printAll("note", notes);
+    printAll("warning", scene.loadWarnings);
     printAll("warning", scene::singularTransformWarnings(scene, scene.parameterValues()));
     return scene;
 }

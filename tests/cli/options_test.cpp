@@ -127,3 +127,32 @@ TEST_F(Options, badCameraOverridesAreNamed) {
 
 }  // namespace
 }  // namespace vkphong::test
+
+namespace vkphong::test {
+namespace {
+
+// A model file where a scene is expected is a scene of its own, framed: assimp's .gltf
+// and .glb of one cube give the same image, and it is not empty.
+TEST_F(Options, aModelFileAloneIsCapturedFramed) {
+    const std::string data = std::string(VKPHONG_SCENES) + "/../../tests/data/gltf/";
+    const std::vector<std::string> size{"--width", "96", "--height", "64"};
+    auto capture = [&](const std::string& model, const std::string& out) {
+        std::vector<std::string> args{"capture", data + model, "-o", (dir / out).string()};
+        args.insert(args.end(), size.begin(), size.end());
+        const RunResult r = vkphong(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err, "");
+        return readBytes(dir / out);
+    };
+    const std::string glb = capture("cube.glb", "glb.png"), gltf = capture("cube.gltf", "gltf.png");
+    EXPECT_EQ(glb, gltf);
+    const fs::path empty = write("empty.json", R"({"format": "vkphong-scene/1",
+        "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]}, "root": {}})");
+    ASSERT_EQ(vkphong({"capture", empty.string(), "-o", (dir / "empty.png").string(), "--width", "96", "--height", "64"})
+                  .status,
+              0);
+    EXPECT_NE(glb, readBytes(dir / "empty.png")) << "the cube is in the frame";
+}
+
+}  // namespace
+}  // namespace vkphong::test
