@@ -88,8 +88,8 @@ AccessorReader::Bytes AccessorReader::view(int index, const std::string& where) 
     return {b.data.data() + v.byteOffset, v.byteLength, v.byteStride};
 }
 
-template <typename Put>
-void AccessorReader::read(int index, int components, const std::string& where, Put put) const {
+template <typename Begin, typename Put>
+void AccessorReader::read(int index, int components, const std::string& where, Begin begin, Put put) const {
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(index));
     const std::string at = where + ": accessors[" + std::to_string(index) + "]";
     const auto fail = [&](const std::string& what) { throw std::runtime_error(file_ + ": " + at + ": " + what); };
@@ -103,11 +103,14 @@ void AccessorReader::read(int index, int components, const std::string& where, P
                  std::to_string(stride) + " apart, run past the end of bufferViews[" + std::to_string(a.bufferView) +
                  "] (" + std::to_string(bytes.size) + " bytes)");
         }
+        begin();
         for (std::size_t i = 0; i < a.count; ++i) {
             const unsigned char* element = bytes.data + a.byteOffset + i * stride;
             for (int c = 0; c < components; ++c) put(i, c, component(element + std::size_t(c) * csize, a.componentType, a.normalized));
         }
-    }  // without a buffer view the elements are zeros, which the output starts as
+    } else {
+        begin();  // without a buffer view the elements are zeros, which the output starts as
+    }
     if (a.sparse.isSparse) readSparse(a, components, at, put);
 }
 
@@ -167,8 +170,9 @@ void AccessorReader::checkKind(const tinygltf::Accessor& a, AccessorUse use, con
 std::vector<glm::vec3> AccessorReader::vec3(int accessor, AccessorUse use, const std::string& where) const {
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, use, where + ": accessors[" + std::to_string(accessor) + "]");
-    std::vector<glm::vec3> out(a.count, glm::vec3(0.0f));
-    read(accessor, 3, where, [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
+    std::vector<glm::vec3> out;
+    read(accessor, 3, where, [&] { out.assign(a.count, glm::vec3(0.0f)); },
+         [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
     if (use != AccessorUse::Position) return out;
     for (std::size_t i = 0; i < out.size(); ++i) {
         if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z)) {
@@ -182,8 +186,9 @@ std::vector<glm::vec3> AccessorReader::vec3(int accessor, AccessorUse use, const
 std::vector<std::uint32_t> AccessorReader::indices(int accessor, const std::string& where) const {
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, AccessorUse::Index, where + ": accessors[" + std::to_string(accessor) + "]");
-    std::vector<std::uint32_t> out(a.count, 0);
-    read(accessor, 1, where, [&](std::size_t i, int, double v) { out[i] = static_cast<std::uint32_t>(v); });
+    std::vector<std::uint32_t> out;
+    read(accessor, 1, where, [&] { out.assign(a.count, 0); },
+         [&](std::size_t i, int, double v) { out[i] = static_cast<std::uint32_t>(v); });
     return out;
 }
 

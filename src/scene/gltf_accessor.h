@@ -37,8 +37,10 @@ public:
 private:
     struct Bytes;
     Bytes view(int bufferView, const std::string& where) const;
-    template <typename Put>
-    void read(int index, int components, const std::string& where, Put put) const;
+    // Calls begin() once the elements are known to fit (so nothing is allocated for an
+    // accessor that lies about its count), then put(element, component, value) for each.
+    template <typename Begin, typename Put>
+    void read(int index, int components, const std::string& where, Begin begin, Put put) const;
     template <typename Put>
     void readSparse(const tinygltf::Accessor& a, int components, const std::string& where, Put put) const;
     // The type and component type `use` allows, and a count within reach of the limits.

@@ -36,7 +36,7 @@ std::string base64(const std::string& bytes) {
 std::string bytesOf(const std::vector<float>& floats, const std::vector<std::uint16_t>& shorts) {
     std::string out(floats.size() * 4 + shorts.size() * 2, '\0');
     std::memcpy(out.data(), floats.data(), floats.size() * 4);
-    std::memcpy(out.data() + floats.size() * 4, shorts.data(), shorts.size() * 2);
+    if (!shorts.empty()) std::memcpy(out.data() + floats.size() * 4, shorts.data(), shorts.size() * 2);
     return out;
 }
 

@@ -88,6 +88,11 @@ TEST(GltfScenes, anUnknownJointNameIsRefusedListingTheModelsNodeNames) {
               "x.json: root.children[0].joints.elbow: no imported node is named \"elbow\" (nodes: base, arm, hand, eye)");
 }
 
+TEST(GltfScenes, anImportNodeTakesItsChildrenFromTheFileAlone) {
+    EXPECT_EQ(test::errorOf(sceneText(importing("cube.glb", R"(, "children": [])"))),
+              "x.json: root.children[0].children: unknown field (known: name, transform, geometry, import, joints, materials)");
+}
+
 TEST(GltfScenes, metallicRoughnessMapsToPhongAsDocumented) {
     const Scene s = parse(sceneText(importing("hierarchy.gltf")));
     const DrawList draws = drawsOf(s);
