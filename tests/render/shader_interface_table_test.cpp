@@ -50,9 +50,9 @@ std::vector<Row> docTable(const std::string& text, const std::string& header) {
 }
 
 std::string typeCell(const BindingRow& b) {
-    const std::string type(gpu::describe(b.type));
-    if (b.type == gpu::DescriptorType::UniformBuffer) return type + " of " + std::to_string(b.size) + " bytes";
-    if (!b.array.empty()) return type + ": " + std::string(b.array) + "[] of " + std::to_string(b.size) + "-byte elements";
+    const std::string type(gpu::describe(b.type)), size = std::to_string(b.size);
+    if (b.type == gpu::DescriptorType::UniformBuffer) return type + " of " + size + " bytes";
+    if (!b.array.empty()) return type + ": " + std::string(b.array) + "[] of " + size + "-byte elements";
     return type;
 }
 
@@ -63,13 +63,13 @@ std::vector<Row> expectedRows() {
                          std::string_view what) {
         rows.push_back({kind, std::move(where), std::string(type), std::string(name), std::string(what)});
     };
-    for (const PushMemberRow& m : kPushMembers) row("push constant", "offset " + std::to_string(m.offset), m.type, m.name, m.what);
+    const auto at = [](const char* what, uint32_t n) { return what + std::to_string(n); };
+    for (const PushMemberRow& m : kPushMembers) row("push constant", at("offset ", m.offset), m.type, m.name, m.what);
     for (const BindingRow& b : kBindings)
-        row("descriptor", "set " + std::to_string(kDescriptorSet) + " binding " + std::to_string(b.binding), typeCell(b),
-            b.name, b.what);
-    for (const AttributeRow& a : kAttributes) row("vertex input", "location " + std::to_string(a.location), a.type, a.name, a.what);
-    row("colour output", "location " + std::to_string(kColorOutput.location), kColorOutput.type, kColorOutput.name,
-        kColorOutput.what);
+        row("descriptor", at("set ", kDescriptorSet) + at(" binding ", b.binding), typeCell(b), b.name, b.what);
+    for (const AttributeRow& a : kAttributes) row("vertex input", at("location ", a.location), a.type, a.name, a.what);
+    const OutputRow& c = kColorOutput;
+    row("colour output", at("location ", c.location), c.type, c.name, c.what);
     return rows;
 }
 
