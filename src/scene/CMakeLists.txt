@@ -21,10 +21,12 @@ add_library(vkphong_scene STATIC
   gltf_accessor.cpp
   gltf_primitive.cpp
   gltf_material.cpp
-  gltf_import.cpp)
+  gltf_import.cpp
+  texture.cpp
+  obj_import.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_scene BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_scene
   PUBLIC vkphong_glm vkphong_io
-  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
+  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB)

@@ -1,6 +1,10 @@
 #include "import_reader.h"
 
+#include "gltf_import.h"
+#include "obj_import.h"
+
 #include <algorithm>
+#include <cctype>
 
 namespace vkphong::scene {
 namespace {
@@ -14,6 +18,12 @@ void eachNode(std::vector<Node>& nodes, Visit visit) {
         visit(n);
         eachNode(n.children, visit);
     }
+}
+
+bool isObjFile(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".obj";
 }
 
 std::string listed(const std::vector<std::string>& names) {
@@ -61,13 +71,14 @@ void ModelImports::read(const Reader& r, Node& node, int depth, const std::vecto
 
 ModelImports::Loaded& ModelImports::load(const Reader& path, const Reader& node, int depth, const LoadCounts& counts) {
     const std::string written = path.string();
-    if (written.empty()) path.fail("expected a path to a .gltf or .glb file, got an empty string");
+    if (written.empty()) path.fail("expected a path to a .gltf, .glb or .obj file, got an empty string");
     const std::filesystem::path file = folder_ / written;
     if (const auto found = loaded_.find(file.string()); found != loaded_.end()) return found->second;
     const ImportBudget budget{limits_, counts.nodes, counts.geometry, counts.triangles, depth};
     Loaded loaded;
     try {
-        loaded.model = importGltf(file, node.path().key("import"), budget);
+        loaded.model = isObjFile(file) ? importObj(file, node.path().key("import"), budget)
+                                       : importGltf(file, node.path().key("import"), budget);
     } catch (const ImportError& e) {
         path.fail(e.what());
     }
@@ -77,6 +88,9 @@ ModelImports::Loaded& ModelImports::load(const Reader& path, const Reader& node,
         scene_.meshNames.push_back(written + ": " + loaded.model.meshNames[i]);
     }
     loaded.model.meshes.clear();  // moved into the scene; the rest is kept for a second import
+    loaded.textureBase = static_cast<std::uint32_t>(scene_.textures.size());
+    for (Texture& t : loaded.model.textures) scene_.textures.push_back(std::move(t));
+    loaded.model.textures.clear();
     for (const std::filesystem::path& f : loaded.model.files) {
         if (std::find(scene_.inputFiles.begin(), scene_.inputFiles.end(), f) == scene_.inputFiles.end()) {
             scene_.inputFiles.push_back(f);
@@ -123,7 +137,8 @@ std::vector<std::optional<std::uint32_t>> ModelImports::overrides(const Reader& 
         for (const std::size_t i : matches) {
             Material& m = imported[i];
             readMaterialFields(spec, m);
-            if (spec.find("kd") && !spec.find("ka")) m.ka = m.kd;  // ka follows kd unless given
+            if (spec.find("ka")) m.kaFollowsKd = false;
+            else if (spec.find("kd")) m.ka = m.kd;  // ka follows kd unless given
         }
     }
     return mapped;
@@ -142,6 +157,7 @@ void ModelImports::merge(const Reader& import, const Loaded& loaded, std::vector
                 to = static_cast<std::uint32_t>(scene_.materials.size());
                 Material m = materials[g.material];
                 m.name = prefix + m.name;
+                if (m.texture) *m.texture += loaded.textureBase;
                 scene_.materials.push_back(std::move(m));
             }
             g.material = *to;

@@ -3,7 +3,7 @@
 // join the scene's, its files join Scene::inputFiles and its warnings Scene::loadWarnings.
 #pragma once
 
-#include "gltf_import.h"
+#include "imported_model.h"
 #include "json_reader.h"
 
 #include <filesystem>
@@ -41,7 +41,8 @@ public:
 private:
     struct Loaded {
         ImportedModel model;
-        std::uint32_t meshBase = 0;  // where its meshes start in Scene::meshes
+        std::uint32_t meshBase = 0;     // where its meshes start in Scene::meshes
+        std::uint32_t textureBase = 0;  // and its textures in Scene::textures
     };
     Loaded& load(const Reader& path, const Reader& node, int depth, const LoadCounts& counts);
     void applyJoints(const Reader& joints, std::vector<Node>& roots) const;

@@ -14,7 +14,9 @@ namespace vkphong::scene {
 
 struct Vertex {
     glm::vec3 position;
-    glm::vec3 normal;  // unit length
+    glm::vec3 normal;          // unit length
+    glm::vec2 uv{0.0f};        // TEXCOORD_0: (0, 0) is the image's top-left corner, as in glTF
+    glm::vec3 color{1.0f};     // COLOR_0 or OBJ vertex colour, linear RGB; multiplies kd
 };
 
 struct Mesh {

@@ -3,6 +3,7 @@
 #include "camera_fit.h"
 #include "gltf_import.h"
 #include "gltf_material.h"
+#include "obj_import.h"
 
 #include <algorithm>
 #include <cctype>
@@ -24,31 +25,22 @@ void addDefaultLights(Scene& scene) {
     scene.lights.push_back({Light::Type::Directional, glm::normalize(glm::vec3(-1.5f, 0.5f, 0.5f)), glm::vec3(0.3f)});
 }
 
-void addGltf(Scene& scene, const std::filesystem::path& path, const Limits& limits) {
+// The model under the root: its nodes, meshes, materials and textures as imported.
+void addModel(Scene& scene, const std::filesystem::path& path, const Limits& limits) {
     ImportedModel model;
+    const ImportBudget budget{limits, 1, 0, 0, 1};
     try {
-        model = importGltf(path, {}, ImportBudget{limits, 1, 0, 0, 1});
+        model = lowerExtension(path) == ".obj" ? importObj(path, {}, budget) : importGltf(path, {}, budget);
     } catch (const ImportError& e) {
         throw SceneError(e.what());
     }
     scene.meshes = std::move(model.meshes);
     for (const std::string& name : model.meshNames) scene.meshNames.push_back(path.string() + ": " + name);
     scene.materials = std::move(model.materials);
+    scene.textures = std::move(model.textures);
     scene.root.children = std::move(model.roots);
     scene.inputFiles = std::move(model.files);
     scene.loadWarnings = std::move(model.warnings);
-}
-
-void addObj(Scene& scene, const std::filesystem::path& path, const Limits& limits) {
-    try {
-        scene.meshes.push_back(loadObj(path, std::min(limits.meshTriangles, limits.sceneTriangles)));
-    } catch (const std::runtime_error& e) {  // io::InputFileError among them
-        throw SceneError(e.what());
-    }
-    scene.meshNames.push_back(path.string());
-    scene.materials.push_back(defaultModelMaterial());
-    scene.root.geometry.push_back(Geometry{0, 0, {}});
-    scene.inputFiles.push_back(path);
 }
 
 }  // namespace
@@ -61,8 +53,7 @@ bool isModelFile(const std::filesystem::path& path) {
 Scene sceneForModel(const std::filesystem::path& path, const Limits& limits) {
     Scene scene;
     scene.file = path;
-    if (lowerExtension(path) == ".obj") addObj(scene, path, limits);
-    else addGltf(scene, path, limits);
+    addModel(scene, path, limits);
     addDefaultLights(scene);
     const std::optional<BoundingSphere> bounds = drawnBounds(scene, {});
     if (!bounds) throw SceneError(path.string() + ": the model draws no triangles");

@@ -5,6 +5,7 @@
 
 #include "json_path.h"
 #include "mesh.h"
+#include "texture.h"
 
 #include <array>
 #include <cstdint>
@@ -43,6 +44,10 @@ struct Material {
     glm::vec3 ke{0.0f}, ka{0.0f}, kd{0.0f};
     glm::vec3 ks{0.0f};     // specular (project addition), default 0
     float shininess = 1.0f;  // specular exponent n, default 1
+    // A colour texture (index into Scene::textures): kd is kd * texel * vertex colour, and
+    // so is ka when kaFollowsKd (an imported material's ka is its kd unless a scene sets it).
+    std::optional<std::uint32_t> texture;
+    bool kaFollowsKd = false;
 };
 
 struct Light {
@@ -86,6 +91,7 @@ struct Scene {
     std::vector<Material> materials;    // in file order
     std::vector<Mesh> meshes;           // each distinct mesh once, in first-use order
     std::vector<std::string> meshNames; // "box", ... or the obj path as written
+    std::vector<Texture> textures;      // what materials' `texture` indexes
     Node root;
     std::filesystem::path file;  // the scene file as named to the loader; messages start with it
     // The files the scene was read from, each once: the scene file (unless parsed from

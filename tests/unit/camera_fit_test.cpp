@@ -142,7 +142,9 @@ TEST(CameraFit, encloseSphereSetsNearAndFarAroundTheSphereFromAnyEye) {
 
 TEST(ModelFiles, anObjAloneIsASceneWithDefaultLightsMaterialAndAFittedCamera) {
     const Scene s = sceneForModel(test::gltfData("cube.obj"));
-    ASSERT_EQ(s.root.geometry.size(), 1u);
+    ASSERT_EQ(s.root.children.size(), 1u);  // the model's node, named for the file
+    EXPECT_EQ(s.root.children[0].name, "cube");
+    ASSERT_EQ(s.root.children[0].geometry.size(), 1u);
     ASSERT_EQ(s.materials.size(), 1u);
     EXPECT_EQ(s.materials[0].name, "default");
     EXPECT_EQ(s.lights.size(), 2u);
