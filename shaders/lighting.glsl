@@ -42,6 +42,29 @@ vec3 specularBlinn(GpuMaterial m, vec3 Ld, vec3 L, vec3 N, vec3 V) {
     return m.ks.rgb * Ld * specularPower(dot(N, H), m.ks.a);
 }
 
+// The material as a point of the surface sees it: kd scaled by a colour (a vertex
+// colour, a texel), and ka too where it follows kd (ka.a == 1).
+GpuMaterial scaledBy(GpuMaterial m, vec3 c) {
+    m.kd.rgb *= c;
+    if (m.ka.a == 1.0) m.ka.rgb *= c;
+    return m;
+}
+GpuMaterial withColor(GpuMaterial m, vec3 vertexColor) { return scaledBy(m, vertexColor); }
+GpuMaterial withTexel(GpuMaterial m, vec3 texel) { return scaledBy(m, texel); }
+
+// The terms a texel scales: kd, and ka where it follows kd; ke and ks set to zero.
+GpuMaterial texturedPart(GpuMaterial m) {
+    m.ke.rgb = vec3(0.0);
+    m.ks.rgb = vec3(0.0);
+    if (m.ka.a != 1.0) m.ka.rgb = vec3(0.0);
+    return m;
+}
+
+// A two-sided surface is lit on the side the eye sees: N turned towards V.
+vec3 facingEye(vec3 N, vec3 V) {
+    return dot(N, V) < 0.0 ? -N : N;
+}
+
 // Whether the image shows `term` (TERM, a specialization constant, picks one or all).
 bool shows(uint term) {
     return TERM == TERM_ALL || TERM == term;

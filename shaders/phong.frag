@@ -7,14 +7,20 @@ layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) flat in GpuMaterial material;
 layout(location = 6) in vec3 gouraudColor;
+layout(location = 7) in vec2 texcoord;
+layout(location = 8) in vec3 gouraudTextured;
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
+    vec3 texel = texture(baseColorTexture, texcoord).rgb;  // linear: sRGB images decode here
     vec3 I;
     if (INTERPOLATION == INTERPOLATION_GOURAUD) {
-        I = gouraudColor;  // lit per vertex (phong.vert)
+        // Lit per vertex (phong.vert); the texel scales the kd part, which the vertex
+        // computed with a white texel: exact while no vertex value was clamped.
+        I = gouraudColor + gouraudTextured * (texel - 1.0);
     } else {
+        vec3 V = normalize(frame.eye.xyz - worldPosition);
         vec3 N = normalize(worldNormal);
         if (INTERPOLATION == INTERPOLATION_FLAT) {
             // The face's own normal: the screen-space derivatives of the position span
@@ -22,8 +28,8 @@ void main() {
             vec3 face = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
             N = dot(face, N) < 0.0 ? -face : face;
         }
-        vec3 V = normalize(frame.eye.xyz - worldPosition);
-        I = illuminate(material, N, V);
+        if (draw.twoSided != 0u) N = facingEye(N, V);
+        I = illuminate(withTexel(material, texel), N, V);
     }
     // The UNORM target clamps to [0, 1]; no gamma curve is applied.
     outColor = vec4(I, 1.0);

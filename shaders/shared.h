@@ -36,13 +36,18 @@
 #define SPEC_INTERPOLATION 2
 #define SPEC_TERM 3
 
-// Descriptor bindings, set 0.
+// Descriptor bindings: set 0 for the frame and the materials, set 1 for the draw's
+// texture (bound per draw; a shader that samples no texture need not declare it).
 #define BINDING_FRAME 0
 #define BINDING_MATERIALS 1
+#define SET_TEXTURE 1
+#define BINDING_BASE_COLOR_TEXTURE 0
 
 // Vertex input locations.
 #define LOCATION_POSITION 0
 #define LOCATION_NORMAL 1
+#define LOCATION_TEXCOORD 2
+#define LOCATION_COLOR 3
 
 #ifdef __cplusplus
 #include <cstddef>
@@ -61,7 +66,7 @@ struct GpuLight {
 
 struct GpuMaterial {
     vec4 ke;
-    vec4 ka;
+    vec4 ka;  // a: 1 when ka follows kd, so the texel and vertex colour modulate it too
     vec4 kd;
     vec4 ks;  // rgb: ks, a: shininess n (the specular terms)
 };
@@ -83,11 +88,13 @@ struct DrawPush {
     mat4 model;
     vec4 normalMatrix[3];  // columns of inverse(transpose(mat3(model)))
     std::uint32_t material;
-    std::uint32_t pad[3];
+    std::uint32_t twoSided;  // 1: lit on the side facing the eye (N flipped where N.V < 0)
+    std::uint32_t pad[2];
 };
 static_assert(sizeof(DrawPush) <= 128, "push constants must fit lavapipe's 128 bytes");
 static_assert(offsetof(DrawPush, normalMatrix) == 64);
 static_assert(offsetof(DrawPush, material) == 112);
+static_assert(offsetof(DrawPush, twoSided) == 116);
 static_assert(sizeof(GpuLight) == 32);
 static_assert(sizeof(GpuMaterial) == 64);
 static_assert(offsetof(FrameUniforms, counts) == 160);
@@ -98,6 +105,7 @@ layout(push_constant, std430) uniform DrawPush {
     layout(offset = 0) mat4 model;
     layout(offset = 64) mat3 normalMatrix;
     layout(offset = 112) uint material;
+    layout(offset = 116) uint twoSided;
 } draw;
 
 layout(constant_id = SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
@@ -112,6 +120,10 @@ layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
 layout(set = 0, binding = BINDING_MATERIALS, std430) readonly buffer Materials {
     GpuMaterial materials[];
 };
+
+// The material's colour texture: a white texel where it has none. sRGB-encoded images
+// use an sRGB format, so sampling returns linear values.
+layout(set = SET_TEXTURE, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D baseColorTexture;
 #endif
 
 #endif

@@ -9,6 +9,7 @@ add_library(vkphong_gpu STATIC
   pipeline.cpp
   descriptors.cpp
   commands.cpp
+  texture_upload.cpp
   glsl_compiler.cpp
   shader_interface.cpp)
 target_include_directories(vkphong_gpu PUBLIC ${CMAKE_SOURCE_DIR}/src)

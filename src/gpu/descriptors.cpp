@@ -39,14 +39,32 @@ VkDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorPool pool, Vk
     return set;
 }
 
-void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, const Binding& binding, VkBuffer buffer) {
-    VkDescriptorBufferInfo bufferInfo{buffer, 0, VK_WHOLE_SIZE};
+namespace {
+
+// One descriptor of `binding` in `set`, its buffer or image info set by the caller.
+VkWriteDescriptorSet writeOf(VkDescriptorSet set, const Binding& binding) {
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set;
     write.dstBinding = binding.binding;
     write.descriptorCount = 1;
     write.descriptorType = binding.type;
+    return write;
+}
+
+}  // namespace
+
+void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, const Binding& binding, VkBuffer buffer) {
+    VkDescriptorBufferInfo bufferInfo{buffer, 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet write = writeOf(set, binding);
     write.pBufferInfo = &bufferInfo;
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
+void writeImageDescriptor(VkDevice device, VkDescriptorSet set, const Binding& binding, VkImageView view,
+                          VkSampler sampler) {
+    VkDescriptorImageInfo imageInfo{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet write = writeOf(set, binding);
+    write.pImageInfo = &imageInfo;
     vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 }
 

@@ -20,6 +20,10 @@ UniqueDescriptorPool makeDescriptorPool(VkDevice device, std::span<const Binding
 
 VkDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 
+// A combined image sampler, the image in SHADER_READ_ONLY_OPTIMAL.
+void writeImageDescriptor(VkDevice device, VkDescriptorSet set, const Binding& binding, VkImageView view,
+                          VkSampler sampler);
+
 void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, const Binding& binding, VkBuffer buffer);
 
 }  // namespace vkphong::gpu

@@ -10,7 +10,7 @@ Image::Image(const Device& device, const ImageDesc& desc) {
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = desc.format;
     info.extent = {desc.extent.width, desc.extent.height, 1};
-    info.mipLevels = 1;
+    info.mipLevels = desc.mipLevels;
     info.arrayLayers = 1;
     info.samples = desc.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -29,7 +29,7 @@ Image::Image(const Device& device, const ImageDesc& desc) {
     viewInfo.image = image;
     viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
     viewInfo.format = desc.format;
-    viewInfo.subresourceRange = {desc.aspect, 0, 1, 0, 1};
+    viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, 1};
     VkImageView view;
     VK_CHECK(vkCreateImageView(device.get(), &viewInfo, nullptr, &view));
     view_ = UniqueImageView(device.get(), view);
@@ -46,7 +46,7 @@ void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, c
     barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.image = image;
-    barrier.subresourceRange = {aspect, 0, 1, 0, 1};
+    barrier.subresourceRange = {aspect, t.baseLevel, t.levels, 0, 1};
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.imageMemoryBarrierCount = 1;
     dep.pImageMemoryBarriers = &barrier;

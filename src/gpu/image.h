@@ -1,4 +1,5 @@
-// A 2D image in device memory with one view: render targets and their resolves.
+// A 2D image in device memory with one view of all its mip levels: render targets,
+// their resolves, and textures.
 #pragma once
 
 #include "device.h"
@@ -12,6 +13,7 @@ struct ImageDesc {
     VkImageUsageFlags usage = 0;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    uint32_t mipLevels = 1;
 };
 
 class Image {
@@ -31,13 +33,14 @@ private:
     UniqueImageView view_;
 };
 
-// A full-subresource image layout transition (synchronization2).
+// An image layout transition (synchronization2) of `levels` mip levels from `baseLevel`.
 struct Transition {
     VkImageLayout from, to;
     VkPipelineStageFlags2 srcStage;
     VkAccessFlags2 srcAccess;
     VkPipelineStageFlags2 dstStage;
     VkAccessFlags2 dstAccess;
+    uint32_t baseLevel = 0, levels = 1;
 };
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t);
 

@@ -2,6 +2,7 @@ add_library(vkphong_render STATIC
   shading.cpp
   frame.cpp
   scene_buffers.cpp
+  scene_textures.cpp
   renderer.cpp
   capture.cpp
   png_file.cpp

@@ -37,11 +37,12 @@ VkFormat chooseDepthFormat(const gpu::Device& device) {
     throw std::runtime_error("the device offers no depth attachment format");
 }
 
-shader::DrawPush pushFor(const scene::Draw& draw) {
+shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided) {
     shader::DrawPush push{};
     push.model = draw.model;
     for (int c = 0; c < 3; ++c) push.normalMatrix[c] = glm::vec4(draw.normal[c], 0.0f);
     push.material = draw.material;
+    push.twoSided = twoSided ? 1u : 0u;
     return push;
 }
 
@@ -59,14 +60,18 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
       colorFormat_(config.colorFormat),
       depthFormat_(chooseDepthFormat(device)) {
     VkDevice vk = device.get();
-    const std::vector<gpu::Binding> bindings = descriptorBindings();
+    const std::vector<gpu::Binding> bindings = descriptorBindings(kDescriptorSet);
     setLayout_ = gpu::makeDescriptorSetLayout(vk, bindings);
+    textureSetLayout_ = gpu::makeDescriptorSetLayout(vk, descriptorBindings(kTextureSet));
     const VkDescriptorSetLayout setLayout = setLayout_.get();
+    static_assert(kDescriptorSet == 0 && kTextureSet == 1, "the pipeline layout lists the sets in order");
+    const std::array<VkDescriptorSetLayout, 2> setLayouts{setLayout, textureSetLayout_.get()};
     const VkPushConstantRange push{kPushStages, 0, kPushSize};
-    pipelineLayout_ = gpu::makePipelineLayout(vk, {&setLayout, 1}, {&push, 1});
+    pipelineLayout_ = gpu::makePipelineLayout(vk, setLayouts, {&push, 1});
 
     vertex_ = gpu::makeShaderModule(vk, config.shaders.vertex);
     fragment_ = gpu::makeShaderModule(vk, config.shaders.fragment);
+    vertexLayout_ = vertexLayout(config.shaders.vertexInputs);
 
     descriptorPool_ = gpu::makeDescriptorPool(vk, bindings, config.framesInFlight);
     for (uint32_t i = 0; i < config.framesInFlight; ++i)
@@ -94,7 +99,9 @@ void Renderer::resize(VkExtent2D extent) {
 
 void Renderer::setScene(const scene::Scene& scene) {
     scene_.reset();  // the device is idle between frames here; free the old buffers first
+    textures_.reset();
     scene_.emplace(device_, scene);
+    textures_.emplace(device_, scene, textureSetLayout_.get());
     background_ = scene.background;
     writeDescriptors();
 }
@@ -137,8 +144,8 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background) 
 }
 
 gpu::UniquePipeline Renderer::makePipeline(VkShaderModule vertex, VkShaderModule fragment,
-                                          const std::array<uint32_t, 4>& key) const {
-    gpu::PipelineDesc desc{vertex, fragment, pipelineLayout_.get(), vertexLayout(), colorFormat_, depthFormat_, samples_};
+                                          const gpu::VertexLayout& layout, const std::array<uint32_t, 4>& key) const {
+    gpu::PipelineDesc desc{vertex, fragment, pipelineLayout_.get(), layout, colorFormat_, depthFormat_, samples_};
     desc.specialization.assign(key.begin(), key.end());  // SPEC_LIGHT_COUNT .. SPEC_TERM
     return gpu::makeGraphicsPipeline(device_.get(), desc);
 }
@@ -149,24 +156,25 @@ VkPipeline Renderer::pipelineFor(const shader::FrameUniforms& frame) {
     lastKey_ = key;
     auto found = pipelines_.find(key);
     if (found == pipelines_.end())
-        found = pipelines_.emplace(key, makePipeline(vertex_.get(), fragment_.get(), key)).first;
+        found = pipelines_.emplace(key, makePipeline(vertex_.get(), fragment_.get(), vertexLayout_, key)).first;
     return found->second.get();
 }
 
 void Renderer::setShaders(const ShaderCode& shaders) {
     gpu::UniqueShaderModule vertex = gpu::makeShaderModule(device_.get(), shaders.vertex);
     gpu::UniqueShaderModule fragment = gpu::makeShaderModule(device_.get(), shaders.fragment);
+    gpu::VertexLayout layout = vertexLayout(shaders.vertexInputs);
     std::map<std::array<uint32_t, 4>, gpu::UniquePipeline> pipelines;
-    if (lastKey_) pipelines.emplace(*lastKey_, makePipeline(vertex.get(), fragment.get(), *lastKey_));
+    if (lastKey_) pipelines.emplace(*lastKey_, makePipeline(vertex.get(), fragment.get(), layout, *lastKey_));
     // Nothing has thrown: commit. Old pipelines go before the modules they were built from.
     pipelines_ = std::move(pipelines);
     vertex_ = std::move(vertex);
     fragment_ = std::move(fragment);
+    vertexLayout_ = std::move(layout);
 }
 
 void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    static_assert(kDescriptorSet == 0, "the pipeline layout holds one set layout");
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kDescriptorSet, 1,
                             &slots_[slot].set, 0, nullptr);
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
@@ -178,12 +186,19 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, 
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, scene_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
 
+    std::optional<VkDescriptorSet> boundTexture;
     for (const scene::Draw& draw : draws) {
         const MeshRange& mesh = scene_->mesh(draw.mesh);
+        const VkDescriptorSet texture = textures_->set(scene_->texture(draw.material));
+        if (boundTexture != texture) {
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kTextureSet, 1,
+                                    &texture, 0, nullptr);
+            boundTexture = texture;
+        }
         // A mirrored model matrix (det < 0) reverses the winding on screen.
         vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         vkCmdSetCullMode(cmd, mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-        const shader::DrawPush push = pushFor(draw);
+        const shader::DrawPush push = pushFor(draw, mesh.twoSided);
         vkCmdPushConstants(cmd, pipelineLayout_.get(), kPushStages, 0, kPushSize, &push);
         vkCmdDrawIndexed(cmd, mesh.indexCount, 1, mesh.firstIndex, mesh.vertexOffset, 0);
     }

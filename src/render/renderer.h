@@ -6,6 +6,7 @@
 #pragma once
 
 #include "scene_buffers.h"
+#include "scene_textures.h"
 #include "shared.h"
 
 #include "gpu/device.h"
@@ -24,6 +25,10 @@ namespace vkphong::render {
 
 struct ShaderCode {
     std::vector<uint32_t> vertex, fragment;  // SPIR-V words
+    // The attribute locations the vertex shader reads; none: all of the table's. The
+    // pipeline feeds only these, so a shader written before an attribute was added
+    // draws as before, without the validation layer's "not consumed" hints.
+    std::optional<std::vector<uint32_t>> vertexInputs;
 };
 ShaderCode builtinShaders();  // shaders/phong.vert and phong.frag, built in
 
@@ -42,7 +47,7 @@ public:
     // Throws std::invalid_argument if the device cannot do `samples`.
     Renderer(const gpu::Device& device, const RendererConfig& config);
 
-    void setScene(const scene::Scene& scene);  // uploads meshes and materials
+    void setScene(const scene::Scene& scene);  // uploads meshes, materials and textures
     // Swaps in new shaders. It builds their pipeline for the last frame's counts first,
     // so if that fails (throws) the renderer keeps its old shaders. The device must be idle.
     void setShaders(const ShaderCode& shaders);
@@ -66,7 +71,7 @@ private:
     // The pipeline specialised for the frame's counts (lights, mode, interpolation,
     // term), built on first use and kept (a mode switch in the viewer then costs nothing).
     VkPipeline pipelineFor(const shader::FrameUniforms& frame);
-    gpu::UniquePipeline makePipeline(VkShaderModule vertex, VkShaderModule fragment,
+    gpu::UniquePipeline makePipeline(VkShaderModule vertex, VkShaderModule fragment, const gpu::VertexLayout& layout,
                                      const std::array<uint32_t, 4>& key) const;
     void drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const;
 
@@ -80,14 +85,17 @@ private:
     VkSampleCountFlagBits samples_;
     VkFormat colorFormat_;
     VkFormat depthFormat_;
-    gpu::UniqueDescriptorSetLayout setLayout_;
+    gpu::UniqueDescriptorSetLayout setLayout_;         // set kDescriptorSet: frame, materials
+    gpu::UniqueDescriptorSetLayout textureSetLayout_;  // set kTextureSet: one texture
     gpu::UniquePipelineLayout pipelineLayout_;
     gpu::UniqueShaderModule vertex_, fragment_;
+    gpu::VertexLayout vertexLayout_;  // the table's attributes the vertex shader reads
     std::map<std::array<uint32_t, 4>, gpu::UniquePipeline> pipelines_;  // by FrameUniforms::counts
     std::optional<std::array<uint32_t, 4>> lastKey_;                     // the last frame's counts
     gpu::UniqueDescriptorPool descriptorPool_;
     std::vector<Slot> slots_;
     std::optional<SceneBuffers> scene_;
+    std::optional<SceneTextures> textures_;
     glm::vec3 background_{0.0f};
     gpu::Image color_;  // single-sampled: what is read back or presented
     gpu::Image msaa_;   // samples > 1 only: resolved into color_

@@ -8,7 +8,8 @@ namespace vkphong::render {
 namespace {
 
 shader::GpuMaterial toGpu(const scene::Material& m) {
-    return {glm::vec4(m.ke, 1.0f), glm::vec4(m.ka, 1.0f), glm::vec4(m.kd, 1.0f), glm::vec4(m.ks, m.shininess)};
+    return {glm::vec4(m.ke, 1.0f), glm::vec4(m.ka, m.kaFollowsKd ? 1.0f : 0.0f), glm::vec4(m.kd, 1.0f),
+            glm::vec4(m.ks, m.shininess)};
 }
 
 std::vector<shader::GpuMaterial> toGpu(std::span<const scene::Material> materials) {
@@ -31,6 +32,7 @@ SceneBuffers::SceneBuffers(const gpu::Device& device, const scene::Scene& scene)
     }
     vertices_ = gpu::makeBuffer(device, std::as_bytes(std::span(vertices)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = gpu::makeBuffer(device, std::as_bytes(std::span(indices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    for (const scene::Material& m : scene.materials) textures_.push_back(m.texture);
     const auto materials = toGpu(scene.materials);
     materials_ = gpu::makeBuffer(device, std::as_bytes(std::span(materials)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 }

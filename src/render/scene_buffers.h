@@ -6,6 +6,7 @@
 #include "gpu/buffer.h"
 #include "scene/scene.h"
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -29,9 +30,12 @@ public:
     const gpu::Buffer& indices() const { return indices_; }
     const gpu::Buffer& materials() const { return materials_; }
     const MeshRange& mesh(uint32_t index) const { return ranges_.at(index); }
+    // The texture (index into Scene::textures) of material `index`, if it has one.
+    std::optional<uint32_t> texture(uint32_t material) const { return textures_.at(material); }
 
 private:
     std::vector<MeshRange> ranges_;
+    std::vector<std::optional<uint32_t>> textures_;  // by material
     gpu::Buffer vertices_;
     gpu::Buffer indices_;
     gpu::Buffer materials_;

@@ -51,7 +51,9 @@ ShaderFiles::Compiled ShaderFiles::compile() {
                                     vertex.shaderInterface);
     }
     if (!errors.empty()) return {{}, joined(errors)};
-    return {{vertex.spirv, fragment.spirv}, {}};
+    std::vector<uint32_t> inputs;
+    for (const gpu::StageVariable& v : vertex.shaderInterface.inputs) inputs.push_back(v.location);
+    return {{vertex.spirv, fragment.spirv, std::move(inputs)}, {}};
 }
 
 }  // namespace vkphong::render

@@ -1,5 +1,6 @@
 #include "shader_interface_table.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace vkphong::render {
@@ -14,7 +15,14 @@ constexpr bool distinct(const Rows& rows, Key key) {
     return true;
 }
 static_assert(distinct(kPushMembers, &PushMemberRow::offset));
-static_assert(distinct(kBindings, &BindingRow::binding));
+// No two rows may claim one (set, binding).
+constexpr bool distinctSlots() {
+    for (std::size_t i = 0; i < kBindings.size(); ++i)
+        for (std::size_t j = i + 1; j < kBindings.size(); ++j)
+            if (kBindings[i].set == kBindings[j].set && kBindings[i].binding == kBindings[j].binding) return false;
+    return true;
+}
+static_assert(distinctSlots());
 static_assert(distinct(kAttributes, &AttributeRow::location));
 
 VkDescriptorType vulkanType(gpu::DescriptorType type) {
@@ -35,7 +43,7 @@ VkDescriptorType vulkanType(gpu::DescriptorType type) {
 }
 
 gpu::Descriptor descriptorOf(const BindingRow& row) {
-    gpu::Descriptor d{kDescriptorSet, row.binding, row.type, std::string(row.name), 1, row.size, {}};
+    gpu::Descriptor d{row.set, row.binding, row.type, std::string(row.name), 1, row.size, {}};
     if (!row.array.empty()) d.members.push_back({std::string(row.array), row.size});
     return d;
 }
@@ -59,15 +67,21 @@ gpu::Binding descriptorBinding(const BindingRow& row) {
     return {row.binding, vulkanType(row.type), row.stages};
 }
 
-std::vector<gpu::Binding> descriptorBindings() {
+std::vector<gpu::Binding> descriptorBindings(uint32_t set) {
     std::vector<gpu::Binding> bindings;
-    for (const BindingRow& row : kBindings) bindings.push_back(descriptorBinding(row));
+    for (const BindingRow& row : kBindings) {
+        if (row.set == set) bindings.push_back(descriptorBinding(row));
+    }
     return bindings;
 }
 
-gpu::VertexLayout vertexLayout() {
+gpu::VertexLayout vertexLayout(const std::optional<std::vector<uint32_t>>& locations) {
     gpu::VertexLayout layout{kVertexStride, {}};
-    for (const AttributeRow& a : kAttributes) layout.attributes.push_back({a.location, 0, a.format, a.offset});
+    for (const AttributeRow& a : kAttributes) {
+        if (!locations || std::find(locations->begin(), locations->end(), a.location) != locations->end()) {
+            layout.attributes.push_back({a.location, 0, a.format, a.offset});
+        }
+    }
     return layout;
 }
 

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -32,9 +33,10 @@ struct PushMemberRow {
     std::string_view what;
 };
 
-// A descriptor binding of set kDescriptorSet.
+// A descriptor binding.
 struct BindingRow {
     std::string_view name;  // the GLSL block (or, for an image or sampler, variable) name
+    uint32_t set;
     uint32_t binding;
     gpu::DescriptorType type;
     // Uniform buffer: the block's bytes, the most a shader's block may declare. Storage
@@ -74,16 +76,22 @@ inline constexpr std::array kPushMembers{
     PushMemberRow{"normalMatrix", offsetof(shader::DrawPush, normalMatrix), "mat3",
                   "inverse(transpose(mat3(model))), from the CPU"},
     PushMemberRow{"material", offsetof(shader::DrawPush, material), "uint", "index into materials[]"},
+    PushMemberRow{"twoSided", offsetof(shader::DrawPush, twoSided), "uint",
+                  "1: drawn from both sides and lit on the side facing the eye"},
 };
 
-inline constexpr uint32_t kDescriptorSet = 0;  // the renderer binds this one set
+inline constexpr uint32_t kDescriptorSet = 0;  // frame and materials: bound once per frame
+inline constexpr uint32_t kTextureSet = SET_TEXTURE;  // the texture: bound per draw
 inline constexpr BindingRow kFrameBinding{
-    "Frame", BINDING_FRAME, gpu::DescriptorType::UniformBuffer, sizeof(shader::FrameUniforms), {}, kAllStages,
+    "Frame", kDescriptorSet, BINDING_FRAME, gpu::DescriptorType::UniformBuffer, sizeof(shader::FrameUniforms), {}, kAllStages,
     "FrameUniforms: view, projection, eye, La, counts, lights"};
 inline constexpr BindingRow kMaterialsBinding{
-    "Materials", BINDING_MATERIALS, gpu::DescriptorType::StorageBuffer, sizeof(shader::GpuMaterial), "materials",
+    "Materials", kDescriptorSet, BINDING_MATERIALS, gpu::DescriptorType::StorageBuffer, sizeof(shader::GpuMaterial), "materials",
     kAllStages, "GpuMaterial: ke, ka, kd, ks (a: shininess)"};
-inline constexpr std::array kBindings{kFrameBinding, kMaterialsBinding};
+inline constexpr BindingRow kTextureBinding{
+    "baseColorTexture", kTextureSet, BINDING_BASE_COLOR_TEXTURE, gpu::DescriptorType::CombinedImageSampler, 0, {},
+    VK_SHADER_STAGE_FRAGMENT_BIT, "sampler2D: the material's colour texture, linear values; white where it has none"};
+inline constexpr std::array kBindings{kFrameBinding, kMaterialsBinding, kTextureBinding};
 
 inline constexpr uint32_t kVertexStride = sizeof(scene::Vertex);
 inline constexpr std::array kAttributes{
@@ -91,14 +99,19 @@ inline constexpr std::array kAttributes{
                  "object space"},
     AttributeRow{"normal", LOCATION_NORMAL, "vec3", VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal),
                  "object space, unit length"},
+    AttributeRow{"texcoord", LOCATION_TEXCOORD, "vec2", VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv),
+                 "TEXCOORD_0: (0, 0) is the image's top-left corner"},
+    AttributeRow{"color", LOCATION_COLOR, "vec3", VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, color),
+                 "vertex colour, linear RGB (white where the model has none); multiplies kd"},
 };
 
 inline constexpr OutputRow kColorOutput{"color", 0, "vec4", "the colour attachment, 8-bit UNORM, must be written"};
 
 // The rows as the renderer's Vulkan objects want them.
 gpu::Binding descriptorBinding(const BindingRow& row);
-std::vector<gpu::Binding> descriptorBindings();  // every row: set kDescriptorSet's layout
-gpu::VertexLayout vertexLayout();
+std::vector<gpu::Binding> descriptorBindings(uint32_t set);  // the rows of `set`: its layout
+// The attributes at `locations` (every row when none): what a vertex shader reads.
+gpu::VertexLayout vertexLayout(const std::optional<std::vector<uint32_t>>& locations = std::nullopt);
 
 // The rows as the shader check's expectations (gpu::checkInterface).
 const gpu::ShaderInterface& hostInterface();

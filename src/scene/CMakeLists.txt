@@ -21,6 +21,7 @@ add_library(vkphong_scene STATIC
   gltf_accessor.cpp
   gltf_primitive.cpp
   gltf_material.cpp
+  gltf_texture.cpp
   gltf_import.cpp
   texture.cpp
   obj_import.cpp)

@@ -153,6 +153,15 @@ void AccessorReader::checkKind(const tinygltf::Accessor& a, AccessorUse use, con
         ok = a.type == TINYGLTF_TYPE_VEC3 && (t == kFloat ? !a.normalized : (t == kByte || t == kShort) && a.normalized);
         wanted = "a NORMAL accessor must be VEC3 of FLOAT, normalized BYTE or normalized SHORT";
         break;
+    case AccessorUse::TexCoord:  // KHR_mesh_quantization adds the (normalized) integers
+        ok = a.type == TINYGLTF_TYPE_VEC2 && t != kUInt && (t != kFloat || !a.normalized);
+        wanted = "a TEXCOORD accessor must be VEC2 of FLOAT, or of (normalized) BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT";
+        break;
+    case AccessorUse::Color:
+        ok = (a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4) &&
+             (t == kFloat ? !a.normalized : (t == kUByte || t == kUShort) && a.normalized);
+        wanted = "a COLOR accessor must be VEC3 or VEC4 of FLOAT, normalized UNSIGNED_BYTE or normalized UNSIGNED_SHORT";
+        break;
     case AccessorUse::Index:
         ok = a.type == TINYGLTF_TYPE_SCALAR && (t == kUByte || t == kUShort || t == kUInt) && !a.normalized;
         wanted = "an index accessor must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT";
@@ -180,6 +189,30 @@ std::vector<glm::vec3> AccessorReader::vec3(int accessor, AccessorUse use, const
                                      std::to_string(i) + " is not finite");
         }
     }
+    return out;
+}
+
+std::vector<glm::vec2> AccessorReader::vec2(int accessor, const std::string& where) const {
+    const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
+    checkKind(a, AccessorUse::TexCoord, where + ": accessors[" + std::to_string(accessor) + "]");
+    std::vector<glm::vec2> out;
+    read(accessor, 2, where, [&] { out.assign(a.count, glm::vec2(0.0f)); },
+         [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
+    for (glm::vec2& uv : out) {
+        if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = glm::vec2(0.0f);  // a texel, not a crash
+    }
+    return out;
+}
+
+std::vector<glm::vec3> AccessorReader::color(int accessor, const std::string& where) const {
+    const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
+    checkKind(a, AccessorUse::Color, where + ": accessors[" + std::to_string(accessor) + "]");
+    const int components = a.type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
+    std::vector<glm::vec3> out;
+    read(accessor, components, where, [&] { out.assign(a.count, glm::vec3(0.0f)); },
+         [&](std::size_t i, int c, double v) {
+             if (c < 3) out[i][c] = std::isfinite(v) ? std::clamp(static_cast<float>(v), 0.0f, 1.0f) : 0.0f;
+         });
     return out;
 }
 

@@ -14,7 +14,7 @@
 namespace vkphong::scene {
 
 // What an accessor is read as, and which component types that allows.
-enum class AccessorUse { Position, Normal, Index };
+enum class AccessorUse { Position, Normal, Index, TexCoord, Color };
 
 // Reads one model's accessors. Messages: "FILE: USE: accessors[N]: what", where USE is
 // the JSON path that names the accessor ("meshes[0].primitives[1].attributes.NORMAL").
@@ -25,6 +25,12 @@ public:
     // A VEC3 position or normal accessor's elements, normalized integers mapped to
     // [-1, 1] or [0, 1] as the specification says, sparse values substituted.
     std::vector<glm::vec3> vec3(int accessor, AccessorUse use, const std::string& where) const;
+
+    // A TEXCOORD_n accessor (VEC2) as (u, v).
+    std::vector<glm::vec2> vec2(int accessor, const std::string& where) const;
+
+    // A COLOR_n accessor (VEC3 or VEC4) as linear RGB; alpha is not used (no blending).
+    std::vector<glm::vec3> color(int accessor, const std::string& where) const;
 
     // A SCALAR index accessor (unsigned byte, short or int).
     std::vector<std::uint32_t> indices(int accessor, const std::string& where) const;

@@ -63,7 +63,13 @@ public:
             string(i, "uri");
             index(i, "bufferView", "bufferViews");
         });
-        each("textures", [&](const At& t) { index(t, "source", "images"); });
+        each("textures", [&](const At& t) {
+            index(t, "source", "images");
+            index(t, "sampler", "samplers");
+        });
+        each("samplers", [&](const At& s) {
+            for (const char* key : {"magFilter", "minFilter", "wrapS", "wrapT"}) count(s, key, 0, false);
+        });
         each("materials", [&](const At& m) { checkMaterial(m); });
         each("cameras", [&](const At& c) { checkCamera(c); });
         each("skins", [&](const At& s) { indices(s, "joints", "nodes"); });
@@ -287,7 +293,10 @@ private:
             numbers(*pbr, "baseColorFactor", 4, 0.0, 1.0);
             number(*pbr, "metallicFactor", 0.0, 1.0);
             number(*pbr, "roughnessFactor", 0.0, 1.0);
-            if (auto texture = find(*pbr, "baseColorTexture")) index(*texture, "index", "textures", true);
+            if (auto texture = find(*pbr, "baseColorTexture")) {
+                index(*texture, "index", "textures", true);
+                count(*texture, "texCoord", 0, false);
+            }
         }
         numbers(m, "emissiveFactor", 3, 0.0, 1.0);
         boolean(m, "doubleSided");

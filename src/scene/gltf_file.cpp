@@ -84,10 +84,11 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     return true;
 }
 
-// Images are read, so a missing one is refused, but not decoded: textures are uploaded
-// by the renderer, which decodes what it uses.
-bool keepImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                        void*) {
+// Images are kept encoded, as read: the importer decodes those a material uses
+// (gltf_texture.cpp), and the rest cost no more than their bytes.
+bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+    image->image.assign(bytes, bytes + size);
     return true;
 }
 
@@ -163,7 +164,7 @@ GltfFile readGltfFile(const std::filesystem::path& path) {
 
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &resources});
-    loader.SetImageLoader(&keepImageUndecoded, nullptr);
+    loader.SetImageLoader(&keepImageEncoded, nullptr);
     std::string err, warn;
     const std::string base = path.parent_path().string();
     const auto size = static_cast<unsigned int>(bytes.size());

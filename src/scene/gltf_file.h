@@ -20,7 +20,7 @@ struct GltfFile {
 // Throws std::runtime_error "PATH: ...": "model.gltf: buffers[0].uri: models/a.bin: No
 // such file or directory", "model.gltf: asset.version: glTF 1.0 is not supported ...".
 // The buffers' bytes are checked against their byteLength; images are read (so that a
-// missing one is refused and a viewer can watch it) but not decoded.
+// missing one is refused and a viewer can watch it) and kept encoded in Image::image.
 GltfFile readGltfFile(const std::filesystem::path& path);
 
 }  // namespace vkphong::scene

@@ -4,6 +4,7 @@
 #include "gltf_file.h"
 #include "gltf_material.h"
 #include "gltf_primitive.h"
+#include "gltf_texture.h"
 
 #include <cmath>
 #include <map>
@@ -125,10 +126,7 @@ public:
 
     ImportedModel run() {
         out_.files = gltf_.files;
-        for (std::size_t i = 0; i < model_.materials.size(); ++i) {
-            const std::string& name = model_.materials[i].name;
-            out_.materials.push_back(phongFromGltf(model_.materials[i], name.empty() ? "materials[" + std::to_string(i) + "]" : name));
-        }
+        for (std::size_t i = 0; i < model_.materials.size(); ++i) out_.materials.push_back(material(i));
         out_.cameras.resize(model_.cameras.size());
         const std::vector<int> parent = forestParents(model_, file_);
         for (const int r : sceneRoots(model_, parent, file_)) {
@@ -141,6 +139,18 @@ public:
     }
 
 private:
+    Material material(std::size_t i) {
+        const tinygltf::Material& m = model_.materials[i];
+        const std::string where = "materials[" + std::to_string(i) + "]";
+        Material out = phongFromGltf(m, m.name.empty() ? where : m.name);
+        const tinygltf::TextureInfo& base = m.pbrMetallicRoughness.baseColorTexture;
+        if (base.index >= 0) {
+            out.texture = textures_.texture(base.index, where + ".pbrMetallicRoughness.baseColorTexture");
+            if (base.texCoord != 0) ++otherTexCoords_;
+        }
+        return out;
+    }
+
     Node node(std::size_t index, int depth) {
         const tinygltf::Node& n = model_.nodes[index];
         const std::string where = nodeAt(index);
@@ -251,6 +261,10 @@ private:
                                     (morphed_.size() == 1 ? " mesh has" : " meshes have") +
                                     " morph targets: drawn as the base mesh (morph targets are not supported)");
         }
+        if (otherTexCoords_) {
+            out_.warnings.push_back(file_ + ": " + std::to_string(otherTexCoords_) +
+                                    " base colour textures name a texCoord other than 0: sampled with TEXCOORD_0");
+        }
         if (repairedNormals_) {
             out_.warnings.push_back(file_ + ": " + std::to_string(repairedNormals_) +
                                     " vertex normals of zero length or not finite: replaced by their triangles' normals");
@@ -264,11 +278,12 @@ private:
     ImportBudget budget_;
     AccessorReader reader_;
     ImportedModel out_;
+    GltfTextures textures_{model_, file_, out_.textures};
     std::vector<std::size_t> path_;  // child indices down to the node being built
     std::map<std::pair<std::size_t, std::size_t>, std::uint32_t> meshOf_;
     std::optional<std::uint32_t> defaultMaterial_;
     std::set<std::size_t> skippedIn_, morphed_;
-    std::size_t skinned_ = 0, repairedNormals_ = 0;
+    std::size_t skinned_ = 0, repairedNormals_ = 0, otherTexCoords_ = 0;
 };
 
 }  // namespace

@@ -40,6 +40,7 @@ Material phongFromGltf(const tinygltf::Material& m, std::string name) {
     out.name = std::move(name);
     out.kd = base * (1.0f - 0.5f * metallic);
     out.ka = out.kd;
+    out.kaFollowsKd = true;  // a texture or vertex colour then modulates both
     out.ks = glm::mix(glm::vec3(0.04f), base, metallic);
     out.shininess = shininessFor(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
     out.ke = glm::min(rgb(m.emissiveFactor, glm::vec3(0.0f)) * emissiveStrength(m), glm::vec3(1.0f));
@@ -50,6 +51,7 @@ Material defaultModelMaterial() {
     Material m;
     m.name = "default";
     m.kd = m.ka = glm::vec3(0.8f);
+    m.kaFollowsKd = true;
     m.ks = glm::vec3(0.04f);
     m.shininess = 30.0f;
     return m;

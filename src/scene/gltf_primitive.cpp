@@ -30,6 +30,20 @@ std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& corner
     return out;
 }
 
+// A primitive's vertex attributes, each as long as `positions` or empty (absent).
+struct Attributes {
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec2> uvs;     // absent: (0, 0)
+    std::vector<glm::vec3> colors;  // absent: white
+
+    Vertex vertex(std::uint32_t v, const glm::vec3& normal) const {
+        Vertex out{positions[v], normal};
+        if (!uvs.empty()) out.uv = uvs[v];
+        if (!colors.empty()) out.color = colors[v];
+        return out;
+    }
+};
+
 glm::vec3 faceNormal(const std::vector<glm::vec3>& p, const std::uint32_t* t) {
     return glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
 }
@@ -37,43 +51,58 @@ glm::vec3 faceNormal(const std::vector<glm::vec3>& p, const std::uint32_t* t) {
 bool usable(const glm::vec3& n) { return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) && glm::length(n) > 0.0f; }
 
 // Each triangle its own three vertices with its face normal.
-Mesh flatMesh(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& triangles) {
+Mesh flatMesh(const Attributes& a, const std::vector<std::uint32_t>& triangles) {
     Mesh mesh;
     for (std::size_t t = 0; t < triangles.size(); t += 3) {
-        const glm::vec3 n = faceNormal(positions, &triangles[t]);
+        const glm::vec3 n = faceNormal(a.positions, &triangles[t]);
         if (!usable(n)) continue;
         for (std::size_t k = 0; k < 3; ++k) {
             mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
-            mesh.vertices.push_back({positions[triangles[t + k]], glm::normalize(n)});
+            mesh.vertices.push_back(a.vertex(triangles[t + k], glm::normalize(n)));
         }
     }
     return mesh;
 }
 
 // The vertices the triangles use, in first-use order, with the file's normals.
-PrimitiveMesh smoothMesh(const std::vector<glm::vec3>& positions, std::vector<glm::vec3> normals,
-                         const std::vector<std::uint32_t>& triangles) {
-    std::vector<glm::vec3> sums(positions.size(), glm::vec3(0.0f));
+PrimitiveMesh smoothMesh(const Attributes& a, const std::vector<std::uint32_t>& triangles) {
+    std::vector<glm::vec3> sums(a.positions.size(), glm::vec3(0.0f));
     for (std::size_t t = 0; t < triangles.size(); t += 3) {
-        const glm::vec3 n = faceNormal(positions, &triangles[t]);
+        const glm::vec3 n = faceNormal(a.positions, &triangles[t]);
         if (usable(n)) {
             for (std::size_t k = 0; k < 3; ++k) sums[triangles[t + k]] += glm::normalize(n);
         }
     }
     PrimitiveMesh out;
     constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> remap(positions.size(), kUnused);
+    std::vector<std::uint32_t> remap(a.positions.size(), kUnused);
     for (const std::uint32_t v : triangles) {
         if (remap[v] == kUnused) {
             remap[v] = static_cast<std::uint32_t>(out.mesh.vertices.size());
-            glm::vec3 n = normals[v];
+            glm::vec3 n = a.normals[v];
             if (!usable(n)) {
                 ++out.repairedNormals;
                 n = usable(sums[v]) ? sums[v] : glm::vec3(0.0f, 0.0f, 1.0f);
             }
-            out.mesh.vertices.push_back({positions[v], glm::normalize(n)});
+            out.mesh.vertices.push_back(a.vertex(v, glm::normalize(n)));
         }
         out.mesh.indices.push_back(remap[v]);
+    }
+    return out;
+}
+
+// The optional attribute `name` read with `read`, which must give one element per vertex.
+template <typename Read>
+auto optionalAttribute(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& name,
+                       std::size_t vertices, const std::string& where, Read read) {
+    decltype(read(0, where)) out;
+    const auto found = p.attributes.find(name);
+    if (found == p.attributes.end()) return out;
+    const std::string at = where + ".attributes." + name;
+    out = read(found->second, at);
+    if (out.size() != vertices) {
+        throw std::runtime_error(reader.file() + ": " + at + ": accessors[" + std::to_string(found->second) + "]: " +
+                                 std::to_string(out.size()) + " elements for " + std::to_string(vertices) + " positions");
     }
     return out;
 }
@@ -94,7 +123,7 @@ PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primit
     const std::string& file = reader.file();
     const auto position = p.attributes.find("POSITION");
     if (position == p.attributes.end()) throw std::runtime_error(file + ": " + where + ".attributes: no POSITION");
-    const std::vector<glm::vec3> positions =
+    std::vector<glm::vec3> positions =
         reader.vec3(position->second, AccessorUse::Position, where + ".attributes.POSITION");
 
     std::vector<std::uint32_t> corners;
@@ -119,15 +148,19 @@ PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primit
         }
     }
 
-    const auto normal = p.attributes.find("NORMAL");
-    if (normal == p.attributes.end()) return {flatMesh(positions, triangles), 0};
-    std::vector<glm::vec3> normals = reader.vec3(normal->second, AccessorUse::Normal, where + ".attributes.NORMAL");
-    if (normals.size() != positions.size()) {
-        throw std::runtime_error(file + ": " + where + ".attributes.NORMAL: accessors[" + std::to_string(normal->second) +
-                                 "]: " + std::to_string(normals.size()) + " normals for " +
-                                 std::to_string(positions.size()) + " positions");
-    }
-    return smoothMesh(positions, std::move(normals), triangles);
+    Attributes a;
+    a.positions = std::move(positions);
+    const std::size_t n = a.positions.size();
+    const auto vec3 = [&](AccessorUse use) {
+        return [&reader, use](int accessor, const std::string& at) { return reader.vec3(accessor, use, at); };
+    };
+    a.normals = optionalAttribute(reader, p, "NORMAL", n, where, vec3(AccessorUse::Normal));
+    a.uvs = optionalAttribute(reader, p, "TEXCOORD_0", n, where,
+                              [&](int accessor, const std::string& at) { return reader.vec2(accessor, at); });
+    a.colors = optionalAttribute(reader, p, "COLOR_0", n, where,
+                                 [&](int accessor, const std::string& at) { return reader.color(accessor, at); });
+    if (a.normals.empty()) return {flatMesh(a, triangles), 0};
+    return smoothMesh(a, triangles);
 }
 
 }  // namespace vkphong::scene

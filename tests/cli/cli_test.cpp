@@ -187,17 +187,17 @@ TEST_F(Cli, shaderCheckReportsEveryBadFileAndKeepsGoing) {
 }
 
 TEST_F(Cli, shaderCheckPairsAFragmentShaderWithTheVertexShaderItRunsAfter) {
-    const std::string reads = kGlslHeader + "layout(location = 7) in vec3 tint;\n"
+    const std::string reads = kGlslHeader + "layout(location = 12) in vec3 tint;\n"
                                             "layout(location = 0) out vec4 outColor;\n"
                                             "void main() { outColor = vec4(tint, 1.0); }\n";
     const fs::path frag = write("tint.frag", reads);
     const RunResult alone = vkphong({"shader", "check", frag.string()});  // after the built-in phong.vert
     EXPECT_EQ(alone.status, 2);
-    EXPECT_NE(alone.err.find(frag.string() + ": fragment input \"tint\" at location 7 is not written by phong.vert"),
+    EXPECT_NE(alone.err.find(frag.string() + ": fragment input \"tint\" at location 12 is not written by phong.vert"),
               std::string::npos)
         << alone.err;
     const fs::path vert = write("tint.vert", kGlslHeader + "layout(location = 0) in vec3 p;\n"
-                                                           "layout(location = 7) out vec3 tint;\n"
+                                                           "layout(location = 12) out vec3 tint;\n"
                                                            "void main() { tint = p; gl_Position = vec4(p, 1.0); }\n");
     const RunResult paired = vkphong({"shader", "check", frag.string(), vert.string()});
     EXPECT_EQ(paired.status, 0) << paired.err;
@@ -213,11 +213,11 @@ TEST_F(Cli, captureWithAMismatchedFragmentShaderIsBadInputAndWritesNothing) {
 }
 
 TEST_F(Cli, captureWithAFragmentShaderReadingAnUnwrittenInputIsBadInput) {
-    const fs::path frag = write("tint.frag", kGlslHeader + "layout(location = 7) in vec3 tint;\n"
+    const fs::path frag = write("tint.frag", kGlslHeader + "layout(location = 12) in vec3 tint;\n"
                                                            "layout(location = 0) out vec4 outColor;\n"
                                                            "void main() { outColor = vec4(tint, 1.0); }\n");
     const RunResult r = vkphong({"capture", kRobot, "-o", (dir / "x.png").string(), "--frag", frag.string()});
-    expectFailure(r, 2, "fragment input \"tint\" at location 7 is not written by phong.vert");
+    expectFailure(r, 2, "fragment input \"tint\" at location 12 is not written by phong.vert");
     EXPECT_EQ(filesInDir(), 1u);  // only tint.frag
 }
 

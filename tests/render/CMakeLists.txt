@@ -12,7 +12,9 @@ add_executable(render_tests
   shader_interface_table_test.cpp
   hot_reload_test.cpp
   device_choice_test.cpp
-  shader_safety_test.cpp)
+  shader_safety_test.cpp
+  texture_test.cpp)
 target_link_libraries(render_tests PRIVATE vkphong_render GTest::gtest PkgConfig::STB vkphong_warnings)
-target_compile_definitions(render_tests PRIVATE VKPHONG_SHADERS_DOC="${CMAKE_SOURCE_DIR}/docs/shaders.md")
+target_compile_definitions(render_tests PRIVATE VKPHONG_SHADERS_DOC="${CMAKE_SOURCE_DIR}/docs/shaders.md"
+                                               VKPHONG_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 gtest_discover_tests(render_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")

@@ -66,7 +66,7 @@ std::vector<Row> expectedRows() {
     const auto at = [](const char* what, uint32_t n) { return what + std::to_string(n); };
     for (const PushMemberRow& m : kPushMembers) row("push constant", at("offset ", m.offset), m.type, m.name, m.what);
     for (const BindingRow& b : kBindings)
-        row("descriptor", at("set ", kDescriptorSet) + at(" binding ", b.binding), typeCell(b), b.name, b.what);
+        row("descriptor", at("set ", b.set) + at(" binding ", b.binding), typeCell(b), b.name, b.what);
     for (const AttributeRow& a : kAttributes) row("vertex input", at("location ", a.location), a.type, a.name, a.what);
     const OutputRow& c = kColorOutput;
     row("colour output", at("location ", c.location), c.type, c.name, c.what);
@@ -91,7 +91,7 @@ TEST(InterfaceTable, shadersDocShowsTheTableRowForRow) {
 
 // A row the GLSL side lacks would never be checked against a shader; one it adds would
 // be refused in the built-in shaders themselves.
-TEST(InterfaceTable, builtInVertexShaderDeclaresExactlyTheTablesRows) {
+TEST(InterfaceTable, builtInShadersDeclareExactlyTheTablesRows) {
     const gpu::CompileResult vert = compileShaderFile(gpu::builtinShaderDir() / "phong.vert");
     ASSERT_TRUE(vert.ok()) << vert.errors.front();
     const gpu::ShaderInterface& shader = vert.shaderInterface;
@@ -102,9 +102,13 @@ TEST(InterfaceTable, builtInVertexShaderDeclaresExactlyTheTablesRows) {
     EXPECT_EQ(push, pushRows);
     EXPECT_EQ(shader.pushBlock, kPushBlock);
 
+    // The fragment shader alone samples the texture: the two stages together use every binding.
+    const gpu::CompileResult frag = compileShaderFile(gpu::builtinShaderDir() / "phong.frag");
+    ASSERT_TRUE(frag.ok()) << frag.errors.front();
     std::set<std::tuple<uint32_t, uint32_t, gpu::DescriptorType, std::string>> descriptors, bindingRows;
     for (const gpu::Descriptor& d : shader.descriptors) descriptors.insert({d.set, d.binding, d.type, d.name});
-    for (const BindingRow& b : kBindings) bindingRows.insert({kDescriptorSet, b.binding, b.type, std::string(b.name)});
+    for (const gpu::Descriptor& d : frag.shaderInterface.descriptors) descriptors.insert({d.set, d.binding, d.type, d.name});
+    for (const BindingRow& b : kBindings) bindingRows.insert({b.set, b.binding, b.type, std::string(b.name)});
     EXPECT_EQ(descriptors, bindingRows);
 
     std::set<std::pair<uint32_t, std::string>> inputs, attributeRows;

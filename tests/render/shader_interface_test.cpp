@@ -73,8 +73,8 @@ TEST_F(ShaderInterface, builtInShadersAndTemplatesPassTheirOwnCheck) {
 TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     const gpu::ShaderInterface iface = builtin("phong.vert").shaderInterface;
     EXPECT_EQ(iface.pushBlock, "DrawPush");
-    EXPECT_EQ(iface.pushSize, 116u);
-    ASSERT_EQ(iface.push.size(), 3u);
+    EXPECT_EQ(iface.pushSize, 120u);
+    ASSERT_EQ(iface.push.size(), 4u);
     EXPECT_EQ(iface.push[0].name, "model");
     EXPECT_EQ(iface.push[0].offset, 0u);
     EXPECT_EQ(iface.push[0].type, "mat4");
@@ -85,6 +85,8 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     EXPECT_EQ(iface.push[2].offset, 112u);
     EXPECT_EQ(iface.push[2].type, "uint");
     EXPECT_NE(iface.push[2].where.find("shared.h:"), std::string::npos) << iface.push[2].where;
+    EXPECT_EQ(iface.push[3].name, "twoSided");
+    EXPECT_EQ(iface.push[3].offset, 116u);
 
     ASSERT_EQ(iface.descriptors.size(), 2u);
     EXPECT_EQ(iface.descriptors[0].name, "Frame");
@@ -98,10 +100,13 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     EXPECT_EQ(iface.descriptors[1].members[0].name, "materials");
     EXPECT_EQ(iface.descriptors[1].members[0].arrayStride, 64u);
 
-    ASSERT_EQ(iface.inputs.size(), 2u);  // gl_VertexIndex and friends are left out
+    ASSERT_EQ(iface.inputs.size(), 4u);  // gl_VertexIndex and friends are left out
     EXPECT_EQ(iface.inputs[0].name, "inPosition");
     EXPECT_EQ(iface.inputs[0].type, "vec3");
     EXPECT_EQ(iface.inputs[1].location, 1u);
+    EXPECT_EQ(iface.inputs[2].name, "inTexcoord");
+    EXPECT_EQ(iface.inputs[2].type, "vec2");
+    EXPECT_EQ(iface.inputs[3].location, 3u);
     const auto material = std::find_if(iface.outputs.begin(), iface.outputs.end(),
                                        [](const gpu::StageVariable& v) { return v.name == "material"; });
     ASSERT_NE(material, iface.outputs.end());
@@ -112,9 +117,13 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
 TEST_F(ShaderInterface, hostSideComesFromSharedHsCppTypes) {
     const gpu::ShaderInterface& host = render::hostInterface();
     EXPECT_EQ(host.pushSize, 128u);
-    ASSERT_EQ(host.push.size(), 3u);
+    ASSERT_EQ(host.push.size(), 4u);
     EXPECT_EQ(host.push[2].offset, 112u);
-    ASSERT_EQ(host.descriptors.size(), 2u);
+    EXPECT_EQ(host.push[3].offset, 116u);
+    ASSERT_EQ(host.descriptors.size(), 3u);
+    EXPECT_EQ(host.descriptors[2].set, 1u);
+    EXPECT_EQ(host.descriptors[2].binding, 0u);
+    EXPECT_EQ(host.descriptors[2].type, gpu::DescriptorType::CombinedImageSampler);
     EXPECT_EQ(host.descriptors[0].size, 432u);
     EXPECT_EQ(host.descriptors[1].members.at(0).arrayStride, 64u);
 }
@@ -149,13 +158,14 @@ TEST_F(ShaderInterface, pushMemberTheHostDoesNotHaveIsRefusedListingTheHostMembe
     const auto result = compile("extra.frag", kHeader + kColor +
                                                   "layout(push_constant) uniform P {\n"
                                                   "    layout(offset = 112) uint material;\n"
-                                                  "    uint flags;\n"
+                                                  "    layout(offset = 120) uint flags;\n"
                                                   "};\n"
                                                   "void main() { outColor = vec4(float(material + flags)); }\n");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
     EXPECT_EQ(result.errors[0], (dir / "extra.frag").string() +
-                                    ":6: push constant member \"flags\" (uint at offset 116) does not exist on the host "
-                                    "(host: model at 0 mat4, normalMatrix at 64 mat3, material at 112 uint)");
+                                    ":6: push constant member \"flags\" (uint at offset 120) does not exist on the host "
+                                    "(host: model at 0 mat4, normalMatrix at 64 mat3, material at 112 uint, twoSided at "
+                                    "116 uint)");
 }
 
 TEST_F(ShaderInterface, pushMemberOfAnotherTypeOrRowMajorIsRefused) {
@@ -187,17 +197,17 @@ TEST_F(ShaderInterface, samplerAtABindingTheHostDoesNotHaveIsRefused) {
     EXPECT_EQ(result.errors[0], (dir / "tex.frag").string() +
                                     ": descriptor set 0 binding 2 (combined image sampler \"tex\") does not exist on "
                                     "the host (host: set 0 binding 0 uniform buffer Frame, set 0 binding 1 storage "
-                                    "buffer Materials)");
+                                    "buffer Materials, set 1 binding 0 combined image sampler baseColorTexture)");
 }
 
 TEST_F(ShaderInterface, otherSetsArraysOversizedBlocksAndWrongStridesAreRefused) {
     const auto result = compile("many.frag", kHeader + kColor +
-                                                 "layout(set = 1, binding = 0) uniform U { vec4 x; } u;\n"
+                                                 "layout(set = 2, binding = 0) uniform U { vec4 x; } u;\n"
                                                  "layout(set = 0, binding = 0) uniform F { vec4 a[28]; } f;\n"
                                                  "struct M { vec4 kd; };\n"
                                                  "layout(set = 0, binding = 1) readonly buffer Materials { M m[]; };\n"
                                                  "void main() { outColor = u.x + f.a[27] + m[0].kd; }\n");
-    EXPECT_TRUE(hasError(result, "descriptor set 1 binding 0 (uniform buffer \"U\") does not exist on the host"));
+    EXPECT_TRUE(hasError(result, "descriptor set 2 binding 0 (uniform buffer \"U\") does not exist on the host"));
     EXPECT_TRUE(hasError(result, "uniform buffer \"F\" (set 0 binding 0) is 448 bytes, the host's Frame is 432"));
     EXPECT_TRUE(hasError(result, "storage buffer \"Materials\" (set 0 binding 1) member \"m\" has a 16-byte stride, "
                                  "the host's Materials buffer is one array \"materials\" of 64-byte elements"));
@@ -212,12 +222,12 @@ TEST_F(ShaderInterface, otherSetsArraysOversizedBlocksAndWrongStridesAreRefused)
 TEST_F(ShaderInterface, vertexInputTheHostDoesNotProvideIsRefused) {
     const auto result = compile("uv.vert", kHeader +
                                                "layout(location = 0) in vec3 inPosition;\n"
-                                               "layout(location = 2) in vec2 uv;\n"
+                                               "layout(location = 5) in vec2 uv;\n"
                                                "void main() { gl_Position = vec4(inPosition + vec3(uv, 0.0), 1.0); }\n");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
     EXPECT_EQ(result.errors[0], (dir / "uv.vert").string() +
-                                    ": vertex input \"uv\" at location 2 does not exist (host: location 0 vec3 "
-                                    "position, location 1 vec3 normal)");
+                                    ": vertex input \"uv\" at location 5 does not exist (host: location 0 vec3 "
+                                    "position, location 1 vec3 normal, location 2 vec2 texcoord, location 3 vec3 color)");
 }
 
 TEST_F(ShaderInterface, vertexInputsReadAsFloatVectorsPassAndIntegersAreRefused) {

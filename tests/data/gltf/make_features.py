@@ -6,6 +6,7 @@ import base64
 import json
 import math
 import struct
+import zlib
 
 
 def data_uri(data: bytes) -> str:
@@ -164,8 +165,96 @@ def hierarchy():
     return doc
 
 
+def png(width, height, texels):
+    """An 8-bit RGB PNG of `texels` ((r, g, b) tuples, top row first)."""
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    rows = b"".join(b"\0" + bytes(c for t in texels[y * width:(y + 1) * width] for c in t) for y in range(height))
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b"")
+
+
+def image_uri(data: bytes) -> str:
+    return "data:image/png;base64," + base64.b64encode(data).decode()
+
+
+def quad_with(buf, extra_attributes, uvs):
+    """Accessors of the square (-1, -1, 0)..(1, 1, 0) facing +z: positions, normals,
+    TEXCOORD_0 `uvs` ((0, 0) at the top-left corner) and indices."""
+    corners = [(-1, 1, 0), (1, 1, 0), (1, -1, 0), (-1, -1, 0)]  # TL, TR, BR, BL
+    accessors = [
+        {"bufferView": buf.view(floats(*sum(corners, ()))), "componentType": 5126, "count": 4, "type": "VEC3",
+         "min": [-1, -1, 0], "max": [1, 1, 0]},
+        {"bufferView": buf.view(floats(*[0, 0, 1] * 4)), "componentType": 5126, "count": 4, "type": "VEC3"},
+        {"bufferView": buf.view(floats(*sum(uvs, ()))), "componentType": 5126, "count": 4, "type": "VEC2"},
+        {"bufferView": buf.view(bytes([0, 3, 2, 0, 2, 1])), "componentType": 5121, "count": 6, "type": "SCALAR"},
+    ]
+    attributes = {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}
+    attributes.update(extra_attributes)
+    return accessors, attributes
+
+
+# The 2x2 texels of textured_quad.gltf, top row first: mid-range values, where an sRGB
+# decode (128 -> 0.2158) and a plain one (128 -> 0.502) differ most.
+QUAD_TEXELS = [(255, 128, 64), (200, 100, 50), (30, 60, 90), (188, 188, 188)]
+
+
+def textured_quad():
+    """A face-on square with a 2x2 baseColorTexture (PNG, NEAREST filters), one texel per
+    quarter, and baseColorFactor (0.8, 0.9, 1.0)."""
+    buf = Buffer()
+    accessors, attributes = quad_with(buf, {}, [(0, 0), (1, 0), (1, 1), (0, 1)])
+    meshes = [{"name": "Quad", "primitives": [{"attributes": attributes, "indices": 3, "material": 0}]}]
+    materials = [{"name": "Textured", "pbrMetallicRoughness": {
+        "baseColorFactor": [0.8, 0.9, 1.0, 1.0], "baseColorTexture": {"index": 0},
+        "metallicFactor": 0.0, "roughnessFactor": 1.0}}]
+    return document(buf, accessors, meshes, [{"name": "quad", "mesh": 0}], [{"nodes": [0]}],
+                    materials=materials, textures=[{"source": 0, "sampler": 0}],
+                    samplers=[{"magFilter": 9728, "minFilter": 9728, "wrapS": 33071, "wrapT": 33071}],
+                    images=[{"uri": image_uri(png(2, 2, QUAD_TEXELS))}])
+
+
+def mipmapped_checker():
+    """The square with a 64x64 checkerboard of single black and white texels repeated
+    4 times across (REPEAT, LINEAR_MIPMAP_LINEAR): drawn small, its mip levels average
+    it to grey (linear 0.5: the mipmaps of an sRGB image are made from linear values).
+    The coordinates are shifted half a texel so that each pixel centre of a 4x4 image
+    falls on a texel centre: level 0 alone would give pure black or white there."""
+    buf = Buffer()
+    h = 0.5 / 64
+    accessors, attributes = quad_with(buf, {}, [(h, h), (4 + h, h), (4 + h, 4 + h), (h, 4 + h)])
+    meshes = [{"name": "Checker", "primitives": [{"attributes": attributes, "indices": 3, "material": 0}]}]
+    materials = [{"name": "Checker", "pbrMetallicRoughness": {
+        "baseColorTexture": {"index": 0}, "metallicFactor": 0.0, "roughnessFactor": 1.0}}]
+    texels = [(255, 255, 255) if (x + y) % 2 == 0 else (0, 0, 0) for y in range(64) for x in range(64)]
+    return document(buf, accessors, meshes, [{"name": "checker", "mesh": 0}], [{"nodes": [0]}],
+                    materials=materials, textures=[{"source": 0, "sampler": 0}],
+                    samplers=[{"magFilter": 9729, "minFilter": 9987}],
+                    images=[{"uri": image_uri(png(64, 64, texels))}])
+
+
+def vertex_colors():
+    """The square's two triangles apart, each with one COLOR_0 for its three vertices
+    (normalized UNSIGNED_BYTE VEC4; alpha unused): (255, 128, 64) on the upper-left
+    triangle, (51, 102, 153) on the lower-right. No material: the default one."""
+    buf = Buffer()
+    corners = [(-1, 1, 0), (-1, -1, 0), (1, 1, 0), (1, 1, 0), (-1, -1, 0), (1, -1, 0)]
+    colors = [(255, 128, 64, 255)] * 3 + [(51, 102, 153, 0)] * 3
+    accessors = [
+        {"bufferView": buf.view(floats(*sum(corners, ()))), "componentType": 5126, "count": 6, "type": "VEC3",
+         "min": [-1, -1, 0], "max": [1, 1, 0]},
+        {"bufferView": buf.view(floats(*[0, 0, 1] * 6)), "componentType": 5126, "count": 6, "type": "VEC3"},
+        {"bufferView": buf.view(bytes(sum(colors, ()))), "componentType": 5121, "normalized": True, "count": 6,
+         "type": "VEC4"},
+    ]
+    meshes = [{"name": "Colored", "primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "COLOR_0": 2}}]}]
+    return document(buf, accessors, meshes, [{"name": "colored", "mesh": 0}], [{"nodes": [0]}])
+
+
 for name, make in [("strided", strided), ("sparse", sparse), ("quantized", quantized),
-                   ("strips_and_fans", strips_and_fans), ("hierarchy", hierarchy)]:
+                   ("strips_and_fans", strips_and_fans), ("hierarchy", hierarchy),
+                   ("textured_quad", textured_quad), ("mipmapped_checker", mipmapped_checker),
+                   ("vertex_colors", vertex_colors)]:
     with open(name + ".gltf", "w") as f:
         json.dump(make(), f, indent=1)
         f.write("\n")

@@ -1,0 +1,35 @@
+// The scene's textures on the GPU: one image (with its mip chain) and sampler per
+// scene::Texture, plus a 1x1 white texture for materials without one, and a descriptor
+// set (set kTextureSet) for each that a draw binds.
+#pragma once
+
+#include "gpu/descriptors.h"
+#include "gpu/device.h"
+#include "gpu/image.h"
+#include "scene/scene.h"
+
+#include <optional>
+#include <vector>
+
+namespace vkphong::render {
+
+class SceneTextures {
+public:
+    // `layout`: set kTextureSet's layout, as the pipeline layout holds it.
+    SceneTextures(const gpu::Device& device, const scene::Scene& scene, VkDescriptorSetLayout layout);
+
+    // The set to bind for a material's texture; the white texture's for none.
+    VkDescriptorSet set(std::optional<uint32_t> texture) const { return sets_.at(texture ? *texture + 1 : 0); }
+
+private:
+    std::vector<gpu::Image> images_;  // [0]: white; then Scene::textures in order
+    std::vector<gpu::UniqueSampler> samplers_;
+    gpu::UniqueDescriptorPool pool_;
+    std::vector<VkDescriptorSet> sets_;
+};
+
+// scene::Sampler as Vulkan's sampler state (linear, nearest, repeat, clamp, mirror;
+// the mip chain used only when the texture has one).
+VkSamplerCreateInfo samplerInfo(const scene::Sampler& sampler, uint32_t mipLevels);
+
+}  // namespace vkphong::render
