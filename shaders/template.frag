@@ -10,16 +10,21 @@
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) flat in GpuMaterial material;
+layout(location = 7) in vec2 texcoord;
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
     vec3 N = normalize(worldNormal);  // interpolation shortens it
-    vec3 I = emissive(material) + ambient(material, frame.ambient.rgb);
+    vec3 V = normalize(frame.eye.xyz - worldPosition);
+    if (draw.twoSided != 0u) N = facingEye(N, V);  // a mesh drawn from both sides
+    // The texel scales kd (white where the material has no texture).
+    GpuMaterial m = withTexel(material, texture(baseColorTexture, texcoord).rgb);
+    vec3 I = emissive(m) + ambient(m, frame.ambient.rgb);
     // LIGHT_COUNT is a specialization constant: the scene's light count.
     for (uint i = 0u; i < LIGHT_COUNT; ++i) {
         GpuLight light = frame.lights[i];
-        I += diffuse(material, light.intensity.rgb, light.toLight.xyz, N);
+        I += diffuse(m, light.intensity.rgb, light.toLight.xyz, N);
     }
     outColor = vec4(I, 1.0);  // the UNORM target clamps to [0, 1]
 }

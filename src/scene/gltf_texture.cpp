@@ -38,10 +38,16 @@ std::uint32_t GltfTextures::texture(int index, const std::string& where) {
     const auto key = std::make_pair(t.source, t.sampler);
     if (const auto found = made_.find(key); found != made_.end()) return found->second;
     const tinygltf::Image& image = model_.images.at(std::size_t(t.source));
-    const std::string name = file_ + ": images[" + std::to_string(t.source) + "]" + (image.uri.empty() ? "" : " " + image.uri);
+    const std::string name = "images[" + std::to_string(t.source) + "]" + (image.uri.empty() ? "" : " " + image.uri);
     // readGltfFile keeps each image's encoded bytes in `image` (gltf_file.cpp).
     const std::string_view bytes(reinterpret_cast<const char*>(image.image.data()), image.image.size());
-    Texture decoded = decodeTexture(bytes, name);
+    Texture decoded;
+    try {
+        decoded = decodeTexture(bytes, name);
+    } catch (const std::runtime_error& e) {
+        fail(e.what());
+    }
+    decoded.name = file_ + ": " + name;
     decoded.srgb = true;  // baseColorTexture is sRGB-encoded (glTF 2.0, 3.9.2)
     decoded.sampler = samplerFromGltf(t.sampler >= 0 ? &model_.samplers.at(std::size_t(t.sampler)) : nullptr);
     const auto at = static_cast<std::uint32_t>(out_.size());

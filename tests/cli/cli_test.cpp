@@ -232,18 +232,23 @@ TEST_F(Cli, captureWithABrokenIncludeIsBadInputNamingTheIncludedFile) {
 }
 
 TEST_F(Cli, templateShadersRenderWhatTheBuiltInShadersDrawForDiffuse) {
-    const std::vector<std::string> size{"--width", "160", "--height", "120"};
-    std::vector<std::string> custom{"capture", kRobot, "-o", (dir / "template.png").string(),
-                                    "--vert", (kShaders / "template.vert").string(),
-                                    "--frag", (kShaders / "template.frag").string()};
-    std::vector<std::string> builtin{"capture", kRobot, "-o", (dir / "builtin.png").string(), "--shading", "diffuse"};
-    custom.insert(custom.end(), size.begin(), size.end());
-    builtin.insert(builtin.end(), size.begin(), size.end());
-    const RunResult a = vkphong(custom), b = vkphong(builtin);
-    ASSERT_EQ(a.status, 0) << a.err;
-    ASSERT_EQ(b.status, 0) << b.err;
-    EXPECT_EQ(a.err, "");  // validation is on: nothing to report
-    EXPECT_EQ(readBytes(dir / "template.png"), readBytes(dir / "builtin.png"));
+    // The robot arm, a textured model and one with vertex colours.
+    const fs::path gltf = fs::path(kScenes) / "../../tests/data/gltf";
+    for (const fs::path scene : {fs::path(kRobot), gltf / "textured_quad.gltf", gltf / "vertex_colors.gltf"}) {
+        const std::vector<std::string> size{"--width", "160", "--height", "120"};
+        std::vector<std::string> custom{"capture", scene.string(), "-o", (dir / "template.png").string(),
+                                        "--vert", (kShaders / "template.vert").string(),
+                                        "--frag", (kShaders / "template.frag").string()};
+        std::vector<std::string> builtin{"capture", scene.string(), "-o", (dir / "builtin.png").string(),
+                                         "--shading", "diffuse"};
+        custom.insert(custom.end(), size.begin(), size.end());
+        builtin.insert(builtin.end(), size.begin(), size.end());
+        const RunResult a = vkphong(custom), b = vkphong(builtin);
+        ASSERT_EQ(a.status, 0) << a.err;
+        ASSERT_EQ(b.status, 0) << b.err;
+        EXPECT_EQ(a.err, "");  // validation is on: nothing to report
+        EXPECT_EQ(readBytes(dir / "template.png"), readBytes(dir / "builtin.png")) << scene;
+    }
 }
 
 // Every shader in shaders/experiments/, globbed when the test runs: a new experiment is

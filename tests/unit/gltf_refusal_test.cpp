@@ -177,6 +177,18 @@ TEST_F(GltfRefusals, externalBuffersAndImagesAreReadAndListedAsInputFiles) {
               (std::vector<std::filesystem::path>{file, dir_.path() / "tri angle.bin", dir_.path() / "wood.png"}));
 }
 
+TEST_F(GltfRefusals, anImageAMaterialUsesThatCannotBeDecodedIsRefusedNamingIt) {
+    json doc = triangle();
+    dir_.write("wood.png", "not a PNG");
+    doc["images"] = json::parse(R"([{"uri": "wood.png"}])");
+    doc["textures"] = json::parse(R"([{"source": 0}])");
+    doc["materials"][0]["pbrMetallicRoughness"] = json::parse(R"({"baseColorTexture": {"index": 0}})");
+    EXPECT_EQ(errorOf(doc), file() + "materials[0].pbrMetallicRoughness.baseColorTexture: images[0] wood.png: "
+                                     "cannot decode the image (unknown image type)");
+    doc["textures"][0]["sampler"] = 2;
+    EXPECT_EQ(errorOf(doc), file() + "textures[0].sampler: index 2 out of range (0 samplers)");
+}
+
 TEST_F(GltfRefusals, nonFinitePositionsAreRefused) {
     EXPECT_EQ(errorOf(triangle({0, 0, 0, 1, 0, NAN, 0, 1, 0})),
               file() + "meshes[0].primitives[0].attributes.POSITION: accessors[0]: position 1 is not finite");
