@@ -13,7 +13,9 @@ layout(location = 8) in vec3 gouraudTextured;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    vec3 texel = texture(baseColorTexture, texcoord).rgb;  // linear: sRGB images decode here
+    // Linear: sRGB images decode here. TEXTURED is a constant: untextured pipelines do
+    // not sample at all.
+    vec3 texel = TEXTURED != 0u ? texture(baseColorTexture, texcoord).rgb : vec3(1.0);
     vec3 I;
     if (INTERPOLATION == INTERPOLATION_GOURAUD) {
         // Lit per vertex (phong.vert); the texel scales the kd part, which the vertex

@@ -28,13 +28,17 @@
 #define TERM_DIFFUSE 3u   // sum kd Ld max(0, L.N)
 #define TERM_SPECULAR 4u  // sum ks Ld (R.V or N.H)^n
 
-// Specialization constants: the light count, shading mode, interpolation and term are
-// compiled into each pipeline. llvmpipe runs a loop with a uniform trip count lane by lane, several
+// Specialization constants: the light count, shading mode, interpolation, term and
+// whether the draw is textured are compiled into each pipeline. llvmpipe runs a loop with a uniform trip count lane by lane, several
 // times slower than the unrolled loop a constant count gives (docs/performance.md).
 #define SPEC_LIGHT_COUNT 0
 #define SPEC_SHADING_MODE 1
 #define SPEC_INTERPOLATION 2
 #define SPEC_TERM 3
+// 1 for the draws of a textured material, 0 for the rest: sampling costs llvmpipe a
+// compiled sampler per pipeline (about 90 ms on the first frame), which untextured
+// scenes need not pay.
+#define SPEC_TEXTURED 4
 
 // Descriptor bindings: set 0 for the frame and the materials, set 1 for the draw's
 // texture (bound per draw; a shader that samples no texture need not declare it).
@@ -112,6 +116,7 @@ layout(constant_id = SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 layout(constant_id = SPEC_SHADING_MODE) const uint SHADING_MODE = SHADING_DIFFUSE;
 layout(constant_id = SPEC_INTERPOLATION) const uint INTERPOLATION = INTERPOLATION_PHONG;
 layout(constant_id = SPEC_TERM) const uint TERM = TERM_ALL;
+layout(constant_id = SPEC_TEXTURED) const uint TEXTURED = 1u;
 
 layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
     FrameUniforms frame;

@@ -18,8 +18,10 @@ void main() {
     vec3 N = normalize(worldNormal);  // interpolation shortens it
     vec3 V = normalize(frame.eye.xyz - worldPosition);
     if (draw.twoSided != 0u) N = facingEye(N, V);  // a mesh drawn from both sides
-    // The texel scales kd (white where the material has no texture).
-    GpuMaterial m = withTexel(material, texture(baseColorTexture, texcoord).rgb);
+    // The texel scales kd (TEXTURED, a specialization constant, is 0 for a material
+    // without a texture; sampling its white texture would give the same).
+    vec3 texel = TEXTURED != 0u ? texture(baseColorTexture, texcoord).rgb : vec3(1.0);
+    GpuMaterial m = withTexel(material, texel);
     vec3 I = emissive(m) + ambient(m, frame.ambient.rgb);
     // LIGHT_COUNT is a specialization constant: the scene's light count.
     for (uint i = 0u; i < LIGHT_COUNT; ++i) {

@@ -144,15 +144,13 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background) 
 }
 
 gpu::UniquePipeline Renderer::makePipeline(VkShaderModule vertex, VkShaderModule fragment,
-                                          const gpu::VertexLayout& layout, const std::array<uint32_t, 4>& key) const {
+                                          const gpu::VertexLayout& layout, const PipelineKey& key) const {
     gpu::PipelineDesc desc{vertex, fragment, pipelineLayout_.get(), layout, colorFormat_, depthFormat_, samples_};
-    desc.specialization.assign(key.begin(), key.end());  // SPEC_LIGHT_COUNT .. SPEC_TERM
+    desc.specialization.assign(key.begin(), key.end());  // SPEC_LIGHT_COUNT .. SPEC_TEXTURED
     return gpu::makeGraphicsPipeline(device_.get(), desc);
 }
 
-VkPipeline Renderer::pipelineFor(const shader::FrameUniforms& frame) {
-    // counts = (lights, mode, interpolation, term): the specialization constants.
-    const std::array<uint32_t, 4> key{frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w};
+VkPipeline Renderer::pipelineFor(const PipelineKey& key) {
     lastKey_ = key;
     auto found = pipelines_.find(key);
     if (found == pipelines_.end())
@@ -164,7 +162,7 @@ void Renderer::setShaders(const ShaderCode& shaders) {
     gpu::UniqueShaderModule vertex = gpu::makeShaderModule(device_.get(), shaders.vertex);
     gpu::UniqueShaderModule fragment = gpu::makeShaderModule(device_.get(), shaders.fragment);
     gpu::VertexLayout layout = vertexLayout(shaders.vertexInputs);
-    std::map<std::array<uint32_t, 4>, gpu::UniquePipeline> pipelines;
+    std::map<PipelineKey, gpu::UniquePipeline> pipelines;
     if (lastKey_) pipelines.emplace(*lastKey_, makePipeline(vertex.get(), fragment.get(), layout, *lastKey_));
     // Nothing has thrown: commit. Old pipelines go before the modules they were built from.
     pipelines_ = std::move(pipelines);
@@ -173,8 +171,8 @@ void Renderer::setShaders(const ShaderCode& shaders) {
     vertexLayout_ = std::move(layout);
 }
 
-void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,
+                       const scene::DrawList& draws) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kDescriptorSet, 1,
                             &slots_[slot].set, 0, nullptr);
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
@@ -186,10 +184,19 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, 
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, scene_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
 
+    // counts = (lights, mode, interpolation, term): the specialization constants.
+    PipelineKey key{frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w, 0};
+    VkPipeline bound = VK_NULL_HANDLE;
     std::optional<VkDescriptorSet> boundTexture;
     for (const scene::Draw& draw : draws) {
         const MeshRange& mesh = scene_->mesh(draw.mesh);
-        const VkDescriptorSet texture = textures_->set(scene_->texture(draw.material));
+        const std::optional<uint32_t> textureIndex = scene_->texture(draw.material);
+        key[4] = textureIndex ? 1u : 0u;
+        if (const VkPipeline pipeline = pipelineFor(key); pipeline != bound) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            bound = pipeline;
+        }
+        const VkDescriptorSet texture = textures_->set(textureIndex);
         if (boundTexture != texture) {
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kTextureSet, 1,
                                     &texture, 0, nullptr);
@@ -228,9 +235,8 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList&
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStages,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
 
-    const VkPipeline pipeline = pipelineFor(frame);
     beginRendering(cmd, background_);
-    drawAll(cmd, slot, pipeline, draws);
+    drawAll(cmd, slot, frame, draws);
     vkCmdEndRendering(cmd);
 
     gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,

@@ -70,10 +70,12 @@ private:
     void beginRendering(VkCommandBuffer cmd, const glm::vec3& background) const;
     // The pipeline specialised for the frame's counts (lights, mode, interpolation,
     // term), built on first use and kept (a mode switch in the viewer then costs nothing).
-    VkPipeline pipelineFor(const shader::FrameUniforms& frame);
+    // The pipeline for `key` (the frame's counts, then whether the draw is textured).
+    using PipelineKey = std::array<uint32_t, 5>;
+    VkPipeline pipelineFor(const PipelineKey& key);
     gpu::UniquePipeline makePipeline(VkShaderModule vertex, VkShaderModule fragment, const gpu::VertexLayout& layout,
-                                     const std::array<uint32_t, 4>& key) const;
-    void drawAll(VkCommandBuffer cmd, uint32_t slot, VkPipeline pipeline, const scene::DrawList& draws) const;
+                                     const PipelineKey& key) const;
+    void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws);
 
     struct Slot {
         gpu::Buffer uniforms;
@@ -90,8 +92,8 @@ private:
     gpu::UniquePipelineLayout pipelineLayout_;
     gpu::UniqueShaderModule vertex_, fragment_;
     gpu::VertexLayout vertexLayout_;  // the table's attributes the vertex shader reads
-    std::map<std::array<uint32_t, 4>, gpu::UniquePipeline> pipelines_;  // by FrameUniforms::counts
-    std::optional<std::array<uint32_t, 4>> lastKey_;                     // the last frame's counts
+    std::map<PipelineKey, gpu::UniquePipeline> pipelines_;
+    std::optional<PipelineKey> lastKey_;  // the last pipeline a frame used
     gpu::UniqueDescriptorPool descriptorPool_;
     std::vector<Slot> slots_;
     std::optional<SceneBuffers> scene_;
