@@ -2,6 +2,9 @@
 
 #include "errors.h"
 
+#include "scene/camera_fit.h"
+#include "scene/model_scene.h"
+
 #include <charconv>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -39,6 +42,22 @@ void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
     const float sine = glm::length(glm::cross(glm::normalize(camera.center - camera.eye), camera.up));
     if (!(sine > 1e-6f * glm::length(camera.up)))
         throw UsageError("--up: must be non-zero and not parallel to the view direction");
+}
+
+void placeCamera(const RenderOptions& options, scene::Scene& scene) {
+    const bool modelFile = scene::isModelFile(options.scene);
+    // One traversal serves every use below: a large model's vertices are many.
+    const std::optional<scene::BoundingSphere> bounds =
+        scene.camera.fit || options.fit || modelFile ? scene::drawnBounds(scene, scene.parameterValues()) : std::nullopt;
+    const float aspect = float(options.width) / float(options.height);
+    if (scene.camera.fit && bounds) scene.camera = scene::fitCamera(scene.camera, *bounds, aspect);
+    applyCameraOptions(options, scene.camera);
+    if (!bounds) return;  // nothing drawn: nothing to frame
+    if (options.fit) {
+        scene.camera = scene::fitCamera(scene.camera, *bounds, aspect);
+    } else if (modelFile) {
+        scene::encloseSphere(scene.camera, *bounds);
+    }
 }
 
 }  // namespace vkphong::app

@@ -1,5 +1,6 @@
-// --eye, --center, --up and --fovy: the scene camera's fields replaced from the command
-// line (CLI.md, "Additions"), checked as the loader checks a scene's camera.
+// --eye, --center, --up, --fovy and --fit: the scene camera's fields replaced from the
+// command line (CLI.md, "Additions"), checked as the loader checks a scene's camera, and
+// the camera fitted to what is drawn.
 #pragma once
 
 #include "render_options.h"
@@ -18,5 +19,11 @@ glm::vec3 parseVector(const std::string& option, const std::string& text);
 // Replaces the camera fields the options give; UsageError when the result is not a
 // camera (eye at the centre, up parallel to the view, fovy outside (0, 180)).
 void applyCameraOptions(const RenderOptions& options, scene::Camera& camera);
+
+// The camera a command renders with, from the scene's (parameters already set): a fitted
+// scene camera fitted again at the image's aspect, then the overrides, then --fit from
+// the direction they leave (eye towards centre). Without --fit, a model file's near and
+// far enclose the model as seen from the final eye, so an override cannot cut it off.
+void placeCamera(const RenderOptions& options, scene::Scene& scene);
 
 }  // namespace vkphong::app

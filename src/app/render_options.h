@@ -25,6 +25,7 @@ struct RenderOptions {
     bool validate = false;                 // --validate (or VKPHONG_VALIDATION)
     std::string eye, center, up;           // camera overrides, "X,Y,Z"; empty = the scene's
     std::optional<float> fovy;
+    bool fit = false;                      // --fit: framed from the camera's direction after the overrides
 };
 
 // --shading MODE; throws UsageError naming the modes for an unknown one.

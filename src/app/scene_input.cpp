@@ -2,7 +2,6 @@
 
 #include "camera_options.h"
 
-#include "scene/camera_fit.h"
 #include "scene/loader.h"
 #include "scene/model_scene.h"
 #include "scene/transform_check.h"
@@ -30,11 +29,8 @@ scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
         const auto [name, value] = scene::parseAssignment(text);
         if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back("--set " + text + ": " + *clamped);
     }
-    // Fitted at the image's aspect, with the parameters' values after --set; an explicit
-    // --eye/--center then wins.
-    if (scene.camera.fit)
-        scene.camera = scene::fitSceneCamera(scene, scene.parameterValues(), float(options.width) / float(options.height));
-    applyCameraOptions(options, scene.camera);
+    // With the parameters' values after --set.
+    placeCamera(options, scene);
     printAll("note", notes);
     printAll("warning", scene.loadWarnings);
     printAll("warning", scene::singularTransformWarnings(scene, scene.parameterValues()));

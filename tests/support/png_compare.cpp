@@ -36,4 +36,9 @@ Difference compare(const Image& a, const Image& b, int tolerance) {
     return d;
 }
 
+Difference drawnBox(const Image& image) {
+    const Image black{image.width, image.height, std::vector<uint8_t>(image.rgba.size(), 0)};
+    return compare(image, black, 0);
+}
+
 }  // namespace vkphong::test

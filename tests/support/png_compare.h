@@ -24,4 +24,8 @@ struct Difference {
 // Both images must be the same size.
 Difference compare(const Image& a, const Image& b, int tolerance);
 
+// What was drawn on a black background: the pixels whose RGB is not black, their count
+// and bounding box (compare() against a black image).
+Difference drawnBox(const Image& image);
+
 }  // namespace vkphong::test

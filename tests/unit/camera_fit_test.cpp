@@ -52,7 +52,7 @@ TEST(CameraFit, theProjectedSphereTouchesTheNearerFrameEdgesAtEachAspect) {
     camera.eye = {10.0f, 4.0f, -7.0f};  // only the direction to the centre matters
     camera.center = {0.0f, 1.0f, 0.0f};
     camera.fovy = 40.0f;
-    for (const float aspect : {0.5f, 1.0f, 16.0f / 9.0f}) {
+    for (const float aspect : {0.5f, 9.0f / 16.0f, 1.0f, 16.0f / 9.0f}) {
         SCOPED_TRACE(aspect);
         const Camera fitted = fitCamera(camera, sphere, aspect);
         test::expectNear(glm::normalize(fitted.center - fitted.eye), glm::normalize(camera.center - camera.eye), 1e-6);
@@ -76,6 +76,19 @@ TEST(CameraFit, theDistanceIsTheRadiusOverTheSineOfHalfTheNarrowerField) {
     EXPECT_NEAR(glm::length(fitCamera(camera, sphere, 2.0f).eye), 1.0 / std::sin(test::rad(30)), 1e-5);
     const double halfH = std::atan(0.5 * std::tan(test::rad(30)));
     EXPECT_NEAR(glm::length(fitCamera(camera, sphere, 0.5f).eye), 1.0 / std::sin(halfH), 1e-5);
+    // 1:1 and landscape: the vertical half-field, 20 degrees at fovy 40; 9:16 portrait:
+    // the horizontal one, atan(9/16 tan 20).
+    camera.fovy = 40.0f;
+    const BoundingSphere offCentre{{2.0f, -1.0f, 0.5f}, 3.0f};
+    const double vertical = 3.0 / std::sin(test::rad(20));
+    const double portrait = 3.0 / std::sin(std::atan(9.0 / 16.0 * std::tan(test::rad(20))));
+    for (const auto& [aspect, distance] : {std::pair{1.0f, vertical}, {16.0f / 9.0f, vertical}, {9.0f / 16.0f, portrait}}) {
+        SCOPED_TRACE(aspect);
+        const Camera fitted = fitCamera(camera, offCentre, aspect);
+        EXPECT_NEAR(glm::distance(fitted.eye, fitted.center), distance, 1e-5 * distance);
+        EXPECT_NEAR(fitted.near, 0.99 * (distance - 3.0), 1e-5 * distance);
+        EXPECT_NEAR(fitted.far, 1.01 * (distance + 3.0), 1e-5 * distance);
+    }
 }
 
 TEST(CameraFit, drawnBoundsAreCentredOnTheBoxAroundWorldSpaceVertices) {

@@ -122,6 +122,20 @@ TEST_F(Viewer, anEditedObjOfTheSceneReloadsIt) {
     EXPECT_EQ(compare(readPng(shot.string()), capture((dir / "scene.json").string()), 0).pixels, 0);
 }
 
+// --fit on view is the camera capture --fit uses (one code path: scene_input).
+TEST_F(Viewer, fitOptionFramesTheViewAsCaptureDoes) {
+    const std::string scene = kScenes + "/robot_arm.json";
+    const fs::path shot = dir / "view.png";
+    const std::vector<std::string> fit{"--eye", "60,50,90", "--fit"};
+    std::vector<std::string> args{"view", scene, "--frames", "5", "--no-ui", "--screenshot", shot.string()};
+    args.insert(args.end(), fit.begin(), fit.end());
+    expectClean(vkphong(args));
+    std::vector<std::string> size = kSize;
+    size.insert(size.end(), fit.begin(), fit.end());
+    EXPECT_EQ(compare(readPng(shot.string()), capture(scene, size), 0).pixels, 0);
+    EXPECT_NE(compare(readPng(shot.string()), capture(scene), 0).pixels, 0);
+}
+
 TEST_F(Viewer, brokenSceneIsRefusedBeforeAnyWindowOpens) {
     std::ofstream(dir / "bad.json") << "{ \"format\": \"vkphong-scene/1\" }";
     const RunResult r = vkphong({"view", (dir / "bad.json").string(), "--frames", "1"});
