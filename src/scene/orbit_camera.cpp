@@ -26,63 +26,65 @@ OrbitCamera::OrbitCamera(const Camera& initial) : initial_(initial) {
     front_ = across > 0.0f ? horizontal / across : anyPerpendicular(up_);
     side_ = glm::cross(up_, front_);  // front_ turned +90 degrees about up_
     // atan2 rather than asin: accurate near the poles, so reset() gives the eye back.
-    initialPitch_ = glm::degrees(std::atan2(along, across));
-    initialDistance_ = glm::length(offset);
-    minDistance_ = std::min(initialDistance_, std::max(1e-3f, 0.01f * initialDistance_));
-    maxDistance_ = std::max(initialDistance_, std::min(100.0f * initialDistance_, 0.5f * initial.far));
+    initialState_ = State{initial.center, 0.0f, glm::degrees(std::atan2(along, across)), glm::length(offset)};
     reset();
 }
 
-void OrbitCamera::reset() {
-    center_ = initial_.center;
-    yaw_ = 0.0f;
-    pitch_ = initialPitch_;
-    distance_ = initialDistance_;
+void OrbitCamera::setBase(const Camera& camera, const State& state) {
+    base_ = camera;
+    baseState_ = state;
+    state_ = state;
+    const float d = state.distance;
+    minDistance_ = std::min(d, std::max(1e-3f, 0.01f * d));
+    maxDistance_ = std::max(d, std::min(100.0f * d, 0.5f * camera.far));
+}
+
+void OrbitCamera::reset() { setBase(initial_, initialState_); }
+
+void OrbitCamera::frame(const Camera& fitted) {
+    setBase(fitted, State{fitted.center, state_.yaw, state_.pitch, glm::length(fitted.eye - fitted.center)});
 }
 
 void OrbitCamera::orbit(float dxPixels, float dyPixels) {
     if (!finite(dxPixels, dyPixels)) return;
     // Wrapped to [-180, 180] so long spins keep float precision.
-    yaw_ = std::remainder(yaw_ + dxPixels * kDegreesPerPixel, 360.0f);
-    pitch_ = std::clamp(pitch_ - dyPixels * kDegreesPerPixel, -kMaxPitchDegrees, kMaxPitchDegrees);
+    state_.yaw = std::remainder(state_.yaw + dxPixels * kDegreesPerPixel, 360.0f);
+    state_.pitch = std::clamp(state_.pitch - dyPixels * kDegreesPerPixel, -kMaxPitchDegrees, kMaxPitchDegrees);
 }
 
 void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeightPixels) {
     if (!finite(dxPixels, dyPixels) || !(viewportHeightPixels > 0.0f)) return;
     // The height of the view at the centre's depth, spread over the viewport's rows.
     const float worldPerPixel =
-        2.0f * distance_ * std::tan(glm::radians(initial_.fovy) * 0.5f) / viewportHeightPixels;
+        2.0f * state_.distance * std::tan(glm::radians(initial_.fovy) * 0.5f) / viewportHeightPixels;
     const glm::vec3 s = right();
     const glm::vec3 u = glm::cross(direction(), s);  // the view's up, as lookAt computes it
     // The scene follows the cursor, so the camera moves the opposite way; y is down.
-    center_ += (-dxPixels * s + dyPixels * u) * worldPerPixel;
+    state_.center += (-dxPixels * s + dyPixels * u) * worldPerPixel;
 }
 
 void OrbitCamera::dolly(float steps) {
     if (!finite(steps)) return;
-    distance_ = std::clamp(distance_ * std::pow(kDollyPerStep, steps), minDistance_, maxDistance_);
+    state_.distance = std::clamp(state_.distance * std::pow(kDollyPerStep, steps), minDistance_, maxDistance_);
 }
 
 Camera OrbitCamera::camera() const {
-    // Untouched (or reset), the scene's camera itself: recomputing its eye from angles
-    // rounds differently and would move edge pixels against `capture`.
-    if (center_ == initial_.center && yaw_ == 0.0f && pitch_ == initialPitch_ && distance_ == initialDistance_)
-        return initial_;
-    Camera c = initial_;
-    c.center = center_;
-    c.eye = center_ + distance_ * direction();
+    if (state_ == baseState_) return base_;
+    Camera c = base_;
+    c.center = state_.center;
+    c.eye = state_.center + state_.distance * direction();
     return c;
 }
 
 glm::vec3 OrbitCamera::direction() const {
-    const float yaw = glm::radians(yaw_), pitch = glm::radians(pitch_);
+    const float yaw = glm::radians(state_.yaw), pitch = glm::radians(state_.pitch);
     const glm::vec3 horizontal = std::cos(yaw) * front_ + std::sin(yaw) * side_;
     return std::cos(pitch) * horizontal + std::sin(pitch) * up_;
 }
 
 // normalize(cross(center - eye, up)) written out: a unit vector even at any pitch.
 glm::vec3 OrbitCamera::right() const {
-    const float yaw = glm::radians(yaw_);
+    const float yaw = glm::radians(state_.yaw);
     return std::cos(yaw) * side_ - std::sin(yaw) * front_;
 }
 

@@ -33,30 +33,48 @@ public:
     // [minDistance(), maxDistance()], so the eye never reaches the centre.
     void dolly(float steps);
 
-    void reset();  // back to the initial camera
+    // The viewer's "frame all": the camera moved to `fitted`, a camera looking the way
+    // this one looks now (camera_fit.h's fitCamera of camera()), taking its centre,
+    // distance, near and far; yaw and pitch stay. camera() is `fitted` itself until the
+    // next move, and the dolly limits follow the new distance and far plane as they
+    // followed the initial ones.
+    void frame(const Camera& fitted);
 
-    Camera camera() const;  // eye from the state; center, up, fovy, near, far as given
-    float yawDegrees() const { return yaw_; }
-    float pitchDegrees() const { return pitch_; }
-    float distance() const { return distance_; }
-    glm::vec3 center() const { return center_; }
+    void reset();  // back to the initial camera, its near, far and dolly limits
 
-    // max(1e-3, 1% of the initial distance), never above the initial distance.
+    Camera camera() const;  // eye from the state; up, fovy, near, far as given (or framed)
+    float yawDegrees() const { return state_.yaw; }
+    float pitchDegrees() const { return state_.pitch; }
+    float distance() const { return state_.distance; }
+    glm::vec3 center() const { return state_.center; }
+
+    // The base camera is the initial one, or the last one framed.
+    // max(1e-3, 1% of the base distance), never above the base distance.
     float minDistance() const { return minDistance_; }
-    // 100x the initial distance or half the far plane, whichever is nearer, never
-    // below the initial distance: further out the model would be cut by the far plane.
+    // 100x the base distance or half its far plane, whichever is nearer, never below
+    // the base distance: further out the model would be cut by the far plane.
     float maxDistance() const { return maxDistance_; }
 
 private:
+    struct State {
+        glm::vec3 center{0.0f};
+        float yaw = 0.0f, pitch = 0.0f, distance = 0.0f;
+        bool operator==(const State&) const = default;
+    };
+
     glm::vec3 direction() const;  // unit vector from the centre to the eye
     glm::vec3 right() const;      // the view's right vector, as lookAt computes it
+    void setBase(const Camera& camera, const State& state);
 
     Camera initial_;
     glm::vec3 up_{0.0f}, front_{0.0f}, side_{0.0f};  // the turntable basis: yaw 0 faces front_
-    float initialPitch_ = 0.0f, initialDistance_ = 0.0f;
+    State initialState_;
+    // camera() gives base_ itself in the base state: recomputing its eye from angles
+    // rounds differently and would move edge pixels against `capture`.
+    Camera base_;
+    State baseState_;
     float minDistance_ = 0.0f, maxDistance_ = 0.0f;
-    glm::vec3 center_{0.0f};
-    float yaw_ = 0.0f, pitch_ = 0.0f, distance_ = 0.0f;
+    State state_;
 };
 
 }  // namespace vkphong::scene

@@ -1,5 +1,7 @@
 #include "view_state.h"
 
+#include "scene/camera_fit.h"
+
 #include <algorithm>
 
 namespace vkphong::viewer {
@@ -36,11 +38,17 @@ Request apply(Action action, ViewState& view, scene::Controls& controls) {
     case Action::JointBigStepDown: nudge(view, controls, -10.0f); break;
     case Action::TogglePanel: view.panelVisible = !view.panelVisible; break;
     case Action::ResetCamera: return Request::ResetCamera;
+    case Action::FrameAll: return Request::FrameAll;
     case Action::ReloadShaders: return Request::ReloadShaders;
     case Action::Screenshot: return Request::Screenshot;
     case Action::Quit: return Request::Quit;
     }
     return Request::None;
+}
+
+void frameAll(scene::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect) {
+    if (const std::optional<scene::BoundingSphere> bounds = scene::drawnBounds(scene, parameters))
+        camera.frame(scene::fitCamera(camera.camera(), *bounds, aspect));
 }
 
 void keepSelection(ViewState& view, const scene::Controls& controls, const std::string& oldName) {

@@ -7,8 +7,10 @@
 
 #include "render/shading.h"
 #include "scene/controls.h"
+#include "scene/orbit_camera.h"
 
 #include <cstddef>
+#include <span>
 
 namespace vkphong::viewer {
 
@@ -19,10 +21,15 @@ struct ViewState {
 };
 
 // What an action asks of the viewer beyond the state changed here.
-enum class Request { None, ResetCamera, ReloadShaders, Screenshot, Quit };
+enum class Request { None, ResetCamera, FrameAll, ReloadShaders, Screenshot, Quit };
 
 // Carries out `action` on the view state and the parameters (clamped, as the sliders).
 Request apply(Action action, ViewState& view, scene::Controls& controls);
+
+// Request::FrameAll: the camera fitted to what `scene` draws at `parameters` at the
+// window's `aspect`, looking the way it looks now (scene/camera_fit.h); left as it is
+// when nothing is drawn.
+void frameAll(scene::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect);
 
 // After a scene reload: the selection stays on the parameter of the same name if it
 // still exists (`oldName`), else goes to the first.

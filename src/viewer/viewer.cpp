@@ -134,6 +134,11 @@ void Viewer::frame() {
     glfwPollEvents();
     const bool reloadAsked = takeRequest(Request::ReloadShaders), screenshot = takeRequest(Request::Screenshot);
     if (sceneWatch_.changed()) reloadScene();
+    if (takeRequest(Request::FrameAll)) {
+        // At the aspect of the image drawn, which is the swapchain's.
+        const VkExtent2D extent = presenter_.swapchain().extent();
+        frameAll(camera_, scene_, controls_.parameterValues(), float(extent.width) / float(extent.height));
+    }
     if (shaderWatch_.changed() || reloadAsked) reloadShaders();
 
     ui_.newFrame();

@@ -200,6 +200,36 @@ TEST(OrbitCamera, resetRestoresTheSceneCameraAfterOrbitPanAndDolly) {
     EXPECT_EQ(orbit.yawDegrees(), 0.0f);
 }
 
+// "Frame all": the framed camera is given back as it is until the next move, whose
+// eye then follows yaw, pitch and the new distance with the framed near and far; the
+// dolly limits come from the framed distance; reset goes back to the scene camera.
+TEST(OrbitCamera, frameTakesTheFittedCameraAsItsBaseUntilReset) {
+    OrbitCamera orbit(kArm);
+    orbit.orbit(80.0f, -20.0f);
+    const Camera now = orbit.camera();
+    const glm::vec3 toEye = glm::normalize(now.eye - now.center);
+    Camera fitted = now;  // what fitCamera gives: the same direction, a new centre, distance, near and far
+    fitted.center = {100.0f, -4.0f, 30.0f};
+    fitted.eye = fitted.center + 400.0f * toEye;
+    fitted.near = 390.0f;
+    fitted.far = 410.0f;
+    orbit.frame(fitted);
+    expectCamera(orbit.camera(), fitted, 0.0);
+    EXPECT_EQ(orbit.yawDegrees(), 20.0f);
+    EXPECT_NEAR(orbit.distance(), 400.0, 1e-3);
+    EXPECT_NEAR(orbit.minDistance(), 4.0, 1e-4);
+    EXPECT_NEAR(orbit.maxDistance(), 400.0, 1e-3) << "half the far plane is nearer than the eye";
+    orbit.dolly(1.0f);
+    const Camera moved = orbit.camera();
+    expectNear(moved.center, glm::dvec3(fitted.center), 0.0);
+    expectNear(offset(moved), 0.9 * glm::dvec3(fitted.eye - fitted.center), 1e-2);
+    EXPECT_EQ(moved.near, 390.0f);
+    EXPECT_EQ(moved.far, 410.0f);
+    orbit.reset();
+    expectCamera(orbit.camera(), kArm, 0.0);
+    EXPECT_NEAR(orbit.maxDistance(), 50.0, 1e-6);
+}
+
 TEST(OrbitCamera, worksAboutAZUpVector) {
     const Camera zUp = camera({5, 0, 0}, {1, 1, 1}, {0, 0, 2});  // up need not be unit
     OrbitCamera orbit(zUp);

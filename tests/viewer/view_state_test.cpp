@@ -4,12 +4,15 @@
 #include "viewer/key_bindings.h"
 #include "viewer/view_state.h"
 
+#include "scene/camera_fit.h"
 #include "scene/loader.h"
 
 #include <GLFW/glfw3.h>
 
+#include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <numbers>
 
 namespace vkphong::viewer {
 namespace {
@@ -116,6 +119,7 @@ TEST_F(Keys, f1TogglesThePanel) {
 
 TEST_F(Keys, requestsLeaveTheStateAlone) {
     EXPECT_EQ(press(GLFW_KEY_R), Request::ResetCamera);
+    EXPECT_EQ(press(GLFW_KEY_F), Request::FrameAll);
     EXPECT_EQ(press(GLFW_KEY_F5), Request::ReloadShaders);
     EXPECT_EQ(press(GLFW_KEY_F12), Request::Screenshot);
     EXPECT_EQ(press(GLFW_KEY_ESCAPE), Request::Quit);
@@ -146,6 +150,52 @@ TEST(KeysWithoutParameters, parameterKeysAreNoOps) {
         EXPECT_EQ(apply(a, view, controls), Request::None);
     EXPECT_EQ(view.selectedJoint, 0u);
     EXPECT_TRUE(controls.parameterValues().empty());
+}
+
+// F at the sliders' values, from an orbited and dollied-out view: the centre is the
+// drawn sphere's, the direction stays, the distance is r / sin(half the narrower field)
+// at the window's aspect and near/far enclose the sphere (camera_fit.h's closed forms).
+TEST_F(Keys, frameAllFitsTheOrbitCameraToWhatTheSlidersDrawKeepingTheDirection) {
+    scene::OrbitCamera camera(arm.camera);
+    camera.orbit(120.0f, -40.0f);
+    camera.dolly(-20.0f);
+    view.selectedJoint = 1;  // phi: the upper arm swings, and the bounds with it
+    for (int i = 0; i < 4; ++i) press(GLFW_KEY_UP);
+    const scene::BoundingSphere before = *scene::drawnBounds(arm, arm.parameterValues());
+    const scene::BoundingSphere now = *scene::drawnBounds(arm, controls.parameterValues());
+    ASSERT_GT(glm::distance(before.center, now.center), 0.1f);
+    const glm::vec3 direction = glm::normalize(camera.camera().eye - camera.camera().center);
+    for (const float aspect : {1.0f, 16.0f / 9.0f, 9.0f / 16.0f}) {
+        SCOPED_TRACE(aspect);
+        scene::OrbitCamera framed = camera;
+        frameAll(framed, arm, controls.parameterValues(), aspect);
+        const scene::Camera c = framed.camera();
+        EXPECT_EQ(c.center, now.center);
+        EXPECT_LT(glm::distance(glm::normalize(c.eye - c.center), direction), 1e-5f);
+        const double halfV = arm.camera.fovy * std::numbers::pi / 360.0, halfH = std::atan(aspect * std::tan(halfV));
+        const double d = now.radius / std::sin(std::min(halfV, halfH));
+        EXPECT_NEAR(glm::distance(c.eye, c.center), d, 1e-4 * d);
+        EXPECT_NEAR(c.near, 0.99 * (d - now.radius), 1e-4 * d);
+        EXPECT_NEAR(c.far, 1.01 * (d + now.radius), 1e-4 * d);
+        EXPECT_EQ(c.up, arm.camera.up);
+        EXPECT_EQ(c.fovy, arm.camera.fovy);
+        EXPECT_FLOAT_EQ(framed.yawDegrees(), camera.yawDegrees());
+        EXPECT_FLOAT_EQ(framed.pitchDegrees(), camera.pitchDegrees());
+        framed.reset();  // R still goes back to the scene's camera
+        EXPECT_EQ(framed.camera().eye, arm.camera.eye);
+        EXPECT_EQ(framed.camera().far, arm.camera.far);
+    }
+}
+
+TEST(FrameAll, aSceneThatDrawsNothingLeavesTheCameraAlone) {
+    const scene::Scene empty = scene::parseScene(R"({ "format": "vkphong-scene/1",
+        "camera": { "eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0] }, "root": {} })", "empty.json");
+    scene::OrbitCamera camera(empty.camera);
+    camera.dolly(-3.0f);
+    const scene::Camera before = camera.camera();
+    frameAll(camera, empty, empty.parameterValues(), 1.0f);
+    EXPECT_EQ(camera.camera().eye, before.eye);
+    EXPECT_EQ(camera.camera().far, before.far);
 }
 
 TEST(KeepSelection, followsTheNameAcrossAReloadOrFallsBackToTheFirst) {

@@ -1,6 +1,6 @@
 // The viewer driven by real X key events (xdotool, XTEST): keys do what the README says
-// with the panel shown from the first press, F12 writes numbered screenshots, and edits
-// to every file a shader read are seen.
+// with the panel shown from the first press, F frames what is drawn, F12 writes numbered
+// screenshots, and edits to every file a shader read are seen.
 #include "viewer_fixture.h"
 
 namespace vkphong::test {
@@ -46,6 +46,25 @@ TEST_F(ViewerKeys, jointKeysWorkWithThePanelShownFromTheFirstTab) {
     const Image shot = readPng((dir / "arm-0001.png").string());
     EXPECT_EQ(compare(shot, capture(scene.string(), {"--width", "640", "--height", "360", "--set", "phi=63"}), 0).pixels,
               0);
+    EXPECT_EQ(viewer.err().find("validation"), std::string::npos) << viewer.err();
+}
+
+// F from an eye far out, where the far plane cuts the arm off, after a slider moved:
+// what `capture --fit` gives for the same eye and value at the window's 16:9.
+TEST_F(ViewerKeys, frameAllKeyFitsTheViewToWhatTheSlidersDrawLikeCaptureFit) {
+    const std::vector<std::string> farEye{"--eye", "60,50,90"};
+    Process viewer = start({"--no-ui", farEye[0], farEye[1]});
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    type({"Tab", "Up", "F", "F12"});  // phi 30 -> 60 (ten steps of 3 degrees), frame all, shoot
+    ASSERT_TRUE(viewer.waitForOutput("screenshot written to", 10)) << viewer.out() << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+    const Image shot = readPng((dir / "arm-0001.png").string());
+    const Image fitted = capture(scene.string(), {"--width", "640", "--height", "360", "--eye", "60,50,90", "--set",
+                                                  "phi=60", "--fit"});
+    EXPECT_EQ(compare(shot, fitted, 0).pixels, 0);
+    const Image unframed = capture(scene.string(), {"--width", "640", "--height", "360", "--eye", "60,50,90", "--set",
+                                                    "phi=60"});
+    EXPECT_GT(compare(shot, unframed, 8).pixels, 640 * 360 / 10) << "F moved the camera";
     EXPECT_EQ(viewer.err().find("validation"), std::string::npos) << viewer.err();
 }
 
