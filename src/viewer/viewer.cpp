@@ -50,7 +50,8 @@ long residentKiB() {
     return resident * (::sysconf(_SC_PAGESIZE) / 1024);
 }
 
-// The scene file and every file it read (OBJ meshes): an edit to any reloads the scene.
+// The scene file and every file it read (OBJ meshes; imported models' .gltf, .bin and
+// images; a model viewed alone and its files): an edit to any reloads the scene.
 // After a failed reload the last good scene's list stays, so fixing the file is seen.
 std::vector<std::filesystem::path> watchedSceneFiles(const std::filesystem::path& file, const scene::Scene& scene) {
     std::vector<std::filesystem::path> files{file};

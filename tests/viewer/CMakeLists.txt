@@ -1,6 +1,7 @@
 # The viewer in a real window on an Xvfb display of the test's own.
 vkphong_add_binary_test(viewer_tests viewer_test.cpp)
 vkphong_add_binary_test(viewer_keys_tests viewer_keys_test.cpp)
+vkphong_add_binary_test(viewer_reload_tests viewer_reload_test.cpp)
 
 # The viewer library's plain logic (key table, view state), no window: milliseconds.
 add_executable(viewer_unit_tests view_state_test.cpp key_table_test.cpp heap_policy_test.cpp)

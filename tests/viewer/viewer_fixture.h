@@ -6,11 +6,13 @@
 #include "process.h"
 #include "run_command.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
+#include <thread>
 #include <unistd.h>
 
 namespace vkphong::test {
@@ -32,6 +34,20 @@ inline void saveAs(const fs::path& path, const std::string& text) {
     const fs::path temporary = path.string() + ".swp";
     std::ofstream(temporary) << text;
     fs::rename(temporary, path);
+}
+
+// Polls the process's stdout until `text` has appeared `count` times (a second reload)
+// or `seconds` have passed; true if it did.
+inline bool waitForOutputCount(const Process& process, const std::string& text, int count, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    for (;;) {
+        const std::string out = process.out();
+        int found = 0;
+        for (std::size_t at = out.find(text); at != std::string::npos; at = out.find(text, at + text.size())) ++found;
+        if (found >= count) return true;
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
 }
 
 // build/vkphong, or VKPHONG_TEST_BINARY (an older build, to see a new test fail there).
