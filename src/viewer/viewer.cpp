@@ -50,7 +50,8 @@ long residentKiB() {
     return resident * (::sysconf(_SC_PAGESIZE) / 1024);
 }
 
-// The scene file and every file it read (OBJ meshes): an edit to any reloads the scene.
+// The scene file and every file it read (OBJ meshes; imported models' .gltf, .bin and
+// images; a model viewed alone and its files): an edit to any reloads the scene.
 // After a failed reload the last good scene's list stays, so fixing the file is seen.
 std::vector<std::filesystem::path> watchedSceneFiles(const std::filesystem::path& file, const scene::Scene& scene) {
     std::vector<std::filesystem::path> files{file};
@@ -134,6 +135,11 @@ void Viewer::frame() {
     glfwPollEvents();
     const bool reloadAsked = takeRequest(Request::ReloadShaders), screenshot = takeRequest(Request::Screenshot);
     if (sceneWatch_.changed()) reloadScene();
+    if (takeRequest(Request::FrameAll)) {
+        // At the aspect of the image drawn, which is the swapchain's.
+        const VkExtent2D extent = presenter_.swapchain().extent();
+        frameAll(camera_, scene_, controls_.parameterValues(), float(extent.width) / float(extent.height));
+    }
     if (shaderWatch_.changed() || reloadAsked) reloadShaders();
 
     ui_.newFrame();
