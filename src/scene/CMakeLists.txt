@@ -2,6 +2,10 @@ add_library(vkphong_scene STATIC
   matrix_stack.cpp
   mesh.cpp
   obj.cpp
+  obj_mesh.cpp
+  obj_mtl.cpp
+  obj_triangulate.cpp
+  shared_vertices.cpp
   scene.cpp
   json_path.cpp
   json_parse.cpp

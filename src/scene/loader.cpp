@@ -183,8 +183,11 @@ private:
         if (path.empty()) obj.fail("expected a path to an OBJ file, got an empty string");
         return meshIndex(r, "obj:" + path, path, [&] {
             try {
-                Mesh mesh = loadObj(folder_ / path, limits_.meshTriangles);
+                std::vector<std::string> warnings;
+                Mesh mesh = loadObj(folder_ / path, limits_.meshTriangles, &warnings);
                 scene_.inputFiles.push_back(folder_ / path);
+                const std::string prefix = obj.file() + ": " + obj.path().text() + ": ";
+                for (const std::string& w : warnings) scene_.loadWarnings.push_back(prefix + w);
                 return mesh;
             } catch (const std::runtime_error& e) {  // io::InputFileError among them
                 obj.fail(e.what());

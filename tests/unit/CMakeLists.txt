@@ -3,6 +3,7 @@ add_executable(unit_tests
   matrix_stack_test.cpp
   mesh_test.cpp
   obj_test.cpp
+  obj_import_test.cpp
   loader_test.cpp
   traverse_test.cpp
   orbit_camera_test.cpp

@@ -38,7 +38,7 @@ TEST(LoadObj, quadWithoutNormalsIsTriangulatedWithFlatCounterClockwiseNormals) {
         const glm::vec3 c = mesh.vertices[mesh.indices[i + 2]].position;
         expectNear(glm::cross(b - a, c - a), glm::vec3(0, 0, 1), 1e-6);
     }
-    EXPECT_FALSE(mesh.twoSided);
+    EXPECT_TRUE(mesh.twoSided) << "OBJ faces are drawn from both sides";
 }
 
 TEST(LoadObj, fileNormalsAreNormalisedAndSharedCornersShareVertices) {

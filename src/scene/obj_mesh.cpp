@@ -1,0 +1,242 @@
+#include "obj_mesh.h"
+
+#include "io/input_file.h"
+#include "obj_triangulate.h"
+#include "shared_vertices.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace vkphong::scene {
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
+    throw std::runtime_error(path.string() + ": " + what);
+}
+
+std::string trimmed(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    return text;
+}
+
+// Below this ratio of twice the area to the squared perimeter a face is a line or a
+// point as far as float positions tell: rounding, not area.
+constexpr double kFlatRatio = 1e-12;
+
+bool hasArea(const glm::dvec3& newell, double perimeter) {
+    return glm::length(newell) > kFlatRatio * perimeter * perimeter;
+}
+
+// tinyobjloader skips faces of fewer than three corners with this warning.
+std::size_t shortFaces(const std::string& warnings) {
+    std::size_t count = 0;
+    for (std::size_t at = warnings.find("Degenerated face"); at != std::string::npos;
+         at = warnings.find("Degenerated face", at + 1)) {
+        ++count;
+    }
+    return count;
+}
+
+// Repairs, triangulates and indexes the faces, each into its group's mesh.
+class ObjBuilder {
+public:
+    ObjBuilder(const std::filesystem::path& path, const ObjData& data, const std::function<int(int)>& groupOf)
+        : path_(path), attrib_(data.attrib), groupOf_(groupOf), repaired_(data.attrib.normals.size() / 3) {
+        out_.droppedFaces = shortFaces(data.warnings);
+    }
+
+    ObjMeshes run(const std::vector<tinyobj::shape_t>& shapes) {
+        for (const tinyobj::shape_t& shape : shapes) {
+            const tinyobj::mesh_t& m = shape.mesh;
+            std::size_t offset = 0;
+            for (std::size_t f = 0; f < m.num_face_vertices.size(); ++f) {
+                const std::size_t n = m.num_face_vertices[f];
+                addFace(std::span(m.indices).subspan(offset, n), f < m.material_ids.size() ? m.material_ids[f] : -1);
+                offset += n;
+            }
+        }
+        for (Group& g : groups_) {
+            Mesh mesh = g.vertices.take();
+            mesh.twoSided = true;  // SCENE_FORMAT.md: OBJ faces are drawn from both sides
+            if (!mesh.indices.empty()) out_.groups.push_back({g.key, std::move(mesh)});
+        }
+        return std::move(out_);
+    }
+
+private:
+    struct Group {
+        int key;
+        SharedVertices vertices;
+    };
+
+    void addFace(std::span<const tinyobj::index_t> corners, int material) {
+        collectCorners(corners);
+        double perimeter = 0.0;
+        for (std::size_t i = 0; i < positions_.size(); ++i) {
+            perimeter += glm::length(positions_[(i + 1) % positions_.size()] - positions_[i]);
+        }
+        const glm::dvec3 newell = positions_.size() >= 3 ? newellNormal(positions_) : glm::dvec3(0.0);
+        if (!hasArea(newell, perimeter)) {
+            ++out_.droppedFaces;
+            return;
+        }
+        const glm::vec3 faceNormal = glm::vec3(glm::normalize(newell));
+        SharedVertices& mesh = groupFor(material);
+        if (positions_.size() == 3) {
+            addTriangle(mesh, {0, 1, 2}, faceNormal, perimeter);
+            return;
+        }
+        for (const CornerTriangle& t : clipper_.triangulate(positions_, newell)) addTriangle(mesh, t, faceNormal, perimeter);
+    }
+
+    // The face's corners and positions, a corner at the position of the one before it
+    // left out (so "f 1 2 2 3" is the triangle 1 2 3).
+    void collectCorners(std::span<const tinyobj::index_t> corners) {
+        corners_.clear();
+        positions_.clear();
+        for (const tinyobj::index_t& c : corners) {
+            const glm::dvec3 p = position(c.vertex_index);
+            if (!positions_.empty() && p == positions_.back()) continue;
+            corners_.push_back(c);
+            positions_.push_back(p);
+        }
+        while (positions_.size() > 1 && positions_.back() == positions_.front()) {
+            corners_.pop_back();
+            positions_.pop_back();
+        }
+    }
+
+    // A triangle of a polygon may be flat where the polygon has a straight corner; the
+    // polygon's area is in its other triangles.
+    void addTriangle(SharedVertices& mesh, const CornerTriangle& t, const glm::vec3& faceNormal, double perimeter) {
+        const glm::dvec3 n = glm::cross(positions_[t[1]] - positions_[t[0]], positions_[t[2]] - positions_[t[0]]);
+        if (!hasArea(n, perimeter)) return;
+        for (const std::uint32_t k : t) mesh.add(vertex(k, faceNormal));
+    }
+
+    Vertex vertex(std::uint32_t k, const glm::vec3& faceNormal) {
+        const tinyobj::index_t& c = corners_[k];
+        Vertex v;
+        v.position = glm::vec3(positions_[k]);
+        v.normal = c.normal_index >= 0 ? normal(c.normal_index, faceNormal) : faceNormal;
+        if (c.texcoord_index >= 0) {
+            const auto uv = fetch<2>(attrib_.texcoords, c.texcoord_index, "texture coordinate");
+            v.uv = glm::vec2(uv[0], 1.0f - uv[1]);  // OBJ's v = 0 is the image's bottom row
+        }
+        if (!attrib_.colors.empty()) {
+            const auto rgb = fetch<3>(attrib_.colors, c.vertex_index, "vertex colour");
+            v.color = glm::clamp(glm::vec3(rgb[0], rgb[1], rgb[2]), 0.0f, 1.0f);
+        }
+        return v;
+    }
+
+    // The unit normal vn `index`, or the face's where it has no direction.
+    glm::vec3 normal(int index, const glm::vec3& faceNormal) {
+        const auto n = fetch<3>(attrib_.normals, index, "normal", /*finite=*/false);
+        const glm::vec3 v(n[0], n[1], n[2]);
+        const float length = glm::length(v);
+        if (std::isfinite(length) && length > 0.0f) return v / length;
+        if (!repaired_[std::size_t(index)]) ++out_.repairedNormals;  // counted once however often used
+        repaired_[std::size_t(index)] = true;
+        return faceNormal;
+    }
+
+    glm::dvec3 position(int index) const {
+        const auto p = fetch<3>(attrib_.vertices, index, "vertex");
+        return {p[0], p[1], p[2]};
+    }
+
+    template <std::size_t N>
+    std::array<float, N> fetch(const std::vector<tinyobj::real_t>& data, int index, const char* what,
+                               bool finite = true) const {
+        if (index < 0 || N * static_cast<std::size_t>(index) + N > data.size()) {
+            fail(path_, std::string(what) + " index " + std::to_string(index + 1) + " out of range");
+        }
+        std::array<float, N> v{};
+        for (std::size_t i = 0; i < N; ++i) {
+            v[i] = float(data[N * std::size_t(index) + i]);
+            if (finite && !std::isfinite(v[i])) fail(path_, std::string(what) + " " + std::to_string(index + 1) + " is not finite");
+        }
+        return v;
+    }
+
+    SharedVertices& groupFor(int material) {
+        const int key = groupOf_(material);
+        if (last_ < groups_.size() && groups_[last_].key == key) return groups_[last_].vertices;
+        for (last_ = 0; last_ < groups_.size(); ++last_) {
+            if (groups_[last_].key == key) return groups_[last_].vertices;
+        }
+        groups_.push_back({key, SharedVertices()});
+        return groups_.back().vertices;
+    }
+
+    const std::filesystem::path& path_;
+    const tinyobj::attrib_t& attrib_;
+    const std::function<int(int)>& groupOf_;
+    std::vector<bool> repaired_;  // by vn index
+    std::vector<Group> groups_;  // few: one per material
+    std::size_t last_ = 0;       // the group of the face before, most likely this face's
+    std::vector<tinyobj::index_t> corners_;
+    std::vector<glm::dvec3> positions_;
+    EarClipper clipper_;
+    ObjMeshes out_;
+};
+
+}  // namespace
+
+ObjData parseObj(const std::filesystem::path& path, tinyobj::MaterialReader* materials) {
+    std::istringstream text(io::readInputFile(path));
+    ObjData data;
+    std::string errors;
+    // Untriangulated: EarClipper does it right for concave faces. No default vertex
+    // colours: white unless every vertex has one.
+    if (!tinyobj::LoadObj(&data.attrib, &data.shapes, &data.materials, &data.warnings, &errors, &text, materials,
+                          /*triangulate=*/false, /*default_vcols_fallback=*/false)) {
+        fail(path, "cannot load OBJ: " + trimmed(errors));
+    }
+    for (const tinyobj::shape_t& shape : data.shapes) {
+        std::size_t corners = 0;
+        for (const unsigned char n : shape.mesh.num_face_vertices) corners += n;
+        // tinyobjloader stores each face's corner count in a byte: past 255 it wraps.
+        if (corners != shape.mesh.indices.size()) fail(path, "faces of more than 255 corners are not supported");
+    }
+    return data;
+}
+
+std::size_t objTriangleCount(const ObjData& data) {
+    std::size_t triangles = 0;
+    for (const tinyobj::shape_t& shape : data.shapes) {
+        for (const unsigned char n : shape.mesh.num_face_vertices) triangles += n >= 3 ? n - 2u : 0u;
+    }
+    return triangles;
+}
+
+ObjMeshes buildObjMeshes(const std::filesystem::path& path, const ObjData& data, const std::function<int(int)>& groupOf) {
+    return ObjBuilder(path, data, groupOf).run(data.shapes);
+}
+
+std::vector<std::string> objWarnings(const std::filesystem::path& path, const ObjMeshes& meshes) {
+    std::vector<std::string> out;
+    const std::string file = path.string() + ": ";
+    if (const std::size_t n = meshes.repairedNormals) {
+        out.push_back(file + std::to_string(n) +
+                      (n == 1 ? " vertex normal was zero or not finite and was replaced by its faces' normals"
+                              : " vertex normals were zero or not finite and were replaced by their faces' normals"));
+    }
+    if (const std::size_t n = meshes.droppedFaces) {
+        out.push_back(file + std::to_string(n) +
+                      (n == 1 ? " face without area (repeated or collinear corners) was dropped"
+                              : " faces without area (repeated or collinear corners) were dropped"));
+    }
+    return out;
+}
+
+void requireFaces(const std::filesystem::path& path, const ObjMeshes& meshes) {
+    for (const ObjGroup& g : meshes.groups) {
+        if (!g.mesh.indices.empty()) return;
+    }
+    fail(path, "no faces with area in the OBJ file");
+}
+
+}  // namespace vkphong::scene

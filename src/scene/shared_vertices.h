@@ -1,0 +1,31 @@
+// An indexed mesh built corner by corner, corners equal in every attribute (position,
+// normal, texture coordinate, colour) sharing one vertex. An open-addressing hash table
+// of vertex indices (8 bytes a slot, no node per vertex), so the millions of corners of a
+// large OBJ are indexed in a fraction of a second.
+#pragma once
+
+#include "mesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace vkphong::scene {
+
+class SharedVertices {
+public:
+    // Appends the index of `v`, a new vertex unless an equal one (bit for bit: -0 is not
+    // 0, which only costs a vertex) was added before.
+    void add(const Vertex& v);
+    Mesh take() { return std::move(mesh_); }
+
+private:
+    void grow();
+    void place(std::uint64_t slot);
+
+    Mesh mesh_;
+    // Each slot 0 (empty) or the vertex's 32-bit hash above its index + 1; a power of two
+    // of them, at most half full.
+    std::vector<std::uint64_t> slots_;
+};
+
+}  // namespace vkphong::scene
