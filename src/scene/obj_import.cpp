@@ -36,7 +36,9 @@ public:
         out_.files.push_back(path_);
         for (const std::filesystem::path& f : mtl_.files()) out_.files.push_back(f);
         checkBudget(objTriangleCount(data));
-        for (std::size_t i = 0; i < data.materials.size(); ++i) out_.materials.push_back(material(data.materials[i], i));
+        for (std::size_t i = 0; i < data.materials.size(); ++i) {
+            out_.materials.push_back(material(data.materials[i], i));
+        }
         const int known = static_cast<int>(data.materials.size());
         ObjMeshes built = buildObjMeshes(path_, data, [known](int id) { return id < known ? id : -1; });
         requireFaces(path_, built);

@@ -87,7 +87,9 @@ private:
             addTriangle(mesh, {0, 1, 2}, faceNormal, perimeter);
             return;
         }
-        for (const CornerTriangle& t : clipper_.triangulate(positions_, newell)) addTriangle(mesh, t, faceNormal, perimeter);
+        for (const CornerTriangle& t : clipper_.triangulate(positions_, newell)) {
+            addTriangle(mesh, t, faceNormal, perimeter);
+        }
     }
 
     // The face's corners and positions, a corner at the position of the one before it
@@ -156,7 +158,9 @@ private:
         std::array<float, N> v{};
         for (std::size_t i = 0; i < N; ++i) {
             v[i] = float(data[N * std::size_t(index) + i]);
-            if (finite && !std::isfinite(v[i])) fail(path_, std::string(what) + " " + std::to_string(index + 1) + " is not finite");
+            if (finite && !std::isfinite(v[i])) {
+                fail(path_, std::string(what) + " " + std::to_string(index + 1) + " is not finite");
+            }
         }
         return v;
     }
@@ -212,7 +216,8 @@ std::size_t objTriangleCount(const ObjData& data) {
     return triangles;
 }
 
-ObjMeshes buildObjMeshes(const std::filesystem::path& path, const ObjData& data, const std::function<int(int)>& groupOf) {
+ObjMeshes buildObjMeshes(const std::filesystem::path& path, const ObjData& data,
+                         const std::function<int(int)>& groupOf) {
     return ObjBuilder(path, data, groupOf).run(data.shapes);
 }
 

@@ -56,6 +56,10 @@ glm::dvec3 doubledArea(const Triangle& t) {  // twice the area along the normal
     return glm::cross(glm::dvec3(t[1].position - t[0].position), glm::dvec3(t[2].position - t[0].position));
 }
 
+// The warnings zero_normals.obj and degenerate.obj give, after "FILE: ".
+const std::string kRepaired = "3 vertex normals were zero or not finite and were replaced by their faces' normals";
+const std::string kDropped = "5 faces without area (repeated or collinear corners) were dropped";
+
 const Mesh& onlyMesh(const ImportedModel& model) {
     EXPECT_EQ(model.meshes.size(), 1u);
     return model.meshes.at(0);
@@ -71,9 +75,7 @@ TEST(ImportObj, zeroVertexNormalsAreReplacedByTheirFacesNormalsInOneWarning) {
     expectNear(t[0][1].normal, glm::dvec3(0, -r, r), 1e-6);
     expectNear(t[0][2].normal, glm::dvec3(0, 0, 1), 1e-6);  // vn 4, good: normalised
     for (const Vertex& v : t[1]) expectNear(v.normal, glm::dvec3(r, 0, r), 1e-6);
-    EXPECT_EQ(model.warnings,
-              std::vector<std::string>{file.string() +
-                                       ": 3 vertex normals were zero or not finite and were replaced by their faces' normals"});
+    EXPECT_EQ(model.warnings, std::vector<std::string>{file.string() + ": " + kRepaired});
 }
 
 TEST(ImportObj, facesWithoutAreaAreDroppedAndCountedInOneWarning) {
@@ -84,8 +86,7 @@ TEST(ImportObj, facesWithoutAreaAreDroppedAndCountedInOneWarning) {
     for (const Triangle& tri : t) EXPECT_DOUBLE_EQ(glm::length(doubledArea(tri)), 1.0);
     expectNear(t[1][0].position, glm::vec3(0, 0, 1), 0.0);  // "f 6 7 7 8" is the triangle 6 7 8
     expectNear(t[1][2].position, glm::vec3(0, 1, 1), 0.0);
-    EXPECT_EQ(model.warnings,
-              std::vector<std::string>{file.string() + ": 5 faces without area (repeated or collinear corners) were dropped"});
+    EXPECT_EQ(model.warnings, std::vector<std::string>{file.string() + ": " + kDropped});
     EXPECT_EQ(model.triangleCount, 2u);
 }
 
@@ -119,8 +120,8 @@ TEST(ImportObj, aConcavePolygonIsEarClippedInsideItsOutlineInItsPlane) {
         for (const Vertex& v : tri) expectNear(v.normal, normal, 1e-6);
         for (int i = 0; i <= 10; ++i) {  // points all over the triangle, its edges included
             for (int j = 0; i + j <= 10; ++j) {
-                const glm::dvec3 p = glm::dvec3(tri[0].position) + (i / 10.0) * glm::dvec3(tri[1].position - tri[0].position) +
-                                     (j / 10.0) * glm::dvec3(tri[2].position - tri[0].position);
+                const glm::dvec3 a(tri[0].position), b(tri[1].position), c(tri[2].position);
+                const glm::dvec3 p = a + (i / 10.0) * (b - a) + (j / 10.0) * (c - a);
                 EXPECT_TRUE(inU(inUPlane(p))) << "outside the U: " << p.x << " " << p.y << " " << p.z;
             }
         }
@@ -138,6 +139,31 @@ TEST(ImportObj, aConcaveQuadIsSplitAlongTheDiagonalInsideIt) {
         area += glm::length(n) / 2.0;
     }
     EXPECT_DOUBLE_EQ(area, 3.0);  // the shoelace formula: (0 + 8 - 2 + 0) / 2
+}
+
+// A 2 x 1 rectangle with a corner in the middle of its bottom edge: no ear there, and
+// the flat triangle it would end in is left out, not counted as a dropped face.
+TEST(ImportObj, aStraightCornerOfAPolygonCostsNoAreaAndNoWarning) {
+    const test::TempDir dir;
+    const ImportedModel model =
+        import(dir.write("straight.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3 4 5\n"));
+    double area = 0.0;
+    for (const Triangle& t : triangles(onlyMesh(model))) area += glm::length(doubledArea(t)) / 2.0;
+    EXPECT_DOUBLE_EQ(area, 2.0);
+    EXPECT_TRUE(model.warnings.empty());
+}
+
+TEST(ImportObj, facesOfMoreThan255CornersAreRefusedRatherThanMisread) {
+    const test::TempDir dir;
+    std::ostringstream text;
+    for (int k = 0; k < 300; ++k) {
+        const double a = k * 2 * std::numbers::pi / 300;
+        text << "v " << std::cos(a) << ' ' << std::sin(a) << " 0\n";
+    }
+    text << 'f';
+    for (int k = 1; k <= 300; ++k) text << ' ' << k;
+    const auto file = dir.write("circle.obj", text.str() + "\n");
+    EXPECT_EQ(importError(file), file.string() + ": faces of more than 255 corners are not supported");
 }
 
 TEST(ImportObj, negativeIndicesCountBackFromTheLastElementDefined) {
@@ -173,7 +199,8 @@ TEST(ImportObj, eachMaterialsFacesAreAnItemOfGeometryWithTheMtlColours) {
     EXPECT_EQ(node.name, "two_materials");
     ASSERT_EQ(model.materials.size(), 3u);  // the file's, then the default
     expectMaterial(model.materials[0], "red", {0.1, 0.05, 0.05}, {0.8, 0.1, 0.1}, glm::vec3(0.5f), glm::vec3(0), 64);
-    expectMaterial(model.materials[1], "glow", {0, 0.125, 0}, {1, 0.25, 0}, glm::vec3(0.25f), {0.2, 0.4, 0.6}, kMaxShininess);
+    expectMaterial(model.materials[1], "glow", {0, 0.125, 0}, {1, 0.25, 0}, glm::vec3(0.25f), {0.2, 0.4, 0.6},
+                   kMaxShininess);
     EXPECT_EQ(model.materials[2].name, defaultModelMaterial().name);
     ASSERT_EQ(node.geometry.size(), 3u);
     const std::array<std::uint32_t, 3> material{2, 0, 1};  // before any usemtl, red, glow
@@ -242,8 +269,8 @@ TEST(ImportObj, aMissingMaterialLibraryIsAnErrorNamingItAndTheObj) {
 TEST(ImportObj, aMissingMapKdImageIsAnErrorNamingItTheMtlAndTheMaterial) {
     const std::filesystem::path file = objData("missing_image.obj");
     const std::string message = importError(file);
-    const std::string start = file.string() + ": " + objData("missing_image.mtl").string() + ": map_Kd of \"painted\": " +
-                              objData("nowhere.png").string() + ": ";
+    const std::string start = file.string() + ": " + objData("missing_image.mtl").string() +
+                              ": map_Kd of \"painted\": " + objData("nowhere.png").string() + ": ";
     EXPECT_EQ(message.rfind(start, 0), 0u) << message;
     EXPECT_NE(message.find("No such file"), std::string::npos) << message;
 }
@@ -252,7 +279,8 @@ TEST(ImportObj, aMaterialLibraryThatIsNotARegularFileIsRefusedWithoutOpeningIt) 
     const test::TempDir dir;
     ASSERT_EQ(::mkfifo((dir.path() / "looks.mtl").c_str(), 0600), 0);  // opening it would block
     const auto file = dir.write("tri.obj", "mtllib looks.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    EXPECT_EQ(importError(file), file.string() + ": " + (dir.path() / "looks.mtl").string() + ": not a regular file (a FIFO)");
+    EXPECT_EQ(importError(file),
+              file.string() + ": " + (dir.path() / "looks.mtl").string() + ": not a regular file (a FIFO)");
 }
 
 TEST(ImportObj, unknownMaterialsGetTheDefaultMaterialAndAWarningEachOnce) {
@@ -318,8 +346,7 @@ TEST(LoadObj, allGroupsAreOneTwoSidedMeshWithoutReadingTheMaterials) {
 TEST(LoadObj, repairsAreReportedToACallerThatAsks) {
     std::vector<std::string> warnings;
     (void)loadObj(objData("degenerate.obj"), kMaxObjTriangles, &warnings);
-    EXPECT_EQ(warnings, std::vector<std::string>{objData("degenerate.obj").string() +
-                                                 ": 5 faces without area (repeated or collinear corners) were dropped"});
+    EXPECT_EQ(warnings, std::vector<std::string>{objData("degenerate.obj").string() + ": " + kDropped});
 }
 
 TEST(LoadObj, aScenesObjMeshRepairsAreItsLoadWarnings) {
@@ -328,9 +355,7 @@ TEST(LoadObj, aScenesObjMeshRepairsAreItsLoadWarnings) {
       "root": {"geometry": [{"mesh": {"obj": ")" + objData("zero_normals.obj").string() + R"("}, "material": "m"}]}})";
     const Scene s = parseScene(json, "x.json");
     EXPECT_EQ(s.loadWarnings, std::vector<std::string>{"x.json: root.geometry[0].mesh.obj: " +
-                                                       objData("zero_normals.obj").string() +
-                                                       ": 3 vertex normals were zero or not finite and were replaced by "
-                                                       "their faces' normals"});
+                                                       objData("zero_normals.obj").string() + ": " + kRepaired});
 }
 
 // A star of m points, corners alternately at radius R and r, pi / m apart: m triangles
@@ -370,8 +395,8 @@ TEST(ImportObj, anObjInASceneBringsItsMaterialsNamedForTheFile) {
     EXPECT_EQ(names, (std::vector<std::string>{prefix + "red", prefix + "default"}));
     EXPECT_EQ(s.inputFiles, (Files{objData("unknown_material.obj"), objData("two_materials.mtl")}));
     ASSERT_EQ(s.loadWarnings.size(), 2u);
-    EXPECT_EQ(s.loadWarnings[0].rfind("x.json: root.children[0].import: " + objData("unknown_material.obj").string(), 0), 0u)
-        << s.loadWarnings[0];
+    const std::string start = "x.json: root.children[0].import: " + objData("unknown_material.obj").string();
+    EXPECT_EQ(s.loadWarnings[0].rfind(start, 0), 0u) << s.loadWarnings[0];
 }
 
 TEST(ImportObj, aTexturedObjGivenAloneIsASceneWithItsTexture) {
