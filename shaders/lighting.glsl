@@ -1,5 +1,5 @@
 // The Phong illumination model, one named function per term of the lecture's line
-//     I = ke + ka La + sum over lights of (kd Ld max(0, L.N) + specular)
+//     I = ke + ka La + sum over lights of att spot (kd Ld max(0, L.N) + specular)
 //     specular = ks Ld max(0, R.V)^n   (phong; R = reflect(-L, N))
 //              = ks Ld max(0, N.H)^n   (blinn; H = normalize(L + V))
 // evaluated per RGB channel. N, L and V (towards the eye) are unit vectors; n is the
@@ -70,11 +70,43 @@ bool shows(uint term) {
     return TERM == TERM_ALL || TERM == term;
 }
 
+// Where a light is from the lit point P: the unit vector L towards it (out), and the
+// factor att * spot its diffuse and specular terms are multiplied by, as OpenGL 2.1
+// section 2.14.1 defines them with d = |position - P|:
+//     att  = 1 / (k0 + k1 d + k2 d^2)
+//     spot = max(0, -L.D)^exponent inside the cone, 0 outside, 1 with no cone.
+// A directional light is L = toLight, factor 1.
+float spotFactor(GpuLight light, vec3 L) {
+    float cosCutoff = light.spot.w;
+    if (cosCutoff < -1.0) return 1.0;  // no cone: cutoff 180, or not a spot
+    float c = dot(-L, light.spot.xyz);
+    if (c < cosCutoff) return 0.0;
+    return specularPower(c, light.intensity.a);  // c >= 0 inside a cone of at most 90 degrees
+}
+
+float lightAt(GpuLight light, vec3 P, out vec3 L) {
+    if (light.toLight.w == 0.0) {
+        L = light.toLight.xyz;
+        return 1.0;
+    }
+    vec3 toLight = light.toLight.xyz - P;
+    float d = length(toLight);
+    L = d > 0.0 ? toLight / d : vec3(0.0);  // at the light itself: no direction, no light
+    vec3 k = light.attenuation.xyz;
+    return spotFactor(light, L) / (k.x + k.y * d + k.z * d * d);
+}
+
+// V, the unit vector from P towards the eye; for an orthographic camera (eye.w == 0)
+// the same everywhere: eye.xyz is then that direction.
+vec3 viewVector(vec3 P) {
+    return frame.eye.w == 0.0 ? frame.eye.xyz : normalize(frame.eye.xyz - P);
+}
+
 // The iterations: each mode adds the next term of the equation (phong and blinn both
-// add a specular term to diffuse). SHADING_MODE, TERM and LIGHT_COUNT are
-// specialization constants, so the branches and the loop are resolved when the
-// pipeline is built.
-vec3 illuminate(GpuMaterial m, vec3 N, vec3 V) {
+// add a specular term to diffuse), each light's terms scaled by its att * spot.
+// SHADING_MODE, TERM and LIGHT_COUNT are specialization constants, so the branches and
+// the loop are resolved when the pipeline is built.
+vec3 illuminate(GpuMaterial m, vec3 P, vec3 N, vec3 V) {
     vec3 I = vec3(0.0);
     if (shows(TERM_EMISSIVE)) {
         I += emissive(m);
@@ -85,7 +117,8 @@ vec3 illuminate(GpuMaterial m, vec3 N, vec3 V) {
     if (SHADING_MODE >= SHADING_DIFFUSE) {
         for (uint i = 0u; i < LIGHT_COUNT; ++i) {
             GpuLight light = frame.lights[i];
-            vec3 Ld = light.intensity.rgb, L = light.toLight.xyz;
+            vec3 L;
+            vec3 Ld = light.intensity.rgb * lightAt(light, P, L);
             if (shows(TERM_DIFFUSE)) I += diffuse(m, Ld, L, N);
             if (SHADING_MODE == SHADING_PHONG && shows(TERM_SPECULAR)) I += specularPhong(m, Ld, L, N, V);
             if (SHADING_MODE == SHADING_BLINN && shows(TERM_SPECULAR)) I += specularBlinn(m, Ld, L, N, V);

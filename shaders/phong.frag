@@ -22,7 +22,7 @@ void main() {
         // computed with a white texel: exact while no vertex value was clamped.
         I = gouraudColor + gouraudTextured * (texel - 1.0);
     } else {
-        vec3 V = normalize(frame.eye.xyz - worldPosition);
+        vec3 V = viewVector(worldPosition);
         vec3 N = normalize(worldNormal);
         if (INTERPOLATION == INTERPOLATION_FLAT) {
             // The face's own normal: the screen-space derivatives of the position span
@@ -31,7 +31,7 @@ void main() {
             N = dot(face, N) < 0.0 ? -face : face;
         }
         if (draw.twoSided != 0u) N = facingEye(N, V);
-        I = illuminate(withTexel(material, texel), N, V);
+        I = illuminate(withTexel(material, texel), worldPosition, N, V);
     }
     // The UNORM target clamps to [0, 1]; no gamma curve is applied.
     outColor = vec4(I, 1.0);

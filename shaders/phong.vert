@@ -34,11 +34,11 @@ void main() {
     gouraudTextured = vec3(0.0);
     if (INTERPOLATION == INTERPOLATION_GOURAUD) {
         vec3 N = normalize(worldNormal);
-        vec3 V = normalize(frame.eye.xyz - worldPosition);
+        vec3 V = viewVector(worldPosition);
         if (draw.twoSided != 0u) N = facingEye(N, V);
         // Clamped per vertex, as OpenGL's fixed-function lighting does before smoothing.
-        gouraudColor = clamp(illuminate(material, N, V), 0.0, 1.0);
-        gouraudTextured = clamp(illuminate(texturedPart(material), N, V), 0.0, 1.0);
+        gouraudColor = clamp(illuminate(material, worldPosition, N, V), 0.0, 1.0);
+        gouraudTextured = clamp(illuminate(texturedPart(material), worldPosition, N, V), 0.0, 1.0);
     }
     gl_Position = frame.projection * frame.view * world;
 }

@@ -63,9 +63,15 @@ using uvec4 = glm::uvec4;
 using mat4 = glm::mat4;
 #endif
 
+// A light in world space, as OpenGL keeps it (GL 2.1, section 2.14.1): toLight.w = 0
+// for a directional light (xyz: the unit vector towards it), 1 for a point or spot
+// light (xyz: its position).
 struct GpuLight {
-    vec4 toLight;    // xyz: unit vector from the surface towards the light (world)
-    vec4 intensity;  // rgb: Ld
+    vec4 toLight;      // xyz: direction towards the light (w = 0) or its position (w = 1)
+    vec4 intensity;    // rgb: Ld; a: the spot exponent
+    vec4 spot;         // xyz: the unit direction D the spot points along; w: cos(cutoff),
+                       // -2 where there is no cone (cutoff 180, point and directional lights)
+    vec4 attenuation;  // xyz: k0, k1, k2 (att = 1 / (k0 + k1 d + k2 d^2)); (1, 0, 0) for none
 };
 
 struct GpuMaterial {
@@ -99,10 +105,11 @@ static_assert(sizeof(DrawPush) <= 128, "push constants must fit lavapipe's 128 b
 static_assert(offsetof(DrawPush, normalMatrix) == 64);
 static_assert(offsetof(DrawPush, material) == 112);
 static_assert(offsetof(DrawPush, twoSided) == 116);
-static_assert(sizeof(GpuLight) == 32);
+static_assert(sizeof(GpuLight) == 64);
 static_assert(sizeof(GpuMaterial) == 64);
 static_assert(offsetof(FrameUniforms, counts) == 160);
 static_assert(offsetof(FrameUniforms, lights) == 176);
+static_assert(sizeof(FrameUniforms) == 176 + 64 * VKPHONG_MAX_LIGHTS);
 }  // namespace vkphong::shader
 #else
 layout(push_constant, std430) uniform DrawPush {

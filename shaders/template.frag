@@ -16,7 +16,7 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
     vec3 N = normalize(worldNormal);  // interpolation shortens it
-    vec3 V = normalize(frame.eye.xyz - worldPosition);
+    vec3 V = viewVector(worldPosition);
     if (draw.twoSided != 0u) N = facingEye(N, V);  // a mesh drawn from both sides
     // The texel scales kd (TEXTURED, a specialization constant, is 0 for a material
     // without a texture; sampling its white texture would give the same).
@@ -26,7 +26,9 @@ void main() {
     // LIGHT_COUNT is a specialization constant: the scene's light count.
     for (uint i = 0u; i < LIGHT_COUNT; ++i) {
         GpuLight light = frame.lights[i];
-        I += diffuse(m, light.intensity.rgb, light.toLight.xyz, N);
+        vec3 L;  // towards the light; lightAt gives a point or spot light's att * spot
+        float factor = lightAt(light, worldPosition, L);
+        I += diffuse(m, light.intensity.rgb * factor, L, N);
     }
     outColor = vec4(I, 1.0);  // the UNORM target clamps to [0, 1]
 }

@@ -24,9 +24,10 @@ void main() {
     vec3 I = emissive(material) + ambient(material, frame.ambient.rgb);
     for (uint i = 0u; i < LIGHT_COUNT; ++i) {
         GpuLight light = frame.lights[i];
-        vec3 L = light.toLight.xyz;
+        vec3 L;
+        float factor = lightAt(light, worldPosition, L);  // att * spot; 1 for a directional light
         float shade = right ? halfLambert(L, N) : max(0.0, dot(L, N));
-        I += material.kd.rgb * light.intensity.rgb * shade;
+        I += material.kd.rgb * light.intensity.rgb * factor * shade;
     }
     outColor = vec4(I, 1.0);
 }

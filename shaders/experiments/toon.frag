@@ -18,9 +18,11 @@ void main() {
     vec3 I = emissive(material) + ambient(material, frame.ambient.rgb);
     for (uint i = 0u; i < LIGHT_COUNT; ++i) {
         GpuLight light = frame.lights[i];
-        float NdotL = max(0.0, dot(light.toLight.xyz, N));
+        vec3 L;
+        float factor = lightAt(light, worldPosition, L);  // att * spot; 1 for a directional light
+        float NdotL = max(0.0, dot(L, N));
         float banded = ceil(NdotL * kBands) / kBands;  // 0, 1/4, 2/4, 3/4, 1
-        I += material.kd.rgb * light.intensity.rgb * banded;
+        I += material.kd.rgb * light.intensity.rgb * factor * banded;
     }
     outColor = vec4(I, 1.0);
 }

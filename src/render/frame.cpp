@@ -1,33 +1,45 @@
 #include "frame.h"
 
 #include "scene/matrix_stack.h"
+#include "scene/traverse.h"
+
+#include <cmath>
 
 #include <stdexcept>
 #include <string>
 
 namespace vkphong::render {
 
+shader::GpuLight toGpu(const scene::Light& light) {
+    using Type = scene::Light::Type;
+    shader::GpuLight out{};
+    const bool positional = light.type != Type::Directional;
+    out.toLight = positional ? glm::vec4(light.position, 1.0f) : glm::vec4(light.toLight, 0.0f);
+    out.intensity = glm::vec4(light.intensity, light.exponent);
+    const bool cone = light.type == Type::Spot && light.cutoff != 180.0f;
+    out.spot = glm::vec4(light.direction, cone ? std::cos(glm::radians(light.cutoff)) : -2.0f);
+    out.attenuation = glm::vec4(positional ? light.attenuation : glm::vec3(1.0f, 0.0f, 0.0f), 0.0f);
+    return out;
+}
+
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingOptions shading) {
-    return makeFrameUniforms(scene, scene.camera, aspect, shading);
+    const std::vector<float> parameters = scene.parameterValues();
+    return makeFrameUniforms(scene, scene.camera, aspect, shading, scene::worldLights(scene, parameters));
 }
 
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::Camera& cam, float aspect,
-                                        ShadingOptions shading) {
+                                        ShadingOptions shading, std::span<const scene::Light> lights) {
     static_assert(scene::kMaxLights == VKPHONG_MAX_LIGHTS, "the loader's limit is the shader's");
-    if (scene.lights.size() > VKPHONG_MAX_LIGHTS) throw std::invalid_argument("more lights than the renderer has slots for");
+    if (lights.size() > VKPHONG_MAX_LIGHTS) throw std::invalid_argument("more lights than the renderer has slots for");
     shader::FrameUniforms frame{};
     frame.view = scene::lookAt(cam.eye, cam.center, cam.up);
     frame.projection = scene::perspective(cam.fovy, aspect, cam.near, cam.far);
     frame.eye = glm::vec4(cam.eye, 1.0f);
     frame.ambient = glm::vec4(scene.ambient, 0.0f);
-    frame.counts = glm::uvec4(static_cast<std::uint32_t>(scene.lights.size()), static_cast<std::uint32_t>(shading.mode),
+    frame.counts = glm::uvec4(static_cast<std::uint32_t>(lights.size()), static_cast<std::uint32_t>(shading.mode),
                               static_cast<std::uint32_t>(shading.interpolation),
                               static_cast<std::uint32_t>(shading.term));
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        // Lights are fixed in world space; the loader has normalised to_light.
-        frame.lights[i].toLight = glm::vec4(scene.lights[i].toLight, 0.0f);
-        frame.lights[i].intensity = glm::vec4(scene.lights[i].intensity, 0.0f);
-    }
+    for (std::size_t i = 0; i < lights.size(); ++i) frame.lights[i] = toGpu(lights[i]);
     return frame;
 }
 

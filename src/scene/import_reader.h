@@ -16,7 +16,7 @@ namespace vkphong::scene {
 
 // What the loader has read so far, against Limits.
 struct LoadCounts {
-    std::size_t nodes = 0, geometry = 0, triangles = 0;
+    std::size_t nodes = 0, geometry = 0, triangles = 0, lights = 0;
 };
 
 class ModelImports {

@@ -21,6 +21,7 @@
 #include "json_parse.h"
 #include "json_path.h"
 #include "camera_reader.h"
+#include "light_reader.h"
 #include "import_reader.h"
 #include "json_reader.h"
 
@@ -73,29 +74,21 @@ private:
 
     void readLighting(const Reader& r) {
         r.fields({"ambient", "lights"});
-        if (auto a = r.find("ambient")) scene_.ambient = a->colour();
+        if (auto a = r.find("ambient")) scene_.ambient = readIntensity(*a);
         if (auto lights = r.find("lights")) {
-            for (const Reader& light : lights->items()) scene_.lights.push_back(readLight(light));
-            if (scene_.lights.size() > kMaxLights)
-                lights->fail("at most " + std::to_string(kMaxLights) + " lights are supported, got " +
-                             std::to_string(scene_.lights.size()));
+            for (const Reader& light : lights->items()) {
+                scene_.lights.push_back(readLight(light));
+                countLight(light);
+            }
         }
     }
 
-    static Light readLight(const Reader& r) {
-        r.fields({"type", "to_light", "intensity"});
-        const Reader type = r.at("type");
-        if (type.string() != "directional") {
-            type.fail("unknown light type " + inQuotes(type.string()) + " (supported: directional)");
+    // The 8-light limit counts the scene's and the nodes' lights, in file order.
+    void countLight(const Reader& light) {
+        if (++counts_.lights > kMaxLights) {
+            light.fail("at most " + std::to_string(kMaxLights) + " lights are supported (lighting.lights and the "
+                       "nodes' lights together); this is light " + std::to_string(counts_.lights));
         }
-        Light light;
-        const Reader toLight = r.at("to_light");
-        const glm::vec3 d = toLight.vec3();
-        const float largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
-        if (largest == 0.0f) toLight.fail("direction must not be zero");
-        light.toLight = glm::normalize(d / largest);  // divided first: no overflow in the length
-        if (auto i = r.find("intensity")) light.intensity = i->colour();
-        return light;
     }
 
     void readParameters(const Reader& r) {
@@ -134,14 +127,20 @@ private:
         if (depth > kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(kMaxNodeDepth));
         if (++counts_.nodes > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
         const bool imports = r.find("import").has_value();
-        if (imports) r.fields({"name", "transform", "geometry", "import", "joints", "materials"});
-        else r.fields({"name", "transform", "geometry", "children"});
+        if (imports) r.fields({"name", "transform", "geometry", "lights", "import", "joints", "materials"});
+        else r.fields({"name", "transform", "geometry", "lights", "children"});
         Node node;
         node.path = r.path();
         if (auto n = r.find("name")) node.name = n->string();
         if (auto t = r.find("transform")) node.transform = readTransform(*t);
         if (auto g = r.find("geometry")) {
             for (const Reader& item : g->items()) node.geometry.push_back(readGeometry(item));
+        }
+        if (auto lights = r.find("lights")) {
+            for (const Reader& light : lights->items()) {
+                node.lights.push_back(readLight(light));
+                countLight(light);
+            }
         }
         if (imports) imports_.read(r, node, depth, treePath_, counts_);
         if (auto c = r.find("children")) {

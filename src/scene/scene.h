@@ -50,11 +50,19 @@ struct Material {
     bool kaFollowsKd = false;
 };
 
+// OpenGL's fixed-function lights (GL 2.1, section 2.14.1; SCENE_FORMAT.md, "Lights
+// beyond directional"). Positions and directions are in the frame of what holds the
+// light: world space for the scene's lights, the node's frame for a node's.
 struct Light {
-    enum class Type { Directional };
+    enum class Type { Directional, Point, Spot };
     Type type = Type::Directional;
-    glm::vec3 toLight{0.0f, 0.0f, 1.0f};  // unit vector, world space
-    glm::vec3 intensity{1.0f};            // Ld
+    glm::vec3 toLight{0.0f, 0.0f, 1.0f};  // directional: unit vector towards the light
+    glm::vec3 intensity{1.0f};            // Ld: finite, non-negative, may exceed 1
+    glm::vec3 position{0.0f};             // point, spot
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // spot: unit vector D the cone points along
+    float cutoff = 180.0f;                   // spot: degrees, 0..90, or 180 (no cone)
+    float exponent = 0.0f;                   // spot: 0..128
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k0, k1, k2: att = 1 / (k0 + k1 d + k2 d^2)
 };
 
 // The renderer's per-frame light array has this many slots (shaders/shared.h).
@@ -79,6 +87,7 @@ struct Node {
     JsonPath path;        // where the file holds it ("root.children[1]"), for warnings
     Transform transform;  // the edge from the parent
     std::vector<Geometry> geometry;
+    std::vector<Light> lights;  // placed by the node's matrix every frame (a lamp on the arm)
     std::vector<Node> children;
 };
 
@@ -86,7 +95,7 @@ struct Scene {
     Camera camera;
     glm::vec3 background{0.0f};
     glm::vec3 ambient{0.0f};  // La
-    std::vector<Light> lights;
+    std::vector<Light> lights;          // lighting.lights, in world space; nodes hold more
     std::vector<Parameter> parameters;  // in file order
     std::vector<Material> materials;    // in file order
     std::vector<Mesh> meshes;           // each distinct mesh once, in first-use order

@@ -1,5 +1,6 @@
 #include "traverse.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -29,14 +30,29 @@ void applyNamed(const Transform& t, std::span<const float> parameters, MatrixSta
     }
 }
 
-void visit(const Node& node, std::span<const float> parameters, MatrixStack& stack, DrawList& out) {
+// `d` turned by the upper 3x3 of `m`, normalised; `d` itself where m flattens it to zero.
+glm::vec3 turned(const glm::mat4& m, const glm::vec3& d) {
+    const glm::vec3 t = glm::mat3(m) * d;
+    const float length = glm::length(t);
+    return length > 0.0f && std::isfinite(length) ? t / length : d;
+}
+
+struct Out {
+    DrawList& draws;
+    std::vector<Light>* lights;  // null: not wanted
+};
+
+void visit(const Node& node, std::span<const float> parameters, MatrixStack& stack, const Out& out) {
     stack.push();
     applyNamed(node.transform, parameters, stack, node.name);
+    if (out.lights) {
+        for (const Light& light : node.lights) out.lights->push_back(placed(light, stack.top()));
+    }
     for (const Geometry& g : node.geometry) {
         stack.push();
         applyNamed(g.transform, parameters, stack, node.name);
         const glm::mat4& model = stack.top();
-        out.push_back({g.mesh, g.material, model, normalMatrix(model), glm::determinant(glm::mat3(model)) < 0.0f});
+        out.draws.push_back({g.mesh, g.material, model, normalMatrix(model), glm::determinant(glm::mat3(model)) < 0.0f});
         stack.pop();
     }
     for (const Node& child : node.children) visit(child, parameters, stack, out);
@@ -44,6 +60,14 @@ void visit(const Node& node, std::span<const float> parameters, MatrixStack& sta
 }
 
 }  // namespace
+
+Light placed(const Light& light, const glm::mat4& m) {
+    Light out = light;
+    out.position = glm::vec3(m * glm::vec4(light.position, 1.0f));
+    out.direction = turned(m, light.direction);
+    out.toLight = turned(m, light.toLight);
+    return out;
+}
 
 float resolve(const Value& v, std::span<const float> parameters) {
     float x = v.number;
@@ -70,16 +94,24 @@ void apply(const Transform& t, std::span<const float> parameters, MatrixStack& s
     }
 }
 
-DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixStack& stack) {
+DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixStack& stack,
+                  std::vector<Light>* nodeLights) {
     DrawList draws;
     const std::size_t depth = stack.depth();
     try {
-        visit(scene.root, parameters, stack, draws);
+        visit(scene.root, parameters, stack, Out{draws, nodeLights});
     } catch (...) {
         while (stack.depth() > depth) stack.pop();  // the stack is as on entry, even then
         throw;
     }
     return draws;
+}
+
+std::vector<Light> worldLights(const Scene& scene, std::span<const float> parameters) {
+    std::vector<Light> lights = scene.lights;
+    MatrixStack stack;
+    (void)traverse(scene, parameters, stack, &lights);
+    return lights;
 }
 
 glm::mat4 nodeMatrix(const Node& root, std::span<const std::size_t> childPath, std::span<const float> parameters) {

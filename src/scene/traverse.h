@@ -29,8 +29,18 @@ float resolve(const Value& v, std::span<const float> parameters);
 void apply(const Transform& t, std::span<const float> parameters, MatrixStack& stack);
 
 // The stack's top on entry is the root's parent matrix (normally identity); on
-// return the stack is as it was.
-DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixStack& stack);
+// return the stack is as it was. With `nodeLights`, each node's lights are appended to
+// it in traversal order, placed by the node's matrix (placed()).
+DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixStack& stack,
+                  std::vector<Light>* nodeLights = nullptr);
+
+// `light` as seen from the frame `m` maps into: position by m, direction and to_light by
+// its upper 3x3, normalised (unchanged where m flattens them to zero).
+Light placed(const Light& light, const glm::mat4& m);
+
+// Scene::lights, then the nodes' lights placed at these parameter values: every light
+// in world space, what a frame is lit by.
+std::vector<Light> worldLights(const Scene& scene, std::span<const float> parameters);
 
 // The matrix of the node reached from the root by `childPath` (child indices, one per
 // level): the root's edge, then each child's on the right. Throws std::out_of_range for

@@ -171,12 +171,13 @@ void Viewer::frame() {
 
 void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     const VkExtent2D extent = presenter_.swapchain().extent();
-    const scene::DrawList draws = scene::traverse(scene_, controls_.parameterValues(), stack_);
+    std::vector<scene::Light> lights = scene_.lights;  // then the nodes' lamps, where the sliders put them
+    const scene::DrawList draws = scene::traverse(scene_, controls_.parameterValues(), stack_, &lights);
     render::ShadingOptions shading = config_.shading;
     shading.mode = view_.shading;
     renderer_.record(frame.cmd, frame.slot, draws,
                      render::makeFrameUniforms(scene_, camera_.camera(), float(extent.width) / float(extent.height),
-                                               shading));
+                                               shading, lights));
     const ComposeTarget target{presenter_.swapchain().images()[frame.image], frame.image,
                                presenter_.swapchain().format(), extent};
     composer_.record(frame.cmd, renderer_.colorImage(), renderer_.colorFormat(), target,

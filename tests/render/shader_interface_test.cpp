@@ -92,7 +92,7 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     EXPECT_EQ(iface.descriptors[0].name, "Frame");
     EXPECT_EQ(iface.descriptors[0].type, gpu::DescriptorType::UniformBuffer);
     EXPECT_EQ(iface.descriptors[0].binding, 0u);
-    EXPECT_EQ(iface.descriptors[0].size, 432u);
+    EXPECT_EQ(iface.descriptors[0].size, 688u);
     EXPECT_EQ(iface.descriptors[1].name, "Materials");
     EXPECT_EQ(iface.descriptors[1].type, gpu::DescriptorType::StorageBuffer);
     EXPECT_EQ(iface.descriptors[1].binding, 1u);
@@ -124,7 +124,7 @@ TEST_F(ShaderInterface, hostSideComesFromSharedHsCppTypes) {
     EXPECT_EQ(host.descriptors[2].set, 1u);
     EXPECT_EQ(host.descriptors[2].binding, 0u);
     EXPECT_EQ(host.descriptors[2].type, gpu::DescriptorType::CombinedImageSampler);
-    EXPECT_EQ(host.descriptors[0].size, 432u);
+    EXPECT_EQ(host.descriptors[0].size, 688u);
     EXPECT_EQ(host.descriptors[1].members.at(0).arrayStride, 64u);
 }
 
@@ -203,12 +203,12 @@ TEST_F(ShaderInterface, samplerAtABindingTheHostDoesNotHaveIsRefused) {
 TEST_F(ShaderInterface, otherSetsArraysOversizedBlocksAndWrongStridesAreRefused) {
     const auto result = compile("many.frag", kHeader + kColor +
                                                  "layout(set = 2, binding = 0) uniform U { vec4 x; } u;\n"
-                                                 "layout(set = 0, binding = 0) uniform F { vec4 a[28]; } f;\n"
+                                                 "layout(set = 0, binding = 0) uniform F { vec4 a[44]; } f;\n"
                                                  "struct M { vec4 kd; };\n"
                                                  "layout(set = 0, binding = 1) readonly buffer Materials { M m[]; };\n"
-                                                 "void main() { outColor = u.x + f.a[27] + m[0].kd; }\n");
+                                                 "void main() { outColor = u.x + f.a[43] + m[0].kd; }\n");
     EXPECT_TRUE(hasError(result, "descriptor set 2 binding 0 (uniform buffer \"U\") does not exist on the host"));
-    EXPECT_TRUE(hasError(result, "uniform buffer \"F\" (set 0 binding 0) is 448 bytes, the host's Frame is 432"));
+    EXPECT_TRUE(hasError(result, "uniform buffer \"F\" (set 0 binding 0) is 704 bytes, the host's Frame is 688"));
     EXPECT_TRUE(hasError(result, "storage buffer \"Materials\" (set 0 binding 1) member \"m\" has a 16-byte stride, "
                                  "the host's Materials buffer is one array \"materials\" of 64-byte elements"));
 

@@ -90,7 +90,7 @@ TEST(GltfScenes, anUnknownJointNameIsRefusedListingTheModelsNodeNames) {
 
 TEST(GltfScenes, anImportNodeTakesItsChildrenFromTheFileAlone) {
     EXPECT_EQ(test::errorOf(sceneText(importing("cube.glb", R"(, "children": [])"))),
-              "x.json: root.children[0].children: unknown field (known: name, transform, geometry, import, joints, materials)");
+              "x.json: root.children[0].children: unknown field (known: name, transform, geometry, lights, import, joints, materials)");
 }
 
 TEST(GltfScenes, metallicRoughnessMapsToPhongAsDocumented) {

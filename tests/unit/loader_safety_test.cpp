@@ -110,11 +110,11 @@ TEST(LoadSceneLongPaths, theDepthLimitsMessageKeepsTheFirstThreeAndLastFiveParts
 TEST(LoadSceneLongPaths, pathsOfTwelvePartsAreWrittenOutWhole) {
     EXPECT_EQ(errorOf(withRoot(nested(11, R"("bogus": 1)"))),
               "x.json: root.children[0].children[0].children[0].children[0].children[0].children[0].children[0]."
-              "children[0].children[0].children[0].bogus: unknown field (known: name, transform, geometry, children)");
+              "children[0].children[0].children[0].bogus: unknown field (known: name, transform, geometry, lights, children)");
     EXPECT_EQ(errorOf(withRoot(nested(12, R"("bogus": 1)"))),
               "x.json: root.children[0].children[0]...(5 more)..."
               "children[0].children[0].children[0].children[0].bogus: "
-              "unknown field (known: name, transform, geometry, children)");
+              "unknown field (known: name, transform, geometry, lights, children)");
 }
 
 TEST(LoadSceneLimits, jsonNestedDeeperThan2100LevelsIsRefusedWhileParsing) {

@@ -205,8 +205,8 @@ std::string withCamera(const std::string& camera) {
     return R"({"format": "vkphong-scene/1", "camera": )" + camera + R"(, "root": {}})";
 }
 
-std::string withLight(const std::string& light) {
-    return withRoot("{}", R"("lighting": {"lights": [)" + light + "]},");
+std::string withLight(const std::string& light, const std::string& root = "{}") {
+    return withRoot(root, R"("lighting": {"lights": [)" + light + "]},");
 }
 
 struct BadScene {
@@ -235,7 +235,12 @@ std::vector<BadScene> badScenes() {
         {"mesh of the wrong type", withRoot(R"({"geometry": [{"mesh": 3, "material": "red"}]})"),
          R"(x.json: root.geometry[0].mesh: expected a mesh name or {"obj": path}, got a number)"},
         {"more lights than the renderer has", withLight(R"({"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]}, {"type": "directional", "to_light": [0, 0, 1]})"),
-         "x.json: lighting.lights: at most 8 lights are supported, got 9"},
+         "x.json: lighting.lights[8]: at most 8 lights are supported (lighting.lights and the nodes' lights together); "
+         "this is light 9"},
+        {"more lights with the nodes' lamps", withLight(R"({"type": "point", "position": [0, 1, 0]}, {"type": "point", "position": [0, 1, 0]}, {"type": "point", "position": [0, 1, 0]}, {"type": "point", "position": [0, 1, 0]}, {"type": "point", "position": [0, 1, 0]}, {"type": "point", "position": [0, 1, 0]}, {"type": "point", "position": [0, 1, 0]})",
+                                                        R"({"children": [{"lights": [{"type": "point", "position": [0, 0, 0]}, {"type": "spot", "position": [0, 0, 0], "direction": [0, -1, 0], "cutoff": 30}]}]})"),
+         "x.json: root.children[0].lights[1]: at most 8 lights are supported (lighting.lights and the nodes' lights "
+         "together); this is light 9"},
         {"unknown material", withRoot(R"({"geometry": [{"mesh": "box", "material": "blue"}]})"),
          R"(x.json: root.geometry[0].material: unknown material "blue")"},
         {"unknown parameter", withRoot(R"({"transform": [{"translate": [0, "-h9", 0]}]})"),
@@ -265,12 +270,38 @@ std::vector<BadScene> badScenes() {
          "x.json: root.geometry[0].materail: unknown field (known: mesh, material, transform)"},
         {"colour above 1", withRoot("{}", R"("background": [0, 1.5, 0],)"),
          "x.json: background[1]: colour component must be in [0, 1], got 1.5"},
-        {"colour below 0", withLight(R"({"type": "directional", "to_light": [0, 1, 0], "intensity": [0.5, 0.5, -0.1]})"),
-         "x.json: lighting.lights[0].intensity[2]: colour component must be in [0, 1], got -0.1"},
+        {"negative intensity", withLight(R"({"type": "directional", "to_light": [0, 1, 0], "intensity": [0.5, 0.5, -0.1]})"),
+         "x.json: lighting.lights[0].intensity[2]: intensity must not be negative, got -0.1"},
+        {"non-number intensity", withLight(R"({"type": "point", "position": [0, 1, 0], "intensity": [3, "a", 3]})"),
+         "x.json: lighting.lights[0].intensity[1]: expected a number, got a string"},
+        {"point light without position", withLight(R"({"type": "point", "intensity": [3, 3, 3]})"),
+         R"(x.json: lighting.lights[0]: missing field "position")"},
+        {"negative attenuation", withLight(R"({"type": "point", "position": [0, 1, 0], "attenuation": [1, -0.5, 0]})"),
+         "x.json: lighting.lights[0].attenuation[1]: attenuation must not be negative, got -0.5"},
+        {"all-zero attenuation", withLight(R"({"type": "point", "position": [0, 1, 0], "attenuation": [0, 0, 0]})"),
+         "x.json: lighting.lights[0].attenuation: attenuation must not be all zero (att = 1 / (k0 + k1 d + k2 d^2))"},
+        {"short attenuation", withLight(R"({"type": "point", "position": [0, 1, 0], "attenuation": [1, 0]})"),
+         "x.json: lighting.lights[0].attenuation: expected 3 numbers (k0, k1, k2), got an array of 2"},
+        {"spot without cutoff", withLight(R"({"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0]})"),
+         R"(x.json: lighting.lights[0]: missing field "cutoff")"},
+        {"cutoff above 90", withLight(R"({"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "cutoff": 91})"),
+         "x.json: lighting.lights[0].cutoff: cutoff must be in [0, 90] degrees, or 180 for no cone, got 91"},
+        {"negative cutoff", withLight(R"({"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "cutoff": -1})"),
+         "x.json: lighting.lights[0].cutoff: cutoff must be in [0, 90] degrees, or 180 for no cone, got -1"},
+        {"zero spot direction", withLight(R"({"type": "spot", "position": [0, 1, 0], "direction": [0, 0, 0], "cutoff": 30})"),
+         "x.json: lighting.lights[0].direction: direction must not be zero"},
+        {"exponent above 128", withLight(R"({"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "cutoff": 30, "exponent": 129})"),
+         "x.json: lighting.lights[0].exponent: exponent must be in [0, 128], got 129"},
+        {"a spot's field on a point light", withLight(R"({"type": "point", "position": [0, 1, 0], "cutoff": 30})"),
+         "x.json: lighting.lights[0].cutoff: unknown field (known: type, position, intensity, attenuation)"},
+        {"negative ambient", withRoot("{}", R"("lighting": {"ambient": [0, -1, 0]},)"),
+         "x.json: lighting.ambient[1]: intensity must not be negative, got -1"},
+        {"a node's light with a bad type", withRoot(R"({"lights": [{"type": "area"}]})"),
+         R"(x.json: root.lights[0].type: unknown light type "area" (supported: directional, point, spot))"},
         {"zero light direction", withLight(R"({"type": "directional", "to_light": [0, 0, 0]})"),
          "x.json: lighting.lights[0].to_light: direction must not be zero"},
-        {"unknown light type", withLight(R"({"type": "point", "to_light": [0, 1, 0]})"),
-         R"(x.json: lighting.lights[0].type: unknown light type "point" (supported: directional))"},
+        {"unknown light type", withLight(R"({"type": "area", "to_light": [0, 1, 0]})"),
+         R"(x.json: lighting.lights[0].type: unknown light type "area" (supported: directional, point, spot))"},
         {"parameter value below min", replaced(withRoot("{}"), R"("value": 30)", R"("value": -90.5)"),
          "x.json: parameters.theta.value: value -90.5 is below min -90"},
         {"parameter value above max", replaced(withRoot("{}"), R"("value": 30)", R"("value": 91)"),
