@@ -8,20 +8,17 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(VKPHONG_TESTS "Build the test suite" ON)
 option(VKPHONG_BENCH "Build the benchmarks" OFF)
+# libFuzzer targets for the importers (fuzz/, cmake --preset fuzz, clang only). Only the
+# scene and io libraries are configured then: no Vulkan, renderer, app, tests or benches.
+option(VKPHONG_FUZZ "Build only the fuzz targets (clang, libFuzzer)" OFF)
 
 include(cmake/Warnings.cmake)
-include(cmake/Shaders.cmake)
 
-# Threads before glslang: Debian's glslang package needs Threads::Threads (PITFALLS.md).
-find_package(Threads REQUIRED)
-find_package(glslang CONFIG REQUIRED)
-find_package(Vulkan REQUIRED)
+# What the scene and io libraries need.
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
-find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -30,6 +27,21 @@ add_library(vkphong_glm INTERFACE)
 target_link_libraries(vkphong_glm INTERFACE glm::glm)
 target_compile_definitions(vkphong_glm INTERFACE
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+
+if(VKPHONG_FUZZ)
+  add_subdirectory(src/io)
+  add_subdirectory(src/scene)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
+# Threads before glslang: Debian's glslang package needs Threads::Threads (PITFALLS.md).
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+include(cmake/Shaders.cmake)
 
 # The header shared by C++ and GLSL (shaders/shared.h).
 add_library(vkphong_shader_interface INTERFACE)

@@ -2,6 +2,12 @@
 # Installs every build and test dependency of vkphong on Debian 12 (run as root).
 # Idempotent: apt-get skips what is already installed. Why each package is here:
 # docs/dependencies.md.
+#
+#   scripts/install-deps.sh [--fuzz] [--model-bench]
+#
+# Optional extras, for tools no default build or test uses:
+#   --fuzz         clang with libFuzzer, for cmake --preset fuzz (scripts/fuzz-smoke.sh)
+#   --model-bench  f3d and GNU time, for bench/model_bench.py (docs/performance.md)
 set -euo pipefail
 
 packages=(
@@ -14,6 +20,14 @@ packages=(
   xvfb xauth xdotool
   assimp-utils
 )
+
+for option in "$@"; do
+  case $option in
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    --model-bench) packages+=(f3d time) ;;
+    *) echo "install-deps: unknown option $option (--fuzz, --model-bench)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

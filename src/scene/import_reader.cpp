@@ -100,7 +100,10 @@ ModelImports::Loaded& ModelImports::load(const Reader& path, const Reader& node,
 }
 
 void ModelImports::applyJoints(const Reader& joints, std::vector<Node>& roots) const {
-    for (const auto& [name, ops] : joints.members()) {
+    for (const auto& member : joints.members()) {
+        // Not a structured binding: clang before 16 cannot capture one in the lambda.
+        const std::string& name = member.first;
+        const Reader& ops = member.second;
         std::vector<Node*> named;
         std::vector<std::string> names;
         eachNode(roots, [&](Node& n) {

@@ -1,0 +1,29 @@
+# libFuzzer targets (cmake --preset fuzz; run them with scripts/fuzz-smoke.sh). The
+# preset compiles every library with -fsanitize=fuzzer-no-link,address,undefined, so
+# the importers' branches guide the fuzzer; only the targets link libFuzzer's main.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "VKPHONG_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+endif()
+
+add_library(vkphong_fuzz_support STATIC scratch.cpp)
+target_link_libraries(vkphong_fuzz_support PUBLIC vkphong_scene PRIVATE vkphong_warnings)
+
+function(vkphong_add_fuzz name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE vkphong_fuzz_support vkphong_warnings)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+# The parsers are compiled here too, instrumented: Debian ships tinygltf and tinyobjloader
+# as shared libraries built without coverage or ASan, which would leave the fuzzer blind
+# inside them.
+vkphong_add_fuzz(fuzz_gltf fuzz_gltf.cpp tinygltf_instrumented.cpp)
+target_link_libraries(fuzz_gltf PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)
+vkphong_add_fuzz(fuzz_obj fuzz_obj.cpp tinyobj_instrumented.cpp)
+target_link_libraries(fuzz_obj PRIVATE tinyobjloader::tinyobjloader)
+# Third-party code: its warnings are not ours to fix.
+set_source_files_properties(tinygltf_instrumented.cpp PROPERTIES COMPILE_OPTIONS -w)
+# tinyobjloader 2.0.0rc10 converts a `vw` line's joint id to int unchecked (a float out of
+# int's range is undefined behaviour, tiny_obj_loader.h:2669); vkphong reads no skin
+# weights, and the finding would stop every run (docs/limits.md, "Fuzzing").
+set_source_files_properties(tinyobj_instrumented.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=float-cast-overflow")
