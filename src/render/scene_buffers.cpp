@@ -2,6 +2,7 @@
 
 #include "shared.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace vkphong::render {
@@ -21,16 +22,25 @@ std::vector<shader::GpuMaterial> toGpu(std::span<const scene::Material> material
 }  // namespace
 
 SceneBuffers::SceneBuffers(const gpu::Device& device, const scene::Scene& scene) {
-    std::vector<scene::Vertex> vertices;
-    std::vector<uint32_t> indices;
+    std::size_t vertexCount = 0, indexCount = 0;
     for (const scene::Mesh& mesh : scene.meshes) {
-        ranges_.push_back({static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(mesh.indices.size()),
-                           static_cast<int32_t>(vertices.size()), mesh.twoSided});
-        vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
-        indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+        ranges_.push_back({static_cast<uint32_t>(indexCount), static_cast<uint32_t>(mesh.indices.size()),
+                           static_cast<int32_t>(vertexCount), mesh.twoSided});
+        vertexCount += mesh.vertices.size();
+        indexCount += mesh.indices.size();
     }
-    vertices_ = gpu::makeBuffer(device, std::as_bytes(std::span(vertices)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    indices_ = gpu::makeBuffer(device, std::as_bytes(std::span(indices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    // Each mesh is copied straight into the mapped buffers, not gathered in a vector
+    // first: for a model of a million triangles that copy was tens of MiB more peak
+    // memory and first-touch page faults, which this VM is slow at (docs/performance.md).
+    vertices_ = gpu::Buffer(device, std::max<std::size_t>(vertexCount * sizeof(scene::Vertex), 16),
+                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    indices_ = gpu::Buffer(device, std::max<std::size_t>(indexCount * sizeof(uint32_t), 16),
+                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+        const scene::Mesh& mesh = scene.meshes[i];
+        vertices_.write(std::as_bytes(std::span(mesh.vertices)), ranges_[i].vertexOffset * sizeof(scene::Vertex));
+        indices_.write(std::as_bytes(std::span(mesh.indices)), ranges_[i].firstIndex * sizeof(uint32_t));
+    }
     const auto materials = toGpu(scene.materials);
     materials_ = gpu::makeBuffer(device, std::as_bytes(std::span(materials)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 }

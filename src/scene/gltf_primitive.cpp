@@ -1,5 +1,6 @@
 #include "gltf_primitive.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -39,6 +40,8 @@ bool usable(const glm::vec3& n) { return std::isfinite(n.x) && std::isfinite(n.y
 // Each triangle its own three vertices with its face normal.
 Mesh flatMesh(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& triangles) {
     Mesh mesh;
+    mesh.indices.reserve(triangles.size());
+    mesh.vertices.reserve(triangles.size());
     for (std::size_t t = 0; t < triangles.size(); t += 3) {
         const glm::vec3 n = faceNormal(positions, &triangles[t]);
         if (!usable(n)) continue;
@@ -50,9 +53,9 @@ Mesh flatMesh(const std::vector<glm::vec3>& positions, const std::vector<std::ui
     return mesh;
 }
 
-// The vertices the triangles use, in first-use order, with the file's normals.
-PrimitiveMesh smoothMesh(const std::vector<glm::vec3>& positions, std::vector<glm::vec3> normals,
-                         const std::vector<std::uint32_t>& triangles) {
+// Each vertex's sum of the unit normals of the triangles around it.
+std::vector<glm::vec3> faceNormalSums(const std::vector<glm::vec3>& positions,
+                                      const std::vector<std::uint32_t>& triangles) {
     std::vector<glm::vec3> sums(positions.size(), glm::vec3(0.0f));
     for (std::size_t t = 0; t < triangles.size(); t += 3) {
         const glm::vec3 n = faceNormal(positions, &triangles[t]);
@@ -60,7 +63,18 @@ PrimitiveMesh smoothMesh(const std::vector<glm::vec3>& positions, std::vector<gl
             for (std::size_t k = 0; k < 3; ++k) sums[triangles[t + k]] += glm::normalize(n);
         }
     }
+    return sums;
+}
+
+// The vertices the triangles use, in first-use order, with the file's normals.
+PrimitiveMesh smoothMesh(const std::vector<glm::vec3>& positions, std::vector<glm::vec3> normals,
+                         const std::vector<std::uint32_t>& triangles) {
+    // Only a file normal that is zero or not finite needs the face normals: most files
+    // have none, and for a million triangles the sums cost a tenth of the import.
+    std::vector<glm::vec3> sums;
     PrimitiveMesh out;
+    out.mesh.indices.reserve(triangles.size());
+    out.mesh.vertices.reserve(std::min(positions.size(), triangles.size()));
     constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> remap(positions.size(), kUnused);
     for (const std::uint32_t v : triangles) {
@@ -69,6 +83,7 @@ PrimitiveMesh smoothMesh(const std::vector<glm::vec3>& positions, std::vector<gl
             glm::vec3 n = normals[v];
             if (!usable(n)) {
                 ++out.repairedNormals;
+                if (sums.empty()) sums = faceNormalSums(positions, triangles);
                 n = usable(sums[v]) ? sums[v] : glm::vec3(0.0f, 0.0f, 1.0f);
             }
             out.mesh.vertices.push_back({positions[v], glm::normalize(n)});
@@ -113,6 +128,7 @@ PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primit
     }
     std::vector<std::uint32_t> triangles;
     const std::vector<std::uint32_t> all = triangleList(corners, p.mode);
+    triangles.reserve(all.size());
     for (std::size_t t = 0; t < all.size(); t += 3) {
         if (all[t] != all[t + 1] && all[t + 1] != all[t + 2] && all[t] != all[t + 2]) {
             triangles.insert(triangles.end(), {all[t], all[t + 1], all[t + 2]});
