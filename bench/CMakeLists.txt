@@ -13,3 +13,12 @@ vkphong_add_bench(capture_bench)
 vkphong_add_bench(reload_bench)
 # A 10000-frame run of the viewer with reloads and resizes, resident memory sampled.
 vkphong_add_bench(soak_bench)
+# vkphong against f3d on a large model: a script (it drives two tools, Xvfb and assimp),
+# run on demand with `cmake --build --preset bench --target model_bench` or directly as
+# bench/model_bench.py. Needs f3d: scripts/install-deps.sh --model-bench.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_custom_target(model_bench
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/model_bench.py --binary $<TARGET_FILE:vkphong>
+  DEPENDS vkphong
+  USES_TERMINAL
+  COMMENT "bench/model_bench.py: vkphong capture against f3d")
