@@ -9,6 +9,15 @@
 namespace vkphong::fuzz {
 namespace {
 
+// Never destroyed: the clean-up at exit reads it, and a function-local static would be
+// destroyed before a handler registered while it was being constructed.
+const std::filesystem::path* scratch = nullptr;
+
+void removeScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(*scratch, ignored);
+}
+
 std::filesystem::path makeScratchDir() {
     const char* tmp = std::getenv("TMPDIR");
     std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/vkphong-fuzz-XXXXXX";
@@ -16,18 +25,18 @@ std::filesystem::path makeScratchDir() {
     // Read by io::inputSizeLimit() at each read: a buffer or image a glTF names may be
     // any file on the machine, and none should cost more than this.
     ::setenv("VKPHONG_MAX_INPUT_BYTES", "1048576", 1);
-    std::atexit([] {
-        std::error_code ignored;
-        std::filesystem::remove_all(scratchDir(), ignored);
-    });
     return pattern;
 }
 
 }  // namespace
 
 const std::filesystem::path& scratchDir() {
-    static const std::filesystem::path dir = makeScratchDir();
-    return dir;
+    // libFuzzer runs inputs one at a time, on one thread.
+    if (!scratch) {
+        scratch = new std::filesystem::path(makeScratchDir());
+        std::atexit(&removeScratchDir);
+    }
+    return *scratch;
 }
 
 std::filesystem::path writeScratch(std::string_view name, const std::uint8_t* data, std::size_t size) {
