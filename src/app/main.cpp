@@ -22,6 +22,9 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--set", o.assignments, "Override a scene parameter: NAME=VALUE (clamped to min/max)")
         ->allow_extra_args(false)
         ->default_str("");  // shown without "=[]"
+    cmd.add_option("--time", o.time, "Animation time in seconds: tracked parameters take their values there, before --set")
+        ->check(CLI::Number)
+        ->default_str("0");
     cmd.add_option("--shading", o.shading, "Shading mode: emissive, ambient, diffuse, phong, blinn");
     cmd.add_option("--interpolation", o.interpolation, "Where lighting is computed: flat, gouraud, phong (per fragment)");
     cmd.add_option("--term", o.term, "Show one term only: ke, ambient, diffuse, specular (default all)");

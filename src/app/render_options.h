@@ -26,6 +26,7 @@ struct RenderOptions {
     std::string eye, center, up;           // camera overrides, "X,Y,Z"; empty = the scene's
     std::optional<float> fovy;
     bool fit = false;                      // --fit: framed from the camera's direction after the overrides
+    float time = 0.0f;                     // --time T: the animation's clock, seconds
 };
 
 // --shading MODE; throws UsageError naming the modes for an unknown one.

@@ -2,10 +2,14 @@
 
 #include "camera_options.h"
 
+#include "scene/animation.h"
 #include "scene/loader.h"
 #include "scene/model_scene.h"
 #include "scene/transform_check.h"
 
+#include "errors.h"
+
+#include <cmath>
 #include <cstdio>
 
 namespace vkphong::app {
@@ -24,6 +28,8 @@ scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
     // A model file alone is a scene of its own (CLI.md, "Additions").
     scene::Scene scene =
         scene::isModelFile(options.scene) ? scene::sceneForModel(options.scene) : scene::loadScene(options.scene);
+    if (!std::isfinite(options.time)) throw UsageError("--time: must be a finite number of seconds");
+    scene::applyAnimation(scene, options.time);  // --set then overrides a tracked parameter
     std::vector<std::string> notes;
     for (const std::string& text : options.assignments) {
         const auto [name, value] = scene::parseAssignment(text);

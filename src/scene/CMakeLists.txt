@@ -17,6 +17,8 @@ add_library(vkphong_scene STATIC
   edits.cpp
   camera_fit.cpp
   camera_reader.cpp
+  animation.cpp
+  animation_reader.cpp
   light_reader.cpp
   import_reader.cpp
   model_scene.cpp

@@ -20,6 +20,7 @@
 
 #include "json_parse.h"
 #include "json_path.h"
+#include "animation_reader.h"
 #include "camera_reader.h"
 #include "light_reader.h"
 #include "import_reader.h"
@@ -51,7 +52,7 @@ public:
 
     Scene read(const Json& document) {
         const Reader top(document, file_, {});
-        top.fields({"format", "camera", "background", "lighting", "parameters", "materials", "root"});
+        top.fields({"format", "camera", "background", "lighting", "parameters", "materials", "animation", "root"});
         readFormat(top.at("format"));
         const Reader camera = top.at("camera");
         if (!placedAfterTree(camera)) scene_.camera = readLookAtCamera(camera);
@@ -59,6 +60,7 @@ public:
         if (auto r = top.find("lighting")) readLighting(*r);
         if (auto r = top.find("parameters")) readParameters(*r);
         if (auto r = top.find("materials")) readMaterials(*r);
+        if (auto r = top.find("animation")) scene_.animation = readAnimation(*r, scene_.parameters);
         scene_.root = readNode(top.at("root"), 1);
         if (placedAfterTree(camera)) scene_.camera = readPlacedCamera(camera, scene_, imports_.first());
         return std::move(scene_);

@@ -91,6 +91,20 @@ struct Node {
     std::vector<Node> children;
 };
 
+// A parameter driven over time t in seconds (SCENE_FORMAT.md, "Animation").
+struct Track {
+    enum class Interpolation { Step, Linear, Cubic };  // cubic: Catmull-Rom
+    std::uint32_t parameter = 0;  // index into Scene::parameters
+    Interpolation interpolation = Interpolation::Linear;
+    std::vector<glm::vec2> keys;  // (time, value), times strictly increasing, at least one
+};
+
+struct Animation {
+    float duration = 0.0f;  // where a looping animation wraps; the last key's time unless given
+    bool loop = false;
+    std::vector<Track> tracks;  // in file order
+};
+
 struct Scene {
     Camera camera;
     glm::vec3 background{0.0f};
@@ -102,6 +116,7 @@ struct Scene {
     std::vector<std::string> meshNames; // "box", ... or the obj path as written
     std::vector<Texture> textures;      // what materials' `texture` indexes
     Node root;
+    std::optional<Animation> animation;
     std::filesystem::path file;  // the scene file as named to the loader; messages start with it
     // The files the scene was read from, each once: the scene file (unless parsed from
     // text), then each OBJ and each imported model followed by its buffers and images,

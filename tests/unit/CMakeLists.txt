@@ -15,6 +15,7 @@ add_executable(unit_tests
   gltf_scene_test.cpp
   gltf_refusal_test.cpp
   gltf_texture_test.cpp
+  animation_test.cpp
   camera_fit_test.cpp
   gltf_mutation_test.cpp)
 target_link_libraries(unit_tests PRIVATE vkphong_scene GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json)

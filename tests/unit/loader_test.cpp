@@ -265,7 +265,7 @@ std::vector<BadScene> badScenes() {
          R"(x.json: format: unsupported format "vkphong-scene/2" (expected "vkphong-scene/1"))"},
         {"format of the wrong type", R"({"format": 1, "camera": {}, "root": {}})", "x.json: format: expected a string, got a number"},
         {"unknown top-level key", withRoot("{}", R"("materail": {},)"),
-         "x.json: materail: unknown field (known: format, camera, background, lighting, parameters, materials, root)"},
+         "x.json: materail: unknown field (known: format, camera, background, lighting, parameters, materials, animation, root)"},
         {"unknown nested key", withRoot(R"({"geometry": [{"mesh": "box", "materail": "red"}]})"),
          "x.json: root.geometry[0].materail: unknown field (known: mesh, material, transform)"},
         {"colour above 1", withRoot("{}", R"("background": [0, 1.5, 0],)"),

@@ -1,0 +1,30 @@
+// Animation tracks evaluated on a clock (SCENE_FORMAT.md, "Animation"): each track gives
+// its parameter a value at time t, clamped to the parameter's min/max.
+#pragma once
+
+#include "scene.h"
+
+#include <span>
+#include <vector>
+
+namespace vkphong::scene {
+
+// The track's value at `t` seconds, before clamping: before the first key the first
+// value, after the last the last (`t` already wrapped for a looping animation).
+//   step:   the value of the last key at or before t
+//   linear: straight between the two keys around t
+//   cubic:  Catmull-Rom: the Hermite curve through the two keys around t with tangents
+//           (v[i+1] - v[i-1]) / (t[i+1] - t[i-1]), one-sided at the first and last key
+float trackValue(const Track& track, float t);
+
+// `t` as the animation's tracks see it: wrapped into [0, duration) when it loops.
+float animationTime(const Animation& animation, float t);
+
+// Sets every tracked parameter's value (Parameter::value) to its track's value at `t`,
+// clamped to its min/max. A scene without animation is left alone.
+void applyAnimation(Scene& scene, float t);
+
+// Whether parameter `index` is driven by a track.
+bool isAnimated(const Scene& scene, std::size_t index);
+
+}  // namespace vkphong::scene
