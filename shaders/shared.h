@@ -78,7 +78,9 @@ struct GpuMaterial {
 struct FrameUniforms {
     mat4 view;
     mat4 projection;
-    vec4 eye;       // xyz: camera position (world)
+    vec4 eye;       // the eye as a homogeneous point (world): w 1, xyz the camera position;
+                    // w 0 (orthographic), xyz the unit vector towards the eye along the view
+                    // axis. V at P is normalize(eye.xyz - eye.w * P) in both cases.
     vec4 ambient;   // rgb: La
     uvec4 counts;   // x: lights, y: shading mode, z: interpolation, w: term; each also a
                     // specialization constant (SPEC_*), so every pipeline has them fixed

@@ -18,6 +18,26 @@ bool parseFloat(std::string_view text, float& value) {
     return !text.empty() && error == std::errc() && end == text.data() + text.size() && std::isfinite(value);
 }
 
+// --ortho and --fovy: each sizes the view of one projection only, so together, or --fovy
+// on an orthographic scene camera, they would say something the image does not show.
+void applyProjectionOptions(const RenderOptions& options, scene::Camera& camera) {
+    using Projection = scene::Camera::Projection;
+    if (options.ortho) {
+        if (options.fovy)
+            throw UsageError("--fovy and --ortho: an orthographic view has no field of view (--ortho gives its height)");
+        if (!(std::isfinite(*options.ortho) && *options.ortho > 0.0f))
+            throw UsageError("--ortho: the height must be a finite number greater than 0");
+        camera.projection = Projection::Orthographic;
+        camera.height = *options.ortho;
+    } else if (options.fovy) {
+        if (camera.projection == Projection::Orthographic)
+            throw UsageError("--fovy: the scene's camera is orthographic (sized by its height, which --ortho replaces)");
+        camera.fovy = *options.fovy;
+    }
+    if (camera.projection == Projection::Perspective && !(camera.fovy > 0.0f && camera.fovy < 180.0f))
+        throw UsageError("--fovy: must be in (0, 180) degrees");
+}
+
 }  // namespace
 
 glm::vec3 parseVector(const std::string& option, const std::string& text) {
@@ -36,8 +56,7 @@ void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
     if (!options.eye.empty()) camera.eye = parseVector("--eye", options.eye);
     if (!options.center.empty()) camera.center = parseVector("--center", options.center);
     if (!options.up.empty()) camera.up = parseVector("--up", options.up);
-    if (options.fovy) camera.fovy = *options.fovy;
-    if (!(camera.fovy > 0.0f && camera.fovy < 180.0f)) throw UsageError("--fovy: must be in (0, 180) degrees");
+    applyProjectionOptions(options, camera);
     if (camera.eye == camera.center) throw UsageError("--eye/--center: the eye must differ from the centre");
     const float sine = glm::length(glm::cross(glm::normalize(camera.center - camera.eye), camera.up));
     if (!(sine > 1e-6f * glm::length(camera.up)))

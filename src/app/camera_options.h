@@ -1,6 +1,6 @@
-// --eye, --center, --up, --fovy and --fit: the scene camera's fields replaced from the
-// command line (CLI.md, "Additions"), checked as the loader checks a scene's camera, and
-// the camera fitted to what is drawn.
+// --eye, --center, --up, --fovy, --ortho and --fit: the scene camera's fields replaced
+// from the command line (CLI.md, "Additions"), checked as the loader checks a scene's
+// camera, and the camera fitted to what is drawn.
 #pragma once
 
 #include "render_options.h"
@@ -16,8 +16,9 @@ namespace vkphong::app {
 // `option` otherwise.
 glm::vec3 parseVector(const std::string& option, const std::string& text);
 
-// Replaces the camera fields the options give; UsageError when the result is not a
-// camera (eye at the centre, up parallel to the view, fovy outside (0, 180)).
+// Replaces the camera fields the options give (--ortho H: orthographic, H high);
+// UsageError when the result is not a camera (eye at the centre, up parallel to the view,
+// fovy outside (0, 180), a height not above 0) or --fovy sizes an orthographic view.
 void applyCameraOptions(const RenderOptions& options, scene::Camera& camera);
 
 // The camera a command renders with, from the scene's (parameters already set): a fitted

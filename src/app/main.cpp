@@ -33,6 +33,10 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--center", o.center, "Camera centre X,Y,Z, the point looked at");
     cmd.add_option("--up", o.up, "Camera up X,Y,Z");
     cmd.add_option("--fovy", o.fovy, "Vertical field of view in degrees");
+    cmd.add_option("--ortho", o.ortho,
+                   "Orthographic projection (glOrtho) with a view HEIGHT units high, as wide as the image's aspect "
+                   "makes it; not with --fovy")
+        ->type_name("HEIGHT");
     cmd.add_flag("--fit", o.fit,
                  "Fit the camera to what is drawn (after --set), looking from its direction after the options above");
     cmd.add_flag("--validate", o.validate, "Enable the Khronos validation layer; any message fails the run");

@@ -25,6 +25,7 @@ struct RenderOptions {
     bool validate = false;                 // --validate (or VKPHONG_VALIDATION)
     std::string eye, center, up;           // camera overrides, "X,Y,Z"; empty = the scene's
     std::optional<float> fovy;
+    std::optional<float> ortho;            // --ortho HEIGHT: orthographic, the view that many units high
     bool fit = false;                      // --fit: framed from the camera's direction after the overrides
 };
 

@@ -1,5 +1,6 @@
 #include "frame.h"
 
+#include "scene/camera_projection.h"
 #include "scene/matrix_stack.h"
 
 #include <stdexcept>
@@ -17,8 +18,8 @@ shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::
     if (scene.lights.size() > VKPHONG_MAX_LIGHTS) throw std::invalid_argument("more lights than the renderer has slots for");
     shader::FrameUniforms frame{};
     frame.view = scene::lookAt(cam.eye, cam.center, cam.up);
-    frame.projection = scene::perspective(cam.fovy, aspect, cam.near, cam.far);
-    frame.eye = glm::vec4(cam.eye, 1.0f);
+    frame.projection = scene::projectionMatrix(cam, aspect);
+    frame.eye = scene::homogeneousEye(cam);
     frame.ambient = glm::vec4(scene.ambient, 0.0f);
     frame.counts = glm::uvec4(static_cast<std::uint32_t>(scene.lights.size()), static_cast<std::uint32_t>(shading.mode),
                               static_cast<std::uint32_t>(shading.interpolation),

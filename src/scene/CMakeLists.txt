@@ -16,6 +16,7 @@ add_library(vkphong_scene STATIC
   controls.cpp
   edits.cpp
   camera_fit.cpp
+  camera_projection.cpp
   camera_reader.cpp
   import_reader.cpp
   model_scene.cpp

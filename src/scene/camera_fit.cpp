@@ -45,7 +45,11 @@ Camera fitCamera(const Camera& camera, const BoundingSphere& sphere, float aspec
     const glm::vec3 forward = glm::normalize(camera.center - camera.eye);
     Camera out = camera;
     out.center = sphere.center;
+    // Orthographic: the distance changes nothing in the image, but the eye stays where the
+    // perspective fit puts it, outside the sphere and ready for a switch of projection.
     out.eye = sphere.center - forward * distance;
+    // The view volume's height H and width H * aspect both at least the diameter.
+    if (camera.projection == Camera::Projection::Orthographic) out.height = 2.0f * radius / std::min(1.0f, aspect);
     encloseSphere(out, BoundingSphere{sphere.center, radius});
     return out;
 }

@@ -25,7 +25,9 @@ std::optional<BoundingSphere> drawnBounds(const Scene& scene, std::span<const fl
 // `camera` moved along its own view direction (center - eye), up and fovy kept, to where
 // the sphere just fits both the vertical field of view and the horizontal one at
 // `aspect` (width / height): centre at the sphere's centre, distance r / sin(half the
-// narrower field); near and far as encloseSphere gives them. A radius of 0 counts as 1.
+// narrower field); near and far as encloseSphere gives them. An orthographic camera is
+// placed the same way and its height set to 2r / min(1, aspect), so the sphere touches
+// the top and bottom (or, taller than wide, the sides). A radius of 0 counts as 1.
 Camera fitCamera(const Camera& camera, const BoundingSphere& sphere, float aspect);
 
 // near and far enclosing the sphere as seen from the camera's eye along its view

@@ -312,7 +312,10 @@ private:
         if (*type != "perspective" && *type != "orthographic") {
             fail(type.path, "expected \"perspective\" or \"orthographic\", got " + type->dump());
         }
-        if (*type != "perspective") return;
+        if (*type == "orthographic") {
+            checkOrthographic(*find(c, "orthographic", true));
+            return;
+        }
         const At p = *find(c, "perspective", true);
         const double pi = 3.14159265358979;
         const double yfov = *number(p, "yfov", 0.0, pi, true);
@@ -323,6 +326,16 @@ private:
             fail(p.path.key("zfar"), "zfar must be greater than znear");
         }
         number(p, "aspectRatio", 0.0, 3.4e38);
+    }
+
+    // xmag is not read (the image's aspect sets the width), but must be valid glTF.
+    void checkOrthographic(const At& o) const {
+        const double ymag = *number(o, "ymag", -3.4e38, 3.4e38, true);
+        if (!(ymag > 0.0)) fail(o.path.key("ymag"), "ymag must be greater than 0");
+        number(o, "xmag", -3.4e38, 3.4e38, true);
+        const double znear = *number(o, "znear", 0.0, 3.4e38, true);
+        const double zfar = *number(o, "zfar", 0.0, 3.4e38, true);
+        if (!(zfar > znear)) fail(o.path.key("zfar"), "zfar must be greater than znear");
     }
 
     At top_;

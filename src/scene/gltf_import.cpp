@@ -180,9 +180,15 @@ private:
         ImportedCamera imported;
         imported.nodePath = path_;
         imported.orthographic = camera.type == "orthographic";
-        imported.fovy = static_cast<float>(camera.perspective.yfov * 180.0 / std::numbers::pi);
-        imported.near = static_cast<float>(camera.perspective.znear);
-        if (camera.perspective.zfar > 0.0) imported.far = static_cast<float>(camera.perspective.zfar);
+        if (imported.orthographic) {  // glTF requires zfar here
+            imported.height = static_cast<float>(2.0 * camera.orthographic.ymag);
+            imported.near = static_cast<float>(camera.orthographic.znear);
+            imported.far = static_cast<float>(camera.orthographic.zfar);
+        } else {
+            imported.fovy = static_cast<float>(camera.perspective.yfov * 180.0 / std::numbers::pi);
+            imported.near = static_cast<float>(camera.perspective.znear);
+            if (camera.perspective.zfar > 0.0) imported.far = static_cast<float>(camera.perspective.zfar);
+        }
         out_.cameras[c] = imported;
     }
 

@@ -27,7 +27,8 @@ struct ImportBudget {
 struct ImportedCamera {
     std::vector<std::size_t> nodePath;  // child indices: roots[nodePath[0]].children[nodePath[1]]...
     bool orthographic = false;
-    float fovy = 45.0f;  // degrees (yfov)
+    float fovy = 45.0f;    // degrees (yfov); perspective only
+    float height = 2.0f;   // 2 * ymag; orthographic only (xmag is left to the image's aspect)
     float near = 0.1f;
     std::optional<float> far;  // none: infinite
 };

@@ -56,6 +56,15 @@ glm::mat4 perspective(float fovyDegrees, float aspect, float near, float far) {
     return m;
 }
 
+glm::mat4 orthographic(float height, float aspect, float near, float far) {
+    glm::mat4 m(1.0f);
+    m[0][0] = 2.0f / (height * aspect);
+    m[1][1] = -2.0f / height;           // Vulkan's y points down the image
+    m[2][2] = 1.0f / (near - far);      // z_eye = -near -> 0, -far -> 1
+    m[3][2] = near / (near - far);
+    return m;
+}
+
 MatrixStack::MatrixStack() : stack_{glm::mat4(1.0f)} {}
 
 void MatrixStack::loadIdentity() { stack_.back() = glm::mat4(1.0f); }

@@ -18,6 +18,10 @@ glm::mat4 lookAt(glm::vec3 eye, glm::vec3 center, glm::vec3 up);
 // up in the image (row 0 of the image is the top), fovy in degrees.
 glm::mat4 perspective(float fovyDegrees, float aspect, float near, float far);
 
+// glOrtho(-height*aspect/2, height*aspect/2, -height/2, height/2, near, far) for Vulkan
+// clip space, with the same conventions as perspective(): depth maps to [0, 1], +y up.
+glm::mat4 orthographic(float height, float aspect, float near, float far);
+
 class MatrixStack {
 public:
     MatrixStack();  // holds one identity matrix

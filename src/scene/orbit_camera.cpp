@@ -1,5 +1,7 @@
 #include "orbit_camera.h"
 
+#include "camera_projection.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,6 +39,23 @@ void OrbitCamera::setBase(const Camera& camera, const State& state) {
     const float d = state.distance;
     minDistance_ = std::min(d, std::max(1e-3f, 0.01f * d));
     maxDistance_ = std::max(d, std::min(100.0f * d, 0.5f * camera.far));
+    projection_ = camera.projection;
+    setHeight(camera.height);
+}
+
+void OrbitCamera::setHeight(float height) {
+    height_ = height;
+    minHeight_ = 0.01f * height;
+    maxHeight_ = 100.0f * height;
+}
+
+void OrbitCamera::toggleProjection() {
+    if (orthographic()) {
+        projection_ = Camera::Projection::Perspective;
+        return;
+    }
+    setHeight(viewHeightAtCenter(camera()));
+    projection_ = Camera::Projection::Orthographic;
 }
 
 void OrbitCamera::reset() { setBase(initial_, initialState_); }
@@ -55,8 +74,7 @@ void OrbitCamera::orbit(float dxPixels, float dyPixels) {
 void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeightPixels) {
     if (!finite(dxPixels, dyPixels) || !(viewportHeightPixels > 0.0f)) return;
     // The height of the view at the centre's depth, spread over the viewport's rows.
-    const float worldPerPixel =
-        2.0f * state_.distance * std::tan(glm::radians(initial_.fovy) * 0.5f) / viewportHeightPixels;
+    const float worldPerPixel = viewHeightAtCenter(camera()) / viewportHeightPixels;
     const glm::vec3 s = right();
     const glm::vec3 u = glm::cross(direction(), s);  // the view's up, as lookAt computes it
     // The scene follows the cursor, so the camera moves the opposite way; y is down.
@@ -65,14 +83,19 @@ void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeightPixels
 
 void OrbitCamera::dolly(float steps) {
     if (!finite(steps)) return;
-    state_.distance = std::clamp(state_.distance * std::pow(kDollyPerStep, steps), minDistance_, maxDistance_);
+    const float scale = std::pow(kDollyPerStep, steps);
+    if (orthographic()) height_ = std::clamp(height_ * scale, minHeight_, maxHeight_);
+    else state_.distance = std::clamp(state_.distance * scale, minDistance_, maxDistance_);
 }
 
 Camera OrbitCamera::camera() const {
-    if (state_ == baseState_) return base_;
     Camera c = base_;
-    c.center = state_.center;
-    c.eye = state_.center + state_.distance * direction();
+    if (state_ != baseState_) {
+        c.center = state_.center;
+        c.eye = state_.center + state_.distance * direction();
+    }
+    c.projection = projection_;
+    c.height = height_;
     return c;
 }
 

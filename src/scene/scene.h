@@ -61,8 +61,13 @@ struct Light {
 inline constexpr std::size_t kMaxLights = 8;
 
 struct Camera {
+    // gluPerspective(fovy, ...), or glOrtho with a view volume `height` high, as wide as
+    // the image's aspect makes it, centred on the view axis (fovy then unused).
+    enum class Projection { Perspective, Orthographic };
     glm::vec3 eye{0.0f, 0.0f, 5.0f}, center{0.0f}, up{0.0f, 1.0f, 0.0f};
     float fovy = 45.0f, near = 0.1f, far = 100.0f;
+    Projection projection = Projection::Perspective;
+    float height = 2.0f;  // orthographic: the view volume's vertical extent (world units)
     // Fitted to what the scene draws ("fit": true, or a model file as the scene), here at
     // aspect 1: a program that knows the image's aspect fits it again (camera_fit.h).
     bool fit = false;

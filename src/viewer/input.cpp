@@ -18,6 +18,7 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods) {
     if (!binding || (action == GLFW_REPEAT && !binding->repeats)) return;  // toggles must not flicker
     const Request request = apply(binding->action, *in.view, *in.controls);
     if (request == Request::ResetCamera) in.camera->reset();
+    else if (request == Request::ToggleProjection) in.camera->toggleProjection();
     else if (request == Request::Quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
     else if (request != Request::None) in.requests.push_back(request);
 }

@@ -22,6 +22,8 @@ std::span<const KeyBinding> keyBindings() {
         {{{GLFW_KEY_R}}, Action::ResetCamera, "R", "reset to the scene's camera"},
         {{{GLFW_KEY_F}}, Action::FrameAll, "F",
          "frame all: fit the camera to what is drawn at the current slider values, keeping the view direction"},
+        {{{GLFW_KEY_O}}, Action::ToggleProjection, "O",
+         "switch between perspective and orthographic; what lies at the orbit centre keeps its size"},
         {{{GLFW_KEY_F1}}, Action::TogglePanel, "F1", "hide or show the panel"},
         {{{GLFW_KEY_F5}}, Action::ReloadShaders, "F5", "recompile and reload the shaders now"},
         {{{GLFW_KEY_F12}}, Action::Screenshot, "F12",

@@ -19,6 +19,7 @@ struct PanelStatus {
     std::string error;     // the last reload error, empty when none
     float frameMs = 0.0f;  // median time per frame over the last 60 frames
     std::string note;      // e.g. where the last F12 screenshot went
+    std::string camera;    // the projection, e.g. "orthographic, height 4.2" (cameraSummary)
 };
 
 struct PanelChanges {

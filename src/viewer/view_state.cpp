@@ -1,8 +1,10 @@
 #include "view_state.h"
 
 #include "scene/camera_fit.h"
+#include "scene/camera_projection.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace vkphong::viewer {
 namespace {
@@ -39,6 +41,7 @@ Request apply(Action action, ViewState& view, scene::Controls& controls) {
     case Action::TogglePanel: view.panelVisible = !view.panelVisible; break;
     case Action::ResetCamera: return Request::ResetCamera;
     case Action::FrameAll: return Request::FrameAll;
+    case Action::ToggleProjection: return Request::ToggleProjection;
     case Action::ReloadShaders: return Request::ReloadShaders;
     case Action::Screenshot: return Request::Screenshot;
     case Action::Quit: return Request::Quit;
@@ -49,6 +52,14 @@ Request apply(Action action, ViewState& view, scene::Controls& controls) {
 void frameAll(scene::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect) {
     if (const std::optional<scene::BoundingSphere> bounds = scene::drawnBounds(scene, parameters))
         camera.frame(scene::fitCamera(camera.camera(), *bounds, aspect));
+}
+
+std::string cameraSummary(const scene::Camera& camera) {
+    const bool ortho = camera.projection == scene::Camera::Projection::Orthographic;
+    char text[64];
+    std::snprintf(text, sizeof text, "%s, %s %.3g", scene::projectionName(camera.projection), ortho ? "height" : "fovy",
+                  double(ortho ? camera.height : camera.fovy));
+    return text;
 }
 
 void keepSelection(ViewState& view, const scene::Controls& controls, const std::string& oldName) {

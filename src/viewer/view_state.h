@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 
 namespace vkphong::viewer {
 
@@ -21,7 +22,7 @@ struct ViewState {
 };
 
 // What an action asks of the viewer beyond the state changed here.
-enum class Request { None, ResetCamera, FrameAll, ReloadShaders, Screenshot, Quit };
+enum class Request { None, ResetCamera, FrameAll, ToggleProjection, ReloadShaders, Screenshot, Quit };
 
 // Carries out `action` on the view state and the parameters (clamped, as the sliders).
 Request apply(Action action, ViewState& view, scene::Controls& controls);
@@ -30,6 +31,10 @@ Request apply(Action action, ViewState& view, scene::Controls& controls);
 // window's `aspect`, looking the way it looks now (scene/camera_fit.h); left as it is
 // when nothing is drawn.
 void frameAll(scene::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect);
+
+// The projection and the number that sizes the view, for the panel:
+// "perspective, fovy 45" or "orthographic, height 4.25" (3 significant digits).
+std::string cameraSummary(const scene::Camera& camera);
 
 // After a scene reload: the selection stays on the parameter of the same name if it
 // still exists (`oldName`), else goes to the first.

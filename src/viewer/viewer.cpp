@@ -147,7 +147,7 @@ void Viewer::frame() {
         view_.panelVisible ? drawPanel(scene_, controls_, view_,
                                        {config_.scenePath.filename().string(), surfaceInfo_,
                                         sceneError_ + (sceneError_.empty() ? "" : "\n") + shaderError_,
-                                        times_.recentMedianMs(), note_})
+                                        times_.recentMedianMs(), note_, cameraSummary(camera_.camera())})
                            : PanelChanges{};
     if (changes.materials) {
         waitForGpu();  // the material buffer is shared by the frames in flight

@@ -14,7 +14,8 @@ add_executable(render_tests
   device_choice_test.cpp
   shader_safety_test.cpp
   texture_test.cpp
-  model_render_test.cpp)
+  model_render_test.cpp
+  orthographic_test.cpp)
 target_link_libraries(render_tests PRIVATE vkphong_render GTest::gtest PkgConfig::STB vkphong_warnings)
 target_compile_definitions(render_tests PRIVATE VKPHONG_SHADERS_DOC="${CMAKE_SOURCE_DIR}/docs/shaders.md"
                                                VKPHONG_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")

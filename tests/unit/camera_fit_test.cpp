@@ -8,6 +8,7 @@
 #include "scene/model_scene.h"
 
 #include "gltf_data.h"
+#include "projected_sphere.h"
 #include "scene_json.h"
 #include "test_util.h"
 
@@ -19,32 +20,8 @@
 namespace vkphong::scene {
 namespace {
 
-// The largest |x| and |y| in normalized device coordinates of points on the sphere, and
-// whether all of them lie between the near and far planes.
-struct Extent {
-    double x = 0.0, y = 0.0;
-    bool depthInside = true;
-};
-
-Extent projectedExtent(const Camera& c, const BoundingSphere& s, float aspect) {
-    const glm::dmat4 clip = glm::dmat4(perspective(c.fovy, aspect, c.near, c.far)) * glm::dmat4(lookAt(c.eye, c.center, c.up));
-    Extent e;
-    constexpr int kSteps = 720;  // half a degree: the extent's error is below 1e-4
-    for (int i = 0; i <= kSteps / 2; ++i) {
-        const double theta = std::numbers::pi * i / (kSteps / 2);
-        for (int j = 0; j < kSteps; ++j) {
-            const double phi = 2.0 * std::numbers::pi * j / kSteps;
-            const glm::dvec3 p = glm::dvec3(s.center) + double(s.radius) * glm::dvec3(std::sin(theta) * std::cos(phi),
-                                                                                      std::cos(theta),
-                                                                                      std::sin(theta) * std::sin(phi));
-            const glm::dvec4 q = clip * glm::dvec4(p, 1.0);
-            e.x = std::max(e.x, std::abs(q.x / q.w));
-            e.y = std::max(e.y, std::abs(q.y / q.w));
-            e.depthInside = e.depthInside && q.w > 0.0 && q.z / q.w >= 0.0 && q.z / q.w <= 1.0;
-        }
-    }
-    return e;
-}
+using test::Extent;
+using test::projectedExtent;
 
 TEST(CameraFit, theProjectedSphereTouchesTheNearerFrameEdgesAtEachAspect) {
     const BoundingSphere sphere{{3.0f, -2.0f, 1.0f}, 2.5f};
@@ -130,7 +107,7 @@ TEST(CameraFit, aHugeAndATinyModelFillTheFrameAlike) {
 
 TEST(CameraFit, aFitCameraTakesDirectionUpAndFovyOnly) {
     EXPECT_EQ(test::errorOf(test::replaced(test::withRoot("{}"), R"("eye": [0, 0, 5])", R"("fit": true, "eye": [0, 0, 5])")),
-              "x.json: camera.eye: unknown field (known: fit, direction, up, fovy)");
+              "x.json: camera.eye: unknown field (known: fit, direction, up, fovy, projection, height)");
     EXPECT_EQ(test::errorOf(test::replaced(test::withRoot("{}"), R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]})",
                                            R"({"fit": true, "direction": [0, 2, 0]})")),
               "x.json: camera: up must be non-zero and not parallel to the direction");

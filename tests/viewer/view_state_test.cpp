@@ -120,6 +120,7 @@ TEST_F(Keys, f1TogglesThePanel) {
 TEST_F(Keys, requestsLeaveTheStateAlone) {
     EXPECT_EQ(press(GLFW_KEY_R), Request::ResetCamera);
     EXPECT_EQ(press(GLFW_KEY_F), Request::FrameAll);
+    EXPECT_EQ(press(GLFW_KEY_O), Request::ToggleProjection);
     EXPECT_EQ(press(GLFW_KEY_F5), Request::ReloadShaders);
     EXPECT_EQ(press(GLFW_KEY_F12), Request::Screenshot);
     EXPECT_EQ(press(GLFW_KEY_ESCAPE), Request::Quit);
@@ -209,6 +210,21 @@ TEST(KeepSelection, followsTheNameAcrossAReloadOrFallsBackToTheFirst) {
     EXPECT_EQ(view.selectedJoint, 1u);
     keepSelection(view, controls, "h3");
     EXPECT_EQ(view.selectedJoint, 0u);
+}
+
+}  // namespace
+}  // namespace vkphong::viewer
+
+namespace vkphong::viewer {
+namespace {
+
+TEST(CameraSummary, namesTheProjectionAndTheNumberThatSizesTheView) {
+    scene::Camera camera;
+    camera.fovy = 40.0f;
+    EXPECT_EQ(cameraSummary(camera), "perspective, fovy 40");
+    camera.projection = scene::Camera::Projection::Orthographic;
+    camera.height = 8.17135f;
+    EXPECT_EQ(cameraSummary(camera), "orthographic, height 8.17");
 }
 
 }  // namespace

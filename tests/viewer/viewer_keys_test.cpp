@@ -3,6 +3,9 @@
 // screenshots, and edits to every file a shader read are seen.
 #include "viewer_fixture.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace vkphong::test {
 namespace {
 
@@ -65,6 +68,31 @@ TEST_F(ViewerKeys, frameAllKeyFitsTheViewToWhatTheSlidersDrawLikeCaptureFit) {
     const Image unframed = capture(scene.string(), {"--width", "640", "--height", "360", "--eye", "60,50,90", "--set",
                                                     "phi=60"});
     EXPECT_GT(compare(shot, unframed, 8).pixels, 640 * 360 / 10) << "F moved the camera";
+    EXPECT_EQ(viewer.err().find("validation"), std::string::npos) << viewer.err();
+}
+
+// O switches to orthographic with the height the perspective view has at the orbit
+// centre, 2 |center - eye| tan(fovy / 2) (the arm's camera: eye (6, 5, 9), centre
+// (0, 2, 0), fovy 40), the eye kept: what `capture --ortho` of that height gives. A
+// second O is the perspective image again.
+TEST_F(ViewerKeys, orthoKeySwitchesToTheOrthographicViewOfTheSameSizeAtTheCentre) {
+    Process viewer = start({"--no-ui"});
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    // One shot at a time: keys that arrive in one poll all act before that frame is drawn.
+    type({"o", "F12"});
+    ASSERT_TRUE(viewer.waitForOutput("screenshot written to", 20)) << viewer.out() << viewer.err();
+    type({"o", "F12"});
+    ASSERT_TRUE(waitForOutputCount(viewer, "screenshot written to", 2, 20)) << viewer.out() << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+    // In float, as the viewer computes it, and printed so that it reads back the same.
+    const float height = 2.0f * std::sqrt(126.0f) * std::tan(40.0f * 3.14159265358979f / 180.0f / 2.0f);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", double(height));
+    const Image ortho = capture(scene.string(), {"--width", "640", "--height", "360", "--ortho", text});
+    EXPECT_EQ(compare(readPng((dir / "arm-0001.png").string()), ortho, 0).pixels, 0) << "--ortho " << text;
+    const Image perspective = capture(scene.string());
+    EXPECT_EQ(compare(readPng((dir / "arm-0002.png").string()), perspective, 0).pixels, 0);
+    EXPECT_GT(compare(ortho, perspective, 8).pixels, 640 * 360 / 100) << "the projections differ";
     EXPECT_EQ(viewer.err().find("validation"), std::string::npos) << viewer.err();
 }
 
