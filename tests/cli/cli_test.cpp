@@ -234,7 +234,7 @@ TEST_F(Cli, captureWithABrokenIncludeIsBadInputNamingTheIncludedFile) {
 TEST_F(Cli, templateShadersRenderWhatTheBuiltInShadersDrawForDiffuse) {
     // The robot arm, a textured model and one with vertex colours.
     const fs::path gltf = fs::path(kScenes) / "../../tests/data/gltf";
-    for (const fs::path scene : {fs::path(kRobot), gltf / "textured_quad.gltf", gltf / "vertex_colors.gltf"}) {
+    for (const fs::path& scene : {fs::path(kRobot), gltf / "textured_quad.gltf", gltf / "vertex_colors.gltf"}) {
         const std::vector<std::string> size{"--width", "160", "--height", "120"};
         std::vector<std::string> custom{"capture", scene.string(), "-o", (dir / "template.png").string(),
                                         "--vert", (kShaders / "template.vert").string(),

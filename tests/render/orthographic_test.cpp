@@ -97,7 +97,7 @@ TEST_F(OrthographicProbe, aFaceOnPlaneIsLitAsInPerspective) {
 // (0, 0, 1, 0) here), so a face-on surface lit along the axis has the whole highlight in
 // every pixel, not only where the eye is straight above it. Enabled once the shaders
 // compute V as normalize(frame.eye.xyz - frame.eye.w * P) (shaders/shared.h).
-TEST_F(OrthographicProbe, DISABLED_theHighlightUsesTheViewAxisAtEveryPoint) {
+TEST_F(OrthographicProbe, theHighlightUsesTheViewAxisAtEveryPoint) {
     SceneText text;
     text.materials = R"("m": { "kd": [0.2, 0.2, 0.2], "ks": [0.6, 0.6, 0.6], "shininess": 50 })";
     text.ambient = "[0, 0, 0]";
