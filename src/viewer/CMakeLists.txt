@@ -17,6 +17,8 @@ add_library(vkphong_viewer STATIC
   frame_composer.cpp
   imgui_layer.cpp
   input.cpp
+  light_markers.cpp
+  light_marker_layer.cpp
   panel.cpp
   viewer.cpp)
 target_include_directories(vkphong_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)

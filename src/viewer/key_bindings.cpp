@@ -23,6 +23,8 @@ std::span<const KeyBinding> keyBindings() {
         {{{GLFW_KEY_F}}, Action::FrameAll, "F",
          "frame all: fit the camera to what is drawn at the current slider values, keeping the view direction"},
         {{{GLFW_KEY_F1}}, Action::TogglePanel, "F1", "hide or show the panel"},
+        {{{GLFW_KEY_L}}, Action::ToggleLightMarkers, "L",
+         "show or hide the light markers (a dot per light, spot cones, arrows towards directional lights; drawn with the panel)"},
         {{{GLFW_KEY_F5}}, Action::ReloadShaders, "F5", "recompile and reload the shaders now"},
         {{{GLFW_KEY_F12}}, Action::Screenshot, "F12",
          "write the frame on screen to SCENE-0001.png beside the scene (the next free number)"},

@@ -13,7 +13,7 @@ enum class Action {
     ShadingEmissive, ShadingAmbient, ShadingDiffuse, ShadingPhong, ShadingBlinn,
     NextJoint, PreviousJoint,
     JointStepUp, JointStepDown, JointBigStepUp, JointBigStepDown,
-    ResetCamera, FrameAll, TogglePanel, ReloadShaders, Screenshot, Quit,
+    ResetCamera, FrameAll, TogglePanel, ToggleLightMarkers, ReloadShaders, Screenshot, Quit,
 };
 
 // A GLFW key code, with Shift held or not.

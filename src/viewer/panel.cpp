@@ -7,7 +7,9 @@
 #include <imgui.h>
 
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace vkphong::viewer {
 namespace {
@@ -36,17 +38,85 @@ void shadingCombo(ViewState& view) {
     ImGui::EndCombo();
 }
 
-void lightEditors(scene::Scene& scene) {
+const char* typeName(scene::Light::Type type) {
+    switch (type) {
+    case scene::Light::Type::Directional: return "directional";
+    case scene::Light::Type::Point: return "point";
+    case scene::Light::Type::Spot: return "spot";
+    }
+    return "?";
+}
+
+// The spot's cone: cutoff 0..90 or, ticked, 180 (no cone), and the exponent.
+bool coneFields(scene::Light& light) {
+    bool noCone = light.cutoff == 180.0f;
+    bool edited = false;
+    if (ImGui::Checkbox("no cone (cutoff 180)", &noCone)) {
+        light.cutoff = noCone ? 180.0f : 45.0f;
+        edited = true;
+    }
+    if (!noCone) edited |= ImGui::SliderFloat("cutoff", &light.cutoff, 0.0f, 90.0f, "%.1f deg");
+    edited |= ImGui::SliderFloat("exponent", &light.exponent, 0.0f, 128.0f);
+    return edited;
+}
+
+// The fields of `light`'s type; scene/edits.h then keeps them within what a file may say.
+bool lightFields(scene::Light& light) {
+    bool edited = false;
+    if (light.type == scene::Light::Type::Directional) {
+        edited |= ImGui::DragFloat3("to light", &light.toLight.x, 0.01f, -1.0f, 1.0f);
+    } else {
+        edited |= ImGui::DragFloat3("position", &light.position.x, 0.05f);
+    }
+    if (light.type == scene::Light::Type::Spot) {
+        edited |= ImGui::DragFloat3("direction", &light.direction.x, 0.01f, -1.0f, 1.0f);
+        edited |= coneFields(light);
+    }
+    // Intensities are not colours: HDR lets them pass 1 (a lamp of 3 falling off with d^2).
+    edited |= ImGui::ColorEdit3("Ld", &light.intensity.x, ImGuiColorEditFlags_HDR | ImGuiColorEditFlags_Float);
+    if (light.type != scene::Light::Type::Directional) {
+        edited |= ImGui::DragFloat3("k0 k1 k2", &light.attenuation.x, 0.01f, 0.0f, 1e6f);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("att = 1 / (k0 + k1 d + k2 d^2); not all zero");
+    }
+    return edited;
+}
+
+// One light's tree node, numbered as the frame's lights and the markers are; returns
+// the edited light when a field changed.
+std::optional<scene::Light> lightEditor(std::size_t number, const scene::Light& light, const std::string& holder) {
+    std::optional<scene::Light> out;
+    ImGui::PushID(static_cast<int>(number));
+    std::string label = "light ";  // appended, not a + chain: GCC 12's false -Wrestrict
+    label += std::to_string(number);
+    label += " (";
+    label += typeName(light.type);
+    label += ")";
+    label += holder;
+    if (ImGui::TreeNode(label.c_str())) {
+        scene::Light edited = light;
+        if (lightFields(edited)) out = edited;
+        ImGui::TreePop();
+    }
+    ImGui::PopID();
+    return out;
+}
+
+// The scene's lights (world space), then the nodes' lights in traversal order (each in
+// its node's frame), numbered as worldLights() orders them.
+void lightEditors(scene::Scene& scene, ViewState& view) {
+    ImGui::Checkbox("show light markers (L)", &view.lightMarkers);
     glm::vec3 la = scene.ambient;
-    if (ImGui::ColorEdit3("La (ambient)", &la.x)) scene::setAmbient(scene, la);
+    if (ImGui::ColorEdit3("La (ambient)", &la.x, ImGuiColorEditFlags_HDR | ImGuiColorEditFlags_Float))
+        scene::setAmbient(scene, la);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        ImGui::PushID(static_cast<int>(i));
-        scene::Light light = scene.lights[i];
-        ImGui::Text("light %zu (directional)", i);
-        const bool moved = ImGui::DragFloat3("to light", &light.toLight.x, 0.01f, -1.0f, 1.0f);
-        const bool tinted = ImGui::ColorEdit3("Ld", &light.intensity.x);
-        if (moved || tinted) scene::setLight(scene, i, light);
-        ImGui::PopID();
+        if (auto edited = lightEditor(i, scene.lights[i], "")) scene::setLight(scene, i, *edited);
+    }
+    const std::vector<scene::NodeLightRef> refs = scene::nodeLights(scene);
+    for (std::size_t k = 0; k < refs.size(); ++k) {
+        std::string holder = ", node ";
+        holder += refs[k].nodeName.empty() ? "(unnamed)" : refs[k].nodeName.c_str();
+        const scene::Light* light = scene::findNodeLight(scene, refs[k]);
+        if (auto edited = lightEditor(scene.lights.size() + k, *light, holder)) scene::setNodeLight(scene, refs[k], *edited);
     }
 }
 
@@ -99,7 +169,7 @@ PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState
     statusLines(status);
     shadingCombo(view);
     if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen)) parameterSliders(controls, view);
-    if (ImGui::CollapsingHeader("lights")) lightEditors(scene);
+    if (ImGui::CollapsingHeader("lights")) lightEditors(scene, view);
     if (ImGui::CollapsingHeader("materials")) changes.materials = materialEditors(scene);
     keyHelp();
     ImGui::PopItemWidth();

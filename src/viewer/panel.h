@@ -1,7 +1,9 @@
 // The viewer's Dear ImGui panel: a slider per scene parameter (through Controls, the
-// same path as the keys), the shading mode, La, each light, each material's ke/ka/kd/ks
-// and shininess (through scene/edits.h), frame time, the last scene/shader error, and
-// the keys from the key table.
+// same path as the keys), the shading mode, La, each light (the scene's and the nodes',
+// the fields of its type: direction or position, spot cone, Ld, attenuation), whether
+// the light markers show, each material's ke/ka/kd/ks and shininess (through
+// scene/edits.h), frame time, the last scene/shader error, and the keys from the key
+// table. Light edits need no upload: the frame reads the lights every frame.
 #pragma once
 
 #include "view_state.h"

@@ -37,6 +37,7 @@ Request apply(Action action, ViewState& view, scene::Controls& controls) {
     case Action::JointBigStepUp: nudge(view, controls, +10.0f); break;
     case Action::JointBigStepDown: nudge(view, controls, -10.0f); break;
     case Action::TogglePanel: view.panelVisible = !view.panelVisible; break;
+    case Action::ToggleLightMarkers: view.lightMarkers = !view.lightMarkers; break;
     case Action::ResetCamera: return Request::ResetCamera;
     case Action::FrameAll: return Request::FrameAll;
     case Action::ReloadShaders: return Request::ReloadShaders;

@@ -17,6 +17,9 @@ namespace vkphong::viewer {
 struct ViewState {
     render::ShadingMode shading = render::ShadingMode::Diffuse;
     bool panelVisible = true;
+    // Part of the UI layer, so drawn only with the panel; off at start so that the panel
+    // alone is what a plain `view` adds to the frame.
+    bool lightMarkers = false;
     std::size_t selectedJoint = 0;  // index into the scene's parameters
 };
 

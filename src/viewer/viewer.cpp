@@ -1,6 +1,7 @@
 #include "viewer.h"
 
 #include "heap_policy.h"
+#include "light_marker_layer.h"
 #include "panel.h"
 
 #include "gpu/glsl_compiler.h"
@@ -175,9 +176,12 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     const scene::DrawList draws = scene::traverse(scene_, controls_.parameterValues(), stack_, &lights);
     render::ShadingOptions shading = config_.shading;
     shading.mode = view_.shading;
-    renderer_.record(frame.cmd, frame.slot, draws,
-                     render::makeFrameUniforms(scene_, camera_.camera(), float(extent.width) / float(extent.height),
-                                               shading, lights));
+    const shader::FrameUniforms uniforms =
+        render::makeFrameUniforms(scene_, camera_.camera(), float(extent.width) / float(extent.height), shading, lights);
+    renderer_.record(frame.cmd, frame.slot, draws, uniforms);
+    // Into the UI layer's draw lists: never in what the viewer shows without the panel.
+    if (view_.panelVisible && view_.lightMarkers)
+        drawLightMarkers(lights, uniforms.view, uniforms.projection, camera_.camera());
     const ComposeTarget target{presenter_.swapchain().images()[frame.image], frame.image,
                                presenter_.swapchain().format(), extent};
     composer_.record(frame.cmd, renderer_.colorImage(), renderer_.colorFormat(), target,

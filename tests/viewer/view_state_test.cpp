@@ -117,6 +117,15 @@ TEST_F(Keys, f1TogglesThePanel) {
     EXPECT_TRUE(view.panelVisible);
 }
 
+TEST_F(Keys, lTogglesTheLightMarkersWhichStartHiddenAndLeavesThePanelAlone) {
+    EXPECT_FALSE(view.lightMarkers);
+    EXPECT_EQ(press(GLFW_KEY_L), Request::None);
+    EXPECT_TRUE(view.lightMarkers);
+    EXPECT_TRUE(view.panelVisible);
+    press(GLFW_KEY_L);
+    EXPECT_FALSE(view.lightMarkers);
+}
+
 TEST_F(Keys, requestsLeaveTheStateAlone) {
     EXPECT_EQ(press(GLFW_KEY_R), Request::ResetCamera);
     EXPECT_EQ(press(GLFW_KEY_F), Request::FrameAll);

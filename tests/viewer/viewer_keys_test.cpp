@@ -96,5 +96,43 @@ TEST_F(ViewerKeys, editingAnIncludeOfACustomShaderReloadsIt) {
     EXPECT_EQ(viewer.stop(), 0) << viewer.err();
 }
 
+// L draws the light markers into the UI layer: with the panel shown, what changes outside
+// the panel is a box around where the perspective divide puts the lamp; F1 then hides
+// them with the panel, so the screenshot is capture's again. A point light at (2, 0, 0)
+// seen from (0, 0, 5), fovy 45, 640 x 360: x = 320 (1 + 2 / (tan(22.5) 16/9 5)) = 493.8, y = 180.
+TEST_F(ViewerKeys, lightMarkerKeyDrawsAMarkerWhereTheLampProjectsAndOnlyWithThePanel) {
+    std::ofstream(scene) << R"({"format": "vkphong-scene/1",
+      "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0], "fovy": 45},
+      "materials": {"grey": {"kd": [0.5, 0.5, 0.5]}},
+      "lighting": {"lights": [{"type": "point", "position": [2, 0, 0], "intensity": [1, 0.8, 0.2]}]},
+      "root": {"geometry": [{"mesh": "box", "material": "grey", "transform": [{"scale": [0.5, 0.5, 0.5]}]}]}})";
+    Process viewer = start();
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    // One shot at a time: presses between two frames would all land in the later one.
+    type({"F12"});
+    ASSERT_TRUE(viewer.waitForOutput("arm-0001.png", 10)) << viewer.out() << viewer.err();
+    type({"l", "F12"});
+    ASSERT_TRUE(viewer.waitForOutput("arm-0002.png", 10)) << viewer.out() << viewer.err();
+    type({"F1", "F12"});
+    ASSERT_TRUE(viewer.waitForOutput("arm-0003.png", 10)) << viewer.out() << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+    const Image plain = readPng((dir / "arm-0001.png").string()), marked = readPng((dir / "arm-0002.png").string());
+    int minX = 640, maxX = -1, minY = 360, maxY = -1;
+    for (int y = 0; y < 360; ++y) {
+        for (int x = 8 + 360 + 2; x < 640; ++x) {  // right of the panel's box
+            bool differs = false;
+            for (int c = 0; c < 3; ++c) differs |= plain.channel(x, y, c) != marked.channel(x, y, c);
+            if (!differs) continue;
+            minX = std::min(minX, x), maxX = std::max(maxX, x), minY = std::min(minY, y), maxY = std::max(maxY, y);
+        }
+    }
+    ASSERT_GE(maxX, minX) << "no marker drawn";
+    EXPECT_NEAR(minX, 494 - 6, 2) << "the dot's outline, 6 px round the lamp";
+    EXPECT_NEAR(maxY, 180 + 6, 2);
+    EXPECT_LE(maxX, 494 + 7 + 10) << "the label is to the right of the dot";
+    EXPECT_GE(minY, 180 - 16 - 2) << "and above it";
+    EXPECT_EQ(compare(readPng((dir / "arm-0003.png").string()), capture(scene.string()), 0).pixels, 0);
+}
+
 }  // namespace
 }  // namespace vkphong::test
