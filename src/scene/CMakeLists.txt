@@ -28,6 +28,7 @@ add_library(vkphong_scene STATIC
   gltf_material.cpp
   gltf_texture.cpp
   gltf_import.cpp
+  gltf_lights.cpp
   texture.cpp
   obj_import.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)

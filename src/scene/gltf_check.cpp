@@ -1,6 +1,6 @@
 // What is checked follows the glTF 2.0 specification's schema for the properties vkphong
 // reads (asset, scenes, nodes, meshes, accessors, buffer views, buffers, images,
-// materials, cameras); properties it does not read (animations, samplers, extras) pass
+// materials, cameras, KHR_lights_punctual lights); properties it does not read (animations, samplers, extras) pass
 // unchecked, as extensions it does not know do unless the file requires them.
 #include "gltf_check.h"
 
@@ -49,6 +49,7 @@ public:
         expectObject(top_);
         checkAsset();
         checkExtensions();
+        checkLights();
         each("scenes", [&](const At& s) { indices(s, "nodes", "nodes"); });
         index(top_, "scene", "scenes");
         each("nodes", [&](const At& n) { checkNode(n); });
@@ -224,6 +225,16 @@ private:
         index(n, "mesh", "meshes");
         index(n, "camera", "cameras");
         index(n, "skin", "skins");
+        if (const std::optional<At> extensions = find(n, "extensions")) {
+            if (auto lamp = find(*extensions, "KHR_lights_punctual")) {
+                const At light = *find(*lamp, "light", true);
+                const std::uint64_t i = integerAt(light, 0);
+                if (i >= lightCount()) {
+                    fail(light.path, "index " + std::to_string(i) + " out of range (" + std::to_string(lightCount()) +
+                                         " KHR_lights_punctual lights)");
+                }
+            }
+        }
         const double big = 3.4e38;  // finite floats only
         numbers(n, "matrix", 16, -big, big);
         numbers(n, "translation", 3, -big, big);
@@ -305,6 +316,49 @@ private:
                 number(*strength, "emissiveStrength", 0.0, 3.4e38);
             }
         }
+    }
+
+    // extensions.KHR_lights_punctual.lights: what gltf_lights.h maps (the extension's
+    // schema: color in [0, 1], intensity >= 0, range > 0, 0 <= inner < outer <= pi/2).
+    void checkLights() const {
+        const std::optional<At> lights = punctualLights();
+        if (!lights) return;
+        if (!(*lights)->is_array()) expected(*lights, "an array");
+        for (std::size_t i = 0; i < (*lights)->size(); ++i) {
+            const At light{&(**lights)[i], lights->path.index(i)};
+            string(light, "name");
+            const At type = *find(light, "type", true);
+            if (*type != "directional" && *type != "point" && *type != "spot") {
+                fail(type.path, "expected \"directional\", \"point\" or \"spot\", got " + type->dump());
+            }
+            numbers(light, "color", 3, 0.0, 1.0);
+            number(light, "intensity", 0.0, 3.4e38);
+            if (auto range = number(light, "range", 0.0, 3.4e38); range && !(*range > 0.0)) {
+                fail(light.path.key("range"), "range must be greater than 0");
+            }
+            if (*type == "spot") checkSpot(*find(light, "spot", true));
+        }
+    }
+
+    void checkSpot(const At& spot) const {
+        const double halfPi = 1.5707963267948966;
+        const double inner = number(spot, "innerConeAngle", 0.0, halfPi).value_or(0.0);
+        const double outer = number(spot, "outerConeAngle", 0.0, halfPi).value_or(halfPi / 2.0);
+        if (!(outer > inner)) {
+            fail(spot.path, "outerConeAngle " + text(outer) + " must be greater than innerConeAngle " + text(inner));
+        }
+    }
+
+    std::optional<At> punctualLights() const {
+        const std::optional<At> extensions = find(top_, "extensions");
+        if (!extensions) return std::nullopt;
+        const std::optional<At> punctual = find(*extensions, "KHR_lights_punctual");
+        return punctual ? find(*punctual, "lights") : std::nullopt;
+    }
+
+    std::size_t lightCount() const {
+        const std::optional<At> lights = punctualLights();
+        return lights && (*lights)->is_array() ? (*lights)->size() : 0;
     }
 
     void checkCamera(const At& c) const {

@@ -12,7 +12,7 @@ namespace vkphong::scene {
 
 // Extensions vkphong reads or may safely ignore when a file requires them.
 inline constexpr const char* kSupportedGltfExtensions[] = {"KHR_mesh_quantization",
-                                                           "KHR_materials_emissive_strength"};
+                                                           "KHR_materials_emissive_strength", "KHR_lights_punctual"};
 
 // Throws std::runtime_error "FILE: PATH: what" (FILE is `file`) on the first problem:
 // glTF 1.0 or another major version, a required extension not supported (named), a

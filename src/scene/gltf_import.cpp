@@ -2,6 +2,7 @@
 
 #include "gltf_accessor.h"
 #include "gltf_file.h"
+#include "gltf_lights.h"
 #include "gltf_material.h"
 #include "gltf_primitive.h"
 #include "gltf_texture.h"
@@ -166,6 +167,7 @@ private:
         if (n.mesh >= 0) addGeometry(std::size_t(n.mesh), out);
         if (n.skin >= 0) ++skinned_;
         if (n.camera >= 0) noteCamera(std::size_t(n.camera));
+        if (const auto light = nodeLightIndex(n)) addLight(*light, out, where);
         for (std::size_t k = 0; k < n.children.size(); ++k) {
             path_.push_back(k);
             out.children.push_back(node(std::size_t(n.children[k]), depth + 1));
@@ -184,6 +186,19 @@ private:
         imported.near = static_cast<float>(camera.perspective.znear);
         if (camera.perspective.zfar > 0.0) imported.far = static_cast<float>(camera.perspective.zfar);
         out_.cameras[c] = imported;
+    }
+
+    // Counted against the 8-light limit with what the scene holds already, so the
+    // message names the glTF node that passes it.
+    void addLight(std::size_t light, Node& node, const std::string& where) {
+        if (budget_.lights + ++out_.lightCount > kMaxLights) {
+            fail(file_, where + ".extensions.KHR_lights_punctual.light",
+                 "at most " + std::to_string(kMaxLights) + " lights are supported (the scene's and the models' together); "
+                 "this is light " + std::to_string(budget_.lights + out_.lightCount));
+        }
+        const tinygltf::Light& l = model_.lights[light];
+        if (l.range > 0.0) rangesIgnored_.insert(light);
+        node.lights.push_back(lightFromGltf(l));
     }
 
     void addGeometry(std::size_t mesh, Node& node) {
@@ -265,6 +280,11 @@ private:
             out_.warnings.push_back(file_ + ": " + std::to_string(otherTexCoords_) +
                                     " base colour textures name a texCoord other than 0: sampled with TEXCOORD_0");
         }
+        if (!rangesIgnored_.empty()) {
+            out_.warnings.push_back(file_ + ": " + std::to_string(rangesIgnored_.size()) +
+                                    (rangesIgnored_.size() == 1 ? " light has" : " lights have") +
+                                    " a range: ignored (the inverse-square falloff goes on past it)");
+        }
         if (repairedNormals_) {
             out_.warnings.push_back(file_ + ": " + std::to_string(repairedNormals_) +
                                     " vertex normals of zero length or not finite: replaced by their triangles' normals");
@@ -282,7 +302,7 @@ private:
     std::vector<std::size_t> path_;  // child indices down to the node being built
     std::map<std::pair<std::size_t, std::size_t>, std::uint32_t> meshOf_;
     std::optional<std::uint32_t> defaultMaterial_;
-    std::set<std::size_t> skippedIn_, morphed_;
+    std::set<std::size_t> skippedIn_, morphed_, rangesIgnored_;
     std::size_t skinned_ = 0, repairedNormals_ = 0, otherTexCoords_ = 0;
 };
 

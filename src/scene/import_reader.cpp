@@ -52,9 +52,14 @@ void ModelImports::read(const Reader& r, Node& node, int depth, const std::vecto
     if (!seen) counts.triangles += model.triangleCount;  // a mesh counts once however often drawn
     counts.nodes += model.nodeCount;
     counts.geometry += model.geometryCount;
+    counts.lights += model.lightCount;  // each import places its own lamps
     if (counts.nodes > limits_.nodes) import.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
     if (counts.geometry > limits_.geometry) {
         import.fail("at most " + std::to_string(limits_.geometry) + " geometry items are supported");
+    }
+    if (counts.lights > kMaxLights) {  // a second import of a file (its first was counted in the importer)
+        import.fail("at most " + std::to_string(kMaxLights) + " lights are supported (the scene's and the models' "
+                    "together); this import brings the count to " + std::to_string(counts.lights));
     }
     std::vector<Node> roots = model.roots;
     if (seen) rebase(roots, r.path().key("import"), model.preorder);
@@ -74,7 +79,7 @@ ModelImports::Loaded& ModelImports::load(const Reader& path, const Reader& node,
     if (written.empty()) path.fail("expected a path to a .gltf, .glb or .obj file, got an empty string");
     const std::filesystem::path file = folder_ / written;
     if (const auto found = loaded_.find(file.string()); found != loaded_.end()) return found->second;
-    const ImportBudget budget{limits_, counts.nodes, counts.geometry, counts.triangles, depth};
+    const ImportBudget budget{limits_, counts.nodes, counts.geometry, counts.triangles, depth, counts.lights};
     Loaded loaded;
     try {
         loaded.model = isObjFile(file) ? importObj(file, node.path().key("import"), budget)

@@ -21,6 +21,7 @@ struct ImportBudget {
     Limits limits;
     std::size_t nodes = 0, geometry = 0, triangles = 0;  // used so far
     int depth = 1;  // the depth of the node the model goes under (root is 1)
+    std::size_t lights = 0;  // used so far, against kMaxLights
 };
 
 // A glTF camera and the first node of the scene that carries it.
@@ -45,6 +46,7 @@ struct ImportedModel {
     std::vector<std::filesystem::path> files;            // the file, then its buffers and images
     std::vector<std::string> warnings;                   // "FILE: what"
     std::size_t nodeCount = 0, geometryCount = 0, triangleCount = 0;
+    std::size_t lightCount = 0;  // KHR_lights_punctual lights placed in `roots`' nodes
 };
 
 class ImportError : public std::runtime_error {

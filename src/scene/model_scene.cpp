@@ -4,6 +4,7 @@
 #include "gltf_import.h"
 #include "gltf_material.h"
 #include "obj_import.h"
+#include "traverse.h"
 
 #include <algorithm>
 #include <cctype>
@@ -54,7 +55,10 @@ Scene sceneForModel(const std::filesystem::path& path, const Limits& limits) {
     Scene scene;
     scene.file = path;
     addModel(scene, path, limits);
-    addDefaultLights(scene);
+    // A model that brings its own lights (KHR_lights_punctual) is lit by them alone, as
+    // its author lit it, with the same ambient so unlit sides are not black.
+    if (worldLights(scene, {}).empty()) addDefaultLights(scene);
+    else scene.ambient = glm::vec3(0.2f);
     const std::optional<BoundingSphere> bounds = drawnBounds(scene, {});
     if (!bounds) throw SceneError(path.string() + ": the model draws no triangles");
     Camera camera;

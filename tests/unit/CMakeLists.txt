@@ -17,7 +17,8 @@ add_executable(unit_tests
   gltf_texture_test.cpp
   camera_fit_test.cpp
   gltf_mutation_test.cpp
-  edits_test.cpp)
+  edits_test.cpp
+  gltf_lights_test.cpp)
 target_link_libraries(unit_tests PRIVATE vkphong_scene GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.

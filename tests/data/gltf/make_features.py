@@ -251,10 +251,41 @@ def vertex_colors():
     return document(buf, accessors, meshes, [{"name": "colored", "mesh": 0}], [{"nodes": [0]}])
 
 
+def lights():
+    """KHR_lights_punctual: a directional light on a node turned by Rx(-90) (it shines
+    down -y), a point light two levels down (translations (1, 2, 3) then (0, 0, 1): at
+    (1, 2, 4)) with a range, and a spot at (0, 5, 0) turned by Rx(-90) (pointing down)
+    with cones of 0.2 and 0.6 radians. Intensities are multiples of pi so that Ld (color
+    * intensity / pi) comes out in round numbers. A triangle so the model draws."""
+    buf = Buffer()
+    tri = buf.view(floats(0, 0, 0, 1, 0, 0, 0, 1, 0))
+    accessors = [{"bufferView": tri, "componentType": 5126, "count": 3, "type": "VEC3",
+                  "min": [0, 0, 0], "max": [1, 1, 0]}]
+    meshes = [{"name": "Triangle", "primitives": [{"attributes": {"POSITION": 0}}]}]
+    h45 = math.sqrt(0.5)
+    down = [-h45, 0, 0, h45]  # Rx(-90): -z (where a glTF light points) becomes -y
+    def lamp(i):
+        return {"KHR_lights_punctual": {"light": i}}
+    nodes = [
+        {"name": "sun", "rotation": down, "extensions": lamp(0)},
+        {"name": "stand", "translation": [1, 2, 3], "children": [2]},
+        {"name": "bulb", "translation": [0, 0, 1], "extensions": lamp(1), "mesh": 0},
+        {"name": "spotlight", "translation": [0, 5, 0], "rotation": down, "extensions": lamp(2)},
+    ]
+    punctual = {"lights": [
+        {"name": "Sun", "type": "directional", "color": [1, 0.5, 0.25], "intensity": math.pi},
+        {"name": "Bulb", "type": "point", "intensity": 2 * math.pi, "range": 10},
+        {"name": "Spot", "type": "spot", "color": [0.5, 1, 1], "intensity": 4 * math.pi,
+         "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.6}},
+    ]}
+    return document(buf, accessors, meshes, nodes, [{"nodes": [0, 1, 3]}],
+                    extensions={"KHR_lights_punctual": punctual}, extensionsUsed=["KHR_lights_punctual"])
+
+
 for name, make in [("strided", strided), ("sparse", sparse), ("quantized", quantized),
                    ("strips_and_fans", strips_and_fans), ("hierarchy", hierarchy),
                    ("textured_quad", textured_quad), ("mipmapped_checker", mipmapped_checker),
-                   ("vertex_colors", vertex_colors)]:
+                   ("vertex_colors", vertex_colors), ("lights", lights)]:
     with open(name + ".gltf", "w") as f:
         json.dump(make(), f, indent=1)
         f.write("\n")
