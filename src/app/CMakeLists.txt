@@ -15,11 +15,15 @@ add_executable(vkphong
   camera_options.cpp
   scene_input.cpp
   capture.cpp
+  metadata.cpp
+  reference_check.cpp
+  compare.cpp
+  png_info.cpp
   output_check.cpp
   info.cpp
   shader_check.cpp
   view.cpp)
-target_link_libraries(vkphong PRIVATE vkphong_viewer vkphong_warnings CLI11::CLI11)
+target_link_libraries(vkphong PRIVATE vkphong_viewer vkphong_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 # build/vkphong, as CLI.md promises.
 add_dependencies(vkphong vkphong_version)
 set_target_properties(vkphong PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,7 @@
 #include "capture.h"
 
 #include "errors.h"
+#include "metadata.h"
 #include "output_check.h"
 #include "scene_input.h"
 #include "timings.h"
@@ -8,12 +9,16 @@
 #include "gpu/device.h"
 #include "gpu/glsl_compiler.h"
 #include "gpu/instance.h"
+#include "io/input_file.h"
+#include "io/sha256.h"
 #include "render/capture.h"
 #include "render/frame.h"
 #include "render/png_file.h"
 #include "render/renderer.h"
 #include "render/shader_files.h"
 #include "scene/traverse.h"
+
+#include <optional>
 
 
 namespace vkphong::app {
@@ -31,6 +36,18 @@ render::ShaderCode shaderOptions(const RenderOptions& options) {
     return std::move(compiled.code);
 }
 
+// What rendering gives back: the PNG, and the pixels for --ref.
+struct Rendered {
+    std::vector<uint8_t> png, rgba;
+};
+
+// The metadata's inputs are read before the scene, so the hash is of the bytes the
+// loader reads right after (unless the file changes in between).
+CaptureProvenance provenance(const CaptureOptions& options) {
+    if (options.noMetadata) return {};
+    return {io::sha256Hex(io::readInputFile(options.render.scene)), options.commandLine};
+}
+
 }  // namespace
 
 int runCapture(const CaptureOptions& options) {
@@ -38,7 +55,10 @@ int runCapture(const CaptureOptions& options) {
     const RenderOptions& ro = options.render;
     // Everything about the input and the output is checked before any Vulkan object exists.
     const io::OutputFile output = checkedOutput(options.output, ro);
+    const std::optional<ReferenceCheck> reference =
+        options.reference.ref.empty() ? std::nullopt : std::optional<ReferenceCheck>(std::in_place, options.reference, ro, output);
     const render::ShadingOptions shading = shadingFromOptions(ro);
+    const CaptureProvenance origin = provenance(options);
     const scene::Scene scene = loadSceneWithOverrides(ro);
     scene::MatrixStack stack;
     const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack);
@@ -52,7 +72,7 @@ int runCapture(const CaptureOptions& options) {
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
     timer.mark("instance");
-    std::vector<uint8_t> png;
+    Rendered rendered;
     {
         gpu::Device device(instance, {ro.device, {}});
         timer.mark("device");
@@ -66,15 +86,18 @@ int runCapture(const CaptureOptions& options) {
         timer.mark("render");
         const std::span<const uint8_t> pixels = capture.readback(renderer);
         timer.mark("readback");
-        png = render::encodePng(ro.width, ro.height, pixels);
+        const std::vector<render::PngText> metadata =
+            options.noMetadata ? std::vector<render::PngText>{} : captureMetadata(origin, scene, shading, device.physical());
+        rendered.png = render::encodePng(ro.width, ro.height, pixels, metadata);
+        if (reference) rendered.rgba.assign(pixels.begin(), pixels.end());
         timer.mark("png");
     }  // all device objects are gone: the layer has reported any leak by now
     timer.mark("teardown");
     if (validationFailed(instance)) return kExitFailure;
 
-    output.write(png);
+    output.write(rendered.png);
     timer.mark("write");
-    return kExitOk;
+    return reference ? reference->finish(rendered.rgba) : kExitOk;
 }
 
 }  // namespace vkphong::app

@@ -5,6 +5,7 @@
 #include "gpu/glsl_compiler.h"
 #include "io/input_file.h"
 #include "io/output_file.h"
+#include "render/png_read.h"
 #include "scene/loader.h"
 
 #include <cstdio>
@@ -33,6 +34,8 @@ int runReportingErrors(const std::function<int()>& body) {
     } catch (const gpu::ShaderError& e) {
         return report(e, kExitBadInput);
     } catch (const io::InputFileError& e) {  // not a regular file, too large, missing; a bad limit
+        return report(e, kExitBadInput);
+    } catch (const render::PngReadError& e) {  // not a PNG, or a broken one
         return report(e, kExitBadInput);
     } catch (const UsageError& e) {
         return report(e, kExitBadInput);

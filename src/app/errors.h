@@ -1,4 +1,5 @@
-// Exit statuses (CLI.md): 0 success; 2 bad usage or bad input; 1 anything else.
+// Exit statuses (CLI.md): 0 success; 2 bad usage or bad input; 1 anything else;
+// 3 images that differ (compare, capture --ref).
 #pragma once
 
 #include "gpu/instance.h"
@@ -11,6 +12,7 @@ namespace vkphong::app {
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitImagesDiffer = 3;
 
 // Bad usage or input found by the app itself (exit status 2).
 class UsageError : public std::runtime_error {

@@ -2,9 +2,12 @@
 // this file only declares the options and dispatches.
 #include "capture.h"
 #include "cli_checks.h"
+#include "compare.h"
 #include "errors.h"
 #include "info.h"
+#include "png_info.h"
 #include "shader_check.h"
+#include "version.h"
 #include "view.h"
 
 #include <CLI/CLI.hpp>
@@ -38,12 +41,37 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_flag("--validate", o.validate, "Enable the Khronos validation layer; any message fails the run");
 }
 
-}  // namespace
-
-
-namespace vkphong::app {
-extern const char* const kVersion;  // "vkphong 0.2.0 (git COMMIT)", generated at build time
+// compare's rule, on compare and on capture (for --ref); returned for `needs`.
+std::vector<CLI::Option*> addCompareRule(CLI::App& cmd, vkphong::render::CompareRule& rule) {
+    return {cmd.add_option("--tolerance", rule.tolerance, "A channel may differ by this much (0..255)")
+                ->check(integerIn(0, 255)),
+            cmd.add_option("--max-fraction", rule.maxFraction,
+                           "The fraction of pixels (0..1) that may differ by more than the tolerance")
+                ->check(CLI::Range(0.0, 1.0))};
 }
+
+CLI::App* addCaptureCommand(CLI::App& app, CaptureOptions& capture) {
+    CLI::App* cmd = app.add_subcommand("capture", "Render one frame headlessly to a PNG");
+    addRenderOptions(*cmd, capture.render);
+    cmd->add_option("-o,--output", capture.output, "Output PNG file")->required();
+    cmd->add_flag("--timings", capture.timings, "Print phase timings to stderr (for bench/)");
+    cmd->add_flag("--no-metadata", capture.noMetadata, "Write no provenance tEXt chunks (vkphong info FILE.png shows them)");
+    CLI::Option* ref = cmd->add_option("--ref", capture.reference.ref,
+                                       "Compare with this PNG: exit 3 on a mismatch, the difference image beside the output");
+    for (CLI::Option* option : addCompareRule(*cmd, capture.reference.rule)) option->needs(ref);
+    return cmd;
+}
+
+CLI::App* addCompareCommand(CLI::App& app, CompareOptions& compare) {
+    CLI::App* cmd = app.add_subcommand("compare", "Compare two PNGs' pixels: exit 0 if they agree, 3 if they differ");
+    cmd->add_option("a", compare.a, "First PNG")->required();
+    cmd->add_option("b", compare.b, "Second PNG")->required();
+    addCompareRule(*cmd, compare.rule);
+    cmd->add_option("--diff", compare.diff, "Write a heat map of the differences (black where equal) to this PNG");
+    return cmd;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"vkphong: hierarchical modelling and Phong shading on Vulkan"};
@@ -52,10 +80,8 @@ int main(int argc, char** argv) {
     app.option_defaults()->always_capture_default();  // --help shows 1280, diffuse, 1 sample
 
     CaptureOptions capture;
-    CLI::App* captureCmd = app.add_subcommand("capture", "Render one frame headlessly to a PNG");
-    addRenderOptions(*captureCmd, capture.render);
-    captureCmd->add_option("-o,--output", capture.output, "Output PNG file")->required();
-    captureCmd->add_flag("--timings", capture.timings, "Print phase timings to stderr (for bench/)");
+    capture.commandLine.assign(argv, argv + argc);
+    CLI::App* captureCmd = addCaptureCommand(app, capture);
 
     ViewOptions view;
     CLI::App* viewCmd = app.add_subcommand("view", "Open the scene in a window (orbit camera, sliders, reload)");
@@ -79,8 +105,14 @@ int main(int argc, char** argv) {
     checkCmd->add_option("files", shaderFiles, "GLSL files (.vert, .frag)")->required();
 
     std::string infoDevice;
-    CLI::App* infoCmd = app.add_subcommand("info", "List Vulkan devices, the one chosen, and its limits");
+    std::filesystem::path infoFile;
+    CLI::App* infoCmd = app.add_subcommand("info", "List Vulkan devices, the one chosen, and its limits; "
+                                                   "or, given a PNG, print its vkphong metadata");
     infoCmd->add_option("--device", infoDevice, "Device name substring to choose");
+    infoCmd->add_option("file", infoFile, "A PNG whose vkphong metadata to print (then no device is listed)");
+
+    CompareOptions compare;
+    CLI::App* compareCmd = addCompareCommand(app, compare);
 
     if (const auto unknown = unknownSubcommand(app, std::vector<std::string>(argv + 1, argv + argc))) {
         std::fprintf(stderr, "vkphong: error: %s\n", unknown->c_str());
@@ -99,6 +131,8 @@ int main(int argc, char** argv) {
         if (*captureCmd) return runCapture(capture);
         if (*viewCmd) return runView(view);
         if (*checkCmd) return runShaderCheck(shaderFiles);
+        if (*compareCmd) return runCompare(compare);
+        if (!infoFile.empty()) return runPngInfo(infoFile);
         return runInfo(infoDevice);
     });
 }

@@ -1,7 +1,10 @@
-# vkphong_io: reading inputs and writing outputs without harming what is on disk.
-# Used by scene (which must stay free of Vulkan) and gpu, so it depends on neither.
+# vkphong_io: reading inputs and writing outputs without harming what is on disk, and
+# the SHA-256 of what was read (Nettle). Used by scene (which must stay free of Vulkan)
+# and gpu, so it depends on neither.
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 add_library(vkphong_io STATIC
   input_file.cpp
-  output_file.cpp)
+  output_file.cpp
+  sha256.cpp)
 target_include_directories(vkphong_io PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(vkphong_io PRIVATE vkphong_warnings)
+target_link_libraries(vkphong_io PRIVATE vkphong_warnings PkgConfig::NETTLE)

@@ -15,8 +15,10 @@ void append(png_structp png, png_bytep data, png_size_t size) {
 void flush(png_structp) {}
 
 // libpng reports errors by longjmp, so this frame holds no C++ objects to unwind.
-bool encodeRows(png_structp png, png_infop info, uint32_t width, uint32_t height, const uint8_t* rgba) {
+bool encodeRows(png_structp png, png_infop info, uint32_t width, uint32_t height, const uint8_t* rgba,
+                std::span<png_text> text) {
     if (setjmp(png_jmpbuf(png))) return false;
+    if (!text.empty()) png_set_text(png, info, text.data(), static_cast<int>(text.size()));
     png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     // Rendered images are long flat spans: the "up" filter with light deflate is
@@ -29,16 +31,32 @@ bool encodeRows(png_structp png, png_infop info, uint32_t width, uint32_t height
     return true;
 }
 
+// libpng's view of `text`, which must outlive it. Uncompressed: tEXt, as CLI.md says.
+std::vector<png_text> pngTextChunks(std::span<const PngText> text) {
+    std::vector<png_text> chunks(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i].key.empty() || text[i].key.size() > 79)
+            throw std::invalid_argument("encodePng: a tEXt key must have 1 to 79 characters");
+        chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
+        chunks[i].key = const_cast<char*>(text[i].key.c_str());  // libpng only reads them
+        chunks[i].text = const_cast<char*>(text[i].value.c_str());
+        chunks[i].text_length = text[i].value.size();
+    }
+    return chunks;
+}
+
 }  // namespace
 
-std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba) {
+std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
+                               std::span<const PngText> text) {
     if (rgba.size() != size_t(width) * height * 4) throw std::invalid_argument("encodePng: wrong pixel count");
+    std::vector<png_text> chunks = pngTextChunks(text);
     std::vector<uint8_t> out;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!info) throw WriteError("cannot start the PNG encoder (out of memory)");
     png_set_write_fn(png, &out, append, flush);
-    const bool encoded = encodeRows(png, info, width, height, rgba.data());
+    const bool encoded = encodeRows(png, info, width, height, rgba.data(), chunks);
     png_destroy_write_struct(&png, &info);
     if (!encoded) throw WriteError("cannot encode the PNG");
     return out;

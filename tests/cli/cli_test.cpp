@@ -27,7 +27,9 @@ TEST_F(Cli, captureWritesAnRgbaPngOfTheRequestedSize) {
 }
 
 TEST_F(Cli, twoCapturesOfTheSameInputsAreByteIdentical) {
-    const std::vector<std::string> common{"--width", "200", "--height", "150", "--samples", "4", "--set", "phi=10"};
+    // Without metadata: the command line, which names the output, is in it.
+    const std::vector<std::string> common{"--width", "200", "--height", "150", "--samples", "4", "--set", "phi=10",
+                                          "--no-metadata"};
     std::vector<std::string> a{"capture", kRobot, "-o", (dir / "a.png").string()}, b = a;
     b[3] = (dir / "b.png").string();
     a.insert(a.end(), common.begin(), common.end());
@@ -40,7 +42,8 @@ TEST_F(Cli, twoCapturesOfTheSameInputsAreByteIdentical) {
 TEST_F(Cli, setOverridesAreClampedToTheParameterRange) {
     auto capture = [&](const std::string& name, const std::string& set) {
         const fs::path out = dir / name;
-        EXPECT_EQ(vkphong({"capture", kRobot, "-o", out.string(), "--width", "96", "--height", "64", "--set", set})
+        EXPECT_EQ(vkphong({"capture", kRobot, "-o", out.string(), "--width", "96", "--height", "64", "--set", set,
+                           "--no-metadata"})
                       .status,
                   0);
         return readBytes(out);
@@ -235,7 +238,8 @@ TEST_F(Cli, templateShadersRenderWhatTheBuiltInShadersDrawForDiffuse) {
     // The robot arm, a textured model and one with vertex colours.
     const fs::path gltf = fs::path(kScenes) / "../../tests/data/gltf";
     for (const fs::path scene : {fs::path(kRobot), gltf / "textured_quad.gltf", gltf / "vertex_colors.gltf"}) {
-        const std::vector<std::string> size{"--width", "160", "--height", "120"};
+        // The files are compared whole: without metadata, which holds the command line.
+        const std::vector<std::string> size{"--width", "160", "--height", "120", "--no-metadata"};
         std::vector<std::string> custom{"capture", scene.string(), "-o", (dir / "template.png").string(),
                                         "--vert", (kShaders / "template.vert").string(),
                                         "--frag", (kShaders / "template.frag").string()};

@@ -32,7 +32,7 @@ TEST_F(Options, negativeViewFramesAreRefused) {
 TEST_F(Options, anUnknownSubcommandIsNamed) {
     const RunResult r = vkphong({"bogus"});
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.err, "vkphong: error: unknown subcommand bogus (subcommands: capture, view, shader, info)\n");
+    EXPECT_EQ(r.err, "vkphong: error: unknown subcommand bogus (subcommands: capture, view, shader, info, compare)\n");
     const RunResult nested = vkphong({"shader", "bogus", "x.frag"});
     EXPECT_EQ(nested.status, 2);
     EXPECT_EQ(nested.err, "vkphong: error: unknown subcommand shader bogus (subcommands: check)\n");
@@ -97,7 +97,7 @@ TEST_F(Options, cameraOverridesEqualTheSameCameraInTheSceneFile) {
     text.replace(text.find(camera), camera.size(), R"("eye": [-4, 1.5, 3.25], "center": [-0.75, 1, -0.5], "up": [0.1, 1, 0],
               "fovy": 55,)");
     const fs::path edited = write("edited.json", text);
-    const std::vector<std::string> size{"--width", "96", "--height", "64"};
+    const std::vector<std::string> size{"--width", "96", "--height", "64", "--no-metadata"};  // files compared whole
     auto capture = [&](std::vector<std::string> args) {
         args.insert(args.end(), size.begin(), size.end());
         const RunResult r = vkphong(args);
@@ -135,7 +135,7 @@ namespace {
 // and .glb of one cube give the same image, and it is not empty.
 TEST_F(Options, aModelFileAloneIsCapturedFramed) {
     const std::string data = std::string(VKPHONG_SCENES) + "/../../tests/data/gltf/";
-    const std::vector<std::string> size{"--width", "96", "--height", "64"};
+    const std::vector<std::string> size{"--width", "96", "--height", "64", "--no-metadata"};  // files compared whole
     auto capture = [&](const std::string& model, const std::string& out) {
         std::vector<std::string> args{"capture", data + model, "-o", (dir / out).string()};
         args.insert(args.end(), size.begin(), size.end());

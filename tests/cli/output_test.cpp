@@ -10,7 +10,8 @@
 namespace vkphong::test {
 namespace {
 
-const std::vector<std::string> kSmall{"--width", "48", "--height", "32"};
+// Without metadata, whose command line names the output: every target gets the same bytes.
+const std::vector<std::string> kSmall{"--width", "48", "--height", "32", "--no-metadata"};
 
 class Output : public Cli {
 protected:

@@ -1,4 +1,4 @@
-# Scene library tests: no GPU, no window; they run in milliseconds.
+# Scene, io and image library tests: no GPU, no window; they run in milliseconds.
 add_executable(unit_tests
   matrix_stack_test.cpp
   mesh_test.cpp
@@ -16,8 +16,11 @@ add_executable(unit_tests
   gltf_refusal_test.cpp
   gltf_texture_test.cpp
   camera_fit_test.cpp
-  gltf_mutation_test.cpp)
-target_link_libraries(unit_tests PRIVATE vkphong_scene GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json)
+  gltf_mutation_test.cpp
+  sha256_test.cpp
+  image_compare_test.cpp
+  png_text_test.cpp)
+target_link_libraries(unit_tests PRIVATE vkphong_scene vkphong_image GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.
 target_compile_definitions(unit_tests PRIVATE VKPHONG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"

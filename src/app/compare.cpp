@@ -1,0 +1,63 @@
+#include "compare.h"
+
+#include "errors.h"
+#include "output_check.h"
+
+#include <cstdio>
+#include <optional>
+
+namespace vkphong::app {
+namespace {
+
+std::string sizeText(uint32_t width, uint32_t height) {
+    std::string text = std::to_string(width);
+    return text.append(" x ").append(std::to_string(height));
+}
+
+}  // namespace
+
+void checkSameSize(const render::DecodedPng& image, const std::filesystem::path& path, uint32_t width,
+                   uint32_t height, const std::filesystem::path& other) {
+    if (image.width == width && image.height == height) return;
+    std::string message = path.string();
+    message.append(": the images differ in size: ").append(sizeText(image.width, image.height));
+    message.append(", but ").append(other.string()).append(" is ").append(sizeText(width, height));
+    throw UsageError(message);
+}
+
+std::string comparisonSummary(const render::Comparison& c, const render::CompareRule& rule) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%llu of %llu pixels (fraction %.6g) differ by more than %d, at most %.6g allowed; "
+                  "mean difference %.4f, max difference %d",
+                  static_cast<unsigned long long>(c.overTolerance), static_cast<unsigned long long>(c.pixels),
+                  c.fraction, rule.tolerance, rule.maxFraction, c.meanDifference, c.maxDifference);
+    return text;
+}
+
+int reportComparison(const char* command, const std::string& what, const render::Comparison& comparison, const render::CompareRule& rule,
+                     std::FILE* agreeTo) {
+    const std::string summary = comparisonSummary(comparison, rule);
+    if (comparison.agree) {
+        std::fprintf(agreeTo, "vkphong %s: %s agree: %s\n", command, what.c_str(), summary.c_str());
+        return kExitOk;
+    }
+    std::fprintf(stderr, "vkphong %s: %s differ: %s\n", command, what.c_str(), summary.c_str());
+    return kExitImagesDiffer;
+}
+
+int runCompare(const CompareOptions& options) {
+    // The heat map's path is checked before the work, and may not be either input.
+    const std::optional<io::OutputFile> diff =
+        options.diff.empty() ? std::nullopt : std::optional(checkedOutput(options.diff, {options.a, options.b}));
+    const render::DecodedPng a = render::readPng(options.a);
+    const render::DecodedPng b = render::readPng(options.b);
+    checkSameSize(b, options.b, a.width, a.height, options.a);
+    const render::Comparison comparison = render::compareImages(a.rgba, b.rgba, options.rule);
+    if (diff) diff->write(render::encodePng(a.width, a.height, render::differenceImage(a.rgba, b.rgba)));
+    std::string what = options.a.string();
+    what.append(" and ").append(options.b.string());
+    return reportComparison("compare", what, comparison, options.rule, stdout);
+}
+
+}  // namespace vkphong::app

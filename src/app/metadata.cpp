@@ -1,0 +1,85 @@
+#include "metadata.h"
+
+#include "version.h"
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+
+namespace vkphong::app {
+namespace {
+
+std::string shortestFloat(float value) {
+    char text[32];
+    const auto [end, error] = std::to_chars(text, text + sizeof text, value);
+    return error == std::errc() ? std::string(text, end) : std::to_string(value);
+}
+
+bool plainShellWord(const std::string& word) {
+    if (word.empty()) return false;
+    for (const char c : word) {
+        const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                           std::string_view("@%+=:,./_-").find(c) != std::string_view::npos;
+        if (!plain) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string parametersJson(const scene::Scene& scene) {
+    std::string json = "{";
+    for (const scene::Parameter& parameter : scene.parameters) {
+        if (json.size() > 1) json.push_back(',');
+        json.append(nlohmann::json(parameter.name).dump()).append(":").append(shortestFloat(parameter.value));
+    }
+    return json.append("}");
+}
+
+std::string shadingJson(const render::ShadingOptions& shading) {
+    std::string json = "{\"mode\":\"";
+    json.append(render::shadingModeName(shading.mode)).append("\",\"interpolation\":\"");
+    json.append(render::interpolationName(shading.interpolation)).append("\",\"term\":\"");
+    return json.append(render::termName(shading.term)).append("\"}");
+}
+
+std::string driverDescription(VkPhysicalDevice device) {
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(device, &properties);
+    std::string text = driver.driverName;
+    return text.append(", ").append(driver.driverInfo);
+}
+
+std::string shellQuoted(const std::vector<std::string>& words) {
+    std::string line;
+    for (const std::string& word : words) {
+        if (!line.empty()) line.push_back(' ');
+        if (plainShellWord(word)) {
+            line.append(word);
+            continue;
+        }
+        line.push_back('\'');
+        for (const char c : word) c == '\'' ? line.append("'\\''") : line.append(1, c);
+        line.push_back('\'');
+    }
+    return line;
+}
+
+std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance, const scene::Scene& scene,
+                                             const render::ShadingOptions& shading, VkPhysicalDevice device) {
+    VkPhysicalDeviceProperties properties;
+    vkGetPhysicalDeviceProperties(device, &properties);
+    return {
+        {"Software", kVersion},
+        {"vkphong.scene-sha256", provenance.sceneSha256},
+        {"vkphong.parameters", parametersJson(scene)},
+        {"vkphong.time", "0"},  // no animation yet: every frame is at time 0
+        {"vkphong.shading", shadingJson(shading)},
+        {"vkphong.device", properties.deviceName},
+        {"vkphong.driver", driverDescription(device)},
+        {"vkphong.command", shellQuoted(provenance.commandLine)},
+    };
+}
+
+}  // namespace vkphong::app

@@ -1,0 +1,121 @@
+// Provenance metadata (CLI.md, "Additions"): every capture carries tEXt chunks saying
+// what made it, from what and on what; `vkphong info FILE.png` prints them;
+// --no-metadata leaves them out; the pixels never depend on them.
+#include "cli_fixture.h"
+#include "png_chunks.h"
+#include "png_compare.h"
+
+#include <map>
+
+namespace vkphong::test {
+namespace {
+
+using Metadata = Cli;
+
+const std::vector<std::string> kSize{"--width", "64", "--height", "48"};
+
+std::string binary() {
+    const char* other = std::getenv("VKPHONG_TEST_BINARY");
+    return other && *other ? other : VKPHONG_BINARY;
+}
+
+// "key: value" lines as a map.
+std::map<std::string, std::string> infoLines(const std::string& out) {
+    std::map<std::string, std::string> lines;
+    std::istringstream in(out);
+    for (std::string line; std::getline(in, line);) {
+        const std::size_t colon = line.find(": ");
+        if (colon != std::string::npos) lines[line.substr(0, colon)] = line.substr(colon + 2);
+    }
+    return lines;
+}
+
+// sha256sum's digest of `path`: a hash computed by another program than vkphong.
+std::string sha256sum(const fs::path& path) {
+    const RunResult r = runCommand("/usr/bin/sha256sum", {path.string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.out.substr(0, 64);
+}
+
+TEST_F(Metadata, infoPrintsEveryKeyOfACaptureWithTheValuesUsed) {
+    // A scene path with a space and a quote, so the command must be shell-quoted.
+    const fs::path scene = write("it's an arm.json", readBytes(kRobot));
+    const fs::path out = dir / "arm.png";
+    std::vector<std::string> args{"capture", scene.string(), "-o", out.string(), "--set", "theta=60",
+                                  "--set",   "phi=1000",     "--shading", "phong", "--interpolation", "gouraud"};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    const RunResult capture = vkphong(args);
+    ASSERT_EQ(capture.status, 0) << capture.err;
+
+    const RunResult info = vkphong({"info", out.string()});
+    ASSERT_EQ(info.status, 0) << info.err;
+    std::map<std::string, std::string> keys = infoLines(info.out);
+    const RunResult version = vkphong({"--version"});
+    EXPECT_EQ(keys["Software"] + "\n", version.out);
+    EXPECT_EQ(keys["vkphong.scene-sha256"], sha256sum(scene));
+    // phi clamped to its max 150; the rest are the file's values.
+    EXPECT_EQ(keys["vkphong.parameters"], R"({"theta":60,"phi":150,"psi":-50,"h1":1,"h2":2,"h3":1.6})");
+    EXPECT_EQ(keys["vkphong.time"], "0");
+    EXPECT_EQ(keys["vkphong.shading"], R"({"mode":"phong","interpolation":"gouraud","term":"all"})");
+    EXPECT_NE(keys["vkphong.device"].find("llvmpipe"), std::string::npos) << info.out;
+    EXPECT_EQ(keys["vkphong.driver"].rfind("llvmpipe, Mesa ", 0), 0u) << info.out;
+    std::string command = binary();
+    command.append(" capture '").append(dir.string()).append("/it'\\''s an arm.json' -o ").append(out.string());
+    command.append(" --set theta=60 --set phi=1000 --shading phong --interpolation gouraud --width 64 --height 48");
+    EXPECT_EQ(keys["vkphong.command"], command);
+    EXPECT_EQ(keys.size(), 8u) << info.out;
+}
+
+TEST_F(Metadata, theChunksAreTextChunksInTheFile) {
+    const fs::path out = dir / "arm.png";
+    std::vector<std::string> args{"capture", kRobot, "-o", out.string()};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    ASSERT_EQ(vkphong(args).status, 0);
+    std::vector<std::string> keys;
+    for (const auto& [key, value] : textChunks(readBytes(out))) keys.push_back(key);
+    EXPECT_EQ(keys, (std::vector<std::string>{"Software", "vkphong.scene-sha256", "vkphong.parameters", "vkphong.time",
+                                              "vkphong.shading", "vkphong.device", "vkphong.driver",
+                                              "vkphong.command"}));
+}
+
+TEST_F(Metadata, noMetadataWritesNoTextAndTheSamePixels) {
+    const fs::path with = dir / "with.png", without = dir / "without.png", again = dir / "again.png";
+    for (const auto& [out, extra] : std::vector<std::pair<fs::path, std::vector<std::string>>>{
+             {with, {}}, {without, {"--no-metadata"}}, {again, {"--no-metadata"}}}) {
+        std::vector<std::string> args{"capture", kRobot, "-o", out.string(), "--set", "psi=20"};
+        args.insert(args.end(), kSize.begin(), kSize.end());
+        args.insert(args.end(), extra.begin(), extra.end());
+        ASSERT_EQ(vkphong(args).status, 0);
+    }
+    const std::vector<PngChunk> chunks = pngChunks(readBytes(without));
+    ASSERT_FALSE(chunks.empty());
+    for (const PngChunk& chunk : chunks) EXPECT_TRUE(chunk.type != "tEXt" && chunk.type != "zTXt" && chunk.type != "iTXt");
+    EXPECT_FALSE(textChunks(readBytes(with)).empty());
+
+    const RunResult info = vkphong({"info", without.string()});
+    EXPECT_EQ(info.status, 0) << info.err;
+    EXPECT_NE(info.out.find("no vkphong metadata"), std::string::npos) << info.out;
+    EXPECT_EQ(info.out.find("vkphong.device"), std::string::npos) << info.out;
+
+    const Image a = readPng(with.string()), b = readPng(without.string());
+    ASSERT_FALSE(a.rgba.empty());
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_EQ(readBytes(without), readBytes(again));  // no metadata: byte-identical runs
+    EXPECT_NE(readBytes(with), readBytes(without));
+}
+
+TEST_F(Metadata, infoOfAMissingFileOrANonPngIsBadInput) {
+    expectFailure(vkphong({"info", (dir / "nope.png").string()}), 2, "nope.png");
+    const fs::path text = write("scene.png", "{\"format\": \"vkphong-scene/1\"}");
+    expectFailure(vkphong({"info", text.string()}), 2, "scene.png: not a PNG file");
+}
+
+TEST_F(Metadata, infoWithoutAFileStillListsTheDevices) {
+    const RunResult r = vkphong({"info"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("devices:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("maxPushConstantsSize"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace vkphong::test
