@@ -48,6 +48,41 @@ CaptureProvenance provenance(const CaptureOptions& options) {
     return {io::sha256Hex(io::readInputFile(options.render.scene)), options.commandLine};
 }
 
+// What the device is given, all made and checked before it exists.
+struct Job {
+    const scene::Scene& scene;
+    const scene::DrawList& draws;
+    const shader::FrameUniforms& frame;
+    const render::RendererConfig& config;
+    const render::ShadingOptions& shading;
+    const CaptureProvenance& origin;
+};
+
+// Device, pipeline, one frame, readback and PNG; every device object is gone when it
+// returns, so the validation layer has reported any leak by then.
+Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::Instance& instance,
+                     PhaseTimer& timer) {
+    gpu::Device device(instance, {options.render.device, {}});
+    timer.mark("device");
+    render::Renderer renderer(device, job.config);
+    renderer.setScene(job.scene);
+    render::Capture capture(device);
+    timer.mark("pipeline");
+
+    capture.render(renderer, job.draws, job.frame);
+    timer.mark("render");
+    const std::span<const uint8_t> pixels = capture.readback(renderer);
+    timer.mark("readback");
+    const std::vector<render::PngText> metadata =
+        options.noMetadata ? std::vector<render::PngText>{}
+                           : captureMetadata(job.origin, job.scene, job.shading, device.physical());
+    Rendered rendered;
+    rendered.png = render::encodePng(job.config.extent.width, job.config.extent.height, pixels, metadata);
+    if (!options.reference.ref.empty()) rendered.rgba.assign(pixels.begin(), pixels.end());
+    timer.mark("png");
+    return rendered;
+}
+
 }  // namespace
 
 int runCapture(const CaptureOptions& options) {
@@ -55,8 +90,8 @@ int runCapture(const CaptureOptions& options) {
     const RenderOptions& ro = options.render;
     // Everything about the input and the output is checked before any Vulkan object exists.
     const io::OutputFile output = checkedOutput(options.output, ro);
-    const std::optional<ReferenceCheck> reference =
-        options.reference.ref.empty() ? std::nullopt : std::optional<ReferenceCheck>(std::in_place, options.reference, ro, output);
+    std::optional<ReferenceCheck> reference;
+    if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
     const render::ShadingOptions shading = shadingFromOptions(ro);
     const CaptureProvenance origin = provenance(options);
     const scene::Scene scene = loadSceneWithOverrides(ro);
@@ -72,26 +107,7 @@ int runCapture(const CaptureOptions& options) {
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
     timer.mark("instance");
-    Rendered rendered;
-    {
-        gpu::Device device(instance, {ro.device, {}});
-        timer.mark("device");
-
-        render::Renderer renderer(device, config);
-        renderer.setScene(scene);
-        render::Capture capture(device);
-        timer.mark("pipeline");
-
-        capture.render(renderer, draws, frame);
-        timer.mark("render");
-        const std::span<const uint8_t> pixels = capture.readback(renderer);
-        timer.mark("readback");
-        const std::vector<render::PngText> metadata =
-            options.noMetadata ? std::vector<render::PngText>{} : captureMetadata(origin, scene, shading, device.physical());
-        rendered.png = render::encodePng(ro.width, ro.height, pixels, metadata);
-        if (reference) rendered.rgba.assign(pixels.begin(), pixels.end());
-        timer.mark("png");
-    }  // all device objects are gone: the layer has reported any leak by now
+    const Rendered rendered = renderFrame(options, {scene, draws, frame, config, shading, origin}, instance, timer);
     timer.mark("teardown");
     if (validationFailed(instance)) return kExitFailure;
 

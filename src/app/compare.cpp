@@ -35,8 +35,8 @@ std::string comparisonSummary(const render::Comparison& c, const render::Compare
     return text;
 }
 
-int reportComparison(const char* command, const std::string& what, const render::Comparison& comparison, const render::CompareRule& rule,
-                     std::FILE* agreeTo) {
+int reportComparison(const char* command, const std::string& what, const render::Comparison& comparison,
+                     const render::CompareRule& rule, std::FILE* agreeTo) {
     const std::string summary = comparisonSummary(comparison, rule);
     if (comparison.agree) {
         std::fprintf(agreeTo, "vkphong %s: %s agree: %s\n", command, what.c_str(), summary.c_str());
@@ -57,7 +57,9 @@ int runCompare(const CompareOptions& options) {
     if (diff) diff->write(render::encodePng(a.width, a.height, render::differenceImage(a.rgba, b.rgba)));
     std::string what = options.a.string();
     what.append(" and ").append(options.b.string());
-    return reportComparison("compare", what, comparison, options.rule, stdout);
+    // With `--diff -` stdout is the heat map: the verdict goes to stderr then.
+    const bool diffOnStdout = diff && diff->kind() == io::OutputFile::Kind::Stdout;
+    return reportComparison("compare", what, comparison, options.rule, diffOnStdout ? stderr : stdout);
 }
 
 }  // namespace vkphong::app

@@ -31,7 +31,7 @@ std::string comparisonSummary(const render::Comparison& comparison, const render
 
 // Prints the verdict ("agree" to `agreeTo`, "differ" to stderr) and returns the exit
 // status. capture says "agree" on stderr, since its stdout may be the PNG (`-o -`).
-int reportComparison(const char* command, const std::string& what, const render::Comparison& comparison, const render::CompareRule& rule,
-                     std::FILE* agreeTo);
+int reportComparison(const char* command, const std::string& what, const render::Comparison& comparison,
+                     const render::CompareRule& rule, std::FILE* agreeTo);
 
 }  // namespace vkphong::app

@@ -112,6 +112,13 @@ TEST_F(Compare, theDiffOfAgreeingImagesIsAllBlack) {
     EXPECT_EQ(drawnBox(readPng(diff.string())).pixels, 0);
 }
 
+TEST_F(Compare, aDiffOnStdoutIsThePngAloneWithTheVerdictOnStderr) {
+    const RunResult r = compare(synthetic("a.png"), synthetic("b.png"), {"--diff", "-"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("\x89PNG\r\n\x1a\n", 0), 0u);
+    EXPECT_TRUE(contains(r.err, "agree")) << r.err;
+}
+
 TEST_F(Compare, theDiffMayNotOverwriteAnInput) {
     const fs::path a = synthetic("a.png"), b = synthetic("b.png", 3, 5);
     const std::string before = readBytes(b);
