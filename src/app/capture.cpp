@@ -45,7 +45,7 @@ struct Rendered {
 // loader reads right after (unless the file changes in between).
 CaptureProvenance provenance(const CaptureOptions& options) {
     if (options.noMetadata) return {};
-    return {io::sha256Hex(io::readInputFile(options.render.scene)), options.commandLine};
+    return {io::sha256Hex(io::readInputFile(options.render.scene)), options.commandLine, options.render.time};
 }
 
 // What the device is given, all made and checked before it exists.

@@ -74,7 +74,7 @@ std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance
         {"Software", kVersion},
         {"vkphong.scene-sha256", provenance.sceneSha256},
         {"vkphong.parameters", parametersJson(scene)},
-        {"vkphong.time", "0"},  // no animation yet: every frame is at time 0
+        {"vkphong.time", shortestFloat(provenance.time)},
         {"vkphong.shading", shadingJson(shading)},
         {"vkphong.device", properties.deviceName},
         {"vkphong.driver", driverDescription(device)},

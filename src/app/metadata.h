@@ -18,6 +18,7 @@ namespace vkphong::app {
 struct CaptureProvenance {
     std::string sceneSha256;               // of the scene file's bytes
     std::vector<std::string> commandLine;  // argv, argv[0] included
+    float time = 0.0f;                     // --time: the animation clock
 };
 
 // Software, vkphong.scene-sha256, .parameters, .time, .shading, .device, .driver,

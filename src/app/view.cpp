@@ -36,6 +36,7 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     config.bench = options.bench;
     config.keepLastFrame = !options.screenshot.empty();
     config.reportEvery = options.reportEvery;
+    config.time = options.render.time;
     for (const std::string& s : options.resizes) config.resizes.push_back(parseSize(s));
     // `--screenshot -` puts the PNG on stdout: the progress lines go to stderr.
     config.info = options.screenshot == "-" ? stderr : stdout;

@@ -10,6 +10,7 @@ target_link_libraries(vkphong_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
 add_library(vkphong_viewer STATIC
   key_bindings.cpp
   view_state.cpp
+  animation_clock.cpp
   file_watch.cpp
   frame_times.cpp
   heap_policy.cpp

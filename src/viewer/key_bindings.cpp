@@ -24,6 +24,7 @@ std::span<const KeyBinding> keyBindings() {
          "frame all: fit the camera to what is drawn at the current slider values, keeping the view direction"},
         {{{GLFW_KEY_O}}, Action::ToggleProjection, "O",
          "switch between perspective and orthographic; what lies at the orbit centre keeps its size"},
+        {{{GLFW_KEY_SPACE}}, Action::TogglePlay, "Space", "play or pause the scene's animation"},
         {{{GLFW_KEY_F1}}, Action::TogglePanel, "F1", "hide or show the panel"},
         {{{GLFW_KEY_L}}, Action::ToggleLightMarkers, "L",
          "show or hide the light markers (a dot per light, spot cones, arrows towards directional lights; drawn with the panel)"},

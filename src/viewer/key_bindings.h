@@ -13,7 +13,7 @@ enum class Action {
     ShadingEmissive, ShadingAmbient, ShadingDiffuse, ShadingPhong, ShadingBlinn,
     NextJoint, PreviousJoint,
     JointStepUp, JointStepDown, JointBigStepUp, JointBigStepDown,
-    ResetCamera, FrameAll, ToggleProjection, TogglePanel, ToggleLightMarkers, ReloadShaders, Screenshot, Quit,
+    ResetCamera, FrameAll, ToggleProjection, TogglePlay, TogglePanel, ToggleLightMarkers, ReloadShaders, Screenshot, Quit,
 };
 
 // A GLFW key code, with Shift held or not.

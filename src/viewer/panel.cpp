@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <glm/glm.hpp>
 #include <optional>
 #include <string>
@@ -156,9 +157,20 @@ void statusLines(const PanelStatus& status) {
     if (!status.note.empty()) ImGui::TextColored({0.5f, 0.9f, 0.5f, 1.0f}, "%s", status.note.c_str());
 }
 
+// The clock, for a scene with an animation: play/pause and a time slider that scrubs.
+void animationControls(const scene::Scene& scene, scene::Controls& controls, AnimationClock& clock) {
+    if (!scene.animation) return;
+    if (ImGui::Button(clock.playing() ? "pause (Space)" : "play (Space)")) clock.togglePlaying();
+    ImGui::SameLine();
+    float t = clock.time();
+    const float end = std::max(scene.animation->duration, 1e-3f);
+    if (ImGui::SliderFloat("time (s)", &t, 0.0f, end, "%.2f")) clock.scrub(t, scene, controls);
+}
+
 }  // namespace
 
-PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState& view, const PanelStatus& status) {
+PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState& view, AnimationClock& clock,
+                       const PanelStatus& status) {
     PanelChanges changes;
     ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize({360, 0}, ImGuiCond_FirstUseEver);
@@ -169,7 +181,10 @@ PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState
     ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.5f);  // room for the parameter names
     statusLines(status);
     shadingCombo(view);
-    if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen)) parameterSliders(controls, view);
+    if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+        animationControls(scene, controls, clock);
+        parameterSliders(controls, view);
+    }
     if (ImGui::CollapsingHeader("lights")) lightEditors(scene, view);
     if (ImGui::CollapsingHeader("materials")) changes.materials = materialEditors(scene);
     keyHelp();

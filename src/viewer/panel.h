@@ -6,6 +6,7 @@
 // table. Light edits need no upload: the frame reads the lights every frame.
 #pragma once
 
+#include "animation_clock.h"
 #include "view_state.h"
 
 #include "scene/controls.h"
@@ -28,6 +29,7 @@ struct PanelChanges {
     bool materials = false;  // the material buffer must be rewritten
 };
 
-PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState& view, const PanelStatus& status);
+PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState& view, AnimationClock& clock,
+                       const PanelStatus& status);
 
 }  // namespace vkphong::viewer

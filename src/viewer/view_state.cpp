@@ -43,6 +43,7 @@ Request apply(Action action, ViewState& view, scene::Controls& controls) {
     case Action::ResetCamera: return Request::ResetCamera;
     case Action::FrameAll: return Request::FrameAll;
     case Action::ToggleProjection: return Request::ToggleProjection;
+    case Action::TogglePlay: return Request::TogglePlay;
     case Action::ReloadShaders: return Request::ReloadShaders;
     case Action::Screenshot: return Request::Screenshot;
     case Action::Quit: return Request::Quit;

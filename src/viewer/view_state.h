@@ -25,7 +25,7 @@ struct ViewState {
 };
 
 // What an action asks of the viewer beyond the state changed here.
-enum class Request { None, ResetCamera, FrameAll, ToggleProjection, ReloadShaders, Screenshot, Quit };
+enum class Request { None, ResetCamera, FrameAll, ToggleProjection, TogglePlay, ReloadShaders, Screenshot, Quit };
 
 // Carries out `action` on the view state and the parameters (clamped, as the sliders).
 Request apply(Action action, ViewState& view, scene::Controls& controls);

@@ -73,6 +73,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       scene_(std::move(scene)),
       controls_(scene_),
       view_{config_.shading.mode, config_.showPanel, 0},
+      clock_(config_.time),
       camera_(scene_.camera),
       shaderFiles_(config_.shaders),
       surface_(instance.get(), window),
@@ -142,10 +143,14 @@ void Viewer::frame() {
         frameAll(camera_, scene_, controls_.parameterValues(), float(extent.width) / float(extent.height));
     }
     if (shaderWatch_.changed() || reloadAsked) reloadShaders();
+    if (takeRequest(Request::TogglePlay)) clock_.togglePlaying();
+    const auto now = std::chrono::steady_clock::now();
+    clock_.advance(std::chrono::duration<float>(now - lastFrame_).count(), scene_, controls_);
+    lastFrame_ = now;
 
     ui_.newFrame();
     const PanelChanges changes =
-        view_.panelVisible ? drawPanel(scene_, controls_, view_,
+        view_.panelVisible ? drawPanel(scene_, controls_, view_, clock_,
                                        {config_.scenePath.filename().string(), surfaceInfo_,
                                         sceneError_ + (sceneError_.empty() ? "" : "\n") + shaderError_,
                                         times_.recentMedianMs(), note_, cameraSummary(camera_.camera())})

@@ -4,6 +4,7 @@
 // waited on only through waitForGpu().
 #pragma once
 
+#include "animation_clock.h"
 #include "file_watch.h"
 #include "frame_composer.h"
 #include "frame_times.h"
@@ -23,6 +24,7 @@
 #include "scene/scene.h"
 
 #include <cstdio>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -47,6 +49,7 @@ struct ViewerConfig {
     bool keepLastFrame = false;      // --screenshot: read back every frame, keep the last
     std::vector<VkExtent2D> resizes;  // test hook: window sizes, one every 10 frames
     int reportEvery = 0;              // bench hook: "frame N, resident R KiB" every N frames
+    float time = 0.0f;                // --time: where the animation clock starts (paused)
     std::FILE* info = stdout;         // progress lines ("surface format ...", "reloaded ...")
 };
 
@@ -80,6 +83,8 @@ private:
     scene::Scene scene_;
     scene::Controls controls_;
     ViewState view_;
+    AnimationClock clock_;
+    std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();
     scene::OrbitCamera camera_;
     std::string sceneError_, shaderError_, note_;
     bool announcePresent_ = false;  // --bench: stamp the next present (reload latency)

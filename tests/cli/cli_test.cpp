@@ -271,3 +271,30 @@ TEST_F(Cli, everyShaderInTheExperimentsFolderPassesShaderCheck) {
 
 }  // namespace
 }  // namespace vkphong::test
+
+namespace vkphong::test {
+
+// --time T gives each tracked parameter its track's value at T (here at keys, so the
+// values are exact), the same picture as the scene without animation at those --set values;
+// --set then overrides a tracked parameter.
+TEST_F(Cli, timeTakesTheTracksValuesAndSetOverridesThem) {
+    const std::string animated = kScenes + "/robot_arm_animated.json";
+    const std::vector<std::string> common{"--width", "160", "--height", "120", "--no-metadata"};
+    const auto capture = [&](const std::string& scene, const std::string& out, std::vector<std::string> extra) {
+        std::vector<std::string> args{"capture", scene, "-o", (dir / out).string()};
+        args.insert(args.end(), common.begin(), common.end());
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult r = vkphong(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+    };
+    // t = 2: theta = -180 + 2 * 45 = -90, phi = 70, psi = -100 (keys of robot_arm_animated.json).
+    capture(animated, "t2.png", {"--time", "2"});
+    capture(kRobot, "set.png", {"--set", "theta=-90", "--set", "phi=70", "--set", "psi=-100"});
+    EXPECT_EQ(readBytes(dir / "t2.png"), readBytes(dir / "set.png"));
+    // t = 10 loops to 2; --set psi=0 overrides its track.
+    capture(animated, "t10.png", {"--time", "10", "--set", "psi=0"});
+    capture(kRobot, "set0.png", {"--set", "theta=-90", "--set", "phi=70", "--set", "psi=0"});
+    EXPECT_EQ(readBytes(dir / "t10.png"), readBytes(dir / "set0.png"));
+}
+
+}  // namespace vkphong::test
