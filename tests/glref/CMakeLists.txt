@@ -3,7 +3,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(glref_tests
   ${CMAKE_SOURCE_DIR}/tests/render/gpu_environment.cpp
   gl_reference.cpp
-  gl_reference_test.cpp)
+  gl_reference_test.cpp
+  gl_positional_test.cpp)
 target_include_directories(glref_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
 target_link_libraries(glref_tests PRIVATE vkphong_render GTest::gtest PkgConfig::OSMESA vkphong_warnings)
 target_compile_definitions(glref_tests PRIVATE VKPHONG_SCENES="${CMAKE_SOURCE_DIR}/assets/scenes")

@@ -3,6 +3,7 @@
 #include "scene/matrix_stack.h"
 #include "scene/traverse.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/type_ptr.hpp>
@@ -36,6 +37,28 @@ void setLightRgb(GLenum light, GLenum what, glm::vec3 c) {
     glLightfv(light, what, v);
 }
 
+// One light of scene::worldLights as GL 2.1 section 2.14.1 defines it. Only the diffuse
+// colour is set: vkphong's ambient is the scene's La (GL_LIGHT_MODEL_AMBIENT).
+void setLight(GLenum light, const scene::Light& l) {
+    const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    const bool positional = l.type != scene::Light::Type::Directional;
+    const glm::vec3 p = positional ? l.position : l.toLight;
+    const GLfloat position[4] = {p.x, p.y, p.z, positional ? 1.0f : 0.0f};  // w = 0: directional
+    glEnable(light);
+    glLightfv(light, GL_POSITION, position);
+    setLightRgb(light, GL_DIFFUSE, l.intensity);
+    glLightfv(light, GL_AMBIENT, black);
+    glLightfv(light, GL_SPECULAR, black);
+    glLightf(light, GL_CONSTANT_ATTENUATION, positional ? l.attenuation.x : 1.0f);
+    glLightf(light, GL_LINEAR_ATTENUATION, positional ? l.attenuation.y : 0.0f);
+    glLightf(light, GL_QUADRATIC_ATTENUATION, positional ? l.attenuation.z : 0.0f);
+    const bool spot = l.type == scene::Light::Type::Spot;
+    const GLfloat direction[3] = {l.direction.x, l.direction.y, l.direction.z};
+    glLightfv(light, GL_SPOT_DIRECTION, direction);
+    glLightf(light, GL_SPOT_CUTOFF, spot ? l.cutoff : 180.0f);
+    glLightf(light, GL_SPOT_EXPONENT, spot ? l.exponent : 0.0f);
+}
+
 struct ContextDeleter {
     void operator()(osmesa_context* c) const {
         OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // not current while destroyed
@@ -61,33 +84,31 @@ std::vector<std::uint8_t> renderFixedFunctionGl(const scene::Scene& scene, std::
     glDepthFunc(GL_LESS);
     glEnable(GL_LIGHTING);
     glEnable(GL_NORMALIZE);  // scaled boxes: GL's normal matrix keeps N perpendicular, not unit
-    // Flat per-face normals and directional lights make every vertex of a face the same
-    // colour; GL_SMOOTH would interpolate that constant with +-1/255 rounding noise.
-    glShadeModel(GL_FLAT);
 
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(glm::value_ptr(gluPerspective(cam.fovy, float(width) / float(height), cam.near, cam.far)));
 
-    // Lights are placed while the modelview holds only the view: fixed in world space.
+    // Lights are placed while the modelview holds only the view: GL transforms GL_POSITION
+    // (w = 1: by the whole modelview) and GL_SPOT_DIRECTION (by its upper 3x3) at the time
+    // of glLightfv, so world-space lights stay fixed in world space.
     const glm::mat4 view = scene::lookAt(cam.eye, cam.center, cam.up);
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixf(glm::value_ptr(view));
     const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     const GLfloat ambient[4] = {scene.ambient.r, scene.ambient.g, scene.ambient.b, 1.0f};
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    const std::vector<scene::Light> lights = scene::worldLights(scene, scene.parameterValues());
     GLint maxLights = 0;
     glGetIntegerv(GL_MAX_LIGHTS, &maxLights);
-    if (scene.lights.size() > std::size_t(maxLights)) throw std::runtime_error("more lights than GL_MAX_LIGHTS");
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const GLenum light = GLenum(GL_LIGHT0 + i);
-        const scene::Light& l = scene.lights[i];
-        const GLfloat position[4] = {l.toLight.x, l.toLight.y, l.toLight.z, 0.0f};  // w = 0: directional
-        glEnable(light);
-        glLightfv(light, GL_POSITION, position);
-        setLightRgb(light, GL_DIFFUSE, l.intensity);
-        glLightfv(light, GL_AMBIENT, black);
-        glLightfv(light, GL_SPECULAR, black);
-    }
+    if (lights.size() > std::size_t(maxLights)) throw std::runtime_error("more lights than GL_MAX_LIGHTS");
+    for (std::size_t i = 0; i < lights.size(); ++i) setLight(GLenum(GL_LIGHT0 + i), lights[i]);
+    // Flat per-face normals and directional lights make every vertex of a face the same
+    // colour; GL_SMOOTH would interpolate that constant with +-1/255 rounding noise. A
+    // positional light varies across a face: GL lights each vertex and interpolates.
+    const bool positional = std::any_of(lights.begin(), lights.end(), [](const scene::Light& l) {
+        return l.type != scene::Light::Type::Directional;
+    });
+    glShadeModel(positional ? GL_SMOOTH : GL_FLAT);
 
     scene::MatrixStack stack;
     for (const scene::Draw& draw : scene::traverse(scene, scene.parameterValues(), stack)) {

@@ -11,8 +11,11 @@
 namespace vkphong::test {
 
 // Draws `scene` (its current parameter values) with glLight/glMaterial lighting:
-// GL_PROJECTION = gluPerspective, GL_MODELVIEW = gluLookAt * model, directional
-// lights placed under the view matrix alone (fixed in world space). Returns RGBA8
+// GL_PROJECTION = gluPerspective, GL_MODELVIEW = gluLookAt * model, the scene's world
+// lights (scene::worldLights: directional, point and spot, with GL's attenuation and
+// spot parameters) placed under the view matrix alone (fixed in world space). With a
+// positional light GL_SMOOTH: lit per vertex and interpolated, as fixed-function GL
+// does; otherwise GL_FLAT. Returns RGBA8
 // bytes, top row first, rows tightly packed. Throws std::runtime_error if OSMesa
 // cannot make a context.
 std::vector<std::uint8_t> renderFixedFunctionGl(const scene::Scene& scene, std::uint32_t width,

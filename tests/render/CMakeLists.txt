@@ -4,6 +4,10 @@ add_executable(render_tests
   compile_shader.cpp
   shading_probe_test.cpp
   specular_test.cpp
+  point_light_probe_test.cpp
+  spot_light_probe_test.cpp
+  gpu_light_test.cpp
+  lamp_test.cpp
   interpolation_test.cpp
   geometry_probe_test.cpp
   image_test.cpp
@@ -17,5 +21,6 @@ add_executable(render_tests
   model_render_test.cpp)
 target_link_libraries(render_tests PRIVATE vkphong_render GTest::gtest PkgConfig::STB vkphong_warnings)
 target_compile_definitions(render_tests PRIVATE VKPHONG_SHADERS_DOC="${CMAKE_SOURCE_DIR}/docs/shaders.md"
-                                               VKPHONG_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+                                               VKPHONG_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+                                               VKPHONG_SCENES="${CMAKE_SOURCE_DIR}/assets/scenes")
 gtest_discover_tests(render_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")

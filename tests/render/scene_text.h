@@ -1,5 +1,6 @@
 // Small scene files for the probes, written as the contract's JSON so the tests
-// exercise the same loader users do. The camera looks down -z at the origin.
+// exercise the same loader users do. The camera looks at the origin (down -z unless
+// `eye` and `up` say otherwise).
 #pragma once
 
 #include <string>
@@ -12,12 +13,13 @@ struct SceneText {
     std::string lights = R"({ "type": "directional", "to_light": [0, 0, 1], "intensity": [0.8, 0.6, 0.4] })";
     std::string background = "[0.11, 0.2, 0.42]";  // away from x.5/255 ties
     std::string eye = "[0, 0, 5]";
+    std::string up = "[0, 1, 0]";
     std::string children;  // node objects, comma separated
     std::string parameters;
 
     std::string json() const {
         return R"({ "format": "vkphong-scene/1",
-          "camera": { "eye": )" + eye + R"(, "center": [0, 0, 0], "up": [0, 1, 0],
+          "camera": { "eye": )" + eye + R"(, "center": [0, 0, 0], "up": )" + up + R"(,
                       "fovy": 30, "near": 0.1, "far": 100 },
           "background": )" + background + R"(,
           "lighting": { "ambient": )" + ambient + R"(, "lights": [ )" + lights + R"( ] },

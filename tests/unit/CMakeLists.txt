@@ -6,6 +6,7 @@ add_executable(unit_tests
   obj_import_test.cpp
   loader_test.cpp
   traverse_test.cpp
+  light_placement_test.cpp
   orbit_camera_test.cpp
   controls_test.cpp
   input_file_test.cpp
