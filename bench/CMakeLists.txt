@@ -13,6 +13,9 @@ vkphong_add_bench(capture_bench)
 vkphong_add_bench(reload_bench)
 # A 10000-frame run of the viewer with reloads and resizes, resident memory sampled.
 vkphong_add_bench(soak_bench)
+# Point and spot lights against directional ones: capture and viewer frame time.
+vkphong_add_bench(light_bench)
+target_link_libraries(light_bench PRIVATE nlohmann_json::nlohmann_json)
 # vkphong against f3d on a large model: a script (it drives two tools, Xvfb and assimp),
 # run on demand with `cmake --build --preset bench --target model_bench` or directly as
 # bench/model_bench.py. Needs f3d: scripts/install-deps.sh --model-bench.
