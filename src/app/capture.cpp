@@ -96,9 +96,10 @@ int runCapture(const CaptureOptions& options) {
     const CaptureProvenance origin = provenance(options);
     const scene::Scene scene = loadSceneWithOverrides(ro);
     scene::MatrixStack stack;
-    const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack);
+    std::vector<scene::Light> lights = scene.lights;  // then the nodes' lamps, placed by the same walk
+    const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack, &lights);
     const float aspect = float(ro.width) / float(ro.height);
-    const shader::FrameUniforms frame = render::makeFrameUniforms(scene, aspect, shading);
+    const shader::FrameUniforms frame = render::makeFrameUniforms(scene, scene.camera, aspect, shading, lights);
     render::RendererConfig config;
     config.extent = {ro.width, ro.height};
     config.samples = ro.samples;

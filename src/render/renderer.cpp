@@ -186,15 +186,15 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
 
     // counts = (lights, mode, interpolation, term): the specialization constants.
     PipelineKey key{frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w, 0};
-    VkPipeline bound = VK_NULL_HANDLE;
+    std::optional<uint32_t> boundTextured;  // key[4] of the bound pipeline: looked up only when it changes
     std::optional<VkDescriptorSet> boundTexture;
     for (const scene::Draw& draw : draws) {
         const MeshRange& mesh = scene_->mesh(draw.mesh);
         const std::optional<uint32_t> textureIndex = scene_->texture(draw.material);
         key[4] = textureIndex ? 1u : 0u;
-        if (const VkPipeline pipeline = pipelineFor(key); pipeline != bound) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            bound = pipeline;
+        if (boundTextured != key[4]) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineFor(key));
+            boundTextured = key[4];
         }
         const VkDescriptorSet texture = textures_->set(textureIndex);
         if (boundTexture != texture) {
