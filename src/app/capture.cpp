@@ -19,6 +19,7 @@
 #include "scene/traverse.h"
 
 #include <optional>
+#include <vector>
 
 
 namespace vkphong::app {
