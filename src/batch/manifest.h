@@ -1,0 +1,29 @@
+// The batch manifest (CLI.md, "Additions"): one JSON line per finished frame, appended,
+// with `index`, `file`, `parameters` (name to value), `time` and the file's `sha256`.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <set>
+#include <string>
+
+namespace vkphong::batch {
+
+struct ManifestEntry {
+    std::size_t index = 0;
+    std::string file;
+    std::string parametersJson;  // an object, already JSON: {"theta":30,"phi":0}
+    float time = 0.0f;
+    std::string sha256;          // lowercase hex
+};
+
+// {"index":7,"file":"out/0007.png","parameters":{...},"time":0.25,"sha256":"..."}
+// with floats in their shortest round-trip form; no newline.
+std::string manifestLine(const ManifestEntry& entry);
+
+// The indices an existing manifest lists (none if the file does not exist). A line cut
+// short by a kill (the last one, without its newline) is ignored; any other line that is
+// not a manifest entry is a BatchError naming FILE:LINE.
+std::set<std::size_t> manifestIndices(const std::filesystem::path& path);
+
+}  // namespace vkphong::batch
