@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace vkphong::batch {
 
@@ -16,6 +18,10 @@ struct ManifestEntry {
     float time = 0.0f;
     std::string sha256;          // lowercase hex
 };
+
+// The `parameters` object of a frame's values, in their order, floats in their shortest
+// round-trip form: {"theta":30,"phi":0.1} (nlohmann would print 0.1f as 0.10000000149011612).
+std::string parametersJson(const std::vector<std::pair<std::string, float>>& values);
 
 // {"index":7,"file":"out/0007.png","parameters":{...},"time":0.25,"sha256":"..."}
 // with floats in their shortest round-trip form; no newline.

@@ -24,8 +24,11 @@ add_executable(unit_tests
   gltf_lights_test.cpp
   sha256_test.cpp
   image_compare_test.cpp
-  png_text_test.cpp)
-target_link_libraries(unit_tests PRIVATE vkphong_scene vkphong_image GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json)
+  png_text_test.cpp
+  batch_plan_test.cpp
+  batch_shard_test.cpp
+  batch_output_test.cpp)
+target_link_libraries(unit_tests PRIVATE vkphong_scene vkphong_image vkphong_batch GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.
 target_compile_definitions(unit_tests PRIVATE VKPHONG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
