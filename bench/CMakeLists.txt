@@ -25,3 +25,9 @@ add_custom_target(model_bench
   DEPENDS vkphong
   USES_TERMINAL
   COMMENT "bench/model_bench.py: vkphong capture against f3d")
+# One process against one per frame for a 240-frame batch; memory at 240 and 2400 frames.
+add_custom_target(batch_bench
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_bench.py --binary $<TARGET_FILE:vkphong>
+  DEPENDS vkphong
+  USES_TERMINAL
+  COMMENT "bench/batch_bench.py: a batch in one process against one process per frame")

@@ -15,6 +15,11 @@ add_executable(vkphong
   camera_options.cpp
   scene_input.cpp
   capture.cpp
+  capture_setup.cpp
+  batch_capture.cpp
+  batch_progress.cpp
+  frame_encoders.cpp
+  interruption.cpp
   metadata.cpp
   reference_check.cpp
   compare.cpp
@@ -23,7 +28,7 @@ add_executable(vkphong
   info.cpp
   shader_check.cpp
   view.cpp)
-target_link_libraries(vkphong PRIVATE vkphong_viewer vkphong_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vkphong PRIVATE vkphong_viewer vkphong_batch vkphong_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 # build/vkphong, as CLI.md promises.
 add_dependencies(vkphong vkphong_version)
 set_target_properties(vkphong PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

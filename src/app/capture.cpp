@@ -1,5 +1,7 @@
 #include "capture.h"
 
+#include "batch_capture.h"
+#include "capture_setup.h"
 #include "errors.h"
 #include "metadata.h"
 #include "output_check.h"
@@ -7,15 +9,11 @@
 #include "timings.h"
 
 #include "gpu/device.h"
-#include "gpu/glsl_compiler.h"
 #include "gpu/instance.h"
-#include "io/input_file.h"
-#include "io/sha256.h"
 #include "render/capture.h"
 #include "render/frame.h"
 #include "render/png_file.h"
 #include "render/renderer.h"
-#include "render/shader_files.h"
 #include "scene/traverse.h"
 
 #include <optional>
@@ -25,29 +23,10 @@
 namespace vkphong::app {
 namespace {
 
-// The built-in shaders, with --vert/--frag compiled in their place where given.
-render::ShaderCode shaderOptions(const RenderOptions& options) {
-    const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
-    if (!paths.custom) return render::builtinShaders();
-    // A custom stage is checked against its partner, so the built-in one is compiled
-    // from source too.
-    render::ShaderFiles files(paths);
-    render::ShaderFiles::Compiled compiled = files.compile();
-    if (!compiled.errors.empty()) throw gpu::ShaderError(compiled.errors);
-    return std::move(compiled.code);
-}
-
 // What rendering gives back: the PNG, and the pixels for --ref.
 struct Rendered {
     std::vector<uint8_t> png, rgba;
 };
-
-// The metadata's inputs are read before the scene, so the hash is of the bytes the
-// loader reads right after (unless the file changes in between).
-CaptureProvenance provenance(const CaptureOptions& options) {
-    if (options.noMetadata) return {};
-    return {io::sha256Hex(io::readInputFile(options.render.scene)), options.commandLine, options.render.time};
-}
 
 // What the device is given, all made and checked before it exists.
 struct Job {
@@ -87,6 +66,8 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
 }  // namespace
 
 int runCapture(const CaptureOptions& options) {
+    if (options.batch.requested()) return runBatchCapture(options);
+    checkNotBatchOptions(options.batch);
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
     // Everything about the input and the output is checked before any Vulkan object exists.
@@ -94,7 +75,7 @@ int runCapture(const CaptureOptions& options) {
     std::optional<ReferenceCheck> reference;
     if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
     const render::ShadingOptions shading = shadingFromOptions(ro);
-    const CaptureProvenance origin = provenance(options);
+    const CaptureProvenance origin = captureProvenance(options);
     const scene::Scene scene = loadSceneWithOverrides(ro);
     scene::MatrixStack stack;
     std::vector<scene::Light> lights = scene.lights;  // then the nodes' lamps, placed by the same walk
@@ -104,7 +85,7 @@ int runCapture(const CaptureOptions& options) {
     render::RendererConfig config;
     config.extent = {ro.width, ro.height};
     config.samples = ro.samples;
-    config.shaders = shaderOptions(ro);
+    config.shaders = captureShaders(ro);
     timer.mark("scene");
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});

@@ -5,11 +5,29 @@
 #include "reference_check.h"
 #include "render_options.h"
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace vkphong::app {
+
+// The batch options (CLI.md, "Additions"), as given; parsed by runBatchCapture.
+struct BatchOptions {
+    std::string frames;               // --frames A:B
+    std::optional<float> fps;         // --fps F (24 when not given)
+    std::vector<std::string> sweeps;  // --sweep NAME=START:STOP:COUNT
+    std::filesystem::path params;     // --params FILE.jsonl
+    std::string shard;                // --shard I/N
+    std::optional<uint32_t> shardCount;  // --shard-count N, with JOB_COMPLETION_INDEX
+    std::filesystem::path manifest;   // --manifest FILE.jsonl
+    bool skipExisting = false;
+    std::string progress = "auto";    // --progress auto|bar|jsonl|none
+
+    // Whether the command is a batch: any of --frames, --sweep, --params.
+    bool requested() const { return !frames.empty() || !sweeps.empty() || !params.empty(); }
+};
 
 struct CaptureOptions {
     RenderOptions render;
@@ -18,8 +36,10 @@ struct CaptureOptions {
     bool noMetadata = false;               // --no-metadata: no tEXt chunks
     ReferenceOptions reference;            // --ref, --tolerance, --max-fraction
     std::vector<std::string> commandLine;  // argv, for vkphong.command
+    BatchOptions batch;
 };
 
+// One frame, or a batch (batch_capture.h) when options.batch asks for one.
 int runCapture(const CaptureOptions& options);
 
 }  // namespace vkphong::app

@@ -14,6 +14,7 @@ add_library(vkphong_render STATIC
   scene_textures.cpp
   renderer.cpp
   capture.cpp
+  capture_ring.cpp
   shader_files.cpp
   shader_interface_table.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)

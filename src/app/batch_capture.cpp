@@ -1,0 +1,354 @@
+#include "batch_capture.h"
+
+#include "batch_progress.h"
+#include "capture_setup.h"
+#include "errors.h"
+#include "frame_encoders.h"
+#include "interruption.h"
+#include "metadata.h"
+#include "output_check.h"
+#include "scene_input.h"
+#include "timings.h"
+
+#include "batch/batch_error.h"
+#include "batch/complete_png.h"
+#include "batch/frame_plan.h"
+#include "batch/manifest.h"
+#include "batch/output_pattern.h"
+#include "batch/shard.h"
+#include "gpu/device.h"
+#include "gpu/instance.h"
+#include "io/input_file.h"
+#include "io/sha256.h"
+#include "render/capture_ring.h"
+#include "render/frame.h"
+#include "render/renderer.h"
+#include "scene/transform_check.h"
+#include "scene/traverse.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <optional>
+#include <set>
+#include <string_view>
+#include <thread>
+#include <unistd.h>
+
+namespace vkphong::app {
+namespace {
+
+constexpr uint32_t kFramesInFlight = 2;
+
+// --- What the batch is, checked before any Vulkan object exists ---------------------
+
+void checkBatchOptions(const CaptureOptions& options) {
+    const BatchOptions& b = options.batch;
+    if (!options.reference.ref.empty()) throw UsageError("--ref: not with a batch (compare each frame with vkphong compare)");
+    if (!b.frames.empty() && options.render.time != 0.0f)
+        throw UsageError("--time: not with --frames, which gives each frame its time");
+    if (b.fps && b.frames.empty()) throw UsageError("--fps: only with --frames");
+    if (!b.shard.empty() && b.shardCount) throw UsageError("--shard-count: not with --shard (it is for JOB_COMPLETION_INDEX)");
+    if (options.output == "-" && b.skipExisting) throw UsageError("--skip-existing: not with -o - (raw frames on stdout)");
+}
+
+batch::BatchRequest batchRequest(const CaptureOptions& options) {
+    const BatchOptions& b = options.batch;
+    batch::BatchRequest request;
+    if (!b.frames.empty()) request.frames = batch::parseFrameRange(b.frames);
+    if (b.fps) request.fps = *b.fps;
+    for (const std::string& text : b.sweeps) request.sweeps.push_back(batch::parseSweep(text));
+    request.params = b.params;
+    request.time = options.render.time;
+    return request;
+}
+
+std::vector<std::string> parameterNames(const scene::Scene& scene) {
+    std::vector<std::string> names;
+    for (const scene::Parameter& parameter : scene.parameters) names.push_back(parameter.name);
+    return names;
+}
+
+batch::IndexRange shardFrames(const BatchOptions& b, std::size_t total) {
+    std::optional<batch::Shard> shard;
+    if (!b.shard.empty()) shard = batch::parseShard(b.shard);
+    else shard = batch::shardFromEnvironment([](const char* name) { return std::getenv(name); }, b.shardCount);
+    return batch::shardRange(shard.value_or(batch::Shard{}), total);
+}
+
+// The frames' files: a pattern, or raw frames on stdout.
+struct Outputs {
+    std::optional<batch::OutputPattern> pattern;
+    std::optional<io::OutputFile> raw;  // "-"
+
+    std::string name(std::size_t index) const { return pattern ? pattern->path(index) : std::string("-"); }
+};
+
+Outputs checkedOutputs(const CaptureOptions& options, batch::IndexRange frames) {
+    Outputs outputs;
+    if (options.output == "-") {
+        outputs.raw.emplace(checkedOutput("-", options.render));
+        return outputs;
+    }
+    outputs.pattern.emplace(options.output.string());
+    // The first and last frames' folders and names are checked now; a pattern with the
+    // number in a folder name has its other folders checked frame by frame.
+    if (frames.first < frames.end) {
+        checkedOutput(outputs.pattern->path(frames.first), options.render);
+        checkedOutput(outputs.pattern->path(frames.end - 1), options.render);
+    }
+    return outputs;
+}
+
+// --- The manifest ----------------------------------------------------------------------
+
+class Manifest {
+public:
+    Manifest(const std::filesystem::path& path, const RenderOptions& options, bool resuming) {
+        if (path.empty()) return;
+        checkedOutput(path, options);  // not the scene or a shader
+        if (resuming) listed_ = batch::manifestIndices(path);
+        dropTornLine(path);
+        file_ = std::fopen(path.c_str(), "a");
+        if (!file_) throw io::WriteError(path.string() + ": cannot open the manifest for appending");
+        path_ = path;
+    }
+    ~Manifest() {
+        if (file_) std::fclose(file_);
+    }
+    Manifest(const Manifest&) = delete;
+    Manifest& operator=(const Manifest&) = delete;
+
+    bool wanted(std::size_t index) const { return file_ && !listed_.count(index); }
+
+    // A process killed while appending can leave its last line cut short; the lines
+    // appended now start after the last whole one.
+    static void dropTornLine(const std::filesystem::path& path) {
+        std::error_code error;
+        if (!std::filesystem::is_regular_file(path, error)) return;
+        const std::string text = io::readInputFile(path);
+        const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+        if (keep != text.size()) std::filesystem::resize_file(path, keep);
+    }
+
+    // One line, flushed: a kill after it leaves the line whole.
+    void append(const batch::ManifestEntry& entry) {
+        if (!wanted(entry.index)) return;
+        const std::string line = batch::manifestLine(entry) + "\n";
+        if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
+            throw io::WriteError(path_.string() + ": cannot append to the manifest");
+        listed_.insert(entry.index);
+    }
+
+private:
+    std::FILE* file_ = nullptr;
+    std::filesystem::path path_;
+    std::set<std::size_t> listed_;  // already in the file (from an earlier run), or written
+};
+
+// --- One frame's scene state -------------------------------------------------------------
+
+// The scene as the single `capture` with the frame's --set values and --time would see
+// it: parameters and camera reset to the file's, then every override applied anew.
+class FrameScenes {
+public:
+    FrameScenes(scene::Scene& scene, const RenderOptions& options)
+        : scene_(scene), options_(options), parameters_(scene.parameters), camera_(scene.camera) {}
+
+    void apply(const batch::FrameSpec& spec) {
+        scene_.parameters = parameters_;
+        scene_.camera = camera_;
+        std::vector<std::string> fresh;
+        for (std::string& note : applyOverrides(options_, scene_, spec.time, spec.values))
+            if (notesSeen_.insert(note).second) fresh.push_back(std::move(note));
+        printNotes(fresh);  // each clamped value once per batch, not once per frame
+    }
+
+private:
+    scene::Scene& scene_;
+    const RenderOptions& options_;
+    const std::vector<scene::Parameter> parameters_;
+    const scene::Camera camera_;
+    std::set<std::string> notesSeen_;
+};
+
+// A frame on the device: what its file and manifest line need once its pixels are back.
+struct InFlight {
+    std::size_t index = 0;
+    std::string file;
+    std::string parametersJson;
+    float time = 0.0f;
+    std::vector<render::PngText> text;
+};
+
+// --- The batch ---------------------------------------------------------------------------
+
+class Batch {
+public:
+    Batch(const CaptureOptions& options, scene::Scene& scene, const batch::FramePlan& plan,
+          batch::IndexRange frames, Outputs& outputs)
+        : options_(options),
+          scene_(scene),
+          scenes_(scene, options.render),
+          plan_(plan),
+          frames_(frames),
+          outputs_(outputs),
+          manifest_(options.batch.manifest, options.render, options.batch.skipExisting),
+          shading_(shadingFromOptions(options.render)),
+          origin_(captureProvenance(options)),
+          progress_(BatchProgress::styleOption(options.batch.progress, ::isatty(STDERR_FILENO)),
+                    frames.end - frames.first) {}
+
+    // Renders the shard on `device`; returns whether it was interrupted.
+    bool run(const gpu::Device& device, const render::RendererConfig& config) {
+        render::Renderer renderer(device, config);
+        renderer.setScene(scene_);
+        render::CaptureRing ring(device, renderer, kFramesInFlight);
+        FrameEncoders encoders(config.extent.width, config.extent.height, encoderThreads());
+        InterruptGuard guard;
+        progress_.begin();
+        try {
+            for (std::size_t index = frames_.first; index < frames_.end && !guard.interrupted(); ++index) {
+                if (skipped(index)) continue;
+                submit(device, renderer, ring, encoders, index);
+                record(encoders.takeDone());
+            }
+            while (!ring.empty()) deliver(ring, encoders);
+            record(encoders.finish());
+        } catch (...) {
+            vkDeviceWaitIdle(device.get());  // nothing in flight when the ring goes
+            throw;
+        }
+        progress_.summary(guard.interrupted());
+        return guard.interrupted();
+    }
+
+    double framesPerSecond() const { return progress_.framesPerSecond(); }
+
+private:
+    static unsigned encoderThreads() { return std::clamp(std::thread::hardware_concurrency(), 1u, 4u); }
+
+    uint32_t width() const { return options_.render.width; }
+    uint32_t height() const { return options_.render.height; }
+
+    // --skip-existing: a frame whose file is a complete PNG of this size is not redone;
+    // listed in the manifest if an earlier run was killed before listing it.
+    bool skipped(std::size_t index) {
+        if (!options_.batch.skipExisting) return false;
+        const std::string file = outputs_.name(index);
+        if (!batch::isCompletePng(file, width(), height())) return false;
+        if (manifest_.wanted(index)) {
+            const batch::FrameSpec spec = plan_.frame(index);
+            scenes_.apply(spec);
+            manifest_.append({index, file, parametersJson(scene_), spec.time, io::sha256Hex(io::readInputFile(file))});
+        }
+        progress_.finished(index, file, true);
+        return true;
+    }
+
+    void submit(const gpu::Device& device, render::Renderer& renderer, render::CaptureRing& ring,
+                FrameEncoders& encoders, std::size_t index) {
+        const batch::FrameSpec spec = plan_.frame(index);
+        scenes_.apply(spec);
+        if (index == frames_.first)
+            for (const std::string& w : scene::singularTransformWarnings(scene_, scene_.parameterValues()))
+                std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
+        scene::MatrixStack stack;
+        std::vector<scene::Light> lights = scene_.lights;
+        const scene::DrawList draws = scene::traverse(scene_, scene_.parameterValues(), stack, &lights);
+        const float aspect = float(width()) / float(height());
+        const shader::FrameUniforms frame = render::makeFrameUniforms(scene_, scene_.camera, aspect, shading_, lights);
+
+        InFlight info{index, outputs_.name(index), parametersJson(scene_), spec.time, {}};
+        if (!options_.noMetadata && !outputs_.raw) {
+            CaptureProvenance origin = origin_;
+            origin.time = spec.time;
+            info.text = captureMetadata(origin, scene_, shading_, device.physical());
+        }
+        if (ring.full()) deliver(ring, encoders);
+        ring.submit(renderer, draws, frame);
+        inFlight_.push_back(std::move(info));
+    }
+
+    // The oldest frame's pixels: to stdout in order, or to the encoders.
+    void deliver(render::CaptureRing& ring, FrameEncoders& encoders) {
+        const std::span<const uint8_t> pixels = ring.collect();
+        InFlight info = std::move(inFlight_.front());
+        inFlight_.pop_front();
+        if (outputs_.raw) {
+            outputs_.raw->write(pixels);
+            const std::string_view bytes(reinterpret_cast<const char*>(pixels.data()), pixels.size());
+            const std::string sha = manifest_.wanted(info.index) ? io::sha256Hex(bytes) : std::string();
+            record({{info.index, info.file, info.parametersJson, info.time, sha}});
+            return;
+        }
+        // Checked here, before the encoders take it, so a bad folder fails in order.
+        io::OutputFile output = checkedOutput(info.file, options_.render);
+        encoders.push({info.index, std::move(output), std::vector<uint8_t>(pixels.begin(), pixels.end()),
+                       std::move(info.text), std::move(info.parametersJson), info.time});
+    }
+
+    void record(const std::vector<FrameDone>& done) {
+        for (const FrameDone& frame : done) {
+            manifest_.append({frame.index, frame.file, frame.parametersJson, frame.time, frame.sha256});
+            progress_.finished(frame.index, frame.file, false);
+        }
+    }
+
+    const CaptureOptions& options_;
+    scene::Scene& scene_;
+    FrameScenes scenes_;
+    const batch::FramePlan& plan_;
+    const batch::IndexRange frames_;
+    Outputs& outputs_;
+    Manifest manifest_;
+    const render::ShadingOptions shading_;
+    const CaptureProvenance origin_;
+    BatchProgress progress_;
+    std::deque<InFlight> inFlight_;
+};
+
+// Parse errors of the batch library are bad usage, like CLI11's.
+template <typename F>
+auto asUsage(F&& body) {
+    try {
+        return body();
+    } catch (const batch::BatchError& e) {
+        throw UsageError(e.what());
+    }
+}
+
+}  // namespace
+
+int runBatchCapture(const CaptureOptions& options) {
+    PhaseTimer timer(options.timings);
+    const RenderOptions& ro = options.render;
+    checkBatchOptions(options);
+    scene::Scene scene = loadSceneFile(ro);
+    for (const std::string& warning : scene.loadWarnings) std::fprintf(stderr, "vkphong: warning: %s\n", warning.c_str());
+    const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });
+    const batch::IndexRange frames = asUsage([&] { return shardFrames(options.batch, plan.count()); });
+    Outputs outputs = asUsage([&] { return checkedOutputs(options, frames); });
+    render::RendererConfig config;
+    config.extent = {ro.width, ro.height};
+    config.samples = ro.samples;
+    config.shaders = captureShaders(ro);
+    config.framesInFlight = kFramesInFlight;
+    Batch job = asUsage([&] { return Batch(options, scene, plan, frames, outputs); });
+    timer.mark("scene");
+
+    gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
+    bool interrupted = false;
+    {
+        gpu::Device device(instance, {ro.device, {}});
+        timer.mark("device");
+        interrupted = asUsage([&] { return job.run(device, config); });
+        timer.mark("frames");
+    }
+    if (options.timings) std::fprintf(stderr, "vkphong-timing frames-per-second %.3f\n", job.framesPerSecond());
+    if (validationFailed(instance)) return kExitFailure;
+    return interrupted ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace vkphong::app

@@ -1,0 +1,40 @@
+#include "capture_setup.h"
+
+#include "errors.h"
+
+#include "gpu/glsl_compiler.h"
+#include "io/input_file.h"
+#include "io/sha256.h"
+#include "render/shader_files.h"
+
+namespace vkphong::app {
+
+render::ShaderCode captureShaders(const RenderOptions& options) {
+    const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
+    if (!paths.custom) return render::builtinShaders();
+    // A custom stage is checked against its partner, so the built-in one is compiled
+    // from source too.
+    render::ShaderFiles files(paths);
+    render::ShaderFiles::Compiled compiled = files.compile();
+    if (!compiled.errors.empty()) throw gpu::ShaderError(compiled.errors);
+    return std::move(compiled.code);
+}
+
+CaptureProvenance captureProvenance(const CaptureOptions& options) {
+    if (options.noMetadata) return {};
+    return {io::sha256Hex(io::readInputFile(options.render.scene)), options.commandLine, options.render.time};
+}
+
+void checkNotBatchOptions(const BatchOptions& batch) {
+    const auto refuse = [](const char* option) {
+        throw UsageError(std::string(option) + ": only for a batch (--frames, --sweep or --params)");
+    };
+    if (batch.fps) refuse("--fps");
+    if (!batch.shard.empty()) refuse("--shard");
+    if (batch.shardCount) refuse("--shard-count");
+    if (!batch.manifest.empty()) refuse("--manifest");
+    if (batch.skipExisting) refuse("--skip-existing");
+    if (batch.progress != "auto") refuse("--progress");
+}
+
+}  // namespace vkphong::app

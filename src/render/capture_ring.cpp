@@ -1,0 +1,50 @@
+#include "capture_ring.h"
+
+#include "gpu/check.h"
+#include "gpu/commands.h"
+#include "gpu/image.h"
+
+#include <stdexcept>
+
+namespace vkphong::render {
+
+CaptureRing::CaptureRing(const gpu::Device& device, const Renderer& renderer, uint32_t slots)
+    : device_(device), extent_(renderer.extent()), commandPool_(gpu::makeCommandPool(device)) {
+    if (slots == 0) throw std::invalid_argument("CaptureRing: no slots");
+    const VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
+    for (uint32_t i = 0; i < slots; ++i)
+        slots_.push_back({gpu::allocateCommandBuffer(device.get(), commandPool_.get()),
+                          gpu::makeFence(device.get(), false),
+                          gpu::Buffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT)});
+}
+
+void CaptureRing::submit(Renderer& renderer, const scene::DrawList& draws, const shader::FrameUniforms& frame) {
+    if (full()) throw std::logic_error("CaptureRing::submit with every slot busy");
+    const uint32_t index = next_;
+    Slot& slot = slots_[index];
+    gpu::beginCommands(slot.cmd);
+    renderer.record(slot.cmd, index, draws, frame);  // uniform slot `index`: free, like this one
+    gpu::copyToHost(slot.cmd, renderer.colorImage(), extent_, slot.readback.get());
+    gpu::endCommands(slot.cmd);
+
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = slot.cmd;
+    VkSubmitInfo2 info{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    info.commandBufferInfoCount = 1;
+    info.pCommandBufferInfos = &cmdInfo;
+    VK_CHECK(vkQueueSubmit2(device_.queue(), 1, &info, slot.fence.get()));
+    pending_.push_back(index);
+    next_ = (next_ + 1) % uint32_t(slots_.size());
+}
+
+std::span<const uint8_t> CaptureRing::collect() {
+    if (pending_.empty()) throw std::logic_error("CaptureRing::collect with nothing submitted");
+    Slot& slot = slots_[pending_.front()];
+    pending_.pop_front();
+    VkFence fence = slot.fence.get();
+    VK_CHECK(vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkResetFences(device_.get(), 1, &fence));
+    return {reinterpret_cast<const uint8_t*>(slot.readback.data()), size_t(slot.readback.size())};
+}
+
+}  // namespace vkphong::render

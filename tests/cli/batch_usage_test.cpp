@@ -1,0 +1,51 @@
+// A batch asked for wrongly is refused before anything is rendered: exit status 2, one
+// message naming the option, nothing written.
+#include "batch_fixture.h"
+
+namespace vkphong::test {
+namespace {
+
+using BatchCaptureUsage = Batch;
+
+struct Case {
+    std::vector<std::string> args;
+    std::string needle;
+};
+
+TEST_F(BatchCaptureUsage, eachMisuseIsRefusedWithItsOptionAndNothingWritten) {
+    const std::string out = (dir / "%04d.png").string();
+    const std::vector<Case> cases{
+        {{"--sweep", "theta=0:90:3", "-o", (dir / "plain.png").string()}, "%d"},
+        {{"--sweep", "theta=0:90:3", "-o", (dir / "%d-%d.png").string()}, "--output"},
+        {{"--sweep", "theta=0:90:3", "-o", (dir / "%s.png").string()}, "--output"},
+        {{"--sweep", "gamma=0:90:3", "-o", out}, "theta"},  // lists the scene's parameters
+        {{"--sweep", "theta=0:90", "-o", out}, "--sweep"},
+        {{"--sweep", "theta=0:90:0", "-o", out}, "--sweep"},
+        {{"--frames", "5:2", "-o", out}, "--frames"},
+        {{"--frames", "0:2", "--time", "1", "-o", out}, "--time"},
+        {{"--fps", "30", "--sweep", "theta=0:1:2", "-o", out}, "--fps"},
+        {{"--manifest", (dir / "m.jsonl").string(), "-o", (dir / "a.png").string()}, "--manifest"},
+        {{"--skip-existing", "-o", (dir / "a.png").string()}, "--skip-existing"},
+        {{"--sweep", "theta=0:1:2", "--shard", "2/2", "-o", out}, "--shard"},
+        {{"--sweep", "theta=0:1:2", "--shard", "0/2", "--shard-count", "2", "-o", out}, "--shard-count"},
+        {{"--sweep", "theta=0:1:2", "--progress", "loud", "-o", out}, "--progress"},
+        {{"--sweep", "theta=0:1:2", "--ref", kRobot, "-o", out}, "--ref"},
+        {{"--sweep", "theta=0:1:2", "--skip-existing", "-o", "-"}, "--skip-existing"},
+        {{"--params", (dir / "missing.jsonl").string(), "-o", out}, "missing.jsonl"},
+        {{"--params", kRobot, "--sweep", "theta=0:1:2", "-o", out}, "--params"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args[0] + " " + c.args[1]);
+        expectFailure(capture(kRobot, c.args), 2, c.needle);
+        EXPECT_EQ(filesInDir(), 0u);
+    }
+}
+
+TEST_F(BatchCaptureUsage, aBadParamsLineIsRefusedWithItsLineNumber) {
+    const fs::path params = write("p.jsonl", "{\"theta\": 1}\n{\"theta\": \"x\"}\n");
+    expectFailure(capture(kRobot, {"--params", params.string(), "-o", (dir / "%d.png").string()}), 2, "p.jsonl:2");
+    EXPECT_EQ(filesInDir(), 1u);  // the params file alone
+}
+
+}  // namespace
+}  // namespace vkphong::test
