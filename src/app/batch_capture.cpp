@@ -241,7 +241,7 @@ private:
         if (manifest_.wanted(index)) {
             const batch::FrameSpec spec = plan_.frame(index);
             scenes_.apply(spec);
-            manifest_.append({index, file, parametersJson(scene_), spec.time, io::sha256Hex(io::readInputFile(file))});
+            manifest_.append({index, file, parametersJson(scene_.parameters), spec.time, io::sha256Hex(io::readInputFile(file))});
         }
         progress_.finished(index, file, true);
         return true;
@@ -260,11 +260,11 @@ private:
         const float aspect = float(width()) / float(height());
         const shader::FrameUniforms frame = render::makeFrameUniforms(scene_, scene_.camera, aspect, shading_, lights);
 
-        InFlight info{index, outputs_.name(index), parametersJson(scene_), spec.time, {}};
+        InFlight info{index, outputs_.name(index), parametersJson(scene_.parameters), spec.time, {}};
         if (!options_.noMetadata && !outputs_.raw) {
             CaptureProvenance origin = origin_;
             origin.time = spec.time;
-            info.text = captureMetadata(origin, scene_, shading_, device.physical());
+            info.text = captureMetadata(origin, scene_.parameters, shading_, device.physical());
         }
         if (ring.full()) deliver(ring, encoders);
         ring.submit(renderer, draws, frame);

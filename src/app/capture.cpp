@@ -55,7 +55,7 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
     timer.mark("readback");
     const std::vector<render::PngText> metadata =
         options.noMetadata ? std::vector<render::PngText>{}
-                           : captureMetadata(job.origin, job.scene, job.shading, device.physical());
+                           : captureMetadata(job.origin, job.scene.parameters, job.shading, device.physical());
     Rendered rendered;
     rendered.png = render::encodePng(job.config.extent.width, job.config.extent.height, pixels, metadata);
     if (!options.reference.ref.empty()) rendered.rgba.assign(pixels.begin(), pixels.end());

@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
         ->check(integerIn(0, 1 << 30));
     viewCmd->add_option("--screenshot", view.screenshot, "Write the last presented frame to this PNG");
     viewCmd->add_flag("--no-ui", view.noUi, "Start with the panel hidden (F1 toggles it)");
+    viewCmd->add_flag("--no-metadata", view.noMetadata, "Screenshots (--screenshot, F12) without provenance tEXt chunks");
+    view.commandLine.assign(argv, argv + argc);
     viewCmd->add_flag("--no-vsync", view.noVsync, "Present with MAILBOX or IMMEDIATE instead of FIFO");
     viewCmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
     viewCmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames")

@@ -2,7 +2,8 @@
 
 #include "version.h"
 
-#include <nlohmann/json.hpp>
+#include "batch/manifest.h"
+
 
 #include <charconv>
 
@@ -27,13 +28,10 @@ bool plainShellWord(const std::string& word) {
 
 }  // namespace
 
-std::string parametersJson(const scene::Scene& scene) {
-    std::string json = "{";
-    for (const scene::Parameter& parameter : scene.parameters) {
-        if (json.size() > 1) json.push_back(',');
-        json.append(nlohmann::json(parameter.name).dump()).append(":").append(shortestFloat(parameter.value));
-    }
-    return json.append("}");
+std::string parametersJson(const std::vector<scene::Parameter>& parameters) {
+    std::vector<std::pair<std::string, float>> values;
+    for (const scene::Parameter& parameter : parameters) values.emplace_back(parameter.name, parameter.value);
+    return batch::parametersJson(values);  // the manifest's form
 }
 
 std::string shadingJson(const render::ShadingOptions& shading) {
@@ -66,14 +64,15 @@ std::string shellQuoted(const std::vector<std::string>& words) {
     return line;
 }
 
-std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance, const scene::Scene& scene,
+std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance,
+                                             const std::vector<scene::Parameter>& parameters,
                                              const render::ShadingOptions& shading, VkPhysicalDevice device) {
     VkPhysicalDeviceProperties properties;
     vkGetPhysicalDeviceProperties(device, &properties);
     return {
         {"Software", kVersion},
         {"vkphong.scene-sha256", provenance.sceneSha256},
-        {"vkphong.parameters", parametersJson(scene)},
+        {"vkphong.parameters", parametersJson(parameters)},
         {"vkphong.time", shortestFloat(provenance.time)},
         {"vkphong.shading", shadingJson(shading)},
         {"vkphong.device", properties.deviceName},

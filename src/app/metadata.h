@@ -23,12 +23,14 @@ struct CaptureProvenance {
 
 // Software, vkphong.scene-sha256, .parameters, .time, .shading, .device, .driver,
 // .command, in that order.
-std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance, const scene::Scene& scene,
+// `parameters` with the values drawn.
+std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance,
+                                             const std::vector<scene::Parameter>& parameters,
                                              const render::ShadingOptions& shading, VkPhysicalDevice device);
 
 // {"theta":60,"phi":30}: every parameter in file order, each float in its shortest
 // round-trip form.
-std::string parametersJson(const scene::Scene& scene);
+std::string parametersJson(const std::vector<scene::Parameter>& parameters);
 
 // {"mode":"diffuse","interpolation":"phong","term":"all"}
 std::string shadingJson(const render::ShadingOptions& shading);

@@ -1,11 +1,14 @@
 #include "view.h"
 
 #include "errors.h"
+#include "metadata.h"
 #include "output_check.h"
 #include "scene_input.h"
 
 #include "gpu/glsl_compiler.h"
 #include "gpu/instance.h"
+#include "io/input_file.h"
+#include "io/sha256.h"
 #include "viewer/viewer.h"
 
 #include <cstdio>
@@ -38,6 +41,14 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     config.reportEvery = options.reportEvery;
     config.time = options.render.time;
     for (const std::string& s : options.resizes) config.resizes.push_back(parseSize(s));
+    if (!options.noMetadata)
+        config.metadata = [scene = ro.scene, command = options.commandLine](
+                              const std::vector<scene::Parameter>& parameters, const render::ShadingOptions& shading,
+                              float time, VkPhysicalDevice device) {
+            // The scene file as it is now: the viewer reloads it when it changes.
+            const CaptureProvenance origin{io::sha256Hex(io::readInputFile(scene)), command, time};
+            return captureMetadata(origin, parameters, shading, device);
+        };
     // `--screenshot -` puts the PNG on stdout: the progress lines go to stderr.
     config.info = options.screenshot == "-" ? stderr : stdout;
     return config;

@@ -19,6 +19,8 @@ struct ViewOptions {
     bool bench = false;                  // print median and p99 frame time at exit
     std::vector<std::string> resizes;    // test hook: WxH sizes applied one every 10 frames
     int reportEvery = 0;                 // bench hook: frame count and resident memory every N frames
+    bool noMetadata = false;             // screenshots without provenance tEXt chunks
+    std::vector<std::string> commandLine;  // argv, for vkphong.command
 };
 
 int runView(const ViewOptions& options);

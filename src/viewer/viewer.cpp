@@ -265,8 +265,7 @@ void Viewer::writeScreenshot() {
     waitForGpu();  // the copy to the host buffer is done
     const std::filesystem::path path = nextScreenshotPath(config_.scenePath);
     try {
-        io::OutputFile(path).write(render::encodePng(composer_.width(), composer_.height(),
-                                                     composer_.rgba(presenter_.swapchain().format())));
+        io::OutputFile(path).write(screenshotPng());
         note_ = "screenshot: " + path.string();
         std::fprintf(config_.info, "vkphong view: screenshot written to %s\n", path.string().c_str());
         std::fflush(config_.info);
@@ -278,7 +277,20 @@ void Viewer::writeScreenshot() {
 
 std::vector<uint8_t> Viewer::lastFramePng() const {
     if (!config_.keepLastFrame || presented_ == 0) return {};
-    return render::encodePng(composer_.width(), composer_.height(), composer_.rgba(presenter_.swapchain().format()));
+    return screenshotPng();
+}
+
+std::vector<uint8_t> Viewer::screenshotPng() const {
+    std::vector<render::PngText> text;
+    if (config_.metadata) {
+        std::vector<scene::Parameter> parameters = scene_.parameters;  // with the sliders' values
+        for (std::size_t i = 0; i < parameters.size(); ++i) parameters[i].value = controls_.parameterValues().at(i);
+        render::ShadingOptions shading = config_.shading;
+        shading.mode = view_.shading;
+        text = config_.metadata(parameters, shading, clock_.time(), device_.physical());
+    }
+    return render::encodePng(composer_.width(), composer_.height(), composer_.rgba(presenter_.swapchain().format()),
+                             text);
 }
 
 void Viewer::waitForGpu() { presenter_.waitIdle(); }

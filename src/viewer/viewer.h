@@ -16,6 +16,7 @@
 #include "gpu/device.h"
 #include "gpu/instance.h"
 #include "platform/window.h"
+#include "render/png_file.h"
 #include "render/renderer.h"
 #include "render/shader_files.h"
 #include "render/shading.h"
@@ -51,6 +52,12 @@ struct ViewerConfig {
     int reportEvery = 0;              // bench hook: "frame N, resident R KiB" every N frames
     float time = 0.0f;                // --time: where the animation clock starts (paused)
     std::FILE* info = stdout;         // progress lines ("surface format ...", "reloaded ...")
+    // The provenance tEXt chunks of a screenshot (CLI.md, "Additions"), from what is on
+    // screen: the parameters' values, the shading, the animation time, the device. Unset:
+    // screenshots carry none.
+    using Metadata = std::function<std::vector<render::PngText>(
+        const std::vector<scene::Parameter>&, const render::ShadingOptions&, float time, VkPhysicalDevice)>;
+    Metadata metadata;
 };
 
 class Viewer {
@@ -76,6 +83,7 @@ private:
     void onSwapchainRecreated();
     void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
     void writeScreenshot();
+    std::vector<uint8_t> screenshotPng() const;  // the frame just presented
     void waitForGpu();
 
     ViewerConfig config_;

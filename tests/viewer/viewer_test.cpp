@@ -50,6 +50,26 @@ TEST_F(Viewer, screenshotToADeviceOrASymlinkKeepsThem) {
     EXPECT_EQ(compare(readPng((dir / "target.png").string()), capture(scene), 0).pixels, 0);
 }
 
+// Screenshots say how they were made, as captures do (CLI.md, "Additions"): the values
+// on screen, the command; --no-metadata leaves the chunks out, the pixels alike.
+TEST_F(Viewer, screenshotCarriesTheProvenanceOfWhatIsOnScreen) {
+    const std::string scene = kScenes + "/robot_arm.json";
+    const fs::path shot = dir / "view.png", bare = dir / "bare.png";
+    expectClean(vkphong({"view", scene, "--frames", "3", "--no-ui", "--set", "theta=75", "--shading", "blinn",
+                         "--screenshot", shot.string()}));
+    const RunResult info = runCommand(vkphongBinary(), {"info", shot.string()});
+    ASSERT_EQ(info.status, 0) << info.err;
+    EXPECT_NE(info.out.find(R"(vkphong.parameters: {"theta":75,"phi":30,)"), std::string::npos) << info.out;
+    EXPECT_NE(info.out.find(R"(vkphong.shading: {"mode":"blinn",)"), std::string::npos) << info.out;
+    EXPECT_NE(info.out.find("vkphong.command: "), std::string::npos) << info.out;
+    EXPECT_NE(info.out.find(" view "), std::string::npos) << info.out;
+
+    expectClean(vkphong({"view", scene, "--frames", "3", "--no-ui", "--set", "theta=75", "--shading", "blinn",
+                         "--no-metadata", "--screenshot", bare.string()}));
+    EXPECT_EQ(runCommand(vkphongBinary(), {"info", bare.string()}).out.find("vkphong.parameters"), std::string::npos);
+    EXPECT_EQ(compare(readPng(shot.string()), readPng(bare.string()), 0).pixels, 0);
+}
+
 TEST_F(Viewer, shownPanelChangesItsOwnRegionAndNothingElse) {
     const std::string scene = kScenes + "/robot_arm.json";
     const fs::path shot = dir / "view.png";
