@@ -19,6 +19,7 @@ packages=(
   libosmesa6-dev
   xvfb xauth xdotool
   assimp-utils
+  slurm-wlm munge ffmpeg
 )
 
 for option in "$@"; do

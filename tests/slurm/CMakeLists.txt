@@ -1,0 +1,10 @@
+# issue 11's real Slurm test: a private munged, slurmctld and slurmd on this machine
+# (cluster.sh), ports chosen at run time. 77 = skipped, with the reason: the daemons cannot
+# run here (never reported as passed). RUN_SERIAL: its waits have timeouts, and four
+# array tasks on two cores are slow enough without other tests beside them.
+
+# The cluster alone (a trivial array job): tells a cluster problem from a vkphong one.
+add_test(NAME slurm_cluster_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_smoke_test.sh)
+set_tests_properties(slurm_cluster_smoke PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE LABELS slurm)
+
