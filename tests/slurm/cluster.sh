@@ -12,8 +12,9 @@
 # start exits 0 when the node is idle (jobs can run), 77 when the daemons cannot run in
 # this machine (missing packages, munged or a Slurm daemon refusing to start, the node
 # never coming up), with the reason and the logs on stderr; ctest reports 77 as skipped.
-# Every wait has a timeout. The daemons run in the caller's process group (so ctest's
-# timeout kill reaches them) with their output in DIR/log, never on the caller's stdout.
+# Every wait has a timeout. The daemons' output goes to DIR/log, never to the caller's
+# stdout, and a watchdog stops them when the process that ran `start` exits, even by
+# SIGKILL, so no daemon outlives its test.
 set -euo pipefail
 
 usage() {
@@ -122,6 +123,14 @@ start() {
   local key=$dir/etc/munge.key socket=$dir/run/munge.socket
   head -c 1024 /dev/urandom >"$key"
   chmod 0400 "$key"
+  # A watchdog: when the caller (the test script) is gone, however it went (a SIGKILL
+  # from ctest's timeout runs no trap), it stops the daemons.
+  local owner=$PPID
+  (
+    while kill -0 "$owner" 2>/dev/null; do sleep 1; done
+    stop_daemons
+  ) </dev/null >>"$dir/log/watchdog.out" 2>&1 &
+
   start_daemon munged munged --foreground --socket="$socket" --key-file="$key" \
     --pid-file="$dir/run/munged.pid" --log-file="$dir/log/munged.log" \
     --seed-file="$dir/state/munged.seed"
