@@ -8,3 +8,10 @@ add_test(NAME slurm_cluster_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_smok
 set_tests_properties(slurm_cluster_smoke PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE LABELS slurm)
 
+# The 4-task sweep of the robot arm against a single-process run (needs build/vkphong).
+add_test(NAME slurm_array_sweep
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.sh $<TARGET_FILE:vkphong>
+          ${CMAKE_SOURCE_DIR}/assets/scenes/robot_arm.json)
+set_tests_properties(slurm_array_sweep PROPERTIES
+  ENVIRONMENT "${VKPHONG_TEST_ENV}"
+  SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS slurm)
