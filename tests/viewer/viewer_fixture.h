@@ -58,10 +58,16 @@ inline std::string vkphongBinary() {
 
 class Viewer : public ::testing::Test {
 protected:
+    // One path component: a parameterised test's name ("name/\"robot_arm.json\"") would
+    // make a nested folder, and TearDown would remove only the inner one.
+    static std::string testName() {
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        for (char& c : name)
+            if (c == '/' || c == '"') c = '_';
+        return name;
+    }
     Xvfb xvfb;
-    fs::path dir = fs::temp_directory_path() /
-                   ("vkphong-viewer-" + std::to_string(::getpid()) + "-" +
-                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::path dir = fs::temp_directory_path() / ("vkphong-viewer-" + std::to_string(::getpid()) + "-" + testName());
     void SetUp() override { fs::create_directories(dir); }
     void TearDown() override { fs::remove_all(dir); }
 
