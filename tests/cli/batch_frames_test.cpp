@@ -80,6 +80,48 @@ TEST_F(BatchCapture, eachFrameCarriesItsOwnParametersAndTime) {
     EXPECT_NE(info.out.find("--frames 0:1"), std::string::npos) << info.out;
 }
 
+// --progress jsonl: a line per finished frame and a summary; auto on a pipe: nothing.
+TEST_F(BatchCapture, progressJsonlReportsEachFrameAndAutoIsQuietOffATerminal) {
+    const RunResult jsonl = capture(kRobot, {"--sweep", "theta=0:90:4", "-o", (dir / "%d.png").string(), "--progress", "jsonl"});
+    ASSERT_EQ(jsonl.status, 0) << jsonl.err;
+    std::vector<nlohmann::json> lines;
+    std::istringstream in(jsonl.err);
+    for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+    ASSERT_EQ(lines.size(), 5u) << jsonl.err;
+    std::set<int> indices;
+    for (int k = 0; k < 4; ++k) {
+        EXPECT_EQ(lines[k]["done"], k + 1);
+        EXPECT_EQ(lines[k]["total"], 4);
+        EXPECT_EQ(lines[k]["skipped"], false);
+        indices.insert(lines[k]["index"].get<int>());
+    }
+    EXPECT_EQ(indices, (std::set<int>{0, 1, 2, 3}));
+    EXPECT_EQ(lines[4]["summary"], true);
+    EXPECT_EQ(lines[4]["done"], 4);
+    EXPECT_GT(lines[4]["fps"].get<double>(), 0.0);
+
+    const RunResult quiet = capture(kRobot, {"--sweep", "theta=0:90:4", "-o", (dir / "q%d.png").string()});
+    ASSERT_EQ(quiet.status, 0) << quiet.err;
+    EXPECT_EQ(quiet.err, "");
+}
+
+// --progress auto on a terminal (script(1) gives it one): the bar, redrawn in place.
+TEST_F(BatchCapture, progressAutoDrawsABarOnATerminal) {
+    if (!fs::exists("/usr/bin/script")) GTEST_SKIP() << "script(1) (bsdutils) is not installed";
+    const char* other = std::getenv("VKPHONG_TEST_BINARY");
+    const std::string command = std::string(other && *other ? other : VKPHONG_BINARY)
+                                    .append(" capture ")
+                                    .append(kRobot)
+                                    .append(" --sweep theta=0:90:3 --width 64 --height 48 -o ")
+                                    .append((dir / "%d.png").string())
+                                    .append(" 2>&1");
+    const RunResult r = runCommand("/usr/bin/script", {"-qec", command, "/dev/null"});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("\r[##########"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("] 3/3"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("vkphong: 3 of 3 frames (0 skipped) in "), std::string::npos) << r.out;
+}
+
 // Raw RGBA8 frames back to back on stdout, in frame order.
 TEST_F(BatchCapture, rawFramesOnStdoutAreTheFramesInOrder) {
     const RunResult raw = capture(kRobot, {"--sweep", "theta=0:90:3", "-o", "-"});
