@@ -4,6 +4,7 @@ add_library(vkphong_scene STATIC
   obj.cpp
   obj_mesh.cpp
   obj_mtl.cpp
+  obj_simple_parse.cpp
   obj_triangulate.cpp
   shared_vertices.cpp
   scene.cpp

@@ -1,6 +1,7 @@
 #include "obj_mesh.h"
 
 #include "io/input_file.h"
+#include "obj_simple_parse.h"
 #include "obj_triangulate.h"
 #include "shared_vertices.h"
 
@@ -82,13 +83,13 @@ private:
             return;
         }
         const glm::vec3 faceNormal = glm::vec3(glm::normalize(newell));
-        SharedVertices& mesh = groupFor(material);
+        const std::uint32_t group = groupFor(material);
         if (positions_.size() == 3) {
-            addTriangle(mesh, {0, 1, 2}, faceNormal, perimeter);
+            addCorners(group, {0, 1, 2}, faceNormal);  // its one triangle is the face: it has area
             return;
         }
         for (const CornerTriangle& t : clipper_.triangulate(positions_, newell)) {
-            addTriangle(mesh, t, faceNormal, perimeter);
+            addTriangle(group, t, faceNormal, perimeter);
         }
     }
 
@@ -111,10 +112,29 @@ private:
 
     // A triangle of a polygon may be flat where the polygon has a straight corner; the
     // polygon's area is in its other triangles.
-    void addTriangle(SharedVertices& mesh, const CornerTriangle& t, const glm::vec3& faceNormal, double perimeter) {
+    void addTriangle(std::uint32_t group, const CornerTriangle& t, const glm::vec3& faceNormal, double perimeter) {
         const glm::dvec3 n = glm::cross(positions_[t[1]] - positions_[t[0]], positions_[t[2]] - positions_[t[0]]);
-        if (!hasArea(n, perimeter)) return;
-        for (const std::uint32_t k : t) mesh.add(vertex(k, faceNormal));
+        if (hasArea(n, perimeter)) addCorners(group, t, faceNormal);
+    }
+
+    // A corner whose v/vt/vn indices an earlier corner of the group had is that corner's
+    // vertex, unless the face's normal stands in for its vn: the cache skips the building
+    // and the hash look-up (two cache misses each in a large mesh) for most corners.
+    void addCorners(std::uint32_t group, const CornerTriangle& t, const glm::vec3& faceNormal) {
+        SharedVertices& mesh = groups_[group].vertices;
+        for (const std::uint32_t k : t) {
+            const tinyobj::index_t& c = corners_[k];
+            CornerCache& cached = cornerCache_[std::size_t(c.vertex_index) % cornerCache_.size()];
+            if (cached.group == group && cached.v == c.vertex_index && cached.vt == c.texcoord_index &&
+                cached.vn == c.normal_index) {
+                mesh.repeat(cached.vertex);
+                continue;
+            }
+            const std::uint32_t index = mesh.add(vertex(k, faceNormal));
+            if (c.normal_index >= 0 && !repaired_[std::size_t(c.normal_index)]) {
+                cached = {c.vertex_index, c.texcoord_index, c.normal_index, group, index};
+            }
+        }
     }
 
     Vertex vertex(std::uint32_t k, const glm::vec3& faceNormal) {
@@ -165,15 +185,23 @@ private:
         return v;
     }
 
-    SharedVertices& groupFor(int material) {
+    std::uint32_t groupFor(int material) {
         const int key = groupOf_(material);
-        if (last_ < groups_.size() && groups_[last_].key == key) return groups_[last_].vertices;
+        if (last_ < groups_.size() && groups_[last_].key == key) return static_cast<std::uint32_t>(last_);
         for (last_ = 0; last_ < groups_.size(); ++last_) {
-            if (groups_[last_].key == key) return groups_[last_].vertices;
+            if (groups_[last_].key == key) return static_cast<std::uint32_t>(last_);
         }
         groups_.push_back({key, SharedVertices()});
-        return groups_.back().vertices;
+        return static_cast<std::uint32_t>(last_);
     }
+
+    // The vertex of a v/vt/vn triple in a group; direct-mapped by v index (faces of a
+    // large mesh mostly reuse vertices of faces a few rows of it back).
+    struct CornerCache {
+        int v = -1, vt = -1, vn = -1;
+        std::uint32_t group = UINT32_MAX;
+        std::uint32_t vertex = 0;
+    };
 
     const std::filesystem::path& path_;
     const tinyobj::attrib_t& attrib_;
@@ -183,6 +211,7 @@ private:
     std::size_t last_ = 0;       // the group of the face before, most likely this face's
     std::vector<tinyobj::index_t> corners_;
     std::vector<glm::dvec3> positions_;
+    std::vector<CornerCache> cornerCache_ = std::vector<CornerCache>(1 << 16);  // 1.25 MiB
     EarClipper clipper_;
     ObjMeshes out_;
 };
@@ -190,8 +219,11 @@ private:
 }  // namespace
 
 ObjData parseObj(const std::filesystem::path& path, tinyobj::MaterialReader* materials) {
-    std::istringstream text(io::readInputFile(path));
+    std::string bytes = io::readInputFile(path);
     ObjData data;
+    if (parseSimpleObj(bytes, data)) return data;
+    data = ObjData();
+    std::istringstream text(std::move(bytes));  // moved, not copied: the file can be large
     std::string errors;
     // Untriangulated: EarClipper does it right for concave faces. No default vertex
     // colours: white unless every vertex has one.

@@ -22,7 +22,7 @@ std::uint32_t hashOf(const Vertex& v) {
 
 }  // namespace
 
-void SharedVertices::add(const Vertex& v) {
+std::uint32_t SharedVertices::add(const Vertex& v) {
     if (2 * (mesh_.vertices.size() + 1) > slots_.size()) grow();
     const std::uint64_t hash = hashOf(v);
     const std::size_t mask = slots_.size() - 1;
@@ -31,13 +31,14 @@ void SharedVertices::add(const Vertex& v) {
         if (slot == 0) {
             mesh_.vertices.push_back(v);
             slots_[i] = hash << 32 | mesh_.vertices.size();
-            mesh_.indices.push_back(static_cast<std::uint32_t>(mesh_.vertices.size() - 1));
-            return;
+            const auto index = static_cast<std::uint32_t>(mesh_.vertices.size() - 1);
+            mesh_.indices.push_back(index);
+            return index;
         }
         const auto index = static_cast<std::uint32_t>(slot) - 1;
         if (slot >> 32 == hash && std::memcmp(&mesh_.vertices[index], &v, sizeof v) == 0) {
             mesh_.indices.push_back(index);
-            return;
+            return index;
         }
     }
 }

@@ -14,8 +14,10 @@ namespace vkphong::scene {
 class SharedVertices {
 public:
     // Appends the index of `v`, a new vertex unless an equal one (bit for bit: -0 is not
-    // 0, which only costs a vertex) was added before.
-    void add(const Vertex& v);
+    // 0, which only costs a vertex) was added before; returns that index.
+    std::uint32_t add(const Vertex& v);
+    // Appends `index` again: a vertex add() returned, known equal without a look-up.
+    void repeat(std::uint32_t index) { mesh_.indices.push_back(index); }
     Mesh take() { return std::move(mesh_); }
 
 private:

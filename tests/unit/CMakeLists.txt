@@ -4,6 +4,7 @@ add_executable(unit_tests
   mesh_test.cpp
   obj_test.cpp
   obj_import_test.cpp
+  obj_simple_parse_test.cpp
   loader_test.cpp
   traverse_test.cpp
   light_placement_test.cpp
@@ -25,8 +26,10 @@ add_executable(unit_tests
   sha256_test.cpp
   image_compare_test.cpp
   png_text_test.cpp)
-target_link_libraries(unit_tests PRIVATE vkphong_scene vkphong_image GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json)
+# tinyobjloader: the fast OBJ reader is compared with it.
+target_link_libraries(unit_tests PRIVATE vkphong_scene vkphong_image GTest::gtest_main vkphong_warnings nlohmann_json::nlohmann_json
+  tinyobjloader::tinyobjloader)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.
 target_compile_definitions(unit_tests PRIVATE VKPHONG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
-  VKPHONG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  VKPHONG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" VKPHONG_FUZZ_SEEDS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz")
