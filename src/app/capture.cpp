@@ -18,6 +18,7 @@
 #include "render/shader_files.h"
 #include "scene/traverse.h"
 
+#include <future>
 #include <optional>
 #include <vector>
 
@@ -42,16 +43,20 @@ struct Rendered {
     std::vector<uint8_t> png, rgba;
 };
 
-// The metadata's inputs are read before the scene, so the hash is of the bytes the
-// loader reads right after (unless the file changes in between).
-CaptureProvenance provenance(const CaptureOptions& options) {
-    if (options.noMetadata) return {};
-    return {io::sha256Hex(io::readInputFile(options.render.scene)), options.commandLine, options.render.time};
+// The metadata's inputs, read while the scene loads: the hash of a large model takes a
+// fraction of a second the other core is idle for. Streamed, so the file is not held
+// twice; checked first, so a missing or irregular file is refused as before, by name.
+std::future<CaptureProvenance> provenance(const CaptureOptions& options) {
+    if (options.noMetadata) return std::async(std::launch::deferred, [] { return CaptureProvenance{}; });
+    io::checkInputFile(options.render.scene);
+    return std::async(std::launch::async, [&options] {
+        return CaptureProvenance{io::sha256HexOfFile(options.render.scene), options.commandLine, options.render.time};
+    });
 }
 
 // What the device is given, all made and checked before it exists.
 struct Job {
-    const scene::Scene& scene;
+    scene::Scene& scene;  // its meshes are released once uploaded
     const scene::DrawList& draws;
     const shader::FrameUniforms& frame;
     const render::RendererConfig& config;
@@ -67,6 +72,9 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
     timer.mark("device");
     render::Renderer renderer(device, job.config);
     renderer.setScene(job.scene);
+    // The device holds its own copy now, in host memory on lavapipe: the CPU one would
+    // keep the largest thing in memory twice through the render.
+    std::vector<scene::Mesh>().swap(job.scene.meshes);
     render::Capture capture(device);
     timer.mark("pipeline");
 
@@ -94,8 +102,8 @@ int runCapture(const CaptureOptions& options) {
     std::optional<ReferenceCheck> reference;
     if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
     const render::ShadingOptions shading = shadingFromOptions(ro);
-    const CaptureProvenance origin = provenance(options);
-    const scene::Scene scene = loadSceneWithOverrides(ro);
+    std::future<CaptureProvenance> hashing = provenance(options);
+    scene::Scene scene = loadSceneWithOverrides(ro);
     scene::MatrixStack stack;
     std::vector<scene::Light> lights = scene.lights;  // then the nodes' lamps, placed by the same walk
     const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack, &lights);
@@ -105,6 +113,7 @@ int runCapture(const CaptureOptions& options) {
     config.extent = {ro.width, ro.height};
     config.samples = ro.samples;
     config.shaders = shaderOptions(ro);
+    const CaptureProvenance origin = hashing.get();
     timer.mark("scene");
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});

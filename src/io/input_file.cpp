@@ -69,6 +69,16 @@ void checkInputFile(const std::filesystem::path& path) {
 }
 
 std::string readInputFile(const std::filesystem::path& path) {
+    std::string bytes;
+    readInputFileInPieces(path, [&bytes](std::string_view piece, std::uint64_t size) {
+        if (bytes.empty()) bytes.reserve(std::size_t(size));  // one allocation, not doublings
+        bytes.append(piece);
+    });
+    return bytes;
+}
+
+void readInputFileInPieces(const std::filesystem::path& path,
+                           const std::function<void(std::string_view, std::uint64_t)>& take) {
     checkInputFile(path);  // before open(): opening a FIFO would block
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) fail(path, std::strerror(errno));
@@ -78,18 +88,17 @@ std::string readInputFile(const std::filesystem::path& path) {
     checkStat(path, st);  // the path may have been swapped between stat() and open()
 
     const std::uint64_t limit = inputSizeLimit();
-    std::string bytes;
-    bytes.reserve(std::size_t(st.st_size));
+    std::uint64_t read = 0;
     char buffer[1 << 16];
     for (;;) {
         const ssize_t n = ::read(fd, buffer, sizeof buffer);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) fail(path, std::strerror(errno));
         if (n == 0) break;
-        bytes.append(buffer, std::size_t(n));
-        if (bytes.size() > limit) fail(path, "grew past the input size limit of " + bytesText(limit) + " while read");
+        read += std::uint64_t(n);
+        if (read > limit) fail(path, "grew past the input size limit of " + bytesText(limit) + " while read");
+        take(std::string_view(buffer, std::size_t(n)), std::uint64_t(st.st_size));
     }
-    return bytes;
 }
 
 }  // namespace vkphong::io

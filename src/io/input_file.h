@@ -5,8 +5,10 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace vkphong::io {
 
@@ -31,5 +33,10 @@ void checkInputFile(const std::filesystem::path& path);
 // The file's bytes, after checkInputFile. The size is checked again on the open file,
 // and reading stops past the limit, so a file that grows while read is refused too.
 std::string readInputFile(const std::filesystem::path& path);
+
+// The same checks and reads, each piece of the file given to `take` as read (with the
+// file's size when opened) instead of kept: a hash of a large file in 64 KiB of memory.
+void readInputFileInPieces(const std::filesystem::path& path,
+                           const std::function<void(std::string_view piece, std::uint64_t size)>& take);
 
 }  // namespace vkphong::io

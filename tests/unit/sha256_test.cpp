@@ -1,6 +1,8 @@
 // io::sha256Hex against the NIST example vectors (FIPS 180-2, appendix B) and the
-// empty message.
+// empty message; a file hashed in pieces as its bytes whole.
 #include "io/sha256.h"
+
+#include "test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -29,6 +31,15 @@ TEST(Sha256, nistMillionAs) {
 
 TEST(Sha256, bytesAreHashedNotCharacters) {  // a NUL inside is part of the message
     EXPECT_NE(sha256Hex(std::string("a\0b", 3)), sha256Hex("a"));
+}
+
+// Over several of the 64 KiB pieces the file is read in, and not a multiple of them.
+TEST(Sha256, fileHashedInPiecesIsItsBytesHashedWhole) {
+    const test::TempDir dir;
+    std::string bytes;
+    for (int i = 0; i < 300000; ++i) bytes.push_back(static_cast<char>(i * 7 % 251));
+    EXPECT_EQ(sha256HexOfFile(dir.write("a.bin", bytes)), sha256Hex(bytes));
+    EXPECT_EQ(sha256HexOfFile(dir.write("empty", "")), sha256Hex(""));
 }
 
 }  // namespace
