@@ -14,8 +14,10 @@ tool and model, and the ratios vkphong/f3d. Both render on llvmpipe: LP_NUM_THRE
 set for both (default 2). Needs f3d, GNU time and Xvfb: scripts/install-deps.sh --model-bench.
 
     bench/model_bench.py [--runs N] [--binary build/vkphong] [--threads T] [--keep DIR]
+                         [--baseline OTHER_VKPHONG]
 
---keep DIR keeps the last PNG of each tool and model there, to look at.
+--keep DIR keeps the last PNG of each tool and model there, to look at. --baseline runs
+a second vkphong binary (an older build) in the same alternation, for an A/B of a change.
 """
 import argparse
 import math
@@ -110,6 +112,7 @@ def main():
     ap.add_argument("--binary", default=str(ROOT / "build" / "vkphong"))
     ap.add_argument("--threads", default="2", help="LP_NUM_THREADS for both tools")
     ap.add_argument("--keep", help="keep the last PNG of each tool and model in this folder")
+    ap.add_argument("--baseline", help="another vkphong binary to time in the same alternation (A/B)")
     args = ap.parse_args()
     for tool in ("f3d", "assimp", "Xvfb", "/usr/bin/time"):
         if not shutil.which(tool):
@@ -135,12 +138,11 @@ def main():
               f"warm-up each; LP_NUM_THREADS={args.threads} for both; f3d under Xvfb {display} (Mesa GL, llvmpipe)")
         rows = []
         for model, what in models:
-            outs = {tool: work / f"{model.stem}-{model.suffix[1:]}-{tool}.png" for tool in ("vkphong", "f3d")}
-            cmds = {
-                "vkphong": ([args.binary, "capture", str(model), "-o", str(outs["vkphong"]), "--width", str(SIZE),
-                             "--height", str(SIZE), "--timings"], env),
-                "f3d": (["f3d", f"--output={outs['f3d']}", f"--resolution={SIZE},{SIZE}", str(model)], f3d_env),
-            }
+            binaries = {"vkphong": args.binary, **({"baseline": args.baseline} if args.baseline else {})}
+            outs = {tool: work / f"{model.stem}-{model.suffix[1:]}-{tool}.png" for tool in (*binaries, "f3d")}
+            cmds = {tool: ([binary, "capture", str(model), "-o", str(outs[tool]), "--width", str(SIZE),
+                            "--height", str(SIZE), "--timings"], env) for tool, binary in binaries.items()}
+            cmds["f3d"] = (["f3d", f"--output={outs['f3d']}", f"--resolution={SIZE},{SIZE}", str(model)], f3d_env)
             for tool, (cmd, e) in cmds.items():
                 run(cmd, e, work)  # warm-up: the file cache, lavapipe's shader cache
             results = {tool: [] for tool in cmds}
@@ -149,11 +151,13 @@ def main():
                     results[tool].append(run(cmd, e, work))
             med = {tool: (statistics.median(r[0] for r in rs), statistics.median(r[1] for r in rs))
                    for tool, rs in results.items()}
-            phases = {}
-            for _, _, err in results["vkphong"]:
-                for k, v in phases_of(err).items():
-                    phases.setdefault(k, []).append(v)
-            rows.append((model.name, what, med, {k: statistics.median(v) for k, v in phases.items()}))
+            phases = {tool: {} for tool in binaries}
+            for tool in binaries:
+                for _, _, err in results[tool]:
+                    for k, v in phases_of(err).items():
+                        phases[tool].setdefault(k, []).append(v)
+            rows.append((model.name, what, med,
+                         {tool: {k: statistics.median(v) for k, v in ph.items()} for tool, ph in phases.items()}))
             if args.keep:
                 os.makedirs(args.keep, exist_ok=True)
                 for out in outs.values():
@@ -165,14 +169,20 @@ def main():
             (vt, vm), (ft, fm) = med["vkphong"], med["f3d"]
             print(f"{name:18} {vt * 1e3:9.0f} ms {ft * 1e3:6.0f} ms {vt / ft:5.2f}x   "
                   f"{vm:7.1f} MiB {fm:5.1f} MiB {vm / fm:5.2f}x")
+            if "baseline" in med:
+                (bt, bm) = med["baseline"]
+                print(f"{'  baseline':18} {bt * 1e3:9.0f} ms {ft * 1e3:6.0f} ms {bt / ft:5.2f}x   "
+                      f"{bm:7.1f} MiB {fm:5.1f} MiB {bm / fm:5.2f}x")
         print("\nmodels:")
         for name, what, _, _ in rows:
             print(f"  {name:18} {what}")
         print("\nvkphong phases (medians, ms; --timings):")
         order = ["scene", "instance", "device", "pipeline", "upload", "render", "readback", "png", "teardown", "write"]
-        for name, _, _, ph in rows:
-            keys = [k for k in order if k in ph] + sorted(k for k in ph if k not in order)
-            print(f"  {name:18} " + "  ".join(f"{k} {ph[k] * 1e3:.1f}" for k in keys))
+        for name, _, _, by_tool in rows:
+            for tool, ph in by_tool.items():
+                keys = [k for k in order if k in ph] + sorted(k for k in ph if k not in order)
+                label = name if tool == "vkphong" else "  baseline"
+                print(f"  {label:18} " + "  ".join(f"{k} {ph[k] * 1e3:.1f}" for k in keys))
     finally:
         if xvfb:
             xvfb.terminate()
