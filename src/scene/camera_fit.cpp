@@ -14,26 +14,34 @@ constexpr float kMinNearOverFar = 1e-4f;    // the depth range never spans more 
 
 float radians(float degrees) { return degrees * 3.14159265358979f / 180.0f; }
 
+// Each draw's vertices in world space, computed again for each pass rather than kept:
+// a million-vertex model's copy was 24 MiB of memory first touched (docs/performance.md).
+template <typename Visit>
+void forEachDrawnPoint(const Scene& scene, const DrawList& draws, Visit visit) {
+    for (const Draw& d : draws) {
+        const glm::dmat4 model(d.model);
+        for (const Vertex& v : scene.meshes.at(d.mesh).vertices) {
+            visit(glm::dvec3(model * glm::dvec4(glm::dvec3(v.position), 1.0)));
+        }
+    }
+}
+
 }  // namespace
 
 std::optional<BoundingSphere> drawnBounds(const Scene& scene, std::span<const float> parameters) {
     MatrixStack stack;
     const DrawList draws = traverse(scene, parameters, stack);
-    std::vector<glm::dvec3> points;  // each draw's vertices in world space, read twice below
     glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (const Draw& d : draws) {
-        const glm::dmat4 model(d.model);
-        for (const Vertex& v : scene.meshes.at(d.mesh).vertices) {
-            const glm::dvec3 p(model * glm::dvec4(glm::dvec3(v.position), 1.0));
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-            points.push_back(p);
-        }
-    }
-    if (points.empty()) return std::nullopt;
+    bool any = false;
+    forEachDrawnPoint(scene, draws, [&](const glm::dvec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+        any = true;
+    });
+    if (!any) return std::nullopt;
     const glm::dvec3 center = 0.5 * (lo + hi);
     double radius = 0.0;
-    for (const glm::dvec3& p : points) radius = std::max(radius, glm::distance(p, center));
+    forEachDrawnPoint(scene, draws, [&](const glm::dvec3& p) { radius = std::max(radius, glm::distance(p, center)); });
     return BoundingSphere{glm::vec3(center), static_cast<float>(radius)};
 }
 
