@@ -1,5 +1,6 @@
 #include "obj_simple_parse.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -107,7 +108,8 @@ bool readLine(Line line, ObjData& data) {
 }
 
 // Each vector sized once from a count of its lines (a cheap pass over the bytes), not
-// doubled as it fills: doubling would leave the peak at up to twice the data.
+// doubled as it fills: doubling would leave the peak at up to twice the data. A number
+// or an index takes two bytes at least ("1 "): a file of bare "f" lines reserves no more.
 void reserve(std::string_view text, ObjData& data) {
     std::size_t v = 0, vn = 0, vt = 0, f = 0;
     for (std::size_t at = 0; at + 2 < text.size();) {
@@ -121,13 +123,14 @@ void reserve(std::string_view text, ObjData& data) {
         if (next == std::string_view::npos) break;
         at = next + 1;
     }
-    data.attrib.vertices.reserve(3 * v);
-    data.attrib.normals.reserve(3 * vn);
-    data.attrib.texcoords.reserve(2 * vt);
+    const std::size_t most = text.size() / 2;
+    data.attrib.vertices.reserve(std::min(3 * v, most));
+    data.attrib.normals.reserve(std::min(3 * vn, most));
+    data.attrib.texcoords.reserve(std::min(2 * vt, most));
     tinyobj::mesh_t& mesh = data.shapes.front().mesh;
-    mesh.indices.reserve(3 * f);  // triangles mostly; more corners grow it
-    mesh.num_face_vertices.reserve(f);
-    mesh.material_ids.reserve(f);
+    mesh.indices.reserve(std::min(3 * f, most));  // triangles mostly; more corners grow it
+    mesh.num_face_vertices.reserve(std::min(f, most));
+    mesh.material_ids.reserve(std::min(f, most));
 }
 
 }  // namespace
