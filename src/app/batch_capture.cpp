@@ -196,7 +196,7 @@ public:
           outputs_(outputs),
           manifest_(options.batch.manifest, options.render, options.batch.skipExisting),
           shading_(shadingFromOptions(options.render)),
-          origin_(captureProvenance(options)),
+          origin_(startCaptureProvenance(options).get()),
           progress_(BatchProgress::styleOption(options.batch.progress, ::isatty(STDERR_FILENO)),
                     frames.end - frames.first) {}
 

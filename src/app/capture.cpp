@@ -16,6 +16,7 @@
 #include "render/renderer.h"
 #include "scene/traverse.h"
 
+#include <future>
 #include <optional>
 #include <vector>
 
@@ -30,7 +31,7 @@ struct Rendered {
 
 // What the device is given, all made and checked before it exists.
 struct Job {
-    const scene::Scene& scene;
+    scene::Scene& scene;  // its meshes are released once uploaded
     const scene::DrawList& draws;
     const shader::FrameUniforms& frame;
     const render::RendererConfig& config;
@@ -46,6 +47,9 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
     timer.mark("device");
     render::Renderer renderer(device, job.config);
     renderer.setScene(job.scene);
+    // The device holds its own copy now, in host memory on lavapipe: the CPU one would
+    // keep the largest thing in memory twice through the render.
+    std::vector<scene::Mesh>().swap(job.scene.meshes);
     render::Capture capture(device);
     timer.mark("pipeline");
 
@@ -75,8 +79,8 @@ int runCapture(const CaptureOptions& options) {
     std::optional<ReferenceCheck> reference;
     if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
     const render::ShadingOptions shading = shadingFromOptions(ro);
-    const CaptureProvenance origin = captureProvenance(options);
-    const scene::Scene scene = loadSceneWithOverrides(ro);
+    std::future<CaptureProvenance> hashing = startCaptureProvenance(options);
+    scene::Scene scene = loadSceneWithOverrides(ro);
     scene::MatrixStack stack;
     std::vector<scene::Light> lights = scene.lights;  // then the nodes' lamps, placed by the same walk
     const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack, &lights);
@@ -86,6 +90,7 @@ int runCapture(const CaptureOptions& options) {
     config.extent = {ro.width, ro.height};
     config.samples = ro.samples;
     config.shaders = captureShaders(ro);
+    const CaptureProvenance origin = hashing.get();
     timer.mark("scene");
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});

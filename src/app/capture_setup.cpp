@@ -20,9 +20,12 @@ render::ShaderCode captureShaders(const RenderOptions& options) {
     return std::move(compiled.code);
 }
 
-CaptureProvenance captureProvenance(const CaptureOptions& options) {
-    if (options.noMetadata) return {};
-    return {io::sha256Hex(io::readInputFile(options.render.scene)), options.commandLine, options.render.time};
+std::future<CaptureProvenance> startCaptureProvenance(const CaptureOptions& options) {
+    if (options.noMetadata) return std::async(std::launch::deferred, [] { return CaptureProvenance{}; });
+    io::checkInputFile(options.render.scene);
+    return std::async(std::launch::async, [&options] {
+        return CaptureProvenance{io::sha256HexOfFile(options.render.scene), options.commandLine, options.render.time};
+    });
 }
 
 void checkNotBatchOptions(const BatchOptions& batch) {

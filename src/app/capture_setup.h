@@ -7,15 +7,19 @@
 
 #include "render/renderer.h"
 
+#include <future>
+
 namespace vkphong::app {
 
 // The built-in shaders, with --vert/--frag compiled in their place where given; throws
 // gpu::ShaderError with the compiler's messages.
 render::ShaderCode captureShaders(const RenderOptions& options);
 
-// The provenance of the metadata (none with --no-metadata). Read before the scene, so the
-// hash is of the bytes the loader reads right after (unless the file changes in between).
-CaptureProvenance captureProvenance(const CaptureOptions& options);
+// The provenance of the metadata (none with --no-metadata), made while the scene loads:
+// the hash of a large model takes a fraction of a second the other core is idle for.
+// Streamed, so the file is not held twice; the file is checked first (here, on the
+// calling thread), so a missing or irregular one is refused as before, by name.
+std::future<CaptureProvenance> startCaptureProvenance(const CaptureOptions& options);
 
 // A batch option without a batch (--frames, --sweep or --params): UsageError naming it.
 void checkNotBatchOptions(const BatchOptions& batch);
