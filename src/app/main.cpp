@@ -63,7 +63,10 @@ void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
     cmd.add_option("--frames", b.frames, "Render animation frames A..B inclusive, frame f at time f / FPS")
         ->type_name("A:B")
         ->group(group);
-    cmd.add_option("--fps", b.fps, "Frames per second of --frames (default 24)")->check(CLI::PositiveNumber)->group(group);
+    cmd.add_option("--fps", b.fps, "Frames per second of --frames (default 24)")
+        ->check(CLI::PositiveNumber)
+        ->type_name("F")
+        ->group(group);
     cmd.add_option("--sweep", b.sweeps,
                    "COUNT values of a parameter from START to STOP inclusive; several: their product, the last "
                    "varying fastest")
@@ -79,12 +82,14 @@ void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
         ->group(group);
     cmd.add_option("--shard-count", b.shardCount, "Shards of a Kubernetes Indexed Job; JOB_COMPLETION_INDEX is I")
         ->check(integerIn(1, 1 << 30))
+        ->type_name("N")
         ->group(group);
     cmd.add_option("--manifest", b.manifest, "Append a JSON line per finished frame (index, file, parameters, time, sha256)")
         ->type_name("FILE.jsonl")
         ->group(group);
     cmd.add_flag("--skip-existing", b.skipExisting, "Skip frames whose file is already a complete PNG")->group(group);
     cmd.add_option("--progress", b.progress, "auto (a bar on a terminal), bar, jsonl (a JSON line per frame), none")
+        ->type_name("MODE")
         ->group(group);
 }
 
