@@ -4,11 +4,8 @@ namespace vkphong::scene {
 namespace {
 
 Track::Interpolation interpolationOf(const Reader& r) {
-    const std::string name = r.string();
-    if (name == "step") return Track::Interpolation::Step;
-    if (name == "linear") return Track::Interpolation::Linear;
-    if (name == "cubic") return Track::Interpolation::Cubic;
-    r.fail("unknown interpolation " + inQuotes(name) + " (supported: step, linear, cubic)");
+    using I = Track::Interpolation;
+    return r.choice<I>("interpolation", {{"step", I::Step}, {"linear", I::Linear}, {"cubic", I::Cubic}});
 }
 
 std::uint32_t parameterIndex(const Reader& r, const std::string& name, const std::vector<Parameter>& parameters) {

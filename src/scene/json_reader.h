@@ -115,6 +115,19 @@ public:
         return json().get<std::string>();
     }
 
+    // The string as one of `choices` (name, value); another one fails with
+    // "unknown WHAT "x" (supported: a, b, c)".
+    template <typename T>
+    T choice(const std::string& what, std::initializer_list<std::pair<std::string_view, T>> choices) const {
+        const std::string name = string();
+        std::vector<std::string_view> names;
+        for (const auto& [word, value] : choices) {
+            if (word == name) return value;
+            names.push_back(word);
+        }
+        fail("unknown " + what + " " + inQuotes(name) + " (supported: " + joined(names) + ")");
+    }
+
     float number() const {
         if (!json().is_number()) expected("a number");
         const double d = json().get<double>();

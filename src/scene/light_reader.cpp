@@ -39,11 +39,8 @@ void readSpot(const Reader& r, Light& light) {
 }
 
 Light::Type typeOf(const Reader& type) {
-    const std::string name = type.string();
-    if (name == "directional") return Light::Type::Directional;
-    if (name == "point") return Light::Type::Point;
-    if (name == "spot") return Light::Type::Spot;
-    type.fail("unknown light type " + inQuotes(name) + " (supported: directional, point, spot)");
+    using T = Light::Type;
+    return type.choice<T>("light type", {{"directional", T::Directional}, {"point", T::Point}, {"spot", T::Spot}});
 }
 
 }  // namespace
