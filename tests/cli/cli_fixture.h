@@ -2,6 +2,7 @@
 // fresh temporary folder per test.
 #pragma once
 
+#include "png_compare.h"
 #include "run_command.h"
 
 #include <cstdlib>
@@ -44,6 +45,21 @@ protected:
     fs::path write(const std::string& name, const std::string& text) const {
         std::ofstream(dir / name) << text;
         return dir / name;
+    }
+    // `text` with its CAMERA placeholder replaced by `camera`, written as `name`.
+    fs::path writeWithCamera(const std::string& name, std::string text, const std::string& camera) const {
+        text.replace(text.find("CAMERA"), 6, camera);
+        return write(name, text);
+    }
+    // `capture SCENE -o DIR/OUT --width W --height H EXTRA...`, the PNG read back.
+    Image captureImage(const fs::path& scene, const std::string& out, int width, int height,
+                       std::vector<std::string> extra = {}) const {
+        std::vector<std::string> args{"capture", scene.string(), "-o", (dir / out).string(), "--width",
+                                      std::to_string(width), "--height", std::to_string(height)};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult r = vkphong(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        return readPng((dir / out).string());
     }
     std::size_t filesInDir() const {
         return std::distance(fs::directory_iterator(dir), fs::directory_iterator());

@@ -23,20 +23,13 @@ const std::string kMissingCamera = R"({ "eye": [0, 0, 10], "center": [0, 0, 0], 
 class Fit : public Cli {
 protected:
     fs::path sphereScene(const std::string& name, const std::string& camera) const {
-        std::string text = kSphereScene;
-        text.replace(text.find("CAMERA"), 6, camera);
-        return write(name, text);
+        return writeWithCamera(name, kSphereScene, camera);
     }
     // Captures at W x H and reads the PNG back.
     Image capture(const fs::path& scene, int width, int height, std::vector<std::string> extra = {}) const {
-        const fs::path out = dir / (scene.stem().string() + "-" + std::to_string(width) + "x" + std::to_string(height) +
-                                    std::to_string(extra.size()) + ".png");
-        std::vector<std::string> args{"capture", scene.string(), "-o", out.string(), "--width", std::to_string(width),
-                                      "--height", std::to_string(height)};
-        args.insert(args.end(), extra.begin(), extra.end());
-        const RunResult r = vkphong(args);
-        EXPECT_EQ(r.status, 0) << r.err;
-        return readPng(out.string());
+        const std::string out = scene.stem().string() + "-" + std::to_string(width) + "x" + std::to_string(height) +
+                                std::to_string(extra.size()) + ".png";
+        return captureImage(scene, out, width, height, std::move(extra));
     }
 };
 

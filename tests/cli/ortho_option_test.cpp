@@ -21,17 +21,10 @@ const std::string kFront = R"({ "eye": [0, 0, 10], "center": [0, 0, 0], "up": [0
 class Ortho : public Cli {
 protected:
     fs::path boxScene(const std::string& name, const std::string& camera) const {
-        std::string text = kBoxScene;
-        text.replace(text.find("CAMERA"), 6, camera);
-        return write(name, text);
+        return writeWithCamera(name, kBoxScene, camera);
     }
     Image capture(const fs::path& scene, const std::string& out, std::vector<std::string> extra) const {
-        std::vector<std::string> args{"capture", scene.string(), "-o", (dir / out).string(), "--width", "200",
-                                      "--height", "100"};
-        args.insert(args.end(), extra.begin(), extra.end());
-        const RunResult r = vkphong(args);
-        EXPECT_EQ(r.status, 0) << r.err;
-        return readPng((dir / out).string());
+        return captureImage(scene, out, 200, 100, std::move(extra));
     }
 };
 
