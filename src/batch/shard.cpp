@@ -38,21 +38,33 @@ Shard jobCompletionShard(const Getenv& getenv, uint32_t count) {
 }
 
 // A Slurm array task: its ID counts from the array's MIN, which need not be 0
-// (--array=1-8). An array with a step or a list of IDs does not map onto shards; its
-// IDs fall out of range and are refused rather than rendering the wrong frames.
+// (--array=1-8), in steps of SLURM_ARRAY_TASK_STEP where Slurm sets one (--array=0-10:2
+// has IDs 0, 2, .., 10: shards 0..5). A list of IDs (--array=1,5,7) does not map onto
+// shards: Slurm gives it MIN 1, MAX 7, STEP 1, COUNT 3, so MAX is not MIN + (COUNT-1)
+// STEP, and every task of it is refused rather than rendering the wrong frames.
 Shard slurmShard(const Getenv& getenv, uint32_t id) {
     const std::string idText = setting("SLURM_ARRAY_TASK_ID", id);
     const auto min = variable(getenv, "SLURM_ARRAY_TASK_MIN");
     const auto count = variable(getenv, "SLURM_ARRAY_TASK_COUNT");
+    const uint32_t step = variable(getenv, "SLURM_ARRAY_TASK_STEP").value_or(1);
     if (!min) throw BatchError(idText + " but SLURM_ARRAY_TASK_MIN is not set");
     if (!count) throw BatchError(idText + " but SLURM_ARRAY_TASK_COUNT is not set");
     const std::string minText = setting("SLURM_ARRAY_TASK_MIN", *min);
     const std::string countText = setting("SLURM_ARRAY_TASK_COUNT", *count);
+    const std::string stepText = setting("SLURM_ARRAY_TASK_STEP", step);
     if (*count == 0) throw BatchError(countText + ": must be at least 1");
+    if (step == 0) throw BatchError(stepText + ": must be at least 1");
+    if (const auto max = variable(getenv, "SLURM_ARRAY_TASK_MAX");
+        max && uint64_t(*max) != *min + uint64_t(*count - 1) * step)
+        throw BatchError(setting("SLURM_ARRAY_TASK_MAX", *max) + " is not " + minText + " + (" + countText + " - 1) * " +
+                         stepText + ": a list of task IDs (--array=1,5,7) is not a range of shards; use --array=A-B[:S]");
     if (id < *min) throw BatchError(idText + " is below " + minText);
-    if (id - *min >= *count)
-        throw BatchError(idText + " is not below " + minText + " + " + countText);
-    return {id - *min, *count};
+    if ((id - *min) % step != 0) throw BatchError(idText + " is not " + minText + " plus a multiple of " + stepText);
+    const uint32_t index = (id - *min) / step;
+    if (index >= *count)
+        throw BatchError(idText + " is past the array's last task (" + minText + (step == 1 ? "" : ", " + stepText) +
+                         ", " + countText + ")");
+    return {index, *count};
 }
 
 }  // namespace

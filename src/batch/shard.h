@@ -19,8 +19,9 @@ Shard parseShard(std::string_view text);  // "I/N"; throws BatchError
 
 // Reads the environment through `getenv` (std::getenv in the program, a map in tests).
 // With `shardCount` (--shard-count N): JOB_COMPLETION_INDEX is I (it must be set and
-// below N). Otherwise, with SLURM_ARRAY_TASK_ID set: I = ID - SLURM_ARRAY_TASK_MIN,
-// N = SLURM_ARRAY_TASK_COUNT (both must be set, I in range). Otherwise nullopt: the
+// below N). Otherwise, with SLURM_ARRAY_TASK_ID set: I = (ID - SLURM_ARRAY_TASK_MIN) /
+// SLURM_ARRAY_TASK_STEP (1 when not set), N = SLURM_ARRAY_TASK_COUNT (MIN and COUNT
+// must be set, ID on the step, I in range). Otherwise nullopt: the
 // whole batch. A variable that is not a non-negative integer is a BatchError naming it.
 using Getenv = std::function<const char*(const char*)>;
 std::optional<Shard> shardFromEnvironment(const Getenv& getenv, std::optional<uint32_t> shardCount);

@@ -105,9 +105,38 @@ TEST(BatchShard, aSlurmTaskOutOfItsArrayIsRefused) {
             {{"SLURM_ARRAY_TASK_ID", id}, {"SLURM_ARRAY_TASK_MIN", min}, {"SLURM_ARRAY_TASK_COUNT", count}});
     };
     EXPECT_EQ(errorOf("9", "1", "8"),
-              "SLURM_ARRAY_TASK_ID=9 is not below SLURM_ARRAY_TASK_MIN=1 + SLURM_ARRAY_TASK_COUNT=8");
+              "SLURM_ARRAY_TASK_ID=9 is past the array's last task (SLURM_ARRAY_TASK_MIN=1, SLURM_ARRAY_TASK_COUNT=8)");
     EXPECT_EQ(errorOf("0", "1", "8"), "SLURM_ARRAY_TASK_ID=0 is below SLURM_ARRAY_TASK_MIN=1");
     EXPECT_EQ(errorOf("0", "0", "0"), "SLURM_ARRAY_TASK_COUNT=0: must be at least 1");
+}
+
+// --array=0-10:2: IDs 0, 2, .., 10 are shards 0..5 of 6; an ID off the step is refused.
+TEST(BatchShard, aSteppedSlurmArrayCountsInSteps) {
+    const auto stepped = [](const char* id) {
+        return std::map<std::string, std::string>{{"SLURM_ARRAY_TASK_ID", id},
+                                                  {"SLURM_ARRAY_TASK_MIN", "0"},
+                                                  {"SLURM_ARRAY_TASK_COUNT", "6"},
+                                                  {"SLURM_ARRAY_TASK_STEP", "2"}};
+    };
+    expectShard(shardFromEnvironment(environment(stepped("0")), std::nullopt), 0, 6);
+    expectShard(shardFromEnvironment(environment(stepped("6")), std::nullopt), 3, 6);
+    expectShard(shardFromEnvironment(environment(stepped("10")), std::nullopt), 5, 6);
+    EXPECT_EQ(environmentErrorOf(stepped("3")),
+              "SLURM_ARRAY_TASK_ID=3 is not SLURM_ARRAY_TASK_MIN=0 plus a multiple of SLURM_ARRAY_TASK_STEP=2");
+    EXPECT_EQ(environmentErrorOf(stepped("12")),
+              "SLURM_ARRAY_TASK_ID=12 is past the array's last task (SLURM_ARRAY_TASK_MIN=0, "
+              "SLURM_ARRAY_TASK_STEP=2, SLURM_ARRAY_TASK_COUNT=6)");
+    std::map<std::string, std::string> list = {{"SLURM_ARRAY_TASK_ID", "5"}, {"SLURM_ARRAY_TASK_MIN", "1"},
+                                               {"SLURM_ARRAY_TASK_MAX", "7"}, {"SLURM_ARRAY_TASK_COUNT", "3"},
+                                               {"SLURM_ARRAY_TASK_STEP", "1"}};  // --array=1,5,7 as Slurm 22 sets it
+    EXPECT_NE(environmentErrorOf(list).find("a list of task IDs (--array=1,5,7) is not a range of shards"),
+              std::string::npos);
+    list["SLURM_ARRAY_TASK_MAX"] = "3";  // --array=1-3, task 2
+    list["SLURM_ARRAY_TASK_ID"] = "2";
+    expectShard(shardFromEnvironment(environment(list), std::nullopt), 1, 3);
+    std::map<std::string, std::string> zero = stepped("0");
+    zero["SLURM_ARRAY_TASK_STEP"] = "0";
+    EXPECT_EQ(environmentErrorOf(zero), "SLURM_ARRAY_TASK_STEP=0: must be at least 1");
 }
 
 TEST(BatchShard, aSlurmTaskNeedsItsArraysMinAndCount) {
