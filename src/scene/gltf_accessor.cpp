@@ -104,9 +104,19 @@ void AccessorReader::read(int index, int components, const std::string& where, B
                  "] (" + std::to_string(bytes.size) + " bytes)");
         }
         begin();
-        for (std::size_t i = 0; i < a.count; ++i) {
-            const unsigned char* element = bytes.data + a.byteOffset + i * stride;
-            for (int c = 0; c < components; ++c) put(i, c, component(element + std::size_t(c) * csize, a.componentType, a.normalized));
+        const unsigned char* first = bytes.data + a.byteOffset;
+        const auto each = [&](auto decode) {
+            for (std::size_t i = 0; i < a.count; ++i) {
+                for (int c = 0; c < components; ++c) put(i, c, decode(first + i * stride + std::size_t(c) * csize));
+            }
+        };
+        // Floats and 32-bit indices, the common cases, without component()'s switch per value.
+        if (a.componentType == kFloat) {
+            each([](const unsigned char* p) { return double(load<float>(p)); });
+        } else if (a.componentType == kUInt && !a.normalized) {
+            each([](const unsigned char* p) { return double(load<std::uint32_t>(p)); });
+        } else {
+            each([&a](const unsigned char* p) { return component(p, a.componentType, a.normalized); });
         }
     } else {
         begin();  // without a buffer view the elements are zeros, which the output starts as

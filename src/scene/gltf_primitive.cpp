@@ -14,11 +14,10 @@ std::size_t cornerCount(const AccessorReader& reader, const tinygltf::Primitive&
     return position == p.attributes.end() ? 0 : reader.count(position->second);
 }
 
-// The triangle list the mode makes of `corners`, in the specification's windings: a
-// strip's triangle i is (i, i+1, i+2) for even i and (i, i+2, i+1) for odd i; a fan's
+// The triangle list a strip or fan makes of `corners`, in the specification's windings:
+// a strip's triangle i is (i, i+1, i+2) for even i and (i, i+2, i+1) for odd i; a fan's
 // is (i+1, i+2, 0).
-std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& corners, int mode) {
-    if (mode == TINYGLTF_MODE_TRIANGLES) return {corners.begin(), corners.begin() + std::ptrdiff_t(corners.size() / 3 * 3)};
+std::vector<std::uint32_t> stripOrFanTriangles(const std::vector<std::uint32_t>& corners, int mode) {
     std::vector<std::uint32_t> out;
     for (std::size_t i = 0; i + 2 < corners.size(); ++i) {
         if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
@@ -29,6 +28,24 @@ std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& corner
         }
     }
     return out;
+}
+
+// The triangles the mode makes of `corners`, less those with a repeated corner. A
+// triangle list is filtered in place: a million triangles' indices are 12 MiB, and
+// memory first touched (page faults) costs more here than the pass over it.
+std::vector<std::uint32_t> drawnTriangles(std::vector<std::uint32_t> corners, int mode) {
+    std::vector<std::uint32_t> t = mode == TINYGLTF_MODE_TRIANGLES ? std::move(corners) : stripOrFanTriangles(corners, mode);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i + 2 < t.size(); i += 3) {
+        if (t[i] != t[i + 1] && t[i + 1] != t[i + 2] && t[i] != t[i + 2]) {
+            t[kept] = t[i];
+            t[kept + 1] = t[i + 1];
+            t[kept + 2] = t[i + 2];
+            kept += 3;
+        }
+    }
+    t.resize(kept);
+    return t;
 }
 
 // A primitive's vertex attributes, each as long as `positions` or empty (absent).
@@ -80,29 +97,32 @@ std::vector<glm::vec3> faceNormalSums(const std::vector<glm::vec3>& positions,
     return sums;
 }
 
-// The vertices the triangles use, in first-use order, with the file's normals.
-PrimitiveMesh smoothMesh(const Attributes& a, const std::vector<std::uint32_t>& triangles) {
+// The vertices the triangles use, in first-use order, with the file's normals; the
+// triangles' indices are rewritten in place to become the mesh's.
+PrimitiveMesh smoothMesh(const Attributes& a, std::vector<std::uint32_t> triangles) {
     // Only a file normal that is zero or not finite needs the face normals: most files
-    // have none, and for a million triangles the sums cost a tenth of the import.
+    // have none, and for a million triangles the sums cost a tenth of the import. They
+    // are summed before the indices are rewritten.
     std::vector<glm::vec3> sums;
+    if (!std::all_of(a.normals.begin(), a.normals.end(), usable)) sums = faceNormalSums(a.positions, triangles);
     PrimitiveMesh out;
-    out.mesh.indices.reserve(triangles.size());
     out.mesh.vertices.reserve(std::min(a.positions.size(), triangles.size()));
     constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> remap(a.positions.size(), kUnused);
-    for (const std::uint32_t v : triangles) {
+    for (std::uint32_t& corner : triangles) {
+        const std::uint32_t v = corner;
         if (remap[v] == kUnused) {
             remap[v] = static_cast<std::uint32_t>(out.mesh.vertices.size());
             glm::vec3 n = a.normals[v];
             if (!usable(n)) {
                 ++out.repairedNormals;
-                if (sums.empty()) sums = faceNormalSums(a.positions, triangles);
                 n = usable(sums[v]) ? sums[v] : glm::vec3(0.0f, 0.0f, 1.0f);
             }
             out.mesh.vertices.push_back(a.vertex(v, glm::normalize(n)));
         }
-        out.mesh.indices.push_back(remap[v]);
+        corner = remap[v];
     }
+    out.mesh.indices = std::move(triangles);
     return out;
 }
 
@@ -155,14 +175,7 @@ PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primit
         corners.reserve(positions.size());  // not resize(): GCC 12 warns falsely (-Wnull-dereference) on that
         for (std::size_t i = 0; i < positions.size(); ++i) corners.push_back(static_cast<std::uint32_t>(i));
     }
-    std::vector<std::uint32_t> triangles;
-    const std::vector<std::uint32_t> all = triangleList(corners, p.mode);
-    triangles.reserve(all.size());
-    for (std::size_t t = 0; t < all.size(); t += 3) {
-        if (all[t] != all[t + 1] && all[t + 1] != all[t + 2] && all[t] != all[t + 2]) {
-            triangles.insert(triangles.end(), {all[t], all[t + 1], all[t + 2]});
-        }
-    }
+    std::vector<std::uint32_t> triangles = drawnTriangles(std::move(corners), p.mode);
 
     Attributes a;
     a.positions = std::move(positions);
@@ -176,7 +189,7 @@ PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primit
     a.colors = optionalAttribute(reader, p, "COLOR_0", n, where,
                                  [&](int accessor, const std::string& at) { return reader.color(accessor, at); });
     if (a.normals.empty()) return {flatMesh(a, triangles), 0};
-    return smoothMesh(a, triangles);
+    return smoothMesh(a, std::move(triangles));
 }
 
 }  // namespace vkphong::scene
