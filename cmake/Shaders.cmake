@@ -24,11 +24,20 @@ target_compile_definitions(vkphong_glsl_flags INTERFACE
 
 function(vkphong_compile_shader out_var source)
   get_filename_component(name ${source} NAME)
+  vkphong_compile_shader_variant(header ${source} ${name} "")
+  set(${out_var} ${header} PARENT_SCOPE)
+endfunction()
+
+# vkphong_compile_shader_variant(OUT_VAR SOURCE NAME DEFINES): SOURCE compiled with
+# -D for each of DEFINES ("VARY_LIT=0;..."), into NAME.h with the array NAME_spv (dots
+# in NAME become underscores).
+function(vkphong_compile_shader_variant out_var source name defines)
   string(REPLACE "." "_" symbol "${name}")
   set(header ${CMAKE_BINARY_DIR}/shaders/${name}.h)
+  list(TRANSFORM defines PREPEND "-D")
   add_custom_command(
     OUTPUT ${header}
-    COMMAND ${GLSLANG_VALIDATOR} ${VKPHONG_GLSL_FLAGS} --quiet
+    COMMAND ${GLSLANG_VALIDATOR} ${VKPHONG_GLSL_FLAGS} ${defines} --quiet
             --vn ${symbol}_spv --depfile ${header}.d -o ${header} ${source}
     DEPENDS ${source}
     DEPFILE ${header}.d

@@ -1,8 +1,33 @@
 vkphong_compile_shader(PHONG_VERT ${CMAKE_CURRENT_SOURCE_DIR}/phong.vert)
 vkphong_compile_shader(PHONG_FRAG ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag)
 
+# The lean built-in pairs (varyings.glsl): each without the varyings phong.frag does not
+# read for one interpolation mode ("lit": Phong and flat; "gouraud") with or without a
+# texture. src/render/builtin_variants.cpp picks one per pipeline when both stages are
+# built in.
+set(lean_headers)
+foreach(mode lit gouraud)
+  foreach(textured 0 1)
+    if(mode STREQUAL "lit")
+      set(defines VARY_LIT=1 VARY_GOURAUD=0)
+    else()
+      set(defines VARY_LIT=0 VARY_GOURAUD=1)
+    endif()
+    list(APPEND defines VARY_TEXCOORD=${textured})
+    set(suffix ${mode})
+    if(textured)
+      string(APPEND suffix _textured)
+    endif()
+    foreach(stage vert frag)
+      vkphong_compile_shader_variant(header ${CMAKE_CURRENT_SOURCE_DIR}/phong.${stage}
+                                     phong_${suffix}.${stage} "${defines}")
+      list(APPEND lean_headers ${header})
+    endforeach()
+  endforeach()
+endforeach()
+
 # The built-in shaders, embedded as SPIR-V arrays so the binary runs from anywhere.
-add_library(vkphong_builtin_shaders INTERFACE ${PHONG_VERT} ${PHONG_FRAG})
+add_library(vkphong_builtin_shaders INTERFACE ${PHONG_VERT} ${PHONG_FRAG} ${lean_headers})
 target_include_directories(vkphong_builtin_shaders INTERFACE ${CMAKE_BINARY_DIR}/shaders)
-add_custom_target(vkphong_spirv DEPENDS ${PHONG_VERT} ${PHONG_FRAG})
+add_custom_target(vkphong_spirv DEPENDS ${PHONG_VERT} ${PHONG_FRAG} ${lean_headers})
 add_dependencies(vkphong_builtin_shaders vkphong_spirv)

@@ -13,6 +13,7 @@ add_library(vkphong_render STATIC
   scene_buffers.cpp
   scene_textures.cpp
   renderer.cpp
+  builtin_variants.cpp
   capture.cpp
   capture_ring.cpp
   shader_files.cpp

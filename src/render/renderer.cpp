@@ -1,13 +1,11 @@
 #include "renderer.h"
 
+#include "builtin_variants.h"
 #include "shader_interface_table.h"
 
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/shader.h"
-
-#include "phong.frag.h"
-#include "phong.vert.h"
 
 #include <array>
 #include <stdexcept>
@@ -48,11 +46,6 @@ shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided) {
 
 }  // namespace
 
-ShaderCode builtinShaders() {
-    return {{std::begin(phong_vert_spv), std::end(phong_vert_spv)},
-            {std::begin(phong_frag_spv), std::end(phong_frag_spv)}};
-}
-
 Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
     : device_(device),
       extent_(config.extent),
@@ -71,6 +64,8 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
 
     vertex_ = gpu::makeShaderModule(vk, config.shaders.vertex);
     fragment_ = gpu::makeShaderModule(vk, config.shaders.fragment);
+    leanBuiltins_ = config.leanBuiltins;
+    lean_ = leanBuiltins_ && isBuiltinPair(config.shaders.vertex, config.shaders.fragment);
     vertexLayout_ = vertexLayout(config.shaders.vertexInputs);
 
     descriptorPool_ = gpu::makeDescriptorPool(vk, bindings, config.framesInFlight);
@@ -150,11 +145,32 @@ gpu::UniquePipeline Renderer::makePipeline(VkShaderModule vertex, VkShaderModule
     return gpu::makeGraphicsPipeline(device_.get(), desc);
 }
 
+// The lean pair for `key` (builtin_variants.h), its modules made on first use.
+const Renderer::ModulePair& Renderer::leanModules(const PipelineKey& key) {
+    const bool gouraud = key[SPEC_INTERPOLATION] == INTERPOLATION_GOURAUD, textured = key[SPEC_TEXTURED] != 0;
+    auto found = leanModules_.find({gouraud, textured});
+    if (found == leanModules_.end()) {
+        const ShaderWords words = leanBuiltinPair(gouraud, textured);
+        ModulePair modules{gpu::makeShaderModule(device_.get(), words.vertex),
+                           gpu::makeShaderModule(device_.get(), words.fragment)};
+        found = leanModules_.emplace(std::pair{gouraud, textured}, std::move(modules)).first;
+    }
+    return found->second;
+}
+
+Renderer::Stages Renderer::stagesFor(const PipelineKey& key, bool lean, Stages given) {
+    if (!lean) return given;
+    const ModulePair& modules = leanModules(key);
+    return {modules.vertex.get(), modules.fragment.get()};
+}
+
 VkPipeline Renderer::pipelineFor(const PipelineKey& key) {
     lastKey_ = key;
     auto found = pipelines_.find(key);
-    if (found == pipelines_.end())
-        found = pipelines_.emplace(key, makePipeline(vertex_.get(), fragment_.get(), vertexLayout_, key)).first;
+    if (found == pipelines_.end()) {
+        const Stages stages = stagesFor(key, lean_, {vertex_.get(), fragment_.get()});
+        found = pipelines_.emplace(key, makePipeline(stages.vertex, stages.fragment, vertexLayout_, key)).first;
+    }
     return found->second.get();
 }
 
@@ -162,13 +178,18 @@ void Renderer::setShaders(const ShaderCode& shaders) {
     gpu::UniqueShaderModule vertex = gpu::makeShaderModule(device_.get(), shaders.vertex);
     gpu::UniqueShaderModule fragment = gpu::makeShaderModule(device_.get(), shaders.fragment);
     gpu::VertexLayout layout = vertexLayout(shaders.vertexInputs);
+    const bool lean = leanBuiltins_ && isBuiltinPair(shaders.vertex, shaders.fragment);
     std::map<PipelineKey, gpu::UniquePipeline> pipelines;
-    if (lastKey_) pipelines.emplace(*lastKey_, makePipeline(vertex.get(), fragment.get(), layout, *lastKey_));
+    if (lastKey_) {
+        const Stages stages = stagesFor(*lastKey_, lean, {vertex.get(), fragment.get()});
+        pipelines.emplace(*lastKey_, makePipeline(stages.vertex, stages.fragment, layout, *lastKey_));
+    }
     // Nothing has thrown: commit. Old pipelines go before the modules they were built from.
     pipelines_ = std::move(pipelines);
     vertex_ = std::move(vertex);
     fragment_ = std::move(fragment);
     vertexLayout_ = std::move(layout);
+    lean_ = lean;
 }
 
 void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,

@@ -19,6 +19,7 @@
 #include <map>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace vkphong::render {
@@ -40,6 +41,10 @@ struct RendererConfig {
     // An 8-bit UNORM format; the viewer asks for its swapchain's (B8G8R8A8) so the final
     // copy is a plain copy, not a converting blit. Same bytes per channel either way.
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    // With the built-in pair, each pipeline is built from the lean pair for its
+    // interpolation and texturing (builtin_variants.h); false: the full pair (tests
+    // compare the two).
+    bool leanBuiltins = true;
 };
 
 class Renderer {
@@ -73,6 +78,15 @@ private:
     // The pipeline for `key` (the frame's counts, then whether the draw is textured).
     using PipelineKey = std::array<uint32_t, 5>;
     VkPipeline pipelineFor(const PipelineKey& key);
+    struct Stages {
+        VkShaderModule vertex, fragment;
+    };
+    struct ModulePair {
+        gpu::UniqueShaderModule vertex, fragment;
+    };
+    // The stages of a pipeline for `key`: `given`, or the lean built-in pair if `lean`.
+    Stages stagesFor(const PipelineKey& key, bool lean, Stages given);
+    const ModulePair& leanModules(const PipelineKey& key);
     gpu::UniquePipeline makePipeline(VkShaderModule vertex, VkShaderModule fragment, const gpu::VertexLayout& layout,
                                      const PipelineKey& key) const;
     void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws);
@@ -91,6 +105,9 @@ private:
     gpu::UniqueDescriptorSetLayout textureSetLayout_;  // set kTextureSet: one texture
     gpu::UniquePipelineLayout pipelineLayout_;
     gpu::UniqueShaderModule vertex_, fragment_;
+    bool leanBuiltins_ = true;  // RendererConfig::leanBuiltins
+    bool lean_ = false;         // vertex_ and fragment_ are the built-in pair: draw with lean pairs
+    std::map<std::pair<bool, bool>, ModulePair> leanModules_;  // by (Gouraud, textured), made on first use
     gpu::VertexLayout vertexLayout_;  // the table's attributes the vertex shader reads
     std::map<PipelineKey, gpu::UniquePipeline> pipelines_;
     std::optional<PipelineKey> lastKey_;  // the last pipeline a frame used

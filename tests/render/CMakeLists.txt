@@ -18,6 +18,7 @@ add_executable(render_tests
   device_choice_test.cpp
   shader_safety_test.cpp
   texture_test.cpp
+  lean_shaders_test.cpp
   model_render_test.cpp
   orthographic_test.cpp)
 target_link_libraries(render_tests PRIVATE vkphong_render GTest::gtest PkgConfig::STB vkphong_warnings)

@@ -46,6 +46,7 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     config.extent = {request.width, request.height};
     config.samples = request.samples;
     config.shaders = request.shaders;
+    config.leanBuiltins = request.leanBuiltins;
     render::Renderer renderer(device(), config);
     renderer.setScene(scene);
     const render::ShadingOptions shading{request.mode, request.interpolation, request.term};

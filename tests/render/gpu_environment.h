@@ -34,6 +34,7 @@ struct RenderRequest {
     render::Interpolation interpolation = render::Interpolation::Phong;
     render::Term term = render::Term::All;
     render::ShaderCode shaders = render::builtinShaders();
+    bool leanBuiltins = true;  // RendererConfig::leanBuiltins
 };
 
 Pixels renderJson(const std::string& json, const RenderRequest& request = {});

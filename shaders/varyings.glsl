@@ -1,0 +1,20 @@
+// Which of the varyings phong.vert writes and phong.frag reads. All of them unless the
+// build says otherwise: the files as shipped (and as compiled from source at run time)
+// have the full interface of docs/shaders.md. shaders/CMakeLists.txt also compiles lean
+// pairs, each without the varyings the fragment shader does not read for one
+// interpolation mode and texturing, because lavapipe stores every declared output of
+// every vertex (for a million vertices, tens of MiB and a tenth of the draw).
+#ifndef VKPHONG_VARYINGS_GLSL
+#define VKPHONG_VARYINGS_GLSL
+
+#ifndef VARY_LIT          // worldPosition, worldNormal, material: lit per fragment
+#define VARY_LIT 1
+#endif
+#ifndef VARY_GOURAUD      // gouraudColor (and gouraudTextured if VARY_TEXCOORD)
+#define VARY_GOURAUD 1
+#endif
+#ifndef VARY_TEXCOORD     // texcoord
+#define VARY_TEXCOORD 1
+#endif
+
+#endif

@@ -1,0 +1,52 @@
+#include "builtin_variants.h"
+
+#include "renderer.h"
+
+#include "phong.frag.h"
+#include "phong.vert.h"
+#include "phong_gouraud.frag.h"
+#include "phong_gouraud.vert.h"
+#include "phong_gouraud_textured.frag.h"
+#include "phong_gouraud_textured.vert.h"
+#include "phong_lit.frag.h"
+#include "phong_lit.vert.h"
+#include "phong_lit_textured.frag.h"
+#include "phong_lit_textured.vert.h"
+
+#include <algorithm>
+#include <iterator>
+
+namespace vkphong::render {
+namespace {
+
+template <std::size_t N>
+bool same(std::span<const uint32_t> words, const uint32_t (&builtin)[N]) {
+    return std::ranges::equal(words, builtin);
+}
+
+template <std::size_t V, std::size_t F>
+ShaderWords pair(const uint32_t (&vertex)[V], const uint32_t (&fragment)[F]) {
+    return {vertex, fragment};
+}
+
+}  // namespace
+
+ShaderCode builtinShaders() {
+    return {{std::begin(phong_vert_spv), std::end(phong_vert_spv)},
+            {std::begin(phong_frag_spv), std::end(phong_frag_spv)}};
+}
+
+bool isBuiltinPair(std::span<const uint32_t> vertex, std::span<const uint32_t> fragment) {
+    return same(vertex, phong_vert_spv) && same(fragment, phong_frag_spv);
+}
+
+ShaderWords leanBuiltinPair(bool gouraud, bool textured) {
+    if (gouraud) {
+        return textured ? pair(phong_gouraud_textured_vert_spv, phong_gouraud_textured_frag_spv)
+                        : pair(phong_gouraud_vert_spv, phong_gouraud_frag_spv);
+    }
+    return textured ? pair(phong_lit_textured_vert_spv, phong_lit_textured_frag_spv)
+                    : pair(phong_lit_vert_spv, phong_lit_frag_spv);
+}
+
+}  // namespace vkphong::render

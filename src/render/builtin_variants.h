@@ -1,0 +1,26 @@
+// The lean built-in shader pairs (shaders/varyings.glsl, shaders/CMakeLists.txt): the
+// built-in phong.vert and phong.frag compiled without the varyings phong.frag does not
+// read for one interpolation mode and texturing. lavapipe stores every declared vertex
+// output of every vertex, so on a million vertices the full interface costs tens of MiB
+// and a tenth of the draw; the image is the same.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+namespace vkphong::render {
+
+struct ShaderWords {
+    std::span<const uint32_t> vertex, fragment;  // SPIR-V
+};
+
+// Whether `vertex` and `fragment` are both the built-in pair (builtinShaders()): only
+// then may a lean pair replace them. A custom stage keeps the full interface of
+// docs/shaders.md, and the built-in stage next to it stays the full one too.
+bool isBuiltinPair(std::span<const uint32_t> vertex, std::span<const uint32_t> fragment);
+
+// The lean pair for a pipeline: Gouraud interpolation or not (Phong and flat read the
+// same varyings), with a texture or not.
+ShaderWords leanBuiltinPair(bool gouraud, bool textured);
+
+}  // namespace vkphong::render

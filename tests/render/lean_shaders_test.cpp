@@ -1,0 +1,69 @@
+// The lean built-in pairs (render/builtin_variants.h) draw the full pair's image byte for
+// byte, in every interpolation and shading mode, textured or not, and are used only when
+// both stages are the built-in ones.
+#include "gpu_environment.h"
+
+#include "render/builtin_variants.h"
+#include "scene/loader.h"
+#include "scene/model_scene.h"
+
+namespace vkphong::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The full pair's pixels and the lean pair's for `scene`, `request` otherwise as given.
+void expectLeanEqualsFull(const scene::Scene& scene, RenderRequest request, const std::string& what) {
+    request.leanBuiltins = false;
+    const Pixels full = renderScene(scene, request);
+    request.leanBuiltins = true;
+    const Pixels lean = renderScene(scene, request);
+    EXPECT_TRUE(full.rgba == lean.rgba) << what;
+}
+
+// Every interpolation and shading mode of `scene`.
+void expectLeanEqualsFullInEveryMode(const scene::Scene& scene, const std::string& name) {
+    for (const auto interpolation :
+         {render::Interpolation::Phong, render::Interpolation::Gouraud, render::Interpolation::Flat}) {
+        for (std::uint32_t mode = 0; mode < render::kShadingModeCount; ++mode) {
+            RenderRequest request;
+            request.width = request.height = 96;
+            request.interpolation = interpolation;
+            request.mode = static_cast<render::ShadingMode>(mode);
+            expectLeanEqualsFull(scene, request,
+                                 name + ", interpolation " + std::to_string(std::uint32_t(interpolation)) +
+                                     ", mode " + std::to_string(mode));
+        }
+    }
+}
+
+class LeanShaders : public ValidatedTest {};
+
+TEST_F(LeanShaders, robotArmMatchesTheFullPair) {
+    // Closed meshes and a two-sided plane, spot and point lights.
+    expectLeanEqualsFullInEveryMode(scene::loadScene(fs::path(VKPHONG_SCENES) / "robot_arm.json"), "robot_arm");
+}
+
+TEST_F(LeanShaders, texturedAndVertexColouredModelsMatchTheFullPair) {
+    for (const char* file : {"textured_quad.gltf", "mipmapped_checker.gltf", "vertex_colors.gltf"}) {
+        expectLeanEqualsFullInEveryMode(scene::sceneForModel(fs::path(VKPHONG_TEST_DATA_DIR) / "gltf" / file), file);
+    }
+}
+
+TEST_F(LeanShaders, multisampledImageMatchesTheFullPair) {
+    RenderRequest request;
+    request.samples = 4;
+    expectLeanEqualsFull(scene::loadScene(fs::path(VKPHONG_SCENES) / "phong_gallery.json"), request, "4 samples");
+}
+
+TEST(LeanShaderChoice, onlyTheBuiltInPairIsReplaced) {
+    const render::ShaderCode builtin = render::builtinShaders();
+    EXPECT_TRUE(render::isBuiltinPair(builtin.vertex, builtin.fragment));
+    // A custom stage keeps the full interface, and so does the built-in stage next to it.
+    const render::ShaderWords lean = render::leanBuiltinPair(false, false);
+    EXPECT_FALSE(render::isBuiltinPair(builtin.vertex, lean.fragment));
+    EXPECT_FALSE(render::isBuiltinPair(lean.vertex, builtin.fragment));
+}
+
+}  // namespace
+}  // namespace vkphong::test
