@@ -5,6 +5,7 @@
 #include "obj_triangulate.h"
 #include "shared_vertices.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -45,6 +46,11 @@ public:
     ObjBuilder(const std::filesystem::path& path, const ObjData& data, const std::function<int(int)>& groupOf)
         : path_(path), attrib_(data.attrib), groupOf_(groupOf), repaired_(data.attrib.normals.size() / 3) {
         out_.droppedFaces = shortFaces(data.warnings);
+        // The first group is sized for the whole file (most files have one material):
+        // about one vertex per position, normal or texture coordinate, whichever are most.
+        const tinyobj::attrib_t& a = data.attrib;
+        firstGroupVertices_ = std::max({a.vertices.size() / 3, a.normals.size() / 3, a.texcoords.size() / 2});
+        firstGroupCorners_ = 3 * objTriangleCount(data);
     }
 
     ObjMeshes run(const std::vector<tinyobj::shape_t>& shapes) {
@@ -192,6 +198,7 @@ private:
             if (groups_[last_].key == key) return static_cast<std::uint32_t>(last_);
         }
         groups_.push_back({key, SharedVertices()});
+        if (groups_.size() == 1) groups_.back().vertices.reserve(firstGroupVertices_, firstGroupCorners_);
         return static_cast<std::uint32_t>(last_);
     }
 
@@ -209,6 +216,7 @@ private:
     std::vector<bool> repaired_;  // by vn index
     std::vector<Group> groups_;  // few: one per material
     std::size_t last_ = 0;       // the group of the face before, most likely this face's
+    std::size_t firstGroupVertices_ = 0, firstGroupCorners_ = 0;  // what the first group reserves
     std::vector<tinyobj::index_t> corners_;
     std::vector<glm::dvec3> positions_;
     std::vector<CornerCache> cornerCache_ = std::vector<CornerCache>(1 << 16);  // 1.25 MiB

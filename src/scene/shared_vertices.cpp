@@ -1,5 +1,6 @@
 #include "shared_vertices.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -41,6 +42,16 @@ std::uint32_t SharedVertices::add(const Vertex& v) {
             return index;
         }
     }
+}
+
+void SharedVertices::reserve(std::size_t vertices, std::size_t corners) {
+    if (!slots_.empty()) return;
+    vertices = std::min(vertices, corners);  // never more vertices than corners
+    std::size_t slots = 64;
+    while (slots < 2 * vertices) slots *= 2;
+    slots_.assign(slots, 0);
+    mesh_.vertices.reserve(vertices);
+    mesh_.indices.reserve(corners);
 }
 
 void SharedVertices::grow() {

@@ -16,6 +16,10 @@ public:
     // Appends the index of `v`, a new vertex unless an equal one (bit for bit: -0 is not
     // 0, which only costs a vertex) was added before; returns that index.
     std::uint32_t add(const Vertex& v);
+    // Sizes the table for about `vertices` vertices and the index list for `corners`,
+    // before the first add(): a large mesh then neither rehashes nor copies itself as it
+    // grows (each doubling also touches fresh memory, page faults that cost more here).
+    void reserve(std::size_t vertices, std::size_t corners);
     // Appends `index` again: a vertex add() returned, known equal without a look-up.
     void repeat(std::uint32_t index) { mesh_.indices.push_back(index); }
     Mesh take() { return std::move(mesh_); }
