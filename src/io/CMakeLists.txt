@@ -4,6 +4,7 @@
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 add_library(vkphong_io STATIC
   input_file.cpp
+  huge_pages.cpp
   output_file.cpp
   sha256.cpp)
 target_include_directories(vkphong_io PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -1,5 +1,7 @@
 #include "input_file.h"
 
+#include "huge_pages.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
@@ -71,7 +73,10 @@ void checkInputFile(const std::filesystem::path& path) {
 std::string readInputFile(const std::filesystem::path& path) {
     std::string bytes;
     readInputFileInPieces(path, [&bytes](std::string_view piece, std::uint64_t size) {
-        if (bytes.empty()) bytes.reserve(std::size_t(size));  // one allocation, not doublings
+        if (bytes.empty()) {
+            bytes.reserve(std::size_t(size));  // one allocation, not doublings
+            adviseHugePages(bytes.data(), bytes.capacity());
+        }
         bytes.append(piece);
     });
     return bytes;

@@ -2,6 +2,8 @@
 
 #include "mesh.h"
 
+#include "io/huge_pages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -40,6 +42,15 @@ std::string typeName(int type) {
     if (type == TINYGLTF_TYPE_SCALAR) return "SCALAR";
     if (type >= TINYGLTF_TYPE_VEC2 && type <= TINYGLTF_TYPE_VEC4) return "VEC" + std::to_string(type);
     return "MAT" + std::to_string(type - 32);
+}
+
+// `out` as `n` zeros, its memory advised huge pages first (a large model's attributes
+// are megabytes each).
+template <typename T>
+void zeros(std::vector<T>& out, std::size_t n) {
+    out.reserve(n);
+    io::adviseHugePages(out);
+    out.assign(n, T(0));
 }
 
 template <typename T>
@@ -190,7 +201,7 @@ std::vector<glm::vec3> AccessorReader::vec3(int accessor, AccessorUse use, const
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, use, where + ": accessors[" + std::to_string(accessor) + "]");
     std::vector<glm::vec3> out;
-    read(accessor, 3, where, [&] { out.assign(a.count, glm::vec3(0.0f)); },
+    read(accessor, 3, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
     if (use != AccessorUse::Position) return out;
     for (std::size_t i = 0; i < out.size(); ++i) {
@@ -206,7 +217,7 @@ std::vector<glm::vec2> AccessorReader::vec2(int accessor, const std::string& whe
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, AccessorUse::TexCoord, where + ": accessors[" + std::to_string(accessor) + "]");
     std::vector<glm::vec2> out;
-    read(accessor, 2, where, [&] { out.assign(a.count, glm::vec2(0.0f)); },
+    read(accessor, 2, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
     for (glm::vec2& uv : out) {
         if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = glm::vec2(0.0f);  // a texel, not a crash
@@ -219,7 +230,7 @@ std::vector<glm::vec3> AccessorReader::color(int accessor, const std::string& wh
     checkKind(a, AccessorUse::Color, where + ": accessors[" + std::to_string(accessor) + "]");
     const int components = a.type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
     std::vector<glm::vec3> out;
-    read(accessor, components, where, [&] { out.assign(a.count, glm::vec3(0.0f)); },
+    read(accessor, components, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int c, double v) {
              if (c < 3) out[i][c] = std::isfinite(v) ? std::clamp(static_cast<float>(v), 0.0f, 1.0f) : 0.0f;
          });
@@ -230,7 +241,7 @@ std::vector<std::uint32_t> AccessorReader::indices(int accessor, const std::stri
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, AccessorUse::Index, where + ": accessors[" + std::to_string(accessor) + "]");
     std::vector<std::uint32_t> out;
-    read(accessor, 1, where, [&] { out.assign(a.count, 0); },
+    read(accessor, 1, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int, double v) { out[i] = static_cast<std::uint32_t>(v); });
     return out;
 }

@@ -1,5 +1,7 @@
 #include "gltf_primitive.h"
 
+#include "io/huge_pages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -107,6 +109,7 @@ PrimitiveMesh smoothMesh(const Attributes& a, std::vector<std::uint32_t> triangl
     if (!std::all_of(a.normals.begin(), a.normals.end(), usable)) sums = faceNormalSums(a.positions, triangles);
     PrimitiveMesh out;
     out.mesh.vertices.reserve(std::min(a.positions.size(), triangles.size()));
+    io::adviseHugePages(out.mesh.vertices);
     constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> remap(a.positions.size(), kUnused);
     for (std::uint32_t& corner : triangles) {

@@ -1,5 +1,7 @@
 #include "obj_simple_parse.h"
 
+#include "io/huge_pages.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -131,6 +133,8 @@ void reserve(std::string_view text, ObjData& data) {
     mesh.indices.reserve(std::min(3 * f, most));  // triangles mostly; more corners grow it
     mesh.num_face_vertices.reserve(std::min(f, most));
     mesh.material_ids.reserve(std::min(f, most));
+    for (const auto* floats : {&data.attrib.vertices, &data.attrib.normals, &data.attrib.texcoords}) io::adviseHugePages(*floats);
+    io::adviseHugePages(mesh.indices);
 }
 
 }  // namespace

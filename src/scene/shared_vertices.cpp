@@ -1,5 +1,7 @@
 #include "shared_vertices.h"
 
+#include "io/huge_pages.h"
+
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -49,9 +51,13 @@ void SharedVertices::reserve(std::size_t vertices, std::size_t corners) {
     vertices = std::min(vertices, corners);  // never more vertices than corners
     std::size_t slots = 64;
     while (slots < 2 * vertices) slots *= 2;
+    slots_.reserve(slots);
+    io::adviseHugePages(slots_);
     slots_.assign(slots, 0);
     mesh_.vertices.reserve(vertices);
     mesh_.indices.reserve(corners);
+    io::adviseHugePages(mesh_.vertices);
+    io::adviseHugePages(mesh_.indices);
 }
 
 void SharedVertices::grow() {
