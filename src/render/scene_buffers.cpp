@@ -1,5 +1,7 @@
 #include "scene_buffers.h"
 
+#include "io/huge_pages.h"
+
 #include "shared.h"
 
 #include <algorithm>
@@ -37,6 +39,10 @@ SceneBuffers::SceneBuffers(const gpu::Device& device, const scene::Scene& scene)
                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = gpu::Buffer(device, std::max<std::size_t>(indexCount * sizeof(uint32_t), 16),
                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    // On a CPU device the mapped memory is ordinary process memory, first written here;
+    // elsewhere the hint is refused, harmlessly.
+    io::adviseHugePages(vertices_.data(), vertexCount * sizeof(scene::Vertex));
+    io::adviseHugePages(indices_.data(), indexCount * sizeof(uint32_t));
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const scene::Mesh& mesh = scene.meshes[i];
         vertices_.write(std::as_bytes(std::span(mesh.vertices)), ranges_[i].vertexOffset * sizeof(scene::Vertex));
