@@ -7,7 +7,11 @@
 #if VARY_LIT
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
+#if VARY_MATERIAL
 layout(location = 2) flat in GpuMaterial material;
+#else
+layout(location = 2) flat in vec3 vertexColor;
+#endif
 #endif
 #if VARY_GOURAUD
 layout(location = 6) in vec3 gouraudColor;
@@ -44,6 +48,10 @@ vec3 fragmentLight(vec3 texel) {
         N = dot(face, N) < 0.0 ? -face : face;
     }
     if (draw.twoSided != 0u) N = facingEye(N, V);
+#if !VARY_MATERIAL
+    // The same product phong.vert forms, of the provoking vertex's colour.
+    GpuMaterial material = withColor(materials[draw.material], vertexColor);
+#endif
     return illuminate(withTexel(material, texel), worldPosition, N, V);
 #else
     return vec3(0.0);  // a lean Gouraud variant: never reached

@@ -15,7 +15,11 @@ layout(location = 1) out vec3 worldNormal;
 // The material is the same for the whole draw: fetched once per vertex here rather than
 // once per fragment (on a CPU rasteriser, per-fragment buffer loads dominate). Its kd
 // (and ka, where ka follows kd) already carries this vertex's colour.
+#if VARY_MATERIAL
 layout(location = 2) flat out GpuMaterial material;  // locations 2..5
+#else
+layout(location = 2) flat out vec3 vertexColor;
+#endif
 #endif
 #if VARY_GOURAUD
 // Gouraud: the equation evaluated here, per vertex, and interpolated across the face.
@@ -40,7 +44,11 @@ void main() {
 #if VARY_LIT
     worldPosition = world.xyz;
     worldNormal = normal;
+#if VARY_MATERIAL
     material = m;
+#else
+    vertexColor = inColor;
+#endif
 #endif
 #if VARY_TEXCOORD
     texcoord = inTexcoord;

@@ -16,5 +16,11 @@
 #ifndef VARY_TEXCOORD     // texcoord
 #define VARY_TEXCOORD 1
 #endif
+// With VARY_LIT: the flat material (locations 2..5) if 1; if 0, the flat vertex colour
+// alone at location 2, the fragment shader reading the material from the buffer: one
+// interpolated input per triangle where the material takes four.
+#ifndef VARY_MATERIAL
+#define VARY_MATERIAL 1
+#endif
 
 #endif
