@@ -2,6 +2,8 @@
 
 #include "mesh.h"
 
+#include "io/huge_pages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -40,6 +42,15 @@ std::string typeName(int type) {
     if (type == TINYGLTF_TYPE_SCALAR) return "SCALAR";
     if (type >= TINYGLTF_TYPE_VEC2 && type <= TINYGLTF_TYPE_VEC4) return "VEC" + std::to_string(type);
     return "MAT" + std::to_string(type - 32);
+}
+
+// `out` as `n` zeros, its memory advised huge pages first (a large model's attributes
+// are megabytes each).
+template <typename T>
+void zeros(std::vector<T>& out, std::size_t n) {
+    out.reserve(n);
+    io::adviseHugePages(out);
+    out.assign(n, T(0));
 }
 
 template <typename T>
@@ -104,9 +115,19 @@ void AccessorReader::read(int index, int components, const std::string& where, B
                  "] (" + std::to_string(bytes.size) + " bytes)");
         }
         begin();
-        for (std::size_t i = 0; i < a.count; ++i) {
-            const unsigned char* element = bytes.data + a.byteOffset + i * stride;
-            for (int c = 0; c < components; ++c) put(i, c, component(element + std::size_t(c) * csize, a.componentType, a.normalized));
+        const unsigned char* first = bytes.data + a.byteOffset;
+        const auto each = [&](auto decode) {
+            for (std::size_t i = 0; i < a.count; ++i) {
+                for (int c = 0; c < components; ++c) put(i, c, decode(first + i * stride + std::size_t(c) * csize));
+            }
+        };
+        // Floats and 32-bit indices, the common cases, without component()'s switch per value.
+        if (a.componentType == kFloat) {
+            each([](const unsigned char* p) { return double(load<float>(p)); });
+        } else if (a.componentType == kUInt && !a.normalized) {
+            each([](const unsigned char* p) { return double(load<std::uint32_t>(p)); });
+        } else {
+            each([&a](const unsigned char* p) { return component(p, a.componentType, a.normalized); });
         }
     } else {
         begin();  // without a buffer view the elements are zeros, which the output starts as
@@ -180,7 +201,7 @@ std::vector<glm::vec3> AccessorReader::vec3(int accessor, AccessorUse use, const
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, use, where + ": accessors[" + std::to_string(accessor) + "]");
     std::vector<glm::vec3> out;
-    read(accessor, 3, where, [&] { out.assign(a.count, glm::vec3(0.0f)); },
+    read(accessor, 3, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
     if (use != AccessorUse::Position) return out;
     for (std::size_t i = 0; i < out.size(); ++i) {
@@ -196,7 +217,7 @@ std::vector<glm::vec2> AccessorReader::vec2(int accessor, const std::string& whe
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, AccessorUse::TexCoord, where + ": accessors[" + std::to_string(accessor) + "]");
     std::vector<glm::vec2> out;
-    read(accessor, 2, where, [&] { out.assign(a.count, glm::vec2(0.0f)); },
+    read(accessor, 2, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
     for (glm::vec2& uv : out) {
         if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = glm::vec2(0.0f);  // a texel, not a crash
@@ -209,7 +230,7 @@ std::vector<glm::vec3> AccessorReader::color(int accessor, const std::string& wh
     checkKind(a, AccessorUse::Color, where + ": accessors[" + std::to_string(accessor) + "]");
     const int components = a.type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
     std::vector<glm::vec3> out;
-    read(accessor, components, where, [&] { out.assign(a.count, glm::vec3(0.0f)); },
+    read(accessor, components, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int c, double v) {
              if (c < 3) out[i][c] = std::isfinite(v) ? std::clamp(static_cast<float>(v), 0.0f, 1.0f) : 0.0f;
          });
@@ -220,7 +241,7 @@ std::vector<std::uint32_t> AccessorReader::indices(int accessor, const std::stri
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, AccessorUse::Index, where + ": accessors[" + std::to_string(accessor) + "]");
     std::vector<std::uint32_t> out;
-    read(accessor, 1, where, [&] { out.assign(a.count, 0); },
+    read(accessor, 1, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int, double v) { out[i] = static_cast<std::uint32_t>(v); });
     return out;
 }
