@@ -1,9 +1,9 @@
 // The lean built-in shader pairs (shaders/varyings.glsl, shaders/CMakeLists.txt): the
 // built-in phong.vert and phong.frag compiled without the varyings phong.frag does not
 // read for one interpolation mode and texturing (and, for Phong and flat, with the flat
-// vertex colour in place of the flat material, which phong.frag then reads itself). lavapipe stores every declared vertex
-// output of every vertex, so on a million vertices the full interface costs tens of MiB
-// and a tenth of the draw; the image is the same.
+// vertex colour in place of the flat material, which phong.frag then reads itself).
+// lavapipe stores every declared vertex output of every vertex, so on a million vertices
+// the full interface costs tens of MiB and a tenth of the draw; the image is the same.
 #pragma once
 
 #include <cstdint>
