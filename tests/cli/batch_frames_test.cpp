@@ -109,13 +109,19 @@ TEST_F(BatchCapture, progressJsonlReportsEachFrameAndAutoIsQuietOffATerminal) {
 TEST_F(BatchCapture, progressAutoDrawsABarOnATerminal) {
     if (!fs::exists("/usr/bin/script")) GTEST_SKIP() << "script(1) (bsdutils) is not installed";
     const char* other = std::getenv("VKPHONG_TEST_BINARY");
-    const std::string command = std::string(other && *other ? other : VKPHONG_BINARY)
+    // script(1) runs without the asan preset's preloads (LeakSanitizer would check script
+    // itself); vkphong inside gets them back.
+    const char* preload = std::getenv("LD_PRELOAD");
+    const std::string command = std::string("LD_PRELOAD='")
+                                    .append(preload ? preload : "")
+                                    .append("' ")
+                                    .append(other && *other ? other : VKPHONG_BINARY)
                                     .append(" capture ")
                                     .append(kRobot)
                                     .append(" --sweep theta=0:90:3 --width 64 --height 48 -o ")
                                     .append((dir / "%d.png").string())
                                     .append(" 2>&1");
-    const RunResult r = runCommand("/usr/bin/script", {"-qec", command, "/dev/null"});
+    const RunResult r = runCommand("/usr/bin/script", {"-qec", command, "/dev/null"}, {"LD_PRELOAD="});
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("\r[##########"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("] 3/3"), std::string::npos) << r.out;
