@@ -18,6 +18,7 @@ add_executable(vkphong
   capture_setup.cpp
   batch_capture.cpp
   batch_progress.cpp
+  manifest_file.cpp
   frame_encoders.cpp
   interruption.cpp
   metadata.cpp

@@ -5,6 +5,7 @@
 #include "errors.h"
 #include "frame_encoders.h"
 #include "interruption.h"
+#include "manifest_file.h"
 #include "metadata.h"
 #include "output_check.h"
 #include "scene_input.h"
@@ -13,12 +14,10 @@
 #include "batch/batch_error.h"
 #include "batch/complete_png.h"
 #include "batch/frame_plan.h"
-#include "batch/manifest.h"
 #include "batch/output_pattern.h"
 #include "batch/shard.h"
 #include "gpu/device.h"
 #include "gpu/instance.h"
-#include "io/input_file.h"
 #include "io/sha256.h"
 #include "render/capture_ring.h"
 #include "render/frame.h"
@@ -100,52 +99,6 @@ Outputs checkedOutputs(const CaptureOptions& options, batch::IndexRange frames) 
     }
     return outputs;
 }
-
-// --- The manifest ----------------------------------------------------------------------
-
-class Manifest {
-public:
-    Manifest(const std::filesystem::path& path, const RenderOptions& options, bool resuming) {
-        if (path.empty()) return;
-        checkedOutput(path, options);  // not the scene or a shader
-        if (resuming) listed_ = batch::manifestIndices(path);
-        dropTornLine(path);
-        file_ = std::fopen(path.c_str(), "a");
-        if (!file_) throw io::WriteError(path.string() + ": cannot open the manifest for appending");
-        path_ = path;
-    }
-    ~Manifest() {
-        if (file_) std::fclose(file_);
-    }
-    Manifest(const Manifest&) = delete;
-    Manifest& operator=(const Manifest&) = delete;
-
-    bool wanted(std::size_t index) const { return file_ && !listed_.count(index); }
-
-    // A process killed while appending can leave its last line cut short; the lines
-    // appended now start after the last whole one.
-    static void dropTornLine(const std::filesystem::path& path) {
-        std::error_code error;
-        if (!std::filesystem::is_regular_file(path, error)) return;
-        const std::string text = io::readInputFile(path);
-        const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-        if (keep != text.size()) std::filesystem::resize_file(path, keep);
-    }
-
-    // One line, flushed: a kill after it leaves the line whole.
-    void append(const batch::ManifestEntry& entry) {
-        if (!wanted(entry.index)) return;
-        const std::string line = batch::manifestLine(entry) + "\n";
-        if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
-            throw io::WriteError(path_.string() + ": cannot append to the manifest");
-        listed_.insert(entry.index);
-    }
-
-private:
-    std::FILE* file_ = nullptr;
-    std::filesystem::path path_;
-    std::set<std::size_t> listed_;  // already in the file (from an earlier run), or written
-};
 
 // --- One frame's scene state -------------------------------------------------------------
 
@@ -241,7 +194,7 @@ private:
         if (manifest_.wanted(index)) {
             const batch::FrameSpec spec = plan_.frame(index);
             scenes_.apply(spec);
-            manifest_.append({index, file, parametersJson(scene_.parameters), spec.time, io::sha256Hex(io::readInputFile(file))});
+            manifest_.append({index, file, parametersJson(scene_.parameters), spec.time, io::sha256HexOfFile(file)});
         }
         progress_.finished(index, file, true);
         return true;
@@ -302,7 +255,7 @@ private:
     const batch::FramePlan& plan_;
     const batch::IndexRange frames_;
     Outputs& outputs_;
-    Manifest manifest_;
+    ManifestFile manifest_;
     const render::ShadingOptions shading_;
     const CaptureProvenance origin_;
     BatchProgress progress_;
@@ -343,7 +296,7 @@ int runBatchCapture(const CaptureOptions& options) {
     {
         gpu::Device device(instance, {ro.device, {}});
         timer.mark("device");
-        interrupted = asUsage([&] { return job.run(device, config); });
+        interrupted = job.run(device, config);
         timer.mark("frames");
     }
     if (options.timings) std::fprintf(stderr, "vkphong-timing frames-per-second %.3f\n", job.framesPerSecond());

@@ -7,7 +7,6 @@
 
 #include "gpu/glsl_compiler.h"
 #include "gpu/instance.h"
-#include "io/input_file.h"
 #include "io/sha256.h"
 #include "viewer/viewer.h"
 
@@ -46,7 +45,7 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
                               const std::vector<scene::Parameter>& parameters, const render::ShadingOptions& shading,
                               float time, VkPhysicalDevice device) {
             // The scene file as it is now: the viewer reloads it when it changes.
-            const CaptureProvenance origin{io::sha256Hex(io::readInputFile(scene)), command, time};
+            const CaptureProvenance origin{io::sha256HexOfFile(scene), command, time};
             return captureMetadata(origin, parameters, shading, device);
         };
     // `--screenshot -` puts the PNG on stdout: the progress lines go to stderr.

@@ -100,5 +100,27 @@ TEST_F(BatchCaptureResume, skipExistingAfterAKillCompletesTheSetWithoutRedoingFr
     for (const auto& [index, count] : indices) EXPECT_EQ(count, 1) << "index " << index;
 }
 
+// A manifest whose last line a kill cut short: the re-run's lines start after the last
+// whole one, so every line parses and each frame is listed once.
+TEST_F(BatchCaptureResume, aManifestLineCutShortByAKillIsDroppedBeforeAppending) {
+    const fs::path out = dir / "out", manifest = dir / "m.jsonl";
+    fs::create_directories(out);
+    std::vector<std::string> args = longSweep(out, manifest);
+    args[3] = "theta=-180:180:3";
+    ASSERT_EQ(runCommand(binary(), args).status, 0);
+    const std::string whole = readBytes(manifest);
+    const std::size_t secondLine = whole.find('\n') + 1;
+    std::ofstream(manifest, std::ios::binary | std::ios::trunc) << whole.substr(0, secondLine + 20);  // line 2 torn
+    fs::remove(out / "0001.png");
+    fs::remove(out / "0002.png");
+
+    args.push_back("--skip-existing");
+    const RunResult again = runCommand(binary(), args);
+    ASSERT_EQ(again.status, 0) << again.err;
+    std::map<int, int> indices;
+    for (const nlohmann::json& line : Batch::manifest(manifest)) ++indices[line["index"].get<int>()];
+    EXPECT_EQ(indices, (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}}));
+}
+
 }  // namespace
 }  // namespace vkphong::test

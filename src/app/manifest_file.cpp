@@ -1,0 +1,54 @@
+#include "manifest_file.h"
+
+#include "output_check.h"
+
+#include "io/input_file.h"
+#include "io/output_file.h"
+
+#include <fstream>
+#include <string>
+
+namespace vkphong::app {
+namespace {
+
+// A process killed while appending can leave its last line cut short; the lines
+// appended now start after the last whole one. Only a file that does not end in a
+// newline is read whole.
+void dropTornLine(const std::filesystem::path& path) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error) || std::filesystem::file_size(path, error) == 0) return;
+    std::ifstream in(path, std::ios::binary);
+    char last = '\n';
+    in.seekg(-1, std::ios::end);
+    in.get(last);
+    if (last == '\n') return;
+    const std::string text = io::readInputFile(path);
+    const std::size_t newline = text.rfind('\n');
+    std::filesystem::resize_file(path, newline == std::string::npos ? 0 : newline + 1);
+}
+
+}  // namespace
+
+ManifestFile::ManifestFile(const std::filesystem::path& path, const RenderOptions& options, bool resuming) {
+    if (path.empty()) return;
+    checkedOutput(path, options);  // not the scene or a shader
+    if (resuming) listed_ = batch::manifestIndices(path);
+    dropTornLine(path);
+    file_ = std::fopen(path.c_str(), "a");
+    if (!file_) throw io::WriteError(path.string() + ": cannot open the manifest for appending");
+    path_ = path;
+}
+
+ManifestFile::~ManifestFile() {
+    if (file_) std::fclose(file_);
+}
+
+void ManifestFile::append(const batch::ManifestEntry& entry) {
+    if (!wanted(entry.index)) return;
+    const std::string line = batch::manifestLine(entry) + "\n";
+    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
+        throw io::WriteError(path_.string() + ": cannot append to the manifest");
+    listed_.insert(entry.index);
+}
+
+}  // namespace vkphong::app
