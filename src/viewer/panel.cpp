@@ -146,7 +146,7 @@ void keyHelp() {
 
 void statusLines(const PanelStatus& status) {
     ImGui::Text("%s", status.sceneName.c_str());
-    ImGui::Text("camera: %s (key O switches projection)", status.camera.c_str());
+    ImGui::Text("camera: %s (key O)", status.camera.c_str());
     ImGui::Text("%.2f ms/frame (%.0f fps), %s", status.frameMs, status.frameMs > 0 ? 1000.0f / status.frameMs : 0.0f,
                 status.surface.c_str());
     if (!status.error.empty()) {
