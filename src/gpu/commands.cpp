@@ -51,14 +51,18 @@ void endCommands(VkCommandBuffer cmd) {
     VK_CHECK(vkEndCommandBuffer(cmd));
 }
 
-void submitAndWait(const Device& device, VkCommandBuffer cmd) {
-    UniqueFence fence = makeFence(device.get(), false);
+void submit(const Device& device, VkCommandBuffer cmd, VkFence fence) {
     VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cmdInfo.commandBuffer = cmd;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cmdInfo;
-    VK_CHECK(vkQueueSubmit2(device.queue(), 1, &submit, fence.get()));
+    VkSubmitInfo2 info{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    info.commandBufferInfoCount = 1;
+    info.pCommandBufferInfos = &cmdInfo;
+    VK_CHECK(vkQueueSubmit2(device.queue(), 1, &info, fence));
+}
+
+void submitAndWait(const Device& device, VkCommandBuffer cmd) {
+    UniqueFence fence = makeFence(device.get(), false);
+    submit(device, cmd, fence.get());
     VkFence handle = fence.get();
     VK_CHECK(vkWaitForFences(device.get(), 1, &handle, VK_TRUE, UINT64_MAX));
 }

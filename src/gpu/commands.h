@@ -15,6 +15,9 @@ UniqueSemaphore makeSemaphore(VkDevice device);
 void beginCommands(VkCommandBuffer cmd);
 void endCommands(VkCommandBuffer cmd);
 
+// Submits `cmd` (already ended) to the device's queue, to signal `fence` when done.
+void submit(const Device& device, VkCommandBuffer cmd, VkFence fence);
+
 // Submits `cmd` (already ended) to the device's queue and waits for it to finish.
 void submitAndWait(const Device& device, VkCommandBuffer cmd);
 

@@ -16,6 +16,7 @@ add_library(vkphong_render STATIC
   builtin_variants.cpp
   capture.cpp
   capture_ring.cpp
+  frame_parts.cpp
   shader_files.cpp
   shader_interface_table.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -5,14 +5,16 @@
 
 namespace vkphong::render {
 
-Capture::Capture(const gpu::Device& device)
+Capture::Capture(const gpu::Device& device, uint64_t trianglesPerPart)
     : device_(device),
       commandPool_(gpu::makeCommandPool(device)),
-      cmd_(gpu::allocateCommandBuffer(device.get(), commandPool_.get())) {}
+      cmd_(gpu::allocateCommandBuffer(device.get(), commandPool_.get())),
+      parts_(device, trianglesPerPart) {}
 
 void Capture::render(Renderer& renderer, const scene::DrawList& draws, const shader::FrameUniforms& frame) {
+    const FramePart last = parts_.submitLeading(renderer, 0, draws, frame);
     gpu::beginCommands(cmd_);
-    renderer.record(cmd_, 0, draws, frame);
+    renderer.record(cmd_, 0, draws, frame, last);
     gpu::endCommands(cmd_);
     gpu::submitAndWait(device_, cmd_);
 }

@@ -3,6 +3,7 @@
 // viewer records into its own per-frame command buffers and needs none of this.
 #pragma once
 
+#include "frame_parts.h"
 #include "renderer.h"
 
 #include "gpu/buffer.h"
@@ -16,7 +17,8 @@ namespace vkphong::render {
 
 class Capture {
 public:
-    explicit Capture(const gpu::Device& device);
+    // A frame of more than `trianglesPerPart` triangles is drawn in parts (frame_parts.h).
+    explicit Capture(const gpu::Device& device, uint64_t trianglesPerPart = kTrianglesPerPart);
 
     // Records the frame into `renderer`'s colour target with uniform slot 0, submits it
     // and waits for it.
@@ -32,6 +34,7 @@ private:
     const gpu::Device& device_;
     gpu::UniqueCommandPool commandPool_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
+    PartSubmitter parts_;
     gpu::Buffer readback_;                  // made on first readback, again when the size changes
 };
 

@@ -8,8 +8,12 @@
 
 namespace vkphong::render {
 
-CaptureRing::CaptureRing(const gpu::Device& device, const Renderer& renderer, uint32_t slots)
-    : device_(device), extent_(renderer.extent()), commandPool_(gpu::makeCommandPool(device)) {
+CaptureRing::CaptureRing(const gpu::Device& device, const Renderer& renderer, uint32_t slots,
+                         uint64_t trianglesPerPart)
+    : device_(device),
+      extent_(renderer.extent()),
+      commandPool_(gpu::makeCommandPool(device)),
+      parts_(device, trianglesPerPart) {
     if (slots == 0) throw std::invalid_argument("CaptureRing: no slots");
     const VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
     for (uint32_t i = 0; i < slots; ++i)
@@ -22,17 +26,14 @@ void CaptureRing::submit(Renderer& renderer, const scene::DrawList& draws, const
     if (full()) throw std::logic_error("CaptureRing::submit with every slot busy");
     const uint32_t index = next_;
     Slot& slot = slots_[index];
+    // Uniform slot `index`: free, like this one.
+    const FramePart last = parts_.submitLeading(renderer, index, draws, frame);
     gpu::beginCommands(slot.cmd);
-    renderer.record(slot.cmd, index, draws, frame);  // uniform slot `index`: free, like this one
+    renderer.record(slot.cmd, index, draws, frame, last);
     gpu::copyToHost(slot.cmd, renderer.colorImage(), extent_, slot.readback.get());
     gpu::endCommands(slot.cmd);
 
-    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmdInfo.commandBuffer = slot.cmd;
-    VkSubmitInfo2 info{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    info.commandBufferInfoCount = 1;
-    info.pCommandBufferInfos = &cmdInfo;
-    VK_CHECK(vkQueueSubmit2(device_.queue(), 1, &info, slot.fence.get()));
+    gpu::submit(device_, slot.cmd, slot.fence.get());
     pending_.push_back(index);
     next_ = (next_ + 1) % uint32_t(slots_.size());
 }

@@ -5,6 +5,7 @@
 // frames never overlap on the device; only the CPU work around them does.
 #pragma once
 
+#include "frame_parts.h"
 #include "renderer.h"
 
 #include "gpu/buffer.h"
@@ -22,7 +23,9 @@ namespace vkphong::render {
 class CaptureRing {
 public:
     // `slots` frames in flight; `renderer` must have been made with framesInFlight >= slots.
-    CaptureRing(const gpu::Device& device, const Renderer& renderer, uint32_t slots);
+    // A frame of more than `trianglesPerPart` triangles is drawn in parts (frame_parts.h).
+    CaptureRing(const gpu::Device& device, const Renderer& renderer, uint32_t slots,
+                uint64_t trianglesPerPart = kTrianglesPerPart);
 
     // Whether a frame must be collected before the next submit (every slot is busy).
     bool full() const { return pending_.size() == slots_.size(); }
@@ -47,6 +50,7 @@ private:
     VkExtent2D extent_;
     gpu::UniqueCommandPool commandPool_;
     std::vector<Slot> slots_;
+    PartSubmitter parts_;           // a frame's parts but the last (frame_parts.h)
     std::deque<uint32_t> pending_;  // submitted, oldest first
     uint32_t next_ = 0;             // the slot the next submit uses
 };

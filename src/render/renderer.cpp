@@ -7,6 +7,7 @@
 #include "gpu/descriptors.h"
 #include "gpu/shader.h"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -109,15 +110,18 @@ void Renderer::writeDescriptors() {
     }
 }
 
-void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background) const {
+// A part after the first loads what the parts before it drew; a part before the last
+// stores what the next one loads, and only the last resolves.
+void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background, bool first, bool last) const {
     const bool resolve = samples_ != VK_SAMPLE_COUNT_1_BIT;
+    const VkAttachmentLoadOp load = first ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = resolve ? msaa_.view() : color_.view();
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = resolve ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    color.loadOp = load;
+    color.storeOp = resolve && last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     color.clearValue.color = {{background.r, background.g, background.b, 1.0f}};
-    if (resolve) {
+    if (resolve && last) {
         color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
         color.resolveImageView = color_.view();
         color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -125,8 +129,8 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background) 
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = depth_.view();
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.loadOp = load;
+    depth.storeOp = last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     depth.clearValue.depthStencil = {1.0f, 0};
 
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -192,8 +196,14 @@ void Renderer::setShaders(const ShaderCode& shaders) {
     lean_ = lean;
 }
 
+uint64_t Renderer::triangleCount(const scene::DrawList& draws) const {
+    uint64_t count = 0;
+    for (const scene::Draw& draw : draws) count += scene_->mesh(draw.mesh).indexCount / 3;
+    return count;
+}
+
 void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,
-                       const scene::DrawList& draws) {
+                       const scene::DrawList& draws, FramePart part) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kDescriptorSet, 1,
                             &slots_[slot].set, 0, nullptr);
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
@@ -209,8 +219,13 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
     PipelineKey key{frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w, 0};
     std::optional<uint32_t> boundTextured;  // key[4] of the bound pipeline: looked up only when it changes
     std::optional<VkDescriptorSet> boundTexture;
+    uint64_t next = 0;  // the list's triangles before this draw
     for (const scene::Draw& draw : draws) {
         const MeshRange& mesh = scene_->mesh(draw.mesh);
+        const uint64_t start = next;
+        next += mesh.indexCount / 3;
+        const uint64_t from = std::max(start, part.first), to = std::min(next, part.end);
+        if (from >= to) continue;  // wholly in another part
         const std::optional<uint32_t> textureIndex = scene_->texture(draw.material);
         key[4] = textureIndex ? 1u : 0u;
         if (boundTextured != key[4]) {
@@ -228,42 +243,54 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
         vkCmdSetCullMode(cmd, mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
         const shader::DrawPush push = pushFor(draw, mesh.twoSided);
         vkCmdPushConstants(cmd, pipelineLayout_.get(), kPushStages, 0, kPushSize, &push);
-        vkCmdDrawIndexed(cmd, mesh.indexCount, 1, mesh.firstIndex, mesh.vertexOffset, 0);
+        vkCmdDrawIndexed(cmd, uint32_t(3 * (to - from)), 1, mesh.firstIndex + uint32_t(3 * (from - start)),
+                         mesh.vertexOffset, 0);
     }
 }
 
-void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
-                      const shader::FrameUniforms& frame) {
-    if (!scene_) throw std::logic_error("Renderer::record before setScene");
-    slots_.at(slot).uniforms.write(std::as_bytes(std::span(&frame, 1)));
-
-    // Previous contents are discarded (we clear); wait only for earlier copies out of
-    // the colour target and earlier depth writes.
+// The first part may discard what the targets held (it clears): it waits only for
+// earlier copies out of the colour target and earlier depth writes. A later part waits
+// for the attachment writes of the part before it, submitted on its own.
+void Renderer::prepareTargets(VkCommandBuffer cmd, bool first) const {
     const VkPipelineStageFlags2 attachmentStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0, attachmentStages,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    const VkAccessFlags2 attachmentAccess =
+        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    const VkImageLayout colorLayout = first ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    if (!msaa_.get() || first)
+        gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                        {colorLayout, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                         first ? VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT : attachmentStages,
+                         first ? VkAccessFlags2{0} : VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, attachmentStages,
+                         first ? VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT : attachmentAccess});
     if (msaa_.get())
         gpu::transition(cmd, msaa_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, attachmentStages,
-                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, attachmentStages,
-                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+                        {colorLayout, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, attachmentStages,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, attachmentStages, attachmentAccess});
     const VkPipelineStageFlags2 depthStages =
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     gpu::transition(cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
-                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStages,
+                    {first ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStages,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStages,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+}
 
-    beginRendering(cmd, background_);
-    drawAll(cmd, slot, frame, draws);
+void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
+                      const shader::FrameUniforms& frame, FramePart part) {
+    if (!scene_) throw std::logic_error("Renderer::record before setScene");
+    const bool first = part.first == 0, last = part.end >= triangleCount(draws);
+    if (first) slots_.at(slot).uniforms.write(std::as_bytes(std::span(&frame, 1)));
+
+    prepareTargets(cmd, first);
+    beginRendering(cmd, background_, first, last);
+    drawAll(cmd, slot, frame, draws, part);
     vkCmdEndRendering(cmd);
 
-    gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                    {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                     attachmentStages, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+    if (last)
+        gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                        {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
 }
 
 }  // namespace vkphong::render

@@ -47,6 +47,14 @@ struct RendererConfig {
     bool leanBuiltins = true;
 };
 
+// A part of a frame: the triangles [first, end) of a draw list, counted through its
+// draws in order (each draw's indexCount / 3). The first part clears the targets, the
+// last resolves and leaves the colour target for reading; the default is the whole.
+struct FramePart {
+    uint64_t first = 0;
+    uint64_t end = UINT64_MAX;
+};
+
 class Renderer {
 public:
     // Throws std::invalid_argument if the device cannot do `samples`.
@@ -63,7 +71,8 @@ public:
     // Records the frame into `cmd` using uniform slot `slot`; on completion the colour
     // target is in TRANSFER_SRC_OPTIMAL layout.
     void record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
-                const shader::FrameUniforms& frame);
+                const shader::FrameUniforms& frame, FramePart part = {});
+    uint64_t triangleCount(const scene::DrawList& draws) const;  // in the scene's meshes
 
     VkImage colorImage() const { return color_.get(); }
     VkFormat colorFormat() const { return colorFormat_; }
@@ -72,7 +81,8 @@ public:
 private:
     void createTargets();
     void writeDescriptors();
-    void beginRendering(VkCommandBuffer cmd, const glm::vec3& background) const;
+    void beginRendering(VkCommandBuffer cmd, const glm::vec3& background, bool first, bool last) const;
+    void prepareTargets(VkCommandBuffer cmd, bool first) const;
     // The pipeline specialised for the frame's counts (lights, mode, interpolation,
     // term), built on first use and kept (a mode switch in the viewer then costs nothing).
     // The pipeline for `key` (the frame's counts, then whether the draw is textured).
@@ -89,7 +99,8 @@ private:
     const ModulePair& leanModules(const PipelineKey& key);
     gpu::UniquePipeline makePipeline(VkShaderModule vertex, VkShaderModule fragment, const gpu::VertexLayout& layout,
                                      const PipelineKey& key) const;
-    void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws);
+    void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws,
+                 FramePart part);
 
     struct Slot {
         gpu::Buffer uniforms;

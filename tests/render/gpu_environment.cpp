@@ -50,7 +50,7 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     render::Renderer renderer(device(), config);
     renderer.setScene(scene);
     const render::ShadingOptions shading{request.mode, request.interpolation, request.term};
-    render::Capture capture(device());
+    render::Capture capture(device(), request.trianglesPerPart);
     capture.render(renderer, draws,
                    render::makeFrameUniforms(scene, float(request.width) / float(request.height), shading));
     const std::span<const uint8_t> rgba = capture.readback(renderer);

@@ -4,6 +4,7 @@
 
 #include "gpu/device.h"
 #include "gpu/instance.h"
+#include "render/frame_parts.h"
 #include "render/renderer.h"
 #include "render/shading.h"
 #include "scene/scene.h"
@@ -35,6 +36,7 @@ struct RenderRequest {
     render::Term term = render::Term::All;
     render::ShaderCode shaders = render::builtinShaders();
     bool leanBuiltins = true;  // RendererConfig::leanBuiltins
+    uint64_t trianglesPerPart = render::kTrianglesPerPart;  // render/frame_parts.h
 };
 
 Pixels renderJson(const std::string& json, const RenderRequest& request = {});

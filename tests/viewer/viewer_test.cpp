@@ -2,6 +2,7 @@
 // changes only its own region, resizes keep it presenting, edits reload.
 #include "viewer_fixture.h"
 
+#include <cmath>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 
@@ -140,6 +141,26 @@ TEST_F(Viewer, anEditedObjOfTheSceneReloadsIt) {
     ASSERT_TRUE(viewer.waitForOutput("reloaded", 10)) << viewer.out() << viewer.err();
     EXPECT_EQ(viewer.stop(), 0) << viewer.err();
     EXPECT_EQ(compare(readPng(shot.string()), capture((dir / "scene.json").string()), 0).pixels, 0);
+}
+
+// A model of more triangles than a part (render/frame_parts.h): the viewer draws its
+// frames in parts, submitted before the frame's own commands, as capture does.
+TEST_F(Viewer, aModelDrawnInPartsPresentsWhatCaptureWrites) {
+    constexpr int n = 130;  // 2 * 130 * 130 = 33,800 triangles: three parts
+    std::ofstream obj(dir / "waves.obj");
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j)
+            obj << "v " << i << ' ' << 4.0 * std::sin(i * 0.2) * std::cos(j * 0.15) << ' ' << j << '\n';
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const int a = i * (n + 1) + j + 1, b = a + n + 1;
+            obj << "f " << a << ' ' << a + 1 << ' ' << b + 1 << ' ' << b << '\n';
+        }
+    obj.close();
+    const std::string model = (dir / "waves.obj").string();
+    const fs::path shot = dir / "view.png";
+    expectClean(vkphong({"view", model, "--frames", "5", "--no-ui", "--screenshot", shot.string()}));
+    EXPECT_EQ(compare(readPng(shot.string()), capture(model), 0).pixels, 0);
 }
 
 // --fit on view is the camera capture --fit uses (one code path: scene_input).
