@@ -5,7 +5,9 @@
 // whose faults and zeroing were a third of the draw's time on this VM. With at most two
 // parts queued it keeps two parts binned and reuses their memory. The parts are drawn in
 // order into the same targets, so the image is the same, pixel for pixel
-// (tests/render/frame_parts_test.cpp); docs/performance.md has the figures.
+// (tests/render/frame_parts_test.cpp). Capture and the batch's ring use it; the viewer
+// draws whole frames, which overlap on the device where parts would serialise them
+// (slower frames once the memory is warm). docs/performance.md has the figures.
 #pragma once
 
 #include "renderer.h"

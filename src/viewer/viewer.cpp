@@ -81,7 +81,6 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       presenter_(device_, window, surface_.get(), config_.vsync),
       surfaceInfo_(surfaceDescription(presenter_.swapchain(), config_.vsync)),
       renderer_(device_, rendererConfig()),
-      parts_(device_),
       input_{&camera_, &controls_, &view_},
       ui_(instance.get(), device_, window, presenter_.swapchain()),
       composer_(device_),
@@ -184,10 +183,7 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     shading.mode = view_.shading;
     const shader::FrameUniforms uniforms =
         render::makeFrameUniforms(scene_, camera_.camera(), float(extent.width) / float(extent.height), shading, lights);
-    // Submitted before frame.cmd, which draws the last part (the presenter has waited for
-    // this slot's previous frame: its uniform slot is free).
-    const render::FramePart last = parts_.submitLeading(renderer_, frame.slot, draws, uniforms);
-    renderer_.record(frame.cmd, frame.slot, draws, uniforms, last);
+    renderer_.record(frame.cmd, frame.slot, draws, uniforms);
     // Into the UI layer's draw lists: never in what the viewer shows without the panel.
     if (view_.panelVisible && view_.lightMarkers)
         drawLightMarkers(lights, uniforms.view, uniforms.projection, camera_.camera());

@@ -17,7 +17,6 @@
 #include "gpu/instance.h"
 #include "platform/window.h"
 #include "render/png_file.h"
-#include "render/frame_parts.h"
 #include "render/renderer.h"
 #include "render/shader_files.h"
 #include "render/shading.h"
@@ -104,7 +103,6 @@ private:
     Presenter presenter_;
     std::string surfaceInfo_;
     render::Renderer renderer_;
-    render::PartSubmitter parts_;  // a large frame's parts but the last (render/frame_parts.h)
     Input input_;
     ImguiLayer ui_;
     FrameComposer composer_;

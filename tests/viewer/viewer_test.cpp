@@ -143,9 +143,10 @@ TEST_F(Viewer, anEditedObjOfTheSceneReloadsIt) {
     EXPECT_EQ(compare(readPng(shot.string()), capture((dir / "scene.json").string()), 0).pixels, 0);
 }
 
-// A model of more triangles than a part (render/frame_parts.h): the viewer draws its
-// frames in parts, submitted before the frame's own commands, as capture does.
-TEST_F(Viewer, aModelDrawnInPartsPresentsWhatCaptureWrites) {
+// A model of more triangles than a part (render/frame_parts.h): capture draws it in
+// parts, the viewer whole (its frames overlap on the device; parts would serialise them),
+// and the two images are the same.
+TEST_F(Viewer, aModelCaptureDrawsInPartsPresentsWhatCaptureWrites) {
     constexpr int n = 130;  // 2 * 130 * 130 = 33,800 triangles: three parts
     std::ofstream obj(dir / "waves.obj");
     for (int i = 0; i <= n; ++i)
