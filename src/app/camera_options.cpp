@@ -3,6 +3,7 @@
 #include "errors.h"
 
 #include "scene/camera_fit.h"
+#include "scene/model_camera.h"
 #include "scene/model_scene.h"
 
 #include <charconv>
@@ -38,6 +39,15 @@ void applyProjectionOptions(const RenderOptions& options, scene::Camera& camera)
         throw UsageError("--fovy: must be in (0, 180) degrees");
 }
 
+// --gltf-camera N, placed by its node at the parameters' values after --set.
+scene::Camera gltfCamera(const scene::Scene& scene, uint32_t index, const scene::BoundingSphere& drawn) {
+    try {
+        return scene::modelCamera(scene, index, scene.parameterValues(), drawn);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError("--gltf-camera " + std::to_string(index) + ": " + scene.file.string() + ": " + e.what());
+    }
+}
+
 }  // namespace
 
 glm::vec3 parseVector(const std::string& option, const std::string& text) {
@@ -66,10 +76,15 @@ void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
 void placeCamera(const RenderOptions& options, scene::Scene& scene) {
     const bool modelFile = scene::isModelFile(options.scene);
     // One traversal serves every use below: a large model's vertices are many.
-    const std::optional<scene::BoundingSphere> bounds =
-        scene.camera.fit || options.fit || modelFile ? scene::drawnBounds(scene, scene.parameterValues()) : std::nullopt;
+    const std::optional<scene::BoundingSphere> bounds = scene.camera.fit || options.fit || modelFile || options.gltfCamera
+                                                             ? scene::drawnBounds(scene, scene.parameterValues())
+                                                             : std::nullopt;
     const float aspect = float(options.width) / float(options.height);
-    if (scene.camera.fit && bounds) scene.camera = scene::fitCamera(scene.camera, *bounds, aspect);
+    if (options.gltfCamera) {
+        scene.camera = gltfCamera(scene, *options.gltfCamera, bounds.value_or(scene::BoundingSphere{}));
+    } else if (scene.camera.fit && bounds) {
+        scene.camera = scene::fitCamera(scene.camera, *bounds, aspect);
+    }
     applyCameraOptions(options, scene.camera);
     if (!bounds) return;  // nothing drawn: nothing to frame
     if (options.fit) {

@@ -21,8 +21,9 @@ glm::vec3 parseVector(const std::string& option, const std::string& text);
 // fovy outside (0, 180), a height not above 0) or --fovy sizes an orthographic view.
 void applyCameraOptions(const RenderOptions& options, scene::Camera& camera);
 
-// The camera a command renders with, from the scene's (parameters already set): a fitted
-// scene camera fitted again at the image's aspect, then the overrides, then --fit from
+// The camera a command renders with, from the scene's (parameters already set): the
+// model's glTF camera with --gltf-camera N (UsageError if it has none such), or a fitted
+// scene camera fitted again at the image's aspect; then the overrides, then --fit from
 // the direction they leave (eye towards centre). Without --fit, a model file's near and
 // far enclose the model as seen from the final eye, so an override cannot cut it off.
 void placeCamera(const RenderOptions& options, scene::Scene& scene);

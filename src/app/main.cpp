@@ -35,6 +35,10 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--frag", o.frag, "Custom fragment shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
     cmd.add_option("--device", o.device, "Vulkan device: an index or whole words of a name, as `vkphong info` lists them");
     cmd.add_option("--samples", o.samples, "Multisample count (1 = none)")->check(integerIn(1, 64));
+    cmd.add_option("--gltf-camera", o.gltfCamera,
+                   "Start from camera N of the model (a model file, or the scene's first import), placed by its "
+                   "node after --set; the options below then change it")
+        ->type_name("N");
     cmd.add_option("--eye", o.eye, "Camera eye X,Y,Z (replaces the scene's)");
     cmd.add_option("--center", o.center, "Camera centre X,Y,Z, the point looked at");
     cmd.add_option("--up", o.up, "Camera up X,Y,Z");

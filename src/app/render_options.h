@@ -27,6 +27,7 @@ struct RenderOptions {
     std::optional<float> fovy;
     std::optional<float> ortho;            // --ortho HEIGHT: orthographic, the view that many units high
     bool fit = false;                      // --fit: framed from the camera's direction after the overrides
+    std::optional<uint32_t> gltfCamera;    // --gltf-camera N: the model's camera N, before the overrides
     float time = 0.0f;                     // --time T: the animation's clock, seconds
 };
 

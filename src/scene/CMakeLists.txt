@@ -19,6 +19,7 @@ add_library(vkphong_scene STATIC
   camera_fit.cpp
   camera_projection.cpp
   camera_reader.cpp
+  model_camera.cpp
   animation.cpp
   animation_reader.cpp
   light_reader.cpp

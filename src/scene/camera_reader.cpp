@@ -1,5 +1,7 @@
 #include "camera_reader.h"
 
+#include "model_camera.h"
+
 #include "camera_fit.h"
 #include "traverse.h"
 
@@ -74,44 +76,16 @@ Camera readFitCamera(const Reader& r, const Scene& scene) {
     return fitCamera(c, boundsOf(r, scene), 1.0f);
 }
 
-Camera readGltfCamera(const Reader& r, const Scene& scene, const std::optional<ModelImports::First>& first) {
+Camera readGltfCamera(const Reader& r, const Scene& scene) {
     r.fields({"gltf"});
     const Reader index = r.at("gltf");
     const float n = index.number();
     if (!(n >= 0.0f && n == std::floor(n))) index.fail("expected a camera index (a non-negative integer)");
-    if (!first) index.fail("no model is imported, so there is no glTF camera");
-    const auto i = static_cast<std::size_t>(n);
-    if (i >= first->cameras.size()) {
-        index.fail("camera " + std::to_string(i) + " out of range (the first imported model has " +
-                   std::to_string(first->cameras.size()) + " cameras)");
+    try {
+        return modelCamera(scene, static_cast<std::size_t>(n), scene.parameterValues(), boundsOf(r, scene));
+    } catch (const std::invalid_argument& e) {
+        index.fail(e.what());
     }
-    const std::optional<ImportedCamera>& camera = first->cameras[i];
-    if (!camera) index.fail("camera " + std::to_string(i) + " is on no node of the model's scene");
-    std::vector<std::size_t> path = first->treePath;
-    path.insert(path.end(), camera->nodePath.begin(), camera->nodePath.end());
-    const glm::mat4 world = nodeMatrix(scene.root, path, scene.parameterValues());
-    // A glTF camera looks down its node's -z with +y up.
-    Camera c;
-    c.eye = glm::vec3(world * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    const glm::vec3 forward = glm::normalize(glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f));
-    c.up = glm::normalize(glm::mat3(world) * glm::vec3(0.0f, 1.0f, 0.0f));
-    const BoundingSphere bounds = boundsOf(r, scene);
-    // The centre (where the viewer orbits) at the depth of what is drawn.
-    c.center = c.eye + forward * std::max(glm::dot(bounds.center - c.eye, forward), camera->near);
-    c.fovy = camera->fovy;
-    if (camera->orthographic) {
-        c.projection = Camera::Projection::Orthographic;
-        c.height = camera->height;
-    }
-    if (camera->far) {
-        c.near = camera->near;
-        c.far = *camera->far;
-    } else {  // an infinite glTF far plane: enclose what is drawn instead
-        encloseSphere(c, bounds);
-        c.near = camera->near;
-        c.far = std::max(c.far, 2.0f * c.near);
-    }
-    return c;
 }
 
 }  // namespace
@@ -142,8 +116,8 @@ Camera readLookAtCamera(const Reader& r) {
     return c;
 }
 
-Camera readPlacedCamera(const Reader& r, const Scene& scene, const std::optional<ModelImports::First>& firstImport) {
-    return r.find("gltf") ? readGltfCamera(r, scene, firstImport) : readFitCamera(r, scene);
+Camera readPlacedCamera(const Reader& r, const Scene& scene) {
+    return r.find("gltf") ? readGltfCamera(r, scene) : readFitCamera(r, scene);
 }
 
 }  // namespace vkphong::scene

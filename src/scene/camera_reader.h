@@ -3,10 +3,8 @@
 // camera. The last two are read once the tree is.
 #pragma once
 
-#include "import_reader.h"
 #include "json_reader.h"
-
-#include <optional>
+#include "scene.h"
 
 namespace vkphong::scene {
 
@@ -16,6 +14,6 @@ bool placedAfterTree(const Reader& r);
 Camera readLookAtCamera(const Reader& r);
 
 // `scene` has its tree; the parameters' values in the file place the camera.
-Camera readPlacedCamera(const Reader& r, const Scene& scene, const std::optional<ModelImports::First>& firstImport);
+Camera readPlacedCamera(const Reader& r, const Scene& scene);
 
 }  // namespace vkphong::scene

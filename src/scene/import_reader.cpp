@@ -71,7 +71,11 @@ void ModelImports::read(const Reader& r, Node& node, int depth, const std::vecto
     node.children = std::move(roots);
     const std::string prefix = r.file() + ": " + import.path().text() + ": ";
     for (const std::string& w : model.warnings) scene_.loadWarnings.push_back(prefix + w);
-    if (!first_) first_ = First{treePath, model.cameras};
+    if (!scene_.modelCameras) {  // the first import: its cameras' paths from the root
+        scene_.modelCameras = model.cameras;
+        for (std::optional<ImportedCamera>& camera : *scene_.modelCameras)
+            if (camera) camera->nodePath.insert(camera->nodePath.begin(), treePath.begin(), treePath.end());
+    }
 }
 
 ModelImports::Loaded& ModelImports::load(const Reader& path, const Reader& node, int depth, const LoadCounts& counts) {

@@ -28,15 +28,8 @@ public:
 
     // The node `r` (at depth `depth`, reached by `treePath` from the root) imports a
     // model: its children, joints and material overrides go into `node`; `counts` grow
-    // by what the model adds.
+    // by what the model adds. The scene's first import gives Scene::modelCameras.
     void read(const Reader& r, Node& node, int depth, const std::vector<std::size_t>& treePath, LoadCounts& counts);
-
-    // The scene's first import in file order, for "camera": {"gltf": N}.
-    struct First {
-        std::vector<std::size_t> treePath;  // to the import node
-        std::vector<std::optional<ImportedCamera>> cameras;
-    };
-    const std::optional<First>& first() const { return first_; }
 
 private:
     struct Loaded {
@@ -55,7 +48,6 @@ private:
     Limits limits_;
     TransformReader readTransform_;
     std::map<std::string, Loaded> loaded_;  // by the path as opened: a file imported twice is read once
-    std::optional<First> first_;
     std::optional<std::size_t> sceneMaterials_;  // the scene file's own, before any import's
 };
 

@@ -24,16 +24,6 @@ struct ImportBudget {
     std::size_t lights = 0;  // used so far, against kMaxLights
 };
 
-// A glTF camera and the first node of the scene that carries it.
-struct ImportedCamera {
-    std::vector<std::size_t> nodePath;  // child indices: roots[nodePath[0]].children[nodePath[1]]...
-    bool orthographic = false;
-    float fovy = 45.0f;    // degrees (yfov); perspective only
-    float height = 2.0f;   // 2 * ymag; orthographic only (xmag is left to the image's aspect)
-    float near = 0.1f;
-    std::optional<float> far;  // none: infinite
-};
-
 struct ImportedModel {
     std::vector<Node> roots;  // geometry indexes the meshes and materials below
     std::vector<Mesh> meshes;
@@ -42,7 +32,8 @@ struct ImportedModel {
     // defaultModelMaterial() if a primitive names none.
     std::vector<Material> materials;
     std::vector<Texture> textures;  // what the materials' `texture` indexes
-    std::vector<std::optional<ImportedCamera>> cameras;  // by glTF index; none if no node uses it
+    // By glTF index; none if no node uses it. nodePath from the roots: roots[nodePath[0]]...
+    std::vector<std::optional<ImportedCamera>> cameras;
     std::vector<std::size_t> preorder;  // the glTF index of each node of `roots`, depth first
     std::vector<std::filesystem::path> files;            // the file, then its buffers and images
     std::vector<std::string> warnings;                   // "FILE: what"

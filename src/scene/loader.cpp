@@ -62,7 +62,7 @@ public:
         if (auto r = top.find("materials")) readMaterials(*r);
         if (auto r = top.find("animation")) scene_.animation = readAnimation(*r, scene_.parameters);
         scene_.root = readNode(top.at("root"), 1);
-        if (placedAfterTree(camera)) scene_.camera = readPlacedCamera(camera, scene_, imports_.first());
+        if (placedAfterTree(camera)) scene_.camera = readPlacedCamera(camera, scene_);
         return std::move(scene_);
     }
 

@@ -40,6 +40,7 @@ void addModel(Scene& scene, const std::filesystem::path& path, const Limits& lim
     scene.materials = std::move(model.materials);
     scene.textures = std::move(model.textures);
     scene.root.children = std::move(model.roots);
+    scene.modelCameras = std::move(model.cameras);  // their paths from the roots: from the root
     scene.inputFiles = std::move(model.files);
     scene.loadWarnings = std::move(model.warnings);
 }

@@ -110,6 +110,16 @@ struct Animation {
     std::vector<Track> tracks;  // in file order
 };
 
+// A glTF camera and the first node of the model's scene that carries it.
+struct ImportedCamera {
+    std::vector<std::size_t> nodePath;  // child indices to that node (from where, the holder says)
+    bool orthographic = false;
+    float fovy = 45.0f;    // degrees (yfov); perspective only
+    float height = 2.0f;   // 2 * ymag; orthographic only (xmag is left to the image's aspect)
+    float near = 0.1f;
+    std::optional<float> far;  // none: infinite
+};
+
 struct Scene {
     Camera camera;
     glm::vec3 background{0.0f};
@@ -122,6 +132,11 @@ struct Scene {
     std::vector<Texture> textures;      // what materials' `texture` indexes
     Node root;
     std::optional<Animation> animation;
+    // The cameras of the scene's first imported model in file order, or of the model when
+    // the scene is a model file, by glTF index, nodePath from the root (root.children[..]);
+    // none where no node carries one. No value: no model. "camera": {"gltf": N} and
+    // --gltf-camera N choose from these (model_camera.h).
+    std::optional<std::vector<std::optional<ImportedCamera>>> modelCameras;
     std::filesystem::path file;  // the scene file as named to the loader; messages start with it
     // The files the scene was read from, each once: the scene file (unless parsed from
     // text), then each OBJ and each imported model followed by its buffers and images,

@@ -107,5 +107,65 @@ TEST_F(Fit, aModelFileSeenFromAFarEyeIsNotCutByTheFarPlane) {
     EXPECT_NEAR(box.minY + box.maxY, 199, 3);
 }
 
+// --gltf-camera N: the model's camera N as the starting camera, as "camera": {"gltf": N}
+// in a scene file would place it, but at the parameters' values after --set.
+const std::string kGltfData = std::string(VKPHONG_SCENES) + "/../../tests/data/gltf/";
+
+// hierarchy.gltf (its camera sits on a node below "arm") imported with a joint on "arm"
+// driven by theta; CAMERA and THETA replaced.
+class GltfCamera : public Fit {
+protected:
+    fs::path hierarchy(const std::string& name, const std::string& camera, const std::string& theta) const {
+        std::string text = R"({ "format": "vkphong-scene/1", "camera": CAMERA,
+            "parameters": { "theta": { "value": THETA } },
+            "lighting": { "ambient": [0.3, 0.3, 0.3], "lights": [ { "type": "directional", "to_light": [1, 1, 1] } ] },
+            "root": { "children": [ { "import": "HIERARCHY",
+                "joints": { "arm": [ { "rotate": { "angle": "theta", "axis": [0, 0, 1] } } ] } } ] } })";
+        text.replace(text.find("THETA"), 5, theta);
+        text.replace(text.find("HIERARCHY"), 9, kGltfData + "hierarchy.gltf");
+        return writeWithCamera(name, text, camera);
+    }
+};
+
+TEST_F(GltfCamera, optionGivesTheImageOfTheSameCameraInTheSceneFile) {
+    const Image inFile = capture(hierarchy("in_file.json", R"({"gltf": 0})", "0"), 160, 120);
+    const fs::path other = hierarchy("look_at.json", kMissingCamera, "0");
+    EXPECT_NE(compare(capture(other, 160, 120), inFile, 0).pixels, 0) << "the look-at camera sees otherwise";
+    EXPECT_GT(drawnBox(inFile).pixels, 0);
+    EXPECT_EQ(compare(capture(other, 160, 120, {"--gltf-camera", "0"}), inFile, 0).pixels, 0);
+}
+
+// The camera's node is below the joint: --set theta=40 turns the camera with the arm,
+// to where the file's camera is with theta 40 in the file.
+TEST_F(GltfCamera, optionPlacesTheCameraAfterSet) {
+    const Image at40 = capture(hierarchy("at40.json", R"({"gltf": 0})", "40"), 160, 120);
+    const fs::path at0 = hierarchy("at0.json", kMissingCamera, "0");
+    EXPECT_EQ(compare(capture(at0, 160, 120, {"--set", "theta=40", "--gltf-camera", "0"}), at40, 0).pixels, 0);
+    EXPECT_NE(compare(capture(at0, 160, 120, {"--set", "theta=40", "--gltf-camera", "0", "--fovy", "20"}), at40, 0)
+                  .pixels,
+              0)
+        << "the overrides apply after it";
+}
+
+TEST_F(GltfCamera, aModelFileAloneStartsFromItsCameraInsteadOfTheFittedOne) {
+    const fs::path model = kGltfData + "hierarchy.gltf";
+    const Image own = capture(model, 160, 120, {"--gltf-camera", "0"});
+    EXPECT_GT(drawnBox(own).pixels, 0);
+    EXPECT_NE(compare(own, capture(model, 160, 120), 0).pixels, 0);
+}
+
+TEST_F(GltfCamera, aCameraTheModelLacksIsRefusedWithNothingWritten) {
+    const std::string out = (dir / "x.png").string();
+    const auto refused = [&](const std::string& scene, const std::string& index) {
+        return vkphong({"capture", scene, "-o", out, "--gltf-camera", index});
+    };
+    expectFailure(refused(kGltfData + "hierarchy.gltf", "1"), 2,
+                  "--gltf-camera 1: " + kGltfData + "hierarchy.gltf: camera 1 out of range (the first imported model "
+                  "has 1 camera)");
+    expectFailure(refused(kGltfData + "cube.obj", "0"), 2, "(the first imported model has no cameras)");
+    expectFailure(refused(kRobot, "0"), 2, "--gltf-camera 0: " + kRobot + ": no model is imported");
+    EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace vkphong::test

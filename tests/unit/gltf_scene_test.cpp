@@ -4,6 +4,8 @@
 #include "scene/camera_fit.h"
 #include "scene/gltf_material.h"
 #include "scene/loader.h"
+#include "scene/model_camera.h"
+#include "scene/model_scene.h"
 #include "scene/transform_check.h"
 #include "scene/traverse.h"
 
@@ -38,6 +40,15 @@ std::string importing(const std::string& file, const std::string& extra = "") {
 }
 
 Scene parse(const std::string& text) { return parseScene(text, "x.json"); }
+
+std::string errorOfCamera(const Scene& s, std::size_t index) {
+    try {
+        (void)modelCamera(s, index, s.parameterValues(), BoundingSphere{});
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "";
+}
 
 DrawList drawsOf(const Scene& s) {
     MatrixStack stack;
@@ -157,9 +168,42 @@ TEST(GltfScenes, aGltfCameraIsPlacedByItsNodesWorldMatrix) {
 
 TEST(GltfScenes, aGltfCameraTheModelLacksIsRefused) {
     EXPECT_EQ(test::errorOf(sceneText(importing("hierarchy.gltf"), R"({"gltf": 1})")),
-              "x.json: camera.gltf: camera 1 out of range (the first imported model has 1 cameras)");
+              "x.json: camera.gltf: camera 1 out of range (the first imported model has 1 camera)");
     EXPECT_EQ(test::errorOf(sceneText(R"({"name": "none"})", R"({"gltf": 0})")),
               "x.json: camera.gltf: no model is imported, so there is no glTF camera");
+}
+
+// A model file given alone keeps its cameras, their paths from the root, for
+// --gltf-camera: the same placement without the scene's T(10, 0, 0).
+TEST(GltfScenes, aModelFileAloneKeepsItsCamerasPlacedByTheirNodes) {
+    const Scene s = sceneForModel(gltfData("hierarchy.gltf"));
+    ASSERT_TRUE(s.modelCameras.has_value());
+    ASSERT_EQ(s.modelCameras->size(), 1u);
+    const BoundingSphere drawn = drawnBounds(s, {}).value();
+    const Camera c = modelCamera(s, 0, {}, drawn);
+    const glm::dmat4 world = kBase * kArm * kEye;
+    test::expectNear(c.eye, glm::dvec3(world * glm::dvec4(0, 0, 0, 1)), 1e-4);
+    const glm::dvec3 forward = glm::normalize(glm::dmat3(world) * glm::dvec3(0, 0, -1));
+    test::expectNear(glm::normalize(glm::dvec3(c.center - c.eye)), forward, 1e-5);
+    test::expectNear(c.up, glm::normalize(glm::dmat3(world) * glm::dvec3(0, 1, 0)), 1e-5);
+    EXPECT_FLOAT_EQ(c.far, 50.0f);
+    EXPECT_EQ(errorOfCamera(s, 1), "camera 1 out of range (the first imported model has 1 camera)");
+    // An OBJ has no cameras; a scene that imports nothing has no model at all.
+    EXPECT_EQ(errorOfCamera(sceneForModel(gltfData("cube.obj")), 0),
+              "camera 0 out of range (the first imported model has no cameras)");
+    EXPECT_EQ(errorOfCamera(parse(sceneText(R"({"name": "none"})")), 0),
+              "no model is imported, so there is no glTF camera");
+}
+
+// Placed at the values it is given: a joint above the camera's node turns the camera.
+TEST(GltfScenes, aModelCameraFollowsTheJointsAtTheGivenValues) {
+    const Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"arm": [{"rotate": {"angle": "theta", "axis": [0, 0, 1]}}]})")));
+    const BoundingSphere drawn = drawnBounds(s, s.parameterValues()).value();
+    const std::vector<float> theta{40.0f};
+    const Camera c = modelCamera(s, 0, theta, drawn);
+    const glm::dmat4 world = T(10, 0, 0) * kBase * kArm * Rz(40) * kEye;
+    test::expectNear(c.eye, glm::dvec3(world * glm::dvec4(0, 0, 0, 1)), 1e-4);
+    test::expectNear(c.up, glm::normalize(glm::dmat3(world) * glm::dvec3(0, 1, 0)), 1e-5);
 }
 
 TEST(GltfScenes, inputFilesListTheModelAndItsBuffersOnceEach) {

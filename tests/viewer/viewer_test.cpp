@@ -178,6 +178,19 @@ TEST_F(Viewer, fitOptionFramesTheViewAsCaptureDoes) {
     EXPECT_NE(compare(readPng(shot.string()), capture(scene), 0).pixels, 0);
 }
 
+// --gltf-camera on view starts from the model's camera, as on capture.
+TEST_F(Viewer, gltfCameraOptionShowsWhatCaptureWrites) {
+    const std::string model = kScenes + "/../../tests/data/gltf/hierarchy.gltf";
+    const fs::path shot = dir / "view.png";
+    std::vector<std::string> args{"view", model, "--frames", "5", "--no-ui", "--screenshot", shot.string(),
+                                  "--gltf-camera", "0"};
+    expectClean(vkphong(args));
+    std::vector<std::string> options = kSize;
+    options.insert(options.end(), {"--gltf-camera", "0"});
+    EXPECT_EQ(compare(readPng(shot.string()), capture(model, options), 0).pixels, 0);
+    EXPECT_NE(compare(readPng(shot.string()), capture(model), 0).pixels, 0);
+}
+
 TEST_F(Viewer, brokenSceneIsRefusedBeforeAnyWindowOpens) {
     std::ofstream(dir / "bad.json") << "{ \"format\": \"vkphong-scene/1\" }";
     const RunResult r = vkphong({"view", (dir / "bad.json").string(), "--frames", "1"});
