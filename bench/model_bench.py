@@ -146,8 +146,15 @@ def main():
             for tool, (cmd, e) in cmds.items():
                 run(cmd, e, work)  # warm-up: the file cache, lavapipe's shader cache
             results = {tool: [] for tool in cmds}
-            for _ in range(args.runs):
-                for tool, (cmd, e) in cmds.items():
+            # A process that starts right after f3d exits pays 10-15 ms more in
+            # vkCreateInstance (measured with the small models: 86-90 against 74-78 ms), so
+            # each round runs f3d first and then the vkphong builds in a turning order:
+            # with --baseline each follows f3d in half the rounds.
+            builds = list(binaries)
+            for round_ in range(args.runs):
+                turn = round_ % len(builds)
+                for tool in ["f3d", *builds[turn:], *builds[:turn]]:
+                    cmd, e = cmds[tool]
                     results[tool].append(run(cmd, e, work))
             med = {tool: (statistics.median(r[0] for r in rs), statistics.median(r[1] for r in rs))
                    for tool, rs in results.items()}
