@@ -3,7 +3,6 @@
 #include "gpu/check.h"
 #include "gpu/commands.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace vkphong::render {

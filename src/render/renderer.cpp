@@ -197,6 +197,7 @@ void Renderer::setShaders(const ShaderCode& shaders) {
 }
 
 uint64_t Renderer::triangleCount(const scene::DrawList& draws) const {
+    if (!scene_) throw std::logic_error("Renderer::triangleCount before setScene");
     uint64_t count = 0;
     for (const scene::Draw& draw : draws) count += scene_->mesh(draw.mesh).indexCount / 3;
     return count;

@@ -1,9 +1,7 @@
 #include "camera_reader.h"
 
-#include "model_camera.h"
-
 #include "camera_fit.h"
-#include "traverse.h"
+#include "model_camera.h"
 
 #include <cmath>
 #include <stdexcept>
