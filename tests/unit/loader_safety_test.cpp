@@ -8,6 +8,7 @@
 #include "test_util.h"
 
 #include <cstdlib>
+#include <pthread.h>
 #include <sys/stat.h>
 
 namespace vkphong::scene {
@@ -101,8 +102,36 @@ std::string nested(std::size_t count, const std::string& inner = "") {
     return json;
 }
 
+// The loader's recursion takes under 0.5 KiB of stack a level in a release build (1000
+// levels pass with `ulimit -s 512`), so the main thread's 8 MiB are far from the limit.
+// AddressSanitizer's redzones make each frame about 16 times larger, so under it the
+// deep scene is loaded on a thread with a 64 MiB stack.
+std::string errorOfDeep(const std::string& json) {
+#if defined(__SANITIZE_ADDRESS__)
+    struct Job {
+        const std::string& json;
+        std::string error;
+    } job{json, {}};
+    pthread_attr_t attr;
+    pthread_attr_init(&attr);
+    pthread_attr_setstacksize(&attr, std::size_t(64) << 20);
+    pthread_t thread;
+    const auto run = [](void* p) -> void* {
+        auto* j = static_cast<Job*>(p);
+        j->error = errorOf(j->json);
+        return nullptr;
+    };
+    EXPECT_EQ(pthread_create(&thread, &attr, run, &job), 0);
+    pthread_join(thread, nullptr);
+    pthread_attr_destroy(&attr);
+    return job.error;
+#else
+    return errorOf(json);
+#endif
+}
+
 TEST(LoadSceneLongPaths, theDepthLimitsMessageKeepsTheFirstThreeAndLastFiveParts) {
-    EXPECT_EQ(errorOf(withRoot(nested(1001))),
+    EXPECT_EQ(errorOfDeep(withRoot(nested(1001))),
               "x.json: root.children[0].children[0]...(993 more)..."
               "children[0].children[0].children[0].children[0].children[0]: nodes nested deeper than 1000");
 }

@@ -30,7 +30,9 @@ ObjData byTinyobj(const std::string& text) {
 }
 
 bool sameBits(const std::vector<tinyobj::real_t>& a, const std::vector<tinyobj::real_t>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(tinyobj::real_t)) == 0;
+    // memcmp of an empty vector's data() (null) is undefined, and UBSan says so.
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(tinyobj::real_t)) == 0);
 }
 
 // The faces of all shapes, in file order: what the mesh builder reads.
