@@ -60,6 +60,11 @@ void submit(const Device& device, VkCommandBuffer cmd, VkFence fence) {
     VK_CHECK(vkQueueSubmit2(device.queue(), 1, &info, fence));
 }
 
+void waitAndReset(VkDevice device, VkFence fence) {
+    VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkResetFences(device, 1, &fence));
+}
+
 void submitAndWait(const Device& device, VkCommandBuffer cmd) {
     UniqueFence fence = makeFence(device.get(), false);
     submit(device, cmd, fence.get());

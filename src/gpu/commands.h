@@ -18,6 +18,9 @@ void endCommands(VkCommandBuffer cmd);
 // Submits `cmd` (already ended) to the device's queue, to signal `fence` when done.
 void submit(const Device& device, VkCommandBuffer cmd, VkFence fence);
 
+// Waits for `fence` to be signalled, then resets it for the next submit.
+void waitAndReset(VkDevice device, VkFence fence);
+
 // Submits `cmd` (already ended) to the device's queue and waits for it to finish.
 void submitAndWait(const Device& device, VkCommandBuffer cmd);
 

@@ -1,6 +1,5 @@
 #include "capture_ring.h"
 
-#include "gpu/check.h"
 #include "gpu/commands.h"
 #include "gpu/image.h"
 
@@ -42,9 +41,7 @@ std::span<const uint8_t> CaptureRing::collect() {
     if (pending_.empty()) throw std::logic_error("CaptureRing::collect with nothing submitted");
     Slot& slot = slots_[pending_.front()];
     pending_.pop_front();
-    VkFence fence = slot.fence.get();
-    VK_CHECK(vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, UINT64_MAX));
-    VK_CHECK(vkResetFences(device_.get(), 1, &fence));
+    gpu::waitAndReset(device_.get(), slot.fence.get());
     return {reinterpret_cast<const uint8_t*>(slot.readback.data()), size_t(slot.readback.size())};
 }
 

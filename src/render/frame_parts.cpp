@@ -1,6 +1,5 @@
 #include "frame_parts.h"
 
-#include "gpu/check.h"
 #include "gpu/commands.h"
 
 #include <stdexcept>
@@ -23,9 +22,7 @@ PartSubmitter::~PartSubmitter() {
 void PartSubmitter::waitFor(uint32_t buffer) {
     Buffer& b = buffers_[buffer];
     if (!b.pending) return;
-    VkFence fence = b.fence.get();
-    VK_CHECK(vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, UINT64_MAX));
-    VK_CHECK(vkResetFences(device_.get(), 1, &fence));
+    gpu::waitAndReset(device_.get(), b.fence.get());
     b.pending = false;
 }
 

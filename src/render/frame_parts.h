@@ -20,8 +20,9 @@
 
 namespace vkphong::render {
 
-// Triangles per part: measured on the 1M-triangle bench models (bench/model_bench.py).
-// Parts of 8K to 64K triangles all gave the same gain; smaller parts add submissions.
+// Triangles per part: measured on the 1M-triangle bench models (docs/performance.md).
+// Parts of 8K and 16K gave the shortest draw and the lowest peak, 64K a little less of
+// both, 256K little; below 16K the gain flattens while the submissions multiply.
 constexpr uint64_t kTrianglesPerPart = 16384;
 
 class PartSubmitter {
