@@ -5,6 +5,7 @@ add_library(vkphong_scene STATIC
   obj_mesh.cpp
   obj_mtl.cpp
   obj_simple_parse.cpp
+  obj_text_check.cpp
   obj_triangulate.cpp
   shared_vertices.cpp
   scene.cpp

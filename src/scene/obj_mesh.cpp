@@ -2,6 +2,7 @@
 
 #include "io/input_file.h"
 #include "obj_simple_parse.h"
+#include "obj_text_check.h"
 #include "obj_triangulate.h"
 #include "shared_vertices.h"
 
@@ -230,6 +231,7 @@ ObjData parseObj(const std::filesystem::path& path, tinyobj::MaterialReader* mat
     std::string bytes = io::readInputFile(path);
     ObjData data;
     if (parseSimpleObj(bytes, data)) return data;
+    checkObjText(bytes, path);  // what tinyobjloader would read as another number
     data = ObjData();
     std::istringstream text(std::move(bytes));  // moved, not copied: the file can be large
     std::string errors;

@@ -95,5 +95,17 @@ TEST_F(SceneSafety, theShippedScenesLoadWithoutWarningsOrNotes) {
     }
 }
 
+// Issue 17 item 11: tinyobjloader reads "nan" as 0 and wraps indices past INT_MAX.
+TEST_F(SceneSafety, objNumbersThatWouldBeReadAsOthersAreRefusedAtTheirLine) {
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const fs::path nan = write("nan.obj", "v nan 1 0\n" + tri + "f 2 3 4\n");
+    expectRefused(capture(nan), nan.string() + ":1: \"nan\" is not a number");
+    const fs::path wrap = write("wrap.obj", tri + "f 1 2 2147483648\n");
+    expectRefused(capture(wrap), wrap.string() + ":4: vertex index \"2147483648\" out of range (3 vertices in the file)");
+    const fs::path huge = write("huge.obj", tri + "f 1 2 99999999999999999999\n");
+    expectRefused(capture(huge),
+                  huge.string() + ":4: vertex index \"99999999999999999999\" out of range (3 vertices in the file)");
+}
+
 }  // namespace
 }  // namespace vkphong::test

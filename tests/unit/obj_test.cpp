@@ -95,6 +95,38 @@ TEST(LoadObj, outOfRangeIndexThrowsNamingTheFile) {
     EXPECT_NE(message.find("bad.obj"), std::string::npos) << message;
 }
 
+// tinyobjloader reads "nan" and "inf" as 0 and wraps indices past INT_MAX (atoi): each
+// is refused at its line, as an index past its list is (docs/scene_format.md, "Indices").
+TEST(LoadObj, numbersTinyobjloaderWouldReadOtherwiseAreRefusedAtTheirLine) {
+    const test::TempDir dir;
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const auto refused = [&](const std::string& name, const std::string& text) {
+        return errorOf(dir.write(name, text));
+    };
+    const std::string at = (dir.path() / "x.obj").string();
+    EXPECT_EQ(refused("x.obj", "v nan 1 0\n" + tri + "f 2 3 4\n"), at + ":1: \"nan\" is not a number");
+    EXPECT_EQ(refused("x.obj", tri + "v inf 1 0\nf 1 2 3\n"), at + ":4: \"inf\" is not a number");
+    EXPECT_EQ(refused("x.obj", tri + "vn 0 -nan 1\nf 1//1 2//1 3//1\n"), at + ":4: \"-nan\" is not a number");
+    EXPECT_EQ(refused("x.obj", tri + "vt 0 INF\nf 1/1 2/1 3/1\n"), at + ":4: \"INF\" is not a number");
+    EXPECT_EQ(refused("x.obj", "v 1e39 1 0\n" + tri + "f 2 3 4\n"),
+              at + ":1: \"1e39\" is out of range (a float's largest is 3.4e38)");
+    EXPECT_EQ(refused("x.obj", tri + "f 1 2 99999999999999999999\n"),
+              at + ":4: vertex index \"99999999999999999999\" out of range (3 vertices in the file)");
+    EXPECT_EQ(refused("x.obj", tri + "f 1 2 2147483648\n"),
+              at + ":4: vertex index \"2147483648\" out of range (3 vertices in the file)");
+    EXPECT_EQ(refused("x.obj", tri + "f 1 2 -4\n"), at + ":4: vertex index \"-4\" out of range (3 vertices above the line)");
+    EXPECT_EQ(refused("x.obj", tri + "vt 0 0\nf 1/1 2/2 3/1\n"),
+              at + ":5: texture coordinate index \"2\" out of range (1 texture coordinates in the file)");
+    EXPECT_EQ(refused("x.obj", tri + "f 1 2 3x\n"), at + ":4: vertex index \"3x\" is not an integer");
+    const std::string longText(200, '7');
+    EXPECT_EQ(refused("x.obj", tri + "f 1 2 " + longText + "\n"),
+              at + ":4: vertex index \"" + longText.substr(0, 80) + "\"... out of range (3 vertices in the file)");
+    // What tinyobjloader reads as written still loads: an underflow, '+', ".5", a comment.
+    EXPECT_EQ(loadObj(dir.write("ok.obj", "v 1e-400 0 0 # a\nv +1 0 0\nv .5 1 0\nvn 0 0 1\nf 1//1 2//1 3//-1\n"))
+                  .indices.size(),
+              3u);
+}
+
 TEST(LoadObj, onlyRegularFilesAreReadAndTheOthersAreNamedByKind) {
     test::expectOnlyRegularFilesRead("pipe.obj", [](const std::filesystem::path& file) { return errorOf(file); });
 }
