@@ -1,7 +1,5 @@
 #include "memory.h"
 
-#include "check.h"
-
 namespace vkphong::gpu {
 
 UniqueMemory allocateMemory(const Device& device, const VkMemoryRequirements& requirements,
@@ -12,6 +10,12 @@ UniqueMemory allocateMemory(const Device& device, const VkMemoryRequirements& re
     VkDeviceMemory memory;
     VK_CHECK(vkAllocateMemory(device.get(), &alloc, nullptr, &memory));
     return UniqueMemory(device.get(), memory);
+}
+
+std::string outOfMemoryMessage(const std::string& what, VkResult result) {
+    if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY) return what + ": out of device memory";
+    if (result == VK_ERROR_OUT_OF_HOST_MEMORY) return what + ": out of host memory";
+    return {};
 }
 
 }  // namespace vkphong::gpu

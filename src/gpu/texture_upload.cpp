@@ -2,6 +2,7 @@
 
 #include "buffer.h"
 #include "commands.h"
+#include "memory.h"
 
 #include <algorithm>
 #include <bit>
@@ -83,9 +84,15 @@ std::vector<Image> uploadTextures(const Device& device, std::span<const TextureI
         const uint32_t levels = t.mipmaps ? mipLevelCount(t.width, t.height) : 1;
         constexpr VkImageUsageFlags usage =
             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-        images.emplace_back(device, ImageDesc{{t.width, t.height}, t.format, usage, VK_SAMPLE_COUNT_1_BIT,
-                                              VK_IMAGE_ASPECT_COLOR_BIT, levels});
-        staging.push_back(makeBuffer(device, std::as_bytes(t.rgba), VK_BUFFER_USAGE_TRANSFER_SRC_BIT));
+        const std::string what =
+            "texture '" + t.name + "' (" + std::to_string(t.width) + " x " + std::to_string(t.height) + ")";
+        images.push_back(allocateFor(what, [&] {
+            return Image(device, ImageDesc{{t.width, t.height}, t.format, usage, VK_SAMPLE_COUNT_1_BIT,
+                                           VK_IMAGE_ASPECT_COLOR_BIT, levels});
+        }));
+        staging.push_back(allocateFor(what + ", its staging buffer", [&] {
+            return makeBuffer(device, std::as_bytes(t.rgba), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+        }));
         recordUpload(cmd, images.back().get(), t, levels, staging.back().get());
     }
     endCommands(cmd);

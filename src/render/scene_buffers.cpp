@@ -1,5 +1,6 @@
 #include "scene_buffers.h"
 
+#include "gpu/memory.h"
 #include "io/huge_pages.h"
 
 #include "shared.h"
@@ -35,10 +36,15 @@ SceneBuffers::SceneBuffers(const gpu::Device& device, const scene::Scene& scene)
     // Each mesh is copied straight into the mapped buffers, not gathered in a vector
     // first: for a model of a million triangles that copy was tens of MiB more peak
     // memory and first-touch page faults, which this VM is slow at (docs/performance.md).
-    vertices_ = gpu::Buffer(device, std::max<std::size_t>(vertexCount * sizeof(scene::Vertex), 16),
-                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    indices_ = gpu::Buffer(device, std::max<std::size_t>(indexCount * sizeof(uint32_t), 16),
+    const std::string meshes = " of " + std::to_string(scene.meshes.size()) + " meshes";
+    vertices_ = gpu::allocateFor("the vertex buffer (" + std::to_string(vertexCount) + " vertices" + meshes + ")", [&] {
+        return gpu::Buffer(device, std::max<std::size_t>(vertexCount * sizeof(scene::Vertex), 16),
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    });
+    indices_ = gpu::allocateFor("the index buffer (" + std::to_string(indexCount / 3) + " triangles" + meshes + ")", [&] {
+        return gpu::Buffer(device, std::max<std::size_t>(indexCount * sizeof(uint32_t), 16),
                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    });
     // On a CPU device the mapped memory is ordinary process memory, first written here;
     // elsewhere the hint is refused, harmlessly.
     io::adviseHugePages(vertices_.data(), vertexCount * sizeof(scene::Vertex));

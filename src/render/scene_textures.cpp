@@ -24,7 +24,8 @@ VkFilter filter(scene::Filter f) { return f == scene::Filter::Nearest ? VK_FILTE
 constexpr std::array<std::uint8_t, 4> kWhite{255, 255, 255, 255};
 
 gpu::TextureImage uploadOf(const scene::Texture& t) {
-    return {t.width, t.height, t.rgba, t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, t.sampler.mipmaps};
+    return {t.width, t.height, t.rgba, t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, t.sampler.mipmaps,
+            t.name};
 }
 
 gpu::UniqueSampler makeSampler(VkDevice device, const VkSamplerCreateInfo& info) {
@@ -50,7 +51,7 @@ VkSamplerCreateInfo samplerInfo(const scene::Sampler& s, uint32_t mipLevels) {
 }
 
 SceneTextures::SceneTextures(const gpu::Device& device, const scene::Scene& scene, VkDescriptorSetLayout layout) {
-    std::vector<gpu::TextureImage> uploads{{1, 1, kWhite, VK_FORMAT_R8G8B8A8_UNORM, false}};
+    std::vector<gpu::TextureImage> uploads{{1, 1, kWhite, VK_FORMAT_R8G8B8A8_UNORM, false, "white"}};
     for (const scene::Texture& t : scene.textures) uploads.push_back(uploadOf(t));
     images_ = gpu::uploadTextures(device, uploads);
 

@@ -36,6 +36,7 @@ add_library(vkphong_scene STATIC
   gltf_import.cpp
   gltf_lights.cpp
   texture.cpp
+  image_header.cpp
   obj_import.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.

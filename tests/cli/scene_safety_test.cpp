@@ -107,5 +107,25 @@ TEST_F(SceneSafety, objNumbersThatWouldBeReadAsOthersAreRefusedAtTheirLine) {
                   huge.string() + ":4: vertex index \"99999999999999999999\" out of range (3 vertices in the file)");
 }
 
+// A PNG signature and IHDR claiming `width` x `height`, and nothing to decode.
+std::string pngHeader(std::uint32_t width, std::uint32_t height) {
+    const auto be = [](std::uint32_t v) { return std::string{char(v >> 24), char(v >> 16 & 0xFF), char(v >> 8 & 0xFF), char(v & 0xFF)}; };
+    return std::string("\x89PNG\r\n\x1a\n", 8) + be(13) + "IHDR" + be(width) + be(height) +
+           std::string("\x08\x06\x00\x00\x00", 5) + be(0);
+}
+
+// Issue 17 item 12: the size is read from the header, before a byte is decoded.
+TEST_F(SceneSafety, aTextureOverTheBudgetOrTheSideLimitIsRefusedFromItsHeader) {
+    write("big.png", pngHeader(16384, 16384));
+    write("m.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd big.png\n");
+    const fs::path model = write("m.obj", "mtllib m.mtl\nusemtl wood\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n");
+    const std::string prefix = model.string() + ": " + (dir / "m.mtl").string() + ": map_Kd of \"wood\": " +
+                               (dir / "big.png").string() + ": ";
+    expectRefused(capture(model), prefix + "16384 x 16384 texels (1024.0 MiB decoded) are over the texture budget of "
+                                           "256.0 MiB (set VKPHONG_MAX_TEXTURE_BYTES to raise it)");
+    write("big.png", pngHeader(60000, 4));
+    expectRefused(capture(model), prefix + "60000 x 4 texels exceed the limit of 16384 on a side");
+}
+
 }  // namespace
 }  // namespace vkphong::test

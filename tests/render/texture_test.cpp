@@ -2,6 +2,7 @@
 // checked against kd * texel (sRGB decoded) * Ld * N.L + ka * texel * La on the CPU.
 #include "gpu_environment.h"
 
+#include "gpu/memory.h"
 #include "scene/model_scene.h"
 
 #include <cmath>
@@ -85,6 +86,25 @@ TEST_F(Textures, gouraudModulatesTheInterpolatedKdTermByTheTexel) {
     const glm::vec3 c = glm::vec3(0.8f, 0.9f, 1.0f) * linear({30, 60, 90});
     EXPECT_TRUE(near(p.at(16, 48), toUnorm8(c * 0.8f)));
     EXPECT_TRUE(near(p.at(48, 16), toUnorm8(glm::vec3(0.8f, 0.9f, 1.0f) * linear({200, 100, 50}) * 0.8f)));
+}
+
+// Running out of memory cannot be forced on lavapipe without a validation error, so the
+// naming is tested on the wrapper every texture and mesh buffer allocation goes through.
+TEST(AllocationNames, anOutOfMemoryVulkanErrorNamesWhatTheAllocationWasFor) {
+    const std::string what = "texture 'CesiumLogoFlat.png' (4096 x 4096)";
+    const auto failing = [](VkResult result) {
+        return [result]() -> int { throw gpu::VulkanError("vkAllocateMemory(device, &alloc, nullptr, &memory)", result); };
+    };
+    try {
+        (void)gpu::allocateFor(what, failing(VK_ERROR_OUT_OF_DEVICE_MEMORY));
+        ADD_FAILURE() << "no error";
+    } catch (const gpu::OutOfMemoryError& e) {
+        EXPECT_STREQ(e.what(), "texture 'CesiumLogoFlat.png' (4096 x 4096): out of device memory");
+    }
+    EXPECT_EQ(gpu::outOfMemoryMessage("the vertex buffer", VK_ERROR_OUT_OF_HOST_MEMORY),
+              "the vertex buffer: out of host memory");
+    EXPECT_THROW((void)gpu::allocateFor(what, failing(VK_ERROR_DEVICE_LOST)), gpu::VulkanError);  // not memory: as it was
+    EXPECT_EQ(gpu::allocateFor(what, [] { return 7; }), 7);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ add_executable(unit_tests
   gltf_scene_test.cpp
   gltf_refusal_test.cpp
   gltf_texture_test.cpp
+  texture_test.cpp
   animation_test.cpp
   camera_fit_test.cpp
   orthographic_test.cpp
