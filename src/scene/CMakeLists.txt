@@ -27,6 +27,8 @@ add_library(vkphong_scene STATIC
   import_reader.cpp
   model_scene.cpp
   glb.cpp
+  data_uri.cpp
+  file_reference.cpp
   gltf_check.cpp
   gltf_file.cpp
   gltf_accessor.cpp

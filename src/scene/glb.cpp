@@ -25,23 +25,24 @@ GlbChunks splitGlb(std::string_view bytes, const std::string& file) {
     if (bytes.size() < 20) fail("a GLB file of " + std::to_string(bytes.size()) + " bytes is too short");
     const std::uint32_t version = word(bytes, 4);
     if (version == 1) fail("GLB version 1 (glTF 1.0) is not supported (vkphong reads glTF 2.0)");
-    if (version != 2) fail("unsupported GLB version " + std::to_string(version));
+    // The header's fields are never printed: they are the file's bytes, whatever it is.
+    if (version != 2) fail("unsupported GLB version (vkphong reads version 2)");
     const std::uint32_t length = word(bytes, 8);
-    if (length > bytes.size()) {
-        fail("the GLB header says " + std::to_string(length) + " bytes, the file has " + std::to_string(bytes.size()));
-    }
+    if (length > bytes.size()) fail("the GLB header's length is more than the file's " + std::to_string(bytes.size()) + " bytes");
     const std::string_view body = bytes.substr(0, length);
     GlbChunks chunks;
     for (std::size_t at = 12, index = 0; at < body.size(); ++index) {
         if (body.size() - at < 8) fail("GLB chunk " + std::to_string(index) + " has no room for its header");
         const std::uint32_t chunkLength = word(body, at), type = word(body, at + 4);
         if (chunkLength > body.size() - at - 8) {
-            fail("GLB chunk " + std::to_string(index) + " of " + std::to_string(chunkLength) + " bytes runs past the end");
+            fail("GLB chunk " + std::to_string(index) + " runs past the end of the file's " + std::to_string(body.size()) +
+                 " bytes");
         }
         const std::string_view data = body.substr(at + 8, chunkLength);
         if (index == 0 && type != kJsonChunk) fail("the first GLB chunk is not JSON");
         if (index == 0) chunks.json = data;
-        if (index == 1 && type == kBinChunk) chunks.bin = data;
+        if (index == 1 && type != kBinChunk) fail("the second GLB chunk is not a BIN chunk");  // tinygltf wants one
+        if (index == 1) chunks.bin = data;
         at += 8 + std::size_t(chunkLength);
     }
     if (chunks.json.data() == nullptr) fail("the GLB file has no JSON chunk");

@@ -153,8 +153,8 @@ void AccessorReader::readSparse(const tinygltf::Accessor& a, int components, con
     }
     for (std::size_t k = 0; k < count; ++k) {
         const auto target = std::size_t(component(indices.data + indexOffset + k * componentSize(indexType), indexType, false));
-        if (target >= a.count) {
-            fail("index " + std::to_string(target) + " out of range (" + std::to_string(a.count) + " elements)");
+        if (target >= a.count) {  // not the value read: a buffer may be any file's bytes
+            fail("indices: element " + std::to_string(k) + ": index out of range (" + std::to_string(a.count) + " elements)");
         }
         const unsigned char* element = values.data + valueOffset + k * size;
         for (int c = 0; c < components; ++c) put(target, c, component(element + std::size_t(c) * csize, a.componentType, a.normalized));

@@ -275,11 +275,14 @@ private:
         if (std::none_of(types.begin(), types.end(), [&](const char* t) { return *type == t; })) {
             fail(type.path, "unknown accessor type " + type->dump());
         }
-        if (const std::optional<At> sparse = find(a, "sparse")) checkSparse(*sparse);
+        if (const std::optional<At> sparse = find(a, "sparse")) checkSparse(*sparse, *count(a, "count", 1, true));
     }
 
-    void checkSparse(const At& s) const {
-        count(s, "count", 1, true);
+    // tinygltf keeps the count in an int: 2^31 would wrap, so it is checked here.
+    void checkSparse(const At& s, std::uint64_t elements) const {
+        if (const std::uint64_t n = *count(s, "count", 1, true); n > elements) {
+            fail(s.path.key("count"), std::to_string(n) + " sparse values for " + std::to_string(elements) + " elements");
+        }
         const At sparseIndices = *find(s, "indices", true);
         index(sparseIndices, "bufferView", "bufferViews", true);
         count(sparseIndices, "byteOffset", 0);
@@ -304,17 +307,24 @@ private:
             numbers(*pbr, "baseColorFactor", 4, 0.0, 1.0);
             number(*pbr, "metallicFactor", 0.0, 1.0);
             number(*pbr, "roughnessFactor", 0.0, 1.0);
-            if (auto texture = find(*pbr, "baseColorTexture")) {
-                index(*texture, "index", "textures", true);
-                count(*texture, "texCoord", 0, false);
-            }
+            textureInfo(*pbr, "baseColorTexture");
+            textureInfo(*pbr, "metallicRoughnessTexture");
         }
+        for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"}) textureInfo(m, key);
         numbers(m, "emissiveFactor", 3, 0.0, 1.0);
         boolean(m, "doubleSided");
         if (const std::optional<At> extensions = find(m, "extensions")) {
             if (auto strength = find(*extensions, "KHR_materials_emissive_strength")) {
                 number(*strength, "emissiveStrength", 0.0, 3.4e38);
             }
+        }
+    }
+
+    // A texture reference: tinygltf refuses one without "index" in its own words, without a path.
+    void textureInfo(const At& o, const char* key) const {
+        if (auto texture = find(o, key)) {
+            index(*texture, "index", "textures", true);
+            count(*texture, "texCoord", 0, false);
         }
     }
 

@@ -1,5 +1,7 @@
 #include "gltf_file.h"
 
+#include "data_uri.h"
+#include "file_reference.h"
 #include "glb.h"
 #include "gltf_check.h"
 #include "json_parse.h"
@@ -7,6 +9,7 @@
 #include "io/input_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <climits>
 #include <map>
 #include <stdexcept>
@@ -17,7 +20,17 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what); }
 
-bool isDataUri(const std::string& uri) { return uri.starts_with("data:"); }
+// The uri a decoded data: URI is given to tinygltf under: no relative uri decodes to a NUL.
+const std::string kDataName = std::string("vkphong-data-uri", 16) + '\0';
+
+// "http:", "https:", "file:"...: a scheme of two letters at least ("C:" is a drive).
+std::string schemeOf(const std::string& uri) {
+    const std::size_t colon = uri.find(':');
+    if (colon == std::string::npos || colon < 2) return {};
+    const auto schemeChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.'; };
+    if (!std::isalpha(static_cast<unsigned char>(uri[0])) || !std::all_of(uri.begin(), uri.begin() + colon, schemeChar)) return {};
+    return uri.substr(0, colon + 1);
+}
 
 int hexDigit(char c) {
     if (c >= '0' && c <= '9') return c - '0';
@@ -92,75 +105,154 @@ bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::stri
     return true;
 }
 
-// Reads each external uri of `array` ("buffers" or "images") ahead, refusing a missing,
-// irregular or short file with its JSON path.
+// Reads each uri of `array` ("buffers" or "images") ahead: an external file is read,
+// refused when missing, irregular or short, with its JSON path; a data: URI is decoded
+// here, in one pass, and replaced in `document` by a name tinygltf asks the reader for,
+// so tinygltf never sees (nor copies, nor echoes) the payload.
 class ReadAhead {
 public:
-    ReadAhead(const std::filesystem::path& path, Resources& resources, std::vector<std::filesystem::path>& files)
-        : file_(path.string()), folder_(path.parent_path()), resources_(resources), files_(files) {}
+    ReadAhead(const std::filesystem::path& path, Resources& resources, GltfFile& out)
+        : file_(path.string()), folder_(path.parent_path()), resources_(resources), out_(out) {}
 
-    void read(const Json& document, const char* array) {
+    void read(Json& document, const char* array) {
         const auto list = document.find(array);
         if (list == document.end()) return;
         for (std::size_t i = 0; i < list->size(); ++i) {
-            const Json& item = (*list)[i];
+            Json& item = (*list)[i];
             const auto uri = item.find("uri");
-            if (uri == item.end() || isDataUri(uri->get<std::string>())) continue;
+            if (uri == item.end()) continue;
             const std::string where = std::string(array) + "[" + std::to_string(i) + "].uri";
             const auto byteLength = item.find("byteLength");
-            readOne(uri->get<std::string>(), where, byteLength == item.end() ? 0 : byteLength->get<std::size_t>());
+            const std::size_t need = byteLength == item.end() ? 0 : byteLength->get<std::size_t>();
+            if (isDataUri(uri->get_ref<const std::string&>())) {
+                *uri = decodeOne(uri->get_ref<const std::string&>(), where, need);
+                ++replaced_;
+            } else {
+                readOne(uri->get<std::string>(), where, need);
+            }
         }
     }
 
+    // Whether a data: URI was replaced (and the document must be given to tinygltf anew).
+    bool replacedAny() const { return replaced_ > 0; }
+
 private:
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+        vkphong::scene::fail(file_ + ": " + where + ": " + what);
+    }
+
+    // The payload's bytes under a name no relative uri decodes to (a NUL in a path).
+    std::string decodeOne(const std::string& uri, const std::string& where, std::size_t need) {
+        std::string bytes;
+        try {
+            bytes = decodeDataUri(uri);
+        } catch (const std::runtime_error& e) {
+            fail(where, e.what());
+        }
+        if (bytes.size() < need) {
+            fail(where, "the data: URI holds " + std::to_string(bytes.size()) + " bytes, but the buffer's byteLength is " +
+                            std::to_string(need));
+        }
+        if (bytes.empty()) fail(where, "the data: URI holds no bytes");
+        const std::string name = kDataName + where;
+        keep(tinygltfName(folder_.string(), name), std::move(bytes), need);
+        return name;
+    }
+
     // `need`: the buffer's byteLength (0 for an image). A longer file is cut to it, as
     // the specification allows padding and tinygltf wants the exact size.
     void readOne(const std::string& uri, const std::string& where, std::size_t need) {
-        const std::filesystem::path path = folder_ / percentDecoded(uri);
+        if (const std::string scheme = schemeOf(uri); !scheme.empty()) {
+            const bool remote = scheme == "http:" || scheme == "https:" || scheme == "ftp:";
+            fail(where, remote ? "remote URIs are not fetched (" + inQuotes(uri.substr(0, 80)) + ")"
+                               : "URIs of scheme " + inQuotes(scheme) + " are not read (only paths and data: URIs)");
+        }
+        const FileReference reference = resolveFileReference(folder_, percentDecoded(uri));
+        const std::filesystem::path& path = reference.path;
         std::string bytes;
         try {
             bytes = io::readInputFile(path);
         } catch (const io::InputFileError& e) {
-            fail(file_ + ": " + where + ": " + e.what());
+            fail(where, e.what());
         }
-        if (bytes.empty()) fail(file_ + ": " + where + ": " + path.string() + ": the file is empty");
+        if (bytes.empty()) fail(where, path.string() + ": the file is empty");
         if (bytes.size() < need) {
-            fail(file_ + ": " + where + ": " + path.string() + ": " + std::to_string(bytes.size()) +
-                 " bytes, but the buffer's byteLength is " + std::to_string(need));
+            fail(where, path.string() + ": " + std::to_string(bytes.size()) + " bytes, but the buffer's byteLength is " +
+                            std::to_string(need));
         }
+        if (reference.warning) out_.warnings.push_back(file_ + ": " + where + ": " + *reference.warning);
+        keep(tinygltfName(folder_.string(), uri), std::move(bytes), need);
+        if (std::find(out_.files.begin(), out_.files.end(), path) == out_.files.end()) out_.files.push_back(path);
+    }
+
+    void keep(const std::string& name, std::string bytes, std::size_t need) {
         if (need) bytes.resize(need);
-        Resources::File& entry = resources_.files[tinygltfName(folder_.string(), uri)];
+        Resources::File& entry = resources_.files[name];
         if (entry.uses++ == 0) entry.bytes = std::move(bytes);
-        if (std::find(files_.begin(), files_.end(), path) == files_.end()) files_.push_back(path);
     }
 
     std::string file_;
     std::filesystem::path folder_;
     Resources& resources_;
-    std::vector<std::filesystem::path>& files_;
+    GltfFile& out_;
+    std::size_t replaced_ = 0;
 };
 
+// A GLB of `json` and the original BIN chunk, for tinygltf after data: URIs were replaced.
+std::string rebuiltGlb(const std::string& json, std::string_view bin) {
+    const auto word = [](std::uint32_t v) {
+        return std::string{char(v & 0xFF), char(v >> 8 & 0xFF), char(v >> 16 & 0xFF), char(v >> 24)};
+    };
+    std::string padded = json;
+    padded.resize((padded.size() + 3) / 4 * 4, ' ');
+    const std::size_t binBytes = bin.data() ? 8 + (bin.size() + 3) / 4 * 4 : 0;
+    std::string out = "glTF" + word(2) + word(std::uint32_t(12 + 8 + padded.size() + binBytes));
+    out += word(std::uint32_t(padded.size())) + "JSON" + padded;
+    if (bin.data()) {
+        out += word(std::uint32_t((bin.size() + 3) / 4 * 4)) + std::string("BIN\0", 4);
+        out.append(bin);
+        out.resize(out.size() + (4 - bin.size() % 4) % 4, '\0');
+    }
+    return out;
+}
+
+// tinygltf's first message, cut to 80 characters: it may quote the file.
 std::string firstLine(const std::string& text) {
-    std::string line = text.substr(0, text.find('\n'));
-    return line.empty() ? "tinygltf could not read the file" : line;
+    std::string line = text.substr(0, std::min(text.find('\n'), std::size_t(80)));
+    return line.empty() ? "could not read the file" : line;
+}
+
+// An empty file, or a .glb without the magic, is named so (not parsed as JSON: "1:1: syntax error").
+void checkContainer(const std::filesystem::path& path, std::string_view bytes, bool glb) {
+    if (bytes.empty()) fail(path.string() + ": the file is empty");
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (extension == ".glb" && !glb) fail(path.string() + ": not a GLB file (it does not start with \"glTF\")");
 }
 
 }  // namespace
 
 GltfFile readGltfFile(const std::filesystem::path& path) {
     const std::string file = path.string();
-    const std::string bytes = io::readInputFile(path);
+    std::string bytes = io::readInputFile(path);
     if (bytes.size() > UINT_MAX) fail(file + ": files over 4 GiB are not supported");
     const bool glb = isGlb(bytes);
-    const Json document = parseJson(glb ? splitGlb(bytes, file).json : std::string_view(bytes), file);
+    checkContainer(path, bytes, glb);
+    const GlbChunks chunks = glb ? splitGlb(bytes, file) : GlbChunks{std::string_view(bytes), {}};
+    Json document = parseJson(chunks.json, file);
     checkGltfJson(document, file);
 
     GltfFile out;
     out.files.push_back(path);
     Resources resources;
-    ReadAhead ahead(path, resources, out.files);
+    ReadAhead ahead(path, resources, out);
     ahead.read(document, "buffers");
     ahead.read(document, "images");
+    if (ahead.replacedAny()) {  // tinygltf reads the document without its payloads
+        const std::string json = document.dump();
+        bytes = glb ? rebuiltGlb(json, chunks.bin) : json;
+    }
+    document = Json();
 
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &resources});
@@ -171,7 +263,10 @@ GltfFile readGltfFile(const std::filesystem::path& path) {
     const bool ok = glb ? loader.LoadBinaryFromMemory(&out.model, &err, &warn,
                                                       reinterpret_cast<const unsigned char*>(bytes.data()), size, base)
                         : loader.LoadASCIIFromString(&out.model, &err, &warn, bytes.data(), size, base);
-    if (!ok || !err.empty()) fail(file + ": " + firstLine(err));
+    if (!ok || !err.empty()) fail(file + ": tinygltf: " + firstLine(err));
+    for (tinygltf::Image& image : out.model.images) {
+        if (image.uri.starts_with(kDataName)) image.uri.clear();  // as tinygltf leaves a data: URI's
+    }
     return out;
 }
 

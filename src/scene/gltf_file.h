@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace vkphong::scene {
@@ -15,10 +16,14 @@ struct GltfFile {
     tinygltf::Model model;
     // The file, then each external buffer and image in file order, as opened.
     std::vector<std::filesystem::path> files;
+    // "FILE: images[0].uri: ..." for a Windows-style name read as its base name (file_reference.h).
+    std::vector<std::string> warnings;
 };
 
 // Throws std::runtime_error "PATH: ...": "model.gltf: buffers[0].uri: models/a.bin: No
-// such file or directory", "model.gltf: asset.version: glTF 1.0 is not supported ...".
+// such file or directory", "model.gltf: asset.version: glTF 1.0 is not supported ...",
+// "model.gltf: buffers[0].uri: invalid base64 at character 9 of the data: URI"; messages
+// quote no more than 80 characters of the file and no byte of a buffer.
 // The buffers' bytes are checked against their byteLength; images are read (so that a
 // missing one is refused and a viewer can watch it) and kept encoded in Image::image.
 GltfFile readGltfFile(const std::filesystem::path& path);

@@ -127,6 +127,7 @@ public:
 
     ImportedModel run() {
         out_.files = gltf_.files;
+        out_.warnings = gltf_.warnings;
         for (std::size_t i = 0; i < model_.materials.size(); ++i) out_.materials.push_back(material(i));
         out_.cameras.resize(model_.cameras.size());
         const std::vector<int> parent = forestParents(model_, file_);

@@ -169,9 +169,10 @@ PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primit
         corners = reader.indices(p.indices, where + ".indices");
         for (std::size_t i = 0; i < corners.size(); ++i) {
             if (corners[i] >= positions.size()) {
+                // Not the value read: a buffer may be any file's bytes (docs/limits.md).
                 throw std::runtime_error(file + ": " + where + ".indices: accessors[" + std::to_string(p.indices) +
-                                         "]: index " + std::to_string(corners[i]) + " (element " + std::to_string(i) +
-                                         ") out of range (" + std::to_string(positions.size()) + " vertices)");
+                                         "]: element " + std::to_string(i) + ": index out of range (" +
+                                         std::to_string(positions.size()) + " vertices)");
             }
         }
     } else {

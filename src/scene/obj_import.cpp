@@ -1,5 +1,6 @@
 #include "obj_import.h"
 
+#include "file_reference.h"
 #include "gltf_material.h"
 #include "json_parse.h"
 #include "obj_mesh.h"
@@ -35,6 +36,7 @@ public:
         const ObjData data = parseObj(path_, &mtl_);
         out_.files.push_back(path_);
         for (const std::filesystem::path& f : mtl_.files()) out_.files.push_back(f);
+        out_.warnings = mtl_.warnings();
         checkBudget(objTriangleCount(data));
         for (std::size_t i = 0; i < data.materials.size(); ++i) {
             out_.materials.push_back(material(data.materials[i], i));
@@ -77,9 +79,11 @@ private:
 
     // map_Kd, relative to the .mtl file; an image two materials name is loaded once.
     std::uint32_t texture(const tinyobj::material_t& m, const std::filesystem::path& mtl) {
-        const std::filesystem::path image = mtl.parent_path() / m.diffuse_texname;
+        const FileReference reference = resolveFileReference(mtl.parent_path(), m.diffuse_texname);
+        const std::filesystem::path& image = reference.path;
         const std::pair key(image.string(), m.diffuse_texopt.clamp);
         if (const auto found = textureOf_.find(key); found != textureOf_.end()) return found->second;
+        if (reference.warning) out_.warnings.push_back(mtl.string() + ": map_Kd of " + inQuotes(m.name) + ": " + *reference.warning);
         Texture t;
         try {
             t = loadTextureFile(image);

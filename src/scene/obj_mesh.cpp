@@ -225,6 +225,26 @@ private:
     ObjMeshes out_;
 };
 
+// tinyobjloader reads '\\' in an mtllib line as an escape ("maps\\a.mtl" as "mapsa.mtl"):
+// doubled, each reaches the reader as written, for file_reference.h to resolve.
+void keepMtllibBackslashes(std::string& text) {
+    std::string out;
+    std::size_t copied = 0;
+    for (std::size_t at = text.find("mtllib"); at != std::string::npos; at = text.find("mtllib", at + 6)) {
+        const std::size_t newline = text.rfind('\n', at), start = newline == std::string::npos ? 0 : newline + 1;
+        if (text.find_first_not_of(" \t", start) != at) continue;  // not the line's keyword
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        for (std::size_t i = at; i < end; ++i) {
+            if (text[i] != '\\') continue;
+            out.append(text, copied, i + 1 - copied).push_back('\\');
+            copied = i + 1;
+        }
+    }
+    if (copied == 0) return;
+    out.append(text, copied, std::string::npos);
+    text = std::move(out);
+}
+
 }  // namespace
 
 ObjData parseObj(const std::filesystem::path& path, tinyobj::MaterialReader* materials) {
@@ -232,6 +252,7 @@ ObjData parseObj(const std::filesystem::path& path, tinyobj::MaterialReader* mat
     ObjData data;
     if (parseSimpleObj(bytes, data)) return data;
     checkObjText(bytes, path);  // what tinyobjloader would read as another number
+    keepMtllibBackslashes(bytes);
     data = ObjData();
     std::istringstream text(std::move(bytes));  // moved, not copied: the file can be large
     std::string errors;

@@ -1,5 +1,6 @@
 #include "obj_mtl.h"
 
+#include "file_reference.h"
 #include "gltf_material.h"
 #include "io/input_file.h"
 
@@ -18,8 +19,10 @@ glm::vec3 colour(const tinyobj::real_t (&rgb)[3]) {
 
 bool MtlReader::operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                            std::map<std::string, int>* byName, std::string* warnings, std::string* errors) {
-    const std::filesystem::path file = obj_.parent_path() / name;
+    const FileReference reference = resolveFileReference(obj_.parent_path(), name);
+    const std::filesystem::path& file = reference.path;
     if (std::find(files_.begin(), files_.end(), file) != files_.end()) return false;
+    if (reference.warning) warnings_.push_back(obj_.string() + ": mtllib: " + *reference.warning);
     std::string text;
     try {
         text = io::readInputFile(file);

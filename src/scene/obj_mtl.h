@@ -29,9 +29,12 @@ public:
     const std::vector<std::filesystem::path>& files() const { return files_; }
     // The library that defined materials[i]: map_Kd paths are relative to its folder.
     const std::filesystem::path& fileOf(std::size_t material) const { return fileOf_.at(material); }
+    // "OBJ: mtllib: ..." for a Windows-style name read as its base name (file_reference.h).
+    const std::vector<std::string>& warnings() const { return warnings_; }
 
 private:
     std::filesystem::path obj_;
+    std::vector<std::string> warnings_;
     std::vector<std::filesystem::path> files_;
     std::vector<std::filesystem::path> fileOf_;
 };

@@ -95,6 +95,58 @@ TEST_F(SceneSafety, theShippedScenesLoadWithoutWarningsOrNotes) {
     }
 }
 
+// A triangle of three float positions (tri.bin, 36 bytes) whose three UNSIGNED_INT
+// indices are read from `indexUri`; `extra` is added to the top-level object.
+std::string triangleGltf(const std::string& indexUri, const std::string& extra = "") {
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                    {"bufferView": 1, "componentType": 5125, "count": 3, "type": "SCALAR"}],
+      "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 1, "byteLength": 12}],
+      "buffers": [{"uri": "tri.bin", "byteLength": 36}, {"uri": ")" + indexUri + R"(", "byteLength": 12}])" + extra + "}";
+}
+
+std::string triangleBytes() {
+    const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    return std::string(reinterpret_cast<const char*>(xyz), sizeof xyz);
+}
+
+// Issue 17 item 4: a buffer uri may name any file (/etc/shadow): its bytes are never quoted.
+TEST_F(SceneSafety, anIndexReadFromAnotherFilesBytesIsRefusedWithoutQuotingThem) {
+    write("tri.bin", triangleBytes());
+    write("secret.txt", "root:$6$saltsalt$");  // read as indices 1953460082, ...
+    const fs::path model = write("model.gltf", triangleGltf("secret.txt"));
+    const RunResult r = capture(model);
+    expectRefused(r, model.string() + ": meshes[0].primitives[0].indices: accessors[1]: element 0: index out of range (3 vertices)");
+    EXPECT_EQ(r.err.find("1953460082"), std::string::npos);
+}
+
+// Issue 17 item 6: a few MB of base64 with a bad tail: one short message naming buffers[0].uri.
+TEST_F(SceneSafety, aDataUriWithABadBase64TailIsNamedByItsJsonPathInOneShortLine) {
+    write("tri.bin", triangleBytes());
+    const std::string payload = std::string(4 << 20, 'A') + "!!!!";
+    std::string doc = triangleGltf("tri.bin");
+    doc.replace(doc.find("\"uri\": \"tri.bin\", \"byteLength\": 36"), 34,
+                "\"uri\": \"data:application/octet-stream;base64," + payload + "\", \"byteLength\": 36");
+    const fs::path model = write("model.gltf", doc);
+    expectRefused(capture(model), model.string() + ": buffers[0].uri: invalid base64 at character " +
+                                      std::to_string(37 + (4 << 20) + 1) + " of the data: URI");
+}
+
+TEST_F(SceneSafety, aRemoteUriIsNotFetchedAndSaysSo) {
+    write("tri.bin", triangleBytes());
+    const fs::path model = write("model.gltf", triangleGltf("https://example.com/i.bin"));
+    expectRefused(capture(model),
+                  model.string() + ": buffers[1].uri: remote URIs are not fetched (\"https://example.com/i.bin\")");
+}
+
+TEST_F(SceneSafety, anEmptyGlbOrOneWithoutTheMagicIsNamedSoNotParsedAsJson) {
+    const fs::path empty = write("empty.glb", "");
+    expectRefused(capture(empty), empty.string() + ": the file is empty");
+    const fs::path text = write("text.glb", "{\"asset\": {\"version\": \"2.0\"}}");
+    expectRefused(capture(text), text.string() + ": not a GLB file (it does not start with \"glTF\")");
+}
+
 // Issue 17 item 11: tinyobjloader reads "nan" as 0 and wraps indices past INT_MAX.
 TEST_F(SceneSafety, objNumbersThatWouldBeReadAsOthersAreRefusedAtTheirLine) {
     const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
@@ -125,6 +177,18 @@ TEST_F(SceneSafety, aTextureOverTheBudgetOrTheSideLimitIsRefusedFromItsHeader) {
                                            "256.0 MiB (set VKPHONG_MAX_TEXTURE_BYTES to raise it)");
     write("big.png", pngHeader(60000, 4));
     expectRefused(capture(model), prefix + "60000 x 4 texels exceed the limit of 16384 on a side");
+}
+
+// Issue 17 item 4: names written on Windows are tried as their base name beside the model.
+TEST_F(SceneSafety, aWindowsPathThatDoesNotResolveIsReadAsItsBaseNameWithOneWarning) {
+    write("tri.bin", triangleBytes());
+    const std::uint32_t indices[3] = {0, 1, 2};
+    write("idx.bin", std::string(reinterpret_cast<const char*>(indices), sizeof indices));
+    const fs::path model = write("model.gltf", triangleGltf(R"(C:\\models\\idx.bin)"));
+    const RunResult r = capture(model);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "vkphong: warning: " + model.string() + ": buffers[1].uri: \"C:\\models\\idx.bin\": no such file; using " +
+                         (dir / "idx.bin").string() + " (the name's base name beside the model)\n");
 }
 
 }  // namespace

@@ -131,7 +131,7 @@ TEST_F(GltfRefusals, indicesOutOfRangeAreRefused) {
     doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 9;
     EXPECT_EQ(errorOf(doc), file() + "meshes[0].primitives[0].attributes.NORMAL: index 9 out of range (2 accessors)");
     EXPECT_EQ(errorOf(triangle({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 3})),
-              file() + "meshes[0].primitives[0].indices: accessors[1]: index 3 (element 2) out of range (3 vertices)");
+              file() + "meshes[0].primitives[0].indices: accessors[1]: element 2: index out of range (3 vertices)");
 }
 
 TEST_F(GltfRefusals, anAccessorOrBufferViewPastItsBufferIsRefused) {
@@ -229,7 +229,71 @@ TEST_F(GltfRefusals, aBrokenGlbContainerIsRefused) {
                                                  ": GLB version 1 (glTF 1.0) is not supported (vkphong reads glTF 2.0)");
     glb[4] = 2;
     glb[12] = 100;  // a JSON chunk of 100 bytes in a 20-byte file
-    EXPECT_EQ(errorOfText(glb, "model.glb"), (dir_.path() / "model.glb").string() + ": GLB chunk 0 of 100 bytes runs past the end");
+    EXPECT_EQ(errorOfText(glb, "model.glb"), (dir_.path() / "model.glb").string() +
+                                                 ": GLB chunk 0 runs past the end of the file's 20 bytes");
+    glb[4] = 7;  // the header's fields are the file's bytes: not quoted
+    EXPECT_EQ(errorOfText(glb, "model.glb"), (dir_.path() / "model.glb").string() +
+                                                 ": unsupported GLB version (vkphong reads version 2)");
+}
+
+TEST_F(GltfRefusals, aGlbWhoseSecondChunkIsNotBinIsRefusedInVkphongsWords) {
+    const std::string text = triangle().dump() + std::string((4 - triangle().dump().size() % 4) % 4, ' ');
+    const auto word = [](std::uint32_t v) { return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; };
+    const std::string glb = "glTF" + word(2) + word(std::uint32_t(12 + 8 + text.size() + 12)) + word(std::uint32_t(text.size())) +
+                            "JSON" + text + word(4) + "XYZ!" + "0000";
+    EXPECT_EQ(errorOfText(glb, "model.glb"), (dir_.path() / "model.glb").string() + ": the second GLB chunk is not a BIN chunk");
+    EXPECT_EQ(errorOfText("", "model.glb"), (dir_.path() / "model.glb").string() + ": the file is empty");
+}
+
+TEST_F(GltfRefusals, fieldsTinygltfWouldRefuseInItsOwnWordsAreRefusedWithTheirPath) {
+    json doc = triangle();
+    doc["accessors"][0]["sparse"] = json::parse(R"({"count": 2147483648, "indices": {"bufferView": 1, "componentType": 5123},
+                                                    "values": {"bufferView": 0}})");
+    EXPECT_EQ(errorOf(doc), file() + "accessors[0].sparse.count: 2147483648 sparse values for 3 elements");
+    doc = triangle();
+    doc["materials"][0]["normalTexture"] = json::parse(R"({"scale": 1})");
+    EXPECT_EQ(errorOf(doc), file() + "materials[0].normalTexture: missing property \"index\"");
+    doc = triangle();
+    doc["images"] = json::parse(R"([{"uri": "data:image/png;base64,iVBO%%%"}])");
+    EXPECT_EQ(errorOf(doc), file() + "images[0].uri: invalid base64 at character 27 of the data: URI");
+    doc = triangle();
+    doc["buffers"][0]["uri"] = "data:application/octet-stream," + std::string(500, 'x');
+    EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: a data: URI that is not base64 (\"data:application/octet-stream\"): "
+                                     "only base64 data: URIs are read");
+    doc = triangle();
+    doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(std::string(30, 'x'));
+    EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: the data: URI holds 30 bytes, but the buffer's byteLength is 42");
+    doc = triangle();
+    doc["buffers"][0]["uri"] = "http://example.com/" + std::string(200, 'a') + ".bin";
+    EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: remote URIs are not fetched (\"http://example.com/" + std::string(61, 'a') + "\")");
+}
+
+TEST_F(GltfRefusals, aSparseIndexReadFromABufferIsNotQuoted) {
+    json doc = triangle();
+    // Sparse indices from the index view: 0, 1, 2 of a 3-element accessor fit; 7 does not.
+    doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(bytesOf({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 7, 2}));
+    doc["accessors"][0]["sparse"] = json::parse(R"({"count": 2, "indices": {"bufferView": 1, "componentType": 5123},
+                                                    "values": {"bufferView": 0}})");
+    EXPECT_EQ(errorOf(doc), file() + "meshes[0].primitives[0].attributes.POSITION: accessors[0].sparse: indices: element 1: "
+                                     "index out of range (3 elements)");
+}
+
+TEST_F(GltfRefusals, aWindowsStyleUriIsReadAsItsBaseNameBesideTheModelWithOneWarning) {
+    dir_.write("tri.bin", bytesOf({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}));
+    for (const std::string uri : {R"(C:\models\tri.bin)", R"(.\tri.bin)", R"(models\tri.bin)"}) {
+        json doc = triangle();
+        doc["buffers"][0]["uri"] = uri;
+        const auto file = dir_.write("model.gltf", doc.dump());
+        const Scene s = sceneForModel(file);
+        EXPECT_EQ(s.meshes.size(), 1u);
+        EXPECT_EQ(s.loadWarnings, std::vector<std::string>{file.string() + ": buffers[0].uri: \"" + uri + "\": no such file; using " +
+                                                           (dir_.path() / "tri.bin").string() +
+                                                           " (the name's base name beside the model)"});
+    }
+    json doc = triangle();
+    doc["buffers"][0]["uri"] = R"(C:\models\none.bin)";  // no base name beside it either: the name as written
+    EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: " + (dir_.path() / R"(C:\models\none.bin)").string() +
+                                     ": No such file or directory");
 }
 
 TEST_F(GltfRefusals, aModelFileThatIsNotRegularIsRefusedUnread) {

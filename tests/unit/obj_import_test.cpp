@@ -250,6 +250,23 @@ TEST(ImportObj, mapKdIsATextureLoadedOnceAndTextureCoordinatesAreFlipped) {
     expectNear(again[0][1].uv, glm::vec2(1.0f, 0.75f), 0.0);  // vt 1 0.25
 }
 
+// Files exported on Windows: `mtllib` and `map_Kd` names with drive letters or backslashes.
+TEST(ImportObj, windowsStyleMtllibAndMapKdNamesAreReadAsTheirBaseNamesWithAWarningEach) {
+    const test::TempDir dir;
+    std::filesystem::copy_file(objData("mtl/checker.png"), dir.path() / "checker.png");
+    dir.write("looks.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd C:\\Users\\me\\checker.png\n");
+    const auto file = dir.write("m.obj", "mtllib .\\looks.mtl\nusemtl wood\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n");
+    const ImportedModel model = import(file);
+    EXPECT_EQ(model.textures.size(), 1u);
+    EXPECT_EQ(model.files, (Files{file, dir.path() / "looks.mtl", dir.path() / "checker.png"}));
+    EXPECT_EQ(model.warnings, (std::vector<std::string>{
+                                  file.string() + ": mtllib: \".\\looks.mtl\": no such file; using " +
+                                      (dir.path() / "looks.mtl").string() + " (the name's base name beside the model)",
+                                  (dir.path() / "looks.mtl").string() + ": map_Kd of \"wood\": \"C:\\Users\\me\\checker.png\": "
+                                      "no such file; using " + (dir.path() / "checker.png").string() +
+                                      " (the name's base name beside the model)"}));
+}
+
 TEST(ImportObj, vertexColoursAreReadAndClamped) {
     const std::vector<Triangle> t = triangles(onlyMesh(import(objData("colours.obj"))));
     ASSERT_EQ(t.size(), 1u);

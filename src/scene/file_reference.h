@@ -1,0 +1,23 @@
+// A file named inside a model (a glTF buffer or image uri, an OBJ mtllib or map_Kd
+// name) as a path beside it. Files made on Windows name their files as "C:\models\tex.png"
+// or "textures\tex.png", which name nothing here: as assimp and Blender do, such a name
+// that does not resolve is tried as its base name in the referencing file's folder.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace vkphong::scene {
+
+struct FileReference {
+    std::filesystem::path path;          // the file to read (its error names this path)
+    std::optional<std::string> warning;  // set when the base name stood in for the name
+};
+
+// `name` (decoded, as written) relative to `folder`; when it has a drive letter or a
+// backslash and that path does not exist, folder / its base name if that one exists,
+// with the warning "NAME: no such file; using PATH (the name's base name beside the model)".
+FileReference resolveFileReference(const std::filesystem::path& folder, const std::string& name);
+
+}  // namespace vkphong::scene
