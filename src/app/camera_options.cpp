@@ -69,8 +69,11 @@ void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
     applyProjectionOptions(options, camera);
     if (camera.eye == camera.center) throw UsageError("--eye/--center: the eye must differ from the centre");
     const float sine = glm::length(glm::cross(glm::normalize(camera.center - camera.eye), camera.up));
-    if (!(sine > 1e-6f * glm::length(camera.up)))
-        throw UsageError("--up: must be non-zero and not parallel to the view direction");
+    if (!(sine > 1e-6f * glm::length(camera.up))) {
+        // Blames --up only when it was given: else the scene's or the model's camera is at fault.
+        throw UsageError(options.up.empty() ? "the camera's up is zero, not finite or parallel to its view direction"
+                                            : "--up: must be non-zero and not parallel to the view direction");
+    }
 }
 
 void placeCamera(const RenderOptions& options, scene::Scene& scene) {

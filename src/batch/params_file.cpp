@@ -51,9 +51,13 @@ Json parseLine(std::string_view line, const std::string& where) {
 
 float finiteValue(const std::string& key, const Json& value, const std::string& where) {
     // Checked in double: a value past the float range must not be cast (undefined).
-    const double number = value.is_number() ? value.get<double>() : NAN;
+    if (!value.is_number()) {
+        throw BatchError(where + ": " + inQuotes(key) + " must be a finite number, not " + value.dump().substr(0, 80));
+    }
+    const double number = value.get<double>();  // JSON has no inf or nan: only the range is left
     if (!(std::abs(number) <= double(std::numeric_limits<float>::max())))
-        throw BatchError(where + ": " + inQuotes(key) + " must be a finite number, not " + value.dump());
+        throw BatchError(where + ": " + inQuotes(key) + " is out of range (at most 3.4e38 in magnitude), got " +
+                         value.dump());
     return float(number);
 }
 

@@ -167,7 +167,7 @@ private:
         out.transform = edgeOf(n, file_, where);
         if (n.mesh >= 0) addGeometry(std::size_t(n.mesh), out);
         if (n.skin >= 0) ++skinned_;
-        if (n.camera >= 0) noteCamera(std::size_t(n.camera));
+        if (n.camera >= 0) noteCamera(std::size_t(n.camera), where);
         if (const auto light = nodeLightIndex(n)) addLight(*light, out, where);
         for (std::size_t k = 0; k < n.children.size(); ++k) {
             path_.push_back(k);
@@ -177,11 +177,12 @@ private:
         return out;
     }
 
-    void noteCamera(std::size_t c) {
+    void noteCamera(std::size_t c, const std::string& where) {
         if (out_.cameras[c]) return;  // the first node in traversal order places it
         const tinygltf::Camera& camera = model_.cameras[c];
         ImportedCamera imported;
         imported.nodePath = path_;
+        imported.node = where;
         imported.orthographic = camera.type == "orthographic";
         if (imported.orthographic) {  // glTF requires zfar here
             imported.height = static_cast<float>(2.0 * camera.orthographic.ymag);

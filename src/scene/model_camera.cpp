@@ -3,10 +3,29 @@
 #include "traverse.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace vkphong::scene {
+namespace {
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// A node matrix past the float range (a translation of 1e38 with a scale) leaves the eye,
+// the view or the up not finite or degenerate: named here, not later as a bad --up.
+void checkPlaced(const Camera& c, const ImportedCamera& camera, std::size_t index) {
+    const glm::vec3 view = c.center - c.eye;
+    const bool usable = finite(c.eye) && finite(c.center) && finite(c.up) && finite(view) && glm::length(view) > 0.0f &&
+                        glm::length(glm::cross(glm::normalize(view), c.up)) > 1e-6f;
+    if (!usable) {
+        throw std::invalid_argument("camera " + std::to_string(index) + " (placed by the model's " + camera.node +
+                                    "): its transform gives no usable view in float (an eye, direction or up that is "
+                                    "not finite, or an up along the view)");
+    }
+}
+
+}  // namespace
 
 Camera modelCamera(const Scene& scene, std::size_t index, std::span<const float> values, const BoundingSphere& drawn) {
     if (!scene.modelCameras) throw std::invalid_argument("no model is imported, so there is no glTF camera");
@@ -40,6 +59,7 @@ Camera modelCamera(const Scene& scene, std::size_t index, std::span<const float>
         c.near = camera->near;
         c.far = std::max(c.far, 2.0f * c.near);
     }
+    checkPlaced(c, *camera, index);
     return c;
 }
 

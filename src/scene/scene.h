@@ -118,6 +118,7 @@ struct ImportedCamera {
     float height = 2.0f;   // 2 * ymag; orthographic only (xmag is left to the image's aspect)
     float near = 0.1f;
     std::optional<float> far;  // none: infinite
+    std::string node;          // "nodes[K]", the glTF node that places it, for messages
 };
 
 struct Scene {

@@ -1,10 +1,13 @@
 #include "transform_check.h"
 
+#include "json_parse.h"
 #include "traverse.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -52,7 +55,7 @@ std::optional<Culprit> firstSingular(const Transform& t, const JsonPath& path, s
 class Check {
 public:
     Check(const Scene& scene, std::span<const float> parameters)
-        : file_(scene.file.string()), parameters_(parameters) {}
+        : scene_(scene), file_(scene.file.string()), parameters_(parameters), boxes_(scene.meshes.size()) {}
 
     std::vector<std::string> run(const Node& root) {
         visit(root, false);
@@ -67,9 +70,16 @@ private:
         const std::optional<Culprit> edge = firstSingular(node.transform, node.path.key("transform"), parameters_);
         stack_.push();
         apply(node.transform, parameters_, stack_);
-        bool flat = false;
+        bool flat = false, overflows = false;
         for (std::size_t i = 0; i < node.geometry.size(); ++i) {
             flat = drawsFlat(node.geometry[i], node.path.key("geometry").index(i), blamed || edge) || flat;
+            overflows = overflows || overflowsFloat(node.geometry[i]);
+        }
+        if (overflows) {
+            std::string where = file_ + ": " + node.path.text();
+            if (!node.name.empty()) where.append(" ").append(inQuotes(node.name));  // not " " + ...: GCC 12 warns falsely
+            warnings_.push_back(where + ": its transform moves its geometry past the float range, or so far from the origin that "
+                                "float positions cannot resolve it: it cannot be drawn");
         }
         for (const Node& child : node.children) flat = visit(child, blamed || edge) || flat;
         stack_.pop();
@@ -94,13 +104,60 @@ private:
         return true;
     }
 
+    // Whether a corner of the mesh's box leaves the float range under the model matrix
+    // (the box's corners bound every vertex, in double as the transform is affine).
+    bool overflowsFloat(const Geometry& g) {
+        stack_.push();
+        apply(g.transform, parameters_, stack_);
+        const glm::dmat4 model = stack_.top();
+        stack_.pop();
+        const Box& box = boxOf(g.mesh);
+        if (!box.any) return false;
+        glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::dvec3 p(corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y,
+                               corner & 4 ? box.hi.z : box.lo.z);
+            const glm::dvec3 q(model * glm::dvec4(p, 1.0));
+            const double most = std::numeric_limits<float>::max();
+            if (!(std::abs(q.x) <= most && std::abs(q.y) <= most && std::abs(q.z) <= most)) return true;
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+        // So far from the origin that a float's spacing there (2^-23 of it) is more than the
+        // geometry's size: it collapses to a point (a model moved by 1e38 draws nothing).
+        const glm::dvec3 reach = glm::max(glm::abs(lo), glm::abs(hi));
+        const double far = std::max({reach.x, reach.y, reach.z});
+        const double size = glm::length(hi - lo);
+        return size > 0.0 && far * std::ldexp(1.0, -23) > size;
+    }
+
+    struct Box {
+        bool made = false, any = false;
+        glm::dvec3 lo{0.0}, hi{0.0};
+    };
+
+    const Box& boxOf(std::uint32_t mesh) {
+        Box& box = boxes_.at(mesh);
+        if (box.made) return box;
+        box.made = true;
+        for (const Vertex& v : scene_.meshes[mesh].vertices) {
+            const glm::dvec3 p(v.position);
+            box.lo = box.any ? glm::min(box.lo, p) : p;
+            box.hi = box.any ? glm::max(box.hi, p) : p;
+            box.any = true;
+        }
+        return box;
+    }
+
     std::string message(const Culprit& c, const std::string& consequence) const {
         return file_ + ": " + c.path.text() + ": singular transform (determinant " + determinantText(c.determinant) +
                "): " + consequence;
     }
 
+    const Scene& scene_;
     std::string file_;
     std::span<const float> parameters_;
+    std::vector<Box> boxes_;  // by mesh, made when first drawn
     MatrixStack stack_;
     std::vector<std::string> warnings_;
 };

@@ -191,5 +191,41 @@ TEST_F(SceneSafety, aWindowsPathThatDoesNotResolveIsReadAsItsBaseNameWithOneWarn
                          (dir / "idx.bin").string() + " (the name's base name beside the model)\n");
 }
 
+// Issue 17, messages: a model moved by 1e38 drew nothing, silently.
+TEST_F(SceneSafety, aModelMovedWhereFloatsCannotResolveItIsWarnedNamingTheNode) {
+    write("tri.bin", triangleBytes());
+    const std::uint32_t indices[3] = {0, 1, 2};
+    write("idx.bin", std::string(reinterpret_cast<const char*>(indices), sizeof indices));
+    std::string doc = triangleGltf("idx.bin");
+    const std::string nodes = R"("nodes": [{"mesh": 0}])";
+    doc.replace(doc.find(nodes), nodes.size(), R"("nodes": [{"name": "far", "mesh": 0, "translation": [1e38, 0, 0]}])");
+    const fs::path model = write("model.gltf", doc);
+    const RunResult r = capture(model);
+    EXPECT_NE(r.err.find("vkphong: warning: " + model.string() + ": nodes[0] \"far\": its transform moves its geometry past "
+                         "the float range, or so far from the origin that float positions cannot resolve it: it cannot be drawn\n"),
+              std::string::npos)
+        << r.err;
+}
+
+// Issue 17, messages: a glTF camera whose nodes scale it past the float range was blamed
+// on --up, which was not given.
+TEST_F(SceneSafety, aGltfCameraPlacedPastTheFloatRangeIsNamedNotBlamedOnUp) {
+    write("tri.bin", triangleBytes());
+    const std::uint32_t indices[3] = {0, 1, 2};
+    write("idx.bin", std::string(reinterpret_cast<const char*>(indices), sizeof indices));
+    std::string doc = triangleGltf("idx.bin", R"(, "cameras": [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}}])");
+    const std::string nodes = R"("scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}])";
+    doc.replace(doc.find(nodes), nodes.size(),
+                R"("scenes": [{"nodes": [0, 1]}], "nodes": [{"mesh": 0}, {"scale": [1e30, 1e30, 1e30], "children": [2]},
+                   {"camera": 0, "scale": [1e30, 1e30, 1e30]}])");
+    const fs::path model = write("model.gltf", doc);
+    // Nor is --up blamed when --eye/--center turn the view along the scene camera's up.
+    expectRefused(capture(kRobot, {"--eye", "0,10,0", "--center", "0,0,0"}),
+                  "the camera's up is zero, not finite or parallel to its view direction");
+    expectRefused(capture(model, {"--gltf-camera", "0"}),
+                  "--gltf-camera 0: " + model.string() + ": camera 0 (placed by the model's nodes[2]): its transform gives "
+                  "no usable view in float (an eye, direction or up that is not finite, or an up along the view)");
+}
+
 }  // namespace
 }  // namespace vkphong::test

@@ -222,7 +222,8 @@ TEST(BatchParams, badLinesAreRefusedAtFileAndLine) {
     EXPECT_EQ(paramsErrorOf("[1]"), "expected a JSON object");
     EXPECT_EQ(paramsErrorOf("7"), "expected a JSON object");
     EXPECT_EQ(paramsErrorOf("{\"theta\": \"x\"}"), "\"theta\" must be a finite number, not \"x\"");
-    EXPECT_EQ(paramsErrorOf("{\"theta\": 1e39}"), "\"theta\" must be a finite number, not 1e+39");
+    EXPECT_EQ(paramsErrorOf("{\"theta\": 1e39}"), "\"theta\" is out of range (at most 3.4e38 in magnitude), got 1e+39");
+    EXPECT_EQ(paramsErrorOf("{\"time\": -1e39}"), "\"time\" is out of range (at most 3.4e38 in magnitude), got -1e+39");
     EXPECT_EQ(paramsErrorOf("{\"time\": null}"), "\"time\" must be a finite number, not null");
     EXPECT_EQ(paramsErrorOf("{\"theta\": {\"a\": 1}}"), "parameter values must be numbers");
     EXPECT_EQ(paramsErrorOf("{\"theta\": [1]}"), "parameter values must be numbers");

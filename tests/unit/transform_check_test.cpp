@@ -43,6 +43,17 @@ TEST(SingularTransforms, aZeroScaleOnAnEdgeIsNamedOnceForAllTheGeometryBelowIt) 
                        "geometry below is flat"});
 }
 
+// A model moved by 1e38 drew nothing and said nothing: a float's spacing there is 1e31.
+TEST(SingularTransforms, geometryMovedPastWhatFloatsResolveIsNamedOncePerNode) {
+    const std::string far = "its transform moves its geometry past the float range, or so far from the origin that float "
+                            "positions cannot resolve it: it cannot be drawn";
+    EXPECT_EQ(warningsOf(R"({"children": [{"name": "near", "transform": [{"translate": [1e6, 0, 0]}], "geometry": [)" + kBox +
+                         R"(]}, {"name": "far", "transform": [{"translate": [1e38, 0, 0]}], "geometry": [)" + kBox + "," +
+                         kBox + R"(]}, {"transform": [{"scale": [1e30, 1e30, 1e30]}], "children": [
+                         {"transform": [{"scale": [1e9, 1, 1]}], "geometry": [)" + kBox + "]}]}]}"),
+              (Warnings{"t.json: root.children[1] \"far\": " + far, "t.json: root.children[2].children[0]: " + far}));
+}
+
 TEST(SingularTransforms, aSingularEdgeAboveNoGeometryIsNotWarned) {
     EXPECT_EQ(warningsOf(R"({"children": [{"transform": [{"scale": [0, 0, 0]}], "children": [{}]}]})"), Warnings{});
 }
