@@ -31,7 +31,7 @@ std::string decodeDataUri(std::string_view uri) {
     if (comma == std::string_view::npos) throw std::runtime_error("a data: URI without a ',' before its data");
     const std::string_view header = uri.substr(0, comma);
     if (!header.ends_with(";base64")) {
-        throw std::runtime_error("a data: URI that is not base64 (" + inQuotes(header.substr(0, 80)) +
+        throw std::runtime_error("a data: URI that is not base64 (" + inQuotes(header) +
                                  "): only base64 data: URIs are read");
     }
     const std::string_view text = uri.substr(comma + 1);

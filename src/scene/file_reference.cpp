@@ -32,7 +32,7 @@ FileReference resolveFileReference(const std::filesystem::path& folder, const st
     const std::string base = windowsBaseName(name);
     if (base.empty() || base == "." || base == ".." || !isThere(folder / base)) return out;
     out.path = folder / base;
-    out.warning = inQuotes(name.substr(0, 80)) + ": no such file; using " + out.path.string() +
+    out.warning = inQuotes(name) + ": no such file; using " + out.path.string() +
                   " (the name's base name beside the model)";
     return out;
 }

@@ -32,6 +32,9 @@ std::string text(double x) {
     return std::string(out.data(), std::to_chars(out.data(), out.data() + out.size(), x).ptr);
 }
 
+// A value for a message: a string cut as inQuotes cuts it (it may be megabytes long).
+std::string shown(const Json& j) { return j.is_string() ? inQuotes(j.get_ref<const std::string&>()) : j.dump(); }
+
 std::string typeOf(const Json& j) {
     if (j.is_object()) return "an object";
     if (j.is_array()) return "an array";
@@ -273,7 +276,7 @@ private:
         const std::initializer_list<const char*> types = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
         if (!type->is_string()) expected(type, "a string");
         if (std::none_of(types.begin(), types.end(), [&](const char* t) { return *type == t; })) {
-            fail(type.path, "unknown accessor type " + type->dump());
+            fail(type.path, "unknown accessor type " + shown(*type));
         }
         if (const std::optional<At> sparse = find(a, "sparse")) checkSparse(*sparse, *count(a, "count", 1, true));
     }
@@ -339,7 +342,7 @@ private:
             string(light, "name");
             const At type = *find(light, "type", true);
             if (*type != "directional" && *type != "point" && *type != "spot") {
-                fail(type.path, "expected \"directional\", \"point\" or \"spot\", got " + type->dump());
+                fail(type.path, "expected \"directional\", \"point\" or \"spot\", got " + shown(*type));
             }
             numbers(light, "color", 3, 0.0, 1.0);
             number(light, "intensity", 0.0, 3.4e38);
@@ -374,7 +377,7 @@ private:
     void checkCamera(const At& c) const {
         const At type = *find(c, "type", true);
         if (*type != "perspective" && *type != "orthographic") {
-            fail(type.path, "expected \"perspective\" or \"orthographic\", got " + type->dump());
+            fail(type.path, "expected \"perspective\" or \"orthographic\", got " + shown(*type));
         }
         if (*type == "orthographic") {
             checkOrthographic(*find(c, "orthographic", true));

@@ -164,7 +164,7 @@ private:
     void readOne(const std::string& uri, const std::string& where, std::size_t need) {
         if (const std::string scheme = schemeOf(uri); !scheme.empty()) {
             const bool remote = scheme == "http:" || scheme == "https:" || scheme == "ftp:";
-            fail(where, remote ? "remote URIs are not fetched (" + inQuotes(uri.substr(0, 80)) + ")"
+            fail(where, remote ? "remote URIs are not fetched (" + inQuotes(uri) + ")"
                                : "URIs of scheme " + inQuotes(scheme) + " are not read (only paths and data: URIs)");
         }
         const FileReference reference = resolveFileReference(folder_, percentDecoded(uri));
@@ -218,7 +218,7 @@ std::string rebuiltGlb(const std::string& json, std::string_view bin) {
 
 // tinygltf's first message, cut to 80 characters: it may quote the file.
 std::string firstLine(const std::string& text) {
-    std::string line = text.substr(0, std::min(text.find('\n'), std::size_t(80)));
+    std::string line = text.substr(0, std::min(text.find('\n'), kMaxQuoted));
     return line.empty() ? "could not read the file" : line;
 }
 

@@ -125,7 +125,8 @@ bool DocumentCheck::parse_error(std::size_t position, const std::string&, const 
 
 std::string inQuotes(std::string_view s) {
     std::string out(1, '"');  // not "\"" + s + "\"": GCC 12 warns falsely (-Wrestrict) on that
-    out.append(s).push_back('"');
+    out.append(s.substr(0, kMaxQuoted)).push_back('"');
+    if (s.size() > kMaxQuoted) out.append("...");
     return out;
 }
 

@@ -18,7 +18,9 @@ using Json = nlohmann::ordered_json;  // keeps file order for parameters and mat
 // Comments are ignored wherever they appear: keys starting with "_", and "comment".
 inline bool isComment(std::string_view key) { return key.starts_with('_') || key == "comment"; }
 
-// `s` in double quotes, for messages.
+// `s` in double quotes, for messages: at most kMaxQuoted characters of it, then "...",
+// so a message never echoes more than a line of what a file holds.
+inline constexpr std::size_t kMaxQuoted = 80;
 std::string inQuotes(std::string_view s);
 
 // Deeper nesting is refused while parsing, before it costs memory: room for

@@ -14,15 +14,8 @@
 namespace vkphong::scene {
 namespace {
 
-constexpr std::size_t kMaxQuoted = 80;
-
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
-
-// `s` in quotes, at most kMaxQuoted characters of it.
-std::string quoted(std::string_view s) {
-    return s.size() <= kMaxQuoted ? inQuotes(s) : inQuotes(s.substr(0, kMaxQuoted)) + "...";
-}
 
 // The next blank-separated token of `line`, consumed; empty at its end.
 std::string_view token(std::string_view& line) {
@@ -99,10 +92,10 @@ private:
             const auto [next, error] = std::from_chars(first, t.data() + t.size(), value);
             const bool decimal = !digits.empty() && (isDigit(digits[0]) || digits[0] == '.');
             if (!decimal || error == std::errc::invalid_argument || next != t.data() + t.size()) {
-                fail(quoted(t) + " is not a number");
+                fail(inQuotes(t) + " is not a number");
             }
             if (inRange && tooLarge(t, value, error)) {
-                fail(quoted(t) + " is out of range (a float's largest is 3.4e38)");
+                fail(inQuotes(t) + " is out of range (a float's largest is 3.4e38)");
             }
         }
     }
@@ -125,7 +118,7 @@ private:
         std::int64_t value = 0;
         const auto [next, error] = std::from_chars(part.data(), part.data() + part.size(), value);
         if (error == std::errc::invalid_argument || next != part.data() + part.size()) {
-            fail(name + quoted(part) + " is not an integer");
+            fail(name + inQuotes(part) + " is not an integer");
         }
         const bool huge = error == std::errc::result_out_of_range || value > std::numeric_limits<int>::max() ||
                           value < -std::numeric_limits<int>::max();
@@ -133,7 +126,7 @@ private:
         const std::int64_t count = positive ? totals_[kind] : above_[kind];
         if (value == 0 || huge || (positive ? value > count : -value > count)) {
             const std::string where = positive ? " in the file)" : " above the line)";
-            fail(name + quoted(part) + " out of range (" + std::to_string(count) + " " + kPlurals[kind] + where);
+            fail(name + inQuotes(part) + " out of range (" + std::to_string(count) + " " + kPlurals[kind] + where);
         }
     }
 

@@ -265,7 +265,11 @@ TEST_F(GltfRefusals, fieldsTinygltfWouldRefuseInItsOwnWordsAreRefusedWithTheirPa
     EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: the data: URI holds 30 bytes, but the buffer's byteLength is 42");
     doc = triangle();
     doc["buffers"][0]["uri"] = "http://example.com/" + std::string(200, 'a') + ".bin";
-    EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: remote URIs are not fetched (\"http://example.com/" + std::string(61, 'a') + "\")");
+    EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: remote URIs are not fetched (\"http://example.com/" + std::string(61, 'a') +
+                                     "\"...)");
+    doc = triangle();
+    doc["accessors"][0]["type"] = std::string(1 << 20, 'V');  // a megabyte of text is not echoed
+    EXPECT_EQ(errorOf(doc), file() + "accessors[0].type: unknown accessor type \"" + std::string(80, 'V') + "\"...");
 }
 
 TEST_F(GltfRefusals, aSparseIndexReadFromABufferIsNotQuoted) {
