@@ -179,6 +179,20 @@ TEST_F(SceneSafety, aTextureOverTheBudgetOrTheSideLimitIsRefusedFromItsHeader) {
     expectRefused(capture(model), prefix + "60000 x 4 texels exceed the limit of 16384 on a side");
 }
 
+// VKPHONG_MAX_TEXTURE_BYTES sets the budget; a malformed value is refused, not ignored.
+TEST_F(SceneSafety, theTextureBudgetIsSetByItsVariableAndAMalformedOneIsRefused) {
+    const std::string model = std::string(VKPHONG_SCENES) + "/../../tests/data/gltf/textured_quad.gltf";  // 2 x 2 texels
+    const std::vector<std::string> args{"capture", model, "-o", out.string(), "--width", "16", "--height", "16"};
+    const std::string at = model + ": materials[0].pbrMetallicRoughness.baseColorTexture: ";
+    expectRefused(vkphong(args, {"VKPHONG_MAX_TEXTURE_BYTES=15"}),
+                  at + "images[0]: 2 x 2 texels (16 bytes decoded) are over the texture budget of 15 bytes (set "
+                       "VKPHONG_MAX_TEXTURE_BYTES to raise it)");
+    expectRefused(vkphong(args, {"VKPHONG_MAX_TEXTURE_BYTES=12abc"}),
+                  at + "VKPHONG_MAX_TEXTURE_BYTES: expected a positive integer (bytes), got 12abc");
+    const RunResult r = vkphong(args, {"VKPHONG_MAX_TEXTURE_BYTES=16"});
+    EXPECT_EQ(r.status, 0) << r.err;
+}
+
 // Issue 17 item 4: names written on Windows are tried as their base name beside the model.
 TEST_F(SceneSafety, aWindowsPathThatDoesNotResolveIsReadAsItsBaseNameWithOneWarning) {
     write("tri.bin", triangleBytes());
