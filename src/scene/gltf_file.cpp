@@ -111,8 +111,8 @@ bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::stri
 // so tinygltf never sees (nor copies, nor echoes) the payload.
 class ReadAhead {
 public:
-    ReadAhead(const std::filesystem::path& path, Resources& resources, GltfFile& out)
-        : file_(path.string()), folder_(path.parent_path()), resources_(resources), out_(out) {}
+    ReadAhead(const std::filesystem::path& path, const LiftedDataUris& lifted, Resources& resources, GltfFile& out)
+        : file_(path.string()), folder_(path.parent_path()), lifted_(lifted), resources_(resources), out_(out) {}
 
     void read(Json& document, const char* array) {
         const auto list = document.find(array);
@@ -124,8 +124,12 @@ public:
             const std::string where = std::string(array) + "[" + std::to_string(i) + "].uri";
             const auto byteLength = item.find("byteLength");
             const std::size_t need = byteLength == item.end() ? 0 : byteLength->get<std::size_t>();
-            if (isDataUri(uri->get_ref<const std::string&>())) {
-                *uri = decodeOne(uri->get_ref<const std::string&>(), where, need);
+            const std::string& value = uri->get_ref<const std::string&>();
+            if (const std::optional<std::string_view> liftedUri = lifted_.find(value)) {
+                *uri = decodeOne(*liftedUri, where, need);
+                ++replaced_;
+            } else if (isDataUri(value)) {
+                *uri = decodeOne(value, where, need);
                 ++replaced_;
             } else {
                 readOne(uri->get<std::string>(), where, need);
@@ -142,7 +146,7 @@ private:
     }
 
     // The payload's bytes under a name no relative uri decodes to (a NUL in a path).
-    std::string decodeOne(const std::string& uri, const std::string& where, std::size_t need) {
+    std::string decodeOne(std::string_view uri, const std::string& where, std::size_t need) {
         std::string bytes;
         try {
             bytes = decodeDataUri(uri);
@@ -193,6 +197,7 @@ private:
 
     std::string file_;
     std::filesystem::path folder_;
+    const LiftedDataUris& lifted_;
     Resources& resources_;
     GltfFile& out_;
     std::size_t replaced_ = 0;
@@ -222,6 +227,17 @@ std::string firstLine(const std::string& text) {
     return line.empty() ? "could not read the file" : line;
 }
 
+// The document, its long data: URIs lifted out (data_uri.h); a syntax error is reported
+// from the text as written, so that its line:column is the file's.
+Json parseLifted(const LiftedDataUris& lifted, std::string_view json, const std::string& file) {
+    if (lifted.uris.empty()) return parseJson(json, file);
+    try {
+        return parseJson(lifted.json, file);
+    } catch (const std::runtime_error&) {
+        return parseJson(json, file);
+    }
+}
+
 // An empty file, or a .glb without the magic, is named so (not parsed as JSON: "1:1: syntax error").
 void checkContainer(const std::filesystem::path& path, std::string_view bytes, bool glb) {
     if (bytes.empty()) fail(path.string() + ": the file is empty");
@@ -239,13 +255,14 @@ GltfFile readGltfFile(const std::filesystem::path& path) {
     const bool glb = isGlb(bytes);
     checkContainer(path, bytes, glb);
     const GlbChunks chunks = glb ? splitGlb(bytes, file) : GlbChunks{std::string_view(bytes), {}};
-    Json document = parseJson(chunks.json, file);
+    const LiftedDataUris lifted = liftDataUris(chunks.json);
+    Json document = parseLifted(lifted, chunks.json, file);
     checkGltfJson(document, file);
 
     GltfFile out;
     out.files.push_back(path);
     Resources resources;
-    ReadAhead ahead(path, resources, out);
+    ReadAhead ahead(path, lifted, resources, out);
     ahead.read(document, "buffers");
     ahead.read(document, "images");
     if (ahead.replacedAny()) {  // tinygltf reads the document without its payloads

@@ -19,13 +19,25 @@ std::string location(std::string_view text, std::size_t byte) {
     return std::to_string(line) + ":" + std::to_string(column);
 }
 
+// nlohmann's "last read: '...'" holds the token it stopped in, a string of megabytes
+// perhaps: cut to kMaxQuoted characters as inQuotes cuts.
+std::string cutLastRead(std::string message) {
+    const std::string open = "last read: '";
+    const std::size_t start = message.find(open);
+    if (start == std::string::npos) return message;
+    const std::size_t from = start + open.size(), expected = message.rfind("'; expected");
+    const std::size_t end = expected != std::string::npos && expected >= from ? expected : message.rfind('\'');
+    if (end == std::string::npos || end < from || end - from <= kMaxQuoted) return message;
+    return message.replace(from, end - from, message.substr(from, kMaxQuoted) + "...");
+}
+
 // nlohmann's message without its "[json.exception...] parse error at line L, column C: "
 // prefix and the "syntax error while parsing X - " part that the caller's prefix says.
 std::string syntaxMessage(const std::string& what) {
     const std::size_t dash = what.find(" - ");
-    if (dash != std::string::npos) return what.substr(dash + 3);
+    if (dash != std::string::npos) return cutLastRead(what.substr(dash + 3));
     const std::size_t colon = what.find(": ");
-    return colon == std::string::npos ? what : what.substr(colon + 2);
+    return cutLastRead(colon == std::string::npos ? what : what.substr(colon + 2));
 }
 
 // A SAX pass over the text before nlohmann builds the document: it follows the JSON
@@ -118,7 +130,8 @@ bool DocumentCheck::parse_error(std::size_t position, const std::string&, const 
     const std::size_t open = what.find('\''), close = what.rfind('\'');
     const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
     const std::size_t start = position >= number.size() ? position + 1 - number.size() : position;
-    throw SceneError(file_ + ":" + location(text_, start) + ": number out of range: " + number);
+    throw SceneError(file_ + ":" + location(text_, start) + ": number out of range: " + number.substr(0, kMaxQuoted) +
+                     (number.size() > kMaxQuoted ? "..." : ""));
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ add_executable(unit_tests
   gltf_refusal_test.cpp
   gltf_texture_test.cpp
   texture_test.cpp
+  data_uri_test.cpp
   animation_test.cpp
   camera_fit_test.cpp
   orthographic_test.cpp
