@@ -1,10 +1,13 @@
 #include "output_file.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <string>
+#include <string_view>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -36,6 +39,15 @@ mode_t modeFor(const fs::path& target) {
     const mode_t mask = ::umask(0);
     ::umask(mask);
     return 0666 & ~mask;
+}
+
+constexpr std::string_view kTemporarySuffix = ".tmp-XXXXXX";
+
+// The target's name as far as ".NAME.tmp-XXXXXX" fits NAME_MAX: a legal 255-byte
+// name must not make the temporary one too long to create.
+std::string temporaryStem(std::string name) {
+    name.resize(std::min(name.size(), std::size_t(NAME_MAX) - 1 - kTemporarySuffix.size()));
+    return name;
 }
 
 fs::path folderOf(const fs::path& file) {
@@ -116,7 +128,7 @@ void OutputFile::writeStream(std::span<const std::uint8_t> bytes) const {
 // rename makes the replacement atomic, and a capture should not wait for the disk.
 void OutputFile::writeReplacing(std::span<const std::uint8_t> bytes) const {
     std::string name(1, '.');  // not "." + name + ...: GCC 12 warns falsely (-Wrestrict) on that
-    name.append(target_.filename().string()).append(".tmp-XXXXXX");
+    name.append(temporaryStem(target_.filename().string())).append(kTemporarySuffix);
     std::string temporary = (folderOf(target_) / name).string();
     const int fd = ::mkstemp(temporary.data());
     if (fd < 0) fail(errnoText());

@@ -121,6 +121,19 @@ TEST_F(Output, aMissingFolderFailsBeforeRenderingNamingTheGivenPath) {
     EXPECT_EQ(filesInDir(), 0u);
 }
 
+// Issue 17 item 13: the temporary file beside the target was ".NAME.tmp-XXXXXX", too
+// long for a legal name of more than 243 bytes, so the capture failed after rendering.
+TEST_F(Output, theLongestLegalNamesAreWritten) {
+    const std::string expected = reference();
+    for (const std::size_t length : {248u, 255u}) {
+        const fs::path out = dir / (std::string(length - 4, 'n') + ".png");
+        const RunResult r = capture(out.string());
+        EXPECT_EQ(r.status, 0) << length << ": " << r.err;
+        EXPECT_EQ(readBytes(out), expected) << length;
+    }
+    EXPECT_EQ(filesInDir(), 3u);  // reference and the two: no temporary left
+}
+
 TEST_F(Output, aFolderAsOutputIsBadUsage) {
     expectFailure(capture(dir.string()), 2, dir.string() + ": is a folder, not a file");
 }
