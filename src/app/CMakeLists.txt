@@ -26,6 +26,7 @@ add_executable(vkphong
   compare.cpp
   png_info.cpp
   output_check.cpp
+  confine_option.cpp
   info.cpp
   shader_check.cpp
   view.cpp)

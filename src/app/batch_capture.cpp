@@ -18,6 +18,7 @@
 #include "batch/shard.h"
 #include "gpu/device.h"
 #include "gpu/instance.h"
+#include "io/input_record.h"
 #include "io/sha256.h"
 #include "render/capture_ring.h"
 #include "render/frame.h"
@@ -98,6 +99,14 @@ Outputs checkedOutputs(const CaptureOptions& options, batch::IndexRange frames) 
         checkedOutput(outputs.pattern->path(frames.end - 1), options.render);
     }
     return outputs;
+}
+
+// Every frame's file, once the scene, --params and the shaders are read: none may be
+// one of them (a stat a frame).
+void refuseFramesOverInputs(const Outputs& outputs, batch::IndexRange frames) {
+    if (!outputs.pattern) return;
+    for (std::size_t index = frames.first; index < frames.end; ++index)
+        io::refuseOverwritingInput(outputs.pattern->path(index));
 }
 
 // --- One frame's scene state -------------------------------------------------------------
@@ -189,6 +198,7 @@ private:
     // listed in the manifest if an earlier run was killed before listing it.
     bool skipped(std::size_t index) {
         if (!options_.batch.skipExisting) return false;
+        const io::OwnOutputReads ownFiles;  // the frame read back is no input
         const std::string file = outputs_.name(index);
         if (!batch::isCompletePng(file, width(), height())) return false;
         if (manifest_.wanted(index)) {
@@ -278,6 +288,7 @@ int runBatchCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
     checkBatchOptions(options);
+    if (!options.batch.manifest.empty()) checkReadableOutput(options.batch.manifest, "--manifest");
     scene::Scene scene = loadSceneFile(ro);
     for (const std::string& warning : scene.loadWarnings) std::fprintf(stderr, "vkphong: warning: %s\n", warning.c_str());
     const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });
@@ -289,6 +300,7 @@ int runBatchCapture(const CaptureOptions& options) {
     config.shaders = captureShaders(ro);
     config.framesInFlight = kFramesInFlight;
     Batch job = asUsage([&] { return Batch(options, scene, plan, frames, outputs); });
+    refuseFramesOverInputs(outputs, frames);
     timer.mark("scene");
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});

@@ -90,6 +90,10 @@ int runCapture(const CaptureOptions& options) {
     config.extent = {ro.width, ro.height};
     config.samples = ro.samples;
     config.shaders = captureShaders(ro);
+    // Every input is read now (imports, buffers, images, shader includes): none may be
+    // an output, the heat map's included.
+    output.refuseInputs();
+    if (reference) reference->refuseInputs();
     const CaptureProvenance origin = hashing.get();
     timer.mark("scene");
 

@@ -3,6 +3,7 @@
 #include "capture.h"
 #include "cli_checks.h"
 #include "compare.h"
+#include "confine_option.h"
 #include "errors.h"
 #include "info.h"
 #include "png_info.h"
@@ -50,6 +51,14 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_flag("--fit", o.fit,
                  "Fit the camera to what is drawn (after --set), looking from its direction after the options above");
     cmd.add_flag("--validate", o.validate, "Enable the Khronos validation layer; any message fails the run");
+}
+
+// On every command that reads files (docs/limits.md, "Rendering untrusted files").
+void addConfineOption(CLI::App& cmd, std::filesystem::path& folder) {
+    cmd.add_option("--confine", folder,
+                   "Read no file outside DIR (after symlinks): for models one does not trust; default "
+                   "VKPHONG_CONFINE, else unconfined")
+        ->type_name("DIR");
 }
 
 // compare's rule, on compare and on capture (for --ref); returned for `needs`.
@@ -128,9 +137,11 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", kVersion);
     app.option_defaults()->always_capture_default();  // --help shows 1280, diffuse, 1 sample
 
+    std::filesystem::path confine;  // --confine DIR, on each command
     CaptureOptions capture;
     capture.commandLine.assign(argv, argv + argc);
     CLI::App* captureCmd = addCaptureCommand(app, capture);
+    addConfineOption(*captureCmd, confine);
 
     ViewOptions view;
     CLI::App* viewCmd = app.add_subcommand("view", "Open the scene in a window (orbit camera, sliders, reload)");
@@ -141,6 +152,7 @@ int main(int argc, char** argv) {
     viewCmd->add_flag("--no-ui", view.noUi, "Start with the panel hidden (F1 toggles it)");
     viewCmd->add_flag("--no-metadata", view.noMetadata, "Screenshots (--screenshot, F12) without provenance tEXt chunks");
     view.commandLine.assign(argv, argv + argc);
+    addConfineOption(*viewCmd, confine);
     viewCmd->add_flag("--no-vsync", view.noVsync, "Present with MAILBOX or IMMEDIATE instead of FIFO");
     viewCmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
     viewCmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames")
@@ -154,6 +166,7 @@ int main(int argc, char** argv) {
     shaderCmd->require_subcommand(1);
     CLI::App* checkCmd = shaderCmd->add_subcommand("check", "Compile shaders and check their interface against the host");
     checkCmd->add_option("files", shaderFiles, "GLSL files (.vert, .frag)")->required();
+    addConfineOption(*checkCmd, confine);
 
     std::string infoDevice;
     std::filesystem::path infoFile;
@@ -161,9 +174,11 @@ int main(int argc, char** argv) {
                                                    "or, given a PNG, print its vkphong metadata");
     infoCmd->add_option("--device", infoDevice, "Device name substring to choose");
     infoCmd->add_option("file", infoFile, "A PNG whose vkphong metadata to print (then no device is listed)");
+    addConfineOption(*infoCmd, confine);
 
     CompareOptions compare;
     CLI::App* compareCmd = addCompareCommand(app, compare);
+    addConfineOption(*compareCmd, confine);
 
     if (const auto unknown = unknownSubcommand(app, std::vector<std::string>(argv + 1, argv + argc))) {
         std::fprintf(stderr, "vkphong: error: %s\n", unknown->c_str());
@@ -179,6 +194,7 @@ int main(int argc, char** argv) {
     }
 
     return runReportingErrors([&] {
+        confineInputsAsAsked(confine);
         if (*captureCmd) return runCapture(capture);
         if (*viewCmd) return runView(view);
         if (*checkCmd) return runShaderCheck(shaderFiles);

@@ -3,6 +3,7 @@
 #include "output_check.h"
 
 #include "io/input_file.h"
+#include "io/input_record.h"
 #include "io/output_file.h"
 
 #include <fstream>
@@ -31,7 +32,8 @@ void dropTornLine(const std::filesystem::path& path) {
 
 ManifestFile::ManifestFile(const std::filesystem::path& path, const RenderOptions& options, bool resuming) {
     if (path.empty()) return;
-    checkedOutput(path, options);  // not the scene or a shader
+    checkedOutput(path, options);  // not the scene, --params or a shader
+    const io::OwnOutputReads ownFile;  // read back below: not an input
     if (resuming) listed_ = batch::manifestIndices(path);
     dropTornLine(path);
     file_ = std::fopen(path.c_str(), "a");

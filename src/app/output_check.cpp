@@ -2,6 +2,11 @@
 
 #include "errors.h"
 
+#include "io/input_file.h"
+#include "io/input_record.h"
+
+#include <sys/stat.h>
+
 namespace vkphong::app {
 
 io::OutputFile checkedOutput(const std::filesystem::path& path, const RenderOptions& options) {
@@ -9,15 +14,18 @@ io::OutputFile checkedOutput(const std::filesystem::path& path, const RenderOpti
 }
 
 io::OutputFile checkedOutput(const std::filesystem::path& path, std::initializer_list<std::filesystem::path> inputs) {
+    for (const std::filesystem::path& input : inputs)
+        if (!input.empty()) io::declareInput(input);
     io::OutputFile output(path);
-    if (output.kind() != io::OutputFile::Kind::Replace) return output;
-    for (const std::filesystem::path& input : inputs) {
-        std::error_code ec;
-        if (!input.empty() && std::filesystem::equivalent(output.target(), input, ec))
-            throw UsageError(path.string() + ": is an input of this command (" + input.string() +
-                             "); refusing to write over it");
-    }
+    output.refuseInputs();
     return output;
+}
+
+void checkReadableOutput(const std::filesystem::path& path, const char* option) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return;  // new, or a file
+    throw UsageError(std::string(option) + " " + path.string() + ": is " + io::kindOf(st.st_mode) +
+                     "; it must be a regular file or a new path (it is read back to resume)");
 }
 
 }  // namespace vkphong::app

@@ -29,6 +29,9 @@ public:
     // `options.width` x `options.height`, and for an unwritable difference path.
     ReferenceCheck(const ReferenceOptions& reference, const RenderOptions& options, const io::OutputFile& output);
 
+    // io::OutputUsageError when the heat map's path is a file the command has read.
+    void refuseInputs() const { diff_.refuseInputs(); }
+
     // Compares, writes the heat map on a mismatch, prints the verdict; 0 or 3.
     int finish(std::span<const uint8_t> rgba) const;
 

@@ -69,6 +69,7 @@ int runView(const ViewOptions& options) {
     std::vector<uint8_t> screenshot;
     {
         viewer::Viewer viewer(instance, window, std::move(config), std::move(scene));
+        if (screenshotFile) screenshotFile->refuseInputs();  // the shaders are read now too
         viewer.run();
         screenshot = viewer.lastFramePng();
     }  // all device objects are gone: the layer has reported any leak by now

@@ -4,6 +4,8 @@
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 add_library(vkphong_io STATIC
   input_file.cpp
+  input_record.cpp
+  confine.cpp
   huge_pages.cpp
   output_file.cpp
   sha256.cpp)

@@ -1,6 +1,8 @@
 #include "input_file.h"
 
+#include "confine.h"
 #include "huge_pages.h"
+#include "input_record.h"
 
 #include <cerrno>
 #include <charconv>
@@ -15,15 +17,6 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
     throw InputFileError(path.string() + ": " + what);
-}
-
-std::string kindOf(mode_t mode) {
-    if (S_ISDIR(mode)) return "a folder";
-    if (S_ISCHR(mode)) return "a character device";
-    if (S_ISBLK(mode)) return "a block device";
-    if (S_ISFIFO(mode)) return "a FIFO";
-    if (S_ISSOCK(mode)) return "a socket";
-    return "not a file";
 }
 
 std::string bytesText(std::uint64_t bytes) {
@@ -44,6 +37,20 @@ void checkStat(const std::filesystem::path& path, const struct stat& st) {
                        " (set VKPHONG_MAX_INPUT_BYTES to raise it)");
 }
 
+// What is opened for `path`: the file it resolves to, checked, when inputs are confined;
+// the command's own outputs read back are not fenced.
+std::filesystem::path fileToOpen(const std::filesystem::path& path) {
+    return OwnOutputReads::active() ? path : confinedPath(path);
+}
+
+// `file` (fileToOpen of `path`) checked and recorded as the input `path`.
+void checkInputFileAt(const std::filesystem::path& path, const std::filesystem::path& file) {
+    struct stat st {};
+    if (::stat(file.c_str(), &st) != 0) fail(path, std::strerror(errno));
+    checkStat(path, st);
+    recordInput(st.st_dev, st.st_ino, path);
+}
+
 // Closes the descriptor on every path out of readInputFile.
 struct FdGuard {
     int fd;
@@ -51,6 +58,15 @@ struct FdGuard {
 };
 
 }  // namespace
+
+std::string kindOf(mode_t mode) {
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a file";
+}
 
 std::uint64_t inputSizeLimit() {
     const char* text = std::getenv("VKPHONG_MAX_INPUT_BYTES");
@@ -64,11 +80,7 @@ std::uint64_t inputSizeLimit() {
     return value;
 }
 
-void checkInputFile(const std::filesystem::path& path) {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) fail(path, std::strerror(errno));
-    checkStat(path, st);
-}
+void checkInputFile(const std::filesystem::path& path) { checkInputFileAt(path, fileToOpen(path)); }
 
 std::string readInputFile(const std::filesystem::path& path) {
     std::string bytes;
@@ -84,13 +96,17 @@ std::string readInputFile(const std::filesystem::path& path) {
 
 void readInputFileInPieces(const std::filesystem::path& path,
                            const std::function<void(std::string_view, std::uint64_t)>& take) {
-    checkInputFile(path);  // before open(): opening a FIFO would block
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    const std::filesystem::path file = fileToOpen(path);
+    checkInputFileAt(path, file);  // before open(): opening a FIFO would block
+    // A confined file is opened by its resolved name: a symlink put there since is refused.
+    const int noFollow = file == path ? 0 : O_NOFOLLOW;
+    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | noFollow);
     if (fd < 0) fail(path, std::strerror(errno));
     const FdGuard guard{fd};
     struct stat st {};
     if (::fstat(fd, &st) != 0) fail(path, std::strerror(errno));
     checkStat(path, st);  // the path may have been swapped between stat() and open()
+    recordInput(st.st_dev, st.st_ino, path);
 
     const std::uint64_t limit = inputSizeLimit();
     std::uint64_t read = 0;

@@ -1,6 +1,8 @@
 // Reading an input file (scene, mesh, model, image, shader) whole, safely: it must be a
 // regular file no larger than the input limit, both checked before a byte is read, so
 // /dev/zero, a FIFO or a folder is refused instead of read until memory runs out.
+// Every file checked or read is recorded as an input of the command (input_record.h)
+// and, under --confine, must lie inside the fence (confine.h).
 #pragma once
 
 #include <cstdint>
@@ -9,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <sys/types.h>
 
 namespace vkphong::io {
 
@@ -25,6 +28,9 @@ constexpr std::uint64_t kDefaultInputLimit = std::uint64_t(1) << 30;
 // The limit in force: VKPHONG_MAX_INPUT_BYTES (a positive integer) or the default.
 // A malformed value is an InputFileError, not silently the default.
 std::uint64_t inputSizeLimit();
+
+// What a file that is not a regular one is, for messages: "a FIFO", "a folder".
+std::string kindOf(mode_t mode);
 
 // Throws InputFileError unless `path` names a regular file (symlinks followed) within
 // inputSizeLimit().

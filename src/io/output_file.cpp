@@ -1,5 +1,7 @@
 #include "output_file.h"
 
+#include "input_record.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <climits>
@@ -99,8 +101,14 @@ OutputFile::OutputFile(fs::path given) : given_(std::move(given)) {
 }
 
 void OutputFile::write(std::span<const std::uint8_t> bytes) const {
+    refuseInputs();
     if (kind_ == Kind::Replace) writeReplacing(bytes);
     else writeStream(bytes);
+}
+
+// Only a regular file can be an input (input_file.h): a device or FIFO never is.
+void OutputFile::refuseInputs() const {
+    if (kind_ == Kind::Replace) refuseOverwritingInput(given_);
 }
 
 void OutputFile::fail(const std::string& what) const {

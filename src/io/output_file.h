@@ -36,8 +36,13 @@ public:
     explicit OutputFile(std::filesystem::path given);
 
     // Writes all of `bytes`. On failure nothing is left at the path: the temporary file
-    // is removed and the old file, if any, is untouched.
+    // is removed and the old file, if any, is untouched. Refuses, as refuseInputs does,
+    // a target that has become an input since (the viewer reloads and reads new files).
     void write(std::span<const std::uint8_t> bytes) const;
+
+    // OutputUsageError when the target is a file this command has read or declared as an
+    // input (input_record.h). Called once the inputs are read, before the work.
+    void refuseInputs() const;
 
     Kind kind() const { return kind_; }
     const std::filesystem::path& given() const { return given_; }

@@ -11,6 +11,8 @@ add_executable(unit_tests
   orbit_camera_test.cpp
   controls_test.cpp
   input_file_test.cpp
+  input_record_test.cpp
+  confine_test.cpp
   loader_safety_test.cpp
   transform_check_test.cpp
   gltf_accessor_test.cpp

@@ -1,5 +1,5 @@
 // io::readInputFile: regular files only, within the size limit, checked before reading.
-#include "io/input_file.h"
+#include "io_fixture.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -13,22 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class InputFile : public ::testing::Test {
+class InputFile : public IoFolder {
 protected:
-    fs::path dir = fs::temp_directory_path() / ("vkphong-input-" + std::to_string(::getpid()) + "-" +
-                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    void SetUp() override { fs::create_directories(dir); }
     void TearDown() override {
         ::unsetenv("VKPHONG_MAX_INPUT_BYTES");
-        fs::remove_all(dir);
-    }
-    static std::string errorOf(const fs::path& path) {
-        try {
-            readInputFile(path);
-        } catch (const InputFileError& e) {
-            return e.what();
-        }
-        return "";
+        IoFolder::TearDown();
     }
 };
 

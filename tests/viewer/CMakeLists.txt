@@ -10,3 +10,5 @@ target_link_libraries(viewer_unit_tests PRIVATE vkphong_viewer GTest::gtest_main
 target_compile_definitions(viewer_unit_tests PRIVATE
   VKPHONG_SCENES="${CMAKE_SOURCE_DIR}/assets/scenes" VKPHONG_README="${CMAKE_SOURCE_DIR}/README.md")
 gtest_discover_tests(viewer_unit_tests)
+vkphong_add_binary_test(viewer_own_input_tests viewer_own_input_test.cpp)
+target_compile_definitions(viewer_own_input_tests PRIVATE VKPHONG_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
