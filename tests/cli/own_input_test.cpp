@@ -115,6 +115,20 @@ TEST_F(OwnInput, batchManifestIsNeverAnInput) {
                             inputs);
 }
 
+// What a batch reads back to resume is its own output, not an input: a frame found
+// incomplete is rendered over, and the manifest appended to.
+TEST_F(OwnInput, aResumedBatchWritesOverWhatItReadBack) {
+    const fs::path manifest = dir / "manifest.jsonl";
+    const std::vector<std::string> args = capture({"--sweep", "theta=0:10:2", "-o", (dir / "frame%d.png").string(),
+                                                   "--manifest", manifest.string(), "--skip-existing"});
+    ASSERT_EQ(vkphong(args).status, 0);
+    writeFile(dir / "frame1.png", readBytes(dir / "frame1.png").substr(0, 40));  // cut short by a kill
+    const RunResult r = vkphong(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(readPng((dir / "frame1.png").string()).width, 2);
+    EXPECT_NE(readBytes(manifest).find("frame1.png"), std::string::npos);
+}
+
 TEST_F(OwnInput, compareDiffIsNeverAnInput) {
     const fs::path a = dir / "a.png", b = dir / "b.png";
     writeFile(a, kTinyPng);

@@ -12,3 +12,5 @@ target_compile_definitions(viewer_unit_tests PRIVATE
 gtest_discover_tests(viewer_unit_tests)
 vkphong_add_binary_test(viewer_own_input_tests viewer_own_input_test.cpp)
 target_compile_definitions(viewer_own_input_tests PRIVATE VKPHONG_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+vkphong_add_binary_test(viewer_confine_tests viewer_confine_test.cpp)
+target_compile_definitions(viewer_confine_tests PRIVATE VKPHONG_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
