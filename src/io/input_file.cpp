@@ -37,11 +37,12 @@ void checkStat(const std::filesystem::path& path, const struct stat& st) {
                        " (set VKPHONG_MAX_INPUT_BYTES to raise it)");
 }
 
-// What is opened for `path`: the file it resolves to, checked, when inputs are confined;
-// the command's own outputs read back are not fenced.
-std::filesystem::path fileToOpen(const std::filesystem::path& path) {
-    return OwnOutputReads::active() ? path : confinedPath(path);
-}
+// Whether this read is fenced: inputs are confined, and this is not the command's own
+// output read back.
+bool fenced() { return inputsConfined() && !OwnOutputReads::active(); }
+
+// What is opened for `path`: when fenced, the file it resolves to, checked.
+std::filesystem::path fileToOpen(const std::filesystem::path& path) { return fenced() ? confinedPath(path) : path; }
 
 // `file` (fileToOpen of `path`) checked and recorded as the input `path`.
 void checkInputFileAt(const std::filesystem::path& path, const std::filesystem::path& file) {
@@ -99,7 +100,7 @@ void readInputFileInPieces(const std::filesystem::path& path,
     const std::filesystem::path file = fileToOpen(path);
     checkInputFileAt(path, file);  // before open(): opening a FIFO would block
     // A confined file is opened by its resolved name: a symlink put there since is refused.
-    const int noFollow = file == path ? 0 : O_NOFOLLOW;
+    const int noFollow = fenced() ? O_NOFOLLOW : 0;
     const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | noFollow);
     if (fd < 0) fail(path, std::strerror(errno));
     const FdGuard guard{fd};
