@@ -1,6 +1,8 @@
 #include "cli_checks.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 
 namespace vkphong::app {
 
@@ -16,6 +18,29 @@ CLI::Validator integerIn(std::int64_t lo, std::int64_t hi) {
             return "";
         },
         "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
+}
+
+CLI::Validator numberIn(double lo, double hi) {
+    const auto shortest = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.17g", v);
+        return std::string(text);
+    };
+    const std::string range = shortest(lo) + " to " + shortest(hi);
+    return CLI::Validator(
+        [lo, hi, range](std::string& text) -> std::string {
+            double value = 0.0;
+            const char* begin = text.data() + (text.starts_with('+') ? 1 : 0);  // from_chars refuses "+"
+            const auto [end, error] = std::from_chars(begin, text.data() + text.size(), value);
+            // NaN compares false with everything: it would pass a range test.
+            if (text.empty() || error == std::errc::invalid_argument || end != text.data() + text.size() ||
+                std::isnan(value))
+                return text + " is not a number";
+            // Out of double's range (1e400, 1e-400) is out of this range too.
+            if (error != std::errc() || value < lo || value > hi) return text + " is not in range " + range;
+            return "";
+        },
+        "NUMBER in [" + range + "]");
 }
 
 std::optional<std::string> unknownSubcommand(const CLI::App& app, const std::vector<std::string>& args) {

@@ -58,7 +58,7 @@ std::vector<CLI::Option*> addCompareRule(CLI::App& cmd, vkphong::render::Compare
                 ->check(integerIn(0, 255)),
             cmd.add_option("--max-fraction", rule.maxFraction,
                            "The fraction of pixels (0..1) that may differ by more than the tolerance")
-                ->check(CLI::Range(0.0, 1.0))};
+                ->check(numberIn(0.0, 1.0))};
 }
 
 // CLI.md, "Additions": batch; docs/batch.md. Checked and parsed by runBatchCapture.
@@ -67,8 +67,9 @@ void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
     cmd.add_option("--frames", b.frames, "Render animation frames A..B inclusive, frame f at time f / FPS")
         ->type_name("A:B")
         ->group(group);
+    // At least 0.001, so the clock of frame 2^40 (the most frames a batch has) stays finite.
     cmd.add_option("--fps", b.fps, "Frames per second of --frames (default 24)")
-        ->check(CLI::PositiveNumber)
+        ->check(numberIn(0.001, 1e6))
         ->type_name("F")
         ->group(group);
     cmd.add_option("--sweep", b.sweeps,

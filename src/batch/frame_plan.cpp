@@ -5,6 +5,7 @@
 #include "params_file.h"
 
 #include <cmath>
+#include <cstdint>
 
 namespace vkphong::batch {
 namespace {
@@ -85,6 +86,10 @@ Sweep parseSweep(std::string_view text) {
     sweep.start = sweepBound(text, fields[0], "START");
     sweep.stop = sweepBound(text, fields[1], "STOP");
     const auto count = parseInteger<uint32_t>(fields[2]);
+    const bool digits = !fields[2].empty() && fields[2].find_first_not_of("0123456789") == fields[2].npos;
+    if (!count && digits)  // a whole number, too large for the count
+        failSweep(text, std::string("COUNT ").append(inQuotes(fields[2])).append(" is out of range: at most ")
+                            .append(std::to_string(UINT32_MAX)));
     if (!count || *count == 0)
         failSweep(text, std::string("COUNT ").append(inQuotes(fields[2])).append(" must be a whole number >= 1"));
     sweep.count = *count;

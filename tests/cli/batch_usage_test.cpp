@@ -47,5 +47,25 @@ TEST_F(BatchCaptureUsage, aBadParamsLineIsRefusedWithItsLineNumber) {
     EXPECT_EQ(filesInDir(), 1u);  // the params file alone
 }
 
+// Messages that name the real problem in a line (issue 17): no 300-digit DBL_MAX, no
+// "--fps 0" for a value that was not 0, "out of range" for a count too large.
+TEST_F(BatchCaptureUsage, anFpsOutOfRangeNamesTheRangeInAFewDigits) {
+    const std::string out = (dir / "%04d.png").string();
+    for (const std::string fps : {"0", "1e-300", "-24", "inf", "2e6"}) {
+        const RunResult r = capture(kRobot, {"--frames", "0:1", "--fps", fps, "-o", out});
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.err, "vkphong: error: --fps: " + fps + " is not in range 0.001 to 1000000 (see vkphong --help)\n");
+    }
+    expectFailure(capture(kRobot, {"--frames", "0:1", "--fps", "nan", "-o", out}), 2, "--fps: nan is not a number");
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
+TEST_F(BatchCaptureUsage, aSweepCountTooLargeIsOutOfRangeWithTheLimit) {
+    const RunResult r = capture(kRobot, {"--sweep", "theta=0:1:4294967296", "-o", (dir / "%04d.png").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "vkphong: error: --sweep theta=0:1:4294967296: COUNT \"4294967296\" is out of range: at most "
+                     "4294967295\n");
+}
+
 }  // namespace
 }  // namespace vkphong::test

@@ -167,5 +167,32 @@ TEST_F(Compare, captureRefIsCheckedBeforeRendering) {
     EXPECT_FALSE(fs::exists(dir / "out-diff.png"));
 }
 
+TEST_F(Compare, aNanOrOutOfRangeMaxFractionIsStatusTwoNotADifference) {
+    const fs::path a = synthetic("a.png");
+    // NaN compares false with every bound: it passed CLI11's range check and made equal
+    // images "differ".
+    for (const std::string nan : {"nan", "NaN", "-nan"}) {
+        const RunResult r = compare(a, a, {"--max-fraction", nan});
+        EXPECT_EQ(r.status, 2) << nan;
+        EXPECT_EQ(r.err, "vkphong: error: --max-fraction: " + nan + " is not a number (see vkphong --help)\n");
+    }
+    for (const std::string out : {"inf", "-0.5", "1.0000001", "1e400"}) {
+        const RunResult r = compare(a, a, {"--max-fraction", out});
+        EXPECT_EQ(r.status, 2) << out;
+        EXPECT_EQ(r.err, "vkphong: error: --max-fraction: " + out + " is not in range 0 to 1 (see vkphong --help)\n");
+    }
+    EXPECT_EQ(compare(a, a, {"--max-fraction", "0"}).status, 0);
+    EXPECT_EQ(compare(a, a, {"--max-fraction", "1"}).status, 0);
+}
+
+TEST_F(Compare, captureRefWithANanMaxFractionRendersAndWritesNothing) {
+    ASSERT_EQ(capture(dir / "ref.png").status, 0);
+    const RunResult r = capture(dir / "out.png", {"--ref", (dir / "ref.png").string(), "--max-fraction", "nan"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, "vkphong: error: --max-fraction: nan is not a number (see vkphong --help)\n");
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+    EXPECT_FALSE(fs::exists(dir / "out-diff.png"));
+}
+
 }  // namespace
 }  // namespace vkphong::test

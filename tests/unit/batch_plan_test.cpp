@@ -59,10 +59,15 @@ TEST(BatchSweep, malformedSweepsAreRefusedQuotingThem) {
     EXPECT_EQ(errorOf("a=nan:1:2"), "--sweep a=nan:1:2: START \"nan\" is not a finite number");
     EXPECT_EQ(errorOf("a=1e39:1:2"), "--sweep a=1e39:1:2: START \"1e39\" is not a finite number");
     EXPECT_EQ(errorOf("a=0::2"), "--sweep a=0::2: STOP \"\" is not a finite number");
-    for (const char* count : {"0", "-1", "1.5", "", "x", "4294967296"})
+    for (const char* count : {"0", "-1", "1.5", "", "x", "+3"})
         EXPECT_EQ(errorOf(std::string("a=0:1:").append(count).c_str()),
                   std::string("--sweep a=0:1:").append(count).append(": COUNT \"").append(count).append(
                       "\" must be a whole number >= 1"));
+    // A whole number that is too large is out of range, not "not a whole number".
+    for (const char* count : {"4294967296", "99999999999999999999999"})
+        EXPECT_EQ(errorOf(std::string("a=0:1:").append(count).c_str()),
+                  std::string("--sweep a=0:1:").append(count).append(": COUNT \"").append(count).append(
+                      "\" is out of range: at most 4294967295"));
 }
 
 TEST(BatchSweep, valuesAreEvenlySpacedWithExactEnds) {
