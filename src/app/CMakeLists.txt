@@ -25,6 +25,7 @@ add_executable(vkphong
   reference_check.cpp
   compare.cpp
   png_info.cpp
+  terminal_text.cpp
   output_check.cpp
   info.cpp
   shader_check.cpp

@@ -9,19 +9,19 @@
 namespace vkphong::app {
 namespace {
 
-std::string sizeText(uint32_t width, uint32_t height) {
-    std::string text = std::to_string(width);
-    return text.append(" x ").append(std::to_string(height));
+std::string sizeText(render::PngSize size) {
+    std::string text = std::to_string(size.width);
+    return text.append(" x ").append(std::to_string(size.height));
 }
 
 }  // namespace
 
-void checkSameSize(const render::DecodedPng& image, const std::filesystem::path& path, uint32_t width,
-                   uint32_t height, const std::filesystem::path& other) {
-    if (image.width == width && image.height == height) return;
+void checkSameSize(render::PngSize image, const std::filesystem::path& path, render::PngSize size,
+                   const std::filesystem::path& other) {
+    if (image.width == size.width && image.height == size.height) return;
     std::string message = path.string();
-    message.append(": the images differ in size: ").append(sizeText(image.width, image.height));
-    message.append(", but ").append(other.string()).append(" is ").append(sizeText(width, height));
+    message.append(": the images differ in size: ").append(sizeText(image));
+    message.append(", but ").append(other.string()).append(" is ").append(sizeText(size));
     throw UsageError(message);
 }
 
@@ -50,9 +50,10 @@ int runCompare(const CompareOptions& options) {
     // The heat map's path is checked before the work, and may not be either input.
     const std::optional<io::OutputFile> diff =
         options.diff.empty() ? std::nullopt : std::optional(checkedOutput(options.diff, {options.a, options.b}));
-    const render::DecodedPng a = render::readPng(options.a);
-    const render::DecodedPng b = render::readPng(options.b);
-    checkSameSize(b, options.b, a.width, a.height, options.a);
+    // Both headers first: two sizes that differ, or one over the limit, cost no decoding.
+    const render::PngFile aFile = render::openPng(options.a), bFile = render::openPng(options.b);
+    checkSameSize(bFile.size, options.b, aFile.size, options.a);
+    const render::DecodedPng a = render::decodePng(aFile), b = render::decodePng(bFile);
     const render::Comparison comparison = render::compareImages(a.rgba, b.rgba, options.rule);
     if (diff) diff->write(render::encodePng(a.width, a.height, render::differenceImage(a.rgba, b.rgba)));
     std::string what = options.a.string();

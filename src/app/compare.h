@@ -19,10 +19,10 @@ struct CompareOptions {
 
 int runCompare(const CompareOptions& options);
 
-// UsageError naming both files and their sizes unless `image` (read from `path`) is
-// width x height, the size of `other`.
-void checkSameSize(const render::DecodedPng& image, const std::filesystem::path& path, uint32_t width,
-                   uint32_t height, const std::filesystem::path& other);
+// UsageError naming both files and their sizes unless `image` (the header of `path`)
+// is `size`, the size of `other`. Checked before either image is decoded.
+void checkSameSize(render::PngSize image, const std::filesystem::path& path, render::PngSize size,
+                   const std::filesystem::path& other);
 
 // "12 of 57600 pixels (fraction 0.000208333) differ by more than 0, at most 0 allowed;
 // mean difference 0.0213, max difference 187": the figures both compare and

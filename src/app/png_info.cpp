@@ -1,28 +1,37 @@
 #include "png_info.h"
 
 #include "errors.h"
+#include "terminal_text.h"
 
 #include "render/png_read.h"
+#include "render/png_text_read.h"
 
 #include <cstdio>
 
 namespace vkphong::app {
 
 int runPngInfo(const std::filesystem::path& path) {
-    const render::DecodedPng png = render::readPng(path);
+    // The header is checked, the pixels never decoded: only the text is wanted.
+    const render::PngFile file = render::openPng(path);
+    const render::PngTextChunks chunks = render::readPngText(file.bytes);
+    if (!chunks.damage.empty()) throw render::PngReadError(path.string() + ": " + chunks.damage);
+    const std::string name = escapedForTerminal(path.string());
+    for (const std::string& note : chunks.leftOut)
+        std::fprintf(stderr, "vkphong: warning: %s: left out: %s\n", name.c_str(), escapedForTerminal(note).c_str());
     int printed = 0;
-    for (const render::PngText& text : png.text) {
+    for (const render::PngText& text : chunks.text) {
         // Software is every program's key: it counts only when vkphong wrote it.
         const bool ours = text.key.starts_with("vkphong.") ||
                           (text.key == "Software" && text.value.starts_with("vkphong"));
         if (!ours) continue;
-        std::printf("%s: %s\n", text.key.c_str(), text.value.c_str());
+        // Escaped, so a value cannot forge a line or drive the terminal.
+        std::printf("%s: %s\n", escapedForTerminal(text.key).c_str(), escapedForTerminal(text.value).c_str());
         ++printed;
     }
     if (printed == 0)
         std::printf("%s: no vkphong metadata (a PNG with no Software or vkphong.* text chunks of vkphong's; "
                     "captured with --no-metadata, or not by vkphong)\n",
-                    path.string().c_str());
+                    name.c_str());
     return kExitOk;
 }
 

@@ -7,6 +7,16 @@
 #include <cstdio>
 
 namespace vkphong::app {
+namespace {
+
+// The reference, its size checked from its header before its pixels are decoded.
+render::DecodedPng decodedReference(const std::filesystem::path& ref, const RenderOptions& options) {
+    const render::PngFile file = render::openPng(ref);
+    checkSameSize(file.size, ref, {options.width, options.height}, "the capture (--width, --height)");
+    return render::decodePng(file);
+}
+
+}  // namespace
 
 std::filesystem::path differencePath(const io::OutputFile& output, const std::filesystem::path& ref) {
     const std::filesystem::path& beside = output.kind() == io::OutputFile::Kind::Replace ? output.given() : ref;
@@ -17,12 +27,9 @@ std::filesystem::path differencePath(const io::OutputFile& output, const std::fi
 ReferenceCheck::ReferenceCheck(const ReferenceOptions& reference, const RenderOptions& options,
                                const io::OutputFile& output)
     : options_(reference),
-      reference_(render::readPng(reference.ref)),
+      reference_(decodedReference(reference.ref, options)),
       diff_(checkedOutput(differencePath(output, reference.ref),
-                          {options.scene, options.vert, options.frag, reference.ref})) {
-    std::string capture = "the capture (--width, --height)";
-    checkSameSize(reference_, reference.ref, options.width, options.height, capture);
-}
+                          {options.scene, options.vert, options.frag, reference.ref})) {}
 
 int ReferenceCheck::finish(std::span<const uint8_t> rgba) const {
     const render::Comparison comparison = render::compareImages(rgba, reference_.rgba, options_.rule);

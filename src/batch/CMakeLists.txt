@@ -1,7 +1,6 @@
 # vkphong_batch: what a batch capture renders (frames, sweeps, --params, shards), where
 # it writes them and what it has finished (complete PNGs, the manifest). No Vulkan, so
 # the unit tests cover it without a device.
-find_package(ZLIB REQUIRED)  # crc32 for the PNG chunk check; libpng needs zlib anyway
 add_library(vkphong_batch STATIC
   frame_plan.cpp
   shard.cpp
@@ -12,4 +11,4 @@ add_library(vkphong_batch STATIC
 target_include_directories(vkphong_batch PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_batch
   PUBLIC vkphong_io
-  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  PRIVATE vkphong_image vkphong_warnings nlohmann_json::nlohmann_json)

@@ -1,63 +1,38 @@
 #include "complete_png.h"
 
 #include "io/input_file.h"
+#include "render/png_chunks.h"
 
-#include <zlib.h>
-
-#include <array>
-#include <cstring>
-#include <optional>
 #include <string>
 #include <string_view>
 
 namespace vkphong::batch {
 namespace {
 
-constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-constexpr uint32_t kMaxChunkLength = 0x7fffffff;  // the PNG limit, 2^31 - 1
-
-uint32_t bigEndian32(std::string_view bytes, std::size_t at) {
-    uint32_t value = 0;
-    for (std::size_t i = 0; i < 4; ++i) value = value << 8 | uint32_t(static_cast<unsigned char>(bytes[at + i]));
-    return value;
+// IHDR of this size, as vkphong writes frames: 8-bit RGBA, not interlaced.
+bool isIhdrOfFrame(const render::PngChunk& chunk, uint32_t width, uint32_t height) {
+    return chunk.type == "IHDR" && chunk.data.size() == 13 && render::bigEndian32(chunk.data, 0) == width &&
+           render::bigEndian32(chunk.data, 4) == height && chunk.data[8] == 8 && chunk.data[9] == 6 &&
+           chunk.data[12] == 0;
 }
 
-uint32_t crcOf(std::string_view bytes) {
-    const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size()));
-    return uint32_t(crc);
-}
-
-struct Chunk {
-    std::string_view type, data;
-};
-
-// The chunk at `at`, advancing `at` past it, or nullopt when it runs past the end or
-// its CRC is wrong.
-std::optional<Chunk> chunkAt(std::string_view png, std::size_t& at) {
-    if (png.size() - at < 12) return std::nullopt;
-    const uint32_t length = bigEndian32(png, at);
-    if (length > kMaxChunkLength || png.size() - at - 12 < length) return std::nullopt;
-    const std::string_view typeAndData = png.substr(at + 4, 4 + std::size_t(length));
-    if (crcOf(typeAndData) != bigEndian32(png, at + 8 + length)) return std::nullopt;
-    at += 12 + std::size_t(length);
-    return Chunk{typeAndData.substr(0, 4), typeAndData.substr(4)};
-}
-
-bool isIhdrOfSize(const Chunk& chunk, uint32_t width, uint32_t height) {
-    return chunk.type == "IHDR" && chunk.data.size() == 13 && bigEndian32(chunk.data, 0) == width &&
-           bigEndian32(chunk.data, 4) == height;
+// The image data inflates to exactly its rows: a filter byte and 4 bytes a pixel each.
+// The filters are not undone: a stream that inflates whole is what a killed or
+// corrupted write does not leave.
+bool imageDataInflates(const std::vector<render::PngChunk>& chunks, uint32_t width, uint32_t height) {
+    std::vector<std::string_view> idat;
+    for (const render::PngChunk& chunk : chunks)
+        if (chunk.type == "IDAT") idat.push_back(chunk.data);
+    const std::size_t rows = std::size_t(height) * (1 + std::size_t(width) * 4);
+    const render::Inflated inflated = render::inflateZlib(idat, rows);
+    return inflated.status == render::Inflated::Status::Ok && inflated.size == rows;
 }
 
 bool isCompletePngData(std::string_view png, uint32_t width, uint32_t height) {
-    if (png.size() < kSignature.size() || std::memcmp(png.data(), kSignature.data(), kSignature.size()) != 0)
-        return false;
-    std::size_t at = kSignature.size();
-    for (bool first = true;; first = false) {
-        const auto chunk = chunkAt(png, at);
-        if (!chunk) return false;
-        if (first && !isIhdrOfSize(*chunk, width, height)) return false;
-        if (chunk->type == "IEND") return chunk->data.empty() && at == png.size();
-    }
+    if (!render::hasPngSignature(png)) return false;
+    const render::PngChunks walk = render::walkPngChunks(png);
+    return walk.complete && isIhdrOfFrame(walk.chunks.front(), width, height) &&
+           imageDataInflates(walk.chunks, width, height);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// Whether a file is a complete PNG of the expected size, for --skip-existing: its
+// Whether a file is a complete PNG frame of the expected size, for --skip-existing: its
 // signature, then chunks whose lengths and CRCs are right, IHDR first with this width and
-// height, IEND last and nothing after it. Reads the file; never decodes the pixels.
+// height (8-bit RGBA, as frames are written), IEND last and nothing after it, and image
+// data that inflates to exactly its rows (the filters are not undone).
 #pragma once
 
 #include <cstdint>

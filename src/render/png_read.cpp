@@ -1,5 +1,8 @@
 #include "png_read.h"
 
+#include "png_chunks.h"
+#include "png_text_read.h"
+
 #include "io/input_file.h"
 
 #include <png.h>
@@ -37,6 +40,9 @@ void onWarning(png_structp, png_const_charp) {}  // a benign oddity is not the u
 bool readHeader(png_structp png, png_infop info, uint32_t& width, uint32_t& height) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
+    // readPngText reads the text, bounded; libpng would inflate any zTXt up to 8 MB.
+    static const png_byte kText[] = "tEXt\0zTXt\0iTXt";
+    png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, kText, 3);
     png_read_info(png, info);
     width = png_get_image_width(png, info);
     height = png_get_image_height(png, info);
@@ -57,14 +63,6 @@ bool readImage(png_structp png, png_infop info, png_bytepp rows) {
     return true;
 }
 
-std::vector<PngText> textChunks(png_structp png, png_infop info) {
-    png_textp text = nullptr;
-    const int count = png_get_text(png, info, &text, nullptr);
-    std::vector<PngText> chunks;
-    for (int i = 0; i < count; ++i) chunks.push_back({text[i].key, std::string(text[i].text, text[i].text_length)});
-    return chunks;
-}
-
 void decodeInto(png_structp png, png_infop info, Reader& reader, DecodedPng& image) {
     if (!readHeader(png, info, image.width, image.height))
         throw PngReadError(reader.error[0] ? reader.error : "cannot convert it to 8-bit RGBA");
@@ -72,14 +70,38 @@ void decodeInto(png_structp png, png_infop info, Reader& reader, DecodedPng& ima
     std::vector<png_bytep> rows(image.height);
     for (uint32_t y = 0; y < image.height; ++y) rows[y] = image.rgba.data() + std::size_t(y) * image.width * 4;
     if (!readImage(png, info, rows.data())) throw PngReadError(reader.error);
-    image.text = textChunks(png, info);
+}
+
+std::string sizeText(uint32_t width, uint32_t height) {
+    return std::to_string(width).append(" x ").append(std::to_string(height));
+}
+
+// `body`'s PngReadError with `path: ` before its message.
+template <typename F>
+auto namingFile(const std::filesystem::path& path, F&& body) {
+    try {
+        return body();
+    } catch (const PngReadError& e) {
+        std::string message = path.string();
+        throw PngReadError(message.append(": ").append(e.what()));
+    }
 }
 
 }  // namespace
 
+PngSize pngHeaderSize(std::string_view bytes) {
+    if (!hasPngSignature(bytes)) throw PngReadError("not a PNG file (no PNG signature)");
+    if (bytes.size() < 33 || bigEndian32(bytes, 8) != 13 || bytes.substr(12, 4) != "IHDR")
+        throw PngReadError("a truncated or corrupt PNG (no IHDR header after the signature)");
+    const PngSize size{bigEndian32(bytes, 16), bigEndian32(bytes, 20)};
+    if (size.width > kMaxPngSide || size.height > kMaxPngSide)
+        throw PngReadError(sizeText(size.width, size.height) + " pixels: over the " + std::to_string(kMaxPngSide) +
+                           "-pixel limit of a side");
+    return size;
+}
+
 DecodedPng decodePng(std::string_view bytes) {
-    if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
-        throw PngReadError("not a PNG file (no PNG signature)");
+    pngHeaderSize(bytes);  // our words for a missing signature or an oversized image
     Reader reader{bytes.data(), bytes.size(), 0, ""};
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &reader, onError, onWarning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -93,18 +115,20 @@ DecodedPng decodePng(std::string_view bytes) {
     png_set_read_fn(png, &reader, readBytes);
     DecodedPng image;
     decodeInto(png, info, reader, image);
+    image.text = readPngText(bytes).text;
     return image;
 }
 
-DecodedPng readPng(const std::filesystem::path& path) {
-    const std::string bytes = io::readInputFile(path);
-    try {
-        return decodePng(bytes);
-    } catch (const PngReadError& e) {
-        std::string message = path.string();
-        message.append(": ").append(e.what());
-        throw PngReadError(message);
-    }
+PngFile openPng(const std::filesystem::path& path) {
+    PngFile file{path, io::readInputFile(path), {}};
+    file.size = namingFile(path, [&] { return pngHeaderSize(file.bytes); });
+    return file;
 }
+
+DecodedPng decodePng(const PngFile& file) {
+    return namingFile(file.path, [&] { return decodePng(std::string_view(file.bytes)); });
+}
+
+DecodedPng readPng(const std::filesystem::path& path) { return decodePng(openPng(path)); }
 
 }  // namespace vkphong::render

@@ -2,6 +2,7 @@
 // of pixels in which any channel differs by more than T is at most F, 3 when it is more
 // (with the figures on stderr), 2 on bad input; --diff and --ref's heat maps.
 #include "cli_fixture.h"
+#include "png_chunks.h"
 #include "png_compare.h"
 
 #include <stb_image_write.h>
@@ -192,6 +193,31 @@ TEST_F(Compare, captureRefWithANanMaxFractionRendersAndWritesNothing) {
     EXPECT_EQ(r.err, "vkphong: error: --max-fraction: nan is not a number (see vkphong --help)\n");
     EXPECT_FALSE(fs::exists(dir / "out.png"));
     EXPECT_FALSE(fs::exists(dir / "out-diff.png"));
+}
+
+// A PNG whose IHDR says `width` x `height`, with one row of image data: a header that
+// promises more than the file holds, as a hostile file would.
+std::string headerOnlyPng(uint32_t width, uint32_t height) {
+    std::string ihdr = bigEndian(width) + bigEndian(height) + std::string("\x08\x06\x00\x00\x00", 5);
+    return pngOf({{"IHDR", ihdr}, {"IDAT", zlibStored(std::string(5, '\0'))}, {"IEND", ""}});
+}
+
+TEST_F(Compare, aPngOverTheSideLimitIsSaidToBeSoNotInvalidIhdr) {
+    const fs::path wide = write("wide.png", headerOnlyPng(60000, 10)), a = synthetic("a.png");
+    const std::string message = wide.string() + ": 60000 x 10 pixels: over the 16384-pixel limit of a side";
+    expectFailure(compare(a, wide), 2, message);
+    expectFailure(compare(wide, a), 2, message);
+    expectFailure(vkphong({"info", wide.string()}), 2, message);
+    expectFailure(compare(a, write("tall.png", headerOnlyPng(10, 16385))), 2, "10 x 16385 pixels: over the 16384");
+}
+
+TEST_F(Compare, sizesAreComparedFromTheHeadersBeforeEitherImageIsDecoded) {
+    // 16384 x 16384 would decode to 1 GiB; the header alone says the sizes differ.
+    const fs::path big = write("big.png", headerOnlyPng(16384, 16384)), a = synthetic("a.png");
+    const RunResult r = compare(a, big);
+    expectFailure(r, 2, big.string() + ": the images differ in size: 16384 x 16384, but " + a.string() + " is 10 x 10");
+    expectFailure(capture(dir / "out.png", {"--ref", big.string()}), 2,
+                  big.string() + ": the images differ in size: 16384 x 16384, but the capture");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "png_chunks.h"
 #include "png_compare.h"
 
+#include <fstream>
 #include <map>
 
 namespace vkphong::test {
@@ -108,6 +109,14 @@ TEST_F(Metadata, infoOfAMissingFileOrANonPngIsBadInput) {
     expectFailure(vkphong({"info", (dir / "nope.png").string()}), 2, "nope.png");
     const fs::path text = write("scene.png", "{\"format\": \"vkphong-scene/1\"}");
     expectFailure(vkphong({"info", text.string()}), 2, "scene.png: not a PNG file");
+    // Cut inside the image data, as a copy that ran out of disk leaves it.
+    const fs::path whole = dir / "whole.png";
+    std::vector<std::string> args{"capture", kRobot, "-o", whole.string()};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    ASSERT_EQ(vkphong(args).status, 0);
+    const std::string bytes = readBytes(whole);
+    const fs::path cut = write("cut.png", bytes.substr(0, bytes.size() - 40));
+    expectFailure(vkphong({"info", cut.string()}), 2, "cut.png: a truncated or corrupt PNG (at byte ");
 }
 
 TEST_F(Metadata, infoWithoutAFileStillListsTheDevices) {
@@ -115,6 +124,84 @@ TEST_F(Metadata, infoWithoutAFileStillListsTheDevices) {
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("devices:"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("maxPushConstantsSize"), std::string::npos) << r.out;
+}
+
+// A capture with `extra` chunks (chunkBytes) inserted before its image data.
+fs::path captureWithChunks(const fs::path& out, const std::string& extra) {
+    std::vector<std::string> args{"capture", kRobot, "-o", out.string()};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    EXPECT_EQ(runCommand(binary(), args).status, 0);
+    const std::string png = withChunksBeforeImageData(readBytes(out), extra);  // read before the truncation
+    std::ofstream(out, std::ios::binary | std::ios::trunc) << png;
+    return out;
+}
+
+const std::string kNul(1, '\0');
+
+std::string text(const std::string& key, const std::string& value) { return chunkBytes("tEXt", key + kNul + value); }
+
+TEST_F(Metadata, infoEscapesControlCharactersAndInvalidUtf8SoNoLineIsForged) {
+    const fs::path png = captureWithChunks(
+        dir / "hostile.png",
+        text("vkphong.note", "llvmpipe\nvkphong.device: FAKE") +
+            text("vkphong.ansi", "\x1b[2J\x1b[31mred\r\x07\x7f tab\there back\\slash as is") +
+            text("vkphong.bytes", "caf\xc3\xa9 \xff\xfe \xc3 \xc2\x9b \xed\xa0\x80 \xe2\x82\xac"));
+    const RunResult r = vkphong({"info", png.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("vkphong.note: llvmpipe\\nvkphong.device: FAKE\n"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("\nvkphong.device: FAKE"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("vkphong.ansi: \\x1b[2J\\x1b[31mred\\r\\x07\\x7f tab\\there back\\slash as is\n"),
+              std::string::npos)
+        << r.out;
+    // UTF-8 is kept (é, €); a lone or overlong byte, a surrogate and a C1 control are not.
+    EXPECT_NE(r.out.find("vkphong.bytes: caf\xc3\xa9 \\xff\\xfe \\xc3 \\xc2\\x9b \\xed\\xa0\\x80 \xe2\x82\xac\n"),
+              std::string::npos)
+        << r.out;
+    for (const char c : r.out) EXPECT_TRUE(c == '\n' || uint8_t(c) >= 0x20) << r.out;
+}
+
+TEST_F(Metadata, infoPrintsItxtAndZtxtValues) {
+    const std::string euro = "\xe2\x82\xac";
+    const fs::path png = captureWithChunks(
+        dir / "international.png",
+        chunkBytes("iTXt", "vkphong.plain" + kNul + kNul + kNul + "en" + kNul + "Plain" + kNul + "price 5" + euro) +
+            chunkBytes("iTXt", "vkphong.packed" + kNul + "\x01" + kNul + "de" + kNul + kNul + zlibStored("packed " + euro)) +
+            chunkBytes("zTXt", "vkphong.z" + kNul + kNul + zlibStored("zipped\nline")));
+    const RunResult r = vkphong({"info", png.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    std::map<std::string, std::string> keys = infoLines(r.out);
+    EXPECT_EQ(keys["vkphong.plain"], "price 5" + euro);
+    EXPECT_EQ(keys["vkphong.packed"], "packed " + euro);
+    EXPECT_EQ(keys["vkphong.z"], "zipped\\nline");
+}
+
+TEST_F(Metadata, aTextOverTheLimitIsLeftOutAndSaidToBe) {
+    // 9 MB inflated (a 9 MB zTXt was dropped without a word); the limit is 1 MiB.
+    const fs::path png = captureWithChunks(
+        dir / "big.png",
+        chunkBytes("zTXt", "vkphong.big" + kNul + kNul + zlibStored(std::string(9000000, 'a'))) +
+            text("vkphong.after", "still read") +
+            chunkBytes("zTXt", "vkphong.bad" + kNul + kNul + "not zlib"));
+    const RunResult r = vkphong({"info", png.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "vkphong: warning: " + png.string() +
+                         ": left out: zTXt \"vkphong.big\": its text is over the 1048576-byte limit\n"
+                         "vkphong: warning: " + png.string() +
+                         ": left out: zTXt \"vkphong.bad\": its text does not inflate (corrupt)\n");
+    EXPECT_EQ(infoLines(r.out)["vkphong.after"], "still read");
+    EXPECT_EQ(r.out.find("aaaa"), std::string::npos);
+}
+
+TEST_F(Metadata, infoReadsTheTextWithoutDecodingTheImage) {
+    // A header of 16384 x 16384 (1 GiB decoded) over one row of data: info needs only
+    // the text, under a 512 MiB address-space limit.
+    const std::string ihdr = bigEndian(16384) + bigEndian(16384) + std::string("\x08\x06\x00\x00\x00", 5);
+    const fs::path png = write("huge.png", pngOf({{"IHDR", ihdr}, {"tEXt", "vkphong.time" + kNul + "7"},
+                                                  {"IDAT", zlibStored(std::string(5, '\0'))}, {"IEND", ""}}));
+    const RunResult r = runCommand("/bin/sh", {"-c", "ulimit -v 524288; exec \"$0\" info \"$1\"", binary(), png.string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "vkphong.time: 7\n");
 }
 
 }  // namespace

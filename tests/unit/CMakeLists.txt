@@ -29,9 +29,10 @@ add_executable(unit_tests
   batch_plan_test.cpp
   batch_shard_test.cpp
   batch_output_test.cpp)
-# tinyobjloader: the fast OBJ reader is compared with it.
+find_package(ZLIB REQUIRED)
+# tinyobjloader: the fast OBJ reader is compared with it; zlib: a damaged PNG's CRC made right.
 target_link_libraries(unit_tests PRIVATE vkphong_scene vkphong_image vkphong_batch GTest::gtest_main vkphong_warnings
-  nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
+  nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader ZLIB::ZLIB)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.
 target_compile_definitions(unit_tests PRIVATE VKPHONG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"

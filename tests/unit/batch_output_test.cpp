@@ -6,11 +6,13 @@
 #include "batch/output_pattern.h"
 
 #include "batch_error_of.h"
+#include "render/png_chunks.h"
 #include "render/png_file.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include <string>
 #include <vector>
@@ -98,6 +100,22 @@ TEST_F(BatchCompletePng, aWrongCrcOrByteIsNot) {
     std::string signature = png_;
     signature[1] = 'p';
     EXPECT_FALSE(complete(signature));
+}
+
+// The frame's image data with one byte changed and every CRC made right again: only
+// inflating it finds the damage.
+TEST_F(BatchCompletePng, imageDataThatDoesNotInflateToItsRowsIsNot) {
+    std::string corrupt = png_;
+    const std::size_t idat = png_.find("IDAT");
+    ASSERT_NE(idat, std::string::npos);
+    const std::size_t length = render::bigEndian32(png_, idat - 4);
+    corrupt[idat + 4 + length / 2] = char(corrupt[idat + 4 + length / 2] ^ 0x55);
+    const std::string typeAndData = corrupt.substr(idat, 4 + length);
+    const uint32_t crc = uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(typeAndData.data()), uInt(typeAndData.size())));
+    for (int i = 0; i < 4; ++i) corrupt[idat + 4 + length + i] = char(crc >> (24 - 8 * i) & 0xff);
+    EXPECT_FALSE(complete(corrupt));
+    // Rows of another size (a 5 x 3 image's data under a 5 x 2 header) are not either.
+    EXPECT_FALSE(complete(realPng(5, 2).substr(0, 33) + png_.substr(33), 5, 2));
 }
 
 TEST_F(BatchCompletePng, anythingAfterIendIsNot) {
