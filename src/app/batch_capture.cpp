@@ -29,6 +29,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <map>
 #include <optional>
 #include <set>
 #include <string_view>
@@ -151,7 +152,9 @@ public:
           shading_(shadingFromOptions(options.render)),
           origin_(startCaptureProvenance(options).get()),
           progress_(BatchProgress::styleOption(options.batch.progress, ::isatty(STDERR_FILENO)),
-                    frames.end - frames.first) {}
+                    frames.end - frames.first) {
+        if (options.batch.skipExisting) findFramesDone();
+    }
 
     // Renders the shard on `device`; returns whether it was interrupted.
     bool run(const gpu::Device& device, const render::RendererConfig& config) {
@@ -185,12 +188,41 @@ private:
     uint32_t width() const { return options_.render.width; }
     uint32_t height() const { return options_.render.height; }
 
-    // --skip-existing: a frame whose file is a complete PNG of this size is not redone;
-    // listed in the manifest if an earlier run was killed before listing it.
+    // --skip-existing, before anything is rendered: a frame is done when its file is a
+    // complete PNG of this size and, where the manifest lists it, has the sha256 listed
+    // (not another frame's copy). The other frames' paths are checked now, so a folder
+    // at one is exit 2 before the first render; the manifest loses the lines of frames
+    // to be rendered again, so it always describes the files on disk.
+    void findFramesDone() {
+        done_.assign(frames_.end - frames_.first, false);
+        std::map<std::size_t, std::string> onDisk;  // the file's sha256, of done frames listed more than once
+        for (std::size_t index = frames_.first; index < frames_.end; ++index) {
+            const std::string file = outputs_.name(index);
+            const std::vector<std::string> listed = manifest_.listedSha256(index);
+            bool done = batch::isCompletePng(file, width(), height());
+            if (done && !listed.empty()) {
+                const std::string sha = io::sha256HexOfFile(file);  // streamed
+                done = std::find(listed.begin(), listed.end(), sha) != listed.end();
+                if (done && listed.size() > 1) onDisk[index] = sha;
+            }
+            if (!done) checkedOutput(file, options_.render);
+            done_[index - frames_.first] = done;
+        }
+        std::set<std::size_t> kept;  // each frame's first good line only
+        manifest_.dropLines([&](const batch::ListedLine& line) {
+            if (line.index < frames_.first || line.index >= frames_.end) return false;  // not this shard's
+            if (!done_[line.index - frames_.first]) return true;
+            const auto disk = onDisk.find(line.index);
+            if (disk != onDisk.end() && disk->second != line.sha256) return true;
+            return !kept.insert(line.index).second;
+        });
+    }
+
+    // --skip-existing: a done frame is not redone; listed in the manifest if an earlier
+    // run was killed before listing it.
     bool skipped(std::size_t index) {
-        if (!options_.batch.skipExisting) return false;
+        if (!options_.batch.skipExisting || !done_[index - frames_.first]) return false;
         const std::string file = outputs_.name(index);
-        if (!batch::isCompletePng(file, width(), height())) return false;
         if (manifest_.wanted(index)) {
             const batch::FrameSpec spec = plan_.frame(index);
             scenes_.apply(spec);
@@ -259,6 +291,7 @@ private:
     const render::ShadingOptions shading_;
     const CaptureProvenance origin_;
     BatchProgress progress_;
+    std::vector<bool> done_;  // --skip-existing: by index - frames_.first
     std::deque<InFlight> inFlight_;
 };
 

@@ -5,6 +5,8 @@
 #include "io/input_file.h"
 #include "io/output_file.h"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -32,11 +34,47 @@ void dropTornLine(const std::filesystem::path& path) {
 ManifestFile::ManifestFile(const std::filesystem::path& path, const RenderOptions& options, bool resuming) {
     if (path.empty()) return;
     checkedOutput(path, options);  // not the scene or a shader
-    if (resuming) listed_ = batch::manifestIndices(path);
+    if (resuming) lines_ = batch::manifestLines(path);
+    for (const batch::ListedLine& line : lines_) {
+        listed_.insert(line.index);
+        sha256_.emplace(line.index, line.sha256);
+    }
     dropTornLine(path);
-    file_ = std::fopen(path.c_str(), "a");
-    if (!file_) throw io::WriteError(path.string() + ": cannot open the manifest for appending");
     path_ = path;
+    openForAppending();
+}
+
+void ManifestFile::openForAppending() {
+    file_ = std::fopen(path_.c_str(), "a");
+    if (!file_) throw io::WriteError(path_.string() + ": cannot open the manifest for appending: " + std::strerror(errno));
+}
+
+std::vector<std::string> ManifestFile::listedSha256(std::size_t index) const {
+    std::vector<std::string> sha256;
+    for (auto [at, end] = sha256_.equal_range(index); at != end; ++at) sha256.push_back(at->second);
+    return sha256;
+}
+
+void ManifestFile::dropLines(const std::function<bool(const batch::ListedLine&)>& stale) {
+    if (!file_) return;
+    std::string kept;
+    std::set<std::size_t> listed;
+    bool dropped = false;
+    for (const batch::ListedLine& line : lines_) {
+        if (stale(line)) {
+            dropped = true;
+            continue;
+        }
+        kept.append(line.text).append("\n");
+        listed.insert(line.index);
+    }
+    if (!dropped) return;
+    // A new file renamed over the old: a kill leaves the old manifest or the new, whole.
+    std::fclose(file_);
+    file_ = nullptr;
+    io::OutputFile(path_).write(std::span(reinterpret_cast<const uint8_t*>(kept.data()), kept.size()));
+    listed_ = std::move(listed);
+    openForAppending();
 }
 
 ManifestFile::~ManifestFile() {
@@ -47,7 +85,7 @@ void ManifestFile::append(const batch::ManifestEntry& entry) {
     if (!wanted(entry.index)) return;
     const std::string line = batch::manifestLine(entry) + "\n";
     if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
-        throw io::WriteError(path_.string() + ": cannot append to the manifest");
+        throw io::WriteError(path_.string() + ": cannot append to the manifest: " + std::strerror(errno));
     listed_.insert(entry.index);
 }
 

@@ -29,12 +29,13 @@ bool isManifestEntry(const nlohmann::json& entry) {
            has("sha256", [](const auto& v) { return v.is_string(); });
 }
 
-// The entry's index; `where` (FILE:LINE) names the line when it is not an entry.
-std::size_t indexOfLine(std::string_view line, const std::string& where) {
+// The entry's index and sha256; `where` (FILE:LINE) names the line when it is not an
+// entry.
+ListedLine listedLine(std::string_view line, const std::string& where) {
     const nlohmann::json entry = nlohmann::json::parse(line, nullptr, false);
     if (entry.is_discarded() || !isManifestEntry(entry))
         throw BatchError(where + ": not a manifest entry (an object with index, file, parameters, time and sha256)");
-    return entry["index"].get<std::size_t>();
+    return {entry["index"].get<std::size_t>(), entry["sha256"].get<std::string>(), std::string(line)};
 }
 
 }  // namespace
@@ -60,20 +61,20 @@ std::string manifestLine(const ManifestEntry& entry) {
         .append("}");
 }
 
-std::set<std::size_t> manifestIndices(const std::filesystem::path& path) {
+std::vector<ListedLine> manifestLines(const std::filesystem::path& path) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return {};
     const std::string text = io::readInputFile(path);
-    std::set<std::size_t> indices;
+    std::vector<ListedLine> lines;
     std::size_t lineNumber = 0;
     // Only lines ended by a newline count: what follows the last one was cut short.
     for (std::size_t start = 0, newline; (newline = text.find('\n', start)) != text.npos; start = newline + 1) {
         const std::string_view line = std::string_view(text).substr(start, newline - start);
         ++lineNumber;
         if (isBlank(line)) continue;
-        indices.insert(indexOfLine(line, path.string() + ":" + std::to_string(lineNumber)));
+        lines.push_back(listedLine(line, path.string() + ":" + std::to_string(lineNumber)));
     }
-    return indices;
+    return lines;
 }
 
 }  // namespace vkphong::batch

@@ -4,7 +4,6 @@
 
 #include <cstddef>
 #include <filesystem>
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,9 +26,17 @@ std::string parametersJson(const std::vector<std::pair<std::string, float>>& val
 // with floats in their shortest round-trip form; no newline.
 std::string manifestLine(const ManifestEntry& entry);
 
-// The indices an existing manifest lists (none if the file does not exist). A line cut
-// short by a kill (the last one, without its newline) is ignored; any other line that is
-// not a manifest entry is a BatchError naming FILE:LINE.
-std::set<std::size_t> manifestIndices(const std::filesystem::path& path);
+// A line of an existing manifest: the frame it lists, the sha256 it gives, its text
+// (without the newline).
+struct ListedLine {
+    std::size_t index = 0;
+    std::string sha256;
+    std::string text;
+};
+
+// The lines of an existing manifest (none if the file does not exist), in file order.
+// A line cut short by a kill (the last one, without its newline) is ignored; any other
+// line that is not a manifest entry is a BatchError naming FILE:LINE.
+std::vector<ListedLine> manifestLines(const std::filesystem::path& path);
 
 }  // namespace vkphong::batch

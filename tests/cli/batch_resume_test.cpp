@@ -2,9 +2,11 @@
 // listed, no partial file, exit status 130; after a kill, --skip-existing finishes the
 // set without redoing a complete frame.
 #include "batch_fixture.h"
+#include "png_chunks.h"
 
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <map>
 #include <sys/wait.h>
 #include <thread>
@@ -120,6 +122,95 @@ TEST_F(BatchCaptureResume, aManifestLineCutShortByAKillIsDroppedBeforeAppending)
     std::map<int, int> indices;
     for (const nlohmann::json& line : Batch::manifest(manifest)) ++indices[line["index"].get<int>()];
     EXPECT_EQ(indices, (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}}));
+}
+
+// Three frames of the arm at 64 x 48 into out/, listed in m.jsonl when `manifest`.
+std::vector<std::string> threeFrames(const fs::path& out, const fs::path& manifest) {
+    std::vector<std::string> args{"--sweep", "theta=-90:90:3", "-o", (out / "%04d.png").string()};
+    if (!manifest.empty()) args.insert(args.end(), {"--manifest", manifest.string()});
+    return args;
+}
+
+// docs/batch.md's check, word for word: exit 0 when every listed file has its sha256.
+RunResult sha256sumCheck(const fs::path& manifest) {
+    return runCommand("/bin/sh", {"-c", "cd \"$0\" && jq -r '\"\\(.sha256)  \\(.file)\"' manifest.jsonl | "
+                                        "sha256sum --check --quiet",
+                                  manifest.parent_path().string()});
+}
+
+TEST_F(BatchCaptureResume, aFrameRenderedAgainReplacesItsManifestLineSoSha256sumChecks) {
+    const fs::path out = dir / "out", manifest = dir / "manifest.jsonl";
+    fs::create_directories(out);
+    std::vector<std::string> args = threeFrames(out, manifest);
+    ASSERT_EQ(capture(kRobot, args).status, 0);
+    ASSERT_EQ(sha256sumCheck(manifest).status, 0);
+    fs::remove(out / "0001.png");
+
+    args.push_back("--skip-existing");  // in the new PNG's vkphong.command: other bytes
+    const RunResult again = capture(kRobot, args);
+    ASSERT_EQ(again.status, 0) << again.err;
+    const RunResult check = sha256sumCheck(manifest);
+    EXPECT_EQ(check.status, 0) << check.out << check.err;
+    std::map<int, int> indices;
+    for (const nlohmann::json& line : Batch::manifest(manifest)) ++indices[line["index"].get<int>()];
+    EXPECT_EQ(indices, (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}}));
+    EXPECT_EQ(pngsIn(out, {}), (std::set<std::string>{"0000.png", "0001.png", "0002.png"}));
+}
+
+// `png` with one byte of its image data changed and the CRC made right again: only
+// inflating the data finds it.
+std::string withCorruptImageData(const std::string& png) {
+    std::vector<PngChunk> chunks = pngChunks(png);
+    for (PngChunk& chunk : chunks)
+        if (chunk.type == "IDAT") chunk.data[chunk.data.size() / 2] = char(chunk.data[chunk.data.size() / 2] ^ 0x55);
+    return pngOf(chunks);
+}
+
+TEST_F(BatchCaptureResume, skipExistingRendersAgainAFrameWhoseDeflateDataIsCorrupt) {
+    const fs::path out = dir / "out";
+    fs::create_directories(out);
+    std::vector<std::string> args = threeFrames(out, {});
+    ASSERT_EQ(capture(kRobot, args).status, 0);
+    const std::string good = readBytes(out / "0001.png"), corrupt = withCorruptImageData(good);
+    std::ofstream(out / "0001.png", std::ios::binary | std::ios::trunc) << corrupt;
+
+    args.push_back("--skip-existing");
+    const RunResult again = capture(kRobot, args);
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_NE(readBytes(out / "0001.png"), corrupt);
+    const Image frame = readPng((out / "0001.png").string());
+    ASSERT_FALSE(frame.rgba.empty());
+    expectEqualsSingle(out / "0001.png", kRobot, {"theta=0"});
+}
+
+TEST_F(BatchCaptureResume, skipExistingRendersAgainACopyOfAnotherFrameTheManifestLists) {
+    const fs::path out = dir / "out", manifest = dir / "manifest.jsonl";
+    fs::create_directories(out);
+    std::vector<std::string> args = threeFrames(out, manifest);
+    ASSERT_EQ(capture(kRobot, args).status, 0);
+    fs::copy_file(out / "0000.png", out / "0002.png", fs::copy_options::overwrite_existing);
+
+    args.push_back("--skip-existing");
+    const RunResult again = capture(kRobot, args);
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_NE(readBytes(out / "0002.png"), readBytes(out / "0000.png"));
+    expectEqualsSingle(out / "0002.png", kRobot, {"theta=90"});
+    EXPECT_EQ(sha256sumCheck(manifest).status, 0);
+}
+
+TEST_F(BatchCaptureResume, aFolderAtOneFramesPathIsRefusedBeforeAnyFrameIsRendered) {
+    const fs::path out = dir / "out";
+    fs::create_directories(out);
+    std::vector<std::string> args = threeFrames(out, {});
+    ASSERT_EQ(capture(kRobot, args).status, 0);
+    // Frame 1, in the middle: the first and last frames' paths were checked up front already.
+    fs::remove(out / "0000.png");
+    fs::remove(out / "0001.png");
+    fs::create_directory(out / "0001.png");
+
+    args.push_back("--skip-existing");
+    expectFailure(capture(kRobot, args), 2, (out / "0001.png").string());
+    EXPECT_FALSE(fs::exists(out / "0000.png")) << "rendered before the folder was found";
 }
 
 }  // namespace

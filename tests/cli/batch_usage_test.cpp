@@ -7,6 +7,11 @@ namespace {
 
 using BatchCaptureUsage = Batch;
 
+std::string binary() {
+    const char* other = std::getenv("VKPHONG_TEST_BINARY");
+    return other && *other ? other : VKPHONG_BINARY;
+}
+
 struct Case {
     std::vector<std::string> args;
     std::string needle;
@@ -65,6 +70,27 @@ TEST_F(BatchCaptureUsage, aSweepCountTooLargeIsOutOfRangeWithTheLimit) {
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.err, "vkphong: error: --sweep theta=0:1:4294967296: COUNT \"4294967296\" is out of range: at most "
                      "4294967295\n");
+}
+
+// A manifest that cannot be written says why, in the system's words: here the file-size
+// limit (ulimit -f; SIGXFSZ ignored, so write() fails with EFBIG), as a full disk fails
+// with ENOSPC. The manifest already holds 200 KiB of lines, the frames are far smaller.
+TEST_F(BatchCaptureUsage, aManifestThatCannotBeWrittenGivesTheSystemsReason) {
+    const fs::path manifest = dir / "m.jsonl";
+    std::string filler;
+    while (filler.size() < 204800) filler += std::string(99, ' ') + "\n";
+    filler.resize(204800);
+    filler.back() = '\n';
+    write("m.jsonl", filler);
+    std::vector<std::string> args{"capture", kRobot, "--sweep", "theta=0:1:2", "-o", (dir / "%d.png").string(),
+                                  "--manifest", manifest.string()};
+    args.insert(args.end(), kSmall.begin(), kSmall.end());
+    std::string command = "ulimit -f 400; trap '' XFSZ; exec \"$0\" \"$@\"";
+    std::vector<std::string> shell{"-c", command, binary()};
+    shell.insert(shell.end(), args.begin(), args.end());
+    const RunResult r = runCommand("/bin/sh", shell);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "vkphong: error: " + manifest.string() + ": cannot append to the manifest: File too large\n");
 }
 
 }  // namespace

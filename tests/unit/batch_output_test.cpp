@@ -157,6 +157,13 @@ TEST(BatchManifest, floatsAreShortestAndNamesEscaped) {
     EXPECT_EQ(parametersJson({}), "{}");
 }
 
+// The indices the manifest's lines list, as a set.
+std::set<std::size_t> manifestIndices(const std::filesystem::path& path) {
+    std::set<std::size_t> indices;
+    for (const ListedLine& line : manifestLines(path)) indices.insert(line.index);
+    return indices;
+}
+
 std::string entryLine(std::size_t index) {
     return manifestLine({index, std::string("f").append(std::to_string(index)).append(".png"), "{}", 0.0f, "00"}) + "\n";
 }
@@ -167,6 +174,16 @@ TEST(BatchManifest, indicesOfAnExistingManifest) {
     EXPECT_TRUE(manifestIndices(dir.write("empty.jsonl", "")).empty());
     const auto path = dir.write("m.jsonl", entryLine(0) + entryLine(5) + "\n" + entryLine(1));
     EXPECT_EQ(manifestIndices(path), (std::set<std::size_t>{0, 1, 5}));
+}
+
+TEST(BatchManifest, eachLineKeepsItsShaAndTextForARewrite) {
+    const test::TempDir dir;
+    const std::vector<ListedLine> lines = manifestLines(dir.write("m.jsonl", entryLine(4) + "\n" + entryLine(2)));
+    ASSERT_EQ(lines.size(), 2u);
+    EXPECT_EQ(lines[0].index, 4u);
+    EXPECT_EQ(lines[0].sha256, "00");
+    EXPECT_EQ(lines[0].text + "\n", entryLine(4));
+    EXPECT_EQ(lines[1].text + "\n", entryLine(2));
 }
 
 TEST(BatchManifest, aLineCutShortAtTheEndIsIgnored) {
