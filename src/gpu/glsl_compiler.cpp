@@ -40,7 +40,7 @@ bool sameFile(const fs::path& a, const fs::path& b) {
 // knows that. So the includer keeps the chain of open files and refuses nothing until
 // an include would go deeper than kMaxIncludeDepth. Then, if the file is already on the
 // chain, it reports the cycle from its last appearance ("include recursion: a -> b ->
-// a"), else the depth. Either error stops all further includes of this compile: they
+// a", or "a includes itself"), else the depth. The shader itself is never included. Either error stops all further includes of this compile: they
 // would only repeat it, and a file that includes itself twice would repeat it 2^32 times.
 //
 // Errors reach glslang as an IncludeResult with no header name and the message as its
@@ -95,7 +95,9 @@ private:
                 continue;
             }
             watchAll({path});  // even if refused: replacing it must trigger a reload
-            if (depth > kMaxIncludeDepth) return stop(path);
+            // The shader itself must start with #version (Vulkan GLSL needs one), which no
+            // #ifndef guard may precede: including it always repeats it whole.
+            if (depth > kMaxIncludeDepth || sameFile(chain_.front(), path)) return stop(path);
             if (++included_ > kMaxIncludes) return tooMany();
             try {
                 auto* text = new std::string(io::readInputFile(path));
@@ -120,6 +122,10 @@ private:
         for (std::size_t i = chain_.size(); i-- > 0;) {
             if (!sameFile(chain_[i], path)) continue;
             fatal_ = "include recursion: ";
+            if (i + 1 == chain_.size()) {
+                fatal_ += chain_[i] + " includes itself";
+                break;
+            }
             for (std::size_t j = i; j < chain_.size(); ++j) fatal_ += chain_[j] + " -> ";
             fatal_ += chain_[i];
             break;

@@ -43,6 +43,23 @@ TEST_F(ShaderSafetyCli, includeCycleIsIncludeRecursionWithExitTwo) {
                                      path("b.glsl") + " -> " + path("a.glsl"));
 }
 
+// The shader itself holds #version, so including it is never right: named at once,
+// not as glslang's "'#version' : must occur first in shader".
+TEST_F(ShaderSafetyCli, aShaderThatIncludesItselfIsIncludeRecursion) {
+    const fs::path frag = write("self.frag", kHeader + "#include \"self.frag\"\n" + kWhite);
+    expectRefused(frag.string(), frag.string() + ":3: include recursion: " + frag.string() + " includes itself");
+    write("back.glsl", "// back\n#include \"loop.frag\"\n");
+    const fs::path loop = write("loop.frag", kHeader + "#include \"back.glsl\"\n" + kWhite);
+    expectRefused(loop.string(), path("back.glsl") + ":2: include recursion: " + loop.string() + " -> " +
+                                     path("back.glsl") + " -> " + loop.string());
+}
+
+TEST_F(ShaderSafetyCli, anIncludeThatIncludesItselfIsNamedSo) {
+    write("a.glsl", "// a\n#include \"a.glsl\"\n");
+    const fs::path frag = write("one.frag", kHeader + "#include \"a.glsl\"\n" + kWhite);
+    expectRefused(frag.string(), path("a.glsl") + ":2: include recursion: " + path("a.glsl") + " includes itself");
+}
+
 TEST_F(ShaderSafetyCli, guardedIncludeCycleStillPasses) {
     write("a.glsl", "#ifndef A_GLSL\n#define A_GLSL\n#include \"b.glsl\"\n#endif\n");
     write("b.glsl", "#ifndef B_GLSL\n#define B_GLSL\n#include \"a.glsl\"\n#endif\n");

@@ -73,12 +73,12 @@ TEST_F(ShaderSafety, unguardedIncludeCycleIsRefusedAtTheIncludeThatClosesIt) {
 TEST_F(ShaderSafety, fileThatIncludesItselfIsRecursionEvenWhenItDoesSoTwice) {
     write("self.glsl", "// self\n#include \"self.glsl\"\n#include \"self.glsl\"\n");
     EXPECT_EQ(compileIncluding("self.glsl").errors,
-              Errors{path("self.glsl") + ":2: include recursion: " + path("self.glsl") + " -> " + path("self.glsl")});
-    // Without #version, whose second copy would stop glslang first.
+              Errors{path("self.glsl") + ":2: include recursion: " + path("self.glsl") + " includes itself"});
+    // The shader itself is refused at its first inclusion (with or without #version).
     const fs::path root = write("root.frag", "#extension GL_GOOGLE_include_directive : require\n"
                                              "#include \"root.frag\"\n" + kColor + kWhite);
     EXPECT_EQ(render::compileShaderFile(root).errors,
-              Errors{root.string() + ":2: include recursion: " + root.string() + " -> " + root.string()});
+              Errors{root.string() + ":2: include recursion: " + root.string() + " includes itself"});
 }
 
 TEST_F(ShaderSafety, guardedIncludeCycleCompiles) {
