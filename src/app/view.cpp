@@ -10,17 +10,39 @@
 #include "io/sha256.h"
 #include "viewer/viewer.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <optional>
+#include <string_view>
 
 namespace vkphong::app {
 namespace {
 
-// "WxH" from --resize-script.
-VkExtent2D parseSize(const std::string& text) {
-    unsigned w = 0, h = 0;
-    if (std::sscanf(text.c_str(), "%ux%u", &w, &h) != 2 || w == 0 || h == 0)
-        throw UsageError("--resize-script " + text + ": expected WIDTHxHEIGHT");
-    return {w, h};
+// One side of a --resize-script size: a whole number 1 to 16384, all of `text`.
+std::optional<uint32_t> sizeSide(std::string_view text) {
+    uint32_t side = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), side);
+    if (error != std::errc() || end != text.data() + text.size() || side == 0 || side > 16384) return std::nullopt;
+    return side;
+}
+
+// "WxH" or "WxH,WxH,..." from --resize-script, read whole: "1x1,800x600" is two sizes,
+// "1x1junk" is refused (sscanf stopped at the first size and ignored the rest).
+std::vector<VkExtent2D> parseSizes(const std::string& text) {
+    std::vector<VkExtent2D> sizes;
+    for (std::size_t start = 0; start <= text.size();) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        const std::string_view size = std::string_view(text).substr(start, comma - start);
+        const std::size_t x = size.find('x');
+        const auto w = sizeSide(size.substr(0, x)), h = x == size.npos ? std::nullopt : sizeSide(size.substr(x + 1));
+        if (!w || !h)
+            throw UsageError("--resize-script " + text + ": expected WIDTHxHEIGHT (1 to 16384 each), or several "
+                             "separated by commas");
+        sizes.push_back({*w, *h});
+        start = comma + 1;
+    }
+    return sizes;
 }
 
 viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
@@ -39,7 +61,8 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     config.keepLastFrame = !options.screenshot.empty();
     config.reportEvery = options.reportEvery;
     config.time = options.render.time;
-    for (const std::string& s : options.resizes) config.resizes.push_back(parseSize(s));
+    for (const std::string& s : options.resizes)
+        for (const VkExtent2D size : parseSizes(s)) config.resizes.push_back(size);
     if (!options.noMetadata)
         config.metadata = [scene = ro.scene, command = options.commandLine](
                               const std::vector<scene::Parameter>& parameters, const render::ShadingOptions& shading,

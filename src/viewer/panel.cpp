@@ -167,6 +167,22 @@ void animationControls(const scene::Scene& scene, scene::Controls& controls, Ani
     if (ImGui::SliderFloat("time (s)", &t, 0.0f, end, "%.2f")) clock.scrub(t, scene, controls);
 }
 
+// After a resize, the panel back on screen, title bar first: ImGui's own clamp keeps a
+// padding that a display of 1x1 or 2x2 cannot hold, and left the window off it for good.
+// Only when the display's size changed, so the user may still drag it part way off.
+void keepOnScreenAfterResize() {
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGuiStorage* storage = ImGui::GetStateStorage();  // the window's: no global of ours
+    const ImGuiID widthKey = ImGui::GetID("display width"), heightKey = ImGui::GetID("display height");
+    if (storage->GetFloat(widthKey, -1.0f) == display.x && storage->GetFloat(heightKey, -1.0f) == display.y) return;
+    storage->SetFloat(widthKey, display.x);
+    storage->SetFloat(heightKey, display.y);
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    const ImVec2 kept{std::clamp(pos.x, 0.0f, std::max(0.0f, display.x - size.x)),
+                      std::clamp(pos.y, 0.0f, std::max(0.0f, display.y - ImGui::GetFrameHeight()))};
+    if (kept.x != pos.x || kept.y != pos.y) ImGui::SetWindowPos(kept);
+}
+
 }  // namespace
 
 PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState& view, AnimationClock& clock,
@@ -175,6 +191,7 @@ PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState
     ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize({360, 0}, ImGuiCond_FirstUseEver);
     ImGui::Begin("vkphong");
+    keepOnScreenAfterResize();
     // Tab and Shift+Tab pick a joint (the key table): ImGui must not use them to move its
     // focus, which activated a slider's text field and sent number keys into it.
     ImGui::PushAllowKeyboardFocus(false);

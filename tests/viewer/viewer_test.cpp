@@ -2,6 +2,7 @@
 // changes only its own region, resizes keep it presenting, edits reload.
 #include "viewer_fixture.h"
 
+#include <array>
 #include <cmath>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -98,6 +99,45 @@ TEST_F(Viewer, resizedWindowKeepsPresentingAtTheNewSize) {
     EXPECT_EQ(image.height, 500);
     const Image captured = capture(kScenes + "/human_figure.json", {"--width", "900", "--height", "500"});
     EXPECT_EQ(compare(image, captured, 0).pixels, 0);
+}
+
+// After a 1x1 or 2x2 window, ImGui's clamp had pushed the panel off the display for
+// good, its title bar out of reach: it comes back, title bar at the top left.
+TEST_F(Viewer, thePanelIsBackOnScreenAfterATinyWindow) {
+    const std::string scene = kScenes + "/robot_arm.json";
+    for (const std::string tiny : {"1x1", "2x2"}) {
+        const fs::path shot = dir / ("after-" + tiny + ".png");
+        // Frame 10: the tiny size; frame 20: 640 x 360 again; the shot at frame 25.
+        expectClean(vkphong({"view", scene, "--frames", "25", "--resize-script", tiny, "--resize-script", "640x360",
+                             "--screenshot", shot.string()}));
+        const Image image = readPng(shot.string());
+        ASSERT_EQ(image.width, 640) << tiny;
+        const Difference d = compare(image, capture(scene), 0);
+        EXPECT_GT(d.pixels, 20000) << tiny << ": the panel is not there";
+        EXPECT_LT(d.maxX, 8 + 360 + 2) << tiny;
+        // The title bar (ImGui's dark style: TitleBgActive, 41 74 122) across the top,
+        // from the left edge: the panel is whole on screen and can be dragged.
+        for (const int x : {4, 200})
+            for (const int c : {0, 1, 2})
+                EXPECT_EQ(image.channel(x, 8, c), (std::array{41, 74, 122})[c]) << tiny << " x " << x;
+    }
+}
+
+// "1x1,800x600" is two sizes (sscanf read the first and ignored the rest); anything
+// else that is not WxH is refused.
+TEST_F(Viewer, aResizeScriptIsReadWhole) {
+    const fs::path shot = dir / "view.png";
+    expectClean(vkphong({"view", kScenes + "/human_figure.json", "--frames", "25", "--no-ui", "--resize-script",
+                         "1x1,320x240", "--screenshot", shot.string()}));
+    const Image image = readPng(shot.string());
+    EXPECT_EQ(image.width, 320);
+    EXPECT_EQ(image.height, 240);
+    for (const std::string bad : {"1x1junk", "1x1,", "640x", "0x10", "20000x10", "1x1;800x600"}) {
+        const RunResult r = vkphong({"view", kScenes + "/human_figure.json", "--frames", "1", "--resize-script", bad});
+        EXPECT_EQ(r.status, 2) << bad;
+        EXPECT_EQ(r.err, "vkphong: error: --resize-script " + bad +
+                             ": expected WIDTHxHEIGHT (1 to 16384 each), or several separated by commas\n");
+    }
 }
 
 TEST_F(Viewer, editedSceneIsReloadedAndABrokenEditKeepsTheLastGoodScene) {
