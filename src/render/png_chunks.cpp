@@ -2,10 +2,9 @@
 
 #include <zlib.h>
 
-#include <algorithm>
 #include <array>
-#include <new>
 #include <cstring>
+#include <new>
 
 namespace vkphong::render {
 namespace {
@@ -14,13 +13,8 @@ constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n
 constexpr uint32_t kMaxChunkLength = 0x7fffffff;  // the PNG limit, 2^31 - 1
 
 uint32_t crcOf(std::string_view bytes) {
-    uLong crc = crc32(0L, Z_NULL, 0);
-    // crc32 takes a uInt length: a chunk of 2 GiB - 1 fits, but feed it in parts anyway.
-    for (std::size_t at = 0; at < bytes.size(); at += 1u << 30) {
-        const std::size_t part = std::min<std::size_t>(bytes.size() - at, 1u << 30);
-        crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + at), uInt(part));
-    }
-    return uint32_t(crc);
+    // uInt is 32 bits: type and data of the largest chunk, 2^31 + 3 bytes, fit.
+    return uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size())));
 }
 
 // The chunk at `at`, advancing `at` past it, or false when it runs past the end or its
