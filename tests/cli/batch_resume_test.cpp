@@ -177,7 +177,7 @@ TEST_F(BatchCaptureResume, skipExistingRendersAgainAFrameWhoseDeflateDataIsCorru
     args.push_back("--skip-existing");
     const RunResult again = capture(kRobot, args);
     ASSERT_EQ(again.status, 0) << again.err;
-    EXPECT_NE(readBytes(out / "0001.png"), corrupt);
+    EXPECT_TRUE(readBytes(out / "0001.png") != corrupt) << "skipped, not rendered again";
     const Image frame = readPng((out / "0001.png").string());
     ASSERT_FALSE(frame.rgba.empty());
     expectEqualsSingle(out / "0001.png", kRobot, {"theta=0"});
@@ -193,7 +193,7 @@ TEST_F(BatchCaptureResume, skipExistingRendersAgainACopyOfAnotherFrameTheManifes
     args.push_back("--skip-existing");
     const RunResult again = capture(kRobot, args);
     ASSERT_EQ(again.status, 0) << again.err;
-    EXPECT_NE(readBytes(out / "0002.png"), readBytes(out / "0000.png"));
+    EXPECT_TRUE(readBytes(out / "0002.png") != readBytes(out / "0000.png")) << "skipped, not rendered again";
     expectEqualsSingle(out / "0002.png", kRobot, {"theta=90"});
     EXPECT_EQ(sha256sumCheck(manifest).status, 0);
 }
