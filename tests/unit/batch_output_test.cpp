@@ -6,11 +6,13 @@
 #include "batch/output_pattern.h"
 
 #include "batch_error_of.h"
+#include "render/png_chunks.h"
 #include "render/png_file.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include <string>
 #include <vector>
@@ -100,6 +102,22 @@ TEST_F(BatchCompletePng, aWrongCrcOrByteIsNot) {
     EXPECT_FALSE(complete(signature));
 }
 
+// The frame's image data with one byte changed and every CRC made right again: only
+// inflating it finds the damage.
+TEST_F(BatchCompletePng, imageDataThatDoesNotInflateToItsRowsIsNot) {
+    std::string corrupt = png_;
+    const std::size_t idat = png_.find("IDAT");
+    ASSERT_NE(idat, std::string::npos);
+    const std::size_t length = render::bigEndian32(png_, idat - 4);
+    corrupt[idat + 4 + length / 2] = char(corrupt[idat + 4 + length / 2] ^ 0x55);
+    const std::string typeAndData = corrupt.substr(idat, 4 + length);
+    const uint32_t crc = uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(typeAndData.data()), uInt(typeAndData.size())));
+    for (int i = 0; i < 4; ++i) corrupt[idat + 4 + length + i] = char(crc >> (24 - 8 * i) & 0xff);
+    EXPECT_FALSE(complete(corrupt));
+    // Rows of another size (a 5 x 3 image's data under a 5 x 2 header) are not either.
+    EXPECT_FALSE(complete(realPng(5, 2).substr(0, 33) + png_.substr(33), 5, 2));
+}
+
 TEST_F(BatchCompletePng, anythingAfterIendIsNot) {
     EXPECT_FALSE(complete(png_ + "x"));
     EXPECT_FALSE(complete(png_ + png_.substr(8)));
@@ -139,6 +157,13 @@ TEST(BatchManifest, floatsAreShortestAndNamesEscaped) {
     EXPECT_EQ(parametersJson({}), "{}");
 }
 
+// The indices the manifest's lines list, as a set.
+std::set<std::size_t> manifestIndices(const std::filesystem::path& path) {
+    std::set<std::size_t> indices;
+    for (const ListedLine& line : manifestLines(path)) indices.insert(line.index);
+    return indices;
+}
+
 std::string entryLine(std::size_t index) {
     return manifestLine({index, std::string("f").append(std::to_string(index)).append(".png"), "{}", 0.0f, "00"}) + "\n";
 }
@@ -149,6 +174,16 @@ TEST(BatchManifest, indicesOfAnExistingManifest) {
     EXPECT_TRUE(manifestIndices(dir.write("empty.jsonl", "")).empty());
     const auto path = dir.write("m.jsonl", entryLine(0) + entryLine(5) + "\n" + entryLine(1));
     EXPECT_EQ(manifestIndices(path), (std::set<std::size_t>{0, 1, 5}));
+}
+
+TEST(BatchManifest, eachLineKeepsItsShaAndTextForARewrite) {
+    const test::TempDir dir;
+    const std::vector<ListedLine> lines = manifestLines(dir.write("m.jsonl", entryLine(4) + "\n" + entryLine(2)));
+    ASSERT_EQ(lines.size(), 2u);
+    EXPECT_EQ(lines[0].index, 4u);
+    EXPECT_EQ(lines[0].sha256, "00");
+    EXPECT_EQ(lines[0].text + "\n", entryLine(4));
+    EXPECT_EQ(lines[1].text + "\n", entryLine(2));
 }
 
 TEST(BatchManifest, aLineCutShortAtTheEndIsIgnored) {
