@@ -48,11 +48,12 @@ PngChunks walkPngChunks(std::string_view png) {
     for (PngChunk chunk; chunkAt(png, at, chunk);) {
         walk.chunks.push_back(chunk);
         if (chunk.type == "IEND") {
-            walk.complete = chunk.data.empty() && at == png.size();
+            walk.ended = chunk.data.empty();
+            walk.complete = walk.ended && at == png.size();
             break;
         }
     }
-    walk.badOffset = walk.complete ? 0 : at;
+    walk.badOffset = walk.ended ? 0 : at;
     return walk;
 }
 

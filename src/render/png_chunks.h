@@ -20,9 +20,12 @@ struct PngChunk {
 
 struct PngChunks {
     std::vector<PngChunk> chunks;  // in file order, up to the first bad one
-    // Every chunk's length and CRC right, IEND last and nothing after it.
+    // IEND reached, every chunk before it with its length and CRC right. Bytes may follow
+    // it: libpng and every viewer ignore them, so info and compare do too.
+    bool ended = false;
+    // Ended, and nothing after IEND: what vkphong writes (--skip-existing's check).
     bool complete = false;
-    std::size_t badOffset = 0;  // where the walk stopped, when not complete
+    std::size_t badOffset = 0;  // where the walk stopped, when not ended
 };
 
 // The chunks after the signature (`png` must start with one).

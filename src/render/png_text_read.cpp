@@ -87,9 +87,9 @@ PngTextChunks readPngText(std::string_view png) {
         if (!read.text.key.empty()) note.append(" \"").append(read.text.key).append("\"");
         text.leftOut.push_back(note.append(": ").append(read.problem));
     }
-    if (!walk.complete)
+    if (!walk.ended)
         text.damage = "a truncated or corrupt PNG (at byte " + std::to_string(walk.badOffset) +
-                      ": a chunk that runs past the end or fails its CRC, or bytes after IEND)";
+                      ": a chunk that runs past the end or fails its CRC)";
     return text;
 }
 

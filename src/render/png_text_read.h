@@ -22,7 +22,7 @@ struct PngTextChunks {
     // limit`, or malformed (no keyword, a compression method other than deflate, data
     // that does not inflate). The key is as in the file: escape it before printing.
     std::vector<std::string> leftOut;
-    // Where the chunks stop checking out (truncated, a bad CRC, bytes after IEND): the
+    // Where the chunks stop checking out before IEND (truncated, a bad CRC): the
     // text is what came before. Empty when the file is whole.
     std::string damage;
 };

@@ -202,6 +202,16 @@ std::string headerOnlyPng(uint32_t width, uint32_t height) {
     return pngOf({{"IHDR", ihdr}, {"IDAT", zlibStored(std::string(5, '\0'))}, {"IEND", ""}});
 }
 
+// libpng and every viewer ignore bytes after IEND; so do compare and info (only
+// --skip-existing asks for nothing after it: that is what vkphong writes).
+TEST_F(Compare, bytesAfterIendAreIgnoredAsLibpngIgnoresThem) {
+    const fs::path a = synthetic("a.png"), b = dir / "b.png";
+    std::ofstream(b, std::ios::binary) << readBytes(a) << "trailing bytes";
+    const RunResult r = compare(a, b);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(vkphong({"info", b.string()}).status, 0);
+}
+
 TEST_F(Compare, aPngOverTheSideLimitIsSaidToBeSoNotInvalidIhdr) {
     const fs::path wide = write("wide.png", headerOnlyPng(60000, 10)), a = synthetic("a.png");
     const std::string message = wide.string() + ": 60000 x 10 pixels: over the 16384-pixel limit of a side";
