@@ -25,7 +25,9 @@ add_executable(vkphong
   reference_check.cpp
   compare.cpp
   png_info.cpp
+  terminal_text.cpp
   output_check.cpp
+  confine_option.cpp
   info.cpp
   shader_check.cpp
   view.cpp)

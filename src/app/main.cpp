@@ -3,6 +3,7 @@
 #include "capture.h"
 #include "cli_checks.h"
 #include "compare.h"
+#include "confine_option.h"
 #include "errors.h"
 #include "info.h"
 #include "png_info.h"
@@ -52,13 +53,21 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_flag("--validate", o.validate, "Enable the Khronos validation layer; any message fails the run");
 }
 
+// On every command that reads files (docs/limits.md, "Rendering untrusted files").
+void addConfineOption(CLI::App& cmd, std::filesystem::path& folder) {
+    cmd.add_option("--confine", folder,
+                   "Read no file outside DIR (after symlinks): for models one does not trust; default "
+                   "VKPHONG_CONFINE, else unconfined")
+        ->type_name("DIR");
+}
+
 // compare's rule, on compare and on capture (for --ref); returned for `needs`.
 std::vector<CLI::Option*> addCompareRule(CLI::App& cmd, vkphong::render::CompareRule& rule) {
     return {cmd.add_option("--tolerance", rule.tolerance, "A channel may differ by this much (0..255)")
                 ->check(integerIn(0, 255)),
             cmd.add_option("--max-fraction", rule.maxFraction,
                            "The fraction of pixels (0..1) that may differ by more than the tolerance")
-                ->check(CLI::Range(0.0, 1.0))};
+                ->check(numberIn(0.0, 1.0))};
 }
 
 // CLI.md, "Additions": batch; docs/batch.md. Checked and parsed by runBatchCapture.
@@ -67,8 +76,9 @@ void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
     cmd.add_option("--frames", b.frames, "Render animation frames A..B inclusive, frame f at time f / FPS")
         ->type_name("A:B")
         ->group(group);
+    // At least 0.001, so the clock of frame 2^40 (the most frames a batch has) stays finite.
     cmd.add_option("--fps", b.fps, "Frames per second of --frames (default 24)")
-        ->check(CLI::PositiveNumber)
+        ->check(numberIn(0.001, 1e6))
         ->type_name("F")
         ->group(group);
     cmd.add_option("--sweep", b.sweeps,
@@ -128,9 +138,11 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", kVersion);
     app.option_defaults()->always_capture_default();  // --help shows 1280, diffuse, 1 sample
 
+    std::filesystem::path confine;  // --confine DIR, on each command
     CaptureOptions capture;
     capture.commandLine.assign(argv, argv + argc);
     CLI::App* captureCmd = addCaptureCommand(app, capture);
+    addConfineOption(*captureCmd, confine);
 
     ViewOptions view;
     CLI::App* viewCmd = app.add_subcommand("view", "Open the scene in a window (orbit camera, sliders, reload)");
@@ -141,6 +153,7 @@ int main(int argc, char** argv) {
     viewCmd->add_flag("--no-ui", view.noUi, "Start with the panel hidden (F1 toggles it)");
     viewCmd->add_flag("--no-metadata", view.noMetadata, "Screenshots (--screenshot, F12) without provenance tEXt chunks");
     view.commandLine.assign(argv, argv + argc);
+    addConfineOption(*viewCmd, confine);
     viewCmd->add_flag("--no-vsync", view.noVsync, "Present with MAILBOX or IMMEDIATE instead of FIFO");
     viewCmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
     viewCmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames")
@@ -154,6 +167,7 @@ int main(int argc, char** argv) {
     shaderCmd->require_subcommand(1);
     CLI::App* checkCmd = shaderCmd->add_subcommand("check", "Compile shaders and check their interface against the host");
     checkCmd->add_option("files", shaderFiles, "GLSL files (.vert, .frag)")->required();
+    addConfineOption(*checkCmd, confine);
 
     std::string infoDevice;
     std::filesystem::path infoFile;
@@ -161,9 +175,11 @@ int main(int argc, char** argv) {
                                                    "or, given a PNG, print its vkphong metadata");
     infoCmd->add_option("--device", infoDevice, "Device name substring to choose");
     infoCmd->add_option("file", infoFile, "A PNG whose vkphong metadata to print (then no device is listed)");
+    addConfineOption(*infoCmd, confine);
 
     CompareOptions compare;
     CLI::App* compareCmd = addCompareCommand(app, compare);
+    addConfineOption(*compareCmd, confine);
 
     if (const auto unknown = unknownSubcommand(app, std::vector<std::string>(argv + 1, argv + argc))) {
         std::fprintf(stderr, "vkphong: error: %s\n", unknown->c_str());
@@ -179,6 +195,7 @@ int main(int argc, char** argv) {
     }
 
     return runReportingErrors([&] {
+        confineInputsAsAsked(confine);
         if (*captureCmd) return runCapture(capture);
         if (*viewCmd) return runView(view);
         if (*checkCmd) return runShaderCheck(shaderFiles);

@@ -2,6 +2,7 @@
 // of pixels in which any channel differs by more than T is at most F, 3 when it is more
 // (with the figures on stderr), 2 on bad input; --diff and --ref's heat maps.
 #include "cli_fixture.h"
+#include "png_chunks.h"
 #include "png_compare.h"
 
 #include <stb_image_write.h>
@@ -165,6 +166,68 @@ TEST_F(Compare, captureRefIsCheckedBeforeRendering) {
     expectFailure(capture(dir / "out.png", {"--tolerance", "3"}), 2, "--ref");
     EXPECT_FALSE(fs::exists(dir / "out.png"));
     EXPECT_FALSE(fs::exists(dir / "out-diff.png"));
+}
+
+TEST_F(Compare, aNanOrOutOfRangeMaxFractionIsStatusTwoNotADifference) {
+    const fs::path a = synthetic("a.png");
+    // NaN compares false with every bound: it passed CLI11's range check and made equal
+    // images "differ".
+    for (const std::string nan : {"nan", "NaN", "-nan"}) {
+        const RunResult r = compare(a, a, {"--max-fraction", nan});
+        EXPECT_EQ(r.status, 2) << nan;
+        EXPECT_EQ(r.err, "vkphong: error: --max-fraction: " + nan + " is not a number (see vkphong --help)\n");
+    }
+    for (const std::string out : {"inf", "-0.5", "1.0000001", "1e400"}) {
+        const RunResult r = compare(a, a, {"--max-fraction", out});
+        EXPECT_EQ(r.status, 2) << out;
+        EXPECT_EQ(r.err, "vkphong: error: --max-fraction: " + out + " is not in range 0 to 1 (see vkphong --help)\n");
+    }
+    EXPECT_EQ(compare(a, a, {"--max-fraction", "0"}).status, 0);
+    EXPECT_EQ(compare(a, a, {"--max-fraction", "1"}).status, 0);
+}
+
+TEST_F(Compare, captureRefWithANanMaxFractionRendersAndWritesNothing) {
+    ASSERT_EQ(capture(dir / "ref.png").status, 0);
+    const RunResult r = capture(dir / "out.png", {"--ref", (dir / "ref.png").string(), "--max-fraction", "nan"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, "vkphong: error: --max-fraction: nan is not a number (see vkphong --help)\n");
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+    EXPECT_FALSE(fs::exists(dir / "out-diff.png"));
+}
+
+// A PNG whose IHDR says `width` x `height`, with one row of image data: a header that
+// promises more than the file holds, as a hostile file would.
+std::string headerOnlyPng(uint32_t width, uint32_t height) {
+    std::string ihdr = bigEndian(width) + bigEndian(height) + std::string("\x08\x06\x00\x00\x00", 5);
+    return pngOf({{"IHDR", ihdr}, {"IDAT", zlibStored(std::string(5, '\0'))}, {"IEND", ""}});
+}
+
+// libpng and every viewer ignore bytes after IEND; so do compare and info (only
+// --skip-existing asks for nothing after it: that is what vkphong writes).
+TEST_F(Compare, bytesAfterIendAreIgnoredAsLibpngIgnoresThem) {
+    const fs::path a = synthetic("a.png"), b = dir / "b.png";
+    std::ofstream(b, std::ios::binary) << readBytes(a) << "trailing bytes";
+    const RunResult r = compare(a, b);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(vkphong({"info", b.string()}).status, 0);
+}
+
+TEST_F(Compare, aPngOverTheSideLimitIsSaidToBeSoNotInvalidIhdr) {
+    const fs::path wide = write("wide.png", headerOnlyPng(60000, 10)), a = synthetic("a.png");
+    const std::string message = wide.string() + ": 60000 x 10 pixels: over the 16384-pixel limit of a side";
+    expectFailure(compare(a, wide), 2, message);
+    expectFailure(compare(wide, a), 2, message);
+    expectFailure(vkphong({"info", wide.string()}), 2, message);
+    expectFailure(compare(a, write("tall.png", headerOnlyPng(10, 16385))), 2, "10 x 16385 pixels: over the 16384");
+}
+
+TEST_F(Compare, sizesAreComparedFromTheHeadersBeforeEitherImageIsDecoded) {
+    // 16384 x 16384 would decode to 1 GiB; the header alone says the sizes differ.
+    const fs::path big = write("big.png", headerOnlyPng(16384, 16384)), a = synthetic("a.png");
+    const RunResult r = compare(a, big);
+    expectFailure(r, 2, big.string() + ": the images differ in size: 16384 x 16384, but " + a.string() + " is 10 x 10");
+    expectFailure(capture(dir / "out.png", {"--ref", big.string()}), 2,
+                  big.string() + ": the images differ in size: 16384 x 16384, but the capture");
 }
 
 }  // namespace
