@@ -17,6 +17,11 @@ bool isThere(const std::filesystem::path& path) {
     return std::filesystem::exists(path, error);
 }
 
+bool isInside(const std::filesystem::path& folder, const std::filesystem::path& path) {
+    const std::filesystem::path relative = path.lexically_normal().lexically_relative(folder.lexically_normal());
+    return !relative.empty() && *relative.begin() != ".." && !relative.is_absolute();
+}
+
 // What follows the last '\' or '/' (and a drive's ':'), as Windows reads the name.
 std::string windowsBaseName(const std::string& name) {
     const std::size_t cut = name.find_last_of(hasDriveLetter(name) ? "\\/:" : "\\/");
@@ -28,7 +33,10 @@ std::string windowsBaseName(const std::string& name) {
 FileReference resolveFileReference(const std::filesystem::path& folder, const std::string& name) {
     FileReference out{folder / name, std::nullopt};
     const bool windows = hasDriveLetter(name) || name.find('\\') != std::string::npos;
-    if (!windows || isThere(out.path)) return out;
+    if (!windows) return out;
+    // The name as written is looked for only inside the folder, so that whether a file
+    // exists outside it never shows (docs/limits.md, "Rendering untrusted files").
+    if (isInside(folder, out.path) && isThere(out.path)) return out;
     const std::string base = windowsBaseName(name);
     if (base.empty() || base == "." || base == ".." || !isThere(folder / base)) return out;
     out.path = folder / base;

@@ -16,8 +16,9 @@ struct FileReference {
 };
 
 // `name` (decoded, as written) relative to `folder`; when it has a drive letter or a
-// backslash and that path does not exist, folder / its base name if that one exists,
-// with the warning "NAME: no such file; using PATH (the name's base name beside the model)".
+// backslash and that path is not a file inside `folder`, folder / its base name if that
+// one exists, with the warning "NAME: no such file; using PATH (the name's base name
+// beside the model)". Nothing outside `folder` is looked at.
 FileReference resolveFileReference(const std::filesystem::path& folder, const std::string& name);
 
 }  // namespace vkphong::scene

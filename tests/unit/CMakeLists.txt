@@ -21,6 +21,7 @@ add_executable(unit_tests
   gltf_texture_test.cpp
   texture_test.cpp
   data_uri_test.cpp
+  file_reference_test.cpp
   animation_test.cpp
   camera_fit_test.cpp
   orthographic_test.cpp
