@@ -12,6 +12,10 @@ UniqueMemory allocateMemory(const Device& device, const VkMemoryRequirements& re
     return UniqueMemory(device.get(), memory);
 }
 
+std::string readbackBufferName(VkExtent2D extent) {
+    return "the readback buffer (" + std::to_string(extent.width) + " x " + std::to_string(extent.height) + ")";
+}
+
 std::string outOfMemoryMessage(const std::string& what, VkResult result) {
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY) return what + ": out of device memory";
     if (result == VK_ERROR_OUT_OF_HOST_MEMORY) return what + ": out of host memory";

@@ -23,6 +23,9 @@ public:
 // "WHAT: out of device memory" (or host memory) for those two results; empty for others.
 std::string outOfMemoryMessage(const std::string& what, VkResult result);
 
+// "the readback buffer (W x H)": a frame's pixels copied to the host.
+std::string readbackBufferName(VkExtent2D extent);
+
 // make(), its out-of-memory VulkanError (vkAllocateMemory's, vkCreateImage's, ...) thrown
 // again as an OutOfMemoryError naming `what`: "texture 'wood.png' (4096 x 4096): out of
 // device memory" instead of a raw call no user can map to a file.

@@ -2,6 +2,7 @@
 
 #include "gpu/commands.h"
 #include "gpu/image.h"
+#include "gpu/memory.h"
 
 namespace vkphong::render {
 
@@ -22,7 +23,9 @@ void Capture::render(Renderer& renderer, const scene::DrawList& draws, const sha
 std::span<const uint8_t> Capture::readback(const Renderer& renderer) {
     const VkExtent2D extent = renderer.extent();
     const VkDeviceSize size = VkDeviceSize(extent.width) * extent.height * 4;
-    if (readback_.size() != size) readback_ = gpu::Buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    if (readback_.size() != size)
+        readback_ = gpu::allocateFor(gpu::readbackBufferName(extent),
+                                     [&] { return gpu::Buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT); });
     gpu::beginCommands(cmd_);
     gpu::copyToHost(cmd_, renderer.colorImage(), extent, readback_.get());
     gpu::endCommands(cmd_);

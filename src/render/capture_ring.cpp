@@ -2,6 +2,7 @@
 
 #include "gpu/commands.h"
 #include "gpu/image.h"
+#include "gpu/memory.h"
 
 #include <stdexcept>
 
@@ -18,7 +19,9 @@ CaptureRing::CaptureRing(const gpu::Device& device, const Renderer& renderer, ui
     for (uint32_t i = 0; i < slots; ++i)
         slots_.push_back({gpu::allocateCommandBuffer(device.get(), commandPool_.get()),
                           gpu::makeFence(device.get(), false),
-                          gpu::Buffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT)});
+                          gpu::allocateFor(gpu::readbackBufferName(extent_), [&] {
+                              return gpu::Buffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+                          })});
 }
 
 void CaptureRing::submit(Renderer& renderer, const scene::DrawList& draws, const shader::FrameUniforms& frame) {

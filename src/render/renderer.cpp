@@ -5,6 +5,7 @@
 
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
+#include "gpu/memory.h"
 #include "gpu/shader.h"
 
 #include <algorithm>
@@ -80,12 +81,16 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
 void Renderer::createTargets() {
     constexpr VkImageUsageFlags colorUsage =
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    color_ = gpu::Image(device_, {extent_, colorFormat_, colorUsage});
-    msaa_ = samples_ == VK_SAMPLE_COUNT_1_BIT
-                ? gpu::Image()
-                : gpu::Image(device_, {extent_, colorFormat_, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples_});
-    depth_ = gpu::Image(device_, {extent_, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
-                                  VK_IMAGE_ASPECT_DEPTH_BIT});
+    const std::string size = " (" + std::to_string(extent_.width) + " x " + std::to_string(extent_.height) + ")";
+    color_ = gpu::allocateFor("the colour image" + size,
+                              [&] { return gpu::Image(device_, {extent_, colorFormat_, colorUsage}); });
+    msaa_ = samples_ == VK_SAMPLE_COUNT_1_BIT ? gpu::Image() : gpu::allocateFor("the multisampled colour image" + size, [&] {
+        return gpu::Image(device_, {extent_, colorFormat_, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples_});
+    });
+    depth_ = gpu::allocateFor("the depth image" + size, [&] {
+        return gpu::Image(device_, {extent_, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
+                                    VK_IMAGE_ASPECT_DEPTH_BIT});
+    });
 }
 
 void Renderer::resize(VkExtent2D extent) {

@@ -1,6 +1,7 @@
 #include "frame_composer.h"
 
 #include "gpu/image.h"
+#include "gpu/memory.h"
 
 #include <utility>
 
@@ -75,7 +76,9 @@ void FrameComposer::copyIn(VkCommandBuffer cmd, VkImage source, VkFormat sourceF
 void FrameComposer::copyToHost(VkCommandBuffer cmd, const ComposeTarget& target) {
     const VkDeviceSize size = VkDeviceSize(target.extent.width) * target.extent.height * 4;
     // Sizes change only after a swapchain recreation, which waits for the device.
-    if (host_.size() != size) host_ = gpu::Buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    if (host_.size() != size)
+        host_ = gpu::allocateFor(gpu::readbackBufferName(target.extent),
+                                 [&] { return gpu::Buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT); });
     extent_ = target.extent;
     gpu::copyToHost(cmd, target.image, target.extent, host_.get());
 }

@@ -199,6 +199,9 @@ TEST_F(Metadata, infoReadsTheTextWithoutDecodingTheImage) {
     const std::string ihdr = bigEndian(16384) + bigEndian(16384) + std::string("\x08\x06\x00\x00\x00", 5);
     const fs::path png = write("huge.png", pngOf({{"IHDR", ihdr}, {"tEXt", "vkphong.time" + kNul + "7"},
                                                   {"IDAT", zlibStored(std::string(5, '\0'))}, {"IEND", ""}}));
+#ifdef __SANITIZE_ADDRESS__
+    GTEST_SKIP() << "ASan reserves more address space than the limit allows";
+#endif
     const RunResult r = runCommand("/bin/sh", {"-c", "ulimit -v 524288; exec \"$0\" info \"$1\"", binary(), png.string()});
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, "vkphong.time: 7\n");

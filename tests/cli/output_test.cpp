@@ -158,5 +158,24 @@ TEST_F(Output, viewRefusesToOverwriteItsScene) {
     expectFailure(r, 2, "is an input of this command");
 }
 
+// Device memory that runs out is named by what it was for (issue 17, item 12), not as a
+// raw vkAllocateMemory call. 16384 x 16384 at 4 samples needs 4 GiB for the multisampled
+// colour image alone, over a 3 GB address-space limit (lavapipe's device memory is the
+// process's); without the validation layer, which refuses the size before the driver.
+TEST_F(Output, anAllocationThatRunsOutNamesWhatItWasFor) {
+#ifdef __SANITIZE_ADDRESS__
+    GTEST_SKIP() << "ASan reserves more address space than the limit allows";
+#endif
+    const char* other = std::getenv("VKPHONG_TEST_BINARY");
+    const std::string binary = other && *other ? other : VKPHONG_BINARY;
+    const RunResult r = runCommand("/bin/sh",
+                                   {"-c", "ulimit -v 3000000; VKPHONG_VALIDATION=0 exec \"$0\" capture \"$1\" -o \"$2\" "
+                                          "--width 16384 --height 16384 --samples 4",
+                                    binary, kRobot, (dir / "big.png").string()});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "vkphong: error: the multisampled colour image (16384 x 16384): out of device memory\n");
+    EXPECT_FALSE(fs::exists(dir / "big.png"));
+}
+
 }  // namespace
 }  // namespace vkphong::test
