@@ -12,7 +12,7 @@
 #include "timings.h"
 
 #include "batch/batch_error.h"
-#include "batch/complete_png.h"
+#include "image/complete_png.h"
 #include "batch/frame_plan.h"
 #include "batch/output_pattern.h"
 #include "batch/shard.h"

@@ -12,7 +12,7 @@
 #include "gpu/instance.h"
 #include "render/capture.h"
 #include "render/frame.h"
-#include "render/png_file.h"
+#include "image/png_file.h"
 #include "render/renderer.h"
 #include "scene/traverse.h"
 

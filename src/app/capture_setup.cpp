@@ -2,7 +2,7 @@
 
 #include "errors.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "io/input_file.h"
 #include "io/sha256.h"
 #include "render/shader_files.h"

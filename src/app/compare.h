@@ -2,8 +2,8 @@
 // they do, 3 when they differ (the figures on stderr), 2 on bad input.
 #pragma once
 
-#include "render/image_compare.h"
-#include "render/png_read.h"
+#include "image/image_compare.h"
+#include "image/png_read.h"
 
 #include <cstdio>
 #include <filesystem>

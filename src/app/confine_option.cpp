@@ -1,6 +1,6 @@
 #include "confine_option.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "io/confine.h"
 
 #include <cstdlib>

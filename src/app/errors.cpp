@@ -2,10 +2,10 @@
 
 #include "gpu/check.h"
 #include "gpu/device.h"
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "io/input_file.h"
 #include "io/output_file.h"
-#include "render/png_read.h"
+#include "image/png_read.h"
 #include "scene/loader.h"
 
 #include <cstdio>

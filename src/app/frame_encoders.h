@@ -6,7 +6,7 @@
 #pragma once
 
 #include "io/output_file.h"
-#include "render/png_file.h"
+#include "image/png_file.h"
 
 #include <condition_variable>
 #include <cstddef>

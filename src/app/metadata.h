@@ -5,7 +5,7 @@
 
 #include "render_options.h"
 
-#include "render/png_file.h"
+#include "image/png_file.h"
 #include "scene/scene.h"
 
 #include <string>

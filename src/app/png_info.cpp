@@ -3,8 +3,8 @@
 #include "errors.h"
 #include "terminal_text.h"
 
-#include "render/png_read.h"
-#include "render/png_text_read.h"
+#include "image/png_read.h"
+#include "image/png_text_read.h"
 
 #include <cstdio>
 

@@ -6,8 +6,8 @@
 #include "render_options.h"
 
 #include "io/output_file.h"
-#include "render/image_compare.h"
-#include "render/png_read.h"
+#include "image/image_compare.h"
+#include "image/png_read.h"
 
 #include <filesystem>
 #include <span>

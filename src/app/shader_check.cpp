@@ -2,7 +2,7 @@
 
 #include "errors.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "render/shader_files.h"
 
 #include <cstdio>

@@ -5,7 +5,7 @@
 #include "output_check.h"
 #include "scene_input.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "gpu/instance.h"
 #include "io/sha256.h"
 #include "viewer/viewer.h"

@@ -5,10 +5,9 @@ add_library(vkphong_batch STATIC
   frame_plan.cpp
   shard.cpp
   output_pattern.cpp
-  complete_png.cpp
   manifest.cpp
   params_file.cpp)
 target_include_directories(vkphong_batch PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_batch
   PUBLIC vkphong_io
-  PRIVATE vkphong_image vkphong_warnings nlohmann_json::nlohmann_json)
+  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 
 #include "shader_interface_table.h"
 
-#include "gpu/shader_interface.h"
+#include "glsl/shader_interface.h"
 
 #include <algorithm>
 

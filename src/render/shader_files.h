@@ -6,7 +6,7 @@
 
 #include "renderer.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 
 #include <filesystem>
 #include <optional>

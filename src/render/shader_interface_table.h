@@ -13,7 +13,7 @@
 
 #include "gpu/descriptors.h"
 #include "gpu/pipeline.h"
-#include "gpu/shader_interface.h"
+#include "glsl/shader_interface.h"
 #include "scene/mesh.h"
 
 #include <array>

@@ -4,10 +4,10 @@
 #include "light_marker_layer.h"
 #include "panel.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "io/output_file.h"
 #include "render/frame.h"
-#include "render/png_file.h"
+#include "image/png_file.h"
 #include "scene/traverse.h"
 
 #include <GLFW/glfw3.h>

@@ -16,7 +16,7 @@
 #include "gpu/device.h"
 #include "gpu/instance.h"
 #include "platform/window.h"
-#include "render/png_file.h"
+#include "image/png_file.h"
 #include "render/renderer.h"
 #include "render/shader_files.h"
 #include "render/shading.h"

@@ -18,7 +18,7 @@
 #include "light_reference.h"
 #include "scene_text.h"
 
-#include "render/png_file.h"
+#include "image/png_file.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include "gpu_environment.h"
 #include "scene_text.h"
 
-#include "render/png_file.h"
+#include "image/png_file.h"
 #include "scene/loader.h"
 
 #include <algorithm>

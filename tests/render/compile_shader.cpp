@@ -1,6 +1,6 @@
 #include "compile_shader.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "render/shader_files.h"
 
 #include <string>

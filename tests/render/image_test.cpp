@@ -3,7 +3,7 @@
 #include "gpu_environment.h"
 #include "scene_text.h"
 
-#include "render/png_file.h"
+#include "image/png_file.h"
 
 #include <stb_image.h>
 

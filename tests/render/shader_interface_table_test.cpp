@@ -4,7 +4,7 @@
 #include "render/shader_files.h"
 #include "render/shader_interface_table.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 #include "gpu_environment.h"
 #include "scene_text.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "render/shader_files.h"
 #include "render/shader_interface_table.h"
 

@@ -4,7 +4,7 @@
 // exact "file:line: message" instead of a hang, an endless read or garbage pixels.
 #include "gpu_environment.h"
 
-#include "gpu/glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 #include "render/shader_files.h"
 #include "io/input_file.h"
 

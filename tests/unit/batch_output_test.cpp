@@ -1,13 +1,13 @@
 // What a batch writes: batch::OutputPattern's file names, batch::isCompletePng (which
 // --skip-existing trusts, so every kind of damage must read as incomplete) and the
 // manifest's lines and the indices an existing one lists.
-#include "batch/complete_png.h"
+#include "image/complete_png.h"
 #include "batch/manifest.h"
 #include "batch/output_pattern.h"
 
 #include "batch_error_of.h"
-#include "render/png_chunks.h"
-#include "render/png_file.h"
+#include "image/png_chunks.h"
+#include "image/png_file.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // render::encodePng's tEXt chunks and render::decodePng: text round-trips, the pixels
 // do not depend on it, and what is not a PNG is refused with a clear message.
-#include "render/png_file.h"
-#include "render/png_read.h"
+#include "image/png_file.h"
+#include "image/png_read.h"
 
 #include <gtest/gtest.h>
 

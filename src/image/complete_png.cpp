@@ -1,7 +1,7 @@
 #include "complete_png.h"
 
 #include "io/input_file.h"
-#include "render/png_chunks.h"
+#include "image/png_chunks.h"
 
 #include <string>
 #include <string_view>

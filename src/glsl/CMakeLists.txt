@@ -1,0 +1,16 @@
+# vkphong_glsl: GLSL to SPIR-V with libglslang (compile, includes, reflection) and the
+# check of a shader's interface against the host's, given as plain data. Knows glslang
+# and io; never sees Vulkan: no Vulkan object is needed to compile or check a shader.
+add_library(vkphong_glsl STATIC
+  glsl_compiler.cpp
+  shader_interface.cpp)
+target_include_directories(vkphong_glsl PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# Searched before the system paths: a Vulkan or GLFW include here fails to compile.
+target_include_directories(vkphong_glsl BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
+target_link_libraries(vkphong_glsl
+  PUBLIC vkphong_io
+  PRIVATE vkphong_warnings vkphong_glsl_flags glslang::glslang glslang::SPIRV
+          glslang::glslang-default-resource-limits)
+# Debian's glslang is built without RTTI: UBSan's vptr check on calls into its classes
+# would need typeinfo the library does not have (a no-op flag outside the asan preset).
+set_source_files_properties(glsl_compiler.cpp shader_interface.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
