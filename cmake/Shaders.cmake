@@ -4,7 +4,7 @@
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # The GLSL compile flags, defined once: glslangValidator gets them as options, the
-# runtime compiler (src/gpu/glsl_compiler.cpp, libglslang) as compile definitions
+# runtime compiler (src/glsl/glsl_compiler.cpp, libglslang) as compile definitions
 # through vkphong_glsl_flags, so a shader compiled at run time is the build's SPIR-V.
 set(VKPHONG_GLSL_VULKAN 1.3)  # the client API whose rules apply
 set(VKPHONG_GLSL_SPIRV 1.6)   # the SPIR-V version (what vulkan1.3 implies, said outright)

@@ -11,6 +11,8 @@
 #include "version.h"
 #include "view.h"
 
+#include "image/image_limits.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -21,8 +23,8 @@ using namespace vkphong::app;
 
 void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("scene", o.scene, "Scene file (vkphong-scene/1 JSON)")->required()->check(CLI::ExistingFile);
-    cmd.add_option("--width", o.width, "Image width in pixels")->check(integerIn(1, 16384));
-    cmd.add_option("--height", o.height, "Image height in pixels")->check(integerIn(1, 16384));
+    cmd.add_option("--width", o.width, "Image width in pixels")->check(integerIn(1, vkphong::image::kMaxImageSide));
+    cmd.add_option("--height", o.height, "Image height in pixels")->check(integerIn(1, vkphong::image::kMaxImageSide));
     cmd.add_option("--set", o.assignments, "Override a scene parameter: NAME=VALUE (clamped to min/max)")
         ->allow_extra_args(false)
         ->default_str("");  // shown without "=[]"

@@ -1,7 +1,8 @@
 #include "complete_png.h"
 
+#include "png_chunks.h"
+
 #include "io/input_file.h"
-#include "image/png_chunks.h"
 
 #include <string>
 #include <string_view>

@@ -11,6 +11,9 @@
 #include <memory>
 
 namespace vkphong::render {
+
+using image::kMaxImageSide;  // the one limit, shared with --width and --height
+
 namespace {
 
 // What libpng's callbacks see: the bytes left to read and the last error message. Plain
@@ -39,7 +42,7 @@ void onWarning(png_structp, png_const_charp) {}  // a benign oddity is not the u
 // The header, and the conversions that make any PNG RGBA8.
 bool readHeader(png_structp png, png_infop info, uint32_t& width, uint32_t& height) {
     if (setjmp(png_jmpbuf(png))) return false;
-    png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
+    png_set_user_limits(png, kMaxImageSide, kMaxImageSide);
     // readPngText reads the text, bounded; libpng would inflate any zTXt up to 8 MB.
     static const png_byte kText[] = "tEXt\0zTXt\0iTXt";
     png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, kText, 3);
@@ -94,8 +97,8 @@ PngSize pngHeaderSize(std::string_view bytes) {
     if (bytes.size() < 33 || bigEndian32(bytes, 8) != 13 || bytes.substr(12, 4) != "IHDR")
         throw PngReadError("a truncated or corrupt PNG (no IHDR header after the signature)");
     const PngSize size{bigEndian32(bytes, 16), bigEndian32(bytes, 20)};
-    if (size.width > kMaxPngSide || size.height > kMaxPngSide)
-        throw PngReadError(sizeText(size.width, size.height) + " pixels: over the " + std::to_string(kMaxPngSide) +
+    if (size.width > kMaxImageSide || size.height > kMaxImageSide)
+        throw PngReadError(sizeText(size.width, size.height) + " pixels: over the " + std::to_string(kMaxImageSide) +
                            "-pixel limit of a side");
     return size;
 }

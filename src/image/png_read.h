@@ -4,6 +4,7 @@
 // opaque alpha added where there is none), and its text chunks (png_text_read.h).
 #pragma once
 
+#include "image_limits.h"
 #include "png_file.h"
 
 #include <cstdint>
@@ -22,16 +23,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Images wider or taller than this are refused before their pixels are allocated: it is
-// the largest image vkphong renders (--width, --height).
-constexpr uint32_t kMaxPngSide = 16384;
-
 struct PngSize {
     uint32_t width = 0, height = 0;
 };
 
 // The size in the IHDR chunk that must follow the signature. PngReadError when there is
-// no signature or IHDR, or a side is over kMaxPngSide ("60000 x 10 pixels: over the
+// no signature or IHDR, or a side is over image::kMaxImageSide ("60000 x 10 pixels: over the
 // 16384-pixel limit of a side").
 PngSize pngHeaderSize(std::string_view bytes);
 

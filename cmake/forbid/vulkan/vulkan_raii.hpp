@@ -1,3 +1,4 @@
-// Shadows the real header for the scene library: the scene layer never sees
-// Vulkan or GLFW (DESIGN.md), so including this breaks the build on purpose.
-#error "src/scene must not include vulkan/vulkan_raii.hpp"
+// Shadows the real header for each library that puts cmake/forbid first on its include
+// path (scene, glsl, image: they never see Vulkan or GLFW, DESIGN.md), so including
+// this breaks the build on purpose; the include chain above the error names the file.
+#error "a library that never sees Vulkan or GLFW must not include vulkan/vulkan_raii.hpp"
