@@ -1,6 +1,6 @@
 #include "info.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 
 #include "gpu/device.h"
 #include "gpu/instance.h"

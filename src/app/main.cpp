@@ -1,14 +1,14 @@
 // vkphong: the command line (CLI.md). Each subcommand's work lives in its own file;
 // this file only declares the options and dispatches.
-#include "capture.h"
+#include "capture/capture.h"
 #include "cli_checks.h"
-#include "compare.h"
+#include "capture/compare.h"
 #include "confine_option.h"
-#include "errors.h"
+#include "capture/errors.h"
 #include "info.h"
 #include "png_info.h"
 #include "shader_check.h"
-#include "version.h"
+#include "capture/version.h"
 #include "view.h"
 
 #include <CLI/CLI.hpp>

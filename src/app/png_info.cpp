@@ -1,6 +1,6 @@
 #include "png_info.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 #include "terminal_text.h"
 
 #include "render/png_read.h"

@@ -1,6 +1,6 @@
 #include "shader_check.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 
 #include "gpu/glsl_compiler.h"
 #include "render/shader_files.h"

@@ -1,9 +1,9 @@
 #include "view.h"
 
-#include "errors.h"
-#include "metadata.h"
-#include "output_check.h"
-#include "scene_input.h"
+#include "capture/errors.h"
+#include "capture/metadata.h"
+#include "capture/output_check.h"
+#include "capture/scene_input.h"
 
 #include "gpu/glsl_compiler.h"
 #include "gpu/instance.h"

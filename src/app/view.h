@@ -2,7 +2,7 @@
 // shading iterations, and reload of the scene file when it changes on disk.
 #pragma once
 
-#include "capture.h"
+#include "capture/capture.h"
 
 #include <filesystem>
 #include <string>

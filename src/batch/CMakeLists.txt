@@ -1,14 +1,8 @@
-# vkphong_batch: what a batch capture renders (frames, sweeps, --params, shards), where
-# it writes them and what it has finished (complete PNGs, the manifest). No Vulkan, so
-# the unit tests cover it without a device.
+# vkphong_batch: whether a batch frame on disk is a complete PNG (--skip-existing). The
+# rest of the batch moved to src/capture/batch; this file is on its way to src/image.
 add_library(vkphong_batch STATIC
-  frame_plan.cpp
-  shard.cpp
-  output_pattern.cpp
-  complete_png.cpp
-  manifest.cpp
-  params_file.cpp)
+  complete_png.cpp)
 target_include_directories(vkphong_batch PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_batch
   PUBLIC vkphong_io
-  PRIVATE vkphong_image vkphong_warnings nlohmann_json::nlohmann_json)
+  PRIVATE vkphong_image vkphong_warnings)

@@ -2,7 +2,7 @@
 // test states the whole message (or its key words) rather than just that it threw.
 #pragma once
 
-#include "batch/batch_error.h"
+#include "capture/batch/batch_error.h"
 
 #include <string>
 

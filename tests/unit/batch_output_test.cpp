@@ -2,8 +2,8 @@
 // --skip-existing trusts, so every kind of damage must read as incomplete) and the
 // manifest's lines and the indices an existing one lists.
 #include "batch/complete_png.h"
-#include "batch/manifest.h"
-#include "batch/output_pattern.h"
+#include "capture/batch/manifest.h"
+#include "capture/batch/output_pattern.h"
 
 #include "batch_error_of.h"
 #include "render/png_chunks.h"

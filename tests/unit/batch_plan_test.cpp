@@ -1,7 +1,7 @@
 // batch::FramePlan and its parts: --frames A:B, --sweep NAME=START:STOP:COUNT and
 // --params FILE.jsonl, numbered 0..T-1 with --frames outermost and the last sweep
 // varying fastest, and every malformed request refused with a message naming it.
-#include "batch/frame_plan.h"
+#include "capture/batch/frame_plan.h"
 
 #include "batch_error_of.h"
 #include "io/input_file.h"

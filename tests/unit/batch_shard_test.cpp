@@ -1,6 +1,6 @@
 // batch::Shard: --shard I/N, the shard a Slurm array task or a Kubernetes Indexed Job
 // is, and shard I of N covering frames floor(I*T/N) .. floor((I+1)*T/N)-1.
-#include "batch/shard.h"
+#include "capture/batch/shard.h"
 
 #include "batch_error_of.h"
 

@@ -1,6 +1,6 @@
-#include "capture_setup.h"
+#include "capture/capture_setup.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 
 #include "gpu/glsl_compiler.h"
 #include "io/input_file.h"

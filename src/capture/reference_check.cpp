@@ -1,8 +1,8 @@
-#include "reference_check.h"
+#include "capture/reference_check.h"
 
-#include "compare.h"
-#include "errors.h"
-#include "output_check.h"
+#include "capture/compare.h"
+#include "capture/errors.h"
+#include "capture/output_check.h"
 
 #include <cstdio>
 

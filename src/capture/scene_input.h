@@ -1,7 +1,7 @@
 // Loading the scene a command names, with its --set overrides applied.
 #pragma once
 
-#include "render_options.h"
+#include "capture/render_options.h"
 
 #include "scene/scene.h"
 

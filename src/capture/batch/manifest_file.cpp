@@ -1,6 +1,6 @@
-#include "manifest_file.h"
+#include "capture/batch/manifest_file.h"
 
-#include "output_check.h"
+#include "capture/output_check.h"
 
 #include "io/input_file.h"
 #include "io/input_record.h"

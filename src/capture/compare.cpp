@@ -1,7 +1,7 @@
-#include "compare.h"
+#include "capture/compare.h"
 
-#include "errors.h"
-#include "output_check.h"
+#include "capture/errors.h"
+#include "capture/output_check.h"
 
 #include <cstdio>
 #include <optional>

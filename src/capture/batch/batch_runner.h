@@ -4,7 +4,7 @@
 // and its PNG encoded and written on worker threads.
 #pragma once
 
-#include "capture.h"
+#include "capture/capture.h"
 
 namespace vkphong::app {
 

@@ -2,8 +2,8 @@
 // provenance as tEXt chunks, and optionally compare it with a reference (--ref).
 #pragma once
 
-#include "reference_check.h"
-#include "render_options.h"
+#include "capture/reference_check.h"
+#include "capture/render_options.h"
 
 #include <cstdint>
 #include <filesystem>

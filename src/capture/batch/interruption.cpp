@@ -1,4 +1,4 @@
-#include "interruption.h"
+#include "capture/batch/interruption.h"
 
 #include <atomic>
 #include <csignal>

@@ -2,8 +2,8 @@
 // (capture.cpp) and the batch (batch_capture.cpp).
 #pragma once
 
-#include "capture.h"
-#include "metadata.h"
+#include "capture/capture.h"
+#include "capture/metadata.h"
 
 #include "render/renderer.h"
 

@@ -3,7 +3,7 @@
 // parameter values used, the time, the shading) and on what (the device, the driver).
 #pragma once
 
-#include "render_options.h"
+#include "capture/render_options.h"
 
 #include "render/png_file.h"
 #include "scene/scene.h"

@@ -3,7 +3,7 @@
 // camera, and the camera fitted to what is drawn.
 #pragma once
 
-#include "render_options.h"
+#include "capture/render_options.h"
 
 #include "scene/scene.h"
 

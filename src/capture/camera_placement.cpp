@@ -1,6 +1,6 @@
-#include "camera_options.h"
+#include "capture/camera_placement.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 
 #include "scene/camera_fit.h"
 #include "scene/model_camera.h"

@@ -1,6 +1,6 @@
-#include "output_check.h"
+#include "capture/output_check.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 
 #include "io/input_file.h"
 #include "io/input_record.h"

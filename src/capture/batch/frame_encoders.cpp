@@ -1,4 +1,4 @@
-#include "frame_encoders.h"
+#include "capture/batch/frame_encoders.h"
 
 #include "io/sha256.h"
 

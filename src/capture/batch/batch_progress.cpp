@@ -1,6 +1,6 @@
-#include "batch_progress.h"
+#include "capture/batch/batch_progress.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 
 #include <nlohmann/json.hpp>
 

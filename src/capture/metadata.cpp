@@ -1,8 +1,8 @@
-#include "metadata.h"
+#include "capture/metadata.h"
 
-#include "version.h"
+#include "capture/version.h"
 
-#include "batch/manifest.h"
+#include "capture/batch/manifest.h"
 
 
 #include <charconv>

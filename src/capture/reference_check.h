@@ -3,7 +3,7 @@
 // compare's rule, and on a mismatch the heat map is written beside the output.
 #pragma once
 
-#include "render_options.h"
+#include "capture/render_options.h"
 
 #include "io/output_file.h"
 #include "render/image_compare.h"

@@ -4,7 +4,7 @@
 // has read the rest (scene, imports, shaders) it calls OutputFile::refuseInputs again.
 #pragma once
 
-#include "render_options.h"
+#include "capture/render_options.h"
 
 #include "io/output_file.h"
 

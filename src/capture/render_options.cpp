@@ -1,6 +1,6 @@
-#include "render_options.h"
+#include "capture/render_options.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 
 namespace vkphong::app {
 

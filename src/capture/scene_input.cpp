@@ -1,13 +1,13 @@
-#include "scene_input.h"
+#include "capture/scene_input.h"
 
-#include "camera_options.h"
+#include "capture/camera_placement.h"
 
 #include "scene/animation.h"
 #include "scene/loader.h"
 #include "scene/model_scene.h"
 #include "scene/transform_check.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 
 #include <cmath>
 #include <cstdio>

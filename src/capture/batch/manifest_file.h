@@ -2,9 +2,9 @@
 // frame, each flushed: a kill after a line leaves it whole.
 #pragma once
 
-#include "render_options.h"
+#include "capture/render_options.h"
 
-#include "batch/manifest.h"
+#include "capture/batch/manifest.h"
 
 #include <cstddef>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "errors.h"
+#include "capture/errors.h"
 
 #include "gpu/check.h"
 #include "gpu/device.h"
