@@ -1,5 +1,8 @@
 #include "info.h"
 
+#include "common_options.h"
+#include "png_info.h"
+
 #include "capture/errors.h"
 
 #include "gpu/device.h"
@@ -7,6 +10,8 @@
 
 #include <cstdio>
 #include <string>
+
+using namespace vkphong::capture;
 
 namespace vkphong::app {
 namespace {
@@ -50,6 +55,16 @@ int runInfo(const std::string& deviceFilter) {
     printLimits(props.limits);
     std::printf("validation layer: %s\n", instance.validation() ? "on" : "off (--validate or VKPHONG_VALIDATION=1)");
     return kExitOk;
+}
+
+int runInfo(const InfoOptions& info) { return info.file.empty() ? runInfo(info.device) : runPngInfo(info.file); }
+
+void addInfoCommand(CLI::App& app, InfoOptions& info, std::filesystem::path& confine) {
+    CLI::App* cmd = app.add_subcommand("info", "List Vulkan devices, the one chosen, and its limits; "
+                                               "or, given a PNG, print its vkphong metadata");
+    cmd->add_option("--device", info.device, "Device name substring to choose");
+    cmd->add_option("file", info.file, "A PNG whose vkphong metadata to print (then no device is listed)");
+    addConfineOption(*cmd, confine);
 }
 
 }  // namespace vkphong::app

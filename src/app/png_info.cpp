@@ -8,6 +8,8 @@
 
 #include <cstdio>
 
+using namespace vkphong::capture;
+
 namespace vkphong::app {
 
 int runPngInfo(const std::filesystem::path& path) {

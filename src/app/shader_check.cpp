@@ -1,5 +1,7 @@
 #include "shader_check.h"
 
+#include "common_options.h"
+
 #include "capture/errors.h"
 
 #include "gpu/glsl_compiler.h"
@@ -8,6 +10,8 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+
+using namespace vkphong::capture;
 
 namespace vkphong::app {
 namespace fs = std::filesystem;
@@ -68,6 +72,15 @@ int runShaderCheck(const std::vector<fs::path>& files) {
                                  vertex->result.shaderInterface));
     }
     return status;
+}
+
+CLI::App* addShaderCommand(CLI::App& app, std::vector<std::filesystem::path>& files, std::filesystem::path& confine) {
+    CLI::App* shader = app.add_subcommand("shader", "Work with GLSL shaders");
+    shader->require_subcommand(1);
+    CLI::App* check = shader->add_subcommand("check", "Compile shaders and check their interface against the host");
+    check->add_option("files", files, "GLSL files (.vert, .frag)")->required();
+    addConfineOption(*check, confine);
+    return check;
 }
 
 }  // namespace vkphong::app

@@ -1,5 +1,8 @@
 #include "view.h"
 
+#include "cli_checks.h"
+#include "common_options.h"
+
 #include "capture/errors.h"
 #include "capture/metadata.h"
 #include "capture/output_check.h"
@@ -15,6 +18,8 @@
 #include <cstdio>
 #include <optional>
 #include <string_view>
+
+using namespace vkphong::capture;
 
 namespace vkphong::app {
 namespace {
@@ -99,6 +104,25 @@ int runView(const ViewOptions& options) {
     if (validationFailed(instance)) return kExitFailure;
     if (!screenshot.empty()) screenshotFile->write(screenshot);
     return kExitOk;
+}
+
+CLI::App* addViewCommand(CLI::App& app, ViewOptions& view, std::filesystem::path& confine) {
+    CLI::App* cmd = app.add_subcommand("view", "Open the scene in a window (orbit camera, sliders, reload)");
+    addRenderOptions(*cmd, view.render);
+    cmd->add_option("--frames", view.frames, "Quit after this many presented frames (0: run until closed)")
+        ->check(integerIn(0, 1 << 30));
+    cmd->add_option("--screenshot", view.screenshot, "Write the last presented frame to this PNG");
+    cmd->add_flag("--no-ui", view.noUi, "Start with the panel hidden (F1 toggles it)");
+    cmd->add_flag("--no-metadata", view.noMetadata, "Screenshots (--screenshot, F12) without provenance tEXt chunks");
+    addConfineOption(*cmd, confine);
+    cmd->add_flag("--no-vsync", view.noVsync, "Present with MAILBOX or IMMEDIATE instead of FIFO");
+    cmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
+    cmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames")
+        ->group("");  // hidden from --help
+    cmd->add_option("--report-every", view.reportEvery, "Bench hook: frame count and resident memory every N frames")
+        ->check(integerIn(0, 1 << 30))
+        ->group("");
+    return cmd;
 }
 
 }  // namespace vkphong::app

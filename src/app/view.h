@@ -2,7 +2,9 @@
 // shading iterations, and reload of the scene file when it changes on disk.
 #pragma once
 
-#include "capture/capture.h"
+#include "capture/render_options.h"
+
+#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <string>
@@ -11,7 +13,7 @@
 namespace vkphong::app {
 
 struct ViewOptions {
-    RenderOptions render;
+    capture::RenderOptions render;
     int frames = 0;                      // quit after this many presented frames (0: run until closed)
     std::filesystem::path screenshot;    // write the last presented frame here
     bool noUi = false;                   // start with the panel hidden
@@ -22,6 +24,9 @@ struct ViewOptions {
     bool noMetadata = false;             // screenshots without provenance tEXt chunks
     std::vector<std::string> commandLine;  // argv, for vkphong.command
 };
+
+// The subcommand, with --confine into `confine`.
+CLI::App* addViewCommand(CLI::App& app, ViewOptions& view, std::filesystem::path& confine);
 
 int runView(const ViewOptions& options);
 

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 bool parseFloat(std::string_view text, float& value) {
@@ -94,4 +94,4 @@ void placeCamera(const RenderOptions& options, scene::Scene& scene) {
     }
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -10,7 +10,7 @@
 #include <glm/vec3.hpp>
 #include <string>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 // "X,Y,Z" as three finite numbers (each may begin with a minus sign); UsageError naming
 // `option` otherwise.
@@ -28,4 +28,4 @@ void applyCameraOptions(const RenderOptions& options, scene::Camera& camera);
 // far enclose the model as seen from the final eye, so an override cannot cut it off.
 void placeCamera(const RenderOptions& options, scene::Scene& scene);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -21,7 +21,7 @@
 #include <vector>
 
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 // What rendering gives back: the PNG, and the pixels for --ref.
@@ -108,4 +108,4 @@ int runCapture(const CaptureOptions& options) {
     return reference ? reference->finish(rendered.rgba) : kExitOk;
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

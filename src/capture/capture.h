@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 // The batch options (CLI.md, "Additions"), as given; parsed by runBatchCapture.
 struct BatchOptions {
@@ -42,4 +42,4 @@ struct CaptureOptions {
 // One frame, or a batch (batch_capture.h) when options.batch asks for one.
 int runCapture(const CaptureOptions& options);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

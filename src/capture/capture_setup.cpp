@@ -7,7 +7,7 @@
 #include "io/sha256.h"
 #include "render/shader_files.h"
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 render::ShaderCode captureShaders(const RenderOptions& options) {
     const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
@@ -40,4 +40,4 @@ void checkNotBatchOptions(const BatchOptions& batch) {
     if (batch.progress != "auto") refuse("--progress");
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

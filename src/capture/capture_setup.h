@@ -9,7 +9,7 @@
 
 #include <future>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 // The built-in shaders, with --vert/--frag compiled in their place where given; throws
 // gpu::ShaderError with the compiler's messages.
@@ -24,4 +24,4 @@ std::future<CaptureProvenance> startCaptureProvenance(const CaptureOptions& opti
 // A batch option without a batch (--frames, --sweep or --params): UsageError naming it.
 void checkNotBatchOptions(const BatchOptions& batch);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <optional>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 std::string sizeText(render::PngSize size) {
@@ -63,4 +63,4 @@ int runCompare(const CompareOptions& options) {
     return reportComparison("compare", what, comparison, options.rule, diffOnStdout ? stderr : stdout);
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

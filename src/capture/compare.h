@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 struct CompareOptions {
     std::filesystem::path a, b;
@@ -34,4 +34,4 @@ std::string comparisonSummary(const render::Comparison& comparison, const render
 int reportComparison(const char* command, const std::string& what, const render::Comparison& comparison,
                      const render::CompareRule& rule, std::FILE* agreeTo);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

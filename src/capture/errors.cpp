@@ -10,7 +10,7 @@
 
 #include <cstdio>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 int report(const std::exception& e, int status) {
@@ -50,4 +50,4 @@ int runReportingErrors(const std::function<int()>& body) {
     }
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

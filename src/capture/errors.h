@@ -7,7 +7,7 @@
 #include <functional>
 #include <stdexcept>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
@@ -28,4 +28,4 @@ bool validationFailed(const gpu::Instance& instance);
 // and the exit status their class calls for.
 int runReportingErrors(const std::function<int()>& body);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -7,7 +7,7 @@
 
 #include <charconv>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 std::string shortestFloat(float value) {
@@ -70,7 +70,7 @@ std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance
     VkPhysicalDeviceProperties properties;
     vkGetPhysicalDeviceProperties(device, &properties);
     return {
-        {"Software", kVersion},
+        {"Software", app::kVersion},
         {"vkphong.scene-sha256", provenance.sceneSha256},
         {"vkphong.parameters", parametersJson(parameters)},
         {"vkphong.time", shortestFloat(provenance.time)},
@@ -81,4 +81,4 @@ std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance
     };
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -12,7 +12,7 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 // What the command knows before rendering; the device is asked at encoding time.
 struct CaptureProvenance {
@@ -42,4 +42,4 @@ std::string driverDescription(VkPhysicalDevice device);
 // single quotes (a quote inside as '\'').
 std::string shellQuoted(const std::vector<std::string>& words);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -7,7 +7,7 @@
 
 #include <sys/stat.h>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 io::OutputFile checkedOutput(const std::filesystem::path& path, const RenderOptions& options) {
     return checkedOutput(path, {options.scene, options.vert, options.frag});
@@ -28,4 +28,4 @@ void checkReadableOutput(const std::filesystem::path& path, const char* option) 
                      "; it must be a regular file or a new path (it is read back to resume)");
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -10,7 +10,7 @@
 
 #include <initializer_list>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 // Throws io::WriteError / io::OutputUsageError: the latter when `path` is the scene or
 // a shader of `options`, or a file read so far.
@@ -24,4 +24,4 @@ io::OutputFile checkedOutput(const std::filesystem::path& path, std::initializer
 // naming `option` otherwise.
 void checkReadableOutput(const std::filesystem::path& path, const char* option);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 // The reference, its size checked from its header before its pixels are decoded.
@@ -43,4 +43,4 @@ int ReferenceCheck::finish(std::span<const uint8_t> rgba) const {
     return reportComparison("capture", what, comparison, options_.rule, stderr);
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

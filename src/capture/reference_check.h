@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <span>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 struct ReferenceOptions {
     std::filesystem::path ref;  // empty: no comparison
@@ -41,4 +41,4 @@ private:
     io::OutputFile diff_;
 };
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

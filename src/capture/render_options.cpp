@@ -2,7 +2,7 @@
 
 #include "capture/errors.h"
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 render::ShadingMode shadingModeOption(const std::string& name) {
     if (auto mode = render::parseShadingMode(name)) return *mode;
@@ -23,4 +23,4 @@ render::ShadingOptions shadingFromOptions(const RenderOptions& options) {
     return {shadingModeOption(options.shading), interpolationOption(options.interpolation), termOption(options.term)};
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

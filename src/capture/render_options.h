@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 struct RenderOptions {
     std::filesystem::path scene;
@@ -40,4 +40,4 @@ render::Term termOption(const std::string& name);
 render::ShadingOptions shadingFromOptions(const RenderOptions& options);
 
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 void printAll(const char* kind, const std::vector<std::string>& lines) {
@@ -55,4 +55,4 @@ scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
     return scene;
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 // The scene file with the --set overrides applied. On stderr, once per call: a
 // "vkphong: note: --set NAME=VALUE: clamped to max M" per clamped override and a
@@ -26,4 +26,4 @@ std::vector<std::string> applyOverrides(const RenderOptions& options, scene::Sce
                                         std::span<const std::pair<std::string, float>> values);
 void printNotes(const std::vector<std::string>& notes);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 class PhaseTimer {
 public:
@@ -23,4 +23,4 @@ private:
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

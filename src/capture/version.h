@@ -3,7 +3,8 @@
 
 namespace vkphong::app {
 
-// "vkphong 0.2.0 (git COMMIT)", generated at build time by cmake/Version.cmake.
+// "vkphong 0.2.0 (git COMMIT)", generated at build time by cmake/Version.cmake (still in
+// vkphong::app, the namespace that file writes).
 extern const char* const kVersion;
 
 }  // namespace vkphong::app

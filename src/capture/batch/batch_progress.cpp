@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -69,4 +69,4 @@ void BatchProgress::summary(bool interrupted) const {
                  skipped_, secondsSince(start_), framesPerSecond(), interrupted ? "; interrupted" : "");
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

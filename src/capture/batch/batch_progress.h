@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 class BatchProgress {
 public:
@@ -37,4 +37,4 @@ private:
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

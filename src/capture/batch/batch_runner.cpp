@@ -37,7 +37,7 @@
 #include <thread>
 #include <unistd.h>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 constexpr uint32_t kFramesInFlight = 2;
@@ -350,4 +350,4 @@ int runBatchCapture(const CaptureOptions& options) {
     return interrupted ? kExitInterrupted : kExitOk;
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

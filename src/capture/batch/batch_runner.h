@@ -6,10 +6,10 @@
 
 #include "capture/capture.h"
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 // 0 when every frame of the shard is written; 130 after SIGINT/SIGTERM (the frames
 // already rendered are finished and listed; no partial file is left).
 int runBatchCapture(const CaptureOptions& options);
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

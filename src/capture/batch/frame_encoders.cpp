@@ -6,7 +6,7 @@
 #include <string_view>
 #include <utility>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 FrameEncoders::FrameEncoders(uint32_t width, uint32_t height, unsigned threads)
     : width_(width), height_(height), capacity_(2 * std::max(1u, threads)) {
@@ -78,4 +78,4 @@ void FrameEncoders::work() {
     }
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

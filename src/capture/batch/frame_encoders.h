@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 struct FrameJob {
     std::size_t index = 0;
@@ -70,4 +70,4 @@ private:
     std::vector<std::thread> workers_;
 };
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -3,7 +3,7 @@
 #include <atomic>
 #include <csignal>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 std::atomic<bool> signalled{false};
@@ -35,4 +35,4 @@ InterruptGuard::~InterruptGuard() {
 
 bool InterruptGuard::interrupted() { return signalled; }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

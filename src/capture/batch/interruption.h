@@ -4,7 +4,7 @@
 // ends the process at once, as the default action would.
 #pragma once
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 class InterruptGuard {
 public:
@@ -18,4 +18,4 @@ public:
 
 constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as shells report it
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 namespace {
 
 // A process killed while appending can leave its last line cut short; the lines
@@ -91,4 +91,4 @@ void ManifestFile::append(const batch::ManifestEntry& entry) {
     listed_.insert(entry.index);
 }
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::app {
+namespace vkphong::capture {
 
 class ManifestFile {
 public:
@@ -51,4 +51,4 @@ private:
     std::set<std::size_t> listed_;         // already in the file (from an earlier run), or written
 };
 
-}  // namespace vkphong::app
+}  // namespace vkphong::capture

@@ -1,0 +1,65 @@
+#include "capture_command.h"
+
+#include "cli_checks.h"
+#include "common_options.h"
+
+using namespace vkphong::capture;
+
+namespace vkphong::app {
+namespace {
+
+// CLI.md, "Additions": batch; docs/batch.md. Checked and parsed by runBatchCapture.
+void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
+    const char* group = "Batch (one process, many frames; OUTPUT then holds %d or %0Nd, or is - for raw RGBA8)";
+    cmd.add_option("--frames", b.frames, "Render animation frames A..B inclusive, frame f at time f / FPS")
+        ->type_name("A:B")
+        ->group(group);
+    // At least 0.001, so the clock of frame 2^40 (the most frames a batch has) stays finite.
+    cmd.add_option("--fps", b.fps, "Frames per second of --frames (default 24)")
+        ->check(numberIn(0.001, 1e6))
+        ->type_name("F")
+        ->group(group);
+    cmd.add_option("--sweep", b.sweeps,
+                   "COUNT values of a parameter from START to STOP inclusive; several: their product, the last "
+                   "varying fastest")
+        ->type_name("NAME=START:STOP:COUNT")
+        ->allow_extra_args(false)
+        ->default_str("")
+        ->group(group);
+    cmd.add_option("--params", b.params, "One frame per JSON line: {\"theta\": 30, \"time\": 1.5}")
+        ->type_name("FILE.jsonl")
+        ->group(group);
+    cmd.add_option("--shard", b.shard, "Render shard I of N: frames floor(I*T/N) .. floor((I+1)*T/N)-1")
+        ->type_name("I/N")
+        ->group(group);
+    cmd.add_option("--shard-count", b.shardCount, "Shards of a Kubernetes Indexed Job; JOB_COMPLETION_INDEX is I")
+        ->check(integerIn(1, 1 << 30))
+        ->type_name("N")
+        ->group(group);
+    cmd.add_option("--manifest", b.manifest, "Append a JSON line per finished frame (index, file, parameters, time, sha256)")
+        ->type_name("FILE.jsonl")
+        ->group(group);
+    cmd.add_flag("--skip-existing", b.skipExisting, "Skip frames whose file is already a complete PNG")->group(group);
+    cmd.add_option("--progress", b.progress, "auto (a bar on a terminal), bar, jsonl (a JSON line per frame), none")
+        ->type_name("MODE")
+        ->group(group);
+}
+
+}  // namespace
+
+CLI::App* addCaptureCommand(CLI::App& app, CaptureOptions& capture, std::filesystem::path& confine) {
+    CLI::App* cmd = app.add_subcommand("capture", "Render one frame headlessly to a PNG");
+    addRenderOptions(*cmd, capture.render);
+    cmd->add_option("-o,--output", capture.output, "Output PNG file (a batch: a %04d pattern, or - for raw frames)")
+        ->required();
+    cmd->add_flag("--timings", capture.timings, "Print phase timings to stderr (for bench/)");
+    cmd->add_flag("--no-metadata", capture.noMetadata, "Write no provenance tEXt chunks (vkphong info FILE.png shows them)");
+    CLI::Option* ref = cmd->add_option("--ref", capture.reference.ref,
+                                       "Compare with this PNG: exit 3 on a mismatch, the difference image beside the output");
+    for (CLI::Option* option : addCompareRule(*cmd, capture.reference.rule)) option->needs(ref);
+    addBatchOptions(*cmd, capture.batch);
+    addConfineOption(*cmd, confine);
+    return cmd;
+}
+
+}  // namespace vkphong::app

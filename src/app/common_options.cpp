@@ -1,0 +1,58 @@
+#include "common_options.h"
+
+#include "cli_checks.h"
+
+using namespace vkphong::capture;
+
+namespace vkphong::app {
+
+void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
+    cmd.add_option("scene", o.scene, "Scene file (vkphong-scene/1 JSON)")->required()->check(CLI::ExistingFile);
+    cmd.add_option("--width", o.width, "Image width in pixels")->check(integerIn(1, 16384));
+    cmd.add_option("--height", o.height, "Image height in pixels")->check(integerIn(1, 16384));
+    cmd.add_option("--set", o.assignments, "Override a scene parameter: NAME=VALUE (clamped to min/max)")
+        ->allow_extra_args(false)
+        ->default_str("");  // shown without "=[]"
+    cmd.add_option("--time", o.time, "Animation time in seconds: tracked parameters take their values there, before --set")
+        ->check(CLI::Number)
+        ->default_str("0");
+    cmd.add_option("--shading", o.shading, "Shading mode: emissive, ambient, diffuse, phong, blinn");
+    cmd.add_option("--interpolation", o.interpolation, "Where lighting is computed: flat, gouraud, phong (per fragment)");
+    cmd.add_option("--term", o.term, "Show one term only: ke, ambient, diffuse, specular (default all)");
+    cmd.add_option("--vert", o.vert, "Custom vertex shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
+    cmd.add_option("--frag", o.frag, "Custom fragment shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
+    cmd.add_option("--device", o.device, "Vulkan device: an index or whole words of a name, as `vkphong info` lists them");
+    cmd.add_option("--samples", o.samples, "Multisample count (1 = none)")->check(integerIn(1, 64));
+    cmd.add_option("--gltf-camera", o.gltfCamera,
+                   "Start from camera N of the model (a model file, or the scene's first import), placed by its "
+                   "node after --set; the options below then change it")
+        ->type_name("N");
+    cmd.add_option("--eye", o.eye, "Camera eye X,Y,Z (replaces the scene's)");
+    cmd.add_option("--center", o.center, "Camera centre X,Y,Z, the point looked at");
+    cmd.add_option("--up", o.up, "Camera up X,Y,Z");
+    cmd.add_option("--fovy", o.fovy, "Vertical field of view in degrees");
+    cmd.add_option("--ortho", o.ortho,
+                   "Orthographic projection (glOrtho) with a view HEIGHT units high, as wide as the image's aspect "
+                   "makes it; not with --fovy")
+        ->type_name("HEIGHT");
+    cmd.add_flag("--fit", o.fit,
+                 "Fit the camera to what is drawn (after --set), looking from its direction after the options above");
+    cmd.add_flag("--validate", o.validate, "Enable the Khronos validation layer; any message fails the run");
+}
+
+void addConfineOption(CLI::App& cmd, std::filesystem::path& folder) {
+    cmd.add_option("--confine", folder,
+                   "Read no file outside DIR (after symlinks): for models one does not trust; default "
+                   "VKPHONG_CONFINE, else unconfined")
+        ->type_name("DIR");
+}
+
+std::vector<CLI::Option*> addCompareRule(CLI::App& cmd, render::CompareRule& rule) {
+    return {cmd.add_option("--tolerance", rule.tolerance, "A channel may differ by this much (0..255)")
+                ->check(integerIn(0, 255)),
+            cmd.add_option("--max-fraction", rule.maxFraction,
+                           "The fraction of pixels (0..1) that may differ by more than the tolerance")
+                ->check(numberIn(0.0, 1.0))};
+}
+
+}  // namespace vkphong::app
