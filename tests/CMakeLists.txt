@@ -25,6 +25,7 @@ endfunction()
 
 add_subdirectory(support)
 add_subdirectory(unit)
+add_subdirectory(capture)
 add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(viewer)
