@@ -1,12 +1,14 @@
 #include "png_info.h"
 
-#include "errors.h"
+#include "capture/errors.h"
 #include "terminal_text.h"
 
 #include "image/png_read.h"
 #include "image/png_text_read.h"
 
 #include <cstdio>
+
+using namespace vkphong::capture;
 
 namespace vkphong::app {
 

@@ -1,12 +1,16 @@
 #include "view.h"
 
-#include "errors.h"
-#include "metadata.h"
-#include "output_check.h"
-#include "scene_input.h"
+#include "cli_checks.h"
+#include "common_options.h"
+
+#include "capture/errors.h"
+#include "capture/metadata.h"
+#include "capture/output_check.h"
+#include "capture/scene_input.h"
 
 #include "glsl/glsl_compiler.h"
 #include "gpu/instance.h"
+#include "image/image_limits.h"
 #include "io/sha256.h"
 #include "viewer/viewer.h"
 
@@ -16,14 +20,16 @@
 #include <optional>
 #include <string_view>
 
+using namespace vkphong::capture;
+
 namespace vkphong::app {
 namespace {
 
-// One side of a --resize-script size: a whole number 1 to 16384, all of `text`.
+// One side of a --resize-script size: a whole number 1 to kMaxImageSide, all of `text`.
 std::optional<uint32_t> sizeSide(std::string_view text) {
     uint32_t side = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), side);
-    if (error != std::errc() || end != text.data() + text.size() || side == 0 || side > 16384) return std::nullopt;
+    if (error != std::errc() || end != text.data() + text.size() || side == 0 || side > image::kMaxImageSide) return std::nullopt;
     return side;
 }
 
@@ -37,7 +43,8 @@ std::vector<VkExtent2D> parseSizes(const std::string& text) {
         const std::size_t x = size.find('x');
         const auto w = sizeSide(size.substr(0, x)), h = x == size.npos ? std::nullopt : sizeSide(size.substr(x + 1));
         if (!w || !h)
-            throw UsageError("--resize-script " + text + ": expected WIDTHxHEIGHT (1 to 16384 each), or several "
+            throw UsageError("--resize-script " + text + ": expected WIDTHxHEIGHT (1 to " +
+                             std::to_string(image::kMaxImageSide) + " each), or several "
                              "separated by commas");
         sizes.push_back({*w, *h});
         start = comma + 1;
@@ -99,6 +106,25 @@ int runView(const ViewOptions& options) {
     if (validationFailed(instance)) return kExitFailure;
     if (!screenshot.empty()) screenshotFile->write(screenshot);
     return kExitOk;
+}
+
+CLI::App* addViewCommand(CLI::App& app, ViewOptions& view, std::filesystem::path& confine) {
+    CLI::App* cmd = app.add_subcommand("view", "Open the scene in a window (orbit camera, sliders, reload)");
+    addRenderOptions(*cmd, view.render);
+    cmd->add_option("--frames", view.frames, "Quit after this many presented frames (0: run until closed)")
+        ->check(integerIn(0, 1 << 30));
+    cmd->add_option("--screenshot", view.screenshot, "Write the last presented frame to this PNG");
+    cmd->add_flag("--no-ui", view.noUi, "Start with the panel hidden (F1 toggles it)");
+    cmd->add_flag("--no-metadata", view.noMetadata, "Screenshots (--screenshot, F12) without provenance tEXt chunks");
+    addConfineOption(*cmd, confine);
+    cmd->add_flag("--no-vsync", view.noVsync, "Present with MAILBOX or IMMEDIATE instead of FIFO");
+    cmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
+    cmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames")
+        ->group("");  // hidden from --help
+    cmd->add_option("--report-every", view.reportEvery, "Bench hook: frame count and resident memory every N frames")
+        ->check(integerIn(0, 1 << 30))
+        ->group("");
+    return cmd;
 }
 
 }  // namespace vkphong::app

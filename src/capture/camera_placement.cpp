@@ -1,0 +1,100 @@
+#include "capture/camera_placement.h"
+
+#include "capture/errors.h"
+
+#include "scene/camera_fit.h"
+#include "scene/model_camera.h"
+#include "scene/model_scene.h"
+
+#include <charconv>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace vkphong::capture {
+namespace {
+
+bool parseFloat(std::string_view text, float& value) {
+    if (text.starts_with('+')) text.remove_prefix(1);  // from_chars refuses a leading "+"
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return !text.empty() && error == std::errc() && end == text.data() + text.size() && std::isfinite(value);
+}
+
+// --ortho and --fovy: each sizes the view of one projection only, so together, or --fovy
+// on an orthographic scene camera, they would say something the image does not show.
+void applyProjectionOptions(const RenderOptions& options, scene::Camera& camera) {
+    using Projection = scene::Camera::Projection;
+    if (options.ortho) {
+        if (options.fovy)
+            throw UsageError("--fovy and --ortho: an orthographic view has no field of view (--ortho gives its height)");
+        if (!(std::isfinite(*options.ortho) && *options.ortho > 0.0f))
+            throw UsageError("--ortho: the height must be a finite number greater than 0");
+        camera.projection = Projection::Orthographic;
+        camera.height = *options.ortho;
+    } else if (options.fovy) {
+        if (camera.projection == Projection::Orthographic)
+            throw UsageError("--fovy: the scene's camera is orthographic (sized by its height, which --ortho replaces)");
+        camera.fovy = *options.fovy;
+    }
+    if (camera.projection == Projection::Perspective && !(camera.fovy > 0.0f && camera.fovy < 180.0f))
+        throw UsageError("--fovy: must be in (0, 180) degrees");
+}
+
+// --gltf-camera N, placed by its node at the parameters' values after --set.
+scene::Camera gltfCamera(const scene::Scene& scene, uint32_t index, const scene::BoundingSphere& drawn) {
+    try {
+        return scene::modelCamera(scene, index, scene.parameterValues(), drawn);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError("--gltf-camera " + std::to_string(index) + ": " + scene.file.string() + ": " + e.what());
+    }
+}
+
+}  // namespace
+
+glm::vec3 parseVector(const std::string& option, const std::string& text) {
+    glm::vec3 v{0.0f};
+    std::string_view rest = text;
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t comma = i < 2 ? rest.find(',') : std::string_view::npos;
+        if ((i < 2 && comma == std::string_view::npos) || !parseFloat(rest.substr(0, comma), v[i]))
+            throw UsageError(option + " " + text + ": expected X,Y,Z (three finite numbers)");
+        rest = i < 2 ? rest.substr(comma + 1) : std::string_view();
+    }
+    return v;
+}
+
+void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
+    if (!options.eye.empty()) camera.eye = parseVector("--eye", options.eye);
+    if (!options.center.empty()) camera.center = parseVector("--center", options.center);
+    if (!options.up.empty()) camera.up = parseVector("--up", options.up);
+    applyProjectionOptions(options, camera);
+    if (camera.eye == camera.center) throw UsageError("--eye/--center: the eye must differ from the centre");
+    const float sine = glm::length(glm::cross(glm::normalize(camera.center - camera.eye), camera.up));
+    if (!(sine > 1e-6f * glm::length(camera.up))) {
+        // Blames --up only when it was given: else the scene's or the model's camera is at fault.
+        throw UsageError(options.up.empty() ? "the camera's up is zero, not finite or parallel to its view direction"
+                                            : "--up: must be non-zero and not parallel to the view direction");
+    }
+}
+
+void placeCamera(const RenderOptions& options, scene::Scene& scene) {
+    const bool modelFile = scene::isModelFile(options.scene);
+    // One traversal serves every use below: a large model's vertices are many.
+    const std::optional<scene::BoundingSphere> bounds = scene.camera.fit || options.fit || modelFile || options.gltfCamera
+                                                             ? scene::drawnBounds(scene, scene.parameterValues())
+                                                             : std::nullopt;
+    const float aspect = float(options.width) / float(options.height);
+    if (options.gltfCamera) {
+        scene.camera = gltfCamera(scene, *options.gltfCamera, bounds.value_or(scene::BoundingSphere{}));
+    } else if (scene.camera.fit && bounds) {
+        scene.camera = scene::fitCamera(scene.camera, *bounds, aspect);
+    }
+    applyCameraOptions(options, scene.camera);
+    if (!bounds) return;  // nothing drawn: nothing to frame
+    if (options.fit) {
+        scene.camera = scene::fitCamera(scene.camera, *bounds, aspect);
+    } else if (modelFile) {
+        scene::encloseSphere(scene.camera, *bounds);
+    }
+}
+
+}  // namespace vkphong::capture

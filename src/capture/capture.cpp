@@ -1,0 +1,111 @@
+#include "capture/capture.h"
+
+#include "capture/batch/batch_runner.h"
+#include "capture/capture_setup.h"
+#include "capture/errors.h"
+#include "capture/metadata.h"
+#include "capture/output_check.h"
+#include "capture/scene_input.h"
+#include "capture/timings.h"
+
+#include "gpu/device.h"
+#include "gpu/instance.h"
+#include "render/capture.h"
+#include "render/frame.h"
+#include "image/png_file.h"
+#include "render/renderer.h"
+#include "scene/traverse.h"
+
+#include <future>
+#include <optional>
+#include <vector>
+
+
+namespace vkphong::capture {
+namespace {
+
+// What rendering gives back: the PNG, and the pixels for --ref.
+struct Rendered {
+    std::vector<uint8_t> png, rgba;
+};
+
+// What the device is given, all made and checked before it exists.
+struct Job {
+    scene::Scene& scene;  // its meshes are released once uploaded
+    const scene::DrawList& draws;
+    const shader::FrameUniforms& frame;
+    const render::RendererConfig& config;
+    const render::ShadingOptions& shading;
+    const CaptureProvenance& origin;
+};
+
+// Device, pipeline, one frame, readback and PNG; every device object is gone when it
+// returns, so the validation layer has reported any leak by then.
+Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::Instance& instance,
+                     PhaseTimer& timer) {
+    gpu::Device device(instance, {options.render.device, {}});
+    timer.mark("device");
+    render::Renderer renderer(device, job.config);
+    renderer.setScene(job.scene);
+    // The device holds its own copy now, in host memory on lavapipe: the CPU one would
+    // keep the largest thing in memory twice through the render.
+    std::vector<scene::Mesh>().swap(job.scene.meshes);
+    render::Capture capture(device);
+    timer.mark("pipeline");
+
+    capture.render(renderer, job.draws, job.frame);
+    timer.mark("render");
+    const std::span<const uint8_t> pixels = capture.readback(renderer);
+    timer.mark("readback");
+    const std::vector<render::PngText> metadata =
+        options.noMetadata ? std::vector<render::PngText>{}
+                           : captureMetadata(job.origin, job.scene.parameters, job.shading, device.physical());
+    Rendered rendered;
+    rendered.png = render::encodePng(job.config.extent.width, job.config.extent.height, pixels, metadata);
+    if (!options.reference.ref.empty()) rendered.rgba.assign(pixels.begin(), pixels.end());
+    timer.mark("png");
+    return rendered;
+}
+
+}  // namespace
+
+int runCapture(const CaptureOptions& options) {
+    if (options.batch.requested()) return runBatchCapture(options);
+    checkNotBatchOptions(options.batch);
+    PhaseTimer timer(options.timings);
+    const RenderOptions& ro = options.render;
+    // Everything about the input and the output is checked before any Vulkan object exists.
+    const io::OutputFile output = checkedOutput(options.output, ro);
+    std::optional<ReferenceCheck> reference;
+    if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
+    const render::ShadingOptions shading = shadingFromOptions(ro);
+    std::future<CaptureProvenance> hashing = startCaptureProvenance(options);
+    scene::Scene scene = loadSceneWithOverrides(ro);
+    scene::MatrixStack stack;
+    std::vector<scene::Light> lights = scene.lights;  // then the nodes' lamps, placed by the same walk
+    const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack, &lights);
+    const float aspect = float(ro.width) / float(ro.height);
+    const shader::FrameUniforms frame = render::makeFrameUniforms(scene, scene.camera, aspect, shading, lights);
+    render::RendererConfig config;
+    config.extent = {ro.width, ro.height};
+    config.samples = ro.samples;
+    config.shaders = captureShaders(ro);
+    // Every input is read now (imports, buffers, images, shader includes): none may be
+    // an output, the heat map's included.
+    output.refuseInputs();
+    if (reference) reference->refuseInputs();
+    const CaptureProvenance origin = hashing.get();
+    timer.mark("scene");
+
+    gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
+    timer.mark("instance");
+    const Rendered rendered = renderFrame(options, {scene, draws, frame, config, shading, origin}, instance, timer);
+    timer.mark("teardown");
+    if (validationFailed(instance)) return kExitFailure;
+
+    output.write(rendered.png);
+    timer.mark("write");
+    return reference ? reference->finish(rendered.rgba) : kExitOk;
+}
+
+}  // namespace vkphong::capture

@@ -1,0 +1,27 @@
+// What a capture prepares before any Vulkan object exists, shared by the single frame
+// (capture.cpp) and the batch (batch_capture.cpp).
+#pragma once
+
+#include "capture/capture.h"
+#include "capture/metadata.h"
+
+#include "render/renderer.h"
+
+#include <future>
+
+namespace vkphong::capture {
+
+// The built-in shaders, with --vert/--frag compiled in their place where given; throws
+// gpu::ShaderError with the compiler's messages.
+render::ShaderCode captureShaders(const RenderOptions& options);
+
+// The provenance of the metadata (none with --no-metadata), made while the scene loads:
+// the hash of a large model takes a fraction of a second the other core is idle for.
+// Streamed, so the file is not held twice; the file is checked first (here, on the
+// calling thread), so a missing or irregular one is refused as before, by name.
+std::future<CaptureProvenance> startCaptureProvenance(const CaptureOptions& options);
+
+// A batch option without a batch (--frames, --sweep or --params): UsageError naming it.
+void checkNotBatchOptions(const BatchOptions& batch);
+
+}  // namespace vkphong::capture

@@ -1,0 +1,66 @@
+#include "capture/compare.h"
+
+#include "capture/errors.h"
+#include "capture/output_check.h"
+
+#include <cstdio>
+#include <optional>
+
+namespace vkphong::capture {
+namespace {
+
+std::string sizeText(render::PngSize size) {
+    std::string text = std::to_string(size.width);
+    return text.append(" x ").append(std::to_string(size.height));
+}
+
+}  // namespace
+
+void checkSameSize(render::PngSize image, const std::filesystem::path& path, render::PngSize size,
+                   const std::filesystem::path& other) {
+    if (image.width == size.width && image.height == size.height) return;
+    std::string message = path.string();
+    message.append(": the images differ in size: ").append(sizeText(image));
+    message.append(", but ").append(other.string()).append(" is ").append(sizeText(size));
+    throw UsageError(message);
+}
+
+std::string comparisonSummary(const render::Comparison& c, const render::CompareRule& rule) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%llu of %llu pixels (fraction %.6g) differ by more than %d, at most %.6g allowed; "
+                  "mean difference %.4f, max difference %d",
+                  static_cast<unsigned long long>(c.overTolerance), static_cast<unsigned long long>(c.pixels),
+                  c.fraction, rule.tolerance, rule.maxFraction, c.meanDifference, c.maxDifference);
+    return text;
+}
+
+int reportComparison(const char* command, const std::string& what, const render::Comparison& comparison,
+                     const render::CompareRule& rule, std::FILE* agreeTo) {
+    const std::string summary = comparisonSummary(comparison, rule);
+    if (comparison.agree) {
+        std::fprintf(agreeTo, "vkphong %s: %s agree: %s\n", command, what.c_str(), summary.c_str());
+        return kExitOk;
+    }
+    std::fprintf(stderr, "vkphong %s: %s differ: %s\n", command, what.c_str(), summary.c_str());
+    return kExitImagesDiffer;
+}
+
+int runCompare(const CompareOptions& options) {
+    // The heat map's path is checked before the work, and may not be either input.
+    const std::optional<io::OutputFile> diff =
+        options.diff.empty() ? std::nullopt : std::optional(checkedOutput(options.diff, {options.a, options.b}));
+    // Both headers first: two sizes that differ, or one over the limit, cost no decoding.
+    const render::PngFile aFile = render::openPng(options.a), bFile = render::openPng(options.b);
+    checkSameSize(bFile.size, options.b, aFile.size, options.a);
+    const render::DecodedPng a = render::decodePng(aFile), b = render::decodePng(bFile);
+    const render::Comparison comparison = render::compareImages(a.rgba, b.rgba, options.rule);
+    if (diff) diff->write(render::encodePng(a.width, a.height, render::differenceImage(a.rgba, b.rgba)));
+    std::string what = options.a.string();
+    what.append(" and ").append(options.b.string());
+    // With `--diff -` stdout is the heat map: the verdict goes to stderr then.
+    const bool diffOnStdout = diff && diff->kind() == io::OutputFile::Kind::Stdout;
+    return reportComparison("compare", what, comparison, options.rule, diffOnStdout ? stderr : stdout);
+}
+
+}  // namespace vkphong::capture

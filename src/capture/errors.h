@@ -1,0 +1,31 @@
+// Exit statuses (CLI.md): 0 success; 2 bad usage or bad input; 1 anything else;
+// 3 images that differ (compare, capture --ref).
+#pragma once
+
+#include "gpu/instance.h"
+
+#include <functional>
+#include <stdexcept>
+
+namespace vkphong::capture {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitImagesDiffer = 3;
+
+// Bad usage or input found by the app itself (exit status 2).
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// After all device objects are gone: true, having said how many, if the validation
+// layer reported anything (the run then fails with status 1 and writes no output).
+bool validationFailed(const gpu::Instance& instance);
+
+// Runs `body`, turning exceptions into one "vkphong: error: ..." line on stderr
+// and the exit status their class calls for.
+int runReportingErrors(const std::function<int()>& body);
+
+}  // namespace vkphong::capture

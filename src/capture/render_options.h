@@ -1,0 +1,43 @@
+// The options every rendering command (capture, view) shares, as parsed from the
+// command line, and their shading words turned into the renderer's enums.
+#pragma once
+
+#include "render/shading.h"
+
+#include <cstdint>
+#include <optional>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vkphong::capture {
+
+struct RenderOptions {
+    std::filesystem::path scene;
+    uint32_t width = 1280, height = 720;
+    std::vector<std::string> assignments;  // --set NAME=VALUE
+    std::string shading = "diffuse";
+    std::string interpolation = "phong";  // --interpolation flat|gouraud|phong
+    std::string term = "all";             // --term ke|ambient|diffuse|specular
+    std::filesystem::path vert, frag;      // custom shaders; empty = built-in
+    std::string device;                    // --device NAME substring
+    uint32_t samples = 1;
+    bool validate = false;                 // --validate (or VKPHONG_VALIDATION)
+    std::string eye, center, up;           // camera overrides, "X,Y,Z"; empty = the scene's
+    std::optional<float> fovy;
+    std::optional<float> ortho;            // --ortho HEIGHT: orthographic, the view that many units high
+    bool fit = false;                      // --fit: framed from the camera's direction after the overrides
+    std::optional<uint32_t> gltfCamera;    // --gltf-camera N: the model's camera N, before the overrides
+    float time = 0.0f;                     // --time T: the animation's clock, seconds
+};
+
+// --shading MODE; throws UsageError naming the modes for an unknown one.
+render::ShadingMode shadingModeOption(const std::string& name);
+// --interpolation MODE and --term TERM, likewise.
+render::Interpolation interpolationOption(const std::string& name);
+render::Term termOption(const std::string& name);
+// All three from the options.
+render::ShadingOptions shadingFromOptions(const RenderOptions& options);
+
+
+}  // namespace vkphong::capture
