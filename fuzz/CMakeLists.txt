@@ -6,7 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 add_library(vkphong_fuzz_support STATIC scratch.cpp)
-target_link_libraries(vkphong_fuzz_support PUBLIC vkphong_scene PRIVATE vkphong_warnings)
+target_link_libraries(vkphong_fuzz_support PUBLIC vkphong_import PRIVATE vkphong_warnings)
 
 function(vkphong_add_fuzz name)
   add_executable(${name} ${ARGN})

@@ -3,7 +3,7 @@
 // is refused or imported within a few MiB.
 #pragma once
 
-#include "scene/imported_model.h"
+#include "import/imported_model.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -31,7 +31,7 @@ add_executable(vkphong
   info.cpp
   shader_check.cpp
   view.cpp)
-target_link_libraries(vkphong PRIVATE vkphong_viewer vkphong_batch vkphong_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vkphong PRIVATE vkphong_viewer vkphong_scenefile vkphong_batch vkphong_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 # build/vkphong, as CLI.md promises.
 add_dependencies(vkphong vkphong_version)
 set_target_properties(vkphong PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -4,7 +4,7 @@
 
 #include "scene/camera_fit.h"
 #include "scene/model_camera.h"
-#include "scene/model_scene.h"
+#include "scenefile/model_scene.h"
 
 #include <charconv>
 #include <cmath>

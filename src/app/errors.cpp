@@ -6,7 +6,7 @@
 #include "io/input_file.h"
 #include "io/output_file.h"
 #include "render/png_read.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <cstdio>
 

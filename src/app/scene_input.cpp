@@ -3,8 +3,8 @@
 #include "camera_options.h"
 
 #include "scene/animation.h"
-#include "scene/loader.h"
-#include "scene/model_scene.h"
+#include "scenefile/loader.h"
+#include "scenefile/model_scene.h"
 #include "scene/transform_check.h"
 
 #include "errors.h"

@@ -1,4 +1,4 @@
-#include "animation.h"
+#include "scene/animation.h"
 
 #include <algorithm>
 #include <cmath>

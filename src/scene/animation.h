@@ -2,7 +2,7 @@
 // its parameter a value at time t, clamped to the parameter's min/max.
 #pragma once
 
-#include "scene.h"
+#include "scene/scene.h"
 
 #include <span>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "camera_fit.h"
+#include "scene/camera_fit.h"
 
-#include "traverse.h"
+#include "scene/traverse.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // scene, and a command line's --fit use.
 #pragma once
 
-#include "scene.h"
+#include "scene/scene.h"
 
 #include <glm/glm.hpp>
 #include <optional>

@@ -1,6 +1,6 @@
-#include "camera_projection.h"
+#include "scene/camera_projection.h"
 
-#include "matrix_stack.h"
+#include "scene/matrix_stack.h"
 
 #include <cmath>
 

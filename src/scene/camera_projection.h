@@ -2,7 +2,7 @@
 // the shaders see it, and the height of the view at the centre, for either projection.
 #pragma once
 
-#include "scene.h"
+#include "scene/scene.h"
 
 #include <glm/glm.hpp>
 

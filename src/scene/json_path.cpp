@@ -1,4 +1,4 @@
-#include "json_path.h"
+#include "scene/json_path.h"
 
 #include <vector>
 

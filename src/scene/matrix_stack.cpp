@@ -1,4 +1,4 @@
-#include "matrix_stack.h"
+#include "scene/matrix_stack.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,6 +1,6 @@
-#include "model_camera.h"
+#include "scene/model_camera.h"
 
-#include "traverse.h"
+#include "scene/traverse.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,8 +2,8 @@
 // (camera_reader.cpp) and --gltf-camera N on the command line (app/camera_options.cpp).
 #pragma once
 
-#include "camera_fit.h"
-#include "scene.h"
+#include "scene/camera_fit.h"
+#include "scene/scene.h"
 
 #include <cstddef>
 #include <span>

@@ -3,9 +3,9 @@
 // the camera. Plain data; no Vulkan.
 #pragma once
 
-#include "json_path.h"
-#include "mesh.h"
-#include "texture.h"
+#include "scene/json_path.h"
+#include "scene/mesh.h"
+#include "scene/texture.h"
 
 #include <array>
 #include <cstdint>

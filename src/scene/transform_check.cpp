@@ -1,7 +1,7 @@
-#include "transform_check.h"
+#include "scene/transform_check.h"
 
-#include "json_parse.h"
-#include "traverse.h"
+#include "scene/quoted.h"
+#include "scene/traverse.h"
 
 #include <algorithm>
 #include <array>

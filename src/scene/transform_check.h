@@ -3,7 +3,7 @@
 // loading instead of drawing degenerate triangles silently.
 #pragma once
 
-#include "scene.h"
+#include "scene/scene.h"
 
 #include <glm/glm.hpp>
 #include <span>

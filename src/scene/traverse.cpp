@@ -1,4 +1,4 @@
-#include "traverse.h"
+#include "scene/traverse.h"
 
 #include <cmath>
 #include <stdexcept>

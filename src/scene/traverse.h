@@ -3,8 +3,8 @@
 // piece of geometry as plain data for the renderer.
 #pragma once
 
-#include "matrix_stack.h"
-#include "scene.h"
+#include "scene/matrix_stack.h"
+#include "scene/scene.h"
 
 #include <cstdint>
 #include <glm/glm.hpp>

@@ -6,6 +6,13 @@ add_library(vkphong_imgui STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_B
 target_include_directories(vkphong_imgui PUBLIC /usr/include/imgui/backends)
 target_link_libraries(vkphong_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
 
+# The viewer's pure parts: sliders' values (controls), the panel's edits and the orbit
+# camera. Knows scene only; never sees files, GLFW or Vulkan, so their tests need no window.
+add_library(vkphong_viewer_controls STATIC controls.cpp edits.cpp orbit_camera.cpp)
+target_include_directories(vkphong_viewer_controls PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(vkphong_viewer_controls BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
+target_link_libraries(vkphong_viewer_controls PUBLIC vkphong_scene PRIVATE vkphong_warnings)
+
 # The window-side program: frame loop, presenter, panel, input, file watching.
 add_library(vkphong_viewer STATIC
   key_bindings.cpp
@@ -24,5 +31,5 @@ add_library(vkphong_viewer STATIC
   viewer.cpp)
 target_include_directories(vkphong_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_viewer
-  PUBLIC vkphong_render vkphong_platform
+  PUBLIC vkphong_render vkphong_platform vkphong_viewer_controls
   PRIVATE vkphong_imgui vkphong_warnings)

@@ -4,7 +4,7 @@
 // sliders still override) until the time is scrubbed.
 #pragma once
 
-#include "scene/controls.h"
+#include "viewer/controls.h"
 #include "scene/scene.h"
 
 #include <optional>

@@ -8,8 +8,8 @@
 #include "view_state.h"
 
 #include "platform/window.h"
-#include "scene/controls.h"
-#include "scene/orbit_camera.h"
+#include "viewer/controls.h"
+#include "viewer/orbit_camera.h"
 
 #include <vector>
 

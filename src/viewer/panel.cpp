@@ -2,7 +2,7 @@
 
 #include "key_bindings.h"
 
-#include "scene/edits.h"
+#include "viewer/edits.h"
 
 #include <imgui.h>
 

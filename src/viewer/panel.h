@@ -9,7 +9,7 @@
 #include "animation_clock.h"
 #include "view_state.h"
 
-#include "scene/controls.h"
+#include "viewer/controls.h"
 #include "scene/scene.h"
 
 #include <string>

@@ -6,8 +6,8 @@
 #include "key_bindings.h"
 
 #include "render/shading.h"
-#include "scene/controls.h"
-#include "scene/orbit_camera.h"
+#include "viewer/controls.h"
+#include "viewer/orbit_camera.h"
 
 #include <cstddef>
 #include <span>

@@ -20,8 +20,8 @@
 #include "render/renderer.h"
 #include "render/shader_files.h"
 #include "render/shading.h"
-#include "scene/controls.h"
-#include "scene/orbit_camera.h"
+#include "viewer/controls.h"
+#include "viewer/orbit_camera.h"
 #include "scene/scene.h"
 
 #include <cstdio>

@@ -7,7 +7,7 @@
 #include "scene_text.h"
 
 #include "render/png_file.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <algorithm>
 #include <iostream>

@@ -7,8 +7,8 @@
 #include "render/capture.h"
 #include "render/capture_ring.h"
 #include "render/frame.h"
-#include "scene/loader.h"
-#include "scene/model_scene.h"
+#include "scenefile/loader.h"
+#include "scenefile/model_scene.h"
 #include "scene/traverse.h"
 
 #include <cstdint>

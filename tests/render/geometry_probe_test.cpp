@@ -3,7 +3,7 @@
 #include "gpu_environment.h"
 #include "scene_text.h"
 
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 
 #include "render/capture.h"
 #include "render/frame.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/traverse.h"
 
 #include <algorithm>

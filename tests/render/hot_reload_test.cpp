@@ -9,7 +9,7 @@
 #include "render/capture.h"
 #include "render/frame.h"
 #include "render/shader_files.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/traverse.h"
 
 #include <algorithm>

@@ -10,7 +10,7 @@
 #include "phong_reference.h"
 #include "scene_text.h"
 
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/matrix_stack.h"
 #include "scene/mesh.h"
 #include "scene/traverse.h"

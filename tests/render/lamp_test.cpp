@@ -10,7 +10,7 @@
 #include "gpu_environment.h"
 #include "light_reference.h"
 
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <cmath>
 

@@ -4,8 +4,8 @@
 #include "gpu_environment.h"
 
 #include "render/builtin_variants.h"
-#include "scene/loader.h"
-#include "scene/model_scene.h"
+#include "scenefile/loader.h"
+#include "scenefile/model_scene.h"
 
 namespace vkphong::test {
 namespace {

@@ -6,7 +6,7 @@
 #include "scene_text.h"
 
 #include "render/frame.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/scene.h"
 
 #include <algorithm>

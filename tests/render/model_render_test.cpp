@@ -2,7 +2,7 @@
 // two-sided surface is lit on the side the eye sees.
 #include "gpu_environment.h"
 
-#include "scene/model_scene.h"
+#include "scenefile/model_scene.h"
 
 #include <cmath>
 

@@ -5,7 +5,7 @@
 #include "phong_reference.h"
 #include "scene_text.h"
 
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 namespace vkphong::test {
 namespace {

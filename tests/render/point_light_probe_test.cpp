@@ -8,7 +8,7 @@
 #include "light_reference.h"
 #include "scene_text.h"
 
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <cmath>
 

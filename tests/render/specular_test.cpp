@@ -8,7 +8,7 @@
 #include "phong_reference.h"
 #include "scene_text.h"
 
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <cmath>
 #include <cstdio>

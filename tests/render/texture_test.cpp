@@ -3,7 +3,7 @@
 #include "gpu_environment.h"
 
 #include "gpu/memory.h"
-#include "scene/model_scene.h"
+#include "scenefile/model_scene.h"
 
 #include <cmath>
 

@@ -36,7 +36,7 @@ add_executable(unit_tests
   batch_output_test.cpp)
 find_package(ZLIB REQUIRED)
 # tinyobjloader: the fast OBJ reader is compared with it; zlib: a damaged PNG's CRC made right.
-target_link_libraries(unit_tests PRIVATE vkphong_scene vkphong_image vkphong_batch GTest::gtest_main vkphong_warnings
+target_link_libraries(unit_tests PRIVATE vkphong_scenefile vkphong_viewer_controls vkphong_image vkphong_batch GTest::gtest_main vkphong_warnings
   nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader ZLIB::ZLIB)
 gtest_discover_tests(unit_tests)
 # The shipped sample meshes are loaded by a test, so a broken asset fails here.

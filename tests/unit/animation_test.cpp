@@ -1,7 +1,7 @@
 // Animation tracks against closed forms: each interpolation, clamping before and after the
 // keys, looping, the parameters' min/max, and the loader's checks.
 #include "scene/animation.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include "scene_json.h"
 

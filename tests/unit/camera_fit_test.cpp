@@ -3,9 +3,9 @@
 // through the same lookAt and perspective matrices the renderer uses; models 1500 units
 // and 1 unit across framed alike; "fit" in scene files and model files as scenes.
 #include "scene/camera_fit.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/matrix_stack.h"
-#include "scene/model_scene.h"
+#include "scenefile/model_scene.h"
 
 #include "gltf_data.h"
 #include "projected_sphere.h"

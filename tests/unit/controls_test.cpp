@@ -1,8 +1,8 @@
 // The scene's parameters as the viewer edits them: the calls the sliders and keys make,
 // so clamping, step sizes and reloads are proven without a window (the key bindings:
 // tests/viewer/view_state_test.cpp).
-#include "scene/controls.h"
-#include "scene/loader.h"
+#include "viewer/controls.h"
+#include "scenefile/loader.h"
 
 #include "test_util.h"
 

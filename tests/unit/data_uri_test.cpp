@@ -1,7 +1,7 @@
 // glTF data: URIs decoded in one pass, and long ones lifted out of the JSON text before it
 // is parsed, with the document and its messages what they would be without the lifting.
-#include "scene/data_uri.h"
-#include "scene/model_scene.h"
+#include "import/data_uri.h"
+#include "scenefile/model_scene.h"
 
 #include "test_util.h"
 

@@ -2,8 +2,8 @@
 // each clamp rule against the loader's bounds, refused values that keep the old one,
 // and node lights addressed in traversal order so that the frame (worldLights) sees an
 // edit at once.
-#include "scene/edits.h"
-#include "scene/loader.h"
+#include "viewer/edits.h"
+#include "scenefile/loader.h"
 #include "scene/traverse.h"
 
 #include <gtest/gtest.h>

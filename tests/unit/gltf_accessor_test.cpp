@@ -2,7 +2,7 @@
 // plain integer components (KHR_mesh_quantization), strips and fans, files written by
 // assimp (external .bin, .glb), and flat normals where a file has none. The hand-made
 // files come from tests/data/gltf/make_features.py, with values known in closed form.
-#include "scene/model_scene.h"
+#include "scenefile/model_scene.h"
 
 #include "gltf_data.h"
 #include "test_util.h"

@@ -4,8 +4,8 @@
 // the outer cone, the exponent matching glTF's falloff at the cones' middle angle), the
 // placement by the glTF nodes and the import's transform, the 8-light limit and the
 // extension's JSON checks.
-#include "scene/loader.h"
-#include "scene/model_scene.h"
+#include "scenefile/loader.h"
+#include "scenefile/model_scene.h"
 #include "scene/traverse.h"
 
 #include "gltf_data.h"

@@ -2,8 +2,8 @@
 // header, JSON and binary chunk) and .gltf either imports or is refused with a
 // SceneError naming the file; no other exception, crash or hang (the asan preset also
 // catches reads out of bounds). Deterministic: a fixed seed.
-#include "scene/loader.h"
-#include "scene/model_scene.h"
+#include "scenefile/loader.h"
+#include "scenefile/model_scene.h"
 
 #include "io/input_file.h"
 

@@ -1,8 +1,8 @@
 // Every class of glTF file vkphong refuses, each with its message: the file, then the
 // glTF JSON path or accessor, then what is wrong; inside a scene, after the scene file and
 // the import's JSON path. Each case is a small valid file with one thing broken.
-#include "scene/loader.h"
-#include "scene/model_scene.h"
+#include "scenefile/loader.h"
+#include "scenefile/model_scene.h"
 
 #include "gltf_data.h"
 #include "scene_json.h"

@@ -2,10 +2,10 @@
 // ancestors' T * R * S, joints moving exactly the named part, the material mapping and
 // overrides, glTF cameras, the default scene, input files, warnings and limits.
 #include "scene/camera_fit.h"
-#include "scene/gltf_material.h"
-#include "scene/loader.h"
+#include "import/gltf/gltf_material.h"
+#include "scenefile/loader.h"
 #include "scene/model_camera.h"
-#include "scene/model_scene.h"
+#include "scenefile/model_scene.h"
 #include "scene/transform_check.h"
 #include "scene/traverse.h"
 

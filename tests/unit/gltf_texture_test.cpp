@@ -1,7 +1,7 @@
 // Textures, texture coordinates and vertex colours as glTF import reads them, from the
 // hand-made files of tests/data/gltf (make_features.py says what each holds).
-#include "scene/loader.h"
-#include "scene/model_scene.h"
+#include "scenefile/loader.h"
+#include "scenefile/model_scene.h"
 
 #include "gltf_data.h"
 #include "test_util.h"

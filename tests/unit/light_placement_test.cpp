@@ -2,7 +2,7 @@
 // worldLights() against matrices written out by hand. A position goes through the full
 // matrix, a direction (a spot's D, a directional light's to_light) through the upper
 // 3x3 and is normalised; a non-uniform scale tilts a direction the way it tilts a line.
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/traverse.h"
 
 #include "test_util.h"

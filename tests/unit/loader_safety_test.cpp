@@ -2,7 +2,7 @@
 // are not regular or are too large, keys given twice, paths too long to print, scenes
 // over the documented limits (docs/scene_format.md, "Limits"), and the input file list.
 #include "scene/json_path.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include "scene_json.h"
 #include "test_util.h"

@@ -1,6 +1,6 @@
 // The scene file contract (SCENE_FORMAT.md): every field read back, every kind of bad
 // input refused with "FILE: JSON.PATH: what is wrong", and the --set helpers.
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include "scene_json.h"
 #include "test_util.h"

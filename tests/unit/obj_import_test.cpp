@@ -2,10 +2,10 @@
 // and map_Kd textures, texture coordinates and vertex colours, repaired normals, dropped
 // faces, concave polygons ear clipped, relative indices, limits and refusals naming the
 // file, and files written by a third-party exporter (assimp).
-#include "scene/gltf_material.h"
-#include "scene/loader.h"
-#include "scene/model_scene.h"
-#include "scene/obj_import.h"
+#include "import/gltf/gltf_material.h"
+#include "scenefile/loader.h"
+#include "scenefile/model_scene.h"
+#include "import/obj/obj_import.h"
 
 #include "gltf_data.h"
 #include "test_util.h"

@@ -2,7 +2,7 @@
 // the pitch limit at the poles, dolly limits, pan that keeps the grabbed point under
 // the cursor, and reset back to the scene camera.
 #include "scene/matrix_stack.h"
-#include "scene/orbit_camera.h"
+#include "viewer/orbit_camera.h"
 
 #include "test_util.h"
 

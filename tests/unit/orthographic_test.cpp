@@ -4,9 +4,9 @@
 // get, the orbit camera's dolly, pan and projection switch, and glTF orthographic cameras.
 #include "scene/camera_fit.h"
 #include "scene/camera_projection.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/matrix_stack.h"
-#include "scene/orbit_camera.h"
+#include "viewer/orbit_camera.h"
 
 #include "gltf_data.h"
 #include "projected_sphere.h"

@@ -2,7 +2,7 @@
 // the loader's message for a document or a file ("(accepted)" when it loads).
 #pragma once
 
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // singularTransformWarnings: one message per transform that flattens the geometry
 // below it, with its JSON path, at the parameter values given; none for thin, mirrored
 // or ordinary transforms, nor where nothing is drawn.
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/transform_check.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Traversal with the matrix stack: the robot arm's draws against closed forms, what is
 // and is not inherited, the stack left as found, normal matrices and mirroring.
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 #include "scene/traverse.h"
 
 #include "test_util.h"

@@ -2,7 +2,7 @@
 // their tracks, a slider's value holds until the time is scrubbed, paused does nothing.
 #include "viewer/animation_clock.h"
 
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include "viewer/view_state.h"
 
 #include "scene/camera_fit.h"
-#include "scene/loader.h"
+#include "scenefile/loader.h"
 
 #include <GLFW/glfw3.h>
 

@@ -1,0 +1,32 @@
+# The model importers: glTF (gltf/), OBJ with MTL (obj/), image decoding (image/), each
+# giving an ImportedModel of scene types. Knows scene, io (reading input files) and the
+# glTF/OBJ/image parsers; never sees the vkphong scene format, Vulkan, GLFW or the CLI.
+add_library(vkphong_import STATIC
+  data_uri.cpp
+  file_reference.cpp
+  json_parse.cpp
+  gltf/glb.cpp
+  gltf/gltf_check.cpp
+  gltf/gltf_file.cpp
+  gltf/gltf_accessor.cpp
+  gltf/gltf_primitive.cpp
+  gltf/gltf_material.cpp
+  gltf/gltf_texture.cpp
+  gltf/gltf_import.cpp
+  gltf/gltf_lights.cpp
+  obj/obj.cpp
+  obj/obj_mesh.cpp
+  obj/obj_mtl.cpp
+  obj/obj_simple_parse.cpp
+  obj/obj_text_check.cpp
+  obj/obj_triangulate.cpp
+  obj/shared_vertices.cpp
+  obj/obj_import.cpp
+  image/texture.cpp
+  image/image_header.cpp)
+target_include_directories(vkphong_import PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# Searched before the system paths: a Vulkan or GLFW include here fails to compile.
+target_include_directories(vkphong_import BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
+target_link_libraries(vkphong_import
+  PUBLIC vkphong_scene vkphong_io
+  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB)

@@ -1,0 +1,22 @@
+// glTF 2.0 models (.gltf, .glb) as scene nodes, meshes and materials
+// (SCENE_FORMAT.md, "Imported models"): each glTF node of the default scene becomes a
+// Node with its name, its matrix or translation/rotation/scale as edge operations and
+// its triangle primitives as geometry. Plain data; the loader and sceneForModel merge it.
+#pragma once
+
+#include "import/imported_model.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkphong::scene {
+
+// Imports the default scene (or scene 0; with no scenes, every node without a parent).
+// Imported nodes' JsonPaths are `base`.nodes[N], so that warnings about their
+// transforms name the glTF node. Throws ImportError "FILE: GLTF.PATH: what".
+ImportedModel importGltf(const std::filesystem::path& path, const JsonPath& base, const ImportBudget& budget);
+
+}  // namespace vkphong::scene

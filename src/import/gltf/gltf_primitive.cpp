@@ -1,0 +1,199 @@
+#include "import/gltf/gltf_primitive.h"
+
+#include "io/huge_pages.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace vkphong::scene {
+namespace {
+
+std::size_t cornerCount(const AccessorReader& reader, const tinygltf::Primitive& p) {
+    if (p.indices >= 0) return reader.count(p.indices);
+    const auto position = p.attributes.find("POSITION");
+    return position == p.attributes.end() ? 0 : reader.count(position->second);
+}
+
+// The triangle list a strip or fan makes of `corners`, in the specification's windings:
+// a strip's triangle i is (i, i+1, i+2) for even i and (i, i+2, i+1) for odd i; a fan's
+// is (i+1, i+2, 0).
+std::vector<std::uint32_t> stripOrFanTriangles(const std::vector<std::uint32_t>& corners, int mode) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i + 2 < corners.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            const std::size_t odd = i % 2;
+            out.insert(out.end(), {corners[i], corners[i + 1 + odd], corners[i + 2 - odd]});
+        } else {
+            out.insert(out.end(), {corners[i + 1], corners[i + 2], corners[0]});
+        }
+    }
+    return out;
+}
+
+// The triangles the mode makes of `corners`, less those with a repeated corner. A
+// triangle list is filtered in place: a million triangles' indices are 12 MiB, and
+// memory first touched (page faults) costs more here than the pass over it.
+std::vector<std::uint32_t> drawnTriangles(std::vector<std::uint32_t> corners, int mode) {
+    std::vector<std::uint32_t> t = mode == TINYGLTF_MODE_TRIANGLES ? std::move(corners) : stripOrFanTriangles(corners, mode);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i + 2 < t.size(); i += 3) {
+        if (t[i] != t[i + 1] && t[i + 1] != t[i + 2] && t[i] != t[i + 2]) {
+            t[kept] = t[i];
+            t[kept + 1] = t[i + 1];
+            t[kept + 2] = t[i + 2];
+            kept += 3;
+        }
+    }
+    t.resize(kept);
+    return t;
+}
+
+// A primitive's vertex attributes, each as long as `positions` or empty (absent).
+struct Attributes {
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec2> uvs;     // absent: (0, 0)
+    std::vector<glm::vec3> colors;  // absent: white
+
+    Vertex vertex(std::uint32_t v, const glm::vec3& normal) const {
+        Vertex out{positions[v], normal};
+        if (!uvs.empty()) out.uv = uvs[v];
+        if (!colors.empty()) out.color = colors[v];
+        return out;
+    }
+};
+
+glm::vec3 faceNormal(const std::vector<glm::vec3>& p, const std::uint32_t* t) {
+    return glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+}
+
+bool usable(const glm::vec3& n) { return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) && glm::length(n) > 0.0f; }
+
+// Each triangle its own three vertices with its face normal.
+Mesh flatMesh(const Attributes& a, const std::vector<std::uint32_t>& triangles) {
+    Mesh mesh;
+    mesh.indices.reserve(triangles.size());
+    mesh.vertices.reserve(triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); t += 3) {
+        const glm::vec3 n = faceNormal(a.positions, &triangles[t]);
+        if (!usable(n)) continue;
+        for (std::size_t k = 0; k < 3; ++k) {
+            mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
+            mesh.vertices.push_back(a.vertex(triangles[t + k], glm::normalize(n)));
+        }
+    }
+    return mesh;
+}
+
+// Each vertex's sum of the unit normals of the triangles around it.
+std::vector<glm::vec3> faceNormalSums(const std::vector<glm::vec3>& positions,
+                                      const std::vector<std::uint32_t>& triangles) {
+    std::vector<glm::vec3> sums(positions.size(), glm::vec3(0.0f));
+    for (std::size_t t = 0; t < triangles.size(); t += 3) {
+        const glm::vec3 n = faceNormal(positions, &triangles[t]);
+        if (usable(n)) {
+            for (std::size_t k = 0; k < 3; ++k) sums[triangles[t + k]] += glm::normalize(n);
+        }
+    }
+    return sums;
+}
+
+// The vertices the triangles use, in first-use order, with the file's normals; the
+// triangles' indices are rewritten in place to become the mesh's.
+PrimitiveMesh smoothMesh(const Attributes& a, std::vector<std::uint32_t> triangles) {
+    // Only a file normal that is zero or not finite needs the face normals: most files
+    // have none, and for a million triangles the sums cost a tenth of the import. They
+    // are summed before the indices are rewritten.
+    std::vector<glm::vec3> sums;
+    if (!std::all_of(a.normals.begin(), a.normals.end(), usable)) sums = faceNormalSums(a.positions, triangles);
+    PrimitiveMesh out;
+    out.mesh.vertices.reserve(std::min(a.positions.size(), triangles.size()));
+    io::adviseHugePages(out.mesh.vertices);
+    constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> remap(a.positions.size(), kUnused);
+    for (std::uint32_t& corner : triangles) {
+        const std::uint32_t v = corner;
+        if (remap[v] == kUnused) {
+            remap[v] = static_cast<std::uint32_t>(out.mesh.vertices.size());
+            glm::vec3 n = a.normals[v];
+            if (!usable(n)) {
+                ++out.repairedNormals;
+                n = usable(sums[v]) ? sums[v] : glm::vec3(0.0f, 0.0f, 1.0f);
+            }
+            out.mesh.vertices.push_back(a.vertex(v, glm::normalize(n)));
+        }
+        corner = remap[v];
+    }
+    out.mesh.indices = std::move(triangles);
+    return out;
+}
+
+// The optional attribute `name` read with `read`, which must give one element per vertex.
+template <typename Read>
+auto optionalAttribute(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& name,
+                       std::size_t vertices, const std::string& where, Read read) {
+    decltype(read(0, where)) out;
+    const auto found = p.attributes.find(name);
+    if (found == p.attributes.end()) return out;
+    const std::string at = where + ".attributes." + name;
+    out = read(found->second, at);
+    if (out.size() != vertices) {
+        throw std::runtime_error(reader.file() + ": " + at + ": accessors[" + std::to_string(found->second) + "]: " +
+                                 std::to_string(out.size()) + " elements for " + std::to_string(vertices) + " positions");
+    }
+    return out;
+}
+
+}  // namespace
+
+bool isTriangleMode(int mode) {
+    return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN;
+}
+
+std::size_t triangleCount(const AccessorReader& reader, const tinygltf::Primitive& p) {
+    const std::size_t corners = cornerCount(reader, p);
+    if (p.mode == TINYGLTF_MODE_TRIANGLES) return corners / 3;
+    return corners >= 3 ? corners - 2 : 0;
+}
+
+PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& where) {
+    const std::string& file = reader.file();
+    const auto position = p.attributes.find("POSITION");
+    if (position == p.attributes.end()) throw std::runtime_error(file + ": " + where + ".attributes: no POSITION");
+    std::vector<glm::vec3> positions =
+        reader.vec3(position->second, AccessorUse::Position, where + ".attributes.POSITION");
+
+    std::vector<std::uint32_t> corners;
+    if (p.indices >= 0) {
+        corners = reader.indices(p.indices, where + ".indices");
+        for (std::size_t i = 0; i < corners.size(); ++i) {
+            if (corners[i] >= positions.size()) {
+                // Not the value read: a buffer may be any file's bytes (docs/limits.md).
+                throw std::runtime_error(file + ": " + where + ".indices: accessors[" + std::to_string(p.indices) +
+                                         "]: element " + std::to_string(i) + ": index out of range (" +
+                                         std::to_string(positions.size()) + " vertices)");
+            }
+        }
+    } else {
+        corners.reserve(positions.size());  // not resize(): GCC 12 warns falsely (-Wnull-dereference) on that
+        for (std::size_t i = 0; i < positions.size(); ++i) corners.push_back(static_cast<std::uint32_t>(i));
+    }
+    std::vector<std::uint32_t> triangles = drawnTriangles(std::move(corners), p.mode);
+
+    Attributes a;
+    a.positions = std::move(positions);
+    const std::size_t n = a.positions.size();
+    const auto vec3 = [&](AccessorUse use) {
+        return [&reader, use](int accessor, const std::string& at) { return reader.vec3(accessor, use, at); };
+    };
+    a.normals = optionalAttribute(reader, p, "NORMAL", n, where, vec3(AccessorUse::Normal));
+    a.uvs = optionalAttribute(reader, p, "TEXCOORD_0", n, where,
+                              [&](int accessor, const std::string& at) { return reader.vec2(accessor, at); });
+    a.colors = optionalAttribute(reader, p, "COLOR_0", n, where,
+                                 [&](int accessor, const std::string& at) { return reader.color(accessor, at); });
+    if (a.normals.empty()) return {flatMesh(a, triangles), 0};
+    return smoothMesh(a, std::move(triangles));
+}
+
+}  // namespace vkphong::scene

@@ -1,0 +1,35 @@
+// One glTF mesh primitive as a vkphong Mesh (internal to the scene library): the
+// triangle modes made into a triangle list, indices checked against the vertices, and
+// the file's normals used, or flat ones computed where it has none.
+#pragma once
+
+#include "import/gltf/gltf_accessor.h"
+#include "scene/mesh.h"
+
+#include <tiny_gltf.h>
+
+#include <cstddef>
+#include <string>
+
+namespace vkphong::scene {
+
+// TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN; POINTS and the LINE modes are not drawn.
+bool isTriangleMode(int mode);
+
+// How many triangles the primitive makes, from its accessors' counts, before any is read.
+std::size_t triangleCount(const AccessorReader& reader, const tinygltf::Primitive& p);
+
+struct PrimitiveMesh {
+    Mesh mesh;
+    std::size_t repairedNormals = 0;  // zero or non-finite normals replaced (see primitiveMesh)
+};
+
+// The primitive at `where` ("meshes[0].primitives[1]"), which must have a triangle mode.
+// Triangles that repeat a vertex (a strip's restarts) are dropped. With NORMAL, each
+// vertex keeps its normal, normalised; one of zero length or not finite is replaced by
+// the normalised sum of its triangles' normals (counted in repairedNormals). Without,
+// each triangle gets three vertices of its own with its flat normal, and triangles
+// without area are dropped. Throws std::runtime_error "FILE: where...: what".
+PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& where);
+
+}  // namespace vkphong::scene

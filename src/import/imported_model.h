@@ -1,0 +1,49 @@
+// What an importer (glTF, OBJ) gives the loader: nodes, meshes, materials, textures,
+// cameras, and what it read, as plain data the loader and sceneForModel merge.
+#pragma once
+
+#include "scene/json_path.h"
+#include "scene/limits.h"
+#include "scene/scene.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vkphong::scene {
+
+// What the scene holds already, against Limits, so the model's own nodes, geometry and
+// triangles are refused with the loader's messages before they are built.
+struct ImportBudget {
+    Limits limits;
+    std::size_t nodes = 0, geometry = 0, triangles = 0;  // used so far
+    int depth = 1;  // the depth of the node the model goes under (root is 1)
+    std::size_t lights = 0;  // used so far, against kMaxLights
+};
+
+struct ImportedModel {
+    std::vector<Node> roots;  // geometry indexes the meshes and materials below
+    std::vector<Mesh> meshes;
+    std::vector<std::string> meshNames;  // "meshes[0].primitives[1]"
+    // The file's materials in file order (named as in the file, or "materials[N]"), then
+    // defaultModelMaterial() if a primitive names none.
+    std::vector<Material> materials;
+    std::vector<Texture> textures;  // what the materials' `texture` indexes
+    // By glTF index; none if no node uses it. nodePath from the roots: roots[nodePath[0]]...
+    std::vector<std::optional<ImportedCamera>> cameras;
+    std::vector<std::size_t> preorder;  // the glTF index of each node of `roots`, depth first
+    std::vector<std::filesystem::path> files;            // the file, then its buffers and images
+    std::vector<std::string> warnings;                   // "FILE: what"
+    std::size_t nodeCount = 0, geometryCount = 0, triangleCount = 0;
+    std::size_t lightCount = 0;  // KHR_lights_punctual lights placed in `roots`' nodes
+};
+
+class ImportError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+}  // namespace vkphong::scene

@@ -1,0 +1,12 @@
+#include "scene/quoted.h"
+
+namespace vkphong::scene {
+
+std::string inQuotes(std::string_view s) {
+    std::string out(1, '"');  // not "\"" + s + "\"": GCC 12 warns falsely (-Wrestrict) on that
+    out.append(s.substr(0, kMaxQuoted)).push_back('"');
+    if (s.size() > kMaxQuoted) out.append("...");
+    return out;
+}
+
+}  // namespace vkphong::scene

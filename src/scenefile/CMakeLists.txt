@@ -1,0 +1,16 @@
+# The vkphong scene file reader (docs/scene_format.md): JSON with errors that name the
+# JSON path, the camera/light/animation/import readers, and sceneForModel. Knows scene,
+# import and JSON; never sees Vulkan, GLFW or the CLI.
+add_library(vkphong_scenefile STATIC
+  loader.cpp
+  camera_reader.cpp
+  animation_reader.cpp
+  light_reader.cpp
+  import_reader.cpp
+  model_scene.cpp)
+target_include_directories(vkphong_scenefile PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# Searched before the system paths: a Vulkan or GLFW include here fails to compile.
+target_include_directories(vkphong_scenefile BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
+target_link_libraries(vkphong_scenefile
+  PUBLIC vkphong_import
+  PRIVATE vkphong_warnings vkphong_io nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)

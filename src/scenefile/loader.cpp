@@ -1,0 +1,359 @@
+// The scene file contract (SCENE_FORMAT.md), read strictly. Choices beyond the contract:
+//  - Required: format, camera.eye/center/up, root, and in each light type and to_light,
+//    in each parameter value, in each geometry mesh and material. Everything else is
+//    optional with these defaults: camera fovy 45, near 0.1, far 100; background and
+//    lighting.ambient [0, 0, 0]; no lights; light intensity [1, 1, 1]; no parameters;
+//    no materials; material ke, ka, kd, ks [0, 0, 0] and shininess 1; a node with no
+//    name, transform, geometry or children.
+//  - Unknown keys are refused with their path (a typo like "materail" must not pass
+//    silently), except comments: a key starting with "_", or the key "comment", is
+//    ignored anywhere, including among parameter and material names.
+//  - A parameter's value outside [min, max], or min > max, is an error (only --set
+//    clamps). Parameter names must not be empty, start with "-" or contain "=".
+//  - Numbers must fit a 32-bit float; 1e999 is refused by the JSON parser itself.
+//  - A key given twice in one object is refused (json_parse.cpp); comment keys may repeat.
+//  - A rotation axis of three literal zeros is refused here; one made of parameters is
+//    checked at traversal (rotation() throws std::invalid_argument).
+//  - Files are read with io::readInputFile: regular files within the input size limit.
+//  - Node depth, node and geometry counts and triangles are limited (Limits).
+#include "scenefile/loader.h"
+
+#include "import/json_parse.h"
+#include "scene/json_path.h"
+#include "scenefile/animation_reader.h"
+#include "scenefile/camera_reader.h"
+#include "scenefile/light_reader.h"
+#include "scenefile/import_reader.h"
+#include "scenefile/json_reader.h"
+
+#include "io/input_file.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+
+namespace vkphong::scene {
+namespace {
+
+constexpr std::string_view kFormat = "vkphong-scene/1";
+
+// Builds the Scene from the document; resolves names (parameters, materials, meshes)
+// to indices as it goes, so parameters and materials are read before the tree.
+class SceneReader {
+public:
+    SceneReader(const std::filesystem::path& origin, const Limits& limits)
+        : file_(origin.string()), folder_(origin.parent_path()), limits_(limits) {
+        scene_.file = origin;
+    }
+
+    Scene read(const Json& document) {
+        const Reader top(document, file_, {});
+        top.fields({"format", "camera", "background", "lighting", "parameters", "materials", "animation", "root"});
+        readFormat(top.at("format"));
+        const Reader camera = top.at("camera");
+        if (!placedAfterTree(camera)) scene_.camera = readLookAtCamera(camera);
+        if (auto r = top.find("background")) scene_.background = r->colour();
+        if (auto r = top.find("lighting")) readLighting(*r);
+        if (auto r = top.find("parameters")) readParameters(*r);
+        if (auto r = top.find("materials")) readMaterials(*r);
+        if (auto r = top.find("animation")) scene_.animation = readAnimation(*r, scene_.parameters);
+        scene_.root = readNode(top.at("root"), 1);
+        if (placedAfterTree(camera)) scene_.camera = readPlacedCamera(camera, scene_);
+        return std::move(scene_);
+    }
+
+private:
+    static void readFormat(const Reader& r) {
+        const std::string format = r.string();
+        if (format != kFormat) {
+            r.fail("unsupported format " + inQuotes(format) + " (expected " + inQuotes(kFormat) + ")");
+        }
+    }
+
+    void readLighting(const Reader& r) {
+        r.fields({"ambient", "lights"});
+        if (auto a = r.find("ambient")) scene_.ambient = readIntensity(*a);
+        if (auto lights = r.find("lights")) {
+            for (const Reader& light : lights->items()) {
+                scene_.lights.push_back(readLight(light));
+                countLight(light);
+            }
+        }
+    }
+
+    // The 8-light limit counts the scene's and the nodes' lights, in file order.
+    void countLight(const Reader& light) {
+        if (++counts_.lights > kMaxLights) {
+            light.fail("at most " + std::to_string(kMaxLights) + " lights are supported (lighting.lights and the "
+                       "nodes' lights together); this is light " + std::to_string(counts_.lights));
+        }
+    }
+
+    void readParameters(const Reader& r) {
+        for (const auto& [name, p] : r.members()) {
+            if (name.empty() || name.front() == '-' || name.find('=') != std::string::npos) {
+                p.fail("a parameter name must not be empty, start with \"-\" or contain \"=\"");
+            }
+            p.fields({"value", "min", "max"});
+            Parameter param{name, p.at("value").number(), std::nullopt, std::nullopt};
+            if (auto m = p.find("min")) param.min = m->number();
+            if (auto m = p.find("max")) param.max = m->number();
+            if (param.min && param.max && *param.min > *param.max) {
+                p.at("min").fail("min " + shortest(*param.min) + " is greater than max " + shortest(*param.max));
+            }
+            if (param.min && param.value < *param.min) {
+                p.at("value").fail("value " + shortest(param.value) + " is below min " + shortest(*param.min));
+            }
+            if (param.max && param.value > *param.max) {
+                p.at("value").fail("value " + shortest(param.value) + " is above max " + shortest(*param.max));
+            }
+            scene_.parameters.push_back(std::move(param));
+        }
+    }
+
+    void readMaterials(const Reader& r) {
+        for (const auto& [name, m] : r.members()) {
+            Material material;
+            material.name = name;
+            readMaterialFields(m, material);
+            scene_.materials.push_back(std::move(material));
+        }
+        sceneMaterials_ = scene_.materials.size();
+    }
+
+    Node readNode(const Reader& r, int depth) {
+        if (depth > kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(kMaxNodeDepth));
+        if (++counts_.nodes > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
+        const bool imports = r.find("import").has_value();
+        if (imports) r.fields({"name", "transform", "geometry", "lights", "import", "joints", "materials"});
+        else r.fields({"name", "transform", "geometry", "lights", "children"});
+        Node node;
+        node.path = r.path();
+        if (auto n = r.find("name")) node.name = n->string();
+        if (auto t = r.find("transform")) node.transform = readTransform(*t);
+        if (auto g = r.find("geometry")) {
+            for (const Reader& item : g->items()) node.geometry.push_back(readGeometry(item));
+        }
+        if (auto lights = r.find("lights")) {
+            for (const Reader& light : lights->items()) {
+                node.lights.push_back(readLight(light));
+                countLight(light);
+            }
+        }
+        if (imports) imports_.read(r, node, depth, treePath_, counts_);
+        if (auto c = r.find("children")) {
+            const std::vector<Reader> children = c->items();
+            for (std::size_t i = 0; i < children.size(); ++i) {
+                treePath_.push_back(i);
+                node.children.push_back(readNode(children[i], depth + 1));
+                treePath_.pop_back();
+            }
+        }
+        return node;
+    }
+
+    Geometry readGeometry(const Reader& r) {
+        if (++counts_.geometry > limits_.geometry) {
+            r.fail("at most " + std::to_string(limits_.geometry) + " geometry items are supported");
+        }
+        r.fields({"mesh", "material", "transform"});
+        Geometry g;
+        g.mesh = readMesh(r.at("mesh"));
+        g.material = readMaterialName(r.at("material"));
+        if (auto t = r.find("transform")) g.transform = readTransform(*t);
+        return g;
+    }
+
+    std::uint32_t readMesh(const Reader& r) {
+        if (r.json().is_string()) {
+            const std::string name = r.string();
+            return meshIndex(r, "builtin:" + name, name, [&] {
+                if (auto mesh = builtinMesh(name)) return *std::move(mesh);
+                r.fail("unknown mesh " + inQuotes(name) +
+                       " (built-in: box, plane, sphere, cylinder, or {\"obj\": path})");
+            });
+        }
+        if (!r.json().is_object()) r.expected("a mesh name or {\"obj\": path}");
+        r.fields({"obj"});
+        const Reader obj = r.at("obj");
+        const std::string path = obj.string();
+        if (path.empty()) obj.fail("expected a path to an OBJ file, got an empty string");
+        return meshIndex(r, "obj:" + path, path, [&] {
+            try {
+                std::vector<std::string> warnings;
+                Mesh mesh = loadObj(folder_ / path, limits_.meshTriangles, &warnings);
+                scene_.inputFiles.push_back(folder_ / path);
+                const std::string prefix = obj.file() + ": " + obj.path().text() + ": ";
+                for (const std::string& w : warnings) scene_.loadWarnings.push_back(prefix + w);
+                return mesh;
+            } catch (const std::runtime_error& e) {  // io::InputFileError among them
+                obj.fail(e.what());
+            }
+        });
+    }
+
+    // The index of the mesh under `key`, loading it with `make` on first use; `r` is
+    // where the file first uses it.
+    template <typename Make>
+    std::uint32_t meshIndex(const Reader& r, const std::string& key, const std::string& name, Make make) {
+        if (const auto found = meshes_.find(key); found != meshes_.end()) return found->second;
+        scene_.meshes.push_back(make());
+        countTriangles(r, scene_.meshes.back());
+        scene_.meshNames.push_back(name);
+        const auto index = static_cast<std::uint32_t>(scene_.meshes.size() - 1);
+        meshes_.emplace(key, index);
+        return index;
+    }
+
+    void countTriangles(const Reader& r, const Mesh& mesh) {
+        counts_.triangles += mesh.indices.size() / 3;
+        if (counts_.triangles > limits_.sceneTriangles) {
+            r.fail("at most " + std::to_string(limits_.sceneTriangles) +
+                   " triangles in all meshes are supported, got " + std::to_string(counts_.triangles) + " with this one");
+        }
+    }
+
+    std::uint32_t readMaterialName(const Reader& r) const {
+        return sceneMaterialIndex(scene_, sceneMaterials_, r);
+    }
+
+    Transform readTransform(const Reader& r) const {
+        Transform t;
+        for (const Reader& op : r.items()) t.push_back(readOp(op));
+        return t;
+    }
+
+    TransformOp readOp(const Reader& r) const {
+        if (!r.json().is_object()) r.expected("an object like {\"translate\": [x, y, z]}");
+        std::vector<std::string> keys;
+        for (const auto& [key, value] : r.members()) keys.push_back(key);
+        if (keys.size() != 1) {
+            r.fail("expected exactly one of translate, rotate, scale, matrix; got " +
+                   (keys.empty() ? std::string("none") : joined(keys)));
+        }
+        const std::string& kind = keys.front();
+        const Reader arg = r.at(kind);
+        TransformOp op;
+        if (kind == "translate" || kind == "scale") {
+            op.kind = kind == "translate" ? TransformOp::Kind::Translate : TransformOp::Kind::Scale;
+            op.vector = readValues3(arg);
+        } else if (kind == "rotate") {
+            readRotate(arg, op);
+        } else if (kind == "matrix") {
+            op.kind = TransformOp::Kind::Matrix;
+            const std::vector<Reader> v = arg.items(16, "values (a column-major 4x4 matrix)");
+            for (std::size_t i = 0; i < 16; ++i) op.matrix[i] = readValue(v[i]);
+        } else {
+            arg.fail("unknown transform (expected translate, rotate, scale or matrix)");
+        }
+        return op;
+    }
+
+    void readRotate(const Reader& r, TransformOp& op) const {
+        r.fields({"angle", "axis"});
+        op.kind = TransformOp::Kind::Rotate;
+        op.angle = readValue(r.at("angle"));
+        const Reader axis = r.at("axis");
+        op.vector = readValues3(axis);
+        const bool literalZero = std::all_of(op.vector.begin(), op.vector.end(),
+                                             [](const Value& v) { return !v.parameter && v.number == 0.0f; });
+        if (literalZero) axis.fail("axis must not be zero");
+    }
+
+    std::array<Value, 3> readValues3(const Reader& r) const {
+        const std::vector<Reader> v = r.items(3, "values");
+        return {readValue(v[0]), readValue(v[1]), readValue(v[2])};
+    }
+
+    // A number, or a parameter name optionally prefixed with "-".
+    Value readValue(const Reader& r) const {
+        if (r.json().is_number()) return Value{r.number(), std::nullopt, false};
+        if (!r.json().is_string()) r.expected("a number or a parameter name");
+        const std::string text = r.string();
+        const bool negate = text.starts_with('-');
+        const std::string name = negate ? text.substr(1) : text;
+        for (std::size_t i = 0; i < scene_.parameters.size(); ++i) {
+            if (scene_.parameters[i].name == name) return Value{0.0f, static_cast<std::uint32_t>(i), negate};
+        }
+        std::vector<std::string> names;
+        for (const Parameter& p : scene_.parameters) names.push_back(p.name);
+        r.fail("unknown parameter " + inQuotes(name) + " (parameters: " + (names.empty() ? "none" : joined(names)) +
+               ")");
+    }
+
+    std::string file_;
+    std::filesystem::path folder_;
+    Limits limits_;
+    Scene scene_;
+    std::map<std::string, std::uint32_t> meshes_;  // "builtin:box" / "obj:path" -> index
+    LoadCounts counts_;                            // read so far, against limits_
+    std::size_t sceneMaterials_ = 0;               // the scene's own; imported ones follow
+    std::vector<std::size_t> treePath_;            // child indices down to the node being read
+    ModelImports imports_{scene_, folder_, limits_, [this](const Reader& t) { return readTransform(t); }};
+};
+
+// The scene file's text; a file that is not regular or too large is refused unread.
+std::string readSceneFile(const std::filesystem::path& file) {
+    try {
+        return io::readInputFile(file);
+    } catch (const io::InputFileError& e) {
+        throw SceneError(e.what());
+    }
+}
+
+}  // namespace
+
+Scene loadScene(const std::filesystem::path& file, const Limits& limits) {
+    Scene scene = parseScene(readSceneFile(file), file, limits);
+    scene.inputFiles.insert(scene.inputFiles.begin(), file);
+    return scene;
+}
+
+Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits) {
+    const Json document = parseJson(json, origin.string());
+    return SceneReader(origin, limits).read(document);
+}
+
+std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value) {
+    const std::string prefix = "--set " + std::string(name) + ": ";
+    for (Parameter& p : scene.parameters) {
+        if (p.name != name) continue;
+        if (!std::isfinite(value)) throw SceneError(prefix + "value must be a finite number");
+        if (p.min && value < *p.min) {
+            p.value = *p.min;
+            return "clamped to min " + shortest(*p.min);
+        }
+        if (p.max && value > *p.max) {
+            p.value = *p.max;
+            return "clamped to max " + shortest(*p.max);
+        }
+        p.value = value;
+        return std::nullopt;
+    }
+    std::vector<std::string> names;
+    for (const Parameter& p : scene.parameters) names.push_back(p.name);
+    throw SceneError(prefix + "unknown parameter (parameters: " + (names.empty() ? "none" : joined(names)) + ")");
+}
+
+std::pair<std::string, float> parseAssignment(std::string_view text) {
+    const std::size_t eq = text.find('=');
+    if (eq == std::string_view::npos || eq == 0) {
+        throw SceneError("--set \"" + std::string(text) + "\": expected NAME=VALUE");
+    }
+    const SceneError notANumber("--set " + std::string(text) + ": the value must be a finite number");
+    std::string_view number = text.substr(eq + 1);
+    const bool plus = number.starts_with('+');
+    if (plus) number.remove_prefix(1);  // from_chars refuses a leading "+"
+    if (number.empty() || (plus && number.starts_with('-'))) throw notANumber;
+    float value = 0.0f;
+    // Out of a float's range (1e400, 1e99) is result_out_of_range; "inf" and "nan" parse.
+    const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
+    if (error != std::errc{} || end != number.data() + number.size() || !std::isfinite(value)) throw notANumber;
+    return {std::string(text.substr(0, eq)), value};
+}
+
+}  // namespace vkphong::scene

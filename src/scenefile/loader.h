@@ -1,0 +1,38 @@
+// Reads a scene file, strictly: every error names the file, the JSON path of the bad
+// element and what is wrong, e.g.
+//   robot.json: root.children[1].transform[0].rotate.axis: axis must not be zero
+#pragma once
+
+#include "scene/limits.h"
+#include "scene/scene.h"
+#include "scene/scene_error.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace vkphong::scene {
+
+// Loads and validates; obj meshes resolve relative to the file's folder. The scene's
+// inputFiles are the file itself, then each OBJ it read.
+Scene loadScene(const std::filesystem::path& file, const Limits& limits = {});
+
+// The same from text; `origin` names the file in messages and anchors obj paths. The
+// scene's inputFiles are the OBJs it read (the text came from no file).
+Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits = {});
+
+// `--set name=value`: sets the parameter, clamped to its min/max. An unknown name or a
+// value that is not finite throws SceneError naming it. Returns a note when the value
+// was clamped: "clamped to max 180".
+std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value);
+
+// Parses "name=value" as given on the command line; throws SceneError if malformed:
+// "--set \"theta\": expected NAME=VALUE", "--set theta=abc: the value must be a finite number".
+std::pair<std::string, float> parseAssignment(std::string_view text);
+
+}  // namespace vkphong::scene

@@ -1,0 +1,73 @@
+#include "scenefile/model_scene.h"
+
+#include "scene/camera_fit.h"
+#include "import/gltf/gltf_import.h"
+#include "import/gltf/gltf_material.h"
+#include "import/obj/obj_import.h"
+#include "scene/traverse.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace vkphong::scene {
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+// A key light from above, right and in front (the default camera's side), a dimmer fill
+// from the left, and ambient light so that faces turned from both are not black.
+void addDefaultLights(Scene& scene) {
+    scene.ambient = glm::vec3(0.2f);
+    scene.lights.push_back({Light::Type::Directional, glm::normalize(glm::vec3(1.0f, 2.0f, 1.5f)), glm::vec3(0.8f)});
+    scene.lights.push_back({Light::Type::Directional, glm::normalize(glm::vec3(-1.5f, 0.5f, 0.5f)), glm::vec3(0.3f)});
+}
+
+// The model under the root: its nodes, meshes, materials and textures as imported.
+void addModel(Scene& scene, const std::filesystem::path& path, const Limits& limits) {
+    ImportedModel model;
+    const ImportBudget budget{limits, 1, 0, 0, 1};
+    try {
+        model = lowerExtension(path) == ".obj" ? importObj(path, {}, budget) : importGltf(path, {}, budget);
+    } catch (const ImportError& e) {
+        throw SceneError(e.what());
+    }
+    scene.meshes = std::move(model.meshes);
+    for (const std::string& name : model.meshNames) scene.meshNames.push_back(path.string() + ": " + name);
+    scene.materials = std::move(model.materials);
+    scene.textures = std::move(model.textures);
+    scene.root.children = std::move(model.roots);
+    scene.modelCameras = std::move(model.cameras);  // their paths from the roots: from the root
+    scene.inputFiles = std::move(model.files);
+    scene.loadWarnings = std::move(model.warnings);
+}
+
+}  // namespace
+
+bool isModelFile(const std::filesystem::path& path) {
+    const std::string ext = lowerExtension(path);
+    return ext == ".gltf" || ext == ".glb" || ext == ".obj";
+}
+
+Scene sceneForModel(const std::filesystem::path& path, const Limits& limits) {
+    Scene scene;
+    scene.file = path;
+    addModel(scene, path, limits);
+    // A model that brings its own lights (KHR_lights_punctual) is lit by them alone, as
+    // its author lit it, with the same ambient so unlit sides are not black.
+    if (worldLights(scene, {}).empty()) addDefaultLights(scene);
+    else scene.ambient = glm::vec3(0.2f);
+    const std::optional<BoundingSphere> bounds = drawnBounds(scene, {});
+    if (!bounds) throw SceneError(path.string() + ": the model draws no triangles");
+    Camera camera;
+    camera.eye = kDefaultFitDirection;
+    camera.center = glm::vec3(0.0f);
+    camera.fit = true;
+    scene.camera = fitCamera(camera, *bounds, 1.0f);
+    return scene;
+}
+
+}  // namespace vkphong::scene

@@ -1,0 +1,25 @@
+// A model file given where a scene is expected (CLI.md, "Additions"): a Scene of its
+// own with the model under the root, default lights and a camera fitted to it.
+#pragma once
+
+#include "scenefile/loader.h"
+#include "scene/scene.h"
+
+#include <filesystem>
+
+namespace vkphong::scene {
+
+// Whether `path` names a model file by its extension (.gltf, .glb, .obj, any case)
+// rather than a scene.
+bool isModelFile(const std::filesystem::path& path);
+
+// The model at `path` (.gltf, .glb or .obj) as a scene: its nodes under an unnamed root
+// (an OBJ as one geometry item), a key light, a fill light and ambient light (values in
+// docs/scene_format.md, "Model files"), the default material (defaultModelMaterial())
+// where the model has none, and a camera fitted at aspect 1 looking from
+// kDefaultFitDirection (Camera::fit is set: fit again with the image's aspect). A model
+// that draws nothing is refused. Throws SceneError "MODEL: what"; the scene's
+// loadWarnings hold the import's warnings, its inputFiles the model and its files.
+Scene sceneForModel(const std::filesystem::path& path, const Limits& limits = {});
+
+}  // namespace vkphong::scene

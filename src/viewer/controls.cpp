@@ -1,0 +1,40 @@
+#include "viewer/controls.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vkphong::scene {
+namespace {
+
+float clamped(const Parameter& p, float value) {
+    if (p.min) value = std::max(value, *p.min);
+    if (p.max) value = std::min(value, *p.max);
+    return value;
+}
+
+}  // namespace
+
+void Controls::setParameter(std::size_t index, float value) {
+    if (index >= values_.size() || !std::isfinite(value)) return;
+    values_[index] = clamped(parameters_[index], value);
+}
+
+float Controls::step(std::size_t index) const {
+    if (index >= parameters_.size()) return 0.0f;
+    const Parameter& p = parameters_[index];
+    if (p.min && p.max) return (*p.max - *p.min) / 100.0f;
+    return std::abs(p.value) >= 10.0f ? 1.0f : 0.1f;
+}
+
+void Controls::adoptScene(const Scene& scene) {
+    std::vector<float> values;
+    for (const Parameter& p : scene.parameters) {
+        const auto old = std::find_if(parameters_.begin(), parameters_.end(),
+                                      [&](const Parameter& q) { return q.name == p.name; });
+        values.push_back(clamped(p, old != parameters_.end() ? values_[std::size_t(old - parameters_.begin())] : p.value));
+    }
+    parameters_ = scene.parameters;
+    values_ = std::move(values);
+}
+
+}  // namespace vkphong::scene
