@@ -1,7 +1,10 @@
-# The model importers: glTF (gltf/), OBJ with MTL (obj/), image decoding (image/), each
+# The model importers behind one dispatch by extension (import.h: importModel, isModelFile):
+# glTF (gltf/), OBJ with MTL (obj/), image decoding (image/), each
 # giving an ImportedModel of scene types. Knows scene, io (reading input files) and the
 # glTF/OBJ/image parsers; never sees the vkphong scene format, Vulkan, GLFW or the CLI.
 add_library(vkphong_import STATIC
+  import.cpp
+  default_material.cpp
   data_uri.cpp
   file_reference.cpp
   json_parse.cpp

@@ -13,4 +13,4 @@ target_include_directories(vkphong_scenefile PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(vkphong_scenefile BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_scenefile
   PUBLIC vkphong_import
-  PRIVATE vkphong_warnings vkphong_io nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  PRIVATE vkphong_warnings vkphong_io nlohmann_json::nlohmann_json)

@@ -1,7 +1,6 @@
 #include "scenefile/import_reader.h"
 
-#include "import/gltf/gltf_import.h"
-#include "import/obj/obj_import.h"
+#include "import/import.h"
 
 #include <algorithm>
 #include <cctype>
@@ -18,12 +17,6 @@ void eachNode(std::vector<Node>& nodes, Visit visit) {
         visit(n);
         eachNode(n.children, visit);
     }
-}
-
-bool isObjFile(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".obj";
 }
 
 std::string listed(const std::vector<std::string>& names) {
@@ -86,8 +79,7 @@ ModelImports::Loaded& ModelImports::load(const Reader& path, const Reader& node,
     const ImportBudget budget{limits_, counts.nodes, counts.geometry, counts.triangles, depth, counts.lights};
     Loaded loaded;
     try {
-        loaded.model = isObjFile(file) ? importObj(file, node.path().key("import"), budget)
-                                       : importGltf(file, node.path().key("import"), budget);
+        loaded.model = importModel(file, budget, node.path().key("import"));
     } catch (const ImportError& e) {
         path.fail(e.what());
     }

@@ -1,22 +1,13 @@
 #include "scenefile/model_scene.h"
 
 #include "scene/camera_fit.h"
-#include "import/gltf/gltf_import.h"
-#include "import/gltf/gltf_material.h"
-#include "import/obj/obj_import.h"
+#include "import/import.h"
 #include "scene/traverse.h"
 
 #include <algorithm>
-#include <cctype>
 
 namespace vkphong::scene {
 namespace {
-
-std::string lowerExtension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
 
 // A key light from above, right and in front (the default camera's side), a dimmer fill
 // from the left, and ambient light so that faces turned from both are not black.
@@ -31,7 +22,7 @@ void addModel(Scene& scene, const std::filesystem::path& path, const Limits& lim
     ImportedModel model;
     const ImportBudget budget{limits, 1, 0, 0, 1};
     try {
-        model = lowerExtension(path) == ".obj" ? importObj(path, {}, budget) : importGltf(path, {}, budget);
+        model = importModel(path, budget);
     } catch (const ImportError& e) {
         throw SceneError(e.what());
     }
@@ -46,11 +37,6 @@ void addModel(Scene& scene, const std::filesystem::path& path, const Limits& lim
 }
 
 }  // namespace
-
-bool isModelFile(const std::filesystem::path& path) {
-    const std::string ext = lowerExtension(path);
-    return ext == ".gltf" || ext == ".glb" || ext == ".obj";
-}
 
 Scene sceneForModel(const std::filesystem::path& path, const Limits& limits) {
     Scene scene;

@@ -2,16 +2,13 @@
 // own with the model under the root, default lights and a camera fitted to it.
 #pragma once
 
+#include "import/import.h"  // isModelFile, for the callers that choose sceneForModel
 #include "scenefile/loader.h"
 #include "scene/scene.h"
 
 #include <filesystem>
 
 namespace vkphong::scene {
-
-// Whether `path` names a model file by its extension (.gltf, .glb, .obj, any case)
-// rather than a scene.
-bool isModelFile(const std::filesystem::path& path);
 
 // The model at `path` (.gltf, .glb or .obj) as a scene: its nodes under an unnamed root
 // (an OBJ as one geometry item), a key light, a fill light and ambient light (values in

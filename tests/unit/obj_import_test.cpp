@@ -2,7 +2,7 @@
 // and map_Kd textures, texture coordinates and vertex colours, repaired normals, dropped
 // faces, concave polygons ear clipped, relative indices, limits and refusals naming the
 // file, and files written by a third-party exporter (assimp).
-#include "import/gltf/gltf_material.h"
+#include "import/default_material.h"
 #include "scenefile/loader.h"
 #include "scenefile/model_scene.h"
 #include "import/obj/obj_import.h"

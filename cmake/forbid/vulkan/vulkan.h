@@ -1,3 +1,3 @@
-// Shadows the real header for the scene library: the scene layer never sees
+// Shadows the real header for the scene, import and scenefile libraries: they never see
 // Vulkan or GLFW (DESIGN.md), so including this breaks the build on purpose.
-#error "src/scene must not include vulkan/vulkan.h"
+#error "scene, import, scenefile and viewer_controls must not include vulkan/vulkan.h"

@@ -47,14 +47,4 @@ Material phongFromGltf(const tinygltf::Material& m, std::string name) {
     return out;
 }
 
-Material defaultModelMaterial() {
-    Material m;
-    m.name = "default";
-    m.kd = m.ka = glm::vec3(0.8f);
-    m.kaFollowsKd = true;
-    m.ks = glm::vec3(0.04f);
-    m.shininess = 30.0f;
-    return m;
-}
-
 }  // namespace vkphong::scene

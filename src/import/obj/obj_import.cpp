@@ -1,7 +1,7 @@
 #include "import/obj/obj_import.h"
 
 #include "import/file_reference.h"
-#include "import/gltf/gltf_material.h"
+#include "import/default_material.h"
 #include "import/json_parse.h"
 #include "import/obj/obj_mesh.h"
 #include "import/obj/obj_mtl.h"

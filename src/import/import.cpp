@@ -1,0 +1,30 @@
+#include "import/import.h"
+
+#include "import/gltf/gltf_import.h"
+#include "import/obj/obj_import.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+namespace vkphong::scene {
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+}  // namespace
+
+bool isModelFile(const std::filesystem::path& path) {
+    const std::string ext = lowerExtension(path);
+    return ext == ".gltf" || ext == ".glb" || ext == ".obj";
+}
+
+ImportedModel importModel(const std::filesystem::path& path, const ImportBudget& budget, const JsonPath& base) {
+    return lowerExtension(path) == ".obj" ? importObj(path, base, budget) : importGltf(path, base, budget);
+}
+
+}  // namespace vkphong::scene
