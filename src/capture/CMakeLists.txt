@@ -34,5 +34,5 @@ add_library(vkphong_capture STATIC
 add_dependencies(vkphong_capture vkphong_version)
 target_include_directories(vkphong_capture PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_capture
-  PUBLIC vkphong_render vkphong_scene vkphong_image vkphong_io vkphong_capture_batch Threads::Threads
+  PUBLIC vkphong_render vkphong_scenefile vkphong_image vkphong_io vkphong_capture_batch Threads::Threads
   PRIVATE vkphong_warnings nlohmann_json::nlohmann_json)

@@ -1,0 +1,19 @@
+// glTF's metallic-roughness materials as Phong materials (docs/scene_format.md,
+// "Imported materials").
+#pragma once
+
+#include "import/default_material.h"
+#include "scene/scene.h"
+
+#include <tiny_gltf.h>
+
+#include <string>
+
+namespace vkphong::scene {
+
+// kd = base * (1 - metallic / 2), ka = kd, ks = mix(0.04, base, metallic),
+// shininess = 2 / alpha^2 - 2 with alpha = roughness^2 (at most kMaxShininess),
+// ke = emissiveFactor * emissiveStrength, clamped to 1. `base` is baseColorFactor's RGB.
+Material phongFromGltf(const tinygltf::Material& m, std::string name);
+
+}  // namespace vkphong::scene
