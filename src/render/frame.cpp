@@ -17,7 +17,7 @@ shader::GpuLight toGpu(const scene::Light& light) {
     const bool positional = light.type != Type::Directional;
     out.toLight = positional ? glm::vec4(light.position, 1.0f) : glm::vec4(light.toLight, 0.0f);
     out.intensity = glm::vec4(light.intensity, light.exponent);
-    const bool cone = light.type == Type::Spot && light.cutoff != 180.0f;
+    const bool cone = light.type == Type::Spot && light.cutoff != scene::kNoCone;
     out.spot = glm::vec4(light.direction, cone ? std::cos(glm::radians(light.cutoff)) : -2.0f);
     out.attenuation = glm::vec4(positional ? light.attenuation : glm::vec3(1.0f, 0.0f, 0.0f), 0.0f);
     return out;

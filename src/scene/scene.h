@@ -53,6 +53,9 @@ struct Material {
 // OpenGL's fixed-function lights (GL 2.1, section 2.14.1; SCENE_FORMAT.md, "Lights
 // beyond directional"). Positions and directions are in the frame of what holds the
 // light: world space for the scene's lights, the node's frame for a node's.
+// GL's spot cutoff for a light with no cone: only this value above 90 degrees is allowed.
+inline constexpr float kNoCone = 180.0f;
+
 struct Light {
     enum class Type { Directional, Point, Spot };
     Type type = Type::Directional;
@@ -60,7 +63,7 @@ struct Light {
     glm::vec3 intensity{1.0f};            // Ld: finite, non-negative, may exceed 1
     glm::vec3 position{0.0f};             // point, spot
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // spot: unit vector D the cone points along
-    float cutoff = 180.0f;                   // spot: degrees, 0..90, or 180 (no cone)
+    float cutoff = kNoCone;                  // spot: degrees, 0..90, or kNoCone
     float exponent = 0.0f;                   // spot: 0..128
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k0, k1, k2: att = 1 / (k0 + k1 d + k2 d^2)
 };

@@ -29,7 +29,7 @@ void readSpot(const Reader& r, Light& light) {
     light.direction = unitVector(r.at("direction"));
     const Reader cutoff = r.at("cutoff");
     light.cutoff = cutoff.number();
-    if (!(light.cutoff >= 0.0f && light.cutoff <= 90.0f) && light.cutoff != 180.0f) {
+    if (!(light.cutoff >= 0.0f && light.cutoff <= 90.0f) && light.cutoff != kNoCone) {
         cutoff.fail("cutoff must be in [0, 90] degrees, or 180 for no cone, got " + cutoff.json().dump());
     }
     if (auto e = r.find("exponent")) {

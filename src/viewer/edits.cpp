@@ -27,7 +27,7 @@ glm::vec3 unitOr(glm::vec3 d, glm::vec3 keep) {
 // taken as 90, the widest cone, since a slider dragged past its end means "widest".
 float cutoff(float edited, float keep) {
     if (!std::isfinite(edited)) return keep;
-    if (edited == 180.0f) return edited;
+    if (edited == kNoCone) return edited;
     return std::clamp(edited, 0.0f, 90.0f);
 }
 

@@ -78,7 +78,7 @@ std::optional<MarkerLine> projectSegment(const MarkerView& view, glm::vec3 a, gl
 }
 
 std::vector<glm::vec3> coneRim(const scene::Light& spot, float length) {
-    if (spot.cutoff == 180.0f) return {};
+    if (spot.cutoff == scene::kNoCone) return {};
     const auto [u, w] = basisAround(spot.direction);
     const float angle = glm::radians(spot.cutoff);
     std::vector<glm::vec3> rim;

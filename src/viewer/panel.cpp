@@ -50,10 +50,10 @@ const char* typeName(scene::Light::Type type) {
 
 // The spot's cone: cutoff 0..90 or, ticked, 180 (no cone), and the exponent.
 bool coneFields(scene::Light& light) {
-    bool noCone = light.cutoff == 180.0f;
+    bool noCone = light.cutoff == scene::kNoCone;
     bool edited = false;
     if (ImGui::Checkbox("no cone (cutoff 180)", &noCone)) {
-        light.cutoff = noCone ? 180.0f : 45.0f;
+        light.cutoff = noCone ? scene::kNoCone : 45.0f;
         edited = true;
     }
     if (!noCone) edited |= ImGui::SliderFloat("cutoff", &light.cutoff, 0.0f, 90.0f, "%.1f deg");
