@@ -49,7 +49,7 @@ void addConfineOption(CLI::App& cmd, std::filesystem::path& folder) {
         ->type_name("DIR");
 }
 
-std::vector<CLI::Option*> addCompareRule(CLI::App& cmd, render::CompareRule& rule) {
+std::vector<CLI::Option*> addCompareRule(CLI::App& cmd, image::CompareRule& rule) {
     return {cmd.add_option("--tolerance", rule.tolerance, "A channel may differ by this much (0..255)")
                 ->check(integerIn(0, 255)),
             cmd.add_option("--max-fraction", rule.maxFraction,

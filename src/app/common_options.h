@@ -19,6 +19,6 @@ void addRenderOptions(CLI::App& cmd, capture::RenderOptions& o);
 void addConfineOption(CLI::App& cmd, std::filesystem::path& folder);
 
 // Returned, so capture can make them need --ref.
-std::vector<CLI::Option*> addCompareRule(CLI::App& cmd, render::CompareRule& rule);
+std::vector<CLI::Option*> addCompareRule(CLI::App& cmd, image::CompareRule& rule);
 
 }  // namespace vkphong::app

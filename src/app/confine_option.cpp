@@ -12,7 +12,7 @@ void confineInputsAsAsked(const std::filesystem::path& option) {
     if (const char* env = std::getenv("VKPHONG_CONFINE"); folder.empty() && env) folder = env;
     if (folder.empty()) return;
     io::confineInputs(folder);
-    io::allowBeyondConfine(gpu::builtinShaderDir());  // the include fallback, not user input
+    io::allowBeyondConfine(glsl::builtinShaderDir());  // the include fallback, not user input
 }
 
 }  // namespace vkphong::app

@@ -14,14 +14,14 @@ namespace vkphong::app {
 
 int runPngInfo(const std::filesystem::path& path) {
     // The header is checked, the pixels never decoded: only the text is wanted.
-    const render::PngFile file = render::openPng(path);
-    const render::PngTextChunks chunks = render::readPngText(file.bytes);
-    if (!chunks.damage.empty()) throw render::PngReadError(path.string() + ": " + chunks.damage);
+    const image::PngFile file = image::openPng(path);
+    const image::PngTextChunks chunks = image::readPngText(file.bytes);
+    if (!chunks.damage.empty()) throw image::PngReadError(path.string() + ": " + chunks.damage);
     const std::string name = escapedForTerminal(path.string());
     for (const std::string& note : chunks.leftOut)
         std::fprintf(stderr, "vkphong: warning: %s: left out: %s\n", name.c_str(), escapedForTerminal(note).c_str());
     int printed = 0;
-    for (const render::PngText& text : chunks.text) {
+    for (const image::PngText& text : chunks.text) {
         // Software is every program's key: it counts only when vkphong wrote it.
         const bool ours = text.key.starts_with("vkphong.") ||
                           (text.key == "Software" && text.value.starts_with("vkphong"));

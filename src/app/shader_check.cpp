@@ -19,8 +19,8 @@ namespace {
 
 struct Checked {
     fs::path file;
-    std::optional<gpu::ShaderStage> stage;  // none: not a .vert or .frag
-    gpu::CompileResult result;
+    std::optional<glsl::ShaderStage> stage;  // none: not a .vert or .frag
+    glsl::CompileResult result;
 };
 
 Checked check(const fs::path& file) {
@@ -29,8 +29,8 @@ Checked check(const fs::path& file) {
         // Compiled first: it checks the file before its extension, so /dev/zero is "not a
         // regular file" (one error, not two).
         checked.result = render::compileShaderFile(file);
-        checked.stage = gpu::stageOf(file);
-    } catch (const gpu::ShaderError& e) {  // an unknown extension: one error, keep checking the rest
+        checked.stage = glsl::stageOf(file);
+    } catch (const glsl::ShaderError& e) {  // an unknown extension: one error, keep checking the rest
         if (checked.result.ok()) checked.result.errors.push_back(e.what());
     }
     return checked;
@@ -46,7 +46,7 @@ int runShaderCheck(const std::vector<fs::path>& files) {
     std::map<fs::path, const Checked*> vertices;  // by path without extension
     for (const fs::path& file : files) checked.push_back(check(file));
     for (const Checked& c : checked)
-        if (c.stage == gpu::ShaderStage::Vertex) vertices.emplace(fs::path(c.file).replace_extension(), &c);
+        if (c.stage == glsl::ShaderStage::Vertex) vertices.emplace(fs::path(c.file).replace_extension(), &c);
 
     std::optional<Checked> builtinVertex;
     int status = kExitOk;
@@ -56,7 +56,7 @@ int runShaderCheck(const std::vector<fs::path>& files) {
     };
     for (const Checked& c : checked) {
         print(c.result.errors);
-        if (!c.result.ok() || c.stage != gpu::ShaderStage::Fragment) continue;
+        if (!c.result.ok() || c.stage != glsl::ShaderStage::Fragment) continue;
         const Checked* vertex = nullptr;
         if (auto paired = vertices.find(fs::path(c.file).replace_extension()); paired != vertices.end()) {
             vertex = paired->second;
@@ -68,7 +68,7 @@ int runShaderCheck(const std::vector<fs::path>& files) {
             vertex = &*builtinVertex;
         }
         if (!vertex->result.ok()) continue;  // its errors are printed already
-        print(gpu::checkVaryings(c.file, c.result.shaderInterface, vertex->file.filename().string(),
+        print(glsl::checkVaryings(c.file, c.result.shaderInterface, vertex->file.filename().string(),
                                  vertex->result.shaderInterface));
     }
     return status;

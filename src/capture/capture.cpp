@@ -57,11 +57,11 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
     timer.mark("render");
     const std::span<const uint8_t> pixels = capture.readback(renderer);
     timer.mark("readback");
-    const std::vector<render::PngText> metadata =
-        options.noMetadata ? std::vector<render::PngText>{}
+    const std::vector<image::PngText> metadata =
+        options.noMetadata ? std::vector<image::PngText>{}
                            : captureMetadata(job.origin, job.scene.parameters, job.shading, device.physical());
     Rendered rendered;
-    rendered.png = render::encodePng(job.config.extent.width, job.config.extent.height, pixels, metadata);
+    rendered.png = image::encodePng(job.config.extent.width, job.config.extent.height, pixels, metadata);
     if (!options.reference.ref.empty()) rendered.rgba.assign(pixels.begin(), pixels.end());
     timer.mark("png");
     return rendered;

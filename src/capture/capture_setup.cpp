@@ -16,7 +16,7 @@ render::ShaderCode captureShaders(const RenderOptions& options) {
     // from source too.
     render::ShaderFiles files(paths);
     render::ShaderFiles::Compiled compiled = files.compile();
-    if (!compiled.errors.empty()) throw gpu::ShaderError(compiled.errors);
+    if (!compiled.errors.empty()) throw glsl::ShaderError(compiled.errors);
     return std::move(compiled.code);
 }
 

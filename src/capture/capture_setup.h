@@ -12,7 +12,7 @@
 namespace vkphong::capture {
 
 // The built-in shaders, with --vert/--frag compiled in their place where given; throws
-// gpu::ShaderError with the compiler's messages.
+// glsl::ShaderError with the compiler's messages.
 render::ShaderCode captureShaders(const RenderOptions& options);
 
 // The provenance of the metadata (none with --no-metadata), made while the scene loads:

@@ -9,14 +9,14 @@
 namespace vkphong::capture {
 namespace {
 
-std::string sizeText(render::PngSize size) {
+std::string sizeText(image::PngSize size) {
     std::string text = std::to_string(size.width);
     return text.append(" x ").append(std::to_string(size.height));
 }
 
 }  // namespace
 
-void checkSameSize(render::PngSize image, const std::filesystem::path& path, render::PngSize size,
+void checkSameSize(image::PngSize image, const std::filesystem::path& path, image::PngSize size,
                    const std::filesystem::path& other) {
     if (image.width == size.width && image.height == size.height) return;
     std::string message = path.string();
@@ -25,7 +25,7 @@ void checkSameSize(render::PngSize image, const std::filesystem::path& path, ren
     throw UsageError(message);
 }
 
-std::string comparisonSummary(const render::Comparison& c, const render::CompareRule& rule) {
+std::string comparisonSummary(const image::Comparison& c, const image::CompareRule& rule) {
     char text[256];
     std::snprintf(text, sizeof text,
                   "%llu of %llu pixels (fraction %.6g) differ by more than %d, at most %.6g allowed; "
@@ -35,8 +35,8 @@ std::string comparisonSummary(const render::Comparison& c, const render::Compare
     return text;
 }
 
-int reportComparison(const char* command, const std::string& what, const render::Comparison& comparison,
-                     const render::CompareRule& rule, std::FILE* agreeTo) {
+int reportComparison(const char* command, const std::string& what, const image::Comparison& comparison,
+                     const image::CompareRule& rule, std::FILE* agreeTo) {
     const std::string summary = comparisonSummary(comparison, rule);
     if (comparison.agree) {
         std::fprintf(agreeTo, "vkphong %s: %s agree: %s\n", command, what.c_str(), summary.c_str());
@@ -51,11 +51,11 @@ int runCompare(const CompareOptions& options) {
     const std::optional<io::OutputFile> diff =
         options.diff.empty() ? std::nullopt : std::optional(checkedOutput(options.diff, {options.a, options.b}));
     // Both headers first: two sizes that differ, or one over the limit, cost no decoding.
-    const render::PngFile aFile = render::openPng(options.a), bFile = render::openPng(options.b);
+    const image::PngFile aFile = image::openPng(options.a), bFile = image::openPng(options.b);
     checkSameSize(bFile.size, options.b, aFile.size, options.a);
-    const render::DecodedPng a = render::decodePng(aFile), b = render::decodePng(bFile);
-    const render::Comparison comparison = render::compareImages(a.rgba, b.rgba, options.rule);
-    if (diff) diff->write(render::encodePng(a.width, a.height, render::differenceImage(a.rgba, b.rgba)));
+    const image::DecodedPng a = image::decodePng(aFile), b = image::decodePng(bFile);
+    const image::Comparison comparison = image::compareImages(a.rgba, b.rgba, options.rule);
+    if (diff) diff->write(image::encodePng(a.width, a.height, image::differenceImage(a.rgba, b.rgba)));
     std::string what = options.a.string();
     what.append(" and ").append(options.b.string());
     // With `--diff -` stdout is the heat map: the verdict goes to stderr then.

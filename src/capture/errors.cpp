@@ -31,11 +31,11 @@ int runReportingErrors(const std::function<int()>& body) {
         return body();
     } catch (const scene::SceneError& e) {
         return report(e, kExitBadInput);
-    } catch (const gpu::ShaderError& e) {
+    } catch (const glsl::ShaderError& e) {
         return report(e, kExitBadInput);
     } catch (const io::InputFileError& e) {  // not a regular file, too large, missing; a bad limit
         return report(e, kExitBadInput);
-    } catch (const render::PngReadError& e) {  // not a PNG, or a broken one
+    } catch (const image::PngReadError& e) {  // not a PNG, or a broken one
         return report(e, kExitBadInput);
     } catch (const UsageError& e) {
         return report(e, kExitBadInput);

@@ -64,13 +64,13 @@ std::string shellQuoted(const std::vector<std::string>& words) {
     return line;
 }
 
-std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance,
+std::vector<image::PngText> captureMetadata(const CaptureProvenance& provenance,
                                              const std::vector<scene::Parameter>& parameters,
                                              const render::ShadingOptions& shading, VkPhysicalDevice device) {
     VkPhysicalDeviceProperties properties;
     vkGetPhysicalDeviceProperties(device, &properties);
     return {
-        {"Software", app::kVersion},
+        {"Software", capture::kVersion},
         {"vkphong.scene-sha256", provenance.sceneSha256},
         {"vkphong.parameters", parametersJson(parameters)},
         {"vkphong.time", shortestFloat(provenance.time)},

@@ -24,7 +24,7 @@ struct CaptureProvenance {
 // Software, vkphong.scene-sha256, .parameters, .time, .shading, .device, .driver,
 // .command, in that order.
 // `parameters` with the values drawn.
-std::vector<render::PngText> captureMetadata(const CaptureProvenance& provenance,
+std::vector<image::PngText> captureMetadata(const CaptureProvenance& provenance,
                                              const std::vector<scene::Parameter>& parameters,
                                              const render::ShadingOptions& shading, VkPhysicalDevice device);
 

@@ -10,10 +10,10 @@ namespace vkphong::capture {
 namespace {
 
 // The reference, its size checked from its header before its pixels are decoded.
-render::DecodedPng decodedReference(const std::filesystem::path& ref, const RenderOptions& options) {
-    const render::PngFile file = render::openPng(ref);
+image::DecodedPng decodedReference(const std::filesystem::path& ref, const RenderOptions& options) {
+    const image::PngFile file = image::openPng(ref);
     checkSameSize(file.size, ref, {options.width, options.height}, "the capture (--width, --height)");
-    return render::decodePng(file);
+    return image::decodePng(file);
 }
 
 }  // namespace
@@ -32,12 +32,12 @@ ReferenceCheck::ReferenceCheck(const ReferenceOptions& reference, const RenderOp
                           {options.scene, options.vert, options.frag, reference.ref})) {}
 
 int ReferenceCheck::finish(std::span<const uint8_t> rgba) const {
-    const render::Comparison comparison = render::compareImages(rgba, reference_.rgba, options_.rule);
+    const image::Comparison comparison = image::compareImages(rgba, reference_.rgba, options_.rule);
     std::string what = "the capture and ";
     what.append(options_.ref.string());
     if (!comparison.agree) {
-        diff_.write(render::encodePng(reference_.width, reference_.height,
-                                      render::differenceImage(rgba, reference_.rgba)));
+        diff_.write(image::encodePng(reference_.width, reference_.height,
+                                      image::differenceImage(rgba, reference_.rgba)));
         std::fprintf(stderr, "vkphong capture: difference image written to %s\n", diff_.given().string().c_str());
     }
     return reportComparison("capture", what, comparison, options_.rule, stderr);

@@ -16,7 +16,7 @@ namespace vkphong::capture {
 
 struct ReferenceOptions {
     std::filesystem::path ref;  // empty: no comparison
-    render::CompareRule rule;
+    image::CompareRule rule;
 };
 
 // Where the heat map goes: OUT-diff.png beside the output when it is a file (arm.png:
@@ -37,7 +37,7 @@ public:
 
 private:
     ReferenceOptions options_;
-    render::DecodedPng reference_;
+    image::DecodedPng reference_;
     io::OutputFile diff_;
 };
 

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <utility>
 
-namespace vkphong::gpu {
+namespace vkphong::glsl {
 namespace fs = std::filesystem;
 namespace {
 
@@ -303,4 +303,4 @@ CompileResult compileGlslFile(const fs::path& file, const ShaderInterface& host)
     return result;
 }
 
-}  // namespace vkphong::gpu
+}  // namespace vkphong::glsl

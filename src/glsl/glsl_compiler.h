@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::gpu {
+namespace vkphong::glsl {
 
 struct CompileResult {
     std::vector<uint32_t> spirv;                      // empty on failure
@@ -47,4 +47,4 @@ ShaderStage stageOf(const std::filesystem::path& file);
 // malformed VKPHONG_MAX_INPUT_BYTES, which no file can fix.
 CompileResult compileGlslFile(const std::filesystem::path& file, const ShaderInterface& host);
 
-}  // namespace vkphong::gpu
+}  // namespace vkphong::glsl

@@ -10,7 +10,7 @@
 #include <set>
 #include <utility>
 
-namespace vkphong::gpu {
+namespace vkphong::glsl {
 namespace fs = std::filesystem;
 namespace {
 
@@ -485,4 +485,4 @@ std::vector<std::string> checkVaryings(const fs::path& fragmentFile, const Shade
     return errors.take();
 }
 
-}  // namespace vkphong::gpu
+}  // namespace vkphong::glsl

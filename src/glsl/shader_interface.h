@@ -18,7 +18,7 @@ namespace glslang {
 class TProgram;
 }
 
-namespace vkphong::gpu {
+namespace vkphong::glsl {
 
 enum class ShaderStage { Vertex, Fragment };
 
@@ -104,4 +104,4 @@ std::vector<std::string> checkInterface(const std::filesystem::path& file, Shade
 std::vector<std::string> checkVaryings(const std::filesystem::path& fragmentFile, const ShaderInterface& fragment,
                                        const std::string& vertexName, const ShaderInterface& vertex);
 
-}  // namespace vkphong::gpu
+}  // namespace vkphong::glsl

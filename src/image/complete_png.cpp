@@ -7,31 +7,31 @@
 #include <string>
 #include <string_view>
 
-namespace vkphong::batch {
+namespace vkphong::image {
 namespace {
 
 // IHDR of this size, as vkphong writes frames: 8-bit RGBA, not interlaced.
-bool isIhdrOfFrame(const render::PngChunk& chunk, uint32_t width, uint32_t height) {
-    return chunk.type == "IHDR" && chunk.data.size() == 13 && render::bigEndian32(chunk.data, 0) == width &&
-           render::bigEndian32(chunk.data, 4) == height && chunk.data[8] == 8 && chunk.data[9] == 6 &&
+bool isIhdrOfFrame(const image::PngChunk& chunk, uint32_t width, uint32_t height) {
+    return chunk.type == "IHDR" && chunk.data.size() == 13 && image::bigEndian32(chunk.data, 0) == width &&
+           image::bigEndian32(chunk.data, 4) == height && chunk.data[8] == 8 && chunk.data[9] == 6 &&
            chunk.data[12] == 0;
 }
 
 // The image data inflates to exactly its rows: a filter byte and 4 bytes a pixel each.
 // The filters are not undone: a stream that inflates whole is what a killed or
 // corrupted write does not leave.
-bool imageDataInflates(const std::vector<render::PngChunk>& chunks, uint32_t width, uint32_t height) {
+bool imageDataInflates(const std::vector<image::PngChunk>& chunks, uint32_t width, uint32_t height) {
     std::vector<std::string_view> idat;
-    for (const render::PngChunk& chunk : chunks)
+    for (const image::PngChunk& chunk : chunks)
         if (chunk.type == "IDAT") idat.push_back(chunk.data);
     const std::size_t rows = std::size_t(height) * (1 + std::size_t(width) * 4);
-    const render::Inflated inflated = render::inflateZlib(idat, rows);
-    return inflated.status == render::Inflated::Status::Ok && inflated.size == rows;
+    const image::Inflated inflated = image::inflateZlib(idat, rows);
+    return inflated.status == image::Inflated::Status::Ok && inflated.size == rows;
 }
 
 bool isCompletePngData(std::string_view png, uint32_t width, uint32_t height) {
-    if (!render::hasPngSignature(png)) return false;
-    const render::PngChunks walk = render::walkPngChunks(png);
+    if (!image::hasPngSignature(png)) return false;
+    const image::PngChunks walk = image::walkPngChunks(png);
     return walk.complete && isIhdrOfFrame(walk.chunks.front(), width, height) &&
            imageDataInflates(walk.chunks, width, height);
 }
@@ -48,4 +48,4 @@ bool isCompletePng(const std::filesystem::path& path, uint32_t width, uint32_t h
     }
 }
 
-}  // namespace vkphong::batch
+}  // namespace vkphong::image

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <filesystem>
 
-namespace vkphong::batch {
+namespace vkphong::image {
 
 bool isCompletePng(const std::filesystem::path& path, uint32_t width, uint32_t height);
 
-}  // namespace vkphong::batch
+}  // namespace vkphong::image

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-namespace vkphong::render {
+namespace vkphong::image {
 namespace {
 
 int largestChannelDifference(const uint8_t* a, const uint8_t* b) {
@@ -62,4 +62,4 @@ std::vector<uint8_t> differenceImage(std::span<const uint8_t> a, std::span<const
     return image;
 }
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

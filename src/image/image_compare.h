@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-namespace vkphong::render {
+namespace vkphong::image {
 
 struct CompareRule {
     int tolerance = 0;         // T, 0..255: a channel may differ by this much
@@ -34,4 +34,4 @@ void heatColour(int difference, uint8_t rgba[4]);
 // An RGBA8 image of a's size: each pixel heatColour(largest channel difference).
 std::vector<uint8_t> differenceImage(std::span<const uint8_t> a, std::span<const uint8_t> b);
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <new>
 
-namespace vkphong::render {
+namespace vkphong::image {
 namespace {
 
 constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -90,4 +90,4 @@ Inflated inflateZlib(std::span<const std::string_view> pieces, std::size_t limit
     return result;
 }
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vkphong::render {
+namespace vkphong::image {
 
 bool hasPngSignature(std::string_view bytes);
 
@@ -45,4 +45,4 @@ struct Inflated {
 // Corrupt.
 Inflated inflateZlib(std::span<const std::string_view> pieces, std::size_t limit, std::string* out = nullptr);
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace vkphong::render {
+namespace vkphong::image {
 namespace {
 
 void append(png_structp png, png_bytep data, png_size_t size) {
@@ -67,4 +67,4 @@ void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height
     io::OutputFile(path).write(encodePng(width, height, rgba));
 }
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

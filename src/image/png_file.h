@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::render {
+namespace vkphong::image {
 
 // The file could not be written (exit status 1).
 using WriteError = io::WriteError;
@@ -30,4 +30,4 @@ std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba);
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

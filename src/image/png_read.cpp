@@ -10,7 +10,7 @@
 #include <cstring>
 #include <memory>
 
-namespace vkphong::render {
+namespace vkphong::image {
 
 using image::kMaxImageSide;  // the one limit, shared with --width and --height
 
@@ -134,4 +134,4 @@ DecodedPng decodePng(const PngFile& file) {
 
 DecodedPng readPng(const std::filesystem::path& path) { return decodePng(openPng(path)); }
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

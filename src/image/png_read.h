@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vkphong::render {
+namespace vkphong::image {
 
 // Not a PNG, or a PNG libpng refuses (corrupt, truncated, larger than the limit):
 // bad input, exit status 2. The message names the file when readPng made it.
@@ -55,4 +55,4 @@ DecodedPng decodePng(const PngFile& file);
 // `path` as given.
 DecodedPng readPng(const std::filesystem::path& path);
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

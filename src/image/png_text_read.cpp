@@ -4,7 +4,7 @@
 
 #include <optional>
 
-namespace vkphong::render {
+namespace vkphong::image {
 namespace {
 
 // The text of one chunk, or why it is left out.
@@ -93,4 +93,4 @@ PngTextChunks readPngText(std::string_view png) {
     return text;
 }
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

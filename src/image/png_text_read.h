@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vkphong::render {
+namespace vkphong::image {
 
 // A text value longer than this (after inflating) is left out: vkphong's own metadata
 // is a few KiB, and `info` prints each value on one line.
@@ -30,4 +30,4 @@ struct PngTextChunks {
 // `png` is a PNG's bytes, signature first.
 PngTextChunks readPngText(std::string_view png);
 
-}  // namespace vkphong::render
+}  // namespace vkphong::image

@@ -23,21 +23,21 @@ std::string joined(const std::vector<std::string>& lines) {
 }  // namespace
 
 ShaderPaths shaderPaths(const std::filesystem::path& vert, const std::filesystem::path& frag) {
-    const std::filesystem::path builtin = gpu::builtinShaderDir();
+    const std::filesystem::path builtin = glsl::builtinShaderDir();
     return {vert.empty() ? builtin / "phong.vert" : vert, frag.empty() ? builtin / "phong.frag" : frag,
             !vert.empty() || !frag.empty()};
 }
 
-gpu::CompileResult compileShaderFile(const std::filesystem::path& file) {
-    return gpu::compileGlslFile(file, hostInterface());
+glsl::CompileResult compileShaderFile(const std::filesystem::path& file) {
+    return glsl::compileGlslFile(file, hostInterface());
 }
 
 ShaderFiles::ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment)
     : vertex_(std::move(vertex)), fragment_(std::move(fragment)), dependencies_{vertex_, fragment_} {}
 
 ShaderFiles::Compiled ShaderFiles::compile() {
-    const gpu::CompileResult vertex = compileShaderFile(vertex_);
-    const gpu::CompileResult fragment = compileShaderFile(fragment_);
+    const glsl::CompileResult vertex = compileShaderFile(vertex_);
+    const glsl::CompileResult fragment = compileShaderFile(fragment_);
     // What this compile read or looked for, even when it failed: fixing or creating an
     // include must trigger a reload, and one no longer included need not. Each result
     // lists its source first, even one that could not be read.
@@ -47,12 +47,12 @@ ShaderFiles::Compiled ShaderFiles::compile() {
     std::vector<std::string> errors = vertex.errors;
     errors.insert(errors.end(), fragment.errors.begin(), fragment.errors.end());
     if (errors.empty()) {
-        errors = gpu::checkVaryings(fragment_, fragment.shaderInterface, vertex_.filename().string(),
+        errors = glsl::checkVaryings(fragment_, fragment.shaderInterface, vertex_.filename().string(),
                                     vertex.shaderInterface);
     }
     if (!errors.empty()) return {{}, joined(errors)};
     std::vector<uint32_t> inputs;
-    for (const gpu::StageVariable& v : vertex.shaderInterface.inputs) inputs.push_back(v.location);
+    for (const glsl::StageVariable& v : vertex.shaderInterface.inputs) inputs.push_back(v.location);
     return {{vertex.spirv, fragment.spirv, std::move(inputs)}, {}};
 }
 

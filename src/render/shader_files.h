@@ -16,7 +16,7 @@
 namespace vkphong::render {
 
 // The GLSL files a command runs: --vert/--frag where given, else the built-in
-// phong.vert/phong.frag in the shader folder (gpu::builtinShaderDir()). The one place
+// phong.vert/phong.frag in the shader folder (glsl::builtinShaderDir()). The one place
 // that decides it, for capture, the viewer and `shader check`.
 struct ShaderPaths {
     std::filesystem::path vertex, fragment;
@@ -24,8 +24,8 @@ struct ShaderPaths {
 };
 ShaderPaths shaderPaths(const std::filesystem::path& vert = {}, const std::filesystem::path& frag = {});
 
-// gpu::compileGlslFile checked against this renderer's interface (hostInterface()).
-gpu::CompileResult compileShaderFile(const std::filesystem::path& file);
+// glsl::compileGlslFile checked against this renderer's interface (hostInterface()).
+glsl::CompileResult compileShaderFile(const std::filesystem::path& file);
 
 class ShaderFiles {
 public:

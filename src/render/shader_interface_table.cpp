@@ -25,31 +25,31 @@ constexpr bool distinctSlots() {
 static_assert(distinctSlots());
 static_assert(distinct(kAttributes, &AttributeRow::location));
 
-VkDescriptorType vulkanType(gpu::DescriptorType type) {
+VkDescriptorType vulkanType(glsl::DescriptorType type) {
     switch (type) {
-    case gpu::DescriptorType::UniformBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    case gpu::DescriptorType::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    case gpu::DescriptorType::CombinedImageSampler: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    case gpu::DescriptorType::SampledImage: return VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE;
-    case gpu::DescriptorType::Sampler: return VK_DESCRIPTOR_TYPE_SAMPLER;
-    case gpu::DescriptorType::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    case gpu::DescriptorType::UniformTexelBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-    case gpu::DescriptorType::StorageTexelBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
-    case gpu::DescriptorType::InputAttachment: return VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT;
-    case gpu::DescriptorType::AccelerationStructure: return VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR;
-    case gpu::DescriptorType::Other: break;
+    case glsl::DescriptorType::UniformBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    case glsl::DescriptorType::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case glsl::DescriptorType::CombinedImageSampler: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    case glsl::DescriptorType::SampledImage: return VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE;
+    case glsl::DescriptorType::Sampler: return VK_DESCRIPTOR_TYPE_SAMPLER;
+    case glsl::DescriptorType::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    case glsl::DescriptorType::UniformTexelBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    case glsl::DescriptorType::StorageTexelBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
+    case glsl::DescriptorType::InputAttachment: return VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT;
+    case glsl::DescriptorType::AccelerationStructure: return VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR;
+    case glsl::DescriptorType::Other: break;
     }
     throw std::logic_error("an interface row with no Vulkan descriptor type");
 }
 
-gpu::Descriptor descriptorOf(const BindingRow& row) {
-    gpu::Descriptor d{row.set, row.binding, row.type, std::string(row.name), 1, row.size, {}};
+glsl::Descriptor descriptorOf(const BindingRow& row) {
+    glsl::Descriptor d{row.set, row.binding, row.type, std::string(row.name), 1, row.size, {}};
     if (!row.array.empty()) d.members.push_back({std::string(row.array), row.size});
     return d;
 }
 
-gpu::ShaderInterface makeHostInterface() {
-    gpu::ShaderInterface host;
+glsl::ShaderInterface makeHostInterface() {
+    glsl::ShaderInterface host;
     host.pushBlock = kPushBlock;
     host.pushSize = kPushSize;
     for (const PushMemberRow& m : kPushMembers)
@@ -85,8 +85,8 @@ gpu::VertexLayout vertexLayout(const std::optional<std::vector<uint32_t>>& locat
     return layout;
 }
 
-const gpu::ShaderInterface& hostInterface() {
-    static const gpu::ShaderInterface host = makeHostInterface();
+const glsl::ShaderInterface& hostInterface() {
+    static const glsl::ShaderInterface host = makeHostInterface();
     return host;
 }
 

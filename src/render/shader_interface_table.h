@@ -38,7 +38,7 @@ struct BindingRow {
     std::string_view name;  // the GLSL block (or, for an image or sampler, variable) name
     uint32_t set;
     uint32_t binding;
-    gpu::DescriptorType type;
+    glsl::DescriptorType type;
     // Uniform buffer: the block's bytes, the most a shader's block may declare. Storage
     // buffer: the stride of its one runtime-sized array, named `array`.
     uint32_t size;
@@ -83,13 +83,13 @@ inline constexpr std::array kPushMembers{
 inline constexpr uint32_t kDescriptorSet = 0;  // frame and materials: bound once per frame
 inline constexpr uint32_t kTextureSet = SET_TEXTURE;  // the texture: bound per draw
 inline constexpr BindingRow kFrameBinding{
-    "Frame", kDescriptorSet, BINDING_FRAME, gpu::DescriptorType::UniformBuffer, sizeof(shader::FrameUniforms), {}, kAllStages,
+    "Frame", kDescriptorSet, BINDING_FRAME, glsl::DescriptorType::UniformBuffer, sizeof(shader::FrameUniforms), {}, kAllStages,
     "FrameUniforms: view, projection, eye, La, counts, lights"};
 inline constexpr BindingRow kMaterialsBinding{
-    "Materials", kDescriptorSet, BINDING_MATERIALS, gpu::DescriptorType::StorageBuffer, sizeof(shader::GpuMaterial), "materials",
+    "Materials", kDescriptorSet, BINDING_MATERIALS, glsl::DescriptorType::StorageBuffer, sizeof(shader::GpuMaterial), "materials",
     kAllStages, "GpuMaterial: ke, ka, kd, ks (a: shininess)"};
 inline constexpr BindingRow kTextureBinding{
-    "baseColorTexture", kTextureSet, BINDING_BASE_COLOR_TEXTURE, gpu::DescriptorType::CombinedImageSampler, 0, {},
+    "baseColorTexture", kTextureSet, BINDING_BASE_COLOR_TEXTURE, glsl::DescriptorType::CombinedImageSampler, 0, {},
     VK_SHADER_STAGE_FRAGMENT_BIT, "sampler2D: the material's colour texture, linear values; white where it has none"};
 inline constexpr std::array kBindings{kFrameBinding, kMaterialsBinding, kTextureBinding};
 
@@ -113,7 +113,7 @@ std::vector<gpu::Binding> descriptorBindings(uint32_t set);  // the rows of `set
 // The attributes at `locations` (every row when none): what a vertex shader reads.
 gpu::VertexLayout vertexLayout(const std::optional<std::vector<uint32_t>>& locations = std::nullopt);
 
-// The rows as the shader check's expectations (gpu::checkInterface).
-const gpu::ShaderInterface& hostInterface();
+// The rows as the shader check's expectations (glsl::checkInterface).
+const glsl::ShaderInterface& hostInterface();
 
 }  // namespace vkphong::render

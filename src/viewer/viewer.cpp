@@ -119,7 +119,7 @@ render::RendererConfig Viewer::rendererConfig() {
     if (compiled.errors.empty()) {
         config.shaders = std::move(compiled.code);
     } else {
-        if (config_.shaders.custom) throw gpu::ShaderError(compiled.errors);
+        if (config_.shaders.custom) throw glsl::ShaderError(compiled.errors);
         shaderError_ = compiled.errors;
     }
     return config;
@@ -281,7 +281,7 @@ std::vector<uint8_t> Viewer::lastFramePng() const {
 }
 
 std::vector<uint8_t> Viewer::screenshotPng() const {
-    std::vector<render::PngText> text;
+    std::vector<image::PngText> text;
     if (config_.metadata) {
         std::vector<scene::Parameter> parameters = scene_.parameters;  // with the sliders' values
         for (std::size_t i = 0; i < parameters.size(); ++i) parameters[i].value = controls_.parameterValues().at(i);
@@ -289,7 +289,7 @@ std::vector<uint8_t> Viewer::screenshotPng() const {
         shading.mode = view_.shading;
         text = config_.metadata(parameters, shading, clock_.time(), device_.physical());
     }
-    return render::encodePng(composer_.width(), composer_.height(), composer_.rgba(presenter_.swapchain().format()),
+    return image::encodePng(composer_.width(), composer_.height(), composer_.rgba(presenter_.swapchain().format()),
                              text);
 }
 

@@ -55,7 +55,7 @@ struct ViewerConfig {
     // The provenance tEXt chunks of a screenshot (CLI.md, "Additions"), from what is on
     // screen: the parameters' values, the shading, the animation time, the device. Unset:
     // screenshots carry none.
-    using Metadata = std::function<std::vector<render::PngText>(
+    using Metadata = std::function<std::vector<image::PngText>(
         const std::vector<scene::Parameter>&, const render::ShadingOptions&, float time, VkPhysicalDevice)>;
     Metadata metadata;
 };

@@ -37,7 +37,7 @@ std::string frameName(std::size_t index) {
 }
 
 std::string pngOf(std::size_t index) {
-    const std::vector<uint8_t> png = render::encodePng(kSide, kSide, std::vector<uint8_t>(kSide * kSide * 4, uint8_t(index * 10)), {});
+    const std::vector<uint8_t> png = image::encodePng(kSide, kSide, std::vector<uint8_t>(kSide * kSide * 4, uint8_t(index * 10)), {});
     return std::string(png.begin(), png.end());
 }
 

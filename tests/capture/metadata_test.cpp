@@ -36,15 +36,15 @@ TEST(Metadata, captureChunksInOrder) {
     const gpu::Instance instance({gpu::validationRequestedByEnvironment(), {}});
     const gpu::Device device(instance, {});
     const CaptureProvenance provenance{"0123abcd", {"vkphong", "capture", "arm.json", "-o", "a b.png"}, 1.25f};
-    const std::vector<render::PngText> chunks =
+    const std::vector<image::PngText> chunks =
         captureMetadata(provenance, {{"theta", 30.0f}}, {render::ShadingMode::Phong}, device.physical());
     std::vector<std::string> keys;
-    for (const render::PngText& chunk : chunks) keys.push_back(chunk.key);
+    for (const image::PngText& chunk : chunks) keys.push_back(chunk.key);
     EXPECT_EQ(keys, (std::vector<std::string>{"Software", "vkphong.scene-sha256", "vkphong.parameters", "vkphong.time",
                                               "vkphong.shading", "vkphong.device", "vkphong.driver",
                                               "vkphong.command"}));
     ASSERT_EQ(chunks.size(), 8u);
-    EXPECT_EQ(chunks[0].value, app::kVersion);
+    EXPECT_EQ(chunks[0].value, capture::kVersion);
     EXPECT_EQ(chunks[1].value, "0123abcd");
     EXPECT_EQ(chunks[2].value, "{\"theta\":30}");
     EXPECT_EQ(chunks[3].value, "1.25");

@@ -89,8 +89,8 @@ protected:
         EXPECT_GT(hi.r - lo.r, 20) << "the image has no falloff";
         if (HasFailure()) {  // both images in the working directory, to look at
             const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-            render::writePng(name + ".gl.png", kWidth, kHeight, gl.rgba);
-            render::writePng(name + ".vkphong.png", kWidth, kHeight, phong.rgba);
+            image::writePng(name + ".gl.png", kWidth, kHeight, gl.rgba);
+            image::writePng(name + ".vkphong.png", kWidth, kHeight, phong.rgba);
         }
     }
 };

@@ -83,8 +83,8 @@ protected:
         EXPECT_LT(c.edgesDiffering, total / 20) << "edge rasterisation differs too much";
         if (HasFailure()) {  // both images next to the test binary, to look at
             const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-            render::writePng(name + ".vkphong.png", kWidth, kHeight, vk.rgba);
-            render::writePng(name + ".gl.png", kWidth, kHeight, gl.rgba);
+            image::writePng(name + ".vkphong.png", kWidth, kHeight, vk.rgba);
+            image::writePng(name + ".gl.png", kWidth, kHeight, gl.rgba);
             std::cout << "  wrote " << name << ".vkphong.png and .gl.png\n";
         }
     }

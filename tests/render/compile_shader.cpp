@@ -9,11 +9,11 @@
 namespace vkphong::test {
 
 std::vector<uint32_t> compileGlslFileOrThrow(const std::filesystem::path& file) {
-    gpu::CompileResult result = render::compileShaderFile(file);
+    glsl::CompileResult result = render::compileShaderFile(file);
     if (result.ok()) return std::move(result.spirv);
     std::string message;
     for (const std::string& error : result.errors) message += (message.empty() ? "" : "\n") + error;
-    throw gpu::ShaderError(message);
+    throw glsl::ShaderError(message);
 }
 
 }  // namespace vkphong::test

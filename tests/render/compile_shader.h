@@ -8,7 +8,7 @@
 
 namespace vkphong::test {
 
-// gpu::compileGlslFile, throwing gpu::ShaderError with all errors, one per line, if it fails.
+// glsl::compileGlslFile, throwing glsl::ShaderError with all errors, one per line, if it fails.
 std::vector<uint32_t> compileGlslFileOrThrow(const std::filesystem::path& file);
 
 }  // namespace vkphong::test

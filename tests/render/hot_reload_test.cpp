@@ -85,7 +85,7 @@ TEST_F(HotReload, rewrittenShaderChangesThePixelsAndABrokenOneKeepsTheLastGood) 
     EXPECT_TRUE(near(centre(), toUnorm8(phongDiffuse(scene_.materials[0], scene_, {0, 0, 1}))));
 
     writeShader(dir, "0.0, 1.0, 0.0");
-    render::ShaderFiles files(gpu::builtinShaderDir() / "phong.vert", dir / "paint.frag");
+    render::ShaderFiles files(glsl::builtinShaderDir() / "phong.vert", dir / "paint.frag");
     ASSERT_EQ(reload(files), std::nullopt);
     EXPECT_TRUE(near(centre(), {0, 255, 0}, 0));
     EXPECT_TRUE(watches(files, dir / "colour.glsl"));
@@ -104,7 +104,7 @@ TEST_F(HotReload, rewrittenShaderChangesThePixelsAndABrokenOneKeepsTheLastGood) 
 // An edit that makes the include an unguarded cycle used to loop until memory ran out.
 TEST_F(HotReload, includeRecursionIsRefusedAndTheLastGoodPipelineKeepsDrawing) {
     writeShader(dir, "0.0, 1.0, 0.0");
-    render::ShaderFiles files(gpu::builtinShaderDir() / "phong.vert", dir / "paint.frag");
+    render::ShaderFiles files(glsl::builtinShaderDir() / "phong.vert", dir / "paint.frag");
     ASSERT_EQ(reload(files), std::nullopt);
 
     std::ofstream(dir / "colour.glsl") << "#include \"more.glsl\"\n";
@@ -119,11 +119,11 @@ TEST_F(HotReload, includeRecursionIsRefusedAndTheLastGoodPipelineKeepsDrawing) {
 // What the viewer watches is what the last compile read, so that the edit that fixes a
 // failed compile triggers the next reload.
 TEST_F(HotReload, dependenciesAreWhatTheLastCompileReadOrLookedFor) {
-    const fs::path vertex = gpu::builtinShaderDir() / "phong.vert";
+    const fs::path vertex = glsl::builtinShaderDir() / "phong.vert";
     writeShader(dir, "0.0, 1.0, 0.0");
     render::ShaderFiles files(vertex, dir / "paint.frag");
     ASSERT_EQ(reload(files), std::nullopt);
-    EXPECT_TRUE(watches(files, gpu::builtinShaderDir() / "shared.h"));  // phong.vert's include
+    EXPECT_TRUE(watches(files, glsl::builtinShaderDir() / "shared.h"));  // phong.vert's include
 
     // An include that is not found: watched where it was looked for, so creating it counts.
     std::ofstream(dir / "paint.frag") << "#version 460\n#extension GL_GOOGLE_include_directive : require\n"
@@ -132,7 +132,7 @@ TEST_F(HotReload, dependenciesAreWhatTheLastCompileReadOrLookedFor) {
                                          "void main() { outColor = vec4(kTint, 1.0); }\n";
     ASSERT_TRUE(reload(files).has_value());
     EXPECT_TRUE(watches(files, dir / "tint.glsl"));
-    EXPECT_TRUE(watches(files, gpu::builtinShaderDir() / "tint.glsl"));
+    EXPECT_TRUE(watches(files, glsl::builtinShaderDir() / "tint.glsl"));
     EXPECT_FALSE(watches(files, dir / "colour.glsl"));  // no longer included
     EXPECT_TRUE(watches(files, dir / "paint.frag"));
     EXPECT_TRUE(watches(files, vertex));
@@ -143,7 +143,7 @@ TEST_F(HotReload, dependenciesAreWhatTheLastCompileReadOrLookedFor) {
     ASSERT_TRUE(reload(files).has_value());
     EXPECT_TRUE(watches(files, dir / "tint.glsl"));
     EXPECT_TRUE(watches(files, dir / "pipe.glsl"));
-    EXPECT_FALSE(watches(files, gpu::builtinShaderDir() / "tint.glsl"));  // found: not looked for there
+    EXPECT_FALSE(watches(files, glsl::builtinShaderDir() / "tint.glsl"));  // found: not looked for there
 
     std::ofstream(dir / "tint.glsl") << "const vec3 kTint = vec3(0.0, 0.0, 1.0);\n";
     ASSERT_EQ(reload(files), std::nullopt);

@@ -34,7 +34,7 @@ TEST_F(CaptureImage, twoRendersOfTheSameInputAreByteIdentical) {
 TEST_F(CaptureImage, pngHoldsTheReadBackPixelsTopRowFirst) {
     const Pixels p = renderJson(robotLike(), {.width = 96, .height = 64});
     const fs::path file = dir / "out.png";
-    render::writePng(file, p.width, p.height, p.rgba);
+    image::writePng(file, p.width, p.height, p.rgba);
     int w = 0, h = 0, channels = 0;
     stbi_uc* decoded = stbi_load(file.c_str(), &w, &h, &channels, 4);
     ASSERT_NE(decoded, nullptr);
@@ -49,15 +49,15 @@ TEST_F(CaptureImage, pngHoldsTheReadBackPixelsTopRowFirst) {
 TEST_F(CaptureImage, failedWriteLeavesNothingBehind) {
     const std::vector<uint8_t> rgba(4 * 4 * 4, 128);
     const fs::path missing = dir / "no-such-folder" / "out.png";
-    EXPECT_THROW(render::writePng(missing, 4, 4, rgba), render::WriteError);
+    EXPECT_THROW(image::writePng(missing, 4, 4, rgba), image::WriteError);
     EXPECT_FALSE(fs::exists(missing));
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0);
 }
 
 TEST_F(CaptureImage, rewritingAnExistingPngReplacesItWhole) {
     const fs::path file = dir / "out.png";
-    render::writePng(file, 2, 2, std::vector<uint8_t>(16, 10));
-    render::writePng(file, 2, 2, std::vector<uint8_t>(16, 200));
+    image::writePng(file, 2, 2, std::vector<uint8_t>(16, 10));
+    image::writePng(file, 2, 2, std::vector<uint8_t>(16, 200));
     int w = 0, h = 0, channels = 0;
     stbi_uc* decoded = stbi_load(file.c_str(), &w, &h, &channels, 4);
     ASSERT_NE(decoded, nullptr);

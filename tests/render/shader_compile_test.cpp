@@ -22,8 +22,8 @@ void writeFile(const fs::path& path, const std::string& text) {
 
 TEST(GlslCompiler, runtimeCompileOfBuiltinShadersEqualsTheBuildOutput) {
     const render::ShaderCode built = render::builtinShaders();
-    const auto vert = render::compileShaderFile(gpu::builtinShaderDir() / "phong.vert");
-    const auto frag = render::compileShaderFile(gpu::builtinShaderDir() / "phong.frag");
+    const auto vert = render::compileShaderFile(glsl::builtinShaderDir() / "phong.vert");
+    const auto frag = render::compileShaderFile(glsl::builtinShaderDir() / "phong.frag");
     ASSERT_TRUE(vert.ok()) << vert.errors.front();
     ASSERT_TRUE(frag.ok()) << frag.errors.front();
     EXPECT_EQ(vert.spirv, built.vertex);

@@ -50,8 +50,8 @@ std::vector<Row> docTable(const std::string& text, const std::string& header) {
 }
 
 std::string typeCell(const BindingRow& b) {
-    const std::string type(gpu::describe(b.type)), size = std::to_string(b.size);
-    if (b.type == gpu::DescriptorType::UniformBuffer) return type + " of " + size + " bytes";
+    const std::string type(glsl::describe(b.type)), size = std::to_string(b.size);
+    if (b.type == glsl::DescriptorType::UniformBuffer) return type + " of " + size + " bytes";
     if (!b.array.empty()) return type + ": " + std::string(b.array) + "[] of " + size + "-byte elements";
     return type;
 }
@@ -92,27 +92,27 @@ TEST(InterfaceTable, shadersDocShowsTheTableRowForRow) {
 // A row the GLSL side lacks would never be checked against a shader; one it adds would
 // be refused in the built-in shaders themselves.
 TEST(InterfaceTable, builtInShadersDeclareExactlyTheTablesRows) {
-    const gpu::CompileResult vert = compileShaderFile(gpu::builtinShaderDir() / "phong.vert");
+    const glsl::CompileResult vert = compileShaderFile(glsl::builtinShaderDir() / "phong.vert");
     ASSERT_TRUE(vert.ok()) << vert.errors.front();
-    const gpu::ShaderInterface& shader = vert.shaderInterface;
+    const glsl::ShaderInterface& shader = vert.shaderInterface;
 
     std::set<std::tuple<std::string, uint32_t, std::string>> push, pushRows;
-    for (const gpu::PushMember& m : shader.push) push.insert({m.name, m.offset, m.type});
+    for (const glsl::PushMember& m : shader.push) push.insert({m.name, m.offset, m.type});
     for (const PushMemberRow& m : kPushMembers) pushRows.insert({std::string(m.name), m.offset, std::string(m.type)});
     EXPECT_EQ(push, pushRows);
     EXPECT_EQ(shader.pushBlock, kPushBlock);
 
     // The fragment shader alone samples the texture: the two stages together use every binding.
-    const gpu::CompileResult frag = compileShaderFile(gpu::builtinShaderDir() / "phong.frag");
+    const glsl::CompileResult frag = compileShaderFile(glsl::builtinShaderDir() / "phong.frag");
     ASSERT_TRUE(frag.ok()) << frag.errors.front();
-    std::set<std::tuple<uint32_t, uint32_t, gpu::DescriptorType, std::string>> descriptors, bindingRows;
-    for (const gpu::Descriptor& d : shader.descriptors) descriptors.insert({d.set, d.binding, d.type, d.name});
-    for (const gpu::Descriptor& d : frag.shaderInterface.descriptors) descriptors.insert({d.set, d.binding, d.type, d.name});
+    std::set<std::tuple<uint32_t, uint32_t, glsl::DescriptorType, std::string>> descriptors, bindingRows;
+    for (const glsl::Descriptor& d : shader.descriptors) descriptors.insert({d.set, d.binding, d.type, d.name});
+    for (const glsl::Descriptor& d : frag.shaderInterface.descriptors) descriptors.insert({d.set, d.binding, d.type, d.name});
     for (const BindingRow& b : kBindings) bindingRows.insert({b.set, b.binding, b.type, std::string(b.name)});
     EXPECT_EQ(descriptors, bindingRows);
 
     std::set<std::pair<uint32_t, std::string>> inputs, attributeRows;
-    for (const gpu::StageVariable& v : shader.inputs) inputs.insert({v.location, v.type});
+    for (const glsl::StageVariable& v : shader.inputs) inputs.insert({v.location, v.type});
     for (const AttributeRow& a : kAttributes) attributeRows.insert({a.location, std::string(a.type)});
     EXPECT_EQ(inputs, attributeRows);
 }

@@ -21,14 +21,14 @@ namespace fs = std::filesystem;
 const std::string kHeader = "#version 460\n#extension GL_GOOGLE_include_directive : require\n";
 const std::string kColor = "layout(location = 0) out vec4 outColor;\n";
 
-std::string allErrors(const gpu::CompileResult& result) {
+std::string allErrors(const glsl::CompileResult& result) {
     std::string all;
     for (const std::string& e : result.errors) all += e + "\n";
     return all.empty() ? "(no errors)" : all;
 }
 
 // Passes when exactly one error contains `needle`.
-::testing::AssertionResult hasError(const gpu::CompileResult& result, const std::string& needle) {
+::testing::AssertionResult hasError(const glsl::CompileResult& result, const std::string& needle) {
     int found = 0;
     for (const std::string& e : result.errors) found += e.find(needle) != std::string::npos;
     if (found == 1) return ::testing::AssertionSuccess();
@@ -42,36 +42,36 @@ protected:
         std::ofstream(dir / name) << text;
         return dir / name;
     }
-    gpu::CompileResult compile(const std::string& name, const std::string& text) const {
+    glsl::CompileResult compile(const std::string& name, const std::string& text) const {
         return render::compileShaderFile(write(name, text));
     }
-    static gpu::CompileResult builtin(const std::string& name) {
-        return render::compileShaderFile(gpu::builtinShaderDir() / name);
+    static glsl::CompileResult builtin(const std::string& name) {
+        return render::compileShaderFile(glsl::builtinShaderDir() / name);
     }
 };
 
 TEST_F(ShaderInterface, builtInShadersAndTemplatesPassTheirOwnCheck) {
     for (const char* name : {"phong.vert", "phong.frag", "template.vert", "template.frag"}) {
-        const gpu::CompileResult result = builtin(name);
+        const glsl::CompileResult result = builtin(name);
         EXPECT_TRUE(result.ok()) << name << ":\n" << allErrors(result);
         EXPECT_FALSE(result.spirv.empty()) << name;
     }
     const auto vert = builtin("phong.vert"), frag = builtin("phong.frag");
     const auto templateVert = builtin("template.vert"), templateFrag = builtin("template.frag");
-    EXPECT_EQ(gpu::checkVaryings("phong.frag", frag.shaderInterface, "phong.vert", vert.shaderInterface),
+    EXPECT_EQ(glsl::checkVaryings("phong.frag", frag.shaderInterface, "phong.vert", vert.shaderInterface),
               std::vector<std::string>{});
-    EXPECT_EQ(gpu::checkVaryings("template.frag", templateFrag.shaderInterface, "template.vert",
+    EXPECT_EQ(glsl::checkVaryings("template.frag", templateFrag.shaderInterface, "template.vert",
                                  templateVert.shaderInterface),
               std::vector<std::string>{});
     // A template fragment shader also runs after the built-in vertex shader.
-    EXPECT_EQ(gpu::checkVaryings("template.frag", templateFrag.shaderInterface, "phong.vert", vert.shaderInterface),
+    EXPECT_EQ(glsl::checkVaryings("template.frag", templateFrag.shaderInterface, "phong.vert", vert.shaderInterface),
               std::vector<std::string>{});
 }
 
 // What glslang 12's reflection reports for the built-in vertex shader: the push-constant
 // block is a uniform block marked push_constant, sized to the end of its last member.
 TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
-    const gpu::ShaderInterface iface = builtin("phong.vert").shaderInterface;
+    const glsl::ShaderInterface iface = builtin("phong.vert").shaderInterface;
     EXPECT_EQ(iface.pushBlock, "DrawPush");
     EXPECT_EQ(iface.pushSize, 120u);
     ASSERT_EQ(iface.push.size(), 4u);
@@ -90,11 +90,11 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
 
     ASSERT_EQ(iface.descriptors.size(), 2u);
     EXPECT_EQ(iface.descriptors[0].name, "Frame");
-    EXPECT_EQ(iface.descriptors[0].type, gpu::DescriptorType::UniformBuffer);
+    EXPECT_EQ(iface.descriptors[0].type, glsl::DescriptorType::UniformBuffer);
     EXPECT_EQ(iface.descriptors[0].binding, 0u);
     EXPECT_EQ(iface.descriptors[0].size, 688u);
     EXPECT_EQ(iface.descriptors[1].name, "Materials");
-    EXPECT_EQ(iface.descriptors[1].type, gpu::DescriptorType::StorageBuffer);
+    EXPECT_EQ(iface.descriptors[1].type, glsl::DescriptorType::StorageBuffer);
     EXPECT_EQ(iface.descriptors[1].binding, 1u);
     ASSERT_EQ(iface.descriptors[1].members.size(), 1u);
     EXPECT_EQ(iface.descriptors[1].members[0].name, "materials");
@@ -108,14 +108,14 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     EXPECT_EQ(iface.inputs[2].type, "vec2");
     EXPECT_EQ(iface.inputs[3].location, 3u);
     const auto material = std::find_if(iface.outputs.begin(), iface.outputs.end(),
-                                       [](const gpu::StageVariable& v) { return v.name == "material"; });
+                                       [](const glsl::StageVariable& v) { return v.name == "material"; });
     ASSERT_NE(material, iface.outputs.end());
     EXPECT_EQ(material->type, "GpuMaterial");
     EXPECT_EQ(material->locations, 4u);
 }
 
 TEST_F(ShaderInterface, hostSideComesFromSharedHsCppTypes) {
-    const gpu::ShaderInterface& host = render::hostInterface();
+    const glsl::ShaderInterface& host = render::hostInterface();
     EXPECT_EQ(host.pushSize, 128u);
     ASSERT_EQ(host.push.size(), 4u);
     EXPECT_EQ(host.push[2].offset, 112u);
@@ -123,7 +123,7 @@ TEST_F(ShaderInterface, hostSideComesFromSharedHsCppTypes) {
     ASSERT_EQ(host.descriptors.size(), 3u);
     EXPECT_EQ(host.descriptors[2].set, 1u);
     EXPECT_EQ(host.descriptors[2].binding, 0u);
-    EXPECT_EQ(host.descriptors[2].type, gpu::DescriptorType::CombinedImageSampler);
+    EXPECT_EQ(host.descriptors[2].type, glsl::DescriptorType::CombinedImageSampler);
     EXPECT_EQ(host.descriptors[0].size, 688u);
     EXPECT_EQ(host.descriptors[1].members.at(0).arrayStride, 64u);
 }
@@ -295,7 +295,7 @@ TEST_F(ShaderInterface, fragmentInputsMustBeWrittenByTheVertexShader) {
                                             "void main() { outColor = worldNormal + vec4(tangent, 0.0); }\n");
     ASSERT_TRUE(frag.ok()) << allErrors(frag);  // the host's interface is fine
     const std::vector<std::string> errors =
-        gpu::checkVaryings(dir / "v.frag", frag.shaderInterface, "phong.vert", vert.shaderInterface);
+        glsl::checkVaryings(dir / "v.frag", frag.shaderInterface, "phong.vert", vert.shaderInterface);
     ASSERT_EQ(errors.size(), 2u);
     EXPECT_EQ(errors[0], (dir / "v.frag").string() +
                              ": fragment input \"worldNormal\" at location 1 is vec4, phong.vert writes vec3 "
@@ -316,7 +316,7 @@ TEST_F(ShaderInterface, refusedShaderThrowsShaderErrorWithTheMessage) {
     try {
         compileGlslFileOrThrow(file);
         FAIL() << "no ShaderError";
-    } catch (const gpu::ShaderError& e) {
+    } catch (const glsl::ShaderError& e) {
         EXPECT_NE(std::string(e.what()).find("binding 2"), std::string::npos) << e.what();
     }
 }
@@ -328,8 +328,8 @@ TEST_F(ShaderInterface, templatesRenderTheBuiltInDiffuseImage) {
     text.lights += R"(, { "type": "directional", "to_light": [0.6, 0.8, 0], "intensity": [0.3, 0.3, 0.6] })";
     text.children = node(R"([ { "rotate": { "angle": 30, "axis": [1, 1, 0] } }, { "scale": [2, 1.5, 1] } ])");
     RenderRequest templates;
-    templates.shaders = {compileGlslFileOrThrow(gpu::builtinShaderDir() / "template.vert"),
-                         compileGlslFileOrThrow(gpu::builtinShaderDir() / "template.frag")};
+    templates.shaders = {compileGlslFileOrThrow(glsl::builtinShaderDir() / "template.vert"),
+                         compileGlslFileOrThrow(glsl::builtinShaderDir() / "template.frag")};
     const Pixels expected = renderJson(text.json());  // built-in, diffuse
     const Pixels actual = renderJson(text.json(), templates);
     EXPECT_NE(expected.center(), glm::ivec3(28, 51, 107));  // the box covers the centre

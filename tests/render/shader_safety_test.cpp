@@ -51,7 +51,7 @@ protected:
     }
     std::string path(const std::string& name) const { return (dir / name).string(); }
     // main.frag: the header, then `include` on line 3, then a colour output and main().
-    gpu::CompileResult compileIncluding(const std::string& include) const {
+    glsl::CompileResult compileIncluding(const std::string& include) const {
         return render::compileShaderFile(
             write("main.frag", kHeader + "#include \"" + include + "\"\n" + kColor + kWhite));
     }
@@ -62,7 +62,7 @@ using Errors = std::vector<std::string>;
 TEST_F(ShaderSafety, unguardedIncludeCycleIsRefusedAtTheIncludeThatClosesIt) {
     write("a.glsl", "// a\n#include \"b.glsl\"\n");
     write("b.glsl", "// b\n#include \"a.glsl\"\n");
-    const gpu::CompileResult result = compileIncluding("a.glsl");
+    const glsl::CompileResult result = compileIncluding("a.glsl");
     EXPECT_EQ(result.errors,
               Errors{path("b.glsl") + ":2: include recursion: " + path("a.glsl") + " -> " + path("b.glsl") + " -> " +
                      path("a.glsl")});
@@ -84,7 +84,7 @@ TEST_F(ShaderSafety, fileThatIncludesItselfIsRecursionEvenWhenItDoesSoTwice) {
 TEST_F(ShaderSafety, guardedIncludeCycleCompiles) {
     write("a.glsl", "#ifndef A_GLSL\n#define A_GLSL\n#include \"b.glsl\"\nfloat a() { return 0.25; }\n#endif\n");
     write("b.glsl", "#ifndef B_GLSL\n#define B_GLSL\n#include \"a.glsl\"\nfloat b() { return 0.5; }\n#endif\n");
-    const gpu::CompileResult result = render::compileShaderFile(
+    const glsl::CompileResult result = render::compileShaderFile(
         write("main.frag", kHeader + "#include \"a.glsl\"\n" + kColor + "void main() { outColor = vec4(a() + b()); }\n"));
     EXPECT_EQ(result.errors, Errors{});
     EXPECT_FALSE(result.spirv.empty());
@@ -184,7 +184,7 @@ TEST_F(ShaderSafety, colourWrittenThroughAHelperAnOutParameterOrOneComponentPass
                                     std::string("void main() { outColor.g = 1.0; }\n"),
                                     std::string("layout(location = 0) in vec3 p;\n"
                                                 "void main() { if (p.x > 0.0) outColor = vec4(p, 1.0); }\n")}) {
-        const gpu::CompileResult result = render::compileShaderFile(write("ok.frag", kHeader + kColor + body));
+        const glsl::CompileResult result = render::compileShaderFile(write("ok.frag", kHeader + kColor + body));
         EXPECT_EQ(result.errors, Errors{}) << body;
     }
 }

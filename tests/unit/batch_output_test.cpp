@@ -1,4 +1,4 @@
-// What a batch writes: batch::OutputPattern's file names, batch::isCompletePng (which
+// What a batch writes: batch::OutputPattern's file names, image::isCompletePng (which
 // --skip-existing trusts, so every kind of damage must read as incomplete) and the
 // manifest's lines and the indices an existing one lists.
 #include "image/complete_png.h"
@@ -56,15 +56,15 @@ TEST(BatchOutput, aPatternNeedsExactlyOneFrameNumber) {
 // writes it.
 std::string realPng(uint32_t width, uint32_t height) {
     const std::vector<uint8_t> rgba(std::size_t(width) * height * 4, 200);
-    const std::vector<render::PngText> text{{"Software", "vkphong test"}};
-    const std::vector<uint8_t> bytes = render::encodePng(width, height, rgba, text);
+    const std::vector<image::PngText> text{{"Software", "vkphong test"}};
+    const std::vector<uint8_t> bytes = image::encodePng(width, height, rgba, text);
     return {bytes.begin(), bytes.end()};
 }
 
 class BatchCompletePng : public ::testing::Test {
 protected:
     bool complete(const std::string& bytes, uint32_t width = 5, uint32_t height = 3) const {
-        return isCompletePng(dir_.write("frame.png", bytes), width, height);
+        return image::isCompletePng(dir_.write("frame.png", bytes), width, height);
     }
     const test::TempDir dir_;
     const std::string png_ = realPng(5, 3);
@@ -108,7 +108,7 @@ TEST_F(BatchCompletePng, imageDataThatDoesNotInflateToItsRowsIsNot) {
     std::string corrupt = png_;
     const std::size_t idat = png_.find("IDAT");
     ASSERT_NE(idat, std::string::npos);
-    const std::size_t length = render::bigEndian32(png_, idat - 4);
+    const std::size_t length = image::bigEndian32(png_, idat - 4);
     corrupt[idat + 4 + length / 2] = char(corrupt[idat + 4 + length / 2] ^ 0x55);
     const std::string typeAndData = corrupt.substr(idat, 4 + length);
     const uint32_t crc = uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(typeAndData.data()), uInt(typeAndData.size())));
@@ -132,9 +132,9 @@ TEST_F(BatchCompletePng, aChunkLengthPastTheEndIsNot) {
 }
 
 TEST_F(BatchCompletePng, whatIsNotAReadableFileIsNot) {
-    EXPECT_FALSE(isCompletePng(dir_.path() / "missing.png", 5, 3));
-    EXPECT_FALSE(isCompletePng(dir_.path(), 5, 3));
-    EXPECT_FALSE(isCompletePng("/dev/zero", 5, 3));  // refused before reading, not read forever
+    EXPECT_FALSE(image::isCompletePng(dir_.path() / "missing.png", 5, 3));
+    EXPECT_FALSE(image::isCompletePng(dir_.path(), 5, 3));
+    EXPECT_FALSE(image::isCompletePng("/dev/zero", 5, 3));  // refused before reading, not read forever
 }
 
 TEST(BatchManifest, aLineHasItsFieldsInOrder) {

@@ -1,4 +1,4 @@
-// render::compareImages against CLI.md's rule in closed form: the fraction of pixels in
+// image::compareImages against CLI.md's rule in closed form: the fraction of pixels in
 // which any channel differs by more than T must be at most F. Synthetic images, so the
 // counts are known exactly; the boundaries (exactly T, exactly F) are checked both ways.
 #include "image/image_compare.h"
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace vkphong::render {
+namespace vkphong::image {
 namespace {
 
 // `pixels` grey opaque pixels.
@@ -132,4 +132,4 @@ TEST(ImageCompare, theHeatRampRunsBlueRedYellow) {
 }
 
 }  // namespace
-}  // namespace vkphong::render
+}  // namespace vkphong::image

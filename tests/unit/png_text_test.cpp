@@ -1,4 +1,4 @@
-// render::encodePng's tEXt chunks and render::decodePng: text round-trips, the pixels
+// image::encodePng's tEXt chunks and image::decodePng: text round-trips, the pixels
 // do not depend on it, and what is not a PNG is refused with a clear message.
 #include "image/png_file.h"
 #include "image/png_read.h"
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::render {
+namespace vkphong::image {
 namespace {
 
 std::vector<uint8_t> gradient(uint32_t width, uint32_t height) {
@@ -66,4 +66,4 @@ TEST(PngRead, aTruncatedPngIsRefused) {
 }
 
 }  // namespace
-}  // namespace vkphong::render
+}  // namespace vkphong::image

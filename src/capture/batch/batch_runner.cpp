@@ -142,7 +142,7 @@ struct InFlight {
     std::string file;
     std::string parametersJson;
     float time = 0.0f;
-    std::vector<render::PngText> text;
+    std::vector<image::PngText> text;
 };
 
 // --- The batch ---------------------------------------------------------------------------
@@ -209,7 +209,7 @@ private:
         for (std::size_t index = frames_.first; index < frames_.end; ++index) {
             const std::string file = outputs_.name(index);
             const std::vector<std::string> listed = manifest_.listedSha256(index);
-            bool done = batch::isCompletePng(file, width(), height());
+            bool done = image::isCompletePng(file, width(), height());
             if (done && !listed.empty()) {
                 const std::string sha = io::sha256HexOfFile(file);  // streamed
                 done = std::find(listed.begin(), listed.end(), sha) != listed.end();

@@ -47,7 +47,7 @@ std::vector<FrameDone> FrameEncoders::finish() {
 }
 
 FrameDone FrameEncoders::encodeAndWrite(const FrameJob& job) const {
-    const std::vector<uint8_t> png = render::encodePng(width_, height_, job.rgba, job.text);
+    const std::vector<uint8_t> png = image::encodePng(width_, height_, job.rgba, job.text);
     job.output.write(png);
     const std::string_view bytes(reinterpret_cast<const char*>(png.data()), png.size());
     return {job.index, job.output.given().string(), job.parametersJson, job.time, io::sha256Hex(bytes)};

@@ -24,7 +24,7 @@ struct FrameJob {
     std::size_t index = 0;
     io::OutputFile output;
     std::vector<uint8_t> rgba;
-    std::vector<render::PngText> text;
+    std::vector<image::PngText> text;
     std::string parametersJson;  // for the manifest
     float time = 0.0f;
 };
