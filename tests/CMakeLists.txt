@@ -23,8 +23,23 @@ function(vkphong_add_binary_test name source)
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")
 endfunction()
 
+# A library's own tests with no GPU and no window, one binary per room: they run in
+# milliseconds. The data folders are where tests read shipped assets, test files and seeds.
+function(vkphong_add_unit_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} vkphong_unit_support GTest::gtest_main vkphong_warnings)
+  target_compile_definitions(${name} PRIVATE VKPHONG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+    VKPHONG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" VKPHONG_FUZZ_SEEDS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz")
+  gtest_discover_tests(${name})
+endfunction()
+
 add_subdirectory(support)
-add_subdirectory(unit)
+add_subdirectory(io)
+add_subdirectory(scene)
+add_subdirectory(import)
+add_subdirectory(scenefile)
+add_subdirectory(image)
 add_subdirectory(capture)
 add_subdirectory(render)
 add_subdirectory(cli)

@@ -7,6 +7,7 @@ add_executable(capture_tests
   batch_progress_test.cpp
   metadata_test.cpp
   camera_placement_test.cpp)
-target_link_libraries(capture_tests PRIVATE vkphong_capture GTest::gtest_main vkphong_warnings)
-target_include_directories(capture_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)  # test_util.h: TempDir
+target_link_libraries(capture_tests PRIVATE vkphong_capture vkphong_unit_support GTest::gtest_main vkphong_warnings)
 gtest_discover_tests(capture_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")
+
+add_subdirectory(batch)

@@ -3,6 +3,11 @@ vkphong_add_binary_test(viewer_tests viewer_test.cpp)
 vkphong_add_binary_test(viewer_keys_tests viewer_keys_test.cpp)
 vkphong_add_binary_test(viewer_reload_tests viewer_reload_test.cpp)
 
+# The viewer's controls library: sliders' values, the panel's edits, the orbit camera.
+vkphong_add_unit_test(viewer_controls_tests
+  SOURCES controls_test.cpp edits_test.cpp orbit_camera_test.cpp
+  LIBS vkphong_viewer_controls vkphong_scenefile)
+
 # The viewer library's plain logic (key table, view state), no window: milliseconds.
 add_executable(viewer_unit_tests view_state_test.cpp key_table_test.cpp heap_policy_test.cpp light_markers_test.cpp
                animation_clock_test.cpp)
