@@ -5,7 +5,7 @@
 #include "scene/animation.h"
 #include "scenefile/loader.h"
 #include "scenefile/model_scene.h"
-#include "scene/transform_check.h"
+#include "scenefile/transform_check.h"
 
 #include "capture/errors.h"
 
@@ -21,9 +21,10 @@ void printAll(const char* kind, const std::vector<std::string>& lines) {
 
 }  // namespace
 
-scene::Scene loadSceneFile(const RenderOptions& options) {
+scene::Scene loadSceneFile(const RenderOptions& options, scene::NodePaths* paths) {
     // A model file alone is a scene of its own (CLI.md, "Additions").
-    return scene::isModelFile(options.scene) ? scene::sceneForModel(options.scene) : scene::loadScene(options.scene);
+    return scene::isModelFile(options.scene) ? scene::sceneForModel(options.scene, {}, paths)
+                                              : scene::loadScene(options.scene, {}, paths);
 }
 
 std::vector<std::string> applyOverrides(const RenderOptions& options, scene::Scene& scene, float time,
@@ -48,10 +49,11 @@ void printNotes(const std::vector<std::string>& notes) { printAll("note", notes)
 // run that fails prints its one error alone; the viewer prints them again per reload,
 // never per frame.
 scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
-    scene::Scene scene = loadSceneFile(options);
+    scene::NodePaths paths;
+    scene::Scene scene = loadSceneFile(options, &paths);
     printNotes(applyOverrides(options, scene, options.time, {}));
     printAll("warning", scene.loadWarnings);
-    printAll("warning", scene::singularTransformWarnings(scene, scene.parameterValues()));
+    printAll("warning", scene::singularTransformWarnings(scene, paths, scene.parameterValues()));
     return scene;
 }
 

@@ -4,6 +4,7 @@
 #include "capture/render_options.h"
 
 #include "scene/scene.h"
+#include "scenefile/node_paths.h"
 
 #include <span>
 #include <string>
@@ -18,8 +19,9 @@ namespace vkphong::capture {
 scene::Scene loadSceneWithOverrides(const RenderOptions& options);
 
 // Its two steps, for a batch that sets the parameters anew per frame:
-// the file (or the model file's own scene) with no override,
-scene::Scene loadSceneFile(const RenderOptions& options);
+// the file (or the model file's own scene) with no override (and, when `paths` is
+// given, where the file holds each node, for singularTransformWarnings),
+scene::Scene loadSceneFile(const RenderOptions& options, scene::NodePaths* paths = nullptr);
 // then the animation at `time`, --set, `values` (a frame's own, after --set) and the
 // camera options. Returns the notes for clamped values, to print with printNotes.
 std::vector<std::string> applyOverrides(const RenderOptions& options, scene::Scene& scene, float time,

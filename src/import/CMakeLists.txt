@@ -8,6 +8,8 @@ add_library(vkphong_import STATIC
   data_uri.cpp
   file_reference.cpp
   json_parse.cpp
+  json_path.cpp
+  quoted.cpp
   gltf/glb.cpp
   gltf/gltf_check.cpp
   gltf/gltf_file.cpp

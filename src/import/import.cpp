@@ -23,8 +23,8 @@ bool isModelFile(const std::filesystem::path& path) {
     return ext == ".gltf" || ext == ".glb" || ext == ".obj";
 }
 
-ImportedModel importModel(const std::filesystem::path& path, const ImportBudget& budget, const JsonPath& base) {
-    return lowerExtension(path) == ".obj" ? importObj(path, base, budget) : importGltf(path, base, budget);
+ImportedModel importModel(const std::filesystem::path& path, const ImportBudget& budget) {
+    return lowerExtension(path) == ".obj" ? importObj(path, budget) : importGltf(path, budget);
 }
 
 }  // namespace vkphong::scene

@@ -3,7 +3,6 @@
 #pragma once
 
 #include "import/imported_model.h"
-#include "scene/json_path.h"
 
 #include <filesystem>
 
@@ -13,9 +12,8 @@ namespace vkphong::scene {
 // rather than a scene.
 bool isModelFile(const std::filesystem::path& path);
 
-// The model in `path`: .obj by importObj, anything else by importGltf. Its nodes' JSON
-// paths start at `base` (the scene file's import node; none for a model given alone).
+// The model in `path`: .obj by importObj, anything else by importGltf.
 // Throws ImportError "FILE: what".
-ImportedModel importModel(const std::filesystem::path& path, const ImportBudget& budget, const JsonPath& base = {});
+ImportedModel importModel(const std::filesystem::path& path, const ImportBudget& budget);
 
 }  // namespace vkphong::scene

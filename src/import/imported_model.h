@@ -2,7 +2,6 @@
 // cameras, and what it read, as plain data the loader and sceneForModel merge.
 #pragma once
 
-#include "scene/json_path.h"
 #include "scene/limits.h"
 #include "scene/scene.h"
 
@@ -15,15 +14,6 @@
 
 namespace vkphong::scene {
 
-// What the scene holds already, against Limits, so the model's own nodes, geometry and
-// triangles are refused with the loader's messages before they are built.
-struct ImportBudget {
-    Limits limits;
-    std::size_t nodes = 0, geometry = 0, triangles = 0;  // used so far
-    int depth = 1;  // the depth of the node the model goes under (root is 1)
-    std::size_t lights = 0;  // used so far, against kMaxLights
-};
-
 struct ImportedModel {
     std::vector<Node> roots;  // geometry indexes the meshes and materials below
     std::vector<Mesh> meshes;
@@ -35,6 +25,9 @@ struct ImportedModel {
     // By glTF index; none if no node uses it. nodePath from the roots: roots[nodePath[0]]...
     std::vector<std::optional<ImportedCamera>> cameras;
     std::vector<std::size_t> preorder;  // the glTF index of each node of `roots`, depth first
+    // Whether a scene file names the nodes by index (glTF: "nodes[N]"); an OBJ's one node
+    // is named by the import itself (scenefile/node_paths.h).
+    bool nodesByIndex = true;
     std::vector<std::filesystem::path> files;            // the file, then its buffers and images
     std::vector<std::string> warnings;                   // "FILE: what"
     std::size_t nodeCount = 0, geometryCount = 0, triangleCount = 0;

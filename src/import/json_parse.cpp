@@ -1,5 +1,5 @@
 #include "import/json_parse.h"
-#include "scene/json_path.h"
+#include "import/json_path.h"
 
 #include <algorithm>
 #include <set>

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "scene/limits.h"
-#include "scene/quoted.h"
-#include "scene/scene_error.h"
+#include "import/quoted.h"
+#include "import/scene_error.h"
 
 #include <nlohmann/json.hpp>
 

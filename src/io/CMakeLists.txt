@@ -3,6 +3,7 @@
 # and gpu, so it depends on neither.
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 add_library(vkphong_io STATIC
+  byte_limit.cpp
   input_file.cpp
   input_record.cpp
   confine.cpp

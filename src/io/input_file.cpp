@@ -1,11 +1,11 @@
 #include "input_file.h"
 
+#include "byte_limit.h"
 #include "confine.h"
 #include "huge_pages.h"
 #include "input_record.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
@@ -17,16 +17,6 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
     throw InputFileError(path.string() + ": " + what);
-}
-
-std::string bytesText(std::uint64_t bytes) {
-    constexpr double kMiB = 1024.0 * 1024.0;
-    char text[64];
-    if (bytes >= (std::uint64_t(1) << 20))
-        std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / kMiB);
-    else
-        std::snprintf(text, sizeof text, "%llu bytes", static_cast<unsigned long long>(bytes));
-    return text;
 }
 
 void checkStat(const std::filesystem::path& path, const struct stat& st) {
@@ -70,15 +60,9 @@ std::string kindOf(mode_t mode) {
 }
 
 std::uint64_t inputSizeLimit() {
-    const char* text = std::getenv("VKPHONG_MAX_INPUT_BYTES");
-    if (!text || !*text) return kDefaultInputLimit;
-    std::uint64_t value = 0;
-    const char* end = text + std::strlen(text);
-    const auto [ptr, ec] = std::from_chars(text, end, value);
-    if (ec != std::errc() || ptr != end || value == 0)
-        throw InputFileError(std::string("VKPHONG_MAX_INPUT_BYTES: expected a positive integer (bytes), got \"") +
-                             text + "\"");
-    return value;
+    return byteLimitFromEnvironment("VKPHONG_MAX_INPUT_BYTES", kDefaultInputLimit, [](const std::string& text) {
+        throw InputFileError("VKPHONG_MAX_INPUT_BYTES: expected a positive integer (bytes), got \"" + text + "\"");
+    });
 }
 
 void checkInputFile(const std::filesystem::path& path) { checkInputFileAt(path, fileToOpen(path)); }

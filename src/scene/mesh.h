@@ -4,10 +4,8 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
 #include <glm/glm.hpp>
 #include <optional>
-#include <string>
 #include <string_view>
 #include <vector>
 
@@ -38,19 +36,5 @@ Mesh makeCylinder(int slices = 48);
 
 // The built-in mesh of that name (box, plane, sphere, cylinder), or nothing.
 std::optional<Mesh> builtinMesh(std::string_view name);
-
-// The most triangles one OBJ may hold by default. Each has at most three vertices of
-// its own, so 12 million vertices: far inside what the uint32 indices can address.
-inline constexpr std::size_t kMaxObjTriangles = 4'000'000;
-
-// Loads a Wavefront OBJ as one two-sided mesh (docs/scene_format.md, "OBJ files"):
-// every face ear clipped, flat Newell normals where the file gives none, zero normals
-// replaced and faces without area dropped, each counted in a line added to `warnings`
-// (when given). The file is read with io::readInputFile (a regular file within the
-// input size limit); its mtllib lines are skipped, since materials come from the scene.
-// Throws std::runtime_error naming the file on failure, also over `maxTriangles`
-// triangles.
-Mesh loadObj(const std::filesystem::path& path, std::size_t maxTriangles = kMaxObjTriangles,
-             std::vector<std::string>* warnings = nullptr);
 
 }  // namespace vkphong::scene

@@ -3,7 +3,7 @@
 // the camera. Plain data; no Vulkan.
 #pragma once
 
-#include "scene/json_path.h"
+#include "scene/limits.h"
 #include "scene/mesh.h"
 #include "scene/texture.h"
 
@@ -68,9 +68,6 @@ struct Light {
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k0, k1, k2: att = 1 / (k0 + k1 d + k2 d^2)
 };
 
-// The renderer's per-frame light array has this many slots (shaders/shared.h).
-inline constexpr std::size_t kMaxLights = 8;
-
 struct Camera {
     // gluPerspective(fovy, ...), or glOrtho with a view volume `height` high, as wide as
     // the image's aspect makes it, centred on the view axis (fovy then unused).
@@ -92,7 +89,6 @@ struct Geometry {
 
 struct Node {
     std::string name;
-    JsonPath path;        // where the file holds it ("root.children[1]"), for warnings
     Transform transform;  // the edge from the parent
     std::vector<Geometry> geometry;
     std::vector<Light> lights;  // placed by the node's matrix every frame (a lamp on the arm)

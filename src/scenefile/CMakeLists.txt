@@ -7,7 +7,9 @@ add_library(vkphong_scenefile STATIC
   animation_reader.cpp
   light_reader.cpp
   import_reader.cpp
-  model_scene.cpp)
+  model_scene.cpp
+  node_paths.cpp
+  transform_check.cpp)
 target_include_directories(vkphong_scenefile PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_scenefile BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)

@@ -27,12 +27,6 @@ std::string listed(const std::vector<std::string>& names) {
     return out;
 }
 
-// The JSON paths a second import of a file gives its nodes: its own.
-void rebase(std::vector<Node>& roots, const JsonPath& base, const std::vector<std::size_t>& preorder) {
-    std::size_t next = 0;
-    eachNode(roots, [&](Node& n) { n.path = base.key("nodes").index(preorder.at(next++)); });
-}
-
 }  // namespace
 
 void ModelImports::read(const Reader& r, Node& node, int depth, const std::vector<std::size_t>& treePath,
@@ -40,7 +34,7 @@ void ModelImports::read(const Reader& r, Node& node, int depth, const std::vecto
     if (!sceneMaterials_) sceneMaterials_ = scene_.materials.size();  // the tree is read after the materials
     const Reader import = r.at("import");
     const bool seen = loaded_.count((folder_ / import.string()).string()) > 0;
-    const Loaded& loaded = load(import, r, depth, counts);
+    const Loaded& loaded = load(import, depth, counts);
     const ImportedModel& model = loaded.model;
     if (!seen) counts.triangles += model.triangleCount;  // a mesh counts once however often drawn
     counts.nodes += model.nodeCount;
@@ -55,7 +49,7 @@ void ModelImports::read(const Reader& r, Node& node, int depth, const std::vecto
                     "together); this import brings the count to " + std::to_string(counts.lights));
     }
     std::vector<Node> roots = model.roots;
-    if (seen) rebase(roots, r.path().key("import"), model.preorder);
+    paths_.addImported(treePath, model, r.path().key("import"), seen);
     std::vector<Material> materials = model.materials;
     std::vector<std::optional<std::uint32_t>> mapped(materials.size());
     if (auto m = r.find("materials")) mapped = overrides(*m, materials);
@@ -71,7 +65,7 @@ void ModelImports::read(const Reader& r, Node& node, int depth, const std::vecto
     }
 }
 
-ModelImports::Loaded& ModelImports::load(const Reader& path, const Reader& node, int depth, const LoadCounts& counts) {
+ModelImports::Loaded& ModelImports::load(const Reader& path, int depth, const LoadCounts& counts) {
     const std::string written = path.string();
     if (written.empty()) path.fail("expected a path to a .gltf, .glb or .obj file, got an empty string");
     const std::filesystem::path file = folder_ / written;
@@ -79,7 +73,7 @@ ModelImports::Loaded& ModelImports::load(const Reader& path, const Reader& node,
     const ImportBudget budget{limits_, counts.nodes, counts.geometry, counts.triangles, depth, counts.lights};
     Loaded loaded;
     try {
-        loaded.model = importModel(file, budget, node.path().key("import"));
+        loaded.model = importModel(file, budget);
     } catch (const ImportError& e) {
         path.fail(e.what());
     }

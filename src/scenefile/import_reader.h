@@ -5,6 +5,7 @@
 
 #include "import/imported_model.h"
 #include "scenefile/json_reader.h"
+#include "scenefile/node_paths.h"
 
 #include <filesystem>
 #include <functional>
@@ -23,12 +24,14 @@ class ModelImports {
 public:
     using TransformReader = std::function<Transform(const Reader&)>;
 
-    ModelImports(Scene& scene, std::filesystem::path folder, const Limits& limits, TransformReader readTransform)
-        : scene_(scene), folder_(std::move(folder)), limits_(limits), readTransform_(std::move(readTransform)) {}
+    ModelImports(Scene& scene, NodePaths& paths, std::filesystem::path folder, const Limits& limits,
+                 TransformReader readTransform)
+        : scene_(scene), paths_(paths), folder_(std::move(folder)), limits_(limits), readTransform_(std::move(readTransform)) {}
 
     // The node `r` (at depth `depth`, reached by `treePath` from the root) imports a
     // model: its children, joints and material overrides go into `node`; `counts` grow
-    // by what the model adds. The scene's first import gives Scene::modelCameras.
+    // by what the model adds, and the paths the model's nodes. The scene's first import
+    // gives Scene::modelCameras.
     void read(const Reader& r, Node& node, int depth, const std::vector<std::size_t>& treePath, LoadCounts& counts);
 
 private:
@@ -37,13 +40,14 @@ private:
         std::uint32_t meshBase = 0;     // where its meshes start in Scene::meshes
         std::uint32_t textureBase = 0;  // and its textures in Scene::textures
     };
-    Loaded& load(const Reader& path, const Reader& node, int depth, const LoadCounts& counts);
+    Loaded& load(const Reader& path, int depth, const LoadCounts& counts);
     void applyJoints(const Reader& joints, std::vector<Node>& roots) const;
     std::vector<std::optional<std::uint32_t>> overrides(const Reader& materials, std::vector<Material>& imported) const;
     void merge(const Reader& import, const Loaded& loaded, std::vector<Material> materials,
                const std::vector<std::optional<std::uint32_t>>& mapped, std::vector<Node>& roots);
 
     Scene& scene_;
+    NodePaths& paths_;
     std::filesystem::path folder_;
     Limits limits_;
     TransformReader readTransform_;

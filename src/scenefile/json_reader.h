@@ -4,7 +4,7 @@
 #pragma once
 
 #include "import/json_parse.h"
-#include "scene/json_path.h"
+#include "import/json_path.h"
 #include "scenefile/loader.h"
 
 #include <algorithm>

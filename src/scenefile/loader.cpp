@@ -19,7 +19,7 @@
 #include "scenefile/loader.h"
 
 #include "import/json_parse.h"
-#include "scene/json_path.h"
+#include "import/obj/obj.h"
 #include "scenefile/animation_reader.h"
 #include "scenefile/camera_reader.h"
 #include "scenefile/light_reader.h"
@@ -65,6 +65,8 @@ public:
         if (placedAfterTree(camera)) scene_.camera = readPlacedCamera(camera, scene_);
         return std::move(scene_);
     }
+
+    NodePaths takePaths() { return std::move(paths_); }
 
 private:
     static void readFormat(const Reader& r) {
@@ -132,7 +134,7 @@ private:
         if (imports) r.fields({"name", "transform", "geometry", "lights", "import", "joints", "materials"});
         else r.fields({"name", "transform", "geometry", "lights", "children"});
         Node node;
-        node.path = r.path();
+        paths_.set(treePath_, r.path());
         if (auto n = r.find("name")) node.name = n->string();
         if (auto t = r.find("transform")) node.transform = readTransform(*t);
         if (auto g = r.find("geometry")) {
@@ -293,7 +295,8 @@ private:
     LoadCounts counts_;                            // read so far, against limits_
     std::size_t sceneMaterials_ = 0;               // the scene's own; imported ones follow
     std::vector<std::size_t> treePath_;            // child indices down to the node being read
-    ModelImports imports_{scene_, folder_, limits_, [this](const Reader& t) { return readTransform(t); }};
+    NodePaths paths_;                              // each node's JSON path, by treePath_
+    ModelImports imports_{scene_, paths_, folder_, limits_, [this](const Reader& t) { return readTransform(t); }};
 };
 
 // The scene file's text; a file that is not regular or too large is refused unread.
@@ -307,15 +310,18 @@ std::string readSceneFile(const std::filesystem::path& file) {
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file, const Limits& limits) {
-    Scene scene = parseScene(readSceneFile(file), file, limits);
+Scene loadScene(const std::filesystem::path& file, const Limits& limits, NodePaths* paths) {
+    Scene scene = parseScene(readSceneFile(file), file, limits, paths);
     scene.inputFiles.insert(scene.inputFiles.begin(), file);
     return scene;
 }
 
-Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits) {
+Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits, NodePaths* paths) {
     const Json document = parseJson(json, origin.string());
-    return SceneReader(origin, limits).read(document);
+    SceneReader reader(origin, limits);
+    Scene scene = reader.read(document);
+    if (paths) *paths = reader.takePaths();
+    return scene;
 }
 
 std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value) {

@@ -3,9 +3,11 @@
 //   robot.json: root.children[1].transform[0].rotate.axis: axis must not be zero
 #pragma once
 
+#include "scenefile/node_paths.h"
+
 #include "scene/limits.h"
 #include "scene/scene.h"
-#include "scene/scene_error.h"
+#include "import/scene_error.h"
 
 #include <cstddef>
 #include <filesystem>
@@ -19,12 +21,14 @@
 namespace vkphong::scene {
 
 // Loads and validates; obj meshes resolve relative to the file's folder. The scene's
-// inputFiles are the file itself, then each OBJ it read.
-Scene loadScene(const std::filesystem::path& file, const Limits& limits = {});
+// inputFiles are the file itself, then each OBJ it read. `paths`, when given, receives
+// where the file holds each node, for messages (singularTransformWarnings).
+Scene loadScene(const std::filesystem::path& file, const Limits& limits = {}, NodePaths* paths = nullptr);
 
 // The same from text; `origin` names the file in messages and anchors obj paths. The
 // scene's inputFiles are the OBJs it read (the text came from no file).
-Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits = {});
+Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits = {},
+                 NodePaths* paths = nullptr);
 
 // `--set name=value`: sets the parameter, clamped to its min/max. An unknown name or a
 // value that is not finite throws SceneError naming it. Returns a note when the value

@@ -18,7 +18,7 @@ void addDefaultLights(Scene& scene) {
 }
 
 // The model under the root: its nodes, meshes, materials and textures as imported.
-void addModel(Scene& scene, const std::filesystem::path& path, const Limits& limits) {
+void addModel(Scene& scene, const std::filesystem::path& path, const Limits& limits, NodePaths* paths) {
     ImportedModel model;
     const ImportBudget budget{limits, 1, 0, 0, 1};
     try {
@@ -26,6 +26,7 @@ void addModel(Scene& scene, const std::filesystem::path& path, const Limits& lim
     } catch (const ImportError& e) {
         throw SceneError(e.what());
     }
+    if (paths) paths->addImported({}, model, {});  // "nodes[N]" as in the model's own messages
     scene.meshes = std::move(model.meshes);
     for (const std::string& name : model.meshNames) scene.meshNames.push_back(path.string() + ": " + name);
     scene.materials = std::move(model.materials);
@@ -38,10 +39,10 @@ void addModel(Scene& scene, const std::filesystem::path& path, const Limits& lim
 
 }  // namespace
 
-Scene sceneForModel(const std::filesystem::path& path, const Limits& limits) {
+Scene sceneForModel(const std::filesystem::path& path, const Limits& limits, NodePaths* paths) {
     Scene scene;
     scene.file = path;
-    addModel(scene, path, limits);
+    addModel(scene, path, limits, paths);
     // A model that brings its own lights (KHR_lights_punctual) is lit by them alone, as
     // its author lit it, with the same ambient so unlit sides are not black.
     if (worldLights(scene, {}).empty()) addDefaultLights(scene);

@@ -17,6 +17,7 @@ namespace vkphong::scene {
 // kDefaultFitDirection (Camera::fit is set: fit again with the image's aspect). A model
 // that draws nothing is refused. Throws SceneError "MODEL: what"; the scene's
 // loadWarnings hold the import's warnings, its inputFiles the model and its files.
-Scene sceneForModel(const std::filesystem::path& path, const Limits& limits = {});
+// `paths`, when given, receives the nodes' JSON paths ("nodes[N]"), as loadScene gives them.
+Scene sceneForModel(const std::filesystem::path& path, const Limits& limits = {}, NodePaths* paths = nullptr);
 
 }  // namespace vkphong::scene

@@ -1,6 +1,6 @@
 # The capture library's tests (vkphong_capture): the batch's encoders, manifest file and
-# progress line, the metadata chunks and camera placement. Only the metadata's device
-# chunks need a device (lavapipe); the rest runs in milliseconds.
+# progress line, the metadata chunks and camera placement, with no device: they run in
+# milliseconds.
 add_executable(capture_tests
   frame_encoders_test.cpp
   manifest_file_test.cpp
@@ -9,4 +9,10 @@ add_executable(capture_tests
   camera_placement_test.cpp)
 target_link_libraries(capture_tests PRIVATE vkphong_capture GTest::gtest_main vkphong_warnings)
 target_include_directories(capture_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)  # test_util.h: TempDir
-gtest_discover_tests(capture_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")
+# No Vulkan environment: a test here that reached for a device would fail.
+gtest_discover_tests(capture_tests)
+
+# The metadata's device and driver chunks need a device (lavapipe), as render_tests do.
+add_executable(capture_device_tests metadata_device_test.cpp)
+target_link_libraries(capture_device_tests PRIVATE vkphong_capture GTest::gtest_main vkphong_warnings)
+gtest_discover_tests(capture_device_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")

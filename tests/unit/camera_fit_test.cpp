@@ -149,10 +149,11 @@ TEST(ModelFiles, anObjAloneIsASceneWithDefaultLightsMaterialAndAFittedCamera) {
 }
 
 TEST(ModelFiles, aGltfAloneKeepsItsNodesUnderTheRootAndItsMaterials) {
-    const Scene s = sceneForModel(test::gltfData("hierarchy.gltf"));
+    NodePaths paths;
+    const Scene s = sceneForModel(test::gltfData("hierarchy.gltf"), {}, &paths);
     ASSERT_EQ(s.root.children.size(), 1u);
     EXPECT_EQ(s.root.children[0].name, "base");
-    EXPECT_EQ(s.root.children[0].path.text(), "nodes[0]");
+    EXPECT_EQ(paths.of({0}).text(), "nodes[0]");
     EXPECT_EQ(s.materials.at(0).name, "Gold");
     EXPECT_TRUE(s.camera.fit);
 }

@@ -6,7 +6,7 @@
 #include "scenefile/loader.h"
 #include "scene/model_camera.h"
 #include "scenefile/model_scene.h"
-#include "scene/transform_check.h"
+#include "scenefile/transform_check.h"
 #include "scene/traverse.h"
 
 #include "gltf_data.h"
@@ -39,7 +39,7 @@ std::string importing(const std::string& file, const std::string& extra = "") {
            extra + "}";
 }
 
-Scene parse(const std::string& text) { return parseScene(text, "x.json"); }
+Scene parse(const std::string& text, NodePaths* paths = nullptr) { return parseScene(text, "x.json", {}, paths); }
 
 std::string errorOfCamera(const Scene& s, std::size_t index) {
     try {
@@ -62,7 +62,8 @@ const glm::dmat4 kHand = T(0, 0.5, 0) * Rx(45) * S(1, 0.5, 1);
 const glm::dmat4 kEye = T(0, 0, 5);
 
 TEST(GltfScenes, theDefaultScenesNodesBecomeTheImportNodesChildrenWithTheirNames) {
-    const Scene s = parse(sceneText(importing("hierarchy.gltf")));
+    NodePaths paths;
+    const Scene s = parse(sceneText(importing("hierarchy.gltf")), &paths);
     const Node& model = s.root.children.at(0);
     ASSERT_EQ(model.children.size(), 1u);  // scene 1: "other" is only in scene 0
     const Node& base = model.children[0];
@@ -72,7 +73,7 @@ TEST(GltfScenes, theDefaultScenesNodesBecomeTheImportNodesChildrenWithTheirNames
     ASSERT_EQ(base.children[0].children.size(), 2u);
     EXPECT_EQ(base.children[0].children[0].name, "hand");
     EXPECT_EQ(base.children[0].children[1].name, "eye");
-    EXPECT_EQ(base.path.text(), "root.children[0].import.nodes[0]");
+    EXPECT_EQ(paths.of({0, 0}).text(), "root.children[0].import.nodes[0]");
 }
 
 TEST(GltfScenes, anImportedNodesMatrixIsTheProductOfItsGltfAncestorsTRS) {
@@ -209,11 +210,12 @@ TEST(GltfScenes, aModelCameraFollowsTheJointsAtTheGivenValues) {
 TEST(GltfScenes, inputFilesListTheModelAndItsBuffersOnceEach) {
     const test::TempDir dir;
     const auto file = dir.write("scene.json", sceneText(importing("cube.gltf") + ", " + importing("cube.gltf")));
-    const Scene s = loadScene(file);
+    NodePaths paths;
+    const Scene s = loadScene(file, {}, &paths);
     EXPECT_EQ(s.inputFiles, (std::vector<std::filesystem::path>{file, gltfData("cube.gltf"), gltfData("cube_0.bin")}));
     EXPECT_EQ(s.meshes.size(), 2u);  // the box and the cube, read once for both imports
     // The second import's nodes have JSON paths of their own.
-    EXPECT_EQ(s.root.children.at(1).children.at(0).path.text(), "root.children[1].import.nodes[0]");
+    EXPECT_EQ(paths.of({1, 0}).text(), "root.children[1].import.nodes[0]");
 }
 
 TEST(GltfScenes, importWarningsNameTheSceneFileAndTheImport) {
@@ -225,8 +227,9 @@ TEST(GltfScenes, importWarningsNameTheSceneFileAndTheImport) {
 }
 
 TEST(GltfScenes, aSingularImportedTransformIsWarnedWithTheGltfNodesPath) {
-    Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"hand": [{"scale": [1, "theta", 1]}]})")));
-    EXPECT_EQ(singularTransformWarnings(s, s.parameterValues()),
+    NodePaths paths;
+    Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"hand": [{"scale": [1, "theta", 1]}]})")), &paths);
+    EXPECT_EQ(singularTransformWarnings(s, paths, s.parameterValues()),
               std::vector<std::string>{"x.json: root.children[0].import.nodes[2].transform[3].scale: singular transform "
                                        "(determinant 0): geometry below is flat"});
 }

@@ -1,7 +1,7 @@
 // The loader against inputs that would hang it, exhaust memory or mislead: files that
 // are not regular or are too large, keys given twice, paths too long to print, scenes
 // over the documented limits (docs/scene_format.md, "Limits"), and the input file list.
-#include "scene/json_path.h"
+#include "import/json_path.h"
 #include "scenefile/loader.h"
 
 #include "scene_json.h"
@@ -232,11 +232,12 @@ TEST(SceneInputFiles, areTheSceneFileThenEachObjOnceInFirstUseOrder) {
 }
 
 TEST(SceneNodes, rememberTheirJsonPathAndTheSceneItsFile) {
-    const Scene s = parseScene(withRoot(R"({"children": [{}, {"children": [{}]}]})"), "dir/x.json");
+    NodePaths paths;
+    const Scene s = parseScene(withRoot(R"({"children": [{}, {"children": [{}]}]})"), "dir/x.json", {}, &paths);
     EXPECT_EQ(s.file, std::filesystem::path("dir/x.json"));
-    EXPECT_EQ(s.root.path.text(), "root");
-    EXPECT_EQ(s.root.children.at(1).path.text(), "root.children[1]");
-    EXPECT_EQ(s.root.children.at(1).children.at(0).path.text(), "root.children[1].children[0]");
+    EXPECT_EQ(paths.of({}).text(), "root");
+    EXPECT_EQ(paths.of({1}).text(), "root.children[1]");
+    EXPECT_EQ(paths.of({1, 0}).text(), "root.children[1].children[0]");
 }
 
 TEST(JsonPathText, joinsKeysWithDotsAndKeepsLeadingIndicesAsParts) {

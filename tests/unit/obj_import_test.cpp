@@ -5,6 +5,7 @@
 #include "import/default_material.h"
 #include "scenefile/loader.h"
 #include "scenefile/model_scene.h"
+#include "import/obj/obj.h"
 #include "import/obj/obj_import.h"
 
 #include "gltf_data.h"
@@ -29,7 +30,7 @@ std::filesystem::path objData(const std::string& name) {
 }
 
 ImportedModel import(const std::filesystem::path& file, const Limits& limits = {}, std::size_t trianglesSoFar = 0) {
-    return importObj(file, {}, ImportBudget{limits, 0, 0, trianglesSoFar, 1});
+    return importObj(file, ImportBudget{limits, 0, 0, trianglesSoFar, 1});
 }
 
 std::string importError(const std::filesystem::path& file, const Limits& limits = {}, std::size_t trianglesSoFar = 0) {
@@ -414,6 +415,20 @@ TEST(ImportObj, anObjInASceneBringsItsMaterialsNamedForTheFile) {
     ASSERT_EQ(s.loadWarnings.size(), 2u);
     const std::string start = "x.json: root.children[0].import: " + objData("unknown_material.obj").string();
     EXPECT_EQ(s.loadWarnings[0].rfind(start, 0), 0u) << s.loadWarnings[0];
+}
+
+// The reader keeps the JSON paths (scenefile/node_paths.h): an OBJ's one node is named
+// by its import, and as a glTF node's by a second import of the same file.
+TEST(ImportObj, anImportedObjsNodeIsNamedByItsImportAndBySecondImportAsNodes0) {
+    const std::string obj = objData("unknown_material.obj").string();
+    const std::string json = R"({"format": "vkphong-scene/1",
+      "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
+      "root": {"children": [{"import": ")" + obj + R"("}, {"import": ")" + obj + R"("}]}})";
+    NodePaths paths;
+    (void)parseScene(json, "x.json", {}, &paths);
+    EXPECT_EQ(paths.of({}).text(), "root");
+    EXPECT_EQ(paths.of({0, 0}).text(), "root.children[0].import");
+    EXPECT_EQ(paths.of({1, 0}).text(), "root.children[1].import.nodes[0]");
 }
 
 TEST(ImportObj, aTexturedObjGivenAloneIsASceneWithItsTexture) {

@@ -1,6 +1,6 @@
 // Wavefront OBJ loading through tinyobjloader: triangulation, flat normals where the
 // file has none, normals from the file where it has them, errors naming the file.
-#include "scene/mesh.h"
+#include "import/obj/obj.h"
 
 #include "test_util.h"
 

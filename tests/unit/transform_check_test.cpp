@@ -2,7 +2,7 @@
 // below it, with its JSON path, at the parameter values given; none for thin, mirrored
 // or ordinary transforms, nor where nothing is drawn.
 #include "scenefile/loader.h"
-#include "scene/transform_check.h"
+#include "scenefile/transform_check.h"
 
 #include <gtest/gtest.h>
 
@@ -11,17 +11,18 @@ namespace {
 
 using Warnings = std::vector<std::string>;
 
-Scene parse(const std::string& root) {
+Scene parse(const std::string& root, NodePaths* paths = nullptr) {
     return parseScene(R"({"format": "vkphong-scene/1",
         "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
         "parameters": {"s": {"value": 1}, "ax": {"value": 1}},
         "materials": {"m": {}}, "root": )" + root + "}",
-                      "t.json");
+                      "t.json", {}, paths);
 }
 
 Warnings warningsOf(const std::string& root) {
-    const Scene scene = parse(root);
-    return singularTransformWarnings(scene, scene.parameterValues());
+    NodePaths paths;
+    const Scene scene = parse(root, &paths);
+    return singularTransformWarnings(scene, paths, scene.parameterValues());
 }
 
 const std::string kBox = R"({"mesh": "box", "material": "m"})";
@@ -77,9 +78,10 @@ TEST(SingularTransforms, eachSingularTransformIsNamedInFileOrderEvenBelowAnother
 }
 
 TEST(SingularTransforms, theParameterValuesGivenDecide) {
-    const Scene scene = parse(R"({"transform": [{"scale": ["s", 1, "-s"]}], "geometry": [)" + kBox + "]}");
-    EXPECT_EQ(singularTransformWarnings(scene, std::vector<float>{1, 1}), Warnings{});
-    EXPECT_EQ(singularTransformWarnings(scene, std::vector<float>{0, 1}),
+    NodePaths paths;
+    const Scene scene = parse(R"({"transform": [{"scale": ["s", 1, "-s"]}], "geometry": [)" + kBox + "]}", &paths);
+    EXPECT_EQ(singularTransformWarnings(scene, paths, std::vector<float>{1, 1}), Warnings{});
+    EXPECT_EQ(singularTransformWarnings(scene, paths, std::vector<float>{0, 1}),
               Warnings{"t.json: root.transform[0].scale: singular transform (determinant 0): geometry below is flat"});
 }
 
@@ -102,9 +104,10 @@ TEST(SingularTransforms, aFlatProductOfNonSingularOperationsNamesTheGeometry) {
 }
 
 TEST(SingularTransforms, aSceneTraversalRefusesGivesNoWarnings) {
+    NodePaths paths;
     const Scene scene = parse(R"({"transform": [{"rotate": {"angle": 10, "axis": ["ax", 0, 0]}}, {"scale": [0, 1, 1]}],
-        "geometry": [)" + kBox + "]}");
-    EXPECT_EQ(singularTransformWarnings(scene, std::vector<float>{1, 0}), Warnings{});
+        "geometry": [)" + kBox + "]}", &paths);
+    EXPECT_EQ(singularTransformWarnings(scene, paths, std::vector<float>{1, 0}), Warnings{});
 }
 
 TEST(IsSingular, comparesTheDeterminantWithTheColumnLengths) {

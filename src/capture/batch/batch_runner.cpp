@@ -23,7 +23,7 @@
 #include "render/capture_ring.h"
 #include "render/frame.h"
 #include "render/renderer.h"
-#include "scene/transform_check.h"
+#include "scenefile/transform_check.h"
 #include "scene/traverse.h"
 
 #include <algorithm>
@@ -149,10 +149,11 @@ struct InFlight {
 
 class Batch {
 public:
-    Batch(const CaptureOptions& options, scene::Scene& scene, const batch::FramePlan& plan,
+    Batch(const CaptureOptions& options, scene::Scene& scene, const scene::NodePaths& paths, const batch::FramePlan& plan,
           batch::IndexRange frames, Outputs& outputs)
         : options_(options),
           scene_(scene),
+          paths_(paths),
           scenes_(scene, options.render),
           plan_(plan),
           frames_(frames),
@@ -248,7 +249,7 @@ private:
         const batch::FrameSpec spec = plan_.frame(index);
         scenes_.apply(spec);
         if (index == frames_.first)
-            for (const std::string& w : scene::singularTransformWarnings(scene_, scene_.parameterValues()))
+            for (const std::string& w : scene::singularTransformWarnings(scene_, paths_, scene_.parameterValues()))
                 std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
         scene::MatrixStack stack;
         std::vector<scene::Light> lights = scene_.lights;
@@ -294,6 +295,7 @@ private:
 
     const CaptureOptions& options_;
     scene::Scene& scene_;
+    const scene::NodePaths& paths_;  // for the warnings' JSON paths
     FrameScenes scenes_;
     const batch::FramePlan& plan_;
     const batch::IndexRange frames_;
@@ -323,7 +325,8 @@ int runBatchCapture(const CaptureOptions& options) {
     const RenderOptions& ro = options.render;
     checkBatchOptions(options);
     if (!options.batch.manifest.empty()) checkReadableOutput(options.batch.manifest, "--manifest");
-    scene::Scene scene = loadSceneFile(ro);
+    scene::NodePaths paths;
+    scene::Scene scene = loadSceneFile(ro, &paths);
     for (const std::string& warning : scene.loadWarnings) std::fprintf(stderr, "vkphong: warning: %s\n", warning.c_str());
     const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });
     const batch::IndexRange frames = asUsage([&] { return shardFrames(options.batch, plan.count()); });
@@ -333,7 +336,7 @@ int runBatchCapture(const CaptureOptions& options) {
     config.samples = ro.samples;
     config.shaders = captureShaders(ro);
     config.framesInFlight = kFramesInFlight;
-    Batch job = asUsage([&] { return Batch(options, scene, plan, frames, outputs); });
+    Batch job = asUsage([&] { return Batch(options, scene, paths, plan, frames, outputs); });
     refuseFramesOverInputs(outputs, frames);
     timer.mark("scene");
 

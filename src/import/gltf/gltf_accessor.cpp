@@ -1,5 +1,6 @@
 #include "import/gltf/gltf_accessor.h"
 
+#include "scene/limits.h"
 #include "scene/mesh.h"
 
 #include "io/huge_pages.h"

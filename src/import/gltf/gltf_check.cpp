@@ -4,7 +4,7 @@
 // unchecked, as extensions it does not know do unless the file requires them.
 #include "import/gltf/gltf_check.h"
 
-#include "scene/json_path.h"
+#include "import/json_path.h"
 
 #include <algorithm>
 #include <array>

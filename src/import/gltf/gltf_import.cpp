@@ -121,8 +121,8 @@ Transform edgeOf(const tinygltf::Node& n, const std::string& file, const std::st
 
 class Importer {
 public:
-    Importer(GltfFile&& file, const std::filesystem::path& path, const JsonPath& base, const ImportBudget& budget)
-        : gltf_(std::move(file)), model_(gltf_.model), file_(path.string()), base_(base), budget_(budget),
+    Importer(GltfFile&& file, const std::filesystem::path& path, const ImportBudget& budget)
+        : gltf_(std::move(file)), model_(gltf_.model), file_(path.string()), budget_(budget),
           reader_(model_, file_) {}
 
     ImportedModel run() {
@@ -163,7 +163,6 @@ private:
         out_.preorder.push_back(index);
         Node out;
         out.name = n.name;
-        out.path = base_.key("nodes").index(index);
         out.transform = edgeOf(n, file_, where);
         if (n.mesh >= 0) addGeometry(std::size_t(n.mesh), out);
         if (n.skin >= 0) ++skinned_;
@@ -302,7 +301,6 @@ private:
     GltfFile gltf_;
     const tinygltf::Model& model_;
     std::string file_;
-    JsonPath base_;
     ImportBudget budget_;
     AccessorReader reader_;
     ImportedModel out_;
@@ -316,7 +314,7 @@ private:
 
 }  // namespace
 
-ImportedModel importGltf(const std::filesystem::path& path, const JsonPath& base, const ImportBudget& budget) {
+ImportedModel importGltf(const std::filesystem::path& path, const ImportBudget& budget) {
     GltfFile file;
     try {
         file = readGltfFile(path);
@@ -326,7 +324,7 @@ ImportedModel importGltf(const std::filesystem::path& path, const JsonPath& base
         throw ImportError(e.what());
     }
     try {
-        return Importer(std::move(file), path, base, budget).run();
+        return Importer(std::move(file), path, budget).run();
     } catch (const ImportError&) {
         throw;
     } catch (const std::runtime_error& e) {  // the accessor and primitive readers' messages

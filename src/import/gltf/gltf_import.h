@@ -15,8 +15,8 @@
 namespace vkphong::scene {
 
 // Imports the default scene (or scene 0; with no scenes, every node without a parent).
-// Imported nodes' JsonPaths are `base`.nodes[N], so that warnings about their
-// transforms name the glTF node. Throws ImportError "FILE: GLTF.PATH: what".
-ImportedModel importGltf(const std::filesystem::path& path, const JsonPath& base, const ImportBudget& budget);
+// ImportedModel::preorder gives each node's glTF index, so that warnings about their
+// transforms can name the glTF node. Throws ImportError "FILE: GLTF.PATH: what".
+ImportedModel importGltf(const std::filesystem::path& path, const ImportBudget& budget);
 
 }  // namespace vkphong::scene

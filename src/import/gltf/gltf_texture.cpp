@@ -1,5 +1,7 @@
 #include "import/gltf/gltf_texture.h"
 
+#include "import/image/texture.h"
+
 #include <stdexcept>
 
 namespace vkphong::scene {

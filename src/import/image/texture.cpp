@@ -1,12 +1,12 @@
-#include "scene/texture.h"
+#include "import/image/texture.h"
 
 #include "import/image/image_header.h"
 
+#include "io/byte_limit.h"
 #include "io/input_file.h"
 
 #include <stb_image.h>
 
-#include <charconv>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
@@ -17,12 +17,7 @@
 namespace vkphong::scene {
 namespace {
 
-std::string bytesText(std::uint64_t bytes) {
-    if (bytes < (std::uint64_t(1) << 20)) return std::to_string(bytes) + " bytes";
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
-    return text;
-}
+using io::bytesText;
 
 [[noreturn]] void cannotDecode(const std::string& name) {
     const char* reason = stbi_failure_reason();
@@ -58,16 +53,9 @@ void checkSize(const ImageSize& size, const std::string& name) {
 }  // namespace
 
 std::uint64_t textureByteLimit() {
-    const char* text = std::getenv("VKPHONG_MAX_TEXTURE_BYTES");
-    if (!text || !*text) return kDefaultTextureBytes;
-    std::uint64_t value = 0;
-    const char* end = text + std::strlen(text);
-    const auto [ptr, ec] = std::from_chars(text, end, value);
-    if (ec != std::errc() || ptr != end || value == 0) {
-        throw std::runtime_error("VKPHONG_MAX_TEXTURE_BYTES: expected a positive integer (bytes), got " +
-                                 std::string(text).substr(0, 80));
-    }
-    return value;
+    return io::byteLimitFromEnvironment("VKPHONG_MAX_TEXTURE_BYTES", kDefaultTextureBytes, [](const std::string& text) {
+        throw std::runtime_error("VKPHONG_MAX_TEXTURE_BYTES: expected a positive integer (bytes), got " + text.substr(0, 80));
+    });
 }
 
 Texture decodeTexture(std::string_view bytes, std::string name) {

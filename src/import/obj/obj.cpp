@@ -1,6 +1,6 @@
 // Wavefront OBJ as one mesh for the scene's `{"obj": path}`: every face, whatever its
 // usemtl, since the scene gives the material. The mtllib files are not read.
-#include "scene/mesh.h"
+#include "import/obj/obj.h"
 
 #include "import/obj/obj_mesh.h"
 

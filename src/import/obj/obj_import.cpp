@@ -5,7 +5,7 @@
 #include "import/json_parse.h"
 #include "import/obj/obj_mesh.h"
 #include "import/obj/obj_mtl.h"
-#include "scene/texture.h"
+#include "import/image/texture.h"
 
 #include <algorithm>
 #include <map>
@@ -29,8 +29,8 @@ std::vector<std::string> unknownMaterials(const std::string& warnings) {
 
 class ObjImporter {
 public:
-    ObjImporter(const std::filesystem::path& path, const JsonPath& base, const ImportBudget& budget)
-        : path_(path), file_(path.string()), base_(base), budget_(budget), mtl_(path) {}
+    ObjImporter(const std::filesystem::path& path, const ImportBudget& budget)
+        : path_(path), file_(path.string()), budget_(budget), mtl_(path) {}
 
     ImportedModel run() {
         const ObjData data = parseObj(path_, &mtl_);
@@ -105,7 +105,6 @@ private:
         }
         Node node;
         node.name = path_.stem().string();
-        node.path = base_;
         for (ObjGroup& g : built.groups) {
             const std::uint32_t material = g.key >= 0 ? std::uint32_t(g.key) : defaultMaterial();
             node.geometry.push_back(Geometry{static_cast<std::uint32_t>(out_.meshes.size()), material, {}});
@@ -118,6 +117,7 @@ private:
         out_.nodeCount = 1;
         out_.roots.push_back(std::move(node));
         out_.preorder.push_back(0);
+        out_.nodesByIndex = false;  // the import names its one node
     }
 
     std::uint32_t defaultMaterial() {
@@ -130,7 +130,6 @@ private:
 
     const std::filesystem::path& path_;
     std::string file_;
-    JsonPath base_;
     ImportBudget budget_;
     MtlReader mtl_;
     ImportedModel out_;
@@ -140,9 +139,9 @@ private:
 
 }  // namespace
 
-ImportedModel importObj(const std::filesystem::path& path, const JsonPath& base, const ImportBudget& budget) {
+ImportedModel importObj(const std::filesystem::path& path, const ImportBudget& budget) {
     try {
-        return ObjImporter(path, base, budget).run();
+        return ObjImporter(path, budget).run();
     } catch (const ImportError&) {
         throw;
     } catch (const std::runtime_error& e) {  // io::InputFileError, the parser's and builder's: each names the file

@@ -12,6 +12,6 @@ namespace vkphong::scene {
 // One root node named for the file's stem whose geometry is the file's triangles, each
 // `usemtl` group its own mesh and material (from the .mtl files `mtllib` names, or
 // defaultModelMaterial()). Throws ImportError "FILE: what".
-ImportedModel importObj(const std::filesystem::path& path, const JsonPath& base, const ImportBudget& budget);
+ImportedModel importObj(const std::filesystem::path& path, const ImportBudget& budget);
 
 }  // namespace vkphong::scene

@@ -1,4 +1,4 @@
-#include "scene/quoted.h"
+#include "import/quoted.h"
 
 namespace vkphong::scene {
 

@@ -1,5 +1,6 @@
-// JSON paths such as root.children[1].transform[0].rotate.axis, as the loader's messages
-// name elements: cheap to extend (a node can keep its own), shortened when written out.
+// JSON paths such as root.children[1].transform[0].rotate.axis, as the scene file
+// reader's and the glTF checks' messages name elements (so here, below both): cheap to
+// extend (the reader keeps one per node, scenefile/node_paths.h), shortened when written out.
 #pragma once
 
 #include <cstddef>

@@ -3,6 +3,8 @@
 // loading instead of drawing degenerate triangles silently.
 #pragma once
 
+#include "scenefile/node_paths.h"
+
 #include "scene/scene.h"
 
 #include <glm/glm.hpp>
@@ -27,8 +29,10 @@ bool isSingular(const glm::mat4& m);
 //   - a geometry item's own singular operation: "...: this geometry is flat"
 //   - a flat draw no single operation explains (a product of near-singular ones):
 //     "scene.json: root.geometry[0]: singular model matrix (determinant 1e-12): this geometry is flat"
-// `parameters` as for traverse(). A scene that traversal refuses (a rotation axis that
+// `paths` from the reader (loadScene, sceneForModel) name the nodes; `parameters` as for
+// traverse(). A scene that traversal refuses (a rotation axis that
 // the parameters make zero) gives no messages: traversal reports it.
-std::vector<std::string> singularTransformWarnings(const Scene& scene, std::span<const float> parameters);
+std::vector<std::string> singularTransformWarnings(const Scene& scene, const NodePaths& paths,
+                                                   std::span<const float> parameters);
 
 }  // namespace vkphong::scene

@@ -1,4 +1,4 @@
-#include "scene/json_path.h"
+#include "import/json_path.h"
 
 #include <vector>
 

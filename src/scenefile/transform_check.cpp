@@ -1,6 +1,6 @@
-#include "scene/transform_check.h"
+#include "scenefile/transform_check.h"
 
-#include "scene/quoted.h"
+#include "import/quoted.h"
 #include "scene/traverse.h"
 
 #include <algorithm>
@@ -54,8 +54,8 @@ std::optional<Culprit> firstSingular(const Transform& t, const JsonPath& path, s
 // Walks the tree as traverse() does, keeping one stack, and collects the messages.
 class Check {
 public:
-    Check(const Scene& scene, std::span<const float> parameters)
-        : scene_(scene), file_(scene.file.string()), parameters_(parameters), boxes_(scene.meshes.size()) {}
+    Check(const Scene& scene, const NodePaths& paths, std::span<const float> parameters)
+        : scene_(scene), paths_(paths), file_(scene.file.string()), parameters_(parameters), boxes_(scene.meshes.size()) {}
 
     std::vector<std::string> run(const Node& root) {
         visit(root, false);
@@ -67,21 +67,26 @@ private:
     // is singular and has been (or will be) named for it.
     bool visit(const Node& node, bool blamed) {
         const std::size_t at = warnings_.size();
-        const std::optional<Culprit> edge = firstSingular(node.transform, node.path.key("transform"), parameters_);
+        const JsonPath& path = paths_.of(at_);
+        const std::optional<Culprit> edge = firstSingular(node.transform, path.key("transform"), parameters_);
         stack_.push();
         apply(node.transform, parameters_, stack_);
         bool flat = false, overflows = false;
         for (std::size_t i = 0; i < node.geometry.size(); ++i) {
-            flat = drawsFlat(node.geometry[i], node.path.key("geometry").index(i), blamed || edge) || flat;
+            flat = drawsFlat(node.geometry[i], path.key("geometry").index(i), blamed || edge) || flat;
             overflows = overflows || overflowsFloat(node.geometry[i]);
         }
         if (overflows) {
-            std::string where = file_ + ": " + node.path.text();
+            std::string where = file_ + ": " + path.text();
             if (!node.name.empty()) where.append(" ").append(inQuotes(node.name));  // not " " + ...: GCC 12 warns falsely
             warnings_.push_back(where + ": its transform moves its geometry past the float range, or so far from the origin that "
                                 "float positions cannot resolve it: it cannot be drawn");
         }
-        for (const Node& child : node.children) flat = visit(child, blamed || edge) || flat;
+        for (std::size_t i = 0; i < node.children.size(); ++i) {
+            at_.push_back(i);
+            flat = visit(node.children[i], blamed || edge) || flat;
+            at_.pop_back();
+        }
         stack_.pop();
         if (flat && edge) {  // before the messages from below it: file order
             warnings_.insert(warnings_.begin() + std::ptrdiff_t(at), message(*edge, "geometry below is flat"));
@@ -155,6 +160,8 @@ private:
     }
 
     const Scene& scene_;
+    const NodePaths& paths_;
+    TreePath at_;  // the node being visited
     std::string file_;
     std::span<const float> parameters_;
     std::vector<Box> boxes_;  // by mesh, made when first drawn
@@ -170,9 +177,10 @@ bool isSingular(const glm::mat4& m) {
     return std::isfinite(bound) && !(std::abs(glm::determinant(d)) > kSingularRatio * bound);
 }
 
-std::vector<std::string> singularTransformWarnings(const Scene& scene, std::span<const float> parameters) {
+std::vector<std::string> singularTransformWarnings(const Scene& scene, const NodePaths& paths,
+                                                   std::span<const float> parameters) {
     try {
-        return Check(scene, parameters).run(scene.root);
+        return Check(scene, paths, parameters).run(scene.root);
     } catch (const std::invalid_argument&) {
         return {};
     }

@@ -1,0 +1,36 @@
+#include "scenefile/node_paths.h"
+
+namespace vkphong::scene {
+namespace {
+
+// Names `nodes` (under `at`) depth first by `name`, which takes each node's place in
+// the preorder.
+template <typename Name>
+void nameEach(const std::vector<Node>& nodes, TreePath& at, std::size_t& next, NodePaths& paths, Name name) {
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        at.push_back(i);
+        paths.set(at, name(next++));
+        nameEach(nodes[i].children, at, next, paths, name);
+        at.pop_back();
+    }
+}
+
+}  // namespace
+
+const JsonPath& NodePaths::of(const TreePath& node) const {
+    static const JsonPath kNone;
+    const auto found = paths_.find(node);
+    return found == paths_.end() ? kNone : found->second;
+}
+
+void NodePaths::addImported(const TreePath& parent, const ImportedModel& model, const JsonPath& base, bool again) {
+    TreePath at = parent;
+    std::size_t next = 0;
+    if (model.nodesByIndex || again) {
+        nameEach(model.roots, at, next, *this, [&](std::size_t k) { return base.key("nodes").index(model.preorder.at(k)); });
+    } else {
+        nameEach(model.roots, at, next, *this, [&](std::size_t) { return base; });
+    }
+}
+
+}  // namespace vkphong::scene
