@@ -1,4 +1,5 @@
-# The scene file reader: every field, its errors with JSON paths, and hostile files.
+# The scene file reader: every field, its errors with JSON paths, hostile files, and the
+# warnings for singular transforms (which name the nodes by JSON path).
 vkphong_add_unit_test(scenefile_tests
-  SOURCES loader_test.cpp loader_safety_test.cpp
+  SOURCES loader_test.cpp loader_safety_test.cpp transform_check_test.cpp
   LIBS vkphong_scenefile)
