@@ -91,14 +91,14 @@ int runView(const ViewOptions& options) {
     // Checked now, not at exit: a bad path must not cost the user the session.
     const std::optional<io::OutputFile> screenshotFile =
         options.screenshot.empty() ? std::nullopt : std::optional(checkedOutput(options.screenshot, ro));
-    scene::Scene scene = loadSceneWithOverrides(ro);  // a bad scene is refused before any window opens
+    scene::PosedScene posed = loadSceneWithOverrides(ro);  // a bad scene is refused before any window opens
 
     platform::Window window(static_cast<int>(ro.width), static_cast<int>(ro.height), "vkphong");
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(),
                             platform::Window::requiredInstanceExtensions()});
     std::vector<uint8_t> screenshot;
     {
-        viewer::Viewer viewer(instance, window, std::move(config), std::move(scene));
+        viewer::Viewer viewer(instance, window, std::move(config), std::move(posed));
         if (screenshotFile) screenshotFile->refuseInputs();  // the shaders are read now too
         viewer.run();
         screenshot = viewer.lastFramePng();

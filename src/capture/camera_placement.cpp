@@ -40,9 +40,10 @@ void applyProjectionOptions(const RenderOptions& options, scene::Camera& camera)
 }
 
 // --gltf-camera N, placed by its node at the parameters' values after --set.
-scene::Camera gltfCamera(const scene::Scene& scene, uint32_t index, const scene::BoundingSphere& drawn) {
+scene::Camera gltfCamera(const scene::Scene& scene, const scene::Pose& pose, uint32_t index,
+                         const scene::BoundingSphere& drawn) {
     try {
-        return scene::modelCamera(scene, index, scene.parameterValues(), drawn);
+        return scene::modelCamera(scene, index, pose.parameters, drawn);
     } catch (const std::invalid_argument& e) {
         throw UsageError("--gltf-camera " + std::to_string(index) + ": " + scene.file.string() + ": " + e.what());
     }
@@ -76,24 +77,25 @@ void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
     }
 }
 
-void placeCamera(const RenderOptions& options, scene::Scene& scene) {
+void placeCamera(const RenderOptions& options, const scene::Scene& scene, scene::Pose& pose) {
     const bool modelFile = scene::isModelFile(options.scene);
+    scene::Camera& camera = pose.camera;
     // One traversal serves every use below: a large model's vertices are many.
-    const std::optional<scene::BoundingSphere> bounds = scene.camera.fit || options.fit || modelFile || options.gltfCamera
-                                                             ? scene::drawnBounds(scene, scene.parameterValues())
+    const std::optional<scene::BoundingSphere> bounds = camera.fit || options.fit || modelFile || options.gltfCamera
+                                                             ? scene::drawnBounds(scene, pose.parameters)
                                                              : std::nullopt;
     const float aspect = float(options.width) / float(options.height);
     if (options.gltfCamera) {
-        scene.camera = gltfCamera(scene, *options.gltfCamera, bounds.value_or(scene::BoundingSphere{}));
-    } else if (scene.camera.fit && bounds) {
-        scene.camera = scene::fitCamera(scene.camera, *bounds, aspect);
+        camera = gltfCamera(scene, pose, *options.gltfCamera, bounds.value_or(scene::BoundingSphere{}));
+    } else if (camera.fit && bounds) {
+        camera = scene::fitCamera(camera, *bounds, aspect);
     }
-    applyCameraOptions(options, scene.camera);
+    applyCameraOptions(options, camera);
     if (!bounds) return;  // nothing drawn: nothing to frame
     if (options.fit) {
-        scene.camera = scene::fitCamera(scene.camera, *bounds, aspect);
+        camera = scene::fitCamera(camera, *bounds, aspect);
     } else if (modelFile) {
-        scene::encloseSphere(scene.camera, *bounds);
+        scene::encloseSphere(camera, *bounds);
     }
 }
 

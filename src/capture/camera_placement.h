@@ -5,6 +5,7 @@
 
 #include "capture/render_options.h"
 
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 #include <glm/vec3.hpp>
@@ -21,11 +22,12 @@ glm::vec3 parseVector(const std::string& option, const std::string& text);
 // fovy outside (0, 180), a height not above 0) or --fovy sizes an orthographic view.
 void applyCameraOptions(const RenderOptions& options, scene::Camera& camera);
 
-// The camera a command renders with, from the scene's (parameters already set): the
-// model's glTF camera with --gltf-camera N (UsageError if it has none such), or a fitted
-// scene camera fitted again at the image's aspect; then the overrides, then --fit from
-// the direction they leave (eye towards centre). Without --fit, a model file's near and
-// far enclose the model as seen from the final eye, so an override cannot cut it off.
-void placeCamera(const RenderOptions& options, scene::Scene& scene);
+// The camera a command renders with, into pose.camera from the pose's (the scene's, its
+// parameters already set): the model's glTF camera with --gltf-camera N (UsageError if it
+// has none such), or a fitted scene camera fitted again at the image's aspect; then the
+// overrides, then --fit from the direction they leave (eye towards centre). Without --fit,
+// a model file's near and far enclose the model as seen from the final eye, so an
+// override cannot cut it off.
+void placeCamera(const RenderOptions& options, const scene::Scene& scene, scene::Pose& pose);
 
 }  // namespace vkphong::capture

@@ -14,7 +14,7 @@
 #include "render/frame.h"
 #include "image/png_file.h"
 #include "render/renderer.h"
-#include "scene/traverse.h"
+#include "scene/pose.h"
 
 #include <future>
 #include <optional>
@@ -32,8 +32,8 @@ struct Rendered {
 // What the device is given, all made and checked before it exists.
 struct Job {
     scene::Scene& scene;  // its meshes are released once uploaded
-    const scene::DrawList& draws;
-    const shader::FrameUniforms& frame;
+    const scene::Pose& pose;
+    const render::PreparedFrame& frame;
     const render::RendererConfig& config;
     const render::ShadingOptions& shading;
     const CaptureProvenance& origin;
@@ -53,13 +53,14 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
     render::Capture capture(device);
     timer.mark("pipeline");
 
-    capture.render(renderer, job.draws, job.frame);
+    capture.render(renderer, job.frame.draws, job.frame.uniforms);
     timer.mark("render");
     const std::span<const uint8_t> pixels = capture.readback(renderer);
     timer.mark("readback");
     const std::vector<render::PngText> metadata =
         options.noMetadata ? std::vector<render::PngText>{}
-                           : captureMetadata(job.origin, job.scene.parameters, job.shading, device.physical());
+                           : captureMetadata(job.origin, scene::posedParameters(job.scene, job.pose), job.shading,
+                                             device.physical());
     Rendered rendered;
     rendered.png = render::encodePng(job.config.extent.width, job.config.extent.height, pixels, metadata);
     if (!options.reference.ref.empty()) rendered.rgba.assign(pixels.begin(), pixels.end());
@@ -80,12 +81,9 @@ int runCapture(const CaptureOptions& options) {
     if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
     const render::ShadingOptions shading = shadingFromOptions(ro);
     std::future<CaptureProvenance> hashing = startCaptureProvenance(options);
-    scene::Scene scene = loadSceneWithOverrides(ro);
-    scene::MatrixStack stack;
-    std::vector<scene::Light> lights = scene.lights;  // then the nodes' lamps, placed by the same walk
-    const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack, &lights);
-    const float aspect = float(ro.width) / float(ro.height);
-    const shader::FrameUniforms frame = render::makeFrameUniforms(scene, scene.camera, aspect, shading, lights);
+    scene::PosedScene posed = loadSceneWithOverrides(ro);
+    const render::PreparedFrame frame =
+        render::prepareFrame(posed.scene, posed.pose, float(ro.width) / float(ro.height), shading);
     render::RendererConfig config;
     config.extent = {ro.width, ro.height};
     config.samples = ro.samples;
@@ -99,7 +97,7 @@ int runCapture(const CaptureOptions& options) {
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
     timer.mark("instance");
-    const Rendered rendered = renderFrame(options, {scene, draws, frame, config, shading, origin}, instance, timer);
+    const Rendered rendered = renderFrame(options, {posed.scene, posed.pose, frame, config, shading, origin}, instance, timer);
     timer.mark("teardown");
     if (validationFailed(instance)) return kExitFailure;
 

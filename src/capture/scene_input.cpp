@@ -26,19 +26,23 @@ scene::Scene loadSceneFile(const RenderOptions& options) {
     return scene::isModelFile(options.scene) ? scene::sceneForModel(options.scene) : scene::loadScene(options.scene);
 }
 
-std::vector<std::string> applyOverrides(const RenderOptions& options, scene::Scene& scene, float time,
-                                        std::span<const std::pair<std::string, float>> values) {
+std::vector<std::string> applyOverrides(const RenderOptions& options, const scene::Scene& scene, float time,
+                                        std::span<const std::pair<std::string, float>> values, scene::Pose& pose) {
     if (!std::isfinite(time)) throw UsageError("--time: must be a finite number of seconds");
-    scene::applyAnimation(scene, time);  // --set then overrides a tracked parameter
+    pose = scene::filePose(scene);
+    scene::applyAnimation(scene, time, pose);  // --set then overrides a tracked parameter
+    // The loader's setParameter (its names, clamp and messages) on the parameters alone.
+    scene::Scene parameters;
+    parameters.parameters = scene::posedParameters(scene, pose);
     std::vector<std::string> notes;
     for (const std::string& text : options.assignments) {
         const auto [name, value] = scene::parseAssignment(text);
-        if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back("--set " + text + ": " + *clamped);
+        if (auto clamped = scene::setParameter(parameters, name, value)) notes.push_back("--set " + text + ": " + *clamped);
     }
     for (const auto& [name, value] : values)
-        if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back(name + ": " + *clamped);
-    // With the parameters' values after --set.
-    placeCamera(options, scene);
+        if (auto clamped = scene::setParameter(parameters, name, value)) notes.push_back(name + ": " + *clamped);
+    pose.parameters = parameters.parameterValues();
+    placeCamera(options, scene, pose);  // with the parameters' values after --set
     return notes;
 }
 
@@ -47,12 +51,12 @@ void printNotes(const std::vector<std::string>& notes) { printAll("note", notes)
 // Notes and warnings are printed once the scene has loaded with every override, so a
 // run that fails prints its one error alone; the viewer prints them again per reload,
 // never per frame.
-scene::Scene loadSceneWithOverrides(const RenderOptions& options) {
-    scene::Scene scene = loadSceneFile(options);
-    printNotes(applyOverrides(options, scene, options.time, {}));
-    printAll("warning", scene.loadWarnings);
-    printAll("warning", scene::singularTransformWarnings(scene, scene.parameterValues()));
-    return scene;
+scene::PosedScene loadSceneWithOverrides(const RenderOptions& options) {
+    scene::PosedScene posed{loadSceneFile(options), {}};
+    printNotes(applyOverrides(options, posed.scene, options.time, {}, posed.pose));
+    printAll("warning", posed.scene.loadWarnings);
+    printAll("warning", scene::singularTransformWarnings(posed.scene, posed.pose.parameters));
+    return posed;
 }
 
 }  // namespace vkphong::capture

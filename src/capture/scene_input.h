@@ -1,8 +1,11 @@
-// Loading the scene a command names, with its --set overrides applied.
+// Loading the scene a command names, and the pose its overrides give it: the Scene stays
+// as loaded, the overrides (--time, --set, a frame's values, the camera options) go into
+// a scene::Pose.
 #pragma once
 
 #include "capture/render_options.h"
 
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 #include <span>
@@ -12,18 +15,19 @@
 
 namespace vkphong::capture {
 
-// The scene file with the --set overrides applied. On stderr, once per call: a
+// The scene file and its pose with the overrides. On stderr, once per call: a
 // "vkphong: note: --set NAME=VALUE: clamped to max M" per clamped override and a
 // "vkphong: warning: ..." per singular transform (scene::singularTransformWarnings).
-scene::Scene loadSceneWithOverrides(const RenderOptions& options);
+scene::PosedScene loadSceneWithOverrides(const RenderOptions& options);
 
-// Its two steps, for a batch that sets the parameters anew per frame:
+// Its two steps, for a batch that poses the scene anew per frame:
 // the file (or the model file's own scene) with no override,
 scene::Scene loadSceneFile(const RenderOptions& options);
-// then the animation at `time`, --set, `values` (a frame's own, after --set) and the
-// camera options. Returns the notes for clamped values, to print with printNotes.
-std::vector<std::string> applyOverrides(const RenderOptions& options, scene::Scene& scene, float time,
-                                        std::span<const std::pair<std::string, float>> values);
+// then the pose: the file's, with the animation at `time`, --set, `values` (a frame's own,
+// after --set) and the camera options. Returns the notes for clamped values, to print
+// with printNotes.
+std::vector<std::string> applyOverrides(const RenderOptions& options, const scene::Scene& scene, float time,
+                                        std::span<const std::pair<std::string, float>> values, scene::Pose& pose);
 void printNotes(const std::vector<std::string>& notes);
 
 }  // namespace vkphong::capture

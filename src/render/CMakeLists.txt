@@ -4,6 +4,7 @@ add_library(vkphong_render STATIC
   scene_buffers.cpp
   scene_textures.cpp
   renderer.cpp
+  program_cache.cpp
   builtin_variants.cpp
   capture.cpp
   capture_ring.cpp

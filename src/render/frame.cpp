@@ -23,9 +23,13 @@ shader::GpuLight toGpu(const scene::Light& light) {
     return out;
 }
 
-shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, float aspect, ShadingOptions shading) {
-    const std::vector<float> parameters = scene.parameterValues();
-    return makeFrameUniforms(scene, scene.camera, aspect, shading, scene::worldLights(scene, parameters));
+PreparedFrame prepareFrame(const scene::Scene& scene, const scene::Pose& pose, float aspect, ShadingOptions shading) {
+    PreparedFrame frame;
+    frame.lights = scene.lights;  // traverse appends the nodes' lamps
+    scene::MatrixStack stack;
+    frame.draws = scene::traverse(scene, pose.parameters, stack, &frame.lights);
+    frame.uniforms = makeFrameUniforms(scene, pose.camera, aspect, shading, frame.lights);
+    return frame;
 }
 
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::Camera& cam, float aspect,

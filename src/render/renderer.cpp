@@ -1,12 +1,10 @@
 #include "renderer.h"
 
-#include "builtin_variants.h"
 #include "shader_interface_table.h"
 
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/memory.h"
-#include "gpu/shader.h"
 
 #include <algorithm>
 #include <array>
@@ -64,11 +62,8 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
     const VkPushConstantRange push{kPushStages, 0, kPushSize};
     pipelineLayout_ = gpu::makePipelineLayout(vk, setLayouts, {&push, 1});
 
-    vertex_ = gpu::makeShaderModule(vk, config.shaders.vertex);
-    fragment_ = gpu::makeShaderModule(vk, config.shaders.fragment);
-    leanBuiltins_ = config.leanBuiltins;
-    lean_ = leanBuiltins_ && isBuiltinPair(config.shaders.vertex, config.shaders.fragment);
-    vertexLayout_ = vertexLayout(config.shaders.vertexInputs);
+    programs_.emplace(vk, PipelineTarget{pipelineLayout_.get(), colorFormat_, depthFormat_, samples_}, config.shaders,
+                      config.leanBuiltins);
 
     descriptorPool_ = gpu::makeDescriptorPool(vk, bindings, config.framesInFlight);
     for (uint32_t i = 0; i < config.framesInFlight; ++i)
@@ -147,59 +142,7 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background, 
     vkCmdBeginRendering(cmd, &info);
 }
 
-gpu::UniquePipeline Renderer::makePipeline(VkShaderModule vertex, VkShaderModule fragment,
-                                          const gpu::VertexLayout& layout, const PipelineKey& key) const {
-    gpu::PipelineDesc desc{vertex, fragment, pipelineLayout_.get(), layout, colorFormat_, depthFormat_, samples_};
-    desc.specialization.assign(key.begin(), key.end());  // SPEC_LIGHT_COUNT .. SPEC_TEXTURED
-    return gpu::makeGraphicsPipeline(device_.get(), desc);
-}
-
-// The lean pair for `key` (builtin_variants.h), its modules made on first use.
-const Renderer::ModulePair& Renderer::leanModules(const PipelineKey& key) {
-    const bool gouraud = key[SPEC_INTERPOLATION] == INTERPOLATION_GOURAUD, textured = key[SPEC_TEXTURED] != 0;
-    auto found = leanModules_.find({gouraud, textured});
-    if (found == leanModules_.end()) {
-        const ShaderWords words = leanBuiltinPair(gouraud, textured);
-        ModulePair modules{gpu::makeShaderModule(device_.get(), words.vertex),
-                           gpu::makeShaderModule(device_.get(), words.fragment)};
-        found = leanModules_.emplace(std::pair{gouraud, textured}, std::move(modules)).first;
-    }
-    return found->second;
-}
-
-Renderer::Stages Renderer::stagesFor(const PipelineKey& key, bool lean, Stages given) {
-    if (!lean) return given;
-    const ModulePair& modules = leanModules(key);
-    return {modules.vertex.get(), modules.fragment.get()};
-}
-
-VkPipeline Renderer::pipelineFor(const PipelineKey& key) {
-    lastKey_ = key;
-    auto found = pipelines_.find(key);
-    if (found == pipelines_.end()) {
-        const Stages stages = stagesFor(key, lean_, {vertex_.get(), fragment_.get()});
-        found = pipelines_.emplace(key, makePipeline(stages.vertex, stages.fragment, vertexLayout_, key)).first;
-    }
-    return found->second.get();
-}
-
-void Renderer::setShaders(const ShaderCode& shaders) {
-    gpu::UniqueShaderModule vertex = gpu::makeShaderModule(device_.get(), shaders.vertex);
-    gpu::UniqueShaderModule fragment = gpu::makeShaderModule(device_.get(), shaders.fragment);
-    gpu::VertexLayout layout = vertexLayout(shaders.vertexInputs);
-    const bool lean = leanBuiltins_ && isBuiltinPair(shaders.vertex, shaders.fragment);
-    std::map<PipelineKey, gpu::UniquePipeline> pipelines;
-    if (lastKey_) {
-        const Stages stages = stagesFor(*lastKey_, lean, {vertex.get(), fragment.get()});
-        pipelines.emplace(*lastKey_, makePipeline(stages.vertex, stages.fragment, layout, *lastKey_));
-    }
-    // Nothing has thrown: commit. Old pipelines go before the modules they were built from.
-    pipelines_ = std::move(pipelines);
-    vertex_ = std::move(vertex);
-    fragment_ = std::move(fragment);
-    vertexLayout_ = std::move(layout);
-    lean_ = lean;
-}
+void Renderer::setShaders(const ShaderCode& shaders) { programs_->setShaders(shaders); }
 
 uint64_t Renderer::triangleCount(const scene::DrawList& draws) const {
     if (!scene_) throw std::logic_error("Renderer::triangleCount before setScene");
@@ -221,9 +164,8 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, scene_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
 
-    // counts = (lights, mode, interpolation, term): the specialization constants.
-    PipelineKey key{frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w, 0};
-    std::optional<uint32_t> boundTextured;  // key[4] of the bound pipeline: looked up only when it changes
+    ProgramKey key = programKey(frame);
+    std::optional<bool> boundTextured;  // of the bound pipeline: looked up only when it changes
     std::optional<VkDescriptorSet> boundTexture;
     uint64_t next = 0;  // the list's triangles before this draw
     for (const scene::Draw& draw : draws) {
@@ -233,10 +175,10 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
         const uint64_t from = std::max(start, part.first), to = std::min(next, part.end);
         if (from >= to) continue;  // wholly in another part
         const std::optional<uint32_t> textureIndex = scene_->texture(draw.material);
-        key[4] = textureIndex ? 1u : 0u;
-        if (boundTextured != key[4]) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineFor(key));
-            boundTextured = key[4];
+        key.textured = textureIndex.has_value();
+        if (boundTextured != key.textured) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, programs_->pipeline(key));
+            boundTextured = key.textured;
         }
         const VkDescriptorSet texture = textures_->set(textureIndex);
         if (boundTexture != texture) {

@@ -5,6 +5,7 @@
 // or copied to a swapchain image (the viewer).
 #pragma once
 
+#include "program_cache.h"
 #include "scene_buffers.h"
 #include "scene_textures.h"
 #include "shared.h"
@@ -16,22 +17,12 @@
 
 #include <array>
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <span>
 #include <utility>
 #include <vector>
 
 namespace vkphong::render {
-
-struct ShaderCode {
-    std::vector<uint32_t> vertex, fragment;  // SPIR-V words
-    // The attribute locations the vertex shader reads; none: all of the table's. The
-    // pipeline feeds only these, so a shader written before an attribute was added
-    // draws as before, without the validation layer's "not consumed" hints.
-    std::optional<std::vector<uint32_t>> vertexInputs;
-};
-ShaderCode builtinShaders();  // shaders/phong.vert and phong.frag, built in
 
 struct RendererConfig {
     VkExtent2D extent{1280, 720};
@@ -83,22 +74,6 @@ private:
     void writeDescriptors();
     void beginRendering(VkCommandBuffer cmd, const glm::vec3& background, bool first, bool last) const;
     void prepareTargets(VkCommandBuffer cmd, bool first) const;
-    // The pipeline specialised for the frame's counts (lights, mode, interpolation,
-    // term), built on first use and kept (a mode switch in the viewer then costs nothing).
-    // The pipeline for `key` (the frame's counts, then whether the draw is textured).
-    using PipelineKey = std::array<uint32_t, 5>;
-    VkPipeline pipelineFor(const PipelineKey& key);
-    struct Stages {
-        VkShaderModule vertex, fragment;
-    };
-    struct ModulePair {
-        gpu::UniqueShaderModule vertex, fragment;
-    };
-    // The stages of a pipeline for `key`: `given`, or the lean built-in pair if `lean`.
-    Stages stagesFor(const PipelineKey& key, bool lean, Stages given);
-    const ModulePair& leanModules(const PipelineKey& key);
-    gpu::UniquePipeline makePipeline(VkShaderModule vertex, VkShaderModule fragment, const gpu::VertexLayout& layout,
-                                     const PipelineKey& key) const;
     void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws,
                  FramePart part);
 
@@ -115,13 +90,7 @@ private:
     gpu::UniqueDescriptorSetLayout setLayout_;         // set kDescriptorSet: frame, materials
     gpu::UniqueDescriptorSetLayout textureSetLayout_;  // set kTextureSet: one texture
     gpu::UniquePipelineLayout pipelineLayout_;
-    gpu::UniqueShaderModule vertex_, fragment_;
-    bool leanBuiltins_ = true;  // RendererConfig::leanBuiltins
-    bool lean_ = false;         // vertex_ and fragment_ are the built-in pair: draw with lean pairs
-    std::map<std::pair<bool, bool>, ModulePair> leanModules_;  // by (Gouraud, textured), made on first use
-    gpu::VertexLayout vertexLayout_;  // the table's attributes the vertex shader reads
-    std::map<PipelineKey, gpu::UniquePipeline> pipelines_;
-    std::optional<PipelineKey> lastKey_;  // the last pipeline a frame used
+    std::optional<ProgramCache> programs_;  // the pipelines, specialised per frame and draw
     gpu::UniqueDescriptorPool descriptorPool_;
     std::vector<Slot> slots_;
     std::optional<SceneBuffers> scene_;

@@ -11,7 +11,8 @@ add_library(vkphong_scene STATIC
   camera_fit.cpp
   camera_projection.cpp
   model_camera.cpp
-  animation.cpp)
+  animation.cpp
+  pose.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_scene BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)

@@ -1,5 +1,7 @@
 #include "scene/animation.h"
 
+#include "scene/pose.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -43,15 +45,9 @@ float animationTime(const Animation& animation, float t) {
 }
 
 void applyAnimation(Scene& scene, float t) {
-    if (!scene.animation) return;
-    const float at = animationTime(*scene.animation, t);
-    for (const Track& track : scene.animation->tracks) {
-        Parameter& p = scene.parameters.at(track.parameter);
-        float v = trackValue(track, at);
-        if (p.min) v = std::max(v, *p.min);
-        if (p.max) v = std::min(v, *p.max);
-        p.value = v;
-    }
+    Pose pose = filePose(scene);
+    applyAnimation(scene, t, pose);
+    for (std::size_t i = 0; i < scene.parameters.size(); ++i) scene.parameters[i].value = pose.parameters[i];
 }
 
 bool isAnimated(const Scene& scene, std::size_t index) {

@@ -21,7 +21,8 @@ float trackValue(const Track& track, float t);
 float animationTime(const Animation& animation, float t);
 
 // Sets every tracked parameter's value (Parameter::value) to its track's value at `t`,
-// clamped to its min/max. A scene without animation is left alone.
+// clamped to its min/max. A scene without animation is left alone. (A frame leaves the
+// scene as loaded and animates a Pose: pose.h.)
 void applyAnimation(Scene& scene, float t);
 
 // Whether parameter `index` is driven by a track.

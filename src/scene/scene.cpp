@@ -1,6 +1,14 @@
 #include "scene/scene.h"
 
+#include <algorithm>
+
 namespace vkphong::scene {
+
+float Parameter::clamped(float v) const {
+    if (min) v = std::max(v, *min);
+    if (max) v = std::min(v, *max);
+    return v;
+}
 
 std::vector<float> Scene::parameterValues() const {
     std::vector<float> values;

@@ -35,8 +35,12 @@ using Transform = std::vector<TransformOp>;
 
 struct Parameter {
     std::string name;
-    float value = 0.0f;
+    float value = 0.0f;  // the file's value: where a Pose starts (pose.h)
     std::optional<float> min, max;
+
+    // `v` clamped to [min, max] where the parameter has them: the one clamp of --set,
+    // the animation tracks and the viewer's sliders.
+    float clamped(float v) const;
 };
 
 struct Material {
@@ -152,7 +156,7 @@ struct Scene {
     // (singularTransformWarnings adds those that depend on the parameters' values.)
     std::vector<std::string> loadWarnings;
 
-    // Current parameter values, in Scene::parameters order.
+    // The file's parameter values, in Scene::parameters order.
     std::vector<float> parameterValues() const;
 };
 

@@ -323,15 +323,9 @@ std::optional<std::string> setParameter(Scene& scene, std::string_view name, flo
     for (Parameter& p : scene.parameters) {
         if (p.name != name) continue;
         if (!std::isfinite(value)) throw SceneError(prefix + "value must be a finite number");
-        if (p.min && value < *p.min) {
-            p.value = *p.min;
-            return "clamped to min " + shortest(*p.min);
-        }
-        if (p.max && value > *p.max) {
-            p.value = *p.max;
-            return "clamped to max " + shortest(*p.max);
-        }
-        p.value = value;
+        p.value = p.clamped(value);
+        if (p.value > value) return "clamped to min " + shortest(*p.min);
+        if (p.value < value) return "clamped to max " + shortest(*p.max);
         return std::nullopt;
     }
     std::vector<std::string> names;

@@ -4,19 +4,10 @@
 #include <cmath>
 
 namespace vkphong::scene {
-namespace {
-
-float clamped(const Parameter& p, float value) {
-    if (p.min) value = std::max(value, *p.min);
-    if (p.max) value = std::min(value, *p.max);
-    return value;
-}
-
-}  // namespace
 
 void Controls::setParameter(std::size_t index, float value) {
     if (index >= values_.size() || !std::isfinite(value)) return;
-    values_[index] = clamped(parameters_[index], value);
+    values_[index] = parameters_[index].clamped(value);
 }
 
 float Controls::step(std::size_t index) const {
@@ -26,14 +17,15 @@ float Controls::step(std::size_t index) const {
     return std::abs(p.value) >= 10.0f ? 1.0f : 0.1f;
 }
 
-void Controls::adoptScene(const Scene& scene) {
+void Controls::adoptScene(const Scene& scene, const Pose& pose) {
+    std::vector<Parameter> parameters = posedParameters(scene, pose);
     std::vector<float> values;
-    for (const Parameter& p : scene.parameters) {
+    for (const Parameter& p : parameters) {
         const auto old = std::find_if(parameters_.begin(), parameters_.end(),
                                       [&](const Parameter& q) { return q.name == p.name; });
-        values.push_back(clamped(p, old != parameters_.end() ? values_[std::size_t(old - parameters_.begin())] : p.value));
+        values.push_back(p.clamped(old != parameters_.end() ? values_[std::size_t(old - parameters_.begin())] : p.value));
     }
-    parameters_ = scene.parameters;
+    parameters_ = std::move(parameters);
     values_ = std::move(values);
 }
 

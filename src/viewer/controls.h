@@ -2,6 +2,7 @@
 // clamped call from sliders and from keys, and kept by name across a scene reload.
 #pragma once
 
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 #include <cstddef>
@@ -11,12 +12,14 @@ namespace vkphong::scene {
 
 class Controls {
 public:
-    explicit Controls(const Scene& scene) { adoptScene(scene); }
+    explicit Controls(const Scene& scene) : Controls(scene, filePose(scene)) {}
+    // Starting from `pose`'s values (the command's --set and --time), not the file's.
+    Controls(const Scene& scene, const Pose& pose) { adoptScene(scene, pose); }
 
     // Sliders and keys both go through this: clamped to the parameter's min/max where
-    // it has them. An index out of range or a non-finite value is ignored.
+    // it has them (Parameter::clamped). An index out of range or a non-finite value is ignored.
     void setParameter(std::size_t index, float value);
-    const std::vector<float>& parameterValues() const { return values_; }  // what traverse() takes
+    const std::vector<float>& parameterValues() const { return values_; }  // the frame's Pose::parameters
     const std::vector<Parameter>& parameters() const { return parameters_; }  // names, ranges
 
     // The amount one arrow key press adds: (max - min) / 100 with both bounds; otherwise
@@ -24,11 +27,13 @@ public:
     float step(std::size_t index) const;
 
     // After a scene reload: parameters that still exist by name keep their values
-    // (clamped to the new ranges), new ones take the scene's value.
-    void adoptScene(const Scene& scene);
+    // (clamped to the new ranges), new ones take the value `pose` gives them (the file's
+    // without one).
+    void adoptScene(const Scene& scene) { adoptScene(scene, filePose(scene)); }
+    void adoptScene(const Scene& scene, const Pose& pose);
 
 private:
-    std::vector<Parameter> parameters_;  // as in the scene: value is the scene's value
+    std::vector<Parameter> parameters_;  // as in the scene, value the starting pose's (step() reads it)
     std::vector<float> values_;          // current values, parameters_ order
 };
 

@@ -8,7 +8,7 @@
 #include "io/output_file.h"
 #include "render/frame.h"
 #include "image/png_file.h"
-#include "scene/traverse.h"
+#include "scene/pose.h"
 
 #include <GLFW/glfw3.h>
 
@@ -67,14 +67,14 @@ std::string surfaceDescription(const platform::Swapchain& swapchain, bool vsync)
 
 }  // namespace
 
-Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerConfig config, scene::Scene scene)
+Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerConfig config, scene::PosedScene posed)
     : config_(std::move(config)),
       window_(window),
-      scene_(std::move(scene)),
-      controls_(scene_),
+      scene_(std::move(posed.scene)),
+      controls_(scene_, posed.pose),
       view_{config_.shading.mode, config_.showPanel, 0},
       clock_(config_.time),
-      camera_(scene_.camera),
+      camera_(posed.pose.camera),
       shaderFiles_(config_.shaders),
       surface_(instance.get(), window),
       device_(instance, {config_.device, {VK_KHR_SWAPCHAIN_EXTENSION_NAME}, surface_.get()}),
@@ -177,16 +177,14 @@ void Viewer::frame() {
 
 void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     const VkExtent2D extent = presenter_.swapchain().extent();
-    std::vector<scene::Light> lights = scene_.lights;  // then the nodes' lamps, where the sliders put them
-    const scene::DrawList draws = scene::traverse(scene_, controls_.parameterValues(), stack_, &lights);
     render::ShadingOptions shading = config_.shading;
     shading.mode = view_.shading;
-    const shader::FrameUniforms uniforms =
-        render::makeFrameUniforms(scene_, camera_.camera(), float(extent.width) / float(extent.height), shading, lights);
-    renderer_.record(frame.cmd, frame.slot, draws, uniforms);
+    const render::PreparedFrame prepared =
+        render::prepareFrame(scene_, pose(), float(extent.width) / float(extent.height), shading);
+    renderer_.record(frame.cmd, frame.slot, prepared.draws, prepared.uniforms);
     // Into the UI layer's draw lists: never in what the viewer shows without the panel.
     if (view_.panelVisible && view_.lightMarkers)
-        drawLightMarkers(lights, uniforms.view, uniforms.projection, camera_.camera());
+        drawLightMarkers(prepared.lights, prepared.uniforms.view, prepared.uniforms.projection, camera_.camera());
     const ComposeTarget target{presenter_.swapchain().images()[frame.image], frame.image,
                                presenter_.swapchain().format(), extent};
     composer_.record(frame.cmd, renderer_.colorImage(), renderer_.colorFormat(), target,
@@ -207,6 +205,8 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     }
 }
 
+scene::Pose Viewer::pose() const { return {controls_.parameterValues(), clock_.time(), camera_.camera()}; }
+
 bool Viewer::takeRequest(Request request) { return std::erase(input_.requests, request) > 0; }
 
 void Viewer::onSwapchainRecreated() {
@@ -218,14 +218,14 @@ void Viewer::onSwapchainRecreated() {
 // After a change on disk; the last good scene stays on failure.
 void Viewer::reloadScene() {
     try {
-        scene::Scene next = config_.loadScene();
+        scene::PosedScene next = config_.loadScene();
         const std::size_t selected = view_.selectedJoint;
         const std::string selectedName =
             selected < controls_.parameters().size() ? controls_.parameters()[selected].name : "";
-        controls_.adoptScene(next);
+        controls_.adoptScene(next.scene, next.pose);
         keepSelection(view_, controls_, selectedName);
         waitForGpu();
-        scene_ = std::move(next);
+        scene_ = std::move(next.scene);
         renderer_.setScene(scene_);
         sceneWatch_.watch(watchedSceneFiles(config_.scenePath, scene_));  // the OBJs may have changed
         sceneError_.clear();
@@ -283,11 +283,9 @@ std::vector<uint8_t> Viewer::lastFramePng() const {
 std::vector<uint8_t> Viewer::screenshotPng() const {
     std::vector<render::PngText> text;
     if (config_.metadata) {
-        std::vector<scene::Parameter> parameters = scene_.parameters;  // with the sliders' values
-        for (std::size_t i = 0; i < parameters.size(); ++i) parameters[i].value = controls_.parameterValues().at(i);
         render::ShadingOptions shading = config_.shading;
         shading.mode = view_.shading;
-        text = config_.metadata(parameters, shading, clock_.time(), device_.physical());
+        text = config_.metadata(scene::posedParameters(scene_, pose()), shading, clock_.time(), device_.physical());
     }
     return render::encodePng(composer_.width(), composer_.height(), composer_.rgba(presenter_.swapchain().format()),
                              text);

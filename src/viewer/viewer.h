@@ -22,6 +22,7 @@
 #include "render/shading.h"
 #include "viewer/controls.h"
 #include "viewer/orbit_camera.h"
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 #include <cstdio>
@@ -37,7 +38,7 @@ namespace vkphong::viewer {
 
 struct ViewerConfig {
     std::filesystem::path scenePath;          // watched with the files it reads; F12 screenshots go beside it
-    std::function<scene::Scene()> loadScene;  // the scene with the command's overrides; throws on bad input
+    std::function<scene::PosedScene()> loadScene;  // with the command's overrides' pose; throws on bad input
     // Compiled, checked and watched. Custom ones failing their first compile is bad
     // input; built-in ones failing (a broken edit, a missing source tree) fall back to
     // the SPIR-V built into the binary.
@@ -62,9 +63,10 @@ struct ViewerConfig {
 
 class Viewer {
 public:
-    // Loads nothing itself: `scene` is the first one, already loaded (so a bad scene is
-    // refused before any window opens). `window` and `instance` outlive the viewer.
-    Viewer(const gpu::Instance& instance, platform::Window& window, ViewerConfig config, scene::Scene scene);
+    // Loads nothing itself: `posed` is the first scene, already loaded (so a bad scene is
+    // refused before any window opens), and the pose it starts at. `window` and
+    // `instance` outlive the viewer.
+    Viewer(const gpu::Instance& instance, platform::Window& window, ViewerConfig config, scene::PosedScene posed);
     ~Viewer();
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
@@ -82,6 +84,7 @@ private:
     bool takeRequest(Request request);  // true, once, if a key asked for it
     void onSwapchainRecreated();
     void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
+    scene::Pose pose() const;  // what is on screen: the sliders, the clock, the orbit camera
     void writeScreenshot();
     std::vector<uint8_t> screenshotPng() const;  // the frame just presented
     void waitForGpu();
@@ -110,7 +113,6 @@ private:
     FrameTimes times_;
     uint64_t generation_ = 0;
     int presented_ = 0;
-    scene::MatrixStack stack_;
 };
 
 }  // namespace vkphong::viewer

@@ -6,7 +6,8 @@ add_executable(capture_tests
   manifest_file_test.cpp
   batch_progress_test.cpp
   metadata_test.cpp
-  camera_placement_test.cpp)
+  camera_placement_test.cpp
+  scene_input_test.cpp)
 target_link_libraries(capture_tests PRIVATE vkphong_capture GTest::gtest_main vkphong_warnings)
 target_include_directories(capture_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)  # test_util.h: TempDir
 gtest_discover_tests(capture_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")

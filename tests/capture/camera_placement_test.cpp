@@ -82,7 +82,7 @@ TEST(CameraPlacement, whatIsNotACameraIsRefused) {
 }
 
 // A scene with nothing drawn: the overrides apply, and there is nothing to frame for --fit.
-TEST(CameraPlacement, placeCameraAppliesTheOverridesToTheScenesCamera) {
+TEST(CameraPlacement, placeCameraAppliesTheOverridesToThePosesCamera) {
     scene::Scene scene;
     scene.camera.eye = {0.0f, 0.0f, 9.0f};
     scene.camera.far = 50.0f;
@@ -90,10 +90,11 @@ TEST(CameraPlacement, placeCameraAppliesTheOverridesToTheScenesCamera) {
     options.scene = "scene.json";
     options.eye = "0,3,4";
     options.fit = true;
-    placeCamera(options, scene);
-    EXPECT_EQ(scene.camera.eye, glm::vec3(0.0f, 3.0f, 4.0f));
-    EXPECT_EQ(scene.camera.center, glm::vec3(0.0f));
-    EXPECT_EQ(scene.camera.far, 50.0f);
+    scene::Pose pose = scene::filePose(scene);
+    placeCamera(options, scene, pose);
+    EXPECT_EQ(pose.camera.eye, glm::vec3(0.0f, 3.0f, 4.0f));
+    EXPECT_EQ(pose.camera.center, glm::vec3(0.0f));
+    EXPECT_EQ(pose.camera.far, 50.0f);
 }
 
 }  // namespace

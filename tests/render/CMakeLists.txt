@@ -21,7 +21,9 @@ add_executable(render_tests
   lean_shaders_test.cpp
   model_render_test.cpp
   orthographic_test.cpp
-  frame_parts_test.cpp)
+  frame_parts_test.cpp
+  prepare_frame_test.cpp
+  program_key_test.cpp)
 target_link_libraries(render_tests PRIVATE vkphong_render vkphong_scenefile GTest::gtest PkgConfig::STB vkphong_warnings)
 target_compile_definitions(render_tests PRIVATE VKPHONG_SHADERS_DOC="${CMAKE_SOURCE_DIR}/docs/shaders.md"
                                                VKPHONG_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"

@@ -66,7 +66,7 @@ TEST_F(FrameParts, theLastPartIsLeftToTheCaller) {
     renderer.setScene(scene);
     const uint64_t total = renderer.triangleCount(draws);
     ASSERT_GT(total, 20u);
-    const shader::FrameUniforms frame = render::makeFrameUniforms(scene, 1.0f, {});
+    const shader::FrameUniforms frame = render::prepareFrame(scene, scene::filePose(scene), 1.0f, {}).uniforms;
 
     render::PartSubmitter whole(device(), total);
     const render::FramePart all = whole.submitLeading(renderer, 0, draws, frame);
@@ -98,7 +98,7 @@ TEST_F(FrameParts, framesInFlightInPartsAreTheirWholeFrames) {
         values[0] += 0.5f;  // a different pose per frame
         frames.push_back(scene::traverse(scene, values, stack));
     }
-    const shader::FrameUniforms uniforms = render::makeFrameUniforms(scene, 1.0f, {});
+    const shader::FrameUniforms uniforms = render::prepareFrame(scene, scene::filePose(scene), 1.0f, {}).uniforms;
     for (const scene::DrawList& draws : frames) ring.submit(renderer, draws, uniforms);
     std::vector<std::vector<uint8_t>> inParts;
     for (int i = 0; i < 2; ++i) {

@@ -40,8 +40,6 @@ glm::ivec3 Pixels::at(uint32_t x, uint32_t y) const {
 }
 
 Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
-    scene::MatrixStack stack;
-    const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack);
     render::RendererConfig config;
     config.extent = {request.width, request.height};
     config.samples = request.samples;
@@ -51,8 +49,9 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     renderer.setScene(scene);
     const render::ShadingOptions shading{request.mode, request.interpolation, request.term};
     render::Capture capture(device(), request.trianglesPerPart);
-    capture.render(renderer, draws,
-                   render::makeFrameUniforms(scene, float(request.width) / float(request.height), shading));
+    const render::PreparedFrame frame =
+        render::prepareFrame(scene, scene::filePose(scene), float(request.width) / float(request.height), shading);
+    capture.render(renderer, frame.draws, frame.uniforms);
     const std::span<const uint8_t> rgba = capture.readback(renderer);
     return {request.width, request.height, {rgba.begin(), rgba.end()}};
 }

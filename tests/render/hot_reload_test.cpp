@@ -57,7 +57,7 @@ protected:
     }
 
     glm::ivec3 centre() {
-        capture_->render(*renderer_, draws_, render::makeFrameUniforms(scene_, 1.0f, render::ShadingMode::Diffuse));
+        capture_->render(*renderer_, draws_, render::prepareFrame(scene_, scene::filePose(scene_), 1.0f, render::ShadingMode::Diffuse).uniforms);
         const std::span<const uint8_t> rgba = capture_->readback(*renderer_);
         const std::size_t i = (32 * 64 + 32) * 4;
         return {rgba[i], rgba[i + 1], rgba[i + 2]};

@@ -53,7 +53,7 @@ inline glm::vec3 turnedTowards(glm::vec3 from, glm::vec3 towards, float degrees)
 
 // The projection times view matrix the renderer uses for `scene` at width / height.
 inline glm::mat4 viewProjection(const scene::Scene& scene, std::uint32_t width, std::uint32_t height) {
-    const shader::FrameUniforms f = render::makeFrameUniforms(scene, float(width) / float(height), {});
+    const shader::FrameUniforms f = render::prepareFrame(scene, scene::filePose(scene), float(width) / float(height), {}).uniforms;
     return f.projection * f.view;
 }
 

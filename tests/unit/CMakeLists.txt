@@ -23,6 +23,7 @@ add_executable(unit_tests
   data_uri_test.cpp
   file_reference_test.cpp
   animation_test.cpp
+  pose_test.cpp
   camera_fit_test.cpp
   orthographic_test.cpp
   gltf_mutation_test.cpp

@@ -23,8 +23,8 @@
 #include "render/capture_ring.h"
 #include "render/frame.h"
 #include "render/renderer.h"
+#include "scene/pose.h"
 #include "scene/transform_check.h"
-#include "scene/traverse.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -110,29 +110,29 @@ void refuseFramesOverInputs(const Outputs& outputs, batch::IndexRange frames) {
         io::refuseOverwritingInput(outputs.pattern->path(index));
 }
 
-// --- One frame's scene state -------------------------------------------------------------
+// --- One frame's pose --------------------------------------------------------------------
 
-// The scene as the single `capture` with the frame's --set values and --time would see
-// it: parameters and camera reset to the file's, then every override applied anew.
-class FrameScenes {
+// The pose the single `capture` with the frame's --set values and --time would draw: the
+// file's, then every override applied anew. The scene stays as loaded.
+class FramePoses {
 public:
-    FrameScenes(scene::Scene& scene, const RenderOptions& options)
-        : scene_(scene), options_(options), parameters_(scene.parameters), camera_(scene.camera) {}
+    FramePoses(const scene::Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {}
 
-    void apply(const batch::FrameSpec& spec) {
-        scene_.parameters = parameters_;
-        scene_.camera = camera_;
+    const scene::Pose& apply(const batch::FrameSpec& spec) {
         std::vector<std::string> fresh;
-        for (std::string& note : applyOverrides(options_, scene_, spec.time, spec.values))
+        for (std::string& note : applyOverrides(options_, scene_, spec.time, spec.values, pose_))
             if (notesSeen_.insert(note).second) fresh.push_back(std::move(note));
         printNotes(fresh);  // each clamped value once per batch, not once per frame
+        return pose_;
     }
 
+    // The frame's parameters in the manifest's form.
+    std::string parametersJson() const { return capture::parametersJson(scene::posedParameters(scene_, pose_)); }
+
 private:
-    scene::Scene& scene_;
+    const scene::Scene& scene_;
     const RenderOptions& options_;
-    const std::vector<scene::Parameter> parameters_;
-    const scene::Camera camera_;
+    scene::Pose pose_;
     std::set<std::string> notesSeen_;
 };
 
@@ -149,11 +149,11 @@ struct InFlight {
 
 class Batch {
 public:
-    Batch(const CaptureOptions& options, scene::Scene& scene, const batch::FramePlan& plan,
+    Batch(const CaptureOptions& options, const scene::Scene& scene, const batch::FramePlan& plan,
           batch::IndexRange frames, Outputs& outputs)
         : options_(options),
           scene_(scene),
-          scenes_(scene, options.render),
+          poses_(scene, options.render),
           plan_(plan),
           frames_(frames),
           outputs_(outputs),
@@ -236,8 +236,8 @@ private:
         const std::string file = outputs_.name(index);
         if (manifest_.wanted(index)) {
             const batch::FrameSpec spec = plan_.frame(index);
-            scenes_.apply(spec);
-            manifest_.append({index, file, parametersJson(scene_.parameters), spec.time, io::sha256HexOfFile(file)});
+            poses_.apply(spec);
+            manifest_.append({index, file, poses_.parametersJson(), spec.time, io::sha256HexOfFile(file)});
         }
         progress_.finished(index, file, true);
         return true;
@@ -246,24 +246,20 @@ private:
     void submit(const gpu::Device& device, render::Renderer& renderer, render::CaptureRing& ring,
                 FrameEncoders& encoders, std::size_t index) {
         const batch::FrameSpec spec = plan_.frame(index);
-        scenes_.apply(spec);
+        const scene::Pose& pose = poses_.apply(spec);
         if (index == frames_.first)
-            for (const std::string& w : scene::singularTransformWarnings(scene_, scene_.parameterValues()))
+            for (const std::string& w : scene::singularTransformWarnings(scene_, pose.parameters))
                 std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
-        scene::MatrixStack stack;
-        std::vector<scene::Light> lights = scene_.lights;
-        const scene::DrawList draws = scene::traverse(scene_, scene_.parameterValues(), stack, &lights);
-        const float aspect = float(width()) / float(height());
-        const shader::FrameUniforms frame = render::makeFrameUniforms(scene_, scene_.camera, aspect, shading_, lights);
+        const render::PreparedFrame frame = render::prepareFrame(scene_, pose, float(width()) / float(height()), shading_);
 
-        InFlight info{index, outputs_.name(index), parametersJson(scene_.parameters), spec.time, {}};
+        InFlight info{index, outputs_.name(index), poses_.parametersJson(), spec.time, {}};
         if (!options_.noMetadata && !outputs_.raw) {
             CaptureProvenance origin = origin_;
             origin.time = spec.time;
-            info.text = captureMetadata(origin, scene_.parameters, shading_, device.physical());
+            info.text = captureMetadata(origin, scene::posedParameters(scene_, pose), shading_, device.physical());
         }
         if (ring.full()) deliver(ring, encoders);
-        ring.submit(renderer, draws, frame);
+        ring.submit(renderer, frame.draws, frame.uniforms);
         inFlight_.push_back(std::move(info));
     }
 
@@ -293,8 +289,8 @@ private:
     }
 
     const CaptureOptions& options_;
-    scene::Scene& scene_;
-    FrameScenes scenes_;
+    const scene::Scene& scene_;  // as loaded: each frame draws it at its own pose
+    FramePoses poses_;
     const batch::FramePlan& plan_;
     const batch::IndexRange frames_;
     Outputs& outputs_;

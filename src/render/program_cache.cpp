@@ -1,0 +1,71 @@
+#include "program_cache.h"
+
+#include "builtin_variants.h"
+#include "shader_interface_table.h"
+
+#include "gpu/shader.h"
+
+namespace vkphong::render {
+
+ProgramKey programKey(const shader::FrameUniforms& frame) {
+    // counts = (lights, mode, interpolation, term).
+    return {frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w, false};
+}
+
+std::vector<uint32_t> specialization(const ProgramKey& key) {
+    std::vector<uint32_t> values(SPEC_TEXTURED + 1);
+    values[SPEC_LIGHT_COUNT] = key.lightCount;
+    values[SPEC_SHADING_MODE] = key.mode;
+    values[SPEC_INTERPOLATION] = key.interpolation;
+    values[SPEC_TERM] = key.term;
+    values[SPEC_TEXTURED] = key.textured ? 1u : 0u;
+    return values;
+}
+
+ProgramCache::ProgramCache(VkDevice device, const PipelineTarget& target, const ShaderCode& shaders,
+                           bool leanBuiltins)
+    : device_(device), target_(target), leanBuiltins_(leanBuiltins), program_(makeProgram(shaders)) {}
+
+ProgramCache::Program ProgramCache::makeProgram(const ShaderCode& shaders) const {
+    Program program;
+    program.modules = {gpu::makeShaderModule(device_, shaders.vertex), gpu::makeShaderModule(device_, shaders.fragment)};
+    program.vertexLayout = vertexLayout(shaders.vertexInputs);
+    program.lean = leanBuiltins_ && isBuiltinPair(shaders.vertex, shaders.fragment);
+    return program;
+}
+
+// The lean pair for `key` (builtin_variants.h), its modules made on first use.
+const ProgramCache::ModulePair& ProgramCache::leanModules(const ProgramKey& key) {
+    const bool gouraud = key.interpolation == INTERPOLATION_GOURAUD;
+    auto found = leanModules_.find({gouraud, key.textured});
+    if (found == leanModules_.end()) {
+        const ShaderWords words = leanBuiltinPair(gouraud, key.textured);
+        ModulePair modules{gpu::makeShaderModule(device_, words.vertex), gpu::makeShaderModule(device_, words.fragment)};
+        found = leanModules_.emplace(std::pair{gouraud, key.textured}, std::move(modules)).first;
+    }
+    return found->second;
+}
+
+gpu::UniquePipeline ProgramCache::build(const Program& program, const ProgramKey& key) {
+    const ModulePair& modules = program.lean ? leanModules(key) : program.modules;
+    gpu::PipelineDesc desc{modules.vertex.get(), modules.fragment.get(), target_.layout, program.vertexLayout,
+                           target_.color,        target_.depth,          target_.samples};
+    desc.specialization = specialization(key);
+    return gpu::makeGraphicsPipeline(device_, desc);
+}
+
+VkPipeline ProgramCache::pipeline(const ProgramKey& key) {
+    lastKey_ = key;
+    auto found = program_.pipelines.find(key);
+    if (found == program_.pipelines.end()) found = program_.pipelines.emplace(key, build(program_, key)).first;
+    return found->second.get();
+}
+
+void ProgramCache::setShaders(const ShaderCode& shaders) {
+    Program next = makeProgram(shaders);
+    if (lastKey_) next.pipelines.emplace(*lastKey_, build(next, *lastKey_));
+    // Nothing has thrown: commit. The old program goes whole when `next` does.
+    std::swap(program_, next);
+}
+
+}  // namespace vkphong::render
