@@ -39,23 +39,22 @@ void OrbitCamera::setBase(const Camera& camera, const State& state) {
     const float d = state.distance;
     minDistance_ = std::min(d, std::max(1e-3f, 0.01f * d));
     maxDistance_ = std::max(d, std::min(100.0f * d, 0.5f * camera.far));
-    projection_ = camera.projection;
     setHeight(camera.height);
 }
 
 void OrbitCamera::setHeight(float height) {
-    height_ = height;
+    base_.height = height;
     minHeight_ = 0.01f * height;
     maxHeight_ = 100.0f * height;
 }
 
 void OrbitCamera::toggleProjection() {
     if (orthographic()) {
-        projection_ = Camera::Projection::Perspective;
+        base_.projection = Camera::Projection::Perspective;
         return;
     }
     setHeight(viewHeightAtCenter(camera()));
-    projection_ = Camera::Projection::Orthographic;
+    base_.projection = Camera::Projection::Orthographic;
 }
 
 void OrbitCamera::reset() { setBase(initial_, initialState_); }
@@ -84,7 +83,7 @@ void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeightPixels
 void OrbitCamera::dolly(float steps) {
     if (!finite(steps)) return;
     const float scale = std::pow(kDollyPerStep, steps);
-    if (orthographic()) height_ = std::clamp(height_ * scale, minHeight_, maxHeight_);
+    if (orthographic()) base_.height = std::clamp(base_.height * scale, minHeight_, maxHeight_);
     else state_.distance = std::clamp(state_.distance * scale, minDistance_, maxDistance_);
 }
 
@@ -94,8 +93,6 @@ Camera OrbitCamera::camera() const {
         c.center = state_.center;
         c.eye = state_.center + state_.distance * direction();
     }
-    c.projection = projection_;
-    c.height = height_;
     return c;
 }
 

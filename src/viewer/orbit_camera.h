@@ -78,20 +78,20 @@ private:
     glm::vec3 right() const;      // the view's right vector, as lookAt computes it
     void setBase(const Camera& camera, const State& state);
     void setHeight(float height);  // and its dolly limits
-    bool orthographic() const { return projection_ == Camera::Projection::Orthographic; }
+    bool orthographic() const { return base_.projection == Camera::Projection::Orthographic; }
 
     Camera initial_;
     glm::vec3 up_{0.0f}, front_{0.0f}, side_{0.0f};  // the turntable basis: yaw 0 faces front_
     State initialState_;
-    // camera() gives base_ itself in the base state: recomputing its eye from angles
-    // rounds differently and would move edge pixels against `capture`.
+    // The camera orbited: camera() gives it itself in the base state (recomputing its eye
+    // from angles rounds differently and would move edge pixels against `capture`). Its
+    // projection and height are the live ones, not in State: a toggle or an orthographic
+    // dolly must not recompute the eye.
     Camera base_;
     State baseState_;
     float minDistance_ = 0.0f, maxDistance_ = 0.0f;
     State state_;
-    // Not in State: a toggle must not recompute the eye (see base_).
-    Camera::Projection projection_ = Camera::Projection::Perspective;
-    float height_ = 0.0f, minHeight_ = 0.0f, maxHeight_ = 0.0f;
+    float minHeight_ = 0.0f, maxHeight_ = 0.0f;
 };
 
 }  // namespace vkphong::scene
