@@ -6,7 +6,8 @@ add_executable(capture_tests
   manifest_file_test.cpp
   batch_progress_test.cpp
   metadata_test.cpp
-  camera_placement_test.cpp)
+  camera_placement_test.cpp
+  scene_input_test.cpp)
 target_link_libraries(capture_tests PRIVATE vkphong_capture vkphong_unit_support GTest::gtest_main vkphong_warnings)
 # No Vulkan environment: a test here that reached for a device would fail.
 gtest_discover_tests(capture_tests)
