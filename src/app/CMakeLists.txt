@@ -1,13 +1,13 @@
 # vkphong, the executable: the command line (CLI11). main.cpp makes the subcommands; each
 # has a small file that parses its options into a request and calls a library
-# (vkphong_capture, vkphong_viewer). Still here and not yet in a library: info's device
-# listing and view's instance and window (gpu:: and Vulkan calls of their own).
+# (vkphong_capture, vkphong_viewer, gpu's device survey). No Vulkan call of its own.
 add_executable(vkphong
   main.cpp
   common_options.cpp
   capture_command.cpp
   compare_command.cpp
   cli_checks.cpp
+  option_names.cpp
   png_info.cpp
   terminal_text.cpp
   confine_option.cpp

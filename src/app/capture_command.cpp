@@ -3,12 +3,14 @@
 #include "cli_checks.h"
 #include "common_options.h"
 
+#include "capture/errors.h"
+
 using namespace vkphong::capture;
 
 namespace vkphong::app {
 namespace {
 
-// CLI.md, "Additions": batch; docs/batch.md. Checked and parsed by runBatchCapture.
+// CLI.md, "Additions": batch; docs/batch.md. Combined as checked below, parsed by runBatchCapture.
 void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
     const char* group = "Batch (one process, many frames; OUTPUT then holds %d or %0Nd, or is - for raw RGBA8)";
     cmd.add_option("--frames", b.frames, "Render animation frames A..B inclusive, frame f at time f / FPS")
@@ -45,7 +47,36 @@ void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
         ->group(group);
 }
 
+// Options that only a batch takes, or that a batch does not (docs/cli.md, "Additions").
+void checkBatchCombinations(const CaptureOptions& options) {
+    const BatchOptions& b = options.batch;
+    if (!options.reference.ref.empty()) throw UsageError("--ref: not with a batch (compare each frame with vkphong compare)");
+    if (!b.frames.empty() && options.render.time != 0.0f)
+        throw UsageError("--time: not with --frames, which gives each frame its time");
+    if (b.fps && b.frames.empty()) throw UsageError("--fps: only with --frames");
+    if (!b.shard.empty() && b.shardCount) throw UsageError("--shard-count: not with --shard (it is for JOB_COMPLETION_INDEX)");
+    if (options.output == "-" && b.skipExisting) throw UsageError("--skip-existing: not with -o - (raw frames on stdout)");
+}
+
+void checkNotBatchOptions(const BatchOptions& batch) {
+    const auto refuse = [](const char* option) {
+        throw UsageError(std::string(option) + ": only for a batch (--frames, --sweep or --params)");
+    };
+    if (batch.fps) refuse("--fps");
+    if (!batch.shard.empty()) refuse("--shard");
+    if (batch.shardCount) refuse("--shard-count");
+    if (!batch.manifest.empty()) refuse("--manifest");
+    if (batch.skipExisting) refuse("--skip-existing");
+    if (batch.progress != "auto") refuse("--progress");
+}
+
 }  // namespace
+
+int runCaptureCommand(const CaptureOptions& capture) {
+    if (capture.batch.requested()) checkBatchCombinations(capture);
+    else checkNotBatchOptions(capture.batch);
+    return runCapture(capture);
+}
 
 CLI::App* addCaptureCommand(CLI::App& app, CaptureOptions& capture, std::filesystem::path& confine) {
     CLI::App* cmd = app.add_subcommand("capture", "Render one frame headlessly to a PNG");

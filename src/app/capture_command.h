@@ -13,4 +13,7 @@ namespace vkphong::app {
 // The subcommand, with --confine into `confine`.
 CLI::App* addCaptureCommand(CLI::App& app, capture::CaptureOptions& capture, std::filesystem::path& confine);
 
+// Refuses options given together that do not go together, then captures.
+int runCaptureCommand(const capture::CaptureOptions& capture);
+
 }  // namespace vkphong::app

@@ -5,8 +5,7 @@
 
 #include "capture/errors.h"
 
-#include "gpu/device.h"
-#include "gpu/instance.h"
+#include "gpu/device_survey.h"
 
 #include <cstdio>
 #include <string>
@@ -14,46 +13,21 @@
 using namespace vkphong::capture;
 
 namespace vkphong::app {
-namespace {
-
-std::string version(uint32_t v) {
-    return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
-           std::to_string(VK_API_VERSION_PATCH(v));
-}
-
-std::string sampleCounts(VkSampleCountFlags flags) {
-    std::string list;
-    for (uint32_t n = 1; n <= 64; n *= 2)
-        if (flags & n) list += (list.empty() ? "" : ", ") + std::to_string(n);
-    return list;
-}
-
-void printLimits(const VkPhysicalDeviceLimits& l) {
-    std::printf("limits:\n");
-    std::printf("  maxPushConstantsSize           %u\n", l.maxPushConstantsSize);
-    std::printf("  maxUniformBufferRange          %u\n", l.maxUniformBufferRange);
-    std::printf("  maxStorageBufferRange          %u\n", l.maxStorageBufferRange);
-    std::printf("  maxBoundDescriptorSets         %u\n", l.maxBoundDescriptorSets);
-    std::printf("  maxImageDimension2D            %u\n", l.maxImageDimension2D);
-    std::printf("  framebuffer sample counts      %s\n",
-                sampleCounts(l.framebufferColorSampleCounts & l.framebufferDepthSampleCounts).c_str());
-}
-
-}  // namespace
 
 int runInfo(const std::string& deviceFilter) {
-    gpu::Instance instance({gpu::validationRequestedByEnvironment(), {}});
-    const auto devices = gpu::listDevices(instance.get());
+    const gpu::DeviceSurvey survey = gpu::surveyDevices();
     std::printf("devices:\n");
-    for (std::size_t i = 0; i < devices.size(); ++i)
-        std::printf("  [%zu] %s (%s, Vulkan %s)%s\n", i, devices[i].name.c_str(), gpu::deviceTypeName(devices[i].type),
-                    version(devices[i].apiVersion).c_str(), devices[i].usable ? "" : " - unusable: needs Vulkan 1.3");
-    const std::size_t chosen = gpu::chooseDevice(devices, deviceFilter);
-    std::printf("chosen: [%zu] %s\n", chosen, devices[chosen].name.c_str());
-    VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(devices[chosen].handle, &props);
-    printLimits(props.limits);
-    std::printf("validation layer: %s\n", instance.validation() ? "on" : "off (--validate or VKPHONG_VALIDATION=1)");
+    for (std::size_t i = 0; i < survey.devices.size(); ++i) {
+        const gpu::DeviceCandidate& d = survey.devices[i];
+        std::printf("  [%zu] %s (%s, Vulkan %s)%s\n", i, d.name.c_str(), gpu::deviceTypeName(d.type),
+                    survey.versions[i].c_str(), d.usable ? "" : " - unusable: needs Vulkan 1.3");
+    }
+    // After the listing, so a filter that matches none still shows what there is.
+    const std::size_t chosen = gpu::chooseDevice(survey.devices, deviceFilter);
+    std::printf("chosen: [%zu] %s\n", chosen, survey.devices[chosen].name.c_str());
+    std::printf("limits:\n");
+    for (const auto& [name, value] : survey.limits[chosen]) std::printf("  %-31s%s\n", name.c_str(), value.c_str());
+    std::printf("validation layer: %s\n", survey.validation ? "on" : "off (--validate or VKPHONG_VALIDATION=1)");
     return kExitOk;
 }
 

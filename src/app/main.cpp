@@ -5,6 +5,7 @@
 #include "compare_command.h"
 #include "confine_option.h"
 #include "info.h"
+#include "option_names.h"
 #include "shader_check.h"
 #include "view.h"
 
@@ -19,6 +20,7 @@ using namespace vkphong::app;
 using namespace vkphong::capture;
 
 int main(int argc, char** argv) {
+    nameOptionsInMessages();
     CLI::App app{"vkphong: hierarchical modelling and Phong shading on Vulkan"};
     app.require_subcommand(1);
     app.set_version_flag("--version", kVersion);
@@ -54,7 +56,7 @@ int main(int argc, char** argv) {
 
     return runReportingErrors([&] {
         confineInputsAsAsked(confine);
-        if (*captureCmd) return runCapture(capture);
+        if (*captureCmd) return runCaptureCommand(capture);
         if (*viewCmd) return runView(view);
         if (*checkCmd) return runShaderCheck(shaderFiles);
         if (*compareCmd) return runCompare(compare);

@@ -8,11 +8,9 @@
 #include "capture/output_check.h"
 #include "capture/scene_input.h"
 
-#include "glsl/glsl_compiler.h"
-#include "gpu/instance.h"
 #include "image/image_limits.h"
 #include "io/sha256.h"
-#include "viewer/viewer.h"
+#include "viewer/view_window.h"
 
 #include <algorithm>
 #include <charconv>
@@ -92,19 +90,12 @@ int runView(const ViewOptions& options) {
     const std::optional<io::OutputFile> screenshotFile =
         options.screenshot.empty() ? std::nullopt : std::optional(checkedOutput(options.screenshot, ro));
     scene::Scene scene = loadSceneWithOverrides(ro);  // a bad scene is refused before any window opens
-
-    platform::Window window(static_cast<int>(ro.width), static_cast<int>(ro.height), "vkphong");
-    gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(),
-                            platform::Window::requiredInstanceExtensions()});
-    std::vector<uint8_t> screenshot;
-    {
-        viewer::Viewer viewer(instance, window, std::move(config), std::move(scene));
-        if (screenshotFile) screenshotFile->refuseInputs();  // the shaders are read now too
-        viewer.run();
-        screenshot = viewer.lastFramePng();
-    }  // all device objects are gone: the layer has reported any leak by now
-    if (validationFailed(instance)) return kExitFailure;
-    if (!screenshot.empty()) screenshotFile->write(screenshot);
+    const viewer::WindowRun run =
+        viewer::runInWindow(std::move(config), std::move(scene), ro.width, ro.height, ro.validate, [&] {
+            if (screenshotFile) screenshotFile->refuseInputs();  // the shaders are read now too
+        });
+    if (validationFailed(run.validationMessages)) return kExitFailure;
+    if (!run.lastFrame.empty()) screenshotFile->write(run.lastFrame);
     return kExitOk;
 }
 

@@ -25,18 +25,20 @@ void applyProjectionOptions(const RenderOptions& options, scene::Camera& camera)
     using Projection = scene::Camera::Projection;
     if (options.ortho) {
         if (options.fovy)
-            throw UsageError("--fovy and --ortho: an orthographic view has no field of view (--ortho gives its height)");
+            throw UsageError({Field::Fovy, " and ", Field::Ortho, ": an orthographic view has no field of view (",
+                              Field::Ortho, " gives its height)"});
         if (!(std::isfinite(*options.ortho) && *options.ortho > 0.0f))
-            throw UsageError("--ortho: the height must be a finite number greater than 0");
+            throw UsageError({Field::Ortho, ": the height must be a finite number greater than 0"});
         camera.projection = Projection::Orthographic;
         camera.height = *options.ortho;
     } else if (options.fovy) {
         if (camera.projection == Projection::Orthographic)
-            throw UsageError("--fovy: the scene's camera is orthographic (sized by its height, which --ortho replaces)");
+            throw UsageError({Field::Fovy, ": the scene's camera is orthographic (sized by its height, which ",
+                              Field::Ortho, " replaces)"});
         camera.fovy = *options.fovy;
     }
     if (camera.projection == Projection::Perspective && !(camera.fovy > 0.0f && camera.fovy < 180.0f))
-        throw UsageError("--fovy: must be in (0, 180) degrees");
+        throw UsageError({Field::Fovy, ": must be in (0, 180) degrees"});
 }
 
 // --gltf-camera N, placed by its node at the parameters' values after --set.
@@ -44,35 +46,35 @@ scene::Camera gltfCamera(const scene::Scene& scene, uint32_t index, const scene:
     try {
         return scene::modelCamera(scene, index, scene.parameterValues(), drawn);
     } catch (const std::invalid_argument& e) {
-        throw UsageError("--gltf-camera " + std::to_string(index) + ": " + scene.file.string() + ": " + e.what());
+        throw UsageError({Field::GltfCamera, std::string(" ").append(std::to_string(index)) + ": " + scene.file.string() + ": " + e.what()});
     }
 }
 
 }  // namespace
 
-glm::vec3 parseVector(const std::string& option, const std::string& text) {
+glm::vec3 parseVector(Field field, const std::string& text) {
     glm::vec3 v{0.0f};
     std::string_view rest = text;
     for (int i = 0; i < 3; ++i) {
         const std::size_t comma = i < 2 ? rest.find(',') : std::string_view::npos;
         if ((i < 2 && comma == std::string_view::npos) || !parseFloat(rest.substr(0, comma), v[i]))
-            throw UsageError(option + " " + text + ": expected X,Y,Z (three finite numbers)");
+            throw UsageError({field, " " + text + ": expected X,Y,Z (three finite numbers)"});
         rest = i < 2 ? rest.substr(comma + 1) : std::string_view();
     }
     return v;
 }
 
 void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
-    if (!options.eye.empty()) camera.eye = parseVector("--eye", options.eye);
-    if (!options.center.empty()) camera.center = parseVector("--center", options.center);
-    if (!options.up.empty()) camera.up = parseVector("--up", options.up);
+    if (!options.eye.empty()) camera.eye = parseVector(Field::Eye, options.eye);
+    if (!options.center.empty()) camera.center = parseVector(Field::Center, options.center);
+    if (!options.up.empty()) camera.up = parseVector(Field::Up, options.up);
     applyProjectionOptions(options, camera);
-    if (camera.eye == camera.center) throw UsageError("--eye/--center: the eye must differ from the centre");
+    if (camera.eye == camera.center) throw UsageError({Field::Eye, "/", Field::Center, ": the eye must differ from the centre"});
     const float sine = glm::length(glm::cross(glm::normalize(camera.center - camera.eye), camera.up));
     if (!(sine > 1e-6f * glm::length(camera.up))) {
         // Blames --up only when it was given: else the scene's or the model's camera is at fault.
-        throw UsageError(options.up.empty() ? "the camera's up is zero, not finite or parallel to its view direction"
-                                            : "--up: must be non-zero and not parallel to the view direction");
+        if (options.up.empty()) throw UsageError("the camera's up is zero, not finite or parallel to its view direction");
+        throw UsageError({Field::Up, ": must be non-zero and not parallel to the view direction"});
     }
 }
 

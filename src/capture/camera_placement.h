@@ -3,6 +3,7 @@
 // camera, and the camera fitted to what is drawn.
 #pragma once
 
+#include "capture/field_text.h"
 #include "capture/render_options.h"
 
 #include "scene/scene.h"
@@ -13,8 +14,8 @@
 namespace vkphong::capture {
 
 // "X,Y,Z" as three finite numbers (each may begin with a minus sign); UsageError naming
-// `option` otherwise.
-glm::vec3 parseVector(const std::string& option, const std::string& text);
+// `field` otherwise.
+glm::vec3 parseVector(Field field, const std::string& text);
 
 // Replaces the camera fields the options give (--ortho H: orthographic, H high);
 // UsageError when the result is not a camera (eye at the centre, up parallel to the view,

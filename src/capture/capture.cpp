@@ -71,7 +71,6 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
 
 int runCapture(const CaptureOptions& options) {
     if (options.batch.requested()) return runBatchCapture(options);
-    checkNotBatchOptions(options.batch);
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
     // Everything about the input and the output is checked before any Vulkan object exists.

@@ -1,7 +1,5 @@
 #include "capture/capture_setup.h"
 
-#include "capture/errors.h"
-
 #include "glsl/glsl_compiler.h"
 #include "io/input_file.h"
 #include "io/sha256.h"
@@ -26,18 +24,6 @@ std::future<CaptureProvenance> startCaptureProvenance(const CaptureOptions& opti
     return std::async(std::launch::async, [&options] {
         return CaptureProvenance{io::sha256HexOfFile(options.render.scene), options.commandLine, options.render.time};
     });
-}
-
-void checkNotBatchOptions(const BatchOptions& batch) {
-    const auto refuse = [](const char* option) {
-        throw UsageError(std::string(option) + ": only for a batch (--frames, --sweep or --params)");
-    };
-    if (batch.fps) refuse("--fps");
-    if (!batch.shard.empty()) refuse("--shard");
-    if (batch.shardCount) refuse("--shard-count");
-    if (!batch.manifest.empty()) refuse("--manifest");
-    if (batch.skipExisting) refuse("--skip-existing");
-    if (batch.progress != "auto") refuse("--progress");
 }
 
 }  // namespace vkphong::capture

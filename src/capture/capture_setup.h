@@ -21,7 +21,4 @@ render::ShaderCode captureShaders(const RenderOptions& options);
 // calling thread), so a missing or irregular one is refused as before, by name.
 std::future<CaptureProvenance> startCaptureProvenance(const CaptureOptions& options);
 
-// A batch option without a batch (--frames, --sweep or --params): UsageError naming it.
-void checkNotBatchOptions(const BatchOptions& batch);
-
 }  // namespace vkphong::capture

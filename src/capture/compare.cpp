@@ -17,11 +17,11 @@ std::string sizeText(render::PngSize size) {
 }  // namespace
 
 void checkSameSize(render::PngSize image, const std::filesystem::path& path, render::PngSize size,
-                   const std::filesystem::path& other) {
+                   const FieldText& other) {
     if (image.width == size.width && image.height == size.height) return;
-    std::string message = path.string();
-    message.append(": the images differ in size: ").append(sizeText(image));
-    message.append(", but ").append(other.string()).append(" is ").append(sizeText(size));
+    FieldText message = path.string() + ": the images differ in size: " + sizeText(image) + ", but ";
+    message += other;
+    message += " is " + sizeText(size);
     throw UsageError(message);
 }
 
@@ -52,7 +52,7 @@ int runCompare(const CompareOptions& options) {
         options.diff.empty() ? std::nullopt : std::optional(checkedOutput(options.diff, {options.a, options.b}));
     // Both headers first: two sizes that differ, or one over the limit, cost no decoding.
     const render::PngFile aFile = render::openPng(options.a), bFile = render::openPng(options.b);
-    checkSameSize(bFile.size, options.b, aFile.size, options.a);
+    checkSameSize(bFile.size, options.b, aFile.size, options.a.string());
     const render::DecodedPng a = render::decodePng(aFile), b = render::decodePng(bFile);
     const render::Comparison comparison = render::compareImages(a.rgba, b.rgba, options.rule);
     if (diff) diff->write(render::encodePng(a.width, a.height, render::differenceImage(a.rgba, b.rgba)));

@@ -2,6 +2,8 @@
 // they do, 3 when they differ (the figures on stderr), 2 on bad input.
 #pragma once
 
+#include "capture/field_text.h"
+
 #include "image/image_compare.h"
 #include "image/png_read.h"
 
@@ -19,10 +21,11 @@ struct CompareOptions {
 
 int runCompare(const CompareOptions& options);
 
-// UsageError naming both files and their sizes unless `image` (the header of `path`)
-// is `size`, the size of `other`. Checked before either image is decoded.
+// UsageError naming both images and their sizes unless `image` (the header of `path`)
+// is `size`, the size of `other` (a file, or the capture's width and height fields).
+// Checked before either image is decoded.
 void checkSameSize(render::PngSize image, const std::filesystem::path& path, render::PngSize size,
-                   const std::filesystem::path& other);
+                   const FieldText& other);
 
 // "12 of 57600 pixels (fraction 0.000208333) differ by more than 0, at most 0 allowed;
 // mean difference 0.0213, max difference 187": the figures both compare and

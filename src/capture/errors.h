@@ -2,6 +2,8 @@
 // 3 images that differ (compare, capture --ref).
 #pragma once
 
+#include "capture/field_text.h"
+
 #include "gpu/instance.h"
 
 #include <functional>
@@ -18,11 +20,15 @@ constexpr int kExitImagesDiffer = 3;
 class UsageError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
+    // About request fields, each shown as messages show it (field_text.h).
+    UsageError(const FieldText& text) : std::runtime_error(text.str()) {}
 };
 
 // After all device objects are gone: true, having said how many, if the validation
 // layer reported anything (the run then fails with status 1 and writes no output).
 bool validationFailed(const gpu::Instance& instance);
+// The same from the count of messages.
+bool validationFailed(int validationMessages);
 
 // Runs `body`, turning exceptions into one "vkphong: error: ..." line on stderr
 // and the exit status their class calls for.

@@ -21,11 +21,11 @@ io::OutputFile checkedOutput(const std::filesystem::path& path, std::initializer
     return output;
 }
 
-void checkReadableOutput(const std::filesystem::path& path, const char* option) {
+void checkReadableOutput(const std::filesystem::path& path, Field field) {
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return;  // new, or a file
-    throw UsageError(std::string(option) + " " + path.string() + ": is " + io::kindOf(st.st_mode) +
-                     "; it must be a regular file or a new path (it is read back to resume)");
+    throw UsageError({field, " " + path.string() + ": is " + io::kindOf(st.st_mode) +
+                                 "; it must be a regular file or a new path (it is read back to resume)"});
 }
 
 }  // namespace vkphong::capture

@@ -4,6 +4,7 @@
 // has read the rest (scene, imports, shaders) it calls OutputFile::refuseInputs again.
 #pragma once
 
+#include "capture/field_text.h"
 #include "capture/render_options.h"
 
 #include "io/output_file.h"
@@ -21,7 +22,7 @@ io::OutputFile checkedOutput(const std::filesystem::path& path, std::initializer
 
 // An output that is read back (a batch's --manifest, to resume) must be a regular file
 // or a new path: a FIFO would block the run, a device or folder cannot be one. UsageError
-// naming `option` otherwise.
-void checkReadableOutput(const std::filesystem::path& path, const char* option);
+// naming `field` otherwise.
+void checkReadableOutput(const std::filesystem::path& path, Field field);
 
 }  // namespace vkphong::capture

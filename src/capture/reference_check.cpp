@@ -12,7 +12,8 @@ namespace {
 // The reference, its size checked from its header before its pixels are decoded.
 render::DecodedPng decodedReference(const std::filesystem::path& ref, const RenderOptions& options) {
     const render::PngFile file = render::openPng(ref);
-    checkSameSize(file.size, ref, {options.width, options.height}, "the capture (--width, --height)");
+    checkSameSize(file.size, ref, {options.width, options.height},
+                  {"the capture (", Field::Width, ", ", Field::Height, ")"});
     return render::decodePng(file);
 }
 

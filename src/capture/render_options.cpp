@@ -6,17 +6,17 @@ namespace vkphong::capture {
 
 render::ShadingMode shadingModeOption(const std::string& name) {
     if (auto mode = render::parseShadingMode(name)) return *mode;
-    throw UsageError("--shading " + name + ": unknown mode (modes: " + render::shadingModeList() + ")");
+    throw UsageError({Field::Shading, " " + name + ": unknown mode (modes: " + render::shadingModeList() + ")"});
 }
 
 render::Interpolation interpolationOption(const std::string& name) {
     if (auto interpolation = render::parseInterpolation(name)) return *interpolation;
-    throw UsageError("--interpolation " + name + ": unknown mode (modes: " + render::interpolationList() + ")");
+    throw UsageError({Field::Interpolation, " " + name + ": unknown mode (modes: " + render::interpolationList() + ")"});
 }
 
 render::Term termOption(const std::string& name) {
     if (auto term = render::parseTerm(name)) return *term;
-    throw UsageError("--term " + name + ": unknown term (terms: " + render::termList() + ")");
+    throw UsageError({Field::Term, " " + name + ": unknown term (terms: " + render::termList() + ")"});
 }
 
 render::ShadingOptions shadingFromOptions(const RenderOptions& options) {

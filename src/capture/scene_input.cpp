@@ -11,12 +11,25 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace vkphong::capture {
 namespace {
 
 void printAll(const char* kind, const std::vector<std::string>& lines) {
     for (const std::string& line : lines) std::fprintf(stderr, "vkphong: %s: %s\n", kind, line.c_str());
+}
+
+// One of the request's assignments, "NAME=VALUE": a note when clamped; a refusal names
+// the field it came from.
+std::optional<std::string> assign(scene::Scene& scene, const std::string& text) {
+    try {
+        const auto [name, value] = scene::parseAssignment(text);
+        const auto clamped = scene::setParameter(scene, name, value);
+        return clamped ? std::optional(FieldText{Field::Assignments, " " + text + ": " + *clamped}.str()) : std::nullopt;
+    } catch (const scene::AssignmentError& e) {
+        throw UsageError({Field::Assignments, " " + std::string(e.what())});
+    }
 }
 
 }  // namespace
@@ -28,13 +41,11 @@ scene::Scene loadSceneFile(const RenderOptions& options) {
 
 std::vector<std::string> applyOverrides(const RenderOptions& options, scene::Scene& scene, float time,
                                         std::span<const std::pair<std::string, float>> values) {
-    if (!std::isfinite(time)) throw UsageError("--time: must be a finite number of seconds");
+    if (!std::isfinite(time)) throw UsageError({Field::Time, ": must be a finite number of seconds"});
     scene::applyAnimation(scene, time);  // --set then overrides a tracked parameter
     std::vector<std::string> notes;
-    for (const std::string& text : options.assignments) {
-        const auto [name, value] = scene::parseAssignment(text);
-        if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back("--set " + text + ": " + *clamped);
-    }
+    for (const std::string& text : options.assignments)
+        if (auto note = assign(scene, text)) notes.push_back(*note);
     for (const auto& [name, value] : values)
         if (auto clamped = scene::setParameter(scene, name, value)) notes.push_back(name + ": " + *clamped);
     // With the parameters' values after --set.

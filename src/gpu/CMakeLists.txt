@@ -4,6 +4,7 @@ add_library(vkphong_gpu STATIC
   check.cpp
   instance.cpp
   device.cpp
+  device_survey.cpp
   memory.cpp
   buffer.cpp
   image.cpp

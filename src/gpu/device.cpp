@@ -45,7 +45,7 @@ bool containsWords(const std::string& name, const std::string& phrase) {
     return false;
 }
 
-// "--device 1": an index as `vkphong info` lists the devices.
+// A filter "1": an index as `vkphong info` lists the devices.
 std::optional<std::size_t> indexOf(std::string_view text) {
     const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
     if (text.empty() || text.size() > 4 || !std::all_of(text.begin(), text.end(), digit)) return std::nullopt;
@@ -86,19 +86,18 @@ const char* deviceTypeName(VkPhysicalDeviceType type) {
 }
 
 std::size_t chooseByFilter(std::span<const DeviceCandidate> devices, std::string_view filter) {
-    const std::string quoted = "--device \"" + std::string(filter) + "\": ";
     if (const std::optional<std::size_t> index = indexOf(filter)) {
         if (*index >= devices.size())
-            throw DeviceNotFoundError(quoted + "no device [" + std::to_string(*index) + "] (devices: " +
-                                      namesOf(devices) + ")");
+            throw DeviceNotFoundError(filter, "no device [" + std::to_string(*index) + "] (devices: " +
+                                                  namesOf(devices) + ")");
         if (!devices[*index].usable)
-            throw DeviceNotFoundError(quoted + "device [" + std::to_string(*index) + "] " + devices[*index].name +
-                                      " is not usable: it needs Vulkan 1.3 and a graphics queue");
+            throw DeviceNotFoundError(filter, "device [" + std::to_string(*index) + "] " + devices[*index].name +
+                                                  " is not usable: it needs Vulkan 1.3 and a graphics queue");
         return *index;
     }
     for (std::size_t i = 0; i < devices.size(); ++i)
         if (devices[i].usable && containsWords(lower(devices[i].name), lower(filter))) return i;
-    throw DeviceNotFoundError(quoted + "no usable Vulkan device matches (devices: " + namesOf(devices) + ")");
+    throw DeviceNotFoundError(filter, "no usable Vulkan device matches (devices: " + namesOf(devices) + ")");
 }
 
 std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_view nameFilter) {

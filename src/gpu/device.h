@@ -13,10 +13,18 @@
 
 namespace vkphong::gpu {
 
-// `--device NAME` matched none of the devices (bad option: exit status 2).
+// A device filter that matches none of the devices (bad input: exit status 2):
+// "device \"voodoo\": no usable Vulkan device matches (devices: ...)". The caller names
+// where the filter came from (the command line's --device) with filter() and problem().
 class DeviceNotFoundError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    DeviceNotFoundError(std::string_view filter, const std::string& problem)
+        : std::runtime_error("device \"" + std::string(filter) + "\": " + problem), filter_(filter), problem_(problem) {}
+    const std::string& filter() const { return filter_; }
+    const std::string& problem() const { return problem_; }
+
+private:
+    std::string filter_, problem_;
 };
 
 struct DeviceCandidate {
@@ -38,7 +46,7 @@ const char* deviceTypeName(VkPhysicalDeviceType type);
 std::size_t chooseDevice(std::span<const DeviceCandidate> devices, std::string_view nameFilter);
 
 struct DeviceOptions {
-    std::string nameFilter;                // --device
+    std::string nameFilter;                // an index or words of a name, as chooseDevice takes it
     std::vector<const char*> extensions;   // e.g. VK_KHR_swapchain for the viewer
     VkSurfaceKHR presentSurface = VK_NULL_HANDLE;  // the queue must also present to it
 };

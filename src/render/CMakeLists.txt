@@ -9,6 +9,7 @@ add_library(vkphong_render STATIC
   capture_ring.cpp
   frame_parts.cpp
   shader_files.cpp
+  shader_check.cpp
   shader_interface_table.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_render

@@ -23,8 +23,8 @@ VkSampleCountFlagBits sampleCount(const gpu::Device& device, uint32_t samples) {
     for (uint32_t n = 1; n <= 64; n *= 2)
         if (supported & n) list += (list.empty() ? "" : ", ") + std::to_string(n);
     if (samples == 0 || (samples & (samples - 1)) != 0 || !(supported & samples))
-        throw std::invalid_argument("--samples " + std::to_string(samples) + ": not supported by " +
-                                    device.properties().deviceName + " (supported: " + list + ")");
+        throw SampleCountError(samples, std::string("not supported by ") + device.properties().deviceName +
+                                            " (supported: " + list + ")");
     return static_cast<VkSampleCountFlagBits>(samples);
 }
 

@@ -19,6 +19,8 @@
 #include <map>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -55,9 +57,23 @@ struct FramePart {
     uint64_t end = UINT64_MAX;
 };
 
+// A sample count the device cannot do: "4 samples: not supported by NAME (supported:
+// 1, 4)"; the caller names where the count came from (the command line's --samples).
+class SampleCountError : public std::invalid_argument {
+public:
+    SampleCountError(uint32_t samples, const std::string& problem)
+        : std::invalid_argument(std::to_string(samples) + " samples: " + problem), samples_(samples), problem_(problem) {}
+    uint32_t samples() const { return samples_; }
+    const std::string& problem() const { return problem_; }
+
+private:
+    uint32_t samples_;
+    std::string problem_;
+};
+
 class Renderer {
 public:
-    // Throws std::invalid_argument if the device cannot do `samples`.
+    // Throws SampleCountError if the device cannot do `samples`.
     Renderer(const gpu::Device& device, const RendererConfig& config);
 
     void setScene(const scene::Scene& scene);  // uploads meshes, materials and textures

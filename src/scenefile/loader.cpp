@@ -319,10 +319,9 @@ Scene parseScene(std::string_view json, const std::filesystem::path& origin, con
 }
 
 std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value) {
-    const std::string prefix = "--set " + std::string(name) + ": ";
     for (Parameter& p : scene.parameters) {
         if (p.name != name) continue;
-        if (!std::isfinite(value)) throw SceneError(prefix + "value must be a finite number");
+        if (!std::isfinite(value)) throw AssignmentError(std::string(name), "value must be a finite number");
         if (p.min && value < *p.min) {
             p.value = *p.min;
             return "clamped to min " + shortest(*p.min);
@@ -336,15 +335,16 @@ std::optional<std::string> setParameter(Scene& scene, std::string_view name, flo
     }
     std::vector<std::string> names;
     for (const Parameter& p : scene.parameters) names.push_back(p.name);
-    throw SceneError(prefix + "unknown parameter (parameters: " + (names.empty() ? "none" : joined(names)) + ")");
+    throw AssignmentError(std::string(name),
+                          "unknown parameter (parameters: " + (names.empty() ? "none" : joined(names)) + ")");
 }
 
 std::pair<std::string, float> parseAssignment(std::string_view text) {
     const std::size_t eq = text.find('=');
     if (eq == std::string_view::npos || eq == 0) {
-        throw SceneError("--set \"" + std::string(text) + "\": expected NAME=VALUE");
+        throw AssignmentError("\"" + std::string(text) + "\"", "expected NAME=VALUE");
     }
-    const SceneError notANumber("--set " + std::string(text) + ": the value must be a finite number");
+    const AssignmentError notANumber(std::string(text), "the value must be a finite number");
     std::string_view number = text.substr(eq + 1);
     const bool plus = number.starts_with('+');
     if (plus) number.remove_prefix(1);  // from_chars refuses a leading "+"

@@ -26,13 +26,21 @@ Scene loadScene(const std::filesystem::path& file, const Limits& limits = {});
 // scene's inputFiles are the OBJs it read (the text came from no file).
 Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits = {});
 
+// A parameter assignment refused, "SUBJECT: PROBLEM" with the name or the assignment as
+// subject; the caller says where the assignment came from (the command line prefixes
+// "--set ").
+class AssignmentError : public SceneError {
+public:
+    AssignmentError(const std::string& subject, const std::string& problem) : SceneError(subject + ": " + problem) {}
+};
+
 // `--set name=value`: sets the parameter, clamped to its min/max. An unknown name or a
-// value that is not finite throws SceneError naming it. Returns a note when the value
-// was clamped: "clamped to max 180".
+// value that is not finite throws AssignmentError naming it. Returns a note when the
+// value was clamped: "clamped to max 180".
 std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value);
 
-// Parses "name=value" as given on the command line; throws SceneError if malformed:
-// "--set \"theta\": expected NAME=VALUE", "--set theta=abc: the value must be a finite number".
+// Parses "name=value" as given on the command line; throws AssignmentError if malformed:
+// "\"theta\": expected NAME=VALUE", "theta=abc: the value must be a finite number".
 std::pair<std::string, float> parseAssignment(std::string_view text);
 
 }  // namespace vkphong::scene

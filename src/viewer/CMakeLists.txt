@@ -28,7 +28,8 @@ add_library(vkphong_viewer STATIC
   light_markers.cpp
   light_marker_layer.cpp
   panel.cpp
-  viewer.cpp)
+  viewer.cpp
+  view_window.cpp)
 target_include_directories(vkphong_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_viewer
   PUBLIC vkphong_render vkphong_platform vkphong_viewer_controls

@@ -22,7 +22,7 @@ TEST(BatchProgress, styleWords) {
         BatchProgress::styleOption("Bar", true);
         ADD_FAILURE() << "no UsageError";
     } catch (const UsageError& e) {
-        EXPECT_STREQ(e.what(), "--progress Bar: expected auto, bar, jsonl or none");
+        EXPECT_STREQ(e.what(), "progress Bar: expected auto, bar, jsonl or none");
     }
 }
 

@@ -31,9 +31,9 @@ TEST(DeviceChoice, digitsAreAnIndexAsInfoListsThem) {
 }
 
 TEST(DeviceChoice, anIndexOutOfRangeOrUnusableIsRefused) {
-    EXPECT_EQ(errorOf("7"), "--device \"7\": no device [7] (devices: \"llvmpipe (LLVM 15.0.6, 256 bits)\", "
+    EXPECT_EQ(errorOf("7"), "device \"7\": no device [7] (devices: \"llvmpipe (LLVM 15.0.6, 256 bits)\", "
                             "\"AMD Radeon RX 6600 (RADV NAVI23)\", \"Old GPU 1.0\")");
-    EXPECT_EQ(errorOf("2"), "--device \"2\": device [2] Old GPU 1.0 is not usable: it needs Vulkan 1.3 and a "
+    EXPECT_EQ(errorOf("2"), "device \"2\": device [2] Old GPU 1.0 is not usable: it needs Vulkan 1.3 and a "
                             "graphics queue");
 }
 
@@ -52,7 +52,7 @@ TEST(DeviceChoice, partsOfWordsDoNotMatch) {
 }
 
 TEST(DeviceChoice, anUnusableDeviceIsNotChosenByName) {
-    EXPECT_EQ(errorOf("old gpu"), "--device \"old gpu\": no usable Vulkan device matches (devices: "
+    EXPECT_EQ(errorOf("old gpu"), "device \"old gpu\": no usable Vulkan device matches (devices: "
                                   "\"llvmpipe (LLVM 15.0.6, 256 bits)\", \"AMD Radeon RX 6600 (RADV NAVI23)\", "
                                   "\"Old GPU 1.0\")");
 }

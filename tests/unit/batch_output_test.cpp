@@ -45,11 +45,11 @@ TEST(BatchOutput, aPatternNeedsExactlyOneFrameNumber) {
     const std::string needsOne =
         ": a batch output needs one %d or %0Nd (N 1..9) for the frame number, or - for raw frames";
     for (const char* text : {"out.png", "%%d.png", "-", ""})
-        EXPECT_EQ(errorOf(text), std::string("--output ").append(text).append(needsOne));
-    EXPECT_EQ(errorOf("%d-%d.png"), "--output %d-%d.png: a batch output needs one %d or %0Nd, not two");
+        EXPECT_EQ(errorOf(text), std::string("output ").append(text).append(needsOne));
+    EXPECT_EQ(errorOf("%d-%d.png"), "output %d-%d.png: a batch output needs one %d or %0Nd, not two");
     for (const char* text : {"frames/%s.png", "%5d.png", "%010d", "%00d", "%0d", "f%", "%ld", "%04x", "%-4d"})
         EXPECT_EQ(errorOf(text),
-                  std::string("--output ").append(text).append(": only %d or %0Nd (N 1..9) may follow %; %% is a literal %"));
+                  std::string("output ").append(text).append(": only %d or %0Nd (N 1..9) may follow %; %% is a literal %"));
 }
 
 // A real PNG of `width` x `height`, written by libpng with tEXt chunks, as a capture

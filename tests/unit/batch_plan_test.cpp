@@ -34,11 +34,11 @@ TEST(BatchFrames, rangesAreParsed) {
 
 TEST(BatchFrames, malformedRangesAreRefusedQuotingThem) {
     const auto errorOf = [](const char* text) { return batchErrorOf([&] { parseFrameRange(text); }); };
-    EXPECT_EQ(errorOf("5:2"), "--frames 5:2: the first frame must not be after the last");
-    EXPECT_EQ(errorOf("-1:3"), "--frames -1:3: the first frame must not be negative");
-    EXPECT_EQ(errorOf("7"), "--frames 7: expected A:B, the first and last frame");
+    EXPECT_EQ(errorOf("5:2"), "frames 5:2: the first frame must not be after the last");
+    EXPECT_EQ(errorOf("-1:3"), "frames -1:3: the first frame must not be negative");
+    EXPECT_EQ(errorOf("7"), "frames 7: expected A:B, the first and last frame");
     for (const char* text : {"a:3", ":3", "1:", "1:2:3", "1.5:3", " 1:3", "+1:3", "1:99999999999999999999"})
-        EXPECT_EQ(errorOf(text), std::string("--frames ").append(text).append(": expected A:B with A and B whole numbers"));
+        EXPECT_EQ(errorOf(text), std::string("frames ").append(text).append(": expected A:B with A and B whole numbers"));
 }
 
 TEST(BatchSweep, sweepsAreParsed) {
@@ -53,20 +53,20 @@ TEST(BatchSweep, sweepsAreParsed) {
 TEST(BatchSweep, malformedSweepsAreRefusedQuotingThem) {
     const auto errorOf = [](const char* text) { return batchErrorOf([&] { parseSweep(text); }); };
     for (const char* text : {"theta", "=0:1:2", "a=0:1", "a=0:1:2:3", "a:0:1:2"})
-        EXPECT_EQ(errorOf(text), std::string("--sweep ").append(text).append(": expected NAME=START:STOP:COUNT"));
-    EXPECT_EQ(errorOf("a=x:1:2"), "--sweep a=x:1:2: START \"x\" is not a finite number");
-    EXPECT_EQ(errorOf("a=0:inf:2"), "--sweep a=0:inf:2: STOP \"inf\" is not a finite number");
-    EXPECT_EQ(errorOf("a=nan:1:2"), "--sweep a=nan:1:2: START \"nan\" is not a finite number");
-    EXPECT_EQ(errorOf("a=1e39:1:2"), "--sweep a=1e39:1:2: START \"1e39\" is not a finite number");
-    EXPECT_EQ(errorOf("a=0::2"), "--sweep a=0::2: STOP \"\" is not a finite number");
+        EXPECT_EQ(errorOf(text), std::string("sweeps ").append(text).append(": expected NAME=START:STOP:COUNT"));
+    EXPECT_EQ(errorOf("a=x:1:2"), "sweeps a=x:1:2: START \"x\" is not a finite number");
+    EXPECT_EQ(errorOf("a=0:inf:2"), "sweeps a=0:inf:2: STOP \"inf\" is not a finite number");
+    EXPECT_EQ(errorOf("a=nan:1:2"), "sweeps a=nan:1:2: START \"nan\" is not a finite number");
+    EXPECT_EQ(errorOf("a=1e39:1:2"), "sweeps a=1e39:1:2: START \"1e39\" is not a finite number");
+    EXPECT_EQ(errorOf("a=0::2"), "sweeps a=0::2: STOP \"\" is not a finite number");
     for (const char* count : {"0", "-1", "1.5", "", "x", "+3"})
         EXPECT_EQ(errorOf(std::string("a=0:1:").append(count).c_str()),
-                  std::string("--sweep a=0:1:").append(count).append(": COUNT \"").append(count).append(
+                  std::string("sweeps a=0:1:").append(count).append(": COUNT \"").append(count).append(
                       "\" must be a whole number >= 1"));
     // A whole number that is too large is out of range, not "not a whole number".
     for (const char* count : {"4294967296", "99999999999999999999999"})
         EXPECT_EQ(errorOf(std::string("a=0:1:").append(count).c_str()),
-                  std::string("--sweep a=0:1:").append(count).append(": COUNT \"").append(count).append(
+                  std::string("sweeps a=0:1:").append(count).append(": COUNT \"").append(count).append(
                       "\" is out of range: at most 4294967295"));
 }
 
@@ -143,14 +143,14 @@ TEST(BatchPlan, whatIsABatch) {
 TEST(BatchPlan, anUnknownParameterIsRefusedListingTheScenes) {
     BatchRequest request;
     request.sweeps = {parseSweep("theta=0:1:2"), parseSweep("gamma=0:1:3")};
-    EXPECT_EQ(planErrorOf(request), "--sweep gamma=0:1:3: no parameter \"gamma\"; the scene has theta, phi, psi");
-    EXPECT_EQ(planErrorOf(request, {}), "--sweep theta=0:1:2: no parameter \"theta\"; the scene has none");
+    EXPECT_EQ(planErrorOf(request), "sweeps gamma=0:1:3: no parameter \"gamma\"; the scene has theta, phi, psi");
+    EXPECT_EQ(planErrorOf(request, {}), "sweeps theta=0:1:2: no parameter \"theta\"; the scene has none");
 }
 
 TEST(BatchPlan, aParameterSweptTwiceIsRefused) {
     BatchRequest request;
     request.sweeps = {parseSweep("phi=0:1:2"), parseSweep("phi=0.5:1:2")};
-    EXPECT_EQ(planErrorOf(request), "--sweep phi=0.5:1:2: phi is swept twice");
+    EXPECT_EQ(planErrorOf(request), "sweeps phi=0.5:1:2: phi is swept twice");
 }
 
 TEST(BatchPlan, fpsMustBeFiniteAndPositive) {
@@ -159,12 +159,12 @@ TEST(BatchPlan, fpsMustBeFiniteAndPositive) {
         request.frames = FrameRange{0, 1};
         request.fps = fps;
         EXPECT_NE(planErrorOf(request).find(": must be a finite number above 0"), std::string::npos) << fps;
-        EXPECT_TRUE(planErrorOf(request).starts_with("--fps ")) << fps;
+        EXPECT_TRUE(planErrorOf(request).starts_with("fps ")) << fps;
     }
 }
 
 TEST(BatchPlan, tooManyFramesAreRefusedWithoutOverflow) {
-    const std::string tooMany = "--frames and --sweep: more than 1099511627776 frames";
+    const std::string tooMany = "frames and sweeps: more than 1099511627776 frames";
     BatchRequest request;
     request.frames = FrameRange{0, (int64_t(1) << 40) - 1};
     EXPECT_EQ(FramePlan(request, kNames).count(), std::size_t(1) << 40);  // the limit itself is allowed
@@ -187,10 +187,10 @@ TEST(BatchParams, notWithFramesOrSweeps) {
     BatchRequest request;
     request.params = "p.jsonl";
     request.frames = FrameRange{0, 1};
-    EXPECT_EQ(planErrorOf(request), "--params: not with --frames or --sweep");
+    EXPECT_EQ(planErrorOf(request), "params: not with frames or sweeps");
     request.frames.reset();
     request.sweeps = {Sweep{"theta", 0, 1, 2}};
-    EXPECT_EQ(planErrorOf(request), "--params: not with --frames or --sweep");
+    EXPECT_EQ(planErrorOf(request), "params: not with frames or sweeps");
 }
 
 TEST(BatchParams, oneFramePerLineInTheOrderWritten) {

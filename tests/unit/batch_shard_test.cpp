@@ -41,11 +41,11 @@ TEST(BatchShard, shardsAreParsed) {
 
 TEST(BatchShard, malformedShardsAreRefusedQuotingThem) {
     const auto errorOf = [](const char* text) { return batchErrorOf([&] { parseShard(text); }); };
-    EXPECT_EQ(errorOf("5/5"), "--shard 5/5: I must be below N (shards count from 0)");
-    EXPECT_EQ(errorOf("0/0"), "--shard 0/0: N must be at least 1");
-    EXPECT_EQ(errorOf("3"), "--shard 3: expected I/N, shard I of N");
+    EXPECT_EQ(errorOf("5/5"), "shard 5/5: I must be below N (shards count from 0)");
+    EXPECT_EQ(errorOf("0/0"), "shard 0/0: N must be at least 1");
+    EXPECT_EQ(errorOf("3"), "shard 3: expected I/N, shard I of N");
     for (const char* text : {"a/2", "/3", "1/", "-1/3", "1/2/3", "1/4294967296"})
-        EXPECT_EQ(errorOf(text), std::string("--shard ").append(text).append(": expected I/N with I and N whole numbers"));
+        EXPECT_EQ(errorOf(text), std::string("shard ").append(text).append(": expected I/N with I and N whole numbers"));
 }
 
 // Shards 0..N-1 of `total` frames, one after the other, cover every frame once, in order.
@@ -170,9 +170,9 @@ TEST(BatchShard, aKubernetesIndexedJobIsShardIndexOfShardCount) {
 
 TEST(BatchShard, aKubernetesIndexMustBeSetAndBelowTheCount) {
     EXPECT_EQ(environmentErrorOf({{"JOB_COMPLETION_INDEX", "4"}}, 4),
-              "JOB_COMPLETION_INDEX=4 is not below --shard-count 4");
-    EXPECT_EQ(environmentErrorOf({}, 4), "--shard-count 4: JOB_COMPLETION_INDEX is not set");
-    EXPECT_EQ(environmentErrorOf({{"JOB_COMPLETION_INDEX", "0"}}, 0), "--shard-count 0: must be at least 1");
+              "JOB_COMPLETION_INDEX=4 is not below shardCount 4");
+    EXPECT_EQ(environmentErrorOf({}, 4), "shardCount 4: JOB_COMPLETION_INDEX is not set");
+    EXPECT_EQ(environmentErrorOf({{"JOB_COMPLETION_INDEX", "0"}}, 0), "shardCount 0: must be at least 1");
 }
 
 }  // namespace

@@ -398,10 +398,10 @@ TEST(SetParameter, unknownParameterIsRefusedListingTheKnownOnes) {
     try {
         setParameter(s, "h9", 1.0f);
         FAIL();
-    } catch (const SceneError& e) {
-        EXPECT_EQ(std::string(e.what()), "--set h9: unknown parameter (parameters: h1, theta)");
+    } catch (const AssignmentError& e) {
+        EXPECT_EQ(std::string(e.what()), "h9: unknown parameter (parameters: h1, theta)");
     }
-    EXPECT_THROW(setParameter(s, "h1", std::nanf("")), SceneError);
+    EXPECT_THROW(setParameter(s, "h1", std::nanf("")), AssignmentError);
 }
 
 TEST(ParseAssignment, splitsNameAndFiniteValue) {
@@ -413,7 +413,7 @@ TEST(ParseAssignment, splitsNameAndFiniteValue) {
 std::string assignmentError(const std::string& text) {
     try {
         (void)parseAssignment(text);
-    } catch (const SceneError& e) {
+    } catch (const AssignmentError& e) {
         return e.what();
     }
     return "(accepted)";
@@ -421,14 +421,14 @@ std::string assignmentError(const std::string& text) {
 
 TEST(ParseAssignment, textWithoutANameAndEqualsSignIsRefusedQuotingIt) {
     for (const std::string text : {"theta", "=3", "", "=", "theta3"}) {
-        EXPECT_EQ(assignmentError(text), "--set \"" + text + "\": expected NAME=VALUE");
+        EXPECT_EQ(assignmentError(text), "\"" + text + "\": expected NAME=VALUE");
     }
 }
 
 TEST(ParseAssignment, aValueThatIsNotAFiniteFloatSaysSo) {
     for (const std::string text : {"theta=abc", "theta=nan", "theta=inf", "theta=-inf", "theta=1e400", "theta=1e99",
                                    "theta=", "theta=3x", "theta= 3", "theta=+-3", "a=b=1"}) {
-        EXPECT_EQ(assignmentError(text), "--set " + text + ": the value must be a finite number");
+        EXPECT_EQ(assignmentError(text), text + ": the value must be a finite number");
     }
 }
 

@@ -3,7 +3,10 @@
 # unit tests cover it without a device. The batch runtime that renders and writes them
 # (batch_runner, frame_encoders, manifest_file, batch_progress, interruption) is in
 # vkphong_capture, beside the single capture it shares its setup with.
+# field_text.cpp is the capture library's, built here, in the lower of its two targets,
+# so that batch and capture messages name the request's fields alike.
 add_library(vkphong_capture_batch STATIC
+  ../field_text.cpp
   frame_plan.cpp
   shard.cpp
   output_pattern.cpp

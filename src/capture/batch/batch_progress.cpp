@@ -21,7 +21,7 @@ BatchProgress::Style BatchProgress::styleOption(const std::string& word, bool st
     if (word == "bar") return Style::Bar;
     if (word == "jsonl") return Style::Jsonl;
     if (word == "none") return Style::None;
-    throw UsageError("--progress " + word + ": expected auto, bar, jsonl or none");
+    throw UsageError({Field::Progress, " " + word + ": expected auto, bar, jsonl or none"});
 }
 
 BatchProgress::BatchProgress(Style style, std::size_t total) : style_(style), total_(total) {}

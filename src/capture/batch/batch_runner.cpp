@@ -44,16 +44,6 @@ constexpr uint32_t kFramesInFlight = 2;
 
 // --- What the batch is, checked before any Vulkan object exists ---------------------
 
-void checkBatchOptions(const CaptureOptions& options) {
-    const BatchOptions& b = options.batch;
-    if (!options.reference.ref.empty()) throw UsageError("--ref: not with a batch (compare each frame with vkphong compare)");
-    if (!b.frames.empty() && options.render.time != 0.0f)
-        throw UsageError("--time: not with --frames, which gives each frame its time");
-    if (b.fps && b.frames.empty()) throw UsageError("--fps: only with --frames");
-    if (!b.shard.empty() && b.shardCount) throw UsageError("--shard-count: not with --shard (it is for JOB_COMPLETION_INDEX)");
-    if (options.output == "-" && b.skipExisting) throw UsageError("--skip-existing: not with -o - (raw frames on stdout)");
-}
-
 batch::BatchRequest batchRequest(const CaptureOptions& options) {
     const BatchOptions& b = options.batch;
     batch::BatchRequest request;
@@ -321,8 +311,7 @@ auto asUsage(F&& body) {
 int runBatchCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
-    checkBatchOptions(options);
-    if (!options.batch.manifest.empty()) checkReadableOutput(options.batch.manifest, "--manifest");
+    if (!options.batch.manifest.empty()) checkReadableOutput(options.batch.manifest, Field::Manifest);
     scene::Scene scene = loadSceneFile(ro);
     for (const std::string& warning : scene.loadWarnings) std::fprintf(stderr, "vkphong: warning: %s\n", warning.c_str());
     const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });

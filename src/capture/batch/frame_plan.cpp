@@ -10,16 +10,18 @@
 namespace vkphong::batch {
 namespace {
 
+using capture::Field;
+
 // More frames than anyone renders (a million per second for twelve days): a number past
 // it is a typo, and stopping here keeps every count far from overflowing.
 constexpr uint64_t kMaxFrames = uint64_t(1) << 40;
 
 [[noreturn]] void failFrames(std::string_view text, const std::string& what) {
-    throw BatchError(std::string("--frames ").append(text).append(": ").append(what));
+    throw BatchError({Field::Frames, std::string(" ").append(text).append(": ").append(what)});
 }
 
 [[noreturn]] void failSweep(std::string_view text, const std::string& what) {
-    throw BatchError(std::string("--sweep ").append(text).append(": ").append(what));
+    throw BatchError({Field::Sweeps, std::string(" ").append(text).append(": ").append(what)});
 }
 
 // The sweep as it would be written, for messages about it once parsed.
@@ -58,7 +60,7 @@ void checkSweeps(const std::vector<Sweep>& sweeps, const std::vector<std::string
 uint64_t timesFactor(uint64_t count, uint64_t factor) {
     if (factor > kMaxFrames / count)
         throw BatchError(
-            std::string("--frames and --sweep: more than ").append(std::to_string(kMaxFrames)).append(" frames"));
+            {Field::Frames, " and ", Field::Sweeps, ": more than " + std::to_string(kMaxFrames) + " frames"});
     return count * factor;
 }
 
@@ -111,9 +113,10 @@ FramePlan::FramePlan(const BatchRequest& request, const std::vector<std::string>
     : request_(request) {
     if (!(std::isfinite(request.fps) && request.fps > 0.0f))
         throw BatchError(
-            std::string("--fps ").append(shortestText(request.fps)).append(": must be a finite number above 0"));
+            {Field::Fps, std::string(" ").append(shortestText(request.fps)) + ": must be a finite number above 0"});
     if (!request.params.empty()) {
-        if (request.frames || !request.sweeps.empty()) throw BatchError("--params: not with --frames or --sweep");
+        if (request.frames || !request.sweeps.empty())
+            throw BatchError({Field::Params, ": not with ", Field::Frames, " or ", Field::Sweeps});
         paramsLines_ = readParamsFile(request.params, parameterNames, request.time);
         count_ = paramsLines_.size();
         return;

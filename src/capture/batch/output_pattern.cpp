@@ -12,7 +12,7 @@ constexpr const char* kNeedsOne =
     "a batch output needs one %d or %0Nd (N 1..9) for the frame number, or - for raw frames";
 
 [[noreturn]] void fail(const std::string& text, const char* what) {
-    throw BatchError(std::string("--output ").append(text).append(": ").append(what));
+    throw BatchError({capture::Field::Output, " " + text + ": " + what});
 }
 
 // The conversion at text[at] == '%': its length and width (0 for %d), or 0 length when

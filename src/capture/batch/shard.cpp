@@ -8,8 +8,11 @@
 namespace vkphong::batch {
 namespace {
 
+using capture::Field;
+using capture::FieldText;
+
 [[noreturn]] void failShard(std::string_view text, const char* what) {
-    throw BatchError(std::string("--shard ").append(text).append(": ").append(what));
+    throw BatchError({Field::Shard, std::string(" ").append(text).append(": ").append(what)});
 }
 
 // The variable's value, or nullopt when it is not set (an empty value counts as not
@@ -29,11 +32,12 @@ std::string setting(const char* name, uint32_t value) {
 }
 
 Shard jobCompletionShard(const Getenv& getenv, uint32_t count) {
-    const std::string countText = std::string("--shard-count ").append(std::to_string(count));
-    if (count == 0) throw BatchError(countText + ": must be at least 1");
+    const FieldText countText{Field::ShardCount, std::string(" ").append(std::to_string(count))};
+    if (count == 0) throw BatchError(FieldText(countText) += ": must be at least 1");
     const auto index = variable(getenv, "JOB_COMPLETION_INDEX");
-    if (!index) throw BatchError(countText + ": JOB_COMPLETION_INDEX is not set");
-    if (*index >= count) throw BatchError(setting("JOB_COMPLETION_INDEX", *index) + " is not below " + countText);
+    if (!index) throw BatchError(FieldText(countText) += ": JOB_COMPLETION_INDEX is not set");
+    if (*index >= count)
+        throw BatchError(FieldText(setting("JOB_COMPLETION_INDEX", *index) + " is not below ") += countText);
     return {*index, count};
 }
 
