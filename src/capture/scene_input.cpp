@@ -11,12 +11,25 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace vkphong::capture {
 namespace {
 
 void printAll(const char* kind, const std::vector<std::string>& lines) {
     for (const std::string& line : lines) std::fprintf(stderr, "vkphong: %s: %s\n", kind, line.c_str());
+}
+
+// One of the request's assignments, "NAME=VALUE": a note when clamped; a refusal names
+// the field it came from.
+std::optional<std::string> assign(scene::Scene& scene, const std::string& text) {
+    try {
+        const auto [name, value] = scene::parseAssignment(text);
+        const auto clamped = scene::setParameter(scene, name, value);
+        return clamped ? std::optional(FieldText{Field::Assignments, " " + text + ": " + *clamped}.str()) : std::nullopt;
+    } catch (const scene::AssignmentError& e) {
+        throw UsageError({Field::Assignments, " " + std::string(e.what())});
+    }
 }
 
 }  // namespace
@@ -29,17 +42,15 @@ scene::Scene loadSceneFile(const RenderOptions& options, scene::NodePaths* paths
 
 std::vector<std::string> applyOverrides(const RenderOptions& options, const scene::Scene& scene, float time,
                                         std::span<const std::pair<std::string, float>> values, scene::Pose& pose) {
-    if (!std::isfinite(time)) throw UsageError("--time: must be a finite number of seconds");
+    if (!std::isfinite(time)) throw UsageError({Field::Time, ": must be a finite number of seconds"});
     pose = scene::filePose(scene);
     scene::applyAnimation(scene, time, pose);  // --set then overrides a tracked parameter
     // The loader's setParameter (its names, clamp and messages) on the parameters alone.
     scene::Scene parameters;
     parameters.parameters = scene::posedParameters(scene, pose);
     std::vector<std::string> notes;
-    for (const std::string& text : options.assignments) {
-        const auto [name, value] = scene::parseAssignment(text);
-        if (auto clamped = scene::setParameter(parameters, name, value)) notes.push_back("--set " + text + ": " + *clamped);
-    }
+    for (const std::string& text : options.assignments)
+        if (auto note = assign(parameters, text)) notes.push_back(*note);
     for (const auto& [name, value] : values)
         if (auto clamped = scene::setParameter(parameters, name, value)) notes.push_back(name + ": " + *clamped);
     pose.parameters = parameters.parameterValues();

@@ -1,13 +1,14 @@
 # The capture library's tests (vkphong_capture): the batch's encoders, manifest file and
-# progress line, the metadata chunks and camera placement, with no device: they run in
-# milliseconds.
+# progress line, the metadata chunks, camera placement, the pose of a scene input and the
+# fields messages name, with no device: they run in milliseconds.
 add_executable(capture_tests
   frame_encoders_test.cpp
   manifest_file_test.cpp
   batch_progress_test.cpp
   metadata_test.cpp
   camera_placement_test.cpp
-  scene_input_test.cpp)
+  scene_input_test.cpp
+  field_text_test.cpp)
 target_link_libraries(capture_tests PRIVATE vkphong_capture vkphong_unit_support GTest::gtest_main vkphong_warnings)
 # No Vulkan environment: a test here that reached for a device would fail.
 gtest_discover_tests(capture_tests)
