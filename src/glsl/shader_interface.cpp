@@ -221,6 +221,83 @@ bool byLocation(const StageVariable& a, const StageVariable& b) {
     return a.location < b.location;
 }
 
+// The push constant block's index among the uniform blocks (-1: none) and the
+// "file:line" of its members.
+struct PushBlock {
+    int index = -1;
+    std::map<std::string, std::string> lines;
+};
+
+// Push constants appear among the uniform blocks, marked push_constant, with no set
+// or binding; the other uniform blocks are descriptors.
+PushBlock reflectUniformBlocks(const glslang::TProgram& program, ShaderInterface& result) {
+    PushBlock push;
+    for (int i = 0; i < program.getNumUniformBlocks(); ++i) {
+        const glslang::TObjectReflection& block = program.getUniformBlock(i);
+        if (block.getType()->getQualifier().isPushConstant()) {
+            push.index = i;
+            result.pushBlock = block.name;
+            result.pushSize = static_cast<uint32_t>(std::max(block.size, 0));
+            push.lines = memberLines(*block.getType());
+        } else {
+            addBlock(result, block);
+        }
+    }
+    return push;
+}
+
+// The push block's members are among the uniforms, indexed to that block; uniforms in
+// no block (samplers, images, ...) are descriptors of their own.
+void reflectUniforms(const glslang::TProgram& program, const PushBlock& push, ShaderInterface& result) {
+    for (int i = 0; i < program.getNumUniformVariables(); ++i) {
+        const glslang::TObjectReflection& uniform = program.getUniform(i);
+        const TType& type = *uniform.getType();
+        if (uniform.index >= 0 && uniform.index == push.index) {
+            const std::string name = memberPath(uniform.name, result.pushBlock);
+            const auto line = push.lines.find(topLevelName(name));
+            result.push.push_back({name, static_cast<uint32_t>(std::max(uniform.offset, 0)), typeName(type),
+                                   type.isMatrix() && type.getQualifier().layoutMatrix == glslang::ElmRowMajor,
+                                   line == push.lines.end() ? std::string() : line->second});
+        } else if (uniform.index < 0) {
+            const glslang::TQualifier& q = type.getQualifier();
+            const uint32_t count = type.isSizedArray()     ? static_cast<uint32_t>(type.getCumulativeArraySize())
+                                   : type.isUnsizedArray() ? 0u
+                                                           : 1u;
+            result.descriptors.push_back({setOf(q), bindingOf(q), descriptorTypeOf(type), uniform.name, count, 0, {}});
+        }
+    }
+    std::sort(result.push.begin(), result.push.end(),
+              [](const PushMember& a, const PushMember& b) { return a.offset < b.offset; });
+}
+
+// Storage buffers, each with its top-level members' array strides.
+void reflectBufferBlocks(const glslang::TProgram& program, ShaderInterface& result) {
+    for (int i = 0; i < program.getNumBufferBlocks(); ++i) {
+        const glslang::TObjectReflection& block = program.getBufferBlock(i);
+        Descriptor& descriptor = addBlock(result, block);
+        for (int v = 0; v < program.getNumBufferVariables(); ++v) {
+            const glslang::TObjectReflection& variable = program.getBufferVariable(v);
+            if (variable.index != i) continue;
+            const std::string name = topLevelName(memberPath(variable.name, block.name));
+            const bool known = std::any_of(descriptor.members.begin(), descriptor.members.end(),
+                                           [&](const BufferMember& m) { return m.name == name; });
+            if (!known)
+                descriptor.members.push_back({name, static_cast<uint32_t>(std::max(variable.topLevelArrayStride, 0))});
+        }
+    }
+}
+
+// Inputs and outputs by location, each output marked if the code may write it.
+void reflectStageVariables(const glslang::TProgram& program, std::span<const uint32_t> spirv,
+                           ShaderInterface& result) {
+    for (int i = 0; i < program.getNumPipeInputs(); ++i) addVariable(result.inputs, program.getPipeInput(i));
+    for (int i = 0; i < program.getNumPipeOutputs(); ++i) addVariable(result.outputs, program.getPipeOutput(i));
+    const std::set<uint32_t> used = usedOutputLocations(spirv);
+    for (StageVariable& output : result.outputs) output.used = used.count(output.location) > 0;
+    std::sort(result.inputs.begin(), result.inputs.end(), byLocation);
+    std::sort(result.outputs.begin(), result.outputs.end(), byLocation);
+}
+
 // The host's vertex attributes and colour attachment are float formats: a float, vec2,
 // vec3 or vec4 reads or writes them (missing components read as 0, w as 1).
 bool isFloatVector(const std::string& type) {
@@ -395,65 +472,13 @@ std::optional<ShaderInterface> reflectInterface(glslang::TProgram& program, std:
                         EShReflectionAllIOVariables;
     if (!program.buildReflection(options)) return std::nullopt;
     ShaderInterface result;
-
-    // Push constants appear among the uniform blocks, marked push_constant, with no set
-    // or binding; their members among the uniforms, indexed to that block.
-    int pushIndex = -1;
-    std::map<std::string, std::string> pushLines;
-    for (int i = 0; i < program.getNumUniformBlocks(); ++i) {
-        const glslang::TObjectReflection& block = program.getUniformBlock(i);
-        if (block.getType()->getQualifier().isPushConstant()) {
-            pushIndex = i;
-            result.pushBlock = block.name;
-            result.pushSize = static_cast<uint32_t>(std::max(block.size, 0));
-            pushLines = memberLines(*block.getType());
-        } else {
-            addBlock(result, block);
-        }
-    }
-    for (int i = 0; i < program.getNumUniformVariables(); ++i) {
-        const glslang::TObjectReflection& uniform = program.getUniform(i);
-        const TType& type = *uniform.getType();
-        if (uniform.index >= 0 && uniform.index == pushIndex) {
-            const std::string name = memberPath(uniform.name, result.pushBlock);
-            const auto line = pushLines.find(topLevelName(name));
-            result.push.push_back({name, static_cast<uint32_t>(std::max(uniform.offset, 0)), typeName(type),
-                                   type.isMatrix() && type.getQualifier().layoutMatrix == glslang::ElmRowMajor,
-                                   line == pushLines.end() ? std::string() : line->second});
-        } else if (uniform.index < 0) {  // samplers, images, ...: not in a block
-            const glslang::TQualifier& q = type.getQualifier();
-            const uint32_t count = type.isSizedArray()     ? static_cast<uint32_t>(type.getCumulativeArraySize())
-                                   : type.isUnsizedArray() ? 0u
-                                                           : 1u;
-            result.descriptors.push_back({setOf(q), bindingOf(q), descriptorTypeOf(type), uniform.name, count, 0, {}});
-        }
-    }
-    std::sort(result.push.begin(), result.push.end(),
-              [](const PushMember& a, const PushMember& b) { return a.offset < b.offset; });
-
-    for (int i = 0; i < program.getNumBufferBlocks(); ++i) {
-        const glslang::TObjectReflection& block = program.getBufferBlock(i);
-        Descriptor& descriptor = addBlock(result, block);
-        for (int v = 0; v < program.getNumBufferVariables(); ++v) {
-            const glslang::TObjectReflection& variable = program.getBufferVariable(v);
-            if (variable.index != i) continue;
-            const std::string name = topLevelName(memberPath(variable.name, block.name));
-            const bool known = std::any_of(descriptor.members.begin(), descriptor.members.end(),
-                                           [&](const BufferMember& m) { return m.name == name; });
-            if (!known)
-                descriptor.members.push_back({name, static_cast<uint32_t>(std::max(variable.topLevelArrayStride, 0))});
-        }
-    }
+    const PushBlock push = reflectUniformBlocks(program, result);
+    reflectUniforms(program, push, result);
+    reflectBufferBlocks(program, result);
     std::sort(result.descriptors.begin(), result.descriptors.end(), [](const Descriptor& a, const Descriptor& b) {
         return std::pair(a.set, a.binding) < std::pair(b.set, b.binding);
     });
-
-    for (int i = 0; i < program.getNumPipeInputs(); ++i) addVariable(result.inputs, program.getPipeInput(i));
-    for (int i = 0; i < program.getNumPipeOutputs(); ++i) addVariable(result.outputs, program.getPipeOutput(i));
-    const std::set<uint32_t> used = usedOutputLocations(spirv);
-    for (StageVariable& output : result.outputs) output.used = used.count(output.location) > 0;
-    std::sort(result.inputs.begin(), result.inputs.end(), byLocation);
-    std::sort(result.outputs.begin(), result.outputs.end(), byLocation);
+    reflectStageVariables(program, spirv, result);
     return result;
 }
 

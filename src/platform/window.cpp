@@ -45,6 +45,10 @@ void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, ti
 
 void Window::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 
+void Window::pollEvents() { glfwPollEvents(); }
+
+void Window::waitEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
+
 std::vector<const char*> Window::requiredInstanceExtensions() {
     if (!glfwInit()) throw std::runtime_error("cannot open a window: " + glfwErrorText() + " (is DISPLAY set?)");
     uint32_t count = 0;

@@ -1,5 +1,5 @@
-// A GLFW window for Vulkan (no OpenGL context) and its surface. GLFW lives only in
-// src/platform and src/app.
+// A GLFW window for Vulkan (no OpenGL context), its events and its surface. GLFW lives
+// in src/platform; the viewer only translates its keys and mouse (input.cpp).
 #pragma once
 
 #include <string>
@@ -23,6 +23,10 @@ public:
     VkExtent2D framebufferSize() const;  // 0 x 0 while minimised
     void setTitle(const std::string& title);
     void setSize(int width, int height);
+    // Runs the callbacks of pending events (GLFW's queue is the process's, so every window's).
+    void pollEvents();
+    // Sleeps until an event arrives or `seconds` pass, then runs the callbacks.
+    void waitEvents(double seconds);
 
     // Instance extensions GLFW needs to make a surface.
     static std::vector<const char*> requiredInstanceExtensions();

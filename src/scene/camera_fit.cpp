@@ -2,6 +2,8 @@
 
 #include "scene/traverse.h"
 
+#include <glm/gtc/constants.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,8 +13,6 @@ namespace {
 
 constexpr float kSpare = 0.01f;             // near and far keep 1% clear of the sphere
 constexpr float kMinNearOverFar = 1e-4f;    // the depth range never spans more than this
-
-float radians(float degrees) { return degrees * 3.14159265358979f / 180.0f; }
 
 // Each draw's vertices in world space, computed again for each pass rather than kept:
 // a million-vertex model's copy was 24 MiB of memory first touched (docs/performance.md).
@@ -47,7 +47,8 @@ std::optional<BoundingSphere> drawnBounds(const Scene& scene, std::span<const fl
 
 Camera fitCamera(const Camera& camera, const BoundingSphere& sphere, float aspect) {
     const float radius = sphere.radius > 0.0f ? sphere.radius : 1.0f;
-    const float halfV = radians(camera.fovy) / 2.0f;
+    // fovy * pi / 180, rounded twice: glm::radians rounds once and moves fitted cameras an ulp.
+    const float halfV = camera.fovy * glm::pi<float>() / 180.0f / 2.0f;
     const float halfH = std::atan(aspect * std::tan(halfV));
     const float distance = radius / std::sin(std::min(halfV, halfH));
     const glm::vec3 forward = glm::normalize(camera.center - camera.eye);

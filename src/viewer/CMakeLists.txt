@@ -28,6 +28,7 @@ add_library(vkphong_viewer STATIC
   light_markers.cpp
   light_marker_layer.cpp
   panel.cpp
+  view_message.cpp
   viewer.cpp)
 target_include_directories(vkphong_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkphong_viewer

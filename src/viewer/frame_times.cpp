@@ -1,5 +1,7 @@
 #include "frame_times.h"
 
+#include "view_message.h"
+
 #include <algorithm>
 #include <cstdlib>
 
@@ -30,8 +32,8 @@ void FrameTimes::print(std::FILE* out) const {
     std::vector<double> ms = all_;
     std::sort(ms.begin(), ms.end());
     const char* threads = std::getenv("LP_NUM_THREADS");
-    std::fprintf(out, "vkphong view: %zu frames, median %.3f ms, p99 %.3f ms (LP_NUM_THREADS=%s)\n", ms.size(),
-                 ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], threads ? threads : "unset");
+    viewMessage(out, "%zu frames, median %.3f ms, p99 %.3f ms (LP_NUM_THREADS=%s)", ms.size(), ms[ms.size() / 2],
+                ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], threads ? threads : "unset");
 }
 
 }  // namespace vkphong::viewer

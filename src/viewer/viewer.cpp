@@ -3,14 +3,13 @@
 #include "heap_policy.h"
 #include "light_marker_layer.h"
 #include "panel.h"
+#include "view_message.h"
 
 #include "glsl/glsl_compiler.h"
 #include "io/output_file.h"
 #include "render/frame.h"
 #include "image/png_file.h"
 #include "scene/traverse.h"
-
-#include <GLFW/glfw3.h>
 
 #include <chrono>
 #include <csignal>
@@ -97,8 +96,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
     installInputCallbacks(window, input_);
     input_.ui = &ui_;
     window.setTitle("vkphong: " + config_.scenePath.filename().string() + " (" + surfaceInfo_ + ")");
-    std::fprintf(config_.info, "vkphong view: surface format %s\n", surfaceInfo_.c_str());
-    std::fflush(config_.info);
+    viewMessage(config_.info, "surface format %s", surfaceInfo_.c_str());
 }
 
 Viewer::~Viewer() { waitForGpu(); }
@@ -134,7 +132,7 @@ void Viewer::run() {
 }
 
 void Viewer::frame() {
-    glfwPollEvents();
+    window_.pollEvents();
     const bool reloadAsked = takeRequest(Request::ReloadShaders), screenshot = takeRequest(Request::Screenshot);
     if (sceneWatch_.changed()) reloadScene();
     if (takeRequest(Request::FrameAll)) {
@@ -164,7 +162,7 @@ void Viewer::frame() {
     if (presenter_.generation() != generation_) onSwapchainRecreated();
     if (!frame) {
         ui_.cancelFrame();
-        if (window_.framebufferSize().width == 0) glfwWaitEventsTimeout(0.1);  // minimised: sleep, don't spin
+        if (window_.framebufferSize().width == 0) window_.waitEvents(0.1);  // minimised: sleep, don't spin
         return;
     }
     recordAndPresent(*frame, screenshot);
@@ -195,16 +193,13 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     presenter_.end(frame);
     ++presented_;
     if (config_.bench && presented_ == 1)
-        std::fprintf(config_.info, "vkphong view: first frame presented at %lld us\n", realtimeMicros());
+        viewMessage(config_.info, "first frame presented at %lld us", realtimeMicros());
     if (config_.bench && announcePresent_)
-        std::fprintf(config_.info, "vkphong view: new shaders presented at %lld us\n", realtimeMicros());
-    std::fflush(config_.info);
+        viewMessage(config_.info, "new shaders presented at %lld us", realtimeMicros());
     announcePresent_ = false;
     times_.tick(presented_);
-    if (config_.reportEvery > 0 && presented_ % config_.reportEvery == 0) {
-        std::fprintf(config_.info, "vkphong view: frame %d, resident %ld KiB\n", presented_, residentKiB());
-        std::fflush(config_.info);
-    }
+    if (config_.reportEvery > 0 && presented_ % config_.reportEvery == 0)
+        viewMessage(config_.info, "frame %d, resident %ld KiB", presented_, residentKiB());
 }
 
 bool Viewer::takeRequest(Request request) { return std::erase(input_.requests, request) > 0; }
@@ -229,8 +224,7 @@ void Viewer::reloadScene() {
         renderer_.setScene(scene_);
         sceneWatch_.watch(watchedSceneFiles(config_.scenePath, scene_));  // the OBJs may have changed
         sceneError_.clear();
-        std::fprintf(config_.info, "vkphong view: reloaded %s\n", config_.scenePath.string().c_str());
-        std::fflush(config_.info);
+        viewMessage(config_.info, "reloaded %s", config_.scenePath.string().c_str());
     } catch (const std::exception& e) {
         sceneError_ = e.what();
         std::fprintf(stderr, "vkphong: error: %s (keeping the last good scene)\n", e.what());
@@ -256,8 +250,7 @@ void Viewer::reloadShaders() {
     }
     shaderError_.clear();
     announcePresent_ = true;
-    std::fprintf(config_.info, "vkphong view: shaders reloaded\n");
-    std::fflush(config_.info);
+    viewMessage(config_.info, "shaders reloaded");
 }
 
 // F12: the frame just presented (with the panel, if shown), written beside the scene.
@@ -267,8 +260,7 @@ void Viewer::writeScreenshot() {
     try {
         io::OutputFile(path).write(screenshotPng());
         note_ = "screenshot: " + path.string();
-        std::fprintf(config_.info, "vkphong view: screenshot written to %s\n", path.string().c_str());
-        std::fflush(config_.info);
+        viewMessage(config_.info, "screenshot written to %s", path.string().c_str());
     } catch (const std::exception& e) {
         note_ = std::string("screenshot failed: ") + e.what();
         std::fprintf(stderr, "vkphong: error: %s\n", e.what());
