@@ -22,7 +22,7 @@ find_package(TinyGLTF CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-# Set once here, never per file (DESIGN.md).
+# Set once here, never per file (docs/architecture.md).
 add_library(vkphong_glm INTERFACE)
 target_link_libraries(vkphong_glm INTERFACE glm::glm)
 target_compile_definitions(vkphong_glm INTERFACE

@@ -15,5 +15,5 @@ add_executable(vkphong
   shader_check.cpp
   view.cpp)
 target_link_libraries(vkphong PRIVATE vkphong_viewer vkphong_capture vkphong_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-# build/vkphong, as CLI.md promises.
+# build/vkphong, as docs/cli.md promises.
 set_target_properties(vkphong PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -8,7 +8,7 @@ using namespace vkphong::capture;
 namespace vkphong::app {
 namespace {
 
-// CLI.md, "Additions": batch; docs/batch.md. Checked and parsed by runBatchCapture.
+// docs/cli.md, "Additions": batch; docs/batch.md. Checked and parsed by runBatchCapture.
 void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
     const char* group = "Batch (one process, many frames; OUTPUT then holds %d or %0Nd, or is - for raw RGBA8)";
     cmd.add_option("--frames", b.frames, "Render animation frames A..B inclusive, frame f at time f / FPS")

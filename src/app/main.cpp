@@ -1,4 +1,4 @@
-// vkphong: the command line (CLI.md). Each subcommand's options and work live in its own
+// vkphong: the command line (docs/cli.md). Each subcommand's options and work live in its own
 // file; this file only makes the subcommands, parses and dispatches.
 #include "capture_command.h"
 #include "cli_checks.h"

@@ -1,5 +1,5 @@
 // --eye, --center, --up, --fovy, --ortho and --fit: the scene camera's fields replaced
-// from the command line (CLI.md, "Additions"), checked as the loader checks a scene's
+// from the command line (docs/cli.md, "Additions"), checked as the loader checks a scene's
 // camera, and the camera fitted to what is drawn.
 #pragma once
 

@@ -13,7 +13,7 @@
 
 namespace vkphong::capture {
 
-// The batch options (CLI.md, "Additions"), as given; parsed by runBatchCapture.
+// The batch options (docs/cli.md, "Additions"), as given; parsed by runBatchCapture.
 struct BatchOptions {
     std::string frames;               // --frames A:B
     std::optional<float> fps;         // --fps F (24 when not given)

@@ -1,5 +1,5 @@
 // What a capture prepares before any Vulkan object exists, shared by the single frame
-// (capture.cpp) and the batch (batch_capture.cpp).
+// (capture.cpp) and the batch (batch/batch_runner.cpp).
 #pragma once
 
 #include "capture/capture.h"

@@ -1,4 +1,4 @@
-// `vkphong compare A.png B.png`: do two images agree, by CLI.md's rule? Exit 0 when
+// `vkphong compare A.png B.png`: do two images agree, by docs/cli.md's rule? Exit 0 when
 // they do, 3 when they differ (the figures on stderr), 2 on bad input.
 #pragma once
 

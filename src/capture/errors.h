@@ -1,4 +1,4 @@
-// Exit statuses (CLI.md): 0 success; 2 bad usage or bad input; 1 anything else;
+// Exit statuses (docs/cli.md): 0 success; 2 bad usage or bad input; 1 anything else;
 // 3 images that differ (compare, capture --ref).
 #pragma once
 

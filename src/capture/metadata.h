@@ -1,4 +1,4 @@
-// The provenance a capture writes into its PNG as tEXt chunks (CLI.md, "Additions"):
+// The provenance a capture writes into its PNG as tEXt chunks (docs/cli.md, "Additions"):
 // what made it (Software, the command line), from what (the scene's SHA-256, the
 // parameter values used, the time, the shading) and on what (the device, the driver).
 #pragma once

@@ -20,7 +20,7 @@ struct RenderOptions {
     std::string interpolation = "phong";  // --interpolation flat|gouraud|phong
     std::string term = "all";             // --term ke|ambient|diffuse|specular
     std::filesystem::path vert, frag;      // custom shaders; empty = built-in
-    std::string device;                    // --device NAME substring
+    std::string device;                    // --device NAME: whole words or an index
     uint32_t samples = 1;
     bool validate = false;                 // --validate (or VKPHONG_VALIDATION)
     std::string eye, center, up;           // camera overrides, "X,Y,Z"; empty = the scene's

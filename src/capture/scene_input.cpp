@@ -22,7 +22,7 @@ void printAll(const char* kind, const std::vector<std::string>& lines) {
 }  // namespace
 
 scene::Scene loadSceneFile(const RenderOptions& options) {
-    // A model file alone is a scene of its own (CLI.md, "Additions").
+    // A model file alone is a scene of its own (docs/cli.md, "Additions").
     return scene::isModelFile(options.scene) ? scene::sceneForModel(options.scene) : scene::loadScene(options.scene);
 }
 

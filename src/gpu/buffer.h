@@ -1,6 +1,6 @@
-// A buffer in host-visible, coherent memory, mapped for its whole life. Scenes here
-// are small (kilobytes of vertices), so one kind of memory keeps uploads trivial;
-// on lavapipe all memory is host memory anyway.
+// A buffer in host-visible, coherent memory, mapped for its whole life. One kind of
+// memory keeps uploads trivial (a write, no staging copy), and on lavapipe all memory is
+// host memory anyway; on a discrete GPU a large model would be read across the bus.
 #pragma once
 
 #include "device.h"

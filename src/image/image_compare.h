@@ -1,4 +1,4 @@
-// The comparison rule of `vkphong compare` and `capture --ref` (CLI.md): two RGBA8
+// The comparison rule of `vkphong compare` and `capture --ref` (docs/cli.md): two RGBA8
 // images of one size agree when the fraction of pixels in which any channel (alpha too)
 // differs by more than T is at most F. Pixels only: metadata never enters.
 #pragma once

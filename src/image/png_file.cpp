@@ -31,7 +31,7 @@ bool encodeRows(png_structp png, png_infop info, uint32_t width, uint32_t height
     return true;
 }
 
-// libpng's view of `text`, which must outlive it. Uncompressed: tEXt, as CLI.md says.
+// libpng's view of `text`, which must outlive it. Uncompressed: tEXt, as docs/cli.md says.
 std::vector<png_text> pngTextChunks(std::span<const PngText> text) {
     std::vector<png_text> chunks(text.size());
     for (std::size_t i = 0; i < text.size(); ++i) {

@@ -1,5 +1,5 @@
 // Encodes RGBA8 pixels (top row first) as a PNG, with tEXt chunks (the provenance
-// metadata of CLI.md), and writes one through io::OutputFile (atomic replacement of a
+// metadata of docs/cli.md), and writes one through io::OutputFile (atomic replacement of a
 // regular file; devices, FIFOs and "-" written through).
 #pragma once
 

@@ -14,7 +14,7 @@
 
 namespace vkphong::io {
 
-// The output cannot be written: exit status 1 (CLI.md, "file not writable").
+// The output cannot be written: exit status 1 (docs/cli.md, "file not writable").
 class WriteError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

@@ -83,9 +83,8 @@ private:
     void writeDescriptors();
     void beginRendering(VkCommandBuffer cmd, const glm::vec3& background, bool first, bool last) const;
     void prepareTargets(VkCommandBuffer cmd, bool first) const;
-    // The pipeline specialised for the frame's counts (lights, mode, interpolation,
-    // term), built on first use and kept (a mode switch in the viewer then costs nothing).
-    // The pipeline for `key` (the frame's counts, then whether the draw is textured).
+    // The pipeline for `key` (the frame's counts: lights, mode, interpolation, term; then
+    // whether the draw is textured), built on first use and kept (a mode switch is free).
     using PipelineKey = std::array<uint32_t, 5>;
     VkPipeline pipelineFor(const PipelineKey& key);
     struct Stages {

@@ -1,4 +1,4 @@
-// Animation tracks evaluated on a clock (SCENE_FORMAT.md, "Animation"): each track gives
+// Animation tracks evaluated on a clock (docs/scene_format.md, "Animation"): each track gives
 // its parameter a value at time t, clamped to the parameter's min/max.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Camera fitting (SCENE_FORMAT.md, "Camera fitting"): the bounding sphere of everything
+// Camera fitting (docs/scene_format.md, "Camera fitting"): the bounding sphere of everything
 // drawn, a camera moved along its view direction until that sphere fills the frame, and
 // near/far planes that enclose it. What `"camera": {"fit": true}`, a model file as the
 // scene, and a command line's --fit use.

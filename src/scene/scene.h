@@ -1,4 +1,4 @@
-// The scene as the loader reads it (SCENE_FORMAT.md): a tree whose edges hold
+// The scene as the loader reads it (docs/scene_format.md): a tree whose edges hold
 // transforms and whose nodes hold geometry, plus parameters, materials, lights and
 // the camera. Plain data; no Vulkan.
 #pragma once
@@ -50,8 +50,8 @@ struct Material {
     bool kaFollowsKd = false;
 };
 
-// OpenGL's fixed-function lights (GL 2.1, section 2.14.1; SCENE_FORMAT.md, "Lights
-// beyond directional"). Positions and directions are in the frame of what holds the
+// OpenGL's fixed-function lights (GL 2.1, section 2.14.1; docs/scene_format.md, "Point
+// and spot lights"). Positions and directions are in the frame of what holds the
 // light: world space for the scene's lights, the node's frame for a node's.
 // GL's spot cutoff for a light with no cone: only this value above 90 degrees is allowed.
 inline constexpr float kNoCone = 180.0f;
@@ -99,7 +99,7 @@ struct Node {
     std::vector<Node> children;
 };
 
-// A parameter driven over time t in seconds (SCENE_FORMAT.md, "Animation").
+// A parameter driven over time t in seconds (docs/scene_format.md, "Animation").
 struct Track {
     enum class Interpolation { Step, Linear, Cubic };  // cubic: Catmull-Rom
     std::uint32_t parameter = 0;  // index into Scene::parameters

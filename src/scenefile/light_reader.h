@@ -1,5 +1,5 @@
 // A light of the scene file (internal to the loader): "directional", "point" or "spot"
-// with OpenGL's fields and ranges (SCENE_FORMAT.md, "Lights beyond directional").
+// with OpenGL's fields and ranges (docs/scene_format.md, "Point and spot lights").
 #pragma once
 
 #include "scenefile/json_reader.h"

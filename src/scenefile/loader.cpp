@@ -1,4 +1,4 @@
-// The scene file contract (SCENE_FORMAT.md), read strictly. Choices beyond the contract:
+// The scene file contract (docs/scene_format.md), read strictly. Choices beyond the contract:
 //  - Required: format, camera.eye/center/up, root, and in each light type and to_light,
 //    in each parameter value, in each geometry mesh and material. Everything else is
 //    optional with these defaults: camera fovy 45, near 0.1, far 100; background and

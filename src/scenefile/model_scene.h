@@ -1,4 +1,4 @@
-// A model file given where a scene is expected (CLI.md, "Additions"): a Scene of its
+// A model file given where a scene is expected (docs/cli.md, "Additions"): a Scene of its
 // own with the model under the root, default lights and a camera fitted to it.
 #pragma once
 

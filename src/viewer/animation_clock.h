@@ -1,4 +1,4 @@
-// The viewer's animation clock (SCENE_FORMAT.md, "Animation"): Space plays and pauses,
+// The viewer's animation clock (docs/scene_format.md, "Animation"): Space plays and pauses,
 // the panel's time slider scrubs, and while it plays each tracked parameter follows its
 // track, unless a slider or key moved it since, which keeps the user's value (the
 // sliders still override) until the time is scrubbed.

@@ -9,7 +9,7 @@ namespace {
 
 glm::vec3 unitColour(glm::vec3 c) { return glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f)); }
 
-// Intensities are finite and non-negative, and may exceed 1 (SCENE_FORMAT.md).
+// Intensities are finite and non-negative, and may exceed 1 (docs/scene_format.md).
 glm::vec3 intensity(glm::vec3 c) {
     for (int i = 0; i < 3; ++i) c[i] = std::isfinite(c[i]) ? std::max(c[i], 0.0f) : 0.0f;
     return c;

@@ -52,7 +52,7 @@ struct ViewerConfig {
     int reportEvery = 0;              // bench hook: "frame N, resident R KiB" every N frames
     float time = 0.0f;                // --time: where the animation clock starts (paused)
     std::FILE* info = stdout;         // progress lines ("surface format ...", "reloaded ...")
-    // The provenance tEXt chunks of a screenshot (CLI.md, "Additions"), from what is on
+    // The provenance tEXt chunks of a screenshot (docs/cli.md, "Additions"), from what is on
     // screen: the parameters' values, the shading, the animation time, the device. Unset:
     // screenshots carry none.
     using Metadata = std::function<std::vector<render::PngText>(

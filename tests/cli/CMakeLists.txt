@@ -1,4 +1,4 @@
-# End to end: build/vkphong run as outside tools run it (CLI.md).
+# End to end: build/vkphong run as outside tools run it (docs/cli.md).
 vkphong_add_binary_test(cli_tests cli_test.cpp)
 vkphong_add_binary_test(output_tests output_test.cpp)
 vkphong_add_binary_test(options_tests options_test.cpp)

@@ -1,5 +1,5 @@
 // A batch's frames, their numbering and order, and each frame equal to the single
-// capture with the same --set values and time (CLI.md, "Additions").
+// capture with the same --set values and time (docs/cli.md, "Additions").
 #include "batch_fixture.h"
 
 namespace vkphong::test {

@@ -1,4 +1,4 @@
-// Interrupted batches (CLI.md, "Additions"): SIGINT or SIGTERM leaves complete frames,
+// Interrupted batches (docs/cli.md, "Additions"): SIGINT or SIGTERM leaves complete frames,
 // listed, no partial file, exit status 130; after a kill, --skip-existing finishes the
 // set without redoing a complete frame.
 #include "batch_fixture.h"

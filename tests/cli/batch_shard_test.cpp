@@ -1,4 +1,4 @@
-// Shards (CLI.md, "Additions"): --shard I/N, a Slurm array task's variables, a Kubernetes
+// Shards (docs/cli.md, "Additions"): --shard I/N, a Slurm array task's variables, a Kubernetes
 // Indexed Job's index; shard I of N of T frames is floor(I*T/N) .. floor((I+1)*T/N)-1.
 #include "batch_fixture.h"
 

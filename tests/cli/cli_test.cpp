@@ -1,4 +1,4 @@
-// vkphong as outside tools call it (CLI.md): exit statuses 0/1/2, one clear
+// vkphong as outside tools call it (docs/cli.md): exit statuses 0/1/2, one clear
 // message on stderr, no output file after a failure, byte-identical captures.
 #include "cli_fixture.h"
 

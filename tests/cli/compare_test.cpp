@@ -1,4 +1,4 @@
-// `vkphong compare` and `capture --ref` (CLI.md, "Additions"): exit 0 when the fraction
+// `vkphong compare` and `capture --ref` (docs/cli.md, "Additions"): exit 0 when the fraction
 // of pixels in which any channel differs by more than T is at most F, 3 when it is more
 // (with the figures on stderr), 2 on bad input; --diff and --ref's heat maps.
 #include "cli_fixture.h"

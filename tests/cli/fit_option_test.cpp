@@ -1,4 +1,4 @@
-// --fit (CLI.md, "Additions"): after the other camera overrides, the camera frames what is
+// --fit (docs/cli.md, "Additions"): after the other camera overrides, the camera frames what is
 // drawn from the direction it looks, at the image's aspect: checked on the PNG, where the
 // sphere's pixels reach the nearer pair of frame edges. And a model file's near and far
 // enclose it from whatever eye the overrides give.
@@ -94,7 +94,7 @@ TEST_F(Fit, fitOnASceneThatDrawsNothingKeepsItsCamera) {
     EXPECT_EQ(drawnBox(readPng((dir / "e.png").string())).pixels, 0);
 }
 
-// CLI.md: "When the scene is a model file, near and far are chosen to enclose the model
+// docs/cli.md: "When the scene is a model file, near and far are chosen to enclose the model
 // as seen from the final eye, whatever overrides are given." An eye 20 times further
 // out than the fitted one still sees the cube, small and in the middle.
 TEST_F(Fit, aModelFileSeenFromAFarEyeIsNotCutByTheFarPlane) {

@@ -1,4 +1,4 @@
-// Provenance metadata (CLI.md, "Additions"): every capture carries tEXt chunks saying
+// Provenance metadata (docs/cli.md, "Additions"): every capture carries tEXt chunks saying
 // what made it, from what and on what; `vkphong info FILE.png` prints them;
 // --no-metadata leaves them out; the pixels never depend on them.
 #include "cli_fixture.h"

@@ -1,4 +1,4 @@
-// --ortho HEIGHT (CLI.md, "Additions"): an orthographic view HEIGHT units high. Checked on
+// --ortho HEIGHT (docs/cli.md, "Additions"): an orthographic view HEIGHT units high. Checked on
 // the PNG: a box covers side / HEIGHT of the rows at any eye distance, equals the same
 // camera written in the scene file, and each bad value is refused with exit 2.
 #include "cli_fixture.h"

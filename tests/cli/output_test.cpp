@@ -1,4 +1,4 @@
-// Output paths of every subcommand (CLI.md, "Output paths"): a regular file is replaced
+// Output paths of every subcommand (docs/cli.md, "Output paths"): a regular file is replaced
 // atomically, a symlink is followed and stays a link, a device or FIFO is written
 // straight through, "-" is standard output, and a bad path fails before any rendering.
 #include "cli_fixture.h"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `capture -o -` against a tool nobody here wrote (CLI.md, "Additions"): a 5-frame sweep
+# `capture -o -` against a tool nobody here wrote (docs/cli.md, "Additions"): a 5-frame sweep
 # as raw RGBA8 on stdout is exactly 5*64*48*4 bytes; ffmpeg reads it as rawvideo and
 # gives back 5 frames, frame k equal in pixels to the single `capture --set theta=V_k`
 # and byte for byte to the input; and the documented command

@@ -1,4 +1,4 @@
-# vkphong against OpenGL's fixed-function pipeline (OSMesa, software), CLI.md --samples.
+# vkphong against OpenGL's fixed-function pipeline (OSMesa, software), docs/cli.md --samples.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(glref_tests
   ${CMAKE_SOURCE_DIR}/tests/render/gpu_environment.cpp

@@ -1,4 +1,4 @@
-// CLI.md's promise for --samples 1: a scene of boxes lit by directional lights is
+// docs/cli.md's promise for --samples 1: a scene of boxes lit by directional lights is
 // drawn, pixel for pixel up to edge rasterisation, as OpenGL's fixed-function
 // pipeline draws it for the same matrices, materials and lights. Each scene below
 // is rendered by vkphong and by OSMesa and compared away from geometry edges.

@@ -1,4 +1,4 @@
-// render::compareImages against CLI.md's rule in closed form: the fraction of pixels in
+// render::compareImages against docs/cli.md's rule in closed form: the fraction of pixels in
 // which any channel differs by more than T must be at most F. Synthetic images, so the
 // counts are known exactly; the boundaries (exactly T, exactly F) are checked both ways.
 #include "image/image_compare.h"

@@ -1,4 +1,4 @@
-// Lights in nodes (SCENE_FORMAT.md, "Lights beyond directional"): placed() and
+// Lights in nodes (docs/scene_format.md, "Point and spot lights"): placed() and
 // worldLights() against matrices written out by hand. A position goes through the full
 // matrix, a direction (a spot's D, a directional light's to_light) through the upper
 // 3x3 and is normalised; a non-uniform scale tilts a direction the way it tilts a line.

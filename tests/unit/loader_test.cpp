@@ -1,4 +1,4 @@
-// The scene file contract (SCENE_FORMAT.md): every field read back, every kind of bad
+// The scene file contract (docs/scene_format.md): every field read back, every kind of bad
 // input refused with "FILE: JSON.PATH: what is wrong", and the --set helpers.
 #include "scenefile/loader.h"
 

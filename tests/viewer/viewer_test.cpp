@@ -52,7 +52,7 @@ TEST_F(Viewer, screenshotToADeviceOrASymlinkKeepsThem) {
     EXPECT_EQ(compare(readPng((dir / "target.png").string()), capture(scene), 0).pixels, 0);
 }
 
-// Screenshots say how they were made, as captures do (CLI.md, "Additions"): the values
+// Screenshots say how they were made, as captures do (docs/cli.md, "Additions"): the values
 // on screen, the command; --no-metadata leaves the chunks out, the pixels alike.
 TEST_F(Viewer, screenshotCarriesTheProvenanceOfWhatIsOnScreen) {
     const std::string scene = kScenes + "/robot_arm.json";

@@ -1,4 +1,4 @@
-// Progress of a batch on stderr (`--progress`, CLI.md "Additions"): `bar` redraws one
+// Progress of a batch on stderr (`--progress`, docs/cli.md "Additions"): `bar` redraws one
 // line (frames done/total, frames/s, time left); `jsonl` writes a JSON line per finished
 // frame; `none` nothing; `auto` is `bar` on a terminal and `none` otherwise. A closing
 // summary (frames, seconds, frames/s) ends `bar` and `jsonl` (there as a JSON line).

@@ -1,5 +1,5 @@
 // `vkphong capture` with --frames, --sweep or --params: every frame of the batch (or of
-// this process's shard) rendered by one instance, device and pipeline (CLI.md,
+// this process's shard) rendered by one instance, device and pipeline (docs/cli.md,
 // "Additions"; docs/batch.md). The device renders frame N+1 while frame N is read back
 // and its PNG encoded and written on worker threads.
 #pragma once

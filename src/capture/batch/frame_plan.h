@@ -1,4 +1,4 @@
-// The frames of a batch capture (CLI.md, "Additions"): `--frames A:B` at `--fps F`,
+// The frames of a batch capture (docs/cli.md, "Additions"): `--frames A:B` at `--fps F`,
 // `--sweep NAME=START:STOP:COUNT` (several: their product, the last varying fastest;
 // --frames outermost), or `--params FILE.jsonl` (one frame per line). Frames are
 // numbered 0..T-1 in that order. The plan is computed per index, never stored as a

@@ -1,4 +1,4 @@
-// SIGINT and SIGTERM during a batch (CLI.md, "Additions"): the handler only records the
+// SIGINT and SIGTERM during a batch (docs/cli.md, "Additions"): the handler only records the
 // signal, so every write in progress finishes; the batch stops taking new frames,
 // completes the ones already rendered, and exits with status 130. A second signal
 // ends the process at once, as the default action would.

@@ -1,4 +1,4 @@
-// The batch manifest (CLI.md, "Additions"): one JSON line per finished frame, appended,
+// The batch manifest (docs/cli.md, "Additions"): one JSON line per finished frame, appended,
 // with `index`, `file`, `parameters` (name to value), `time` and the file's `sha256`.
 #pragma once
 

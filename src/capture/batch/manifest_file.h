@@ -1,4 +1,4 @@
-// A batch's --manifest file (CLI.md, "Additions"), appended to one line per finished
+// A batch's --manifest file (docs/cli.md, "Additions"), appended to one line per finished
 // frame, each flushed: a kill after a line leaves it whole.
 #pragma once
 

@@ -1,5 +1,5 @@
 // A batch's output name: one printf-style `%d` or `%0Nd` (N 1..9) that becomes the frame
-// number, `%%` for a literal percent sign (CLI.md, "Additions").
+// number, `%%` for a literal percent sign (docs/cli.md, "Additions").
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // Which part of a batch this process renders: `--shard I/N`, or the shard a Slurm array
-// task or a Kubernetes Indexed Job is (CLI.md, "Additions"). Shard I of N of T frames is
+// task or a Kubernetes Indexed Job is (docs/cli.md, "Additions"). Shard I of N of T frames is
 // frames floor(I*T/N) .. floor((I+1)*T/N)-1, so the shards cover every frame once.
 #pragma once
 

@@ -1,5 +1,5 @@
 // glTF 2.0 models (.gltf, .glb) as scene nodes, meshes and materials
-// (SCENE_FORMAT.md, "Imported models"): each glTF node of the default scene becomes a
+// (docs/scene_format.md, "Imported models"): each glTF node of the default scene becomes a
 // Node with its name, its matrix or translation/rotation/scale as edge operations and
 // its triangle primitives as geometry. Plain data; the loader and sceneForModel merge it.
 #pragma once

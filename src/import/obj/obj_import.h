@@ -1,4 +1,4 @@
-// Wavefront OBJ files as models (SCENE_FORMAT.md, "Imported models"; docs/scene_format.md,
+// Wavefront OBJ files as models (docs/scene_format.md, "Imported models (glTF 2.0)" and
 // "OBJ files"), the same plain data glTF import gives: what a model file given alone and
 // an `"import": "x.obj"` node become.
 #pragma once

@@ -66,7 +66,7 @@ public:
         }
         for (Group& g : groups_) {
             Mesh mesh = g.vertices.take();
-            mesh.twoSided = true;  // SCENE_FORMAT.md: OBJ faces are drawn from both sides
+            mesh.twoSided = true;  // docs/scene_format.md: OBJ faces are drawn from both sides
             if (!mesh.indices.empty()) out_.groups.push_back({g.key, std::move(mesh)});
         }
         return std::move(out_);

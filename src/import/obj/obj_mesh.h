@@ -34,7 +34,7 @@ std::size_t objTriangleCount(const ObjData& data);
 // The faces of one group: those whose material the caller's `groupOf` maps to `key`.
 struct ObjGroup {
     int key = 0;
-    Mesh mesh;  // two-sided (SCENE_FORMAT.md, "Imported models": OBJ sides)
+    Mesh mesh;  // two-sided (docs/scene_format.md, "OBJ files")
 };
 
 struct ObjMeshes {
