@@ -35,7 +35,7 @@ std::optional<std::string> assign(scene::Scene& scene, const std::string& text) 
 }  // namespace
 
 scene::Scene loadSceneFile(const RenderOptions& options, scene::NodePaths* paths) {
-    // A model file alone is a scene of its own (CLI.md, "Additions").
+    // A model file alone is a scene of its own (docs/cli.md, "Additions").
     return scene::isModelFile(options.scene) ? scene::sceneForModel(options.scene, {}, paths)
                                               : scene::loadScene(options.scene, {}, paths);
 }
