@@ -18,8 +18,10 @@ endfunction()
 # as shared libraries built without coverage or ASan, which would leave the fuzzer blind
 # inside them.
 vkphong_add_fuzz(fuzz_gltf fuzz_gltf.cpp tinygltf_instrumented.cpp)
+target_link_libraries(fuzz_gltf PRIVATE vkphong_import_internals)  # its internal headers
 target_link_libraries(fuzz_gltf PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)
 vkphong_add_fuzz(fuzz_obj fuzz_obj.cpp tinyobj_instrumented.cpp)
+target_link_libraries(fuzz_obj PRIVATE vkphong_import_internals)  # its internal headers
 target_link_libraries(fuzz_obj PRIVATE tinyobjloader::tinyobjloader)
 # Third-party code: its warnings are not ours to fix.
 set_source_files_properties(tinygltf_instrumented.cpp PROPERTIES COMPILE_OPTIONS -w)

@@ -2,7 +2,7 @@
 // images may be data URIs or files beside it) and as a .glb (binary container).
 #include "scratch.h"
 
-#include "import/gltf/gltf_import.h"
+#include "gltf/gltf_import.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace vkphong;

@@ -2,7 +2,7 @@
 // written as model.mtl beside the OBJ, so `mtllib model.mtl` reaches the material parser.
 #include "scratch.h"
 
-#include "import/obj/obj_import.h"
+#include "obj/obj_import.h"
 
 #include <string_view>
 

@@ -35,6 +35,7 @@ function(vkphong_add_unit_test name)
 endfunction()
 
 add_subdirectory(support)
+add_subdirectory(headers)
 add_subdirectory(io)
 add_subdirectory(scene)
 add_subdirectory(import)

@@ -1,3 +1,4 @@
+# Headers: public in include/ (as "lib/x.h"), internal beside their .cpp (relative to this folder).
 # vkphong_capture: a scene rendered headlessly to PNGs, one frame or a batch (batch/):
 # the capture request, scene input with overrides, camera placement, provenance
 # metadata, the reference check, output checks, the exit status of each error class.
@@ -32,7 +33,11 @@ add_library(vkphong_capture STATIC
   batch/frame_encoders.cpp
   batch/interruption.cpp)
 add_dependencies(vkphong_capture vkphong_version)
-target_include_directories(vkphong_capture PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(vkphong_capture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkphong_capture
   PUBLIC vkphong_render vkphong_scenefile vkphong_image vkphong_io vkphong_capture_batch Threads::Threads
   PRIVATE vkphong_warnings nlohmann_json::nlohmann_json)
+# vkphong_capture's internal headers, for the tests that read them (never for a library).
+add_library(vkphong_capture_internals INTERFACE)
+target_include_directories(vkphong_capture_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vkphong_capture_internals INTERFACE vkphong_capture)

@@ -1,4 +1,4 @@
-#include "capture/camera_placement.h"
+#include "camera_placement.h"
 
 #include "capture/errors.h"
 

@@ -1,12 +1,12 @@
 #include "capture/capture.h"
 
-#include "capture/batch/batch_runner.h"
-#include "capture/capture_setup.h"
+#include "batch/batch_runner.h"
+#include "capture_setup.h"
 #include "capture/errors.h"
 #include "capture/metadata.h"
 #include "capture/output_check.h"
 #include "capture/scene_input.h"
-#include "capture/timings.h"
+#include "timings.h"
 
 #include "gpu/device.h"
 #include "gpu/instance.h"

@@ -1,4 +1,4 @@
-#include "capture/capture_setup.h"
+#include "capture_setup.h"
 
 #include "glsl/glsl_compiler.h"
 #include "io/input_file.h"

@@ -1,6 +1,6 @@
 #include "capture/scene_input.h"
 
-#include "capture/camera_placement.h"
+#include "camera_placement.h"
 
 #include "scene/animation.h"
 #include "scenefile/loader.h"

@@ -1,10 +1,11 @@
+# Headers: public in include/ (as "lib/x.h"), internal beside their .cpp (relative to this folder).
 # vkphong_glsl: GLSL to SPIR-V with libglslang (compile, includes, reflection) and the
 # check of a shader's interface against the host's, given as plain data. Knows glslang
 # and io; never sees Vulkan: no Vulkan object is needed to compile or check a shader.
 add_library(vkphong_glsl STATIC
   glsl_compiler.cpp
   shader_interface.cpp)
-target_include_directories(vkphong_glsl PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(vkphong_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_glsl BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_glsl

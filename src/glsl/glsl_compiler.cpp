@@ -1,4 +1,4 @@
-#include "glsl_compiler.h"
+#include "glsl/glsl_compiler.h"
 
 #include "io/input_file.h"
 

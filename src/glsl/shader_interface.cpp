@@ -1,4 +1,4 @@
-#include "shader_interface.h"
+#include "glsl/shader_interface.h"
 
 #include <glslang/Include/Types.h>
 #include <glslang/Public/ShaderLang.h>

@@ -1,7 +1,7 @@
-#include "buffer.h"
+#include "gpu/buffer.h"
 
-#include "check.h"
-#include "memory.h"
+#include "gpu/check.h"
+#include "gpu/memory.h"
 
 #include <cstring>
 #include <stdexcept>

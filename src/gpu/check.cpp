@@ -1,4 +1,4 @@
-#include "check.h"
+#include "gpu/check.h"
 
 namespace vkphong::gpu {
 

@@ -1,6 +1,6 @@
-#include "commands.h"
+#include "gpu/commands.h"
 
-#include "check.h"
+#include "gpu/check.h"
 
 #include <cstdint>
 

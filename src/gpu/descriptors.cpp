@@ -1,6 +1,6 @@
-#include "descriptors.h"
+#include "gpu/descriptors.h"
 
-#include "check.h"
+#include "gpu/check.h"
 
 #include <vector>
 

@@ -1,6 +1,6 @@
-#include "device.h"
+#include "gpu/device.h"
 
-#include "check.h"
+#include "gpu/check.h"
 
 #include <algorithm>
 #include <array>

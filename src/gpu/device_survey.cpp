@@ -1,6 +1,6 @@
-#include "device_survey.h"
+#include "gpu/device_survey.h"
 
-#include "instance.h"
+#include "gpu/instance.h"
 
 namespace vkphong::gpu {
 namespace {

@@ -1,7 +1,7 @@
-#include "image.h"
+#include "gpu/image.h"
 
-#include "check.h"
-#include "memory.h"
+#include "gpu/check.h"
+#include "gpu/memory.h"
 
 namespace vkphong::gpu {
 

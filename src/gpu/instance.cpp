@@ -1,6 +1,6 @@
-#include "instance.h"
+#include "gpu/instance.h"
 
-#include "check.h"
+#include "gpu/check.h"
 
 #include <cstdio>
 #include <cstdlib>

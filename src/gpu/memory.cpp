@@ -1,4 +1,4 @@
-#include "memory.h"
+#include "gpu/memory.h"
 
 namespace vkphong::gpu {
 

@@ -1,6 +1,6 @@
-#include "pipeline.h"
+#include "gpu/pipeline.h"
 
-#include "check.h"
+#include "gpu/check.h"
 
 #include <array>
 

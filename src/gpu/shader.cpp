@@ -1,6 +1,6 @@
-#include "shader.h"
+#include "gpu/shader.h"
 
-#include "check.h"
+#include "gpu/check.h"
 
 namespace vkphong::gpu {
 

@@ -1,8 +1,8 @@
-#include "texture_upload.h"
+#include "gpu/texture_upload.h"
 
-#include "buffer.h"
-#include "commands.h"
-#include "memory.h"
+#include "gpu/buffer.h"
+#include "gpu/commands.h"
+#include "gpu/memory.h"
 
 #include <algorithm>
 #include <bit>

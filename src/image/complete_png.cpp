@@ -1,4 +1,4 @@
-#include "complete_png.h"
+#include "image/complete_png.h"
 
 #include "png_chunks.h"
 

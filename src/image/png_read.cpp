@@ -1,7 +1,7 @@
-#include "png_read.h"
+#include "image/png_read.h"
 
 #include "png_chunks.h"
-#include "png_text_read.h"
+#include "image/png_text_read.h"
 
 #include "io/input_file.h"
 

@@ -1,4 +1,4 @@
-#include "png_text_read.h"
+#include "image/png_text_read.h"
 
 #include "png_chunks.h"
 

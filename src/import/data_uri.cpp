@@ -1,4 +1,4 @@
-#include "import/data_uri.h"
+#include "data_uri.h"
 
 #include "import/json_parse.h"
 

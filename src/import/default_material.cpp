@@ -1,4 +1,4 @@
-#include "import/default_material.h"
+#include "default_material.h"
 
 namespace vkphong::scene {
 

@@ -1,4 +1,4 @@
-#include "import/file_reference.h"
+#include "file_reference.h"
 
 #include "import/json_parse.h"
 

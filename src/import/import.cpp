@@ -1,7 +1,7 @@
 #include "import/import.h"
 
-#include "import/gltf/gltf_import.h"
-#include "import/obj/obj_import.h"
+#include "gltf/gltf_import.h"
+#include "obj/obj_import.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,6 +1,6 @@
-#include "confine.h"
+#include "io/confine.h"
 
-#include "input_file.h"
+#include "io/input_file.h"
 
 #include <algorithm>
 #include <vector>

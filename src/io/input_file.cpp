@@ -1,9 +1,9 @@
-#include "input_file.h"
+#include "io/input_file.h"
 
-#include "byte_limit.h"
-#include "confine.h"
-#include "huge_pages.h"
-#include "input_record.h"
+#include "io/byte_limit.h"
+#include "io/confine.h"
+#include "io/huge_pages.h"
+#include "io/input_record.h"
 
 #include <cerrno>
 #include <cstdlib>

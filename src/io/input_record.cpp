@@ -1,6 +1,6 @@
-#include "input_record.h"
+#include "io/input_record.h"
 
-#include "output_file.h"
+#include "io/output_file.h"
 
 #include <map>
 #include <mutex>

@@ -1,6 +1,6 @@
-#include "output_file.h"
+#include "io/output_file.h"
 
-#include "input_record.h"
+#include "io/input_record.h"
 
 #include <algorithm>
 #include <cerrno>

@@ -1,6 +1,6 @@
-#include "sha256.h"
+#include "io/sha256.h"
 
-#include "input_file.h"
+#include "io/input_file.h"
 
 #include <nettle/sha2.h>
 

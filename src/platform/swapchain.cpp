@@ -1,4 +1,4 @@
-#include "swapchain.h"
+#include "platform/swapchain.h"
 
 #include "gpu/check.h"
 

@@ -1,3 +1,4 @@
+# Headers: public in include/ (as "lib/x.h"), internal beside their .cpp (relative to this folder).
 add_library(vkphong_render STATIC
   shading.cpp
   frame.cpp
@@ -12,7 +13,11 @@ add_library(vkphong_render STATIC
   shader_files.cpp
   shader_check.cpp
   shader_interface_table.cpp)
-target_include_directories(vkphong_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(vkphong_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkphong_render
   PUBLIC vkphong_gpu vkphong_glsl vkphong_scene vkphong_shader_interface vkphong_io vkphong_image
   PRIVATE vkphong_builtin_shaders vkphong_warnings)
+# vkphong_render's internal headers, for the tests that read them (never for a library).
+add_library(vkphong_render_internals INTERFACE)
+target_include_directories(vkphong_render_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vkphong_render_internals INTERFACE vkphong_render)

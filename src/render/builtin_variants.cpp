@@ -1,6 +1,6 @@
 #include "builtin_variants.h"
 
-#include "program_cache.h"
+#include "render/program_cache.h"
 
 #include "phong.frag.h"
 #include "phong.vert.h"

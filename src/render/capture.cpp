@@ -1,4 +1,4 @@
-#include "capture.h"
+#include "render/capture.h"
 
 #include "gpu/commands.h"
 #include "gpu/image.h"

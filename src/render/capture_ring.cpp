@@ -1,4 +1,4 @@
-#include "capture_ring.h"
+#include "render/capture_ring.h"
 
 #include "gpu/commands.h"
 #include "gpu/image.h"

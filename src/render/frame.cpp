@@ -1,4 +1,4 @@
-#include "frame.h"
+#include "render/frame.h"
 
 #include "scene/camera_projection.h"
 #include "scene/matrix_stack.h"

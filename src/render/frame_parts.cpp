@@ -1,4 +1,4 @@
-#include "frame_parts.h"
+#include "render/frame_parts.h"
 
 #include "gpu/commands.h"
 

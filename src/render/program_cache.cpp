@@ -1,4 +1,4 @@
-#include "program_cache.h"
+#include "render/program_cache.h"
 
 #include "builtin_variants.h"
 #include "shader_interface_table.h"

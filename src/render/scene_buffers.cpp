@@ -1,4 +1,4 @@
-#include "scene_buffers.h"
+#include "render/scene_buffers.h"
 
 #include "gpu/memory.h"
 #include "io/huge_pages.h"

@@ -1,4 +1,4 @@
-#include "scene_textures.h"
+#include "render/scene_textures.h"
 
 #include "shader_interface_table.h"
 

@@ -1,6 +1,6 @@
-#include "shader_check.h"
+#include "render/shader_check.h"
 
-#include "shader_files.h"
+#include "render/shader_files.h"
 
 #include "glsl/glsl_compiler.h"
 #include "glsl/shader_interface.h"

@@ -1,3 +1,4 @@
+# Headers: public in include/ (as "lib/x.h"), internal beside their .cpp (relative to this folder).
 # The scene core: the tree, limits, matrix stack, traverse, animation, camera math.
 # Knows GLM only; never sees files, JSON, images' encodings, Vulkan or GLFW.
 add_library(vkphong_scene STATIC
@@ -10,7 +11,7 @@ add_library(vkphong_scene STATIC
   model_camera.cpp
   animation.cpp
   pose.cpp)
-target_include_directories(vkphong_scene PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(vkphong_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_scene BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_scene

@@ -1,3 +1,4 @@
+# Headers: public in include/ (as "lib/x.h"), internal beside their .cpp (relative to this folder).
 # The vkphong scene file reader (docs/scene_format.md): JSON with errors that name the
 # JSON path, the camera/light/animation/import readers, and sceneForModel. Knows scene,
 # import and JSON; never sees Vulkan, GLFW or the CLI.
@@ -10,7 +11,7 @@ add_library(vkphong_scenefile STATIC
   model_scene.cpp
   node_paths.cpp
   transform_check.cpp)
-target_include_directories(vkphong_scenefile PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(vkphong_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_scenefile BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_scenefile

@@ -1,4 +1,4 @@
-#include "scenefile/animation_reader.h"
+#include "animation_reader.h"
 
 namespace vkphong::scene {
 namespace {

@@ -2,7 +2,7 @@
 // per parameter, checked strictly like the rest of the file.
 #pragma once
 
-#include "scenefile/json_reader.h"
+#include "json_reader.h"
 
 namespace vkphong::scene {
 

@@ -1,4 +1,4 @@
-#include "scenefile/camera_reader.h"
+#include "camera_reader.h"
 
 #include "scene/camera_fit.h"
 #include "scene/model_camera.h"

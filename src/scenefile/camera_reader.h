@@ -3,7 +3,7 @@
 // camera. The last two are read once the tree is.
 #pragma once
 
-#include "scenefile/json_reader.h"
+#include "json_reader.h"
 #include "scene/scene.h"
 
 namespace vkphong::scene {

@@ -1,4 +1,4 @@
-#include "scenefile/import_reader.h"
+#include "import_reader.h"
 
 #include "import/import.h"
 

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "import/imported_model.h"
-#include "scenefile/json_reader.h"
+#include "json_reader.h"
 #include "scenefile/node_paths.h"
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "scenefile/light_reader.h"
+#include "light_reader.h"
 
 #include <algorithm>
 #include <cmath>

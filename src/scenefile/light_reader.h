@@ -2,7 +2,7 @@
 // with OpenGL's fields and ranges (docs/scene_format.md, "Point and spot lights").
 #pragma once
 
-#include "scenefile/json_reader.h"
+#include "json_reader.h"
 
 namespace vkphong::scene {
 

@@ -20,11 +20,11 @@
 
 #include "import/json_parse.h"
 #include "import/obj/obj.h"
-#include "scenefile/animation_reader.h"
-#include "scenefile/camera_reader.h"
-#include "scenefile/light_reader.h"
-#include "scenefile/import_reader.h"
-#include "scenefile/json_reader.h"
+#include "animation_reader.h"
+#include "camera_reader.h"
+#include "light_reader.h"
+#include "import_reader.h"
+#include "json_reader.h"
 
 #include "io/input_file.h"
 

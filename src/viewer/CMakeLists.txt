@@ -1,3 +1,4 @@
+# Headers: public in include/ (as "lib/x.h"), internal beside their .cpp (relative to this folder).
 # Dear ImGui's GLFW and Vulkan backends, compiled from the sources Debian ships with
 # libimgui-dev (the library itself has the core only: PITFALLS.md).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -9,7 +10,7 @@ target_link_libraries(vkphong_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
 # The viewer's pure parts: sliders' values (controls), the panel's edits and the orbit
 # camera. Knows scene only; never sees files, GLFW or Vulkan, so their tests need no window.
 add_library(vkphong_viewer_controls STATIC controls.cpp edits.cpp orbit_camera.cpp)
-target_include_directories(vkphong_viewer_controls PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(vkphong_viewer_controls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vkphong_viewer_controls BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_viewer_controls PUBLIC vkphong_scene PRIVATE vkphong_warnings)
 
@@ -31,7 +32,11 @@ add_library(vkphong_viewer STATIC
   view_message.cpp
   viewer.cpp
   view_window.cpp)
-target_include_directories(vkphong_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(vkphong_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkphong_viewer
   PUBLIC vkphong_render vkphong_platform vkphong_viewer_controls
   PRIVATE vkphong_imgui vkphong_warnings)
+# vkphong_viewer's internal headers, for the tests that read them (never for a library).
+add_library(vkphong_viewer_internals INTERFACE)
+target_include_directories(vkphong_viewer_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vkphong_viewer_internals INTERFACE vkphong_viewer)

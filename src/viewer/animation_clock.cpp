@@ -1,4 +1,4 @@
-#include "animation_clock.h"
+#include "viewer/animation_clock.h"
 
 #include "scene/animation.h"
 

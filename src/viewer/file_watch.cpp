@@ -1,4 +1,4 @@
-#include "file_watch.h"
+#include "viewer/file_watch.h"
 
 namespace vkphong::viewer {
 namespace {

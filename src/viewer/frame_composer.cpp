@@ -1,4 +1,4 @@
-#include "frame_composer.h"
+#include "viewer/frame_composer.h"
 
 #include "gpu/image.h"
 #include "gpu/memory.h"

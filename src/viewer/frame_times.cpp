@@ -1,4 +1,4 @@
-#include "frame_times.h"
+#include "viewer/frame_times.h"
 
 #include "view_message.h"
 

@@ -1,4 +1,4 @@
-#include "imgui_layer.h"
+#include "viewer/imgui_layer.h"
 
 #include "gpu/check.h"
 #include "gpu/commands.h"

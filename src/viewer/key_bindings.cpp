@@ -1,4 +1,4 @@
-#include "key_bindings.h"
+#include "viewer/key_bindings.h"
 
 #include <GLFW/glfw3.h>
 

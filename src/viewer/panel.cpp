@@ -1,6 +1,6 @@
 #include "panel.h"
 
-#include "key_bindings.h"
+#include "viewer/key_bindings.h"
 
 #include "viewer/edits.h"
 

@@ -6,8 +6,8 @@
 // table. Light edits need no upload: the frame reads the lights every frame.
 #pragma once
 
-#include "animation_clock.h"
-#include "view_state.h"
+#include "viewer/animation_clock.h"
+#include "viewer/view_state.h"
 
 #include "viewer/controls.h"
 #include "scene/scene.h"

@@ -1,4 +1,4 @@
-#include "view_state.h"
+#include "viewer/view_state.h"
 
 #include "scene/camera_fit.h"
 #include "scene/camera_projection.h"

@@ -1,4 +1,4 @@
-#include "viewer.h"
+#include "viewer/viewer.h"
 
 #include "heap_policy.h"
 #include "light_marker_layer.h"

@@ -1,7 +1,7 @@
 // BatchProgress: the words --progress takes, and the exact lines each style prints on
 // stderr. Skipped frames count in done/total but not in frames/s, so the figures that
 // depend on the clock are 0 here, and only the summary's seconds vary.
-#include "capture/batch/batch_progress.h"
+#include "batch/batch_progress.h"
 
 #include "capture/errors.h"
 

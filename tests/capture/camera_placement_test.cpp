@@ -1,6 +1,6 @@
 // Camera placement: --eye, --center, --up, --fovy and --ortho replace the scene camera's
 // fields exactly, and what would not be a camera is refused naming the request's field.
-#include "capture/camera_placement.h"
+#include "camera_placement.h"
 
 #include "capture/errors.h"
 

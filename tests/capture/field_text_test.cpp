@@ -3,7 +3,7 @@
 #include "capture/field_text.h"
 
 #include "capture/batch/batch_error.h"
-#include "capture/camera_placement.h"
+#include "camera_placement.h"
 #include "capture/errors.h"
 
 #include <gtest/gtest.h>

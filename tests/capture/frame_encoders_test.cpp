@@ -1,7 +1,7 @@
 // FrameEncoders: every pushed frame is written and reported once, in push order with one
 // worker; a full queue makes push() wait (memory stays flat) until a worker takes a frame;
 // a worker's error reaches the rendering thread.
-#include "capture/batch/frame_encoders.h"
+#include "batch/frame_encoders.h"
 
 #include "file_text.h"
 #include "test_util.h"

@@ -1,6 +1,6 @@
 // ManifestFile: one whole line appended per finished frame; a last line cut short by a
 // kill is dropped before appending; --skip-existing knows the frames already listed.
-#include "capture/batch/manifest_file.h"
+#include "batch/manifest_file.h"
 
 #include "file_text.h"
 #include "test_util.h"

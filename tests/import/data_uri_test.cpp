@@ -1,6 +1,6 @@
 // glTF data: URIs decoded in one pass, and long ones lifted out of the JSON text before it
 // is parsed, with the document and its messages what they would be without the lifting.
-#include "import/data_uri.h"
+#include "data_uri.h"
 #include "scenefile/model_scene.h"
 
 #include "test_util.h"

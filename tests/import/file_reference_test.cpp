@@ -1,6 +1,6 @@
 // Names written on Windows read as their base name beside the model, and nothing outside
 // the model's folder looked at to decide it.
-#include "import/file_reference.h"
+#include "file_reference.h"
 
 #include "test_util.h"
 

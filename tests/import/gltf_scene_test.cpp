@@ -2,7 +2,7 @@
 // ancestors' T * R * S, joints moving exactly the named part, the material mapping and
 // overrides, glTF cameras, the default scene, input files, warnings and limits.
 #include "scene/camera_fit.h"
-#include "import/default_material.h"
+#include "default_material.h"
 #include "scenefile/loader.h"
 #include "scene/model_camera.h"
 #include "scenefile/model_scene.h"

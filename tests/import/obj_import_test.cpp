@@ -2,11 +2,11 @@
 // and map_Kd textures, texture coordinates and vertex colours, repaired normals, dropped
 // faces, concave polygons ear clipped, relative indices, limits and refusals naming the
 // file, and files written by a third-party exporter (assimp).
-#include "import/default_material.h"
+#include "default_material.h"
 #include "scenefile/loader.h"
 #include "scenefile/model_scene.h"
 #include "import/obj/obj.h"
-#include "import/obj/obj_import.h"
+#include "obj/obj_import.h"
 
 #include "gltf_data.h"
 #include "test_util.h"

@@ -1,7 +1,7 @@
 // The fast OBJ reader against tinyobjloader: on every file it takes, the same data bit
 // for bit (so the meshes built from it are the same); every file it leaves to
 // tinyobjloader is one tinyobjloader would read otherwise than exactly.
-#include "import/obj/obj_simple_parse.h"
+#include "obj/obj_simple_parse.h"
 
 #include "io/input_file.h"
 

@@ -3,7 +3,7 @@
 // both stages are the built-in ones.
 #include "gpu_environment.h"
 
-#include "render/builtin_variants.h"
+#include "builtin_variants.h"
 #include "scenefile/loader.h"
 #include "scenefile/model_scene.h"
 

@@ -2,7 +2,7 @@
 // table says the same, row for row, and the built-in shaders (shared.h's GLSL
 // declarations) declare exactly its push constants, descriptors and vertex inputs.
 #include "render/shader_files.h"
-#include "render/shader_interface_table.h"
+#include "shader_interface_table.h"
 
 #include "glsl/glsl_compiler.h"
 

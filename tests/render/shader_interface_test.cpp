@@ -7,7 +7,7 @@
 
 #include "glsl/glsl_compiler.h"
 #include "render/shader_files.h"
-#include "render/shader_interface_table.h"
+#include "shader_interface_table.h"
 
 #include <filesystem>
 #include <fstream>

@@ -11,6 +11,7 @@ vkphong_add_unit_test(viewer_controls_tests
 # The viewer library's plain logic (key table, view state), no window: milliseconds.
 add_executable(viewer_unit_tests view_state_test.cpp key_table_test.cpp heap_policy_test.cpp light_markers_test.cpp
                animation_clock_test.cpp)
+target_link_libraries(viewer_unit_tests PRIVATE vkphong_viewer_internals)  # its internal headers
 target_link_libraries(viewer_unit_tests PRIVATE vkphong_viewer vkphong_scenefile GTest::gtest_main vkphong_warnings)
 target_compile_definitions(viewer_unit_tests PRIVATE
   VKPHONG_SCENES="${CMAKE_SOURCE_DIR}/assets/scenes" VKPHONG_README="${CMAKE_SOURCE_DIR}/README.md")

@@ -1,7 +1,7 @@
 // The viewer's malloc policy: after a large block was freed, the next large block (a
 // smaller window's image) still gets its own mmap instead of a place in the heap,
 // whose holes would stay resident (docs/performance.md, the resize soak).
-#include "viewer/heap_policy.h"
+#include "heap_policy.h"
 
 #include <gtest/gtest.h>
 #include <malloc.h>

@@ -1,7 +1,7 @@
 // The viewer's light markers against closed forms: a camera at (0, 0, d) looking down
 // -z with fovy 90 (f = 1/tan(45) = 1), so a point (x, y, z) lands at
 // w/2 (1 + x / (aspect (d - z))), h/2 (1 - y / (d - z)) pixels (Vulkan: y down).
-#include "viewer/light_markers.h"
+#include "light_markers.h"
 
 #include "scene/matrix_stack.h"
 

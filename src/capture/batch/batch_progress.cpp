@@ -1,4 +1,4 @@
-#include "capture/batch/batch_progress.h"
+#include "batch/batch_progress.h"
 
 #include "capture/errors.h"
 

@@ -1,4 +1,4 @@
-#include "capture/batch/frame_encoders.h"
+#include "batch/frame_encoders.h"
 
 #include "io/sha256.h"
 

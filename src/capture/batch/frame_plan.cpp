@@ -1,6 +1,6 @@
-#include "frame_plan.h"
+#include "capture/batch/frame_plan.h"
 
-#include "batch_error.h"
+#include "capture/batch/batch_error.h"
 #include "batch_text.h"
 #include "params_file.h"
 

@@ -1,4 +1,4 @@
-#include "capture/batch/interruption.h"
+#include "batch/interruption.h"
 
 #include <atomic>
 #include <csignal>

@@ -1,6 +1,6 @@
-#include "manifest.h"
+#include "capture/batch/manifest.h"
 
-#include "batch_error.h"
+#include "capture/batch/batch_error.h"
 #include "io/input_file.h"
 #include "batch_text.h"
 

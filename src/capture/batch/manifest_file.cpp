@@ -1,4 +1,4 @@
-#include "capture/batch/manifest_file.h"
+#include "batch/manifest_file.h"
 
 #include "capture/output_check.h"
 

@@ -1,6 +1,6 @@
-#include "output_pattern.h"
+#include "capture/batch/output_pattern.h"
 
-#include "batch_error.h"
+#include "capture/batch/batch_error.h"
 
 #include <string_view>
 #include <utility>

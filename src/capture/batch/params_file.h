@@ -2,7 +2,7 @@
 // line, a JSON object of parameter names to finite numbers, "time" the frame's clock.
 #pragma once
 
-#include "frame_plan.h"
+#include "capture/batch/frame_plan.h"
 
 #include <filesystem>
 #include <string>

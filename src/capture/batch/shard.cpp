@@ -1,6 +1,6 @@
-#include "shard.h"
+#include "capture/batch/shard.h"
 
-#include "batch_error.h"
+#include "capture/batch/batch_error.h"
 #include "batch_text.h"
 
 #include <string>

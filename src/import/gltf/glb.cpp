@@ -1,4 +1,4 @@
-#include "import/gltf/glb.h"
+#include "gltf/glb.h"
 
 #include <cstdint>
 #include <stdexcept>

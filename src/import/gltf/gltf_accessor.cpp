@@ -1,4 +1,4 @@
-#include "import/gltf/gltf_accessor.h"
+#include "gltf/gltf_accessor.h"
 
 #include "scene/limits.h"
 #include "scene/mesh.h"

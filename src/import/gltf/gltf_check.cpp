@@ -2,7 +2,7 @@
 // reads (asset, scenes, nodes, meshes, accessors, buffer views, buffers, images,
 // materials, cameras, KHR_lights_punctual lights); properties it does not read (animations, samplers, extras) pass
 // unchecked, as extensions it does not know do unless the file requires them.
-#include "import/gltf/gltf_check.h"
+#include "gltf/gltf_check.h"
 
 #include "import/json_path.h"
 

@@ -1,9 +1,9 @@
-#include "import/gltf/gltf_file.h"
+#include "gltf/gltf_file.h"
 
-#include "import/data_uri.h"
-#include "import/file_reference.h"
-#include "import/gltf/glb.h"
-#include "import/gltf/gltf_check.h"
+#include "data_uri.h"
+#include "file_reference.h"
+#include "gltf/glb.h"
+#include "gltf/gltf_check.h"
 #include "import/json_parse.h"
 
 #include "io/input_file.h"

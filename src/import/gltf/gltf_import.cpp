@@ -1,11 +1,11 @@
-#include "import/gltf/gltf_import.h"
+#include "gltf/gltf_import.h"
 
-#include "import/gltf/gltf_accessor.h"
-#include "import/gltf/gltf_file.h"
-#include "import/gltf/gltf_lights.h"
-#include "import/gltf/gltf_material.h"
-#include "import/gltf/gltf_primitive.h"
-#include "import/gltf/gltf_texture.h"
+#include "gltf/gltf_accessor.h"
+#include "gltf/gltf_file.h"
+#include "gltf/gltf_lights.h"
+#include "gltf/gltf_material.h"
+#include "gltf/gltf_primitive.h"
+#include "gltf/gltf_texture.h"
 
 #include <cmath>
 #include <map>

@@ -1,4 +1,4 @@
-#include "import/gltf/gltf_lights.h"
+#include "gltf/gltf_lights.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 // half its base colour stays diffuse as a stand-in for that reflected light. Blinn-Phong
 // with n = 2 / alpha^2 - 2 has the same peak width as the Beckmann distribution for
 // alpha (Walter et al. 2007), and glTF's alpha is roughness squared.
-#include "import/gltf/gltf_material.h"
+#include "gltf/gltf_material.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // "Imported materials").
 #pragma once
 
-#include "import/default_material.h"
+#include "default_material.h"
 #include "scene/scene.h"
 
 #include <tiny_gltf.h>

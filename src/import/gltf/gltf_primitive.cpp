@@ -1,4 +1,4 @@
-#include "import/gltf/gltf_primitive.h"
+#include "gltf/gltf_primitive.h"
 
 #include "io/huge_pages.h"
 

@@ -3,7 +3,7 @@
 // the file's normals used, or flat ones computed where it has none.
 #pragma once
 
-#include "import/gltf/gltf_accessor.h"
+#include "gltf/gltf_accessor.h"
 #include "scene/mesh.h"
 
 #include <tiny_gltf.h>

@@ -1,6 +1,6 @@
-#include "import/gltf/gltf_texture.h"
+#include "gltf/gltf_texture.h"
 
-#include "import/image/texture.h"
+#include "texture/texture.h"
 
 #include <stdexcept>
 

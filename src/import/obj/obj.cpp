@@ -2,7 +2,7 @@
 // usemtl, since the scene gives the material. The mtllib files are not read.
 #include "import/obj/obj.h"
 
-#include "import/obj/obj_mesh.h"
+#include "obj/obj_mesh.h"
 
 #include <stdexcept>
 #include <string>

@@ -1,11 +1,11 @@
-#include "import/obj/obj_import.h"
+#include "obj/obj_import.h"
 
-#include "import/file_reference.h"
-#include "import/default_material.h"
+#include "file_reference.h"
+#include "default_material.h"
 #include "import/json_parse.h"
-#include "import/obj/obj_mesh.h"
-#include "import/obj/obj_mtl.h"
-#include "import/image/texture.h"
+#include "obj/obj_mesh.h"
+#include "obj/obj_mtl.h"
+#include "texture/texture.h"
 
 #include <algorithm>
 #include <map>

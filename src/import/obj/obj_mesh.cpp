@@ -1,10 +1,10 @@
-#include "import/obj/obj_mesh.h"
+#include "obj/obj_mesh.h"
 
 #include "io/input_file.h"
-#include "import/obj/obj_simple_parse.h"
-#include "import/obj/obj_text_check.h"
-#include "import/obj/obj_triangulate.h"
-#include "import/obj/shared_vertices.h"
+#include "obj/obj_simple_parse.h"
+#include "obj/obj_text_check.h"
+#include "obj/obj_triangulate.h"
+#include "obj/shared_vertices.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "import/obj/obj_mtl.h"
+#include "obj/obj_mtl.h"
 
-#include "import/file_reference.h"
-#include "import/default_material.h"
+#include "file_reference.h"
+#include "default_material.h"
 #include "io/input_file.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "import/obj/obj_simple_parse.h"
+#include "obj/obj_simple_parse.h"
 
 #include "io/huge_pages.h"
 

@@ -7,7 +7,7 @@
 // refusals, warnings and repairs stay the only ones.
 #pragma once
 
-#include "import/obj/obj_mesh.h"
+#include "obj/obj_mesh.h"
 
 #include <string_view>
 

@@ -1,4 +1,4 @@
-#include "import/obj/obj_text_check.h"
+#include "obj/obj_text_check.h"
 
 #include "import/json_parse.h"
 

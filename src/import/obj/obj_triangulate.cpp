@@ -1,4 +1,4 @@
-#include "import/obj/obj_triangulate.h"
+#include "obj/obj_triangulate.h"
 
 #include <cmath>
 #include <utility>

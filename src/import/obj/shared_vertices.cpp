@@ -1,4 +1,4 @@
-#include "import/obj/shared_vertices.h"
+#include "obj/shared_vertices.h"
 
 #include "io/huge_pages.h"
 

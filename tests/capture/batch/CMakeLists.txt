@@ -3,4 +3,4 @@
 find_package(ZLIB REQUIRED)  # a damaged PNG's CRC made right
 vkphong_add_unit_test(batch_tests
   SOURCES batch_plan_test.cpp batch_shard_test.cpp batch_output_test.cpp
-  LIBS vkphong_capture_batch vkphong_image nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  LIBS vkphong_capture_batch vkphong_image_internals nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -6,7 +6,7 @@
 #include "capture/batch/output_pattern.h"
 
 #include "batch_error_of.h"
-#include "image/png_chunks.h"
+#include "png_chunks.h"
 #include "image/png_file.h"
 #include "test_util.h"
 

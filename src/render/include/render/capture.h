@@ -1,0 +1,41 @@
+// Headless frames for `vkphong capture` and the tests: a Renderer's frame recorded,
+// submitted and waited for, then its colour target copied to a host buffer. The
+// viewer records into its own per-frame command buffers and needs none of this.
+#pragma once
+
+#include "render/frame_parts.h"
+#include "render/renderer.h"
+
+#include "gpu/buffer.h"
+#include "gpu/device.h"
+#include "gpu/handle.h"
+
+#include <cstdint>
+#include <span>
+
+namespace vkphong::render {
+
+class Capture {
+public:
+    // A frame of more than `trianglesPerPart` triangles is drawn in parts (frame_parts.h).
+    explicit Capture(const gpu::Device& device, uint64_t trianglesPerPart = kTrianglesPerPart);
+
+    // Records the frame into `renderer`'s colour target with uniform slot 0, submits it
+    // and waits for it.
+    void render(Renderer& renderer, const scene::DrawList& draws, const shader::FrameUniforms& frame);
+
+    // `renderer`'s colour target after render(): its bytes (RGBA8 with the default
+    // format), top row first, rows tightly packed. A step of its own so that capture's
+    // --timings reports rendering and reading back apart. The bytes live in a host
+    // buffer this object keeps: valid until the next readback.
+    std::span<const uint8_t> readback(const Renderer& renderer);
+
+private:
+    const gpu::Device& device_;
+    gpu::UniqueCommandPool commandPool_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
+    PartSubmitter parts_;
+    gpu::Buffer readback_;                  // made on first readback, again when the size changes
+};
+
+}  // namespace vkphong::render

@@ -1,0 +1,120 @@
+// The renderer core shared by capture and the viewer: it owns an offscreen
+// R8G8B8A8_UNORM colour target (plus depth, plus a multisampled target when
+// samples > 1), records the drawing of a DrawList into it with dynamic rendering
+// into the caller's command buffer, and leaves it ready to be read back (capture.h)
+// or copied to a swapchain image (the viewer).
+#pragma once
+
+#include "render/program_cache.h"
+#include "render/scene_buffers.h"
+#include "render/scene_textures.h"
+#include "shared.h"
+
+#include "gpu/device.h"
+#include "gpu/image.h"
+#include "gpu/pipeline.h"
+#include "scene/traverse.h"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace vkphong::render {
+
+struct RendererConfig {
+    VkExtent2D extent{1280, 720};
+    uint32_t samples = 1;  // 1 = no multisampling
+    ShaderCode shaders = builtinShaders();
+    uint32_t framesInFlight = 1;  // uniform buffer slots: one per frame in flight
+    // An 8-bit UNORM format; the viewer asks for its swapchain's (B8G8R8A8) so the final
+    // copy is a plain copy, not a converting blit. Same bytes per channel either way.
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    // With the built-in pair, each pipeline is built from the lean pair for its
+    // interpolation and texturing (builtin_variants.h); false: the full pair (tests
+    // compare the two).
+    bool leanBuiltins = true;
+};
+
+// A part of a frame: the triangles [first, end) of a draw list, counted through its
+// draws in order (each draw's indexCount / 3). The first part clears the targets, the
+// last resolves and leaves the colour target for reading; the default is the whole.
+struct FramePart {
+    uint64_t first = 0;
+    uint64_t end = UINT64_MAX;
+};
+
+// A sample count the device cannot do: "4 samples: not supported by NAME (supported:
+// 1, 4)"; the caller names where the count came from (the command line's --samples).
+class SampleCountError : public std::invalid_argument {
+public:
+    SampleCountError(uint32_t samples, const std::string& problem)
+        : std::invalid_argument(std::to_string(samples) + " samples: " + problem), samples_(samples), problem_(problem) {}
+    uint32_t samples() const { return samples_; }
+    const std::string& problem() const { return problem_; }
+
+private:
+    uint32_t samples_;
+    std::string problem_;
+};
+
+class Renderer {
+public:
+    // Throws SampleCountError if the device cannot do `samples`.
+    Renderer(const gpu::Device& device, const RendererConfig& config);
+
+    void setScene(const scene::Scene& scene);  // uploads meshes, materials and textures
+    // Swaps in new shaders. It builds their pipeline for the last frame's counts first,
+    // so if that fails (throws) the renderer keeps its old shaders. The device must be idle.
+    void setShaders(const ShaderCode& shaders);
+    // Rewrites the material buffer (same count) after edits; the device must be idle.
+    void updateMaterials(std::span<const scene::Material> materials) { scene_->updateMaterials(materials); }
+    void resize(VkExtent2D extent);            // the device must be idle
+
+    // Records the frame into `cmd` using uniform slot `slot`; on completion the colour
+    // target is in TRANSFER_SRC_OPTIMAL layout.
+    void record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
+                const shader::FrameUniforms& frame, FramePart part = {});
+    uint64_t triangleCount(const scene::DrawList& draws) const;  // in the scene's meshes
+
+    VkImage colorImage() const { return color_.get(); }
+    VkFormat colorFormat() const { return colorFormat_; }
+    VkExtent2D extent() const { return extent_; }
+
+private:
+    void createTargets();
+    void writeDescriptors();
+    void beginRendering(VkCommandBuffer cmd, const glm::vec3& background, bool first, bool last) const;
+    void prepareTargets(VkCommandBuffer cmd, bool first) const;
+    void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws,
+                 FramePart part);
+
+    struct Slot {
+        gpu::Buffer uniforms;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+    };
+
+    const gpu::Device& device_;
+    VkExtent2D extent_;
+    VkSampleCountFlagBits samples_;
+    VkFormat colorFormat_;
+    VkFormat depthFormat_;
+    gpu::UniqueDescriptorSetLayout setLayout_;         // set kDescriptorSet: frame, materials
+    gpu::UniqueDescriptorSetLayout textureSetLayout_;  // set kTextureSet: one texture
+    gpu::UniquePipelineLayout pipelineLayout_;
+    std::optional<ProgramCache> programs_;  // the pipelines, specialised per frame and draw
+    gpu::UniqueDescriptorPool descriptorPool_;
+    std::vector<Slot> slots_;
+    std::optional<SceneBuffers> scene_;
+    std::optional<SceneTextures> textures_;
+    glm::vec3 background_{0.0f};
+    gpu::Image color_;  // single-sampled: what is read back or presented
+    gpu::Image msaa_;   // samples > 1 only: resolved into color_
+    gpu::Image depth_;
+};
+
+}  // namespace vkphong::render

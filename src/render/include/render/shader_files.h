@@ -1,0 +1,52 @@
+// The shaders a renderer runs, as GLSL files: both stages compiled with libglslang and
+// checked against the host interface and each other, giving SPIR-V or the errors. The
+// caller swaps good code in (Renderer::setShaders), so a failure keeps the last good
+// pipeline; and it lists every file read, for hot reload to watch.
+#pragma once
+
+#include "render/renderer.h"
+
+#include "glsl/glsl_compiler.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkphong::render {
+
+// The GLSL files a command runs: --vert/--frag where given, else the built-in
+// phong.vert/phong.frag in the shader folder (glsl::builtinShaderDir()). The one place
+// that decides it, for capture, the viewer and `shader check`.
+struct ShaderPaths {
+    std::filesystem::path vertex, fragment;
+    bool custom = false;  // either stage was given
+};
+ShaderPaths shaderPaths(const std::filesystem::path& vert = {}, const std::filesystem::path& frag = {});
+
+// glsl::compileGlslFile checked against this renderer's interface (hostInterface()).
+glsl::CompileResult compileShaderFile(const std::filesystem::path& file);
+
+class ShaderFiles {
+public:
+    ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment);
+    explicit ShaderFiles(const ShaderPaths& paths) : ShaderFiles(paths.vertex, paths.fragment) {}
+
+    // Compiles and checks both files, and the fragment shader's inputs against the vertex
+    // shader's outputs. Returns the SPIR-V, or the errors ("file:line: message" lines).
+    struct Compiled {
+        ShaderCode code;
+        std::string errors;  // empty when both passed
+    };
+    Compiled compile();
+
+    // What to watch: every file the last compile read, sources and includes, whether it
+    // succeeded or failed, and the places an include that was not found was looked for.
+    const std::vector<std::filesystem::path>& dependencies() const { return dependencies_; }
+
+private:
+    std::filesystem::path vertex_, fragment_;
+    std::vector<std::filesystem::path> dependencies_;
+};
+
+}  // namespace vkphong::render

@@ -1,0 +1,46 @@
+// What the viewer shows besides the scene's parameters: the shading mode, the panel,
+// the joint the arrow keys move. Keys and the panel change it through apply(), so the
+// bindings are unit tested without a window.
+#pragma once
+
+#include "viewer/key_bindings.h"
+
+#include "render/shading.h"
+#include "viewer/controls.h"
+#include "viewer/orbit_camera.h"
+
+#include <cstddef>
+#include <span>
+#include <string>
+
+namespace vkphong::viewer {
+
+struct ViewState {
+    render::ShadingMode shading = render::ShadingMode::Diffuse;
+    bool panelVisible = true;
+    // Part of the UI layer, so drawn only with the panel; off at start so that the panel
+    // alone is what a plain `view` adds to the frame.
+    bool lightMarkers = false;
+    std::size_t selectedJoint = 0;  // index into the scene's parameters
+};
+
+// What an action asks of the viewer beyond the state changed here.
+enum class Request { None, ResetCamera, FrameAll, ToggleProjection, TogglePlay, ReloadShaders, Screenshot, Quit };
+
+// Carries out `action` on the view state and the parameters (clamped, as the sliders).
+Request apply(Action action, ViewState& view, scene::Controls& controls);
+
+// Request::FrameAll: the camera fitted to what `scene` draws at `parameters` at the
+// window's `aspect`, looking the way it looks now (scene/camera_fit.h); left as it is
+// when nothing is drawn.
+void frameAll(scene::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect);
+
+// The projection and the number that sizes the view, for the panel:
+// "perspective, fovy 45" or "orthographic, height 4.25" (3 significant digits).
+std::string cameraSummary(const scene::Camera& camera);
+
+// After a scene reload: the selection stays on the parameter of the same name if it
+// still exists (`oldName`), else goes to the first.
+void keepSelection(ViewState& view, const scene::Controls& controls, const std::string& oldName);
+
+}  // namespace vkphong::viewer

@@ -1,0 +1,118 @@
+// The window-side program: a scene in a window, redrawn every frame with an orbit
+// camera, joint keys and sliders, shading modes, and reloads of the scene and shader
+// files when they change on disk. One method per frame and per reload kind; the GPU is
+// waited on only through waitForGpu().
+#pragma once
+
+#include "viewer/animation_clock.h"
+#include "viewer/file_watch.h"
+#include "viewer/frame_composer.h"
+#include "viewer/frame_times.h"
+#include "viewer/imgui_layer.h"
+#include "viewer/input.h"
+#include "viewer/presenter.h"
+#include "viewer/view_state.h"
+
+#include "gpu/device.h"
+#include "gpu/instance.h"
+#include "platform/window.h"
+#include "image/png_file.h"
+#include "render/renderer.h"
+#include "render/shader_files.h"
+#include "render/shading.h"
+#include "viewer/controls.h"
+#include "viewer/orbit_camera.h"
+#include "scene/pose.h"
+#include "scene/scene.h"
+
+#include <cstdio>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkphong::viewer {
+
+struct ViewerConfig {
+    std::filesystem::path scenePath;          // watched with the files it reads; F12 screenshots go beside it
+    std::function<scene::PosedScene()> loadScene;  // with the command's overrides' pose; throws on bad input
+    // Compiled, checked and watched. Custom ones failing their first compile is bad
+    // input; built-in ones failing (a broken edit, a missing source tree) fall back to
+    // the SPIR-V built into the binary.
+    render::ShaderPaths shaders = render::shaderPaths();
+    render::ShadingOptions shading;
+    uint32_t samples = 1;
+    std::string device;  // --device
+    int frames = 0;      // quit after this many presented frames (0: until closed)
+    bool showPanel = true, vsync = true, bench = false;
+    bool keepLastFrame = false;      // --screenshot: read back every frame, keep the last
+    std::vector<VkExtent2D> resizes;  // test hook: window sizes, one every 10 frames
+    int reportEvery = 0;              // bench hook: "frame N, resident R KiB" every N frames
+    float time = 0.0f;                // --time: where the animation clock starts (paused)
+    std::FILE* info = stdout;         // progress lines ("surface format ...", "reloaded ...")
+    // The provenance tEXt chunks of a screenshot (docs/cli.md, "Additions"), from what is on
+    // screen: the parameters' values, the shading, the animation time, the device. Unset:
+    // screenshots carry none.
+    using Metadata = std::function<std::vector<image::PngText>(
+        const std::vector<scene::Parameter>&, const render::ShadingOptions&, float time, VkPhysicalDevice)>;
+    Metadata metadata;
+};
+
+class Viewer {
+public:
+    // Loads nothing itself: `posed` is the first scene, already loaded (so a bad scene is
+    // refused before any window opens), and the pose it starts at. `window` and
+    // `instance` outlive the viewer.
+    Viewer(const gpu::Instance& instance, platform::Window& window, ViewerConfig config, scene::PosedScene posed);
+    ~Viewer();
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+
+    // Until the window closes, SIGINT/SIGTERM, or `frames` presented frames.
+    void run();
+    // With keepLastFrame: the last presented frame as a PNG (empty if none was).
+    std::vector<uint8_t> lastFramePng() const;
+
+private:
+    render::RendererConfig rendererConfig();
+    void frame();
+    void reloadScene();
+    void reloadShaders();
+    bool takeRequest(Request request);  // true, once, if a key asked for it
+    void onSwapchainRecreated();
+    void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
+    scene::Pose pose() const;  // what is on screen: the sliders, the clock, the orbit camera
+    void writeScreenshot();
+    std::vector<uint8_t> screenshotPng() const;  // the frame just presented
+    void waitForGpu();
+
+    ViewerConfig config_;
+    platform::Window& window_;
+    scene::Scene scene_;
+    scene::Controls controls_;
+    ViewState view_;
+    AnimationClock clock_;
+    std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();
+    scene::OrbitCamera camera_;
+    std::string sceneError_, shaderError_, note_;
+    bool announcePresent_ = false;  // --bench: stamp the next present (reload latency)
+
+    render::ShaderFiles shaderFiles_;
+    platform::Surface surface_;
+    gpu::Device device_;
+    Presenter presenter_;
+    std::string surfaceInfo_;
+    render::Renderer renderer_;
+    Input input_;
+    ImguiLayer ui_;
+    FrameComposer composer_;
+    FileWatch sceneWatch_, shaderWatch_;
+    FrameTimes times_;
+    uint64_t generation_ = 0;
+    int presented_ = 0;
+};
+
+}  // namespace vkphong::viewer
