@@ -8,7 +8,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     using namespace vkphong;
     for (const char* name : {"model.gltf", "model.glb"}) {
         const std::filesystem::path file = fuzz::writeScratch(name, data, size);
-        fuzz::importOrRefuse([&] { return scene::importGltf(file, fuzz::smallBudget()); });
+        fuzz::importOrRefuse([&] { return import::importGltf(file, fuzz::smallBudget()); });
         fuzz::removeScratch(name);
     }
     return 0;

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t objSize = split == std::string_view::npos ? size : split + 1;
     const std::filesystem::path file = fuzz::writeScratch("model.obj", data, objSize);
     if (objSize < size) fuzz::writeScratch("model.mtl", data + split + 6, size - split - 6);
-    fuzz::importOrRefuse([&] { return scene::importObj(file, fuzz::smallBudget()); });
+    fuzz::importOrRefuse([&] { return import::importObj(file, fuzz::smallBudget()); });
     fuzz::removeScratch("model.obj");
     fuzz::removeScratch("model.mtl");
     return 0;

@@ -80,7 +80,7 @@ void applyCameraOptions(const RenderOptions& options, scene::Camera& camera) {
 }
 
 void placeCamera(const RenderOptions& options, const scene::Scene& scene, scene::Pose& pose) {
-    const bool modelFile = scene::isModelFile(options.scene);
+    const bool modelFile = import::isModelFile(options.scene);
     scene::Camera& camera = pose.camera;
     // One traversal serves every use below: a large model's vertices are many.
     const std::optional<scene::BoundingSphere> bounds = camera.fit || options.fit || modelFile || options.gltfCamera

@@ -34,7 +34,7 @@ bool validationFailed(int validationMessages) {
 int runReportingErrors(const std::function<int()>& body) {
     try {
         return body();
-    } catch (const scene::SceneError& e) {
+    } catch (const import::SceneError& e) {
         return report(e, kExitBadInput);
     } catch (const glsl::ShaderError& e) {
         return report(e, kExitBadInput);

@@ -24,20 +24,20 @@ void printAll(const char* kind, const std::vector<std::string>& lines) {
 // the field it came from.
 std::optional<std::string> assign(scene::Scene& scene, const std::string& text) {
     try {
-        const auto [name, value] = scene::parseAssignment(text);
-        const auto clamped = scene::setParameter(scene, name, value);
+        const auto [name, value] = scenefile::parseAssignment(text);
+        const auto clamped = scenefile::setParameter(scene, name, value);
         return clamped ? std::optional(FieldText{Field::Assignments, " " + text + ": " + *clamped}.str()) : std::nullopt;
-    } catch (const scene::AssignmentError& e) {
+    } catch (const scenefile::AssignmentError& e) {
         throw UsageError({Field::Assignments, " " + std::string(e.what())});
     }
 }
 
 }  // namespace
 
-scene::Scene loadSceneFile(const RenderOptions& options, scene::NodePaths* paths) {
+scene::Scene loadSceneFile(const RenderOptions& options, scenefile::NodePaths* paths) {
     // A model file alone is a scene of its own (docs/cli.md, "Additions").
-    return scene::isModelFile(options.scene) ? scene::sceneForModel(options.scene, {}, paths)
-                                              : scene::loadScene(options.scene, {}, paths);
+    return import::isModelFile(options.scene) ? scenefile::sceneForModel(options.scene, {}, paths)
+                                              : scenefile::loadScene(options.scene, {}, paths);
 }
 
 std::vector<std::string> applyOverrides(const RenderOptions& options, const scene::Scene& scene, float time,
@@ -52,7 +52,7 @@ std::vector<std::string> applyOverrides(const RenderOptions& options, const scen
     for (const std::string& text : options.assignments)
         if (auto note = assign(parameters, text)) notes.push_back(*note);
     for (const auto& [name, value] : values)
-        if (auto clamped = scene::setParameter(parameters, name, value)) notes.push_back(name + ": " + *clamped);
+        if (auto clamped = scenefile::setParameter(parameters, name, value)) notes.push_back(name + ": " + *clamped);
     pose.parameters = parameters.parameterValues();
     placeCamera(options, scene, pose);  // with the parameters' values after --set
     return notes;
@@ -64,11 +64,11 @@ void printNotes(const std::vector<std::string>& notes) { printAll("note", notes)
 // run that fails prints its one error alone; the viewer prints them again per reload,
 // never per frame.
 scene::PosedScene loadSceneWithOverrides(const RenderOptions& options) {
-    scene::NodePaths paths;
+    scenefile::NodePaths paths;
     scene::PosedScene posed{loadSceneFile(options, &paths), {}};
     printNotes(applyOverrides(options, posed.scene, options.time, {}, posed.pose));
     printAll("warning", posed.scene.loadWarnings);
-    printAll("warning", scene::singularTransformWarnings(posed.scene, paths, posed.pose.parameters));
+    printAll("warning", scenefile::singularTransformWarnings(posed.scene, paths, posed.pose.parameters));
     return posed;
 }
 

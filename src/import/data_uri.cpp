@@ -6,7 +6,7 @@
 #include <charconv>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 constexpr std::uint8_t kNotBase64 = 0xFF;
@@ -101,4 +101,4 @@ std::string decodeDataUri(std::string_view uri) {
     return out;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 inline bool isDataUri(std::string_view uri) { return uri.starts_with("data:"); }
 
@@ -33,4 +33,4 @@ struct LiftedDataUris {
 
 LiftedDataUris liftDataUris(std::string_view json);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -1,9 +1,9 @@
 #include "default_material.h"
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
-Material defaultModelMaterial() {
-    Material m;
+scene::Material defaultModelMaterial() {
+    scene::Material m;
     m.name = "default";
     m.kd = m.ka = glm::vec3(0.8f);
     m.kaFollowsKd = true;
@@ -12,4 +12,4 @@ Material defaultModelMaterial() {
     return m;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -5,13 +5,13 @@
 
 #include "scene/scene.h"
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // A smooth roughness gives an infinite Blinn-Phong exponent; past this the highlight is
 // smaller than a pixel anyway.
 inline constexpr float kMaxShininess = 1000.0f;
 
 // Light grey plastic: kd = ka = 0.8, ks = 0.04, shininess 30 (roughness 0.5).
-Material defaultModelMaterial();
+scene::Material defaultModelMaterial();
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

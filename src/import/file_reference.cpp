@@ -4,7 +4,7 @@
 
 #include <system_error>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 bool hasDriveLetter(const std::string& name) {
@@ -45,4 +45,4 @@ FileReference resolveFileReference(const std::filesystem::path& folder, const st
     return out;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 struct FileReference {
     std::filesystem::path path;          // the file to read (its error names this path)
@@ -21,4 +21,4 @@ struct FileReference {
 // beside the model)". Nothing outside `folder` is looked at.
 FileReference resolveFileReference(const std::filesystem::path& folder, const std::string& name);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -7,7 +7,7 @@
 #include <cctype>
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 std::string lowerExtension(const std::filesystem::path& path) {
@@ -23,8 +23,8 @@ bool isModelFile(const std::filesystem::path& path) {
     return ext == ".gltf" || ext == ".glb" || ext == ".obj";
 }
 
-ImportedModel importModel(const std::filesystem::path& path, const ImportBudget& budget) {
+ImportedModel importModel(const std::filesystem::path& path, const scene::ImportBudget& budget) {
     return lowerExtension(path) == ".obj" ? importObj(path, budget) : importGltf(path, budget);
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

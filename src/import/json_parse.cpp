@@ -5,7 +5,7 @@
 #include <set>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 // 1-based line and column of the 1-based byte position nlohmann reports (the last
@@ -142,4 +142,4 @@ Json parseJson(std::string_view text, const std::string& file) {
     return Json::parse(text);
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 struct JsonPath::Segment {
     std::shared_ptr<const Segment> parent;
@@ -61,4 +61,4 @@ std::string JsonPath::text() const {
     return head + "...(" + std::to_string(parts.size() - kHeadParts - kTailParts) + " more)..." + tail;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

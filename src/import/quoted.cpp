@@ -1,6 +1,6 @@
 #include "import/quoted.h"
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 std::string inQuotes(std::string_view s) {
     std::string out(1, '"');  // not "\"" + s + "\"": GCC 12 warns falsely (-Wrestrict) on that
@@ -9,4 +9,4 @@ std::string inQuotes(std::string_view s) {
     return out;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

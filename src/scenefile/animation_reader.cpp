@@ -1,20 +1,20 @@
 #include "animation_reader.h"
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
-Track::Interpolation interpolationOf(const Reader& r) {
-    using I = Track::Interpolation;
+scene::Track::Interpolation interpolationOf(const Reader& r) {
+    using I = scene::Track::Interpolation;
     return r.choice<I>("interpolation", {{"step", I::Step}, {"linear", I::Linear}, {"cubic", I::Cubic}});
 }
 
-std::uint32_t parameterIndex(const Reader& r, const std::string& name, const std::vector<Parameter>& parameters) {
+std::uint32_t parameterIndex(const Reader& r, const std::string& name, const std::vector<scene::Parameter>& parameters) {
     std::vector<std::string> names;
     for (std::size_t i = 0; i < parameters.size(); ++i) {
         if (parameters[i].name == name) return static_cast<std::uint32_t>(i);
         names.push_back(parameters[i].name);
     }
-    r.fail("unknown parameter " + inQuotes(name) + " (parameters: " + (names.empty() ? "none" : joined(names)) + ")");
+    r.fail("unknown parameter " + import::inQuotes(name) + " (parameters: " + (names.empty() ? "none" : joined(names)) + ")");
 }
 
 std::vector<glm::vec2> readKeys(const Reader& r) {
@@ -34,15 +34,15 @@ std::vector<glm::vec2> readKeys(const Reader& r) {
 
 }  // namespace
 
-Animation readAnimation(const Reader& r, const std::vector<Parameter>& parameters) {
+scene::Animation readAnimation(const Reader& r, const std::vector<scene::Parameter>& parameters) {
     r.fields({"duration", "loop", "tracks"});
-    Animation animation;
+    scene::Animation animation;
     if (auto l = r.find("loop")) animation.loop = l->boolean();
     float lastKey = 0.0f;
     const Reader tracks = r.at("tracks");
     for (const auto& [name, spec] : tracks.members()) {
         spec.fields({"interpolation", "keys"});
-        Track track;
+        scene::Track track;
         track.parameter = parameterIndex(spec, name, parameters);
         if (auto i = spec.find("interpolation")) track.interpolation = interpolationOf(*i);
         track.keys = readKeys(spec.at("keys"));
@@ -59,4 +59,4 @@ Animation readAnimation(const Reader& r, const std::vector<Parameter>& parameter
     return animation;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

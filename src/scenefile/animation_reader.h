@@ -4,9 +4,9 @@
 
 #include "json_reader.h"
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 
 // `parameters`: the scene's, already read, which tracks name.
-Animation readAnimation(const Reader& r, const std::vector<Parameter>& parameters);
+scene::Animation readAnimation(const Reader& r, const std::vector<scene::Parameter>& parameters);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -6,28 +6,28 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 void checkFovy(const Reader& r, float fovy) {
     if (!(fovy > 0.0f && fovy < 180.0f)) r.at("fovy").fail("fovy must be in (0, 180) degrees");
 }
 
-Camera::Projection projectionOf(const Reader& r) {
+scene::Camera::Projection projectionOf(const Reader& r) {
     const std::optional<Reader> p = r.find("projection");
-    if (!p) return Camera::Projection::Perspective;
+    if (!p) return scene::Camera::Projection::Perspective;
     const std::string name = p->string();
-    if (name == "perspective") return Camera::Projection::Perspective;
-    if (name == "orthographic") return Camera::Projection::Orthographic;
-    p->fail("unknown projection " + inQuotes(name) + " (expected perspective or orthographic)");
+    if (name == "perspective") return scene::Camera::Projection::Perspective;
+    if (name == "orthographic") return scene::Camera::Projection::Orthographic;
+    p->fail("unknown projection " + import::inQuotes(name) + " (expected perspective or orthographic)");
 }
 
 // "projection" and the one field that sizes the view: fovy for a perspective camera,
 // height for an orthographic one (required unless the fit chooses it). The other is
 // refused rather than ignored, so a file never says something the image does not show.
-void readProjection(const Reader& r, Camera& c, bool fitted) {
+void readProjection(const Reader& r, scene::Camera& c, bool fitted) {
     c.projection = projectionOf(r);
-    if (c.projection == Camera::Projection::Perspective) {
+    if (c.projection == scene::Camera::Projection::Perspective) {
         if (auto h = r.find("height"))
             h->fail(R"(height is for orthographic cameras ("projection": "orthographic"))");
         if (auto f = r.find("fovy")) c.fovy = f->number();
@@ -50,18 +50,18 @@ bool upIsUsable(glm::vec3 forward, glm::vec3 up) {
 }
 
 // The bounds the camera frames; a unit sphere at the origin when nothing is drawn.
-BoundingSphere boundsOf(const Reader& r, const Scene& scene) {
+scene::BoundingSphere boundsOf(const Reader& r, const scene::Scene& scene) {
     try {
-        return drawnBounds(scene, scene.parameterValues()).value_or(BoundingSphere{});
+        return scene::drawnBounds(scene, scene.parameterValues()).value_or(scene::BoundingSphere{});
     } catch (const std::invalid_argument& e) {  // a rotation axis the parameters make zero
         r.fail(e.what());
     }
 }
 
-Camera readFitCamera(const Reader& r, const Scene& scene) {
+scene::Camera readFitCamera(const Reader& r, const scene::Scene& scene) {
     r.fields({"fit", "direction", "up", "fovy", "projection", "height"});
-    Camera c;
-    const glm::vec3 direction = r.find("direction") ? r.at("direction").vec3() : kDefaultFitDirection;
+    scene::Camera c;
+    const glm::vec3 direction = r.find("direction") ? r.at("direction").vec3() : scene::kDefaultFitDirection;
     if (!(glm::length(direction) > 0.0f)) r.at("direction").fail("direction must not be zero");
     if (auto u = r.find("up")) c.up = u->vec3();
     readProjection(r, c, true);
@@ -71,16 +71,16 @@ Camera readFitCamera(const Reader& r, const Scene& scene) {
     c.eye = direction;  // the eye lies along `direction` from the centre, looking back
     c.center = glm::vec3(0.0f);
     c.fit = true;
-    return fitCamera(c, boundsOf(r, scene), 1.0f);
+    return scene::fitCamera(c, boundsOf(r, scene), 1.0f);
 }
 
-Camera readGltfCamera(const Reader& r, const Scene& scene) {
+scene::Camera readGltfCamera(const Reader& r, const scene::Scene& scene) {
     r.fields({"gltf"});
     const Reader index = r.at("gltf");
     const float n = index.number();
     if (!(n >= 0.0f && n == std::floor(n))) index.fail("expected a camera index (a non-negative integer)");
     try {
-        return modelCamera(scene, static_cast<std::size_t>(n), scene.parameterValues(), boundsOf(r, scene));
+        return scene::modelCamera(scene, static_cast<std::size_t>(n), scene.parameterValues(), boundsOf(r, scene));
     } catch (const std::invalid_argument& e) {
         index.fail(e.what());
     }
@@ -94,9 +94,9 @@ bool placedAfterTree(const Reader& r) {
     return fit && fit->boolean();
 }
 
-Camera readLookAtCamera(const Reader& r) {
+scene::Camera readLookAtCamera(const Reader& r) {
     r.fields({"eye", "center", "up", "fovy", "near", "far", "fit", "projection", "height"});
-    Camera c;
+    scene::Camera c;
     c.eye = r.at("eye").vec3();
     c.center = r.at("center").vec3();
     c.up = r.at("up").vec3();
@@ -114,8 +114,8 @@ Camera readLookAtCamera(const Reader& r) {
     return c;
 }
 
-Camera readPlacedCamera(const Reader& r, const Scene& scene) {
+scene::Camera readPlacedCamera(const Reader& r, const scene::Scene& scene) {
     return r.find("gltf") ? readGltfCamera(r, scene) : readFitCamera(r, scene);
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -6,14 +6,14 @@
 #include "json_reader.h"
 #include "scene/scene.h"
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 
 // Whether the camera is "fit" or "gltf", read with readPlacedCamera after the tree.
 bool placedAfterTree(const Reader& r);
 
-Camera readLookAtCamera(const Reader& r);
+scene::Camera readLookAtCamera(const Reader& r);
 
 // `scene` has its tree; the parameters' values in the file place the camera.
-Camera readPlacedCamera(const Reader& r, const Scene& scene);
+scene::Camera readPlacedCamera(const Reader& r, const scene::Scene& scene);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -5,15 +5,15 @@
 #include <algorithm>
 #include <cctype>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 // Names listed in a message: at most this many, then how many more.
 constexpr std::size_t kNamesListed = 40;
 
 template <typename Visit>
-void eachNode(std::vector<Node>& nodes, Visit visit) {
-    for (Node& n : nodes) {
+void eachNode(std::vector<scene::Node>& nodes, Visit visit) {
+    for (scene::Node& n : nodes) {
         visit(n);
         eachNode(n.children, visit);
     }
@@ -29,13 +29,13 @@ std::string listed(const std::vector<std::string>& names) {
 
 }  // namespace
 
-void ModelImports::read(const Reader& r, Node& node, int depth, const std::vector<std::size_t>& treePath,
+void ModelImports::read(const Reader& r, scene::Node& node, int depth, const std::vector<std::size_t>& treePath,
                         LoadCounts& counts) {
     if (!sceneMaterials_) sceneMaterials_ = scene_.materials.size();  // the tree is read after the materials
     const Reader import = r.at("import");
     const bool seen = loaded_.count((folder_ / import.string()).string()) > 0;
     const Loaded& loaded = load(import, depth, counts);
-    const ImportedModel& model = loaded.model;
+    const import::ImportedModel& model = loaded.model;
     if (!seen) counts.triangles += model.triangleCount;  // a mesh counts once however often drawn
     counts.nodes += model.nodeCount;
     counts.geometry += model.geometryCount;
@@ -44,13 +44,13 @@ void ModelImports::read(const Reader& r, Node& node, int depth, const std::vecto
     if (counts.geometry > limits_.geometry) {
         import.fail("at most " + std::to_string(limits_.geometry) + " geometry items are supported");
     }
-    if (counts.lights > kMaxLights) {  // a second import of a file (its first was counted in the importer)
-        import.fail("at most " + std::to_string(kMaxLights) + " lights are supported (the scene's and the models' "
+    if (counts.lights > scene::kMaxLights) {  // a second import of a file (its first was counted in the importer)
+        import.fail("at most " + std::to_string(scene::kMaxLights) + " lights are supported (the scene's and the models' "
                     "together); this import brings the count to " + std::to_string(counts.lights));
     }
-    std::vector<Node> roots = model.roots;
+    std::vector<scene::Node> roots = model.roots;
     paths_.addImported(treePath, model, r.path().key("import"), seen);
-    std::vector<Material> materials = model.materials;
+    std::vector<scene::Material> materials = model.materials;
     std::vector<std::optional<std::uint32_t>> mapped(materials.size());
     if (auto m = r.find("materials")) mapped = overrides(*m, materials);
     if (auto j = r.find("joints")) applyJoints(*j, roots);
@@ -60,7 +60,7 @@ void ModelImports::read(const Reader& r, Node& node, int depth, const std::vecto
     for (const std::string& w : model.warnings) scene_.loadWarnings.push_back(prefix + w);
     if (!scene_.modelCameras) {  // the first import: its cameras' paths from the root
         scene_.modelCameras = model.cameras;
-        for (std::optional<ImportedCamera>& camera : *scene_.modelCameras)
+        for (std::optional<scene::ImportedCamera>& camera : *scene_.modelCameras)
             if (camera) camera->nodePath.insert(camera->nodePath.begin(), treePath.begin(), treePath.end());
     }
 }
@@ -70,11 +70,11 @@ ModelImports::Loaded& ModelImports::load(const Reader& path, int depth, const Lo
     if (written.empty()) path.fail("expected a path to a .gltf, .glb or .obj file, got an empty string");
     const std::filesystem::path file = folder_ / written;
     if (const auto found = loaded_.find(file.string()); found != loaded_.end()) return found->second;
-    const ImportBudget budget{limits_, counts.nodes, counts.geometry, counts.triangles, depth, counts.lights};
+    const scene::ImportBudget budget{limits_, counts.nodes, counts.geometry, counts.triangles, depth, counts.lights};
     Loaded loaded;
     try {
-        loaded.model = importModel(file, budget);
-    } catch (const ImportError& e) {
+        loaded.model = import::importModel(file, budget);
+    } catch (const import::ImportError& e) {
         path.fail(e.what());
     }
     loaded.meshBase = static_cast<std::uint32_t>(scene_.meshes.size());
@@ -84,7 +84,7 @@ ModelImports::Loaded& ModelImports::load(const Reader& path, int depth, const Lo
     }
     loaded.model.meshes.clear();  // moved into the scene; the rest is kept for a second import
     loaded.textureBase = static_cast<std::uint32_t>(scene_.textures.size());
-    for (Texture& t : loaded.model.textures) scene_.textures.push_back(std::move(t));
+    for (scene::Texture& t : loaded.model.textures) scene_.textures.push_back(std::move(t));
     loaded.model.textures.clear();
     for (const std::filesystem::path& f : loaded.model.files) {
         if (std::find(scene_.inputFiles.begin(), scene_.inputFiles.end(), f) == scene_.inputFiles.end()) {
@@ -94,29 +94,29 @@ ModelImports::Loaded& ModelImports::load(const Reader& path, int depth, const Lo
     return loaded_.emplace(file.string(), std::move(loaded)).first->second;
 }
 
-void ModelImports::applyJoints(const Reader& joints, std::vector<Node>& roots) const {
+void ModelImports::applyJoints(const Reader& joints, std::vector<scene::Node>& roots) const {
     for (const auto& member : joints.members()) {
         // Not a structured binding: clang before 16 cannot capture one in the lambda.
         const std::string& name = member.first;
         const Reader& ops = member.second;
-        std::vector<Node*> named;
+        std::vector<scene::Node*> named;
         std::vector<std::string> names;
-        eachNode(roots, [&](Node& n) {
+        eachNode(roots, [&](scene::Node& n) {
             if (n.name == name) named.push_back(&n);
             if (!n.name.empty()) names.push_back(n.name);
         });
-        if (named.empty()) ops.fail("no imported node is named " + inQuotes(name) + " (nodes: " + listed(names) + ")");
+        if (named.empty()) ops.fail("no imported node is named " + import::inQuotes(name) + " (nodes: " + listed(names) + ")");
         if (named.size() > 1) {
-            ops.fail(std::to_string(named.size()) + " imported nodes are named " + inQuotes(name) +
+            ops.fail(std::to_string(named.size()) + " imported nodes are named " + import::inQuotes(name) +
                      ": a joint needs a node of its own name");
         }
-        const Transform t = readTransform_(ops);
+        const scene::Transform t = readTransform_(ops);
         named.front()->transform.insert(named.front()->transform.end(), t.begin(), t.end());
     }
 }
 
 std::vector<std::optional<std::uint32_t>> ModelImports::overrides(const Reader& materials,
-                                                                  std::vector<Material>& imported) const {
+                                                                  std::vector<scene::Material>& imported) const {
     std::vector<std::optional<std::uint32_t>> mapped(imported.size());
     for (const auto& [name, spec] : materials.members()) {
         std::vector<std::size_t> matches;
@@ -125,7 +125,7 @@ std::vector<std::optional<std::uint32_t>> ModelImports::overrides(const Reader& 
             if (imported[i].name == name) matches.push_back(i);
             names.push_back(imported[i].name);
         }
-        if (matches.empty()) spec.fail("the model has no material " + inQuotes(name) + " (materials: " + listed(names) + ")");
+        if (matches.empty()) spec.fail("the model has no material " + import::inQuotes(name) + " (materials: " + listed(names) + ")");
         if (spec.json().is_string()) {
             const std::uint32_t index = sceneMaterialIndex(scene_, *sceneMaterials_, spec);
             for (const std::size_t i : matches) mapped[i] = index;
@@ -133,7 +133,7 @@ std::vector<std::optional<std::uint32_t>> ModelImports::overrides(const Reader& 
         }
         if (!spec.json().is_object()) spec.expected("a scene material's name or an object of ke, ka, kd, ks, shininess");
         for (const std::size_t i : matches) {
-            Material& m = imported[i];
+            scene::Material& m = imported[i];
             readMaterialFields(spec, m);
             if (spec.find("ka")) m.kaFollowsKd = false;
             else if (spec.find("kd")) m.ka = m.kd;  // ka follows kd unless given
@@ -142,18 +142,18 @@ std::vector<std::optional<std::uint32_t>> ModelImports::overrides(const Reader& 
     return mapped;
 }
 
-void ModelImports::merge(const Reader& import, const Loaded& loaded, std::vector<Material> materials,
-                         const std::vector<std::optional<std::uint32_t>>& mapped, std::vector<Node>& roots) {
+void ModelImports::merge(const Reader& import, const Loaded& loaded, std::vector<scene::Material> materials,
+                         const std::vector<std::optional<std::uint32_t>>& mapped, std::vector<scene::Node>& roots) {
     // Only the materials some geometry uses join the scene, named "FILE:NAME".
     std::vector<std::optional<std::uint32_t>> index = mapped;
     const std::string prefix = import.string() + ":";
-    eachNode(roots, [&](Node& n) {
-        for (Geometry& g : n.geometry) {
+    eachNode(roots, [&](scene::Node& n) {
+        for (scene::Geometry& g : n.geometry) {
             g.mesh += loaded.meshBase;
             std::optional<std::uint32_t>& to = index.at(g.material);
             if (!to) {
                 to = static_cast<std::uint32_t>(scene_.materials.size());
-                Material m = materials[g.material];
+                scene::Material m = materials[g.material];
                 m.name = prefix + m.name;
                 if (m.texture) *m.texture += loaded.textureBase;
                 scene_.materials.push_back(std::move(m));
@@ -163,4 +163,4 @@ void ModelImports::merge(const Reader& import, const Loaded& loaded, std::vector
     });
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

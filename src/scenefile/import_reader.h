@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 
 // What the loader has read so far, against Limits.
 struct LoadCounts {
@@ -22,9 +22,9 @@ struct LoadCounts {
 
 class ModelImports {
 public:
-    using TransformReader = std::function<Transform(const Reader&)>;
+    using TransformReader = std::function<scene::Transform(const Reader&)>;
 
-    ModelImports(Scene& scene, NodePaths& paths, std::filesystem::path folder, const Limits& limits,
+    ModelImports(scene::Scene& scene, NodePaths& paths, std::filesystem::path folder, const scene::Limits& limits,
                  TransformReader readTransform)
         : scene_(scene), paths_(paths), folder_(std::move(folder)), limits_(limits), readTransform_(std::move(readTransform)) {}
 
@@ -32,27 +32,27 @@ public:
     // model: its children, joints and material overrides go into `node`; `counts` grow
     // by what the model adds, and the paths the model's nodes. The scene's first import
     // gives Scene::modelCameras.
-    void read(const Reader& r, Node& node, int depth, const std::vector<std::size_t>& treePath, LoadCounts& counts);
+    void read(const Reader& r, scene::Node& node, int depth, const std::vector<std::size_t>& treePath, LoadCounts& counts);
 
 private:
     struct Loaded {
-        ImportedModel model;
+        import::ImportedModel model;
         std::uint32_t meshBase = 0;     // where its meshes start in Scene::meshes
         std::uint32_t textureBase = 0;  // and its textures in Scene::textures
     };
     Loaded& load(const Reader& path, int depth, const LoadCounts& counts);
-    void applyJoints(const Reader& joints, std::vector<Node>& roots) const;
-    std::vector<std::optional<std::uint32_t>> overrides(const Reader& materials, std::vector<Material>& imported) const;
-    void merge(const Reader& import, const Loaded& loaded, std::vector<Material> materials,
-               const std::vector<std::optional<std::uint32_t>>& mapped, std::vector<Node>& roots);
+    void applyJoints(const Reader& joints, std::vector<scene::Node>& roots) const;
+    std::vector<std::optional<std::uint32_t>> overrides(const Reader& materials, std::vector<scene::Material>& imported) const;
+    void merge(const Reader& import, const Loaded& loaded, std::vector<scene::Material> materials,
+               const std::vector<std::optional<std::uint32_t>>& mapped, std::vector<scene::Node>& roots);
 
-    Scene& scene_;
+    scene::Scene& scene_;
     NodePaths& paths_;
     std::filesystem::path folder_;
-    Limits limits_;
+    scene::Limits limits_;
     TransformReader readTransform_;
     std::map<std::string, Loaded> loaded_;  // by the path as opened: a file imported twice is read once
     std::optional<std::size_t> sceneMaterials_;  // the scene file's own, before any import's
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -20,18 +20,18 @@
 #include <utility>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 
-inline std::string describe(const Json& j) {
+inline std::string describe(const import::Json& j) {
     switch (j.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::object: return "an object";
-    case Json::value_t::array: return "an array of " + std::to_string(j.size());
-    case Json::value_t::string: return "a string";
-    case Json::value_t::boolean: return "a boolean";
-    case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned:
-    case Json::value_t::number_float: return "a number";
+    case import::Json::value_t::null: return "null";
+    case import::Json::value_t::object: return "an object";
+    case import::Json::value_t::array: return "an array of " + std::to_string(j.size());
+    case import::Json::value_t::string: return "a string";
+    case import::Json::value_t::boolean: return "a boolean";
+    case import::Json::value_t::number_integer:
+    case import::Json::value_t::number_unsigned:
+    case import::Json::value_t::number_float: return "a number";
     default: return "binary data";
     }
 }
@@ -54,15 +54,15 @@ std::string joined(const Names& names) {
 // form "FILE: PATH: what is wrong". Getters check the type and fail with the path.
 class Reader {
 public:
-    Reader(const Json& json, const std::string& file, JsonPath path)
+    Reader(const import::Json& json, const std::string& file, import::JsonPath path)
         : json_(&json), file_(&file), path_(std::move(path)) {}
 
-    const Json& json() const { return *json_; }
+    const import::Json& json() const { return *json_; }
     const std::string& file() const { return *file_; }
-    const JsonPath& path() const { return path_; }
+    const import::JsonPath& path() const { return path_; }
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw SceneError(*file_ + ": " + (path_.empty() ? "" : path_.text() + ": ") + what);
+        throw import::SceneError(*file_ + ": " + (path_.empty() ? "" : path_.text() + ": ") + what);
     }
     [[noreturn]] void expected(const std::string& what) const {
         fail("expected " + what + ", got " + describe(json()));
@@ -72,7 +72,7 @@ public:
     void fields(std::initializer_list<std::string_view> known) const {
         if (!json().is_object()) expected("an object");
         for (auto it = json().begin(); it != json().end(); ++it) {
-            if (isComment(it.key()) || std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
+            if (import::isComment(it.key()) || std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
             member(it.key(), it.value()).fail("unknown field (known: " + joined(known) + ")");
         }
     }
@@ -86,7 +86,7 @@ public:
 
     Reader at(std::string_view key) const {
         if (auto r = find(key)) return *r;
-        fail("missing field " + inQuotes(key));
+        fail("missing field " + import::inQuotes(key));
     }
 
     // The members of an object that are not comments, in file order.
@@ -94,7 +94,7 @@ public:
         if (!json().is_object()) expected("an object");
         std::vector<std::pair<std::string, Reader>> out;
         for (auto it = json().begin(); it != json().end(); ++it) {
-            if (!isComment(it.key())) out.emplace_back(it.key(), member(it.key(), it.value()));
+            if (!import::isComment(it.key())) out.emplace_back(it.key(), member(it.key(), it.value()));
         }
         return out;
     }
@@ -125,7 +125,7 @@ public:
             if (word == name) return value;
             names.push_back(word);
         }
-        fail("unknown " + what + " " + inQuotes(name) + " (supported: " + joined(names) + ")");
+        fail("unknown " + what + " " + import::inQuotes(name) + " (supported: " + joined(names) + ")");
     }
 
     float number() const {
@@ -157,7 +157,7 @@ public:
     }
 
 private:
-    Reader member(const std::string& key, const Json& value) const {
+    Reader member(const std::string& key, const import::Json& value) const {
         return Reader(value, *file_, path_.key(key));
     }
 
@@ -169,13 +169,13 @@ private:
         return out;
     }
 
-    const Json* json_;
+    const import::Json* json_;
     const std::string* file_;
-    JsonPath path_;
+    import::JsonPath path_;
 };
 
 // A material's fields ke, ka, kd, ks and shininess, each optional, into `m`.
-inline void readMaterialFields(const Reader& r, Material& m) {
+inline void readMaterialFields(const Reader& r, scene::Material& m) {
     r.fields({"ke", "ka", "kd", "ks", "shininess"});
     if (auto c = r.find("ke")) m.ke = c->colour();
     if (auto c = r.find("ka")) m.ka = c->colour();
@@ -189,12 +189,12 @@ inline void readMaterialFields(const Reader& r, Material& m) {
 
 // The index of the material `r` names among the scene file's own first `count`
 // materials (imported ones, which follow them, cannot be named).
-inline std::uint32_t sceneMaterialIndex(const Scene& scene, std::size_t count, const Reader& r) {
+inline std::uint32_t sceneMaterialIndex(const scene::Scene& scene, std::size_t count, const Reader& r) {
     const std::string name = r.string();
     for (std::size_t i = 0; i < count; ++i) {
         if (scene.materials[i].name == name) return static_cast<std::uint32_t>(i);
     }
-    r.fail("unknown material " + inQuotes(name));
+    r.fail("unknown material " + import::inQuotes(name));
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

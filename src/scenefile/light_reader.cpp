@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 // A unit vector along the non-zero vector at `r`.
@@ -25,11 +25,11 @@ glm::vec3 readAttenuation(const Reader& r) {
     return k;
 }
 
-void readSpot(const Reader& r, Light& light) {
+void readSpot(const Reader& r, scene::Light& light) {
     light.direction = unitVector(r.at("direction"));
     const Reader cutoff = r.at("cutoff");
     light.cutoff = cutoff.number();
-    if (!(light.cutoff >= 0.0f && light.cutoff <= 90.0f) && light.cutoff != kNoCone) {
+    if (!(light.cutoff >= 0.0f && light.cutoff <= 90.0f) && light.cutoff != scene::kNoCone) {
         cutoff.fail("cutoff must be in [0, 90] degrees, or 180 for no cone, got " + cutoff.json().dump());
     }
     if (auto e = r.find("exponent")) {
@@ -38,8 +38,8 @@ void readSpot(const Reader& r, Light& light) {
     }
 }
 
-Light::Type typeOf(const Reader& type) {
-    using T = Light::Type;
+scene::Light::Type typeOf(const Reader& type) {
+    using T = scene::Light::Type;
     return type.choice<T>("light type", {{"directional", T::Directional}, {"point", T::Point}, {"spot", T::Spot}});
 }
 
@@ -52,23 +52,23 @@ glm::vec3 readIntensity(const Reader& r) {
     return r.vec3();
 }
 
-Light readLight(const Reader& r) {
-    Light light;
+scene::Light readLight(const Reader& r) {
+    scene::Light light;
     light.type = typeOf(r.at("type"));
     switch (light.type) {
-    case Light::Type::Directional:
+    case scene::Light::Type::Directional:
         r.fields({"type", "to_light", "intensity"});
         light.toLight = unitVector(r.at("to_light"));
         break;
-    case Light::Type::Point:
+    case scene::Light::Type::Point:
         r.fields({"type", "position", "intensity", "attenuation"});
         break;
-    case Light::Type::Spot:
+    case scene::Light::Type::Spot:
         r.fields({"type", "position", "direction", "cutoff", "exponent", "intensity", "attenuation"});
         readSpot(r, light);
         break;
     }
-    if (light.type != Light::Type::Directional) {
+    if (light.type != scene::Light::Type::Directional) {
         light.position = r.at("position").vec3();
         if (auto a = r.find("attenuation")) light.attenuation = readAttenuation(*a);
     }
@@ -76,4 +76,4 @@ Light readLight(const Reader& r) {
     return light;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

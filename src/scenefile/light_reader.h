@@ -4,13 +4,13 @@
 
 #include "json_reader.h"
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 
 // Intensities (Ld, La): three finite numbers >= 0, above 1 too.
 glm::vec3 readIntensity(const Reader& r);
 
 // Refuses what GL would not take: a zero direction, cutoff outside 0..90 (other than
 // 180), exponent outside 0..128, negative or all-zero attenuation.
-Light readLight(const Reader& r);
+scene::Light readLight(const Reader& r);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -36,7 +36,7 @@
 #include <map>
 #include <optional>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 constexpr std::string_view kFormat = "vkphong-scene/1";
@@ -45,12 +45,12 @@ constexpr std::string_view kFormat = "vkphong-scene/1";
 // to indices as it goes, so parameters and materials are read before the tree.
 class SceneReader {
 public:
-    SceneReader(const std::filesystem::path& origin, const Limits& limits)
+    SceneReader(const std::filesystem::path& origin, const scene::Limits& limits)
         : file_(origin.string()), folder_(origin.parent_path()), limits_(limits) {
         scene_.file = origin;
     }
 
-    Scene read(const Json& document) {
+    scene::Scene read(const import::Json& document) {
         const Reader top(document, file_, {});
         top.fields({"format", "camera", "background", "lighting", "parameters", "materials", "animation", "root"});
         readFormat(top.at("format"));
@@ -72,7 +72,7 @@ private:
     static void readFormat(const Reader& r) {
         const std::string format = r.string();
         if (format != kFormat) {
-            r.fail("unsupported format " + inQuotes(format) + " (expected " + inQuotes(kFormat) + ")");
+            r.fail("unsupported format " + import::inQuotes(format) + " (expected " + import::inQuotes(kFormat) + ")");
         }
     }
 
@@ -89,8 +89,8 @@ private:
 
     // The 8-light limit counts the scene's and the nodes' lights, in file order.
     void countLight(const Reader& light) {
-        if (++counts_.lights > kMaxLights) {
-            light.fail("at most " + std::to_string(kMaxLights) + " lights are supported (lighting.lights and the "
+        if (++counts_.lights > scene::kMaxLights) {
+            light.fail("at most " + std::to_string(scene::kMaxLights) + " lights are supported (lighting.lights and the "
                        "nodes' lights together); this is light " + std::to_string(counts_.lights));
         }
     }
@@ -101,7 +101,7 @@ private:
                 p.fail("a parameter name must not be empty, start with \"-\" or contain \"=\"");
             }
             p.fields({"value", "min", "max"});
-            Parameter param{name, p.at("value").number(), std::nullopt, std::nullopt};
+            scene::Parameter param{name, p.at("value").number(), std::nullopt, std::nullopt};
             if (auto m = p.find("min")) param.min = m->number();
             if (auto m = p.find("max")) param.max = m->number();
             if (param.min && param.max && *param.min > *param.max) {
@@ -119,7 +119,7 @@ private:
 
     void readMaterials(const Reader& r) {
         for (const auto& [name, m] : r.members()) {
-            Material material;
+            scene::Material material;
             material.name = name;
             readMaterialFields(m, material);
             scene_.materials.push_back(std::move(material));
@@ -127,13 +127,13 @@ private:
         sceneMaterials_ = scene_.materials.size();
     }
 
-    Node readNode(const Reader& r, int depth) {
-        if (depth > kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(kMaxNodeDepth));
+    scene::Node readNode(const Reader& r, int depth) {
+        if (depth > scene::kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(scene::kMaxNodeDepth));
         if (++counts_.nodes > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
         const bool imports = r.find("import").has_value();
         if (imports) r.fields({"name", "transform", "geometry", "lights", "import", "joints", "materials"});
         else r.fields({"name", "transform", "geometry", "lights", "children"});
-        Node node;
+        scene::Node node;
         paths_.set(treePath_, r.path());
         if (auto n = r.find("name")) node.name = n->string();
         if (auto t = r.find("transform")) node.transform = readTransform(*t);
@@ -158,12 +158,12 @@ private:
         return node;
     }
 
-    Geometry readGeometry(const Reader& r) {
+    scene::Geometry readGeometry(const Reader& r) {
         if (++counts_.geometry > limits_.geometry) {
             r.fail("at most " + std::to_string(limits_.geometry) + " geometry items are supported");
         }
         r.fields({"mesh", "material", "transform"});
-        Geometry g;
+        scene::Geometry g;
         g.mesh = readMesh(r.at("mesh"));
         g.material = readMaterialName(r.at("material"));
         if (auto t = r.find("transform")) g.transform = readTransform(*t);
@@ -174,8 +174,8 @@ private:
         if (r.json().is_string()) {
             const std::string name = r.string();
             return meshIndex(r, "builtin:" + name, name, [&] {
-                if (auto mesh = builtinMesh(name)) return *std::move(mesh);
-                r.fail("unknown mesh " + inQuotes(name) +
+                if (auto mesh = scene::builtinMesh(name)) return *std::move(mesh);
+                r.fail("unknown mesh " + import::inQuotes(name) +
                        " (built-in: box, plane, sphere, cylinder, or {\"obj\": path})");
             });
         }
@@ -187,7 +187,7 @@ private:
         return meshIndex(r, "obj:" + path, path, [&] {
             try {
                 std::vector<std::string> warnings;
-                Mesh mesh = loadObj(folder_ / path, limits_.meshTriangles, &warnings);
+                scene::Mesh mesh = import::loadObj(folder_ / path, limits_.meshTriangles, &warnings);
                 scene_.inputFiles.push_back(folder_ / path);
                 const std::string prefix = obj.file() + ": " + obj.path().text() + ": ";
                 for (const std::string& w : warnings) scene_.loadWarnings.push_back(prefix + w);
@@ -211,7 +211,7 @@ private:
         return index;
     }
 
-    void countTriangles(const Reader& r, const Mesh& mesh) {
+    void countTriangles(const Reader& r, const scene::Mesh& mesh) {
         counts_.triangles += mesh.indices.size() / 3;
         if (counts_.triangles > limits_.sceneTriangles) {
             r.fail("at most " + std::to_string(limits_.sceneTriangles) +
@@ -223,13 +223,13 @@ private:
         return sceneMaterialIndex(scene_, sceneMaterials_, r);
     }
 
-    Transform readTransform(const Reader& r) const {
-        Transform t;
+    scene::Transform readTransform(const Reader& r) const {
+        scene::Transform t;
         for (const Reader& op : r.items()) t.push_back(readOp(op));
         return t;
     }
 
-    TransformOp readOp(const Reader& r) const {
+    scene::TransformOp readOp(const Reader& r) const {
         if (!r.json().is_object()) r.expected("an object like {\"translate\": [x, y, z]}");
         std::vector<std::string> keys;
         for (const auto& [key, value] : r.members()) keys.push_back(key);
@@ -239,14 +239,14 @@ private:
         }
         const std::string& kind = keys.front();
         const Reader arg = r.at(kind);
-        TransformOp op;
+        scene::TransformOp op;
         if (kind == "translate" || kind == "scale") {
-            op.kind = kind == "translate" ? TransformOp::Kind::Translate : TransformOp::Kind::Scale;
+            op.kind = kind == "translate" ? scene::TransformOp::Kind::Translate : scene::TransformOp::Kind::Scale;
             op.vector = readValues3(arg);
         } else if (kind == "rotate") {
             readRotate(arg, op);
         } else if (kind == "matrix") {
-            op.kind = TransformOp::Kind::Matrix;
+            op.kind = scene::TransformOp::Kind::Matrix;
             const std::vector<Reader> v = arg.items(16, "values (a column-major 4x4 matrix)");
             for (std::size_t i = 0; i < 16; ++i) op.matrix[i] = readValue(v[i]);
         } else {
@@ -255,42 +255,42 @@ private:
         return op;
     }
 
-    void readRotate(const Reader& r, TransformOp& op) const {
+    void readRotate(const Reader& r, scene::TransformOp& op) const {
         r.fields({"angle", "axis"});
-        op.kind = TransformOp::Kind::Rotate;
+        op.kind = scene::TransformOp::Kind::Rotate;
         op.angle = readValue(r.at("angle"));
         const Reader axis = r.at("axis");
         op.vector = readValues3(axis);
         const bool literalZero = std::all_of(op.vector.begin(), op.vector.end(),
-                                             [](const Value& v) { return !v.parameter && v.number == 0.0f; });
+                                             [](const scene::Value& v) { return !v.parameter && v.number == 0.0f; });
         if (literalZero) axis.fail("axis must not be zero");
     }
 
-    std::array<Value, 3> readValues3(const Reader& r) const {
+    std::array<scene::Value, 3> readValues3(const Reader& r) const {
         const std::vector<Reader> v = r.items(3, "values");
         return {readValue(v[0]), readValue(v[1]), readValue(v[2])};
     }
 
     // A number, or a parameter name optionally prefixed with "-".
-    Value readValue(const Reader& r) const {
-        if (r.json().is_number()) return Value{r.number(), std::nullopt, false};
+    scene::Value readValue(const Reader& r) const {
+        if (r.json().is_number()) return scene::Value{r.number(), std::nullopt, false};
         if (!r.json().is_string()) r.expected("a number or a parameter name");
         const std::string text = r.string();
         const bool negate = text.starts_with('-');
         const std::string name = negate ? text.substr(1) : text;
         for (std::size_t i = 0; i < scene_.parameters.size(); ++i) {
-            if (scene_.parameters[i].name == name) return Value{0.0f, static_cast<std::uint32_t>(i), negate};
+            if (scene_.parameters[i].name == name) return scene::Value{0.0f, static_cast<std::uint32_t>(i), negate};
         }
         std::vector<std::string> names;
-        for (const Parameter& p : scene_.parameters) names.push_back(p.name);
-        r.fail("unknown parameter " + inQuotes(name) + " (parameters: " + (names.empty() ? "none" : joined(names)) +
+        for (const scene::Parameter& p : scene_.parameters) names.push_back(p.name);
+        r.fail("unknown parameter " + import::inQuotes(name) + " (parameters: " + (names.empty() ? "none" : joined(names)) +
                ")");
     }
 
     std::string file_;
     std::filesystem::path folder_;
-    Limits limits_;
-    Scene scene_;
+    scene::Limits limits_;
+    scene::Scene scene_;
     std::map<std::string, std::uint32_t> meshes_;  // "builtin:box" / "obj:path" -> index
     LoadCounts counts_;                            // read so far, against limits_
     std::size_t sceneMaterials_ = 0;               // the scene's own; imported ones follow
@@ -304,28 +304,28 @@ std::string readSceneFile(const std::filesystem::path& file) {
     try {
         return io::readInputFile(file);
     } catch (const io::InputFileError& e) {
-        throw SceneError(e.what());
+        throw import::SceneError(e.what());
     }
 }
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file, const Limits& limits, NodePaths* paths) {
-    Scene scene = parseScene(readSceneFile(file), file, limits, paths);
+scene::Scene loadScene(const std::filesystem::path& file, const scene::Limits& limits, NodePaths* paths) {
+    scene::Scene scene = parseScene(readSceneFile(file), file, limits, paths);
     scene.inputFiles.insert(scene.inputFiles.begin(), file);
     return scene;
 }
 
-Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits, NodePaths* paths) {
-    const Json document = parseJson(json, origin.string());
+scene::Scene parseScene(std::string_view json, const std::filesystem::path& origin, const scene::Limits& limits, NodePaths* paths) {
+    const import::Json document = import::parseJson(json, origin.string());
     SceneReader reader(origin, limits);
-    Scene scene = reader.read(document);
+    scene::Scene scene = reader.read(document);
     if (paths) *paths = reader.takePaths();
     return scene;
 }
 
-std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value) {
-    for (Parameter& p : scene.parameters) {
+std::optional<std::string> setParameter(scene::Scene& scene, std::string_view name, float value) {
+    for (scene::Parameter& p : scene.parameters) {
         if (p.name != name) continue;
         if (!std::isfinite(value)) throw AssignmentError(std::string(name), "value must be a finite number");
         p.value = p.clamped(value);
@@ -334,7 +334,7 @@ std::optional<std::string> setParameter(Scene& scene, std::string_view name, flo
         return std::nullopt;
     }
     std::vector<std::string> names;
-    for (const Parameter& p : scene.parameters) names.push_back(p.name);
+    for (const scene::Parameter& p : scene.parameters) names.push_back(p.name);
     throw AssignmentError(std::string(name),
                           "unknown parameter (parameters: " + (names.empty() ? "none" : joined(names)) + ")");
 }
@@ -356,4 +356,4 @@ std::pair<std::string, float> parseAssignment(std::string_view text) {
     return {std::string(text.substr(0, eq)), value};
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -6,25 +6,25 @@
 
 #include <algorithm>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 // A key light from above, right and in front (the default camera's side), a dimmer fill
 // from the left, and ambient light so that faces turned from both are not black.
-void addDefaultLights(Scene& scene) {
+void addDefaultLights(scene::Scene& scene) {
     scene.ambient = glm::vec3(0.2f);
-    scene.lights.push_back({Light::Type::Directional, glm::normalize(glm::vec3(1.0f, 2.0f, 1.5f)), glm::vec3(0.8f)});
-    scene.lights.push_back({Light::Type::Directional, glm::normalize(glm::vec3(-1.5f, 0.5f, 0.5f)), glm::vec3(0.3f)});
+    scene.lights.push_back({scene::Light::Type::Directional, glm::normalize(glm::vec3(1.0f, 2.0f, 1.5f)), glm::vec3(0.8f)});
+    scene.lights.push_back({scene::Light::Type::Directional, glm::normalize(glm::vec3(-1.5f, 0.5f, 0.5f)), glm::vec3(0.3f)});
 }
 
 // The model under the root: its nodes, meshes, materials and textures as imported.
-void addModel(Scene& scene, const std::filesystem::path& path, const Limits& limits, NodePaths* paths) {
-    ImportedModel model;
-    const ImportBudget budget{limits, 1, 0, 0, 1};
+void addModel(scene::Scene& scene, const std::filesystem::path& path, const scene::Limits& limits, NodePaths* paths) {
+    import::ImportedModel model;
+    const scene::ImportBudget budget{limits, 1, 0, 0, 1};
     try {
-        model = importModel(path, budget);
-    } catch (const ImportError& e) {
-        throw SceneError(e.what());
+        model = import::importModel(path, budget);
+    } catch (const import::ImportError& e) {
+        throw import::SceneError(e.what());
     }
     if (paths) paths->addImported({}, model, {});  // "nodes[N]" as in the model's own messages
     scene.meshes = std::move(model.meshes);
@@ -39,22 +39,22 @@ void addModel(Scene& scene, const std::filesystem::path& path, const Limits& lim
 
 }  // namespace
 
-Scene sceneForModel(const std::filesystem::path& path, const Limits& limits, NodePaths* paths) {
-    Scene scene;
+scene::Scene sceneForModel(const std::filesystem::path& path, const scene::Limits& limits, NodePaths* paths) {
+    scene::Scene scene;
     scene.file = path;
     addModel(scene, path, limits, paths);
     // A model that brings its own lights (KHR_lights_punctual) is lit by them alone, as
     // its author lit it, with the same ambient so unlit sides are not black.
-    if (worldLights(scene, {}).empty()) addDefaultLights(scene);
+    if (scene::worldLights(scene, {}).empty()) addDefaultLights(scene);
     else scene.ambient = glm::vec3(0.2f);
-    const std::optional<BoundingSphere> bounds = drawnBounds(scene, {});
-    if (!bounds) throw SceneError(path.string() + ": the model draws no triangles");
-    Camera camera;
-    camera.eye = kDefaultFitDirection;
+    const std::optional<scene::BoundingSphere> bounds = scene::drawnBounds(scene, {});
+    if (!bounds) throw import::SceneError(path.string() + ": the model draws no triangles");
+    scene::Camera camera;
+    camera.eye = scene::kDefaultFitDirection;
     camera.center = glm::vec3(0.0f);
     camera.fit = true;
-    scene.camera = fitCamera(camera, *bounds, 1.0f);
+    scene.camera = scene::fitCamera(camera, *bounds, 1.0f);
     return scene;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -1,12 +1,12 @@
 #include "scenefile/node_paths.h"
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 // Names `nodes` (under `at`) depth first by `name`, which takes each node's place in
 // the preorder.
 template <typename Name>
-void nameEach(const std::vector<Node>& nodes, TreePath& at, std::size_t& next, NodePaths& paths, Name name) {
+void nameEach(const std::vector<scene::Node>& nodes, TreePath& at, std::size_t& next, NodePaths& paths, Name name) {
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         at.push_back(i);
         paths.set(at, name(next++));
@@ -17,13 +17,13 @@ void nameEach(const std::vector<Node>& nodes, TreePath& at, std::size_t& next, N
 
 }  // namespace
 
-const JsonPath& NodePaths::of(const TreePath& node) const {
-    static const JsonPath kNone;
+const import::JsonPath& NodePaths::of(const TreePath& node) const {
+    static const import::JsonPath kNone;
     const auto found = paths_.find(node);
     return found == paths_.end() ? kNone : found->second;
 }
 
-void NodePaths::addImported(const TreePath& parent, const ImportedModel& model, const JsonPath& base, bool again) {
+void NodePaths::addImported(const TreePath& parent, const import::ImportedModel& model, const import::JsonPath& base, bool again) {
     TreePath at = parent;
     std::size_t next = 0;
     if (model.nodesByIndex || again) {
@@ -33,4 +33,4 @@ void NodePaths::addImported(const TreePath& parent, const ImportedModel& model, 
     }
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -11,7 +11,7 @@
 #include <optional>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 double determinant3(const glm::mat4& m) { return glm::determinant(glm::dmat3(glm::mat3(m))); }
@@ -25,27 +25,27 @@ std::string determinantText(double det) {
 }
 
 // The operation's key in the file: readOp accepts exactly these.
-const char* keyOf(TransformOp::Kind kind) {
+const char* keyOf(scene::TransformOp::Kind kind) {
     switch (kind) {
-    case TransformOp::Kind::Translate: return "translate";
-    case TransformOp::Kind::Rotate: return "rotate";
-    case TransformOp::Kind::Scale: return "scale";
-    case TransformOp::Kind::Matrix: return "matrix";
+    case scene::TransformOp::Kind::Translate: return "translate";
+    case scene::TransformOp::Kind::Rotate: return "rotate";
+    case scene::TransformOp::Kind::Scale: return "scale";
+    case scene::TransformOp::Kind::Matrix: return "matrix";
     }
     return "";
 }
 
 // An operation to blame: its JSON path and its own determinant.
 struct Culprit {
-    JsonPath path;
+    import::JsonPath path;
     double determinant = 0.0;
 };
 
 // The first operation of `t` (at `path`, the transform list) that is singular by itself.
-std::optional<Culprit> firstSingular(const Transform& t, const JsonPath& path, std::span<const float> parameters) {
+std::optional<Culprit> firstSingular(const scene::Transform& t, const import::JsonPath& path, std::span<const float> parameters) {
     for (std::size_t i = 0; i < t.size(); ++i) {
-        MatrixStack alone;
-        apply(Transform{t[i]}, parameters, alone);
+        scene::MatrixStack alone;
+        scene::apply(scene::Transform{t[i]}, parameters, alone);
         if (isSingular(alone.top())) return Culprit{path.index(i).key(keyOf(t[i].kind)), determinant3(alone.top())};
     }
     return std::nullopt;
@@ -54,10 +54,10 @@ std::optional<Culprit> firstSingular(const Transform& t, const JsonPath& path, s
 // Walks the tree as traverse() does, keeping one stack, and collects the messages.
 class Check {
 public:
-    Check(const Scene& scene, const NodePaths& paths, std::span<const float> parameters)
+    Check(const scene::Scene& scene, const NodePaths& paths, std::span<const float> parameters)
         : scene_(scene), paths_(paths), file_(scene.file.string()), parameters_(parameters), boxes_(scene.meshes.size()) {}
 
-    std::vector<std::string> run(const Node& root) {
+    std::vector<std::string> run(const scene::Node& root) {
         visit(root, false);
         return std::move(warnings_);
     }
@@ -65,12 +65,12 @@ public:
 private:
     // True if some geometry at or below `node` is drawn flat. `blamed`: an edge above
     // is singular and has been (or will be) named for it.
-    bool visit(const Node& node, bool blamed) {
+    bool visit(const scene::Node& node, bool blamed) {
         const std::size_t at = warnings_.size();
-        const JsonPath& path = paths_.of(at_);
+        const import::JsonPath& path = paths_.of(at_);
         const std::optional<Culprit> edge = firstSingular(node.transform, path.key("transform"), parameters_);
         stack_.push();
-        apply(node.transform, parameters_, stack_);
+        scene::apply(node.transform, parameters_, stack_);
         bool flat = false, overflows = false;
         for (std::size_t i = 0; i < node.geometry.size(); ++i) {
             flat = drawsFlat(node.geometry[i], path.key("geometry").index(i), blamed || edge) || flat;
@@ -78,7 +78,7 @@ private:
         }
         if (overflows) {
             std::string where = file_ + ": " + path.text();
-            if (!node.name.empty()) where.append(" ").append(inQuotes(node.name));  // not " " + ...: GCC 12 warns falsely
+            if (!node.name.empty()) where.append(" ").append(import::inQuotes(node.name));  // not " " + ...: GCC 12 warns falsely
             warnings_.push_back(where + ": its transform moves its geometry past the float range, or so far from the origin that "
                                 "float positions cannot resolve it: it cannot be drawn");
         }
@@ -94,9 +94,9 @@ private:
         return flat;
     }
 
-    bool drawsFlat(const Geometry& g, const JsonPath& path, bool blamed) {
+    bool drawsFlat(const scene::Geometry& g, const import::JsonPath& path, bool blamed) {
         stack_.push();
-        apply(g.transform, parameters_, stack_);
+        scene::apply(g.transform, parameters_, stack_);
         const glm::mat4 model = stack_.top();
         stack_.pop();
         if (!isSingular(model)) return false;
@@ -111,9 +111,9 @@ private:
 
     // Whether a corner of the mesh's box leaves the float range under the model matrix
     // (the box's corners bound every vertex, in double as the transform is affine).
-    bool overflowsFloat(const Geometry& g) {
+    bool overflowsFloat(const scene::Geometry& g) {
         stack_.push();
-        apply(g.transform, parameters_, stack_);
+        scene::apply(g.transform, parameters_, stack_);
         const glm::dmat4 model = stack_.top();
         stack_.pop();
         const Box& box = boxOf(g.mesh);
@@ -145,7 +145,7 @@ private:
         Box& box = boxes_.at(mesh);
         if (box.made) return box;
         box.made = true;
-        for (const Vertex& v : scene_.meshes[mesh].vertices) {
+        for (const scene::Vertex& v : scene_.meshes[mesh].vertices) {
             const glm::dvec3 p(v.position);
             box.lo = box.any ? glm::min(box.lo, p) : p;
             box.hi = box.any ? glm::max(box.hi, p) : p;
@@ -159,13 +159,13 @@ private:
                "): " + consequence;
     }
 
-    const Scene& scene_;
+    const scene::Scene& scene_;
     const NodePaths& paths_;
     TreePath at_;  // the node being visited
     std::string file_;
     std::span<const float> parameters_;
     std::vector<Box> boxes_;  // by mesh, made when first drawn
-    MatrixStack stack_;
+    scene::MatrixStack stack_;
     std::vector<std::string> warnings_;
 };
 
@@ -177,7 +177,7 @@ bool isSingular(const glm::mat4& m) {
     return std::isfinite(bound) && !(std::abs(glm::determinant(d)) > kSingularRatio * bound);
 }
 
-std::vector<std::string> singularTransformWarnings(const Scene& scene, const NodePaths& paths,
+std::vector<std::string> singularTransformWarnings(const scene::Scene& scene, const NodePaths& paths,
                                                    std::span<const float> parameters) {
     try {
         return Check(scene, paths, parameters).run(scene.root);
@@ -186,4 +186,4 @@ std::vector<std::string> singularTransformWarnings(const Scene& scene, const Nod
     }
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

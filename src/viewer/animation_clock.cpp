@@ -4,18 +4,18 @@
 
 namespace vkphong::viewer {
 
-void AnimationClock::advance(float seconds, const scene::Scene& scene, scene::Controls& controls) {
+void AnimationClock::advance(float seconds, const scene::Scene& scene, viewer::Controls& controls) {
     if (!playing_ || !scene.animation) return;
     time_ += seconds;
     apply(scene, controls, false);
 }
 
-void AnimationClock::scrub(float time, const scene::Scene& scene, scene::Controls& controls) {
+void AnimationClock::scrub(float time, const scene::Scene& scene, viewer::Controls& controls) {
     time_ = time;
     apply(scene, controls, true);
 }
 
-void AnimationClock::apply(const scene::Scene& scene, scene::Controls& controls, bool all) {
+void AnimationClock::apply(const scene::Scene& scene, viewer::Controls& controls, bool all) {
     if (!scene.animation) return;
     lastSet_.resize(controls.parameterValues().size());
     const float t = scene::animationTime(*scene.animation, time_);

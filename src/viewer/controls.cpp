@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 
 void Controls::setParameter(std::size_t index, float value) {
     if (index >= values_.size() || !std::isfinite(value)) return;
@@ -12,21 +12,21 @@ void Controls::setParameter(std::size_t index, float value) {
 
 float Controls::step(std::size_t index) const {
     if (index >= parameters_.size()) return 0.0f;
-    const Parameter& p = parameters_[index];
+    const scene::Parameter& p = parameters_[index];
     if (p.min && p.max) return (*p.max - *p.min) / 100.0f;
     return std::abs(p.value) >= 10.0f ? 1.0f : 0.1f;
 }
 
-void Controls::adoptScene(const Scene& scene, const Pose& pose) {
-    std::vector<Parameter> parameters = posedParameters(scene, pose);
+void Controls::adoptScene(const scene::Scene& scene, const scene::Pose& pose) {
+    std::vector<scene::Parameter> parameters = scene::posedParameters(scene, pose);
     std::vector<float> values;
-    for (const Parameter& p : parameters) {
+    for (const scene::Parameter& p : parameters) {
         const auto old = std::find_if(parameters_.begin(), parameters_.end(),
-                                      [&](const Parameter& q) { return q.name == p.name; });
+                                      [&](const scene::Parameter& q) { return q.name == p.name; });
         values.push_back(p.clamped(old != parameters_.end() ? values_[std::size_t(old - parameters_.begin())] : p.value));
     }
     parameters_ = std::move(parameters);
     values_ = std::move(values);
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <glm/glm.hpp>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 namespace {
 
 glm::vec3 unitColour(glm::vec3 c) { return glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f)); }
@@ -27,7 +27,7 @@ glm::vec3 unitOr(glm::vec3 d, glm::vec3 keep) {
 // taken as 90, the widest cone, since a slider dragged past its end means "widest".
 float cutoff(float edited, float keep) {
     if (!std::isfinite(edited)) return keep;
-    if (edited == kNoCone) return edited;
+    if (edited == scene::kNoCone) return edited;
     return std::clamp(edited, 0.0f, 90.0f);
 }
 
@@ -39,14 +39,14 @@ glm::vec3 attenuation(glm::vec3 edited, glm::vec3 keep) {
     return k == glm::vec3(0.0f) ? keep : k;  // att = 1 / 0 everywhere: not a light
 }
 
-bool sameLight(const Light& a, const Light& b) {
+bool sameLight(const scene::Light& a, const scene::Light& b) {
     return a.type == b.type && a.toLight == b.toLight && a.intensity == b.intensity && a.position == b.position &&
            a.direction == b.direction && a.cutoff == b.cutoff && a.exponent == b.exponent &&
            a.attenuation == b.attenuation;
 }
 
-bool replace(Light& light, const Light& edited) {
-    const Light checked = checkedLight(light, edited);
+bool replace(scene::Light& light, const scene::Light& edited) {
+    const scene::Light checked = checkedLight(light, edited);
     if (sameLight(light, checked)) return false;
     light = checked;
     return true;
@@ -59,7 +59,7 @@ bool assign(T& to, const T& value) {
     return true;
 }
 
-void collect(const Node& node, std::vector<std::size_t>& path, std::vector<NodeLightRef>& out) {
+void collect(const scene::Node& node, std::vector<std::size_t>& path, std::vector<NodeLightRef>& out) {
     for (std::size_t i = 0; i < node.lights.size(); ++i) out.push_back({path, i, node.name});
     for (std::size_t c = 0; c < node.children.size(); ++c) {
         path.push_back(c);
@@ -81,10 +81,10 @@ N* nodeAt(N& root, const std::vector<std::size_t>& childPath) {
 
 }  // namespace
 
-bool setAmbient(Scene& scene, glm::vec3 la) { return assign(scene.ambient, intensity(la)); }
+bool setAmbient(scene::Scene& scene, glm::vec3 la) { return assign(scene.ambient, intensity(la)); }
 
-Light checkedLight(const Light& current, const Light& edited) {
-    Light out = current;
+scene::Light checkedLight(const scene::Light& current, const scene::Light& edited) {
+    scene::Light out = current;
     out.toLight = unitOr(edited.toLight, current.toLight);
     out.intensity = intensity(edited.intensity);
     if (finite(edited.position)) out.position = edited.position;
@@ -95,30 +95,30 @@ Light checkedLight(const Light& current, const Light& edited) {
     return out;
 }
 
-bool setLight(Scene& scene, std::size_t index, const Light& light) {
+bool setLight(scene::Scene& scene, std::size_t index, const scene::Light& light) {
     return index < scene.lights.size() && replace(scene.lights[index], light);
 }
 
-std::vector<NodeLightRef> nodeLights(const Scene& scene) {
+std::vector<NodeLightRef> nodeLights(const scene::Scene& scene) {
     std::vector<NodeLightRef> out;
     std::vector<std::size_t> path;
     collect(scene.root, path, out);
     return out;
 }
 
-const Light* findNodeLight(const Scene& scene, const NodeLightRef& ref) {
-    const Node* node = nodeAt(scene.root, ref.childPath);
+const scene::Light* findNodeLight(const scene::Scene& scene, const NodeLightRef& ref) {
+    const scene::Node* node = nodeAt(scene.root, ref.childPath);
     return node && ref.index < node->lights.size() ? &node->lights[ref.index] : nullptr;
 }
 
-bool setNodeLight(Scene& scene, const NodeLightRef& ref, const Light& light) {
-    Node* node = nodeAt(scene.root, ref.childPath);
+bool setNodeLight(scene::Scene& scene, const NodeLightRef& ref, const scene::Light& light) {
+    scene::Node* node = nodeAt(scene.root, ref.childPath);
     return node && ref.index < node->lights.size() && replace(node->lights[ref.index], light);
 }
 
-bool setMaterial(Scene& scene, std::size_t index, const Material& material) {
+bool setMaterial(scene::Scene& scene, std::size_t index, const scene::Material& material) {
     if (index >= scene.materials.size()) return false;
-    Material& m = scene.materials[index];
+    scene::Material& m = scene.materials[index];
     bool changed = assign(m.ke, unitColour(material.ke));
     changed |= assign(m.ka, unitColour(material.ka));
     changed |= assign(m.kd, unitColour(material.kd));
@@ -127,4 +127,4 @@ bool setMaterial(Scene& scene, std::size_t index, const Material& material) {
     return changed;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

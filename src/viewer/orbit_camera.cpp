@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 namespace {
 
 // Any unit vector perpendicular to `n` (unit): only for an eye straight above the
@@ -19,7 +19,7 @@ bool finite(float a, float b = 0.0f) { return std::isfinite(a) && std::isfinite(
 
 }  // namespace
 
-OrbitCamera::OrbitCamera(const Camera& initial) : initial_(initial) {
+OrbitCamera::OrbitCamera(const scene::Camera& initial) : initial_(initial) {
     up_ = glm::normalize(initial.up);
     const glm::vec3 offset = initial.eye - initial.center;
     const float along = glm::dot(offset, up_);
@@ -32,7 +32,7 @@ OrbitCamera::OrbitCamera(const Camera& initial) : initial_(initial) {
     reset();
 }
 
-void OrbitCamera::setBase(const Camera& camera, const State& state) {
+void OrbitCamera::setBase(const scene::Camera& camera, const State& state) {
     base_ = camera;
     baseState_ = state;
     state_ = state;
@@ -50,16 +50,16 @@ void OrbitCamera::setHeight(float height) {
 
 void OrbitCamera::toggleProjection() {
     if (orthographic()) {
-        base_.projection = Camera::Projection::Perspective;
+        base_.projection = scene::Camera::Projection::Perspective;
         return;
     }
-    setHeight(viewHeightAtCenter(camera()));
-    base_.projection = Camera::Projection::Orthographic;
+    setHeight(scene::viewHeightAtCenter(camera()));
+    base_.projection = scene::Camera::Projection::Orthographic;
 }
 
 void OrbitCamera::reset() { setBase(initial_, initialState_); }
 
-void OrbitCamera::frame(const Camera& fitted) {
+void OrbitCamera::frame(const scene::Camera& fitted) {
     setBase(fitted, State{fitted.center, state_.yaw, state_.pitch, glm::length(fitted.eye - fitted.center)});
 }
 
@@ -73,7 +73,7 @@ void OrbitCamera::orbit(float dxPixels, float dyPixels) {
 void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeightPixels) {
     if (!finite(dxPixels, dyPixels) || !(viewportHeightPixels > 0.0f)) return;
     // The height of the view at the centre's depth, spread over the viewport's rows.
-    const float worldPerPixel = viewHeightAtCenter(camera()) / viewportHeightPixels;
+    const float worldPerPixel = scene::viewHeightAtCenter(camera()) / viewportHeightPixels;
     const glm::vec3 s = right();
     const glm::vec3 u = glm::cross(direction(), s);  // the view's up, as lookAt computes it
     // The scene follows the cursor, so the camera moves the opposite way; y is down.
@@ -87,8 +87,8 @@ void OrbitCamera::dolly(float steps) {
     else state_.distance = std::clamp(state_.distance * scale, minDistance_, maxDistance_);
 }
 
-Camera OrbitCamera::camera() const {
-    Camera c = base_;
+scene::Camera OrbitCamera::camera() const {
+    scene::Camera c = base_;
     if (state_ != baseState_) {
         c.center = state_.center;
         c.eye = state_.center + state_.distance * direction();
@@ -108,4 +108,4 @@ glm::vec3 OrbitCamera::right() const {
     return std::cos(yaw) * side_ - std::sin(yaw) * front_;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

@@ -15,7 +15,7 @@
 namespace vkphong::viewer {
 namespace {
 
-void parameterSliders(scene::Controls& controls, ViewState& view) {
+void parameterSliders(viewer::Controls& controls, ViewState& view) {
     const auto& params = controls.parameters();
     for (std::size_t i = 0; i < params.size(); ++i) {
         float value = controls.parameterValues()[i];
@@ -108,16 +108,16 @@ void lightEditors(scene::Scene& scene, ViewState& view) {
     ImGui::Checkbox("show light markers (L)", &view.lightMarkers);
     glm::vec3 la = scene.ambient;
     if (ImGui::ColorEdit3("La (ambient)", &la.x, ImGuiColorEditFlags_HDR | ImGuiColorEditFlags_Float))
-        scene::setAmbient(scene, la);
+        viewer::setAmbient(scene, la);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        if (auto edited = lightEditor(i, scene.lights[i], "")) scene::setLight(scene, i, *edited);
+        if (auto edited = lightEditor(i, scene.lights[i], "")) viewer::setLight(scene, i, *edited);
     }
-    const std::vector<scene::NodeLightRef> refs = scene::nodeLights(scene);
+    const std::vector<viewer::NodeLightRef> refs = viewer::nodeLights(scene);
     for (std::size_t k = 0; k < refs.size(); ++k) {
         std::string holder = ", node ";
         holder += refs[k].nodeName.empty() ? "(unnamed)" : refs[k].nodeName.c_str();
-        const scene::Light* light = scene::findNodeLight(scene, refs[k]);
-        if (auto edited = lightEditor(scene.lights.size() + k, *light, holder)) scene::setNodeLight(scene, refs[k], *edited);
+        const scene::Light* light = viewer::findNodeLight(scene, refs[k]);
+        if (auto edited = lightEditor(scene.lights.size() + k, *light, holder)) viewer::setNodeLight(scene, refs[k], *edited);
     }
 }
 
@@ -131,7 +131,7 @@ bool materialEditors(scene::Scene& scene) {
         edited |= ImGui::ColorEdit3("kd", &m.kd.x);
         edited |= ImGui::ColorEdit3("ks", &m.ks.x);  // the specular modes' coefficient
         edited |= ImGui::DragFloat("shininess", &m.shininess, 0.5f, 0.0f, 1000.0f);
-        if (edited) changed |= scene::setMaterial(scene, i, m);
+        if (edited) changed |= viewer::setMaterial(scene, i, m);
         ImGui::TreePop();
     }
     return changed;
@@ -158,7 +158,7 @@ void statusLines(const PanelStatus& status) {
 }
 
 // The clock, for a scene with an animation: play/pause and a time slider that scrubs.
-void animationControls(const scene::Scene& scene, scene::Controls& controls, AnimationClock& clock) {
+void animationControls(const scene::Scene& scene, viewer::Controls& controls, AnimationClock& clock) {
     if (!scene.animation) return;
     if (ImGui::Button(clock.playing() ? "pause (Space)" : "play (Space)")) clock.togglePlaying();
     ImGui::SameLine();
@@ -185,7 +185,7 @@ void keepOnScreenAfterResize() {
 
 }  // namespace
 
-PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState& view, AnimationClock& clock,
+PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewState& view, AnimationClock& clock,
                        const PanelStatus& status) {
     PanelChanges changes;
     ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);

@@ -29,7 +29,7 @@ struct PanelChanges {
     bool materials = false;  // the material buffer must be rewritten
 };
 
-PanelChanges drawPanel(scene::Scene& scene, scene::Controls& controls, ViewState& view, AnimationClock& clock,
+PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewState& view, AnimationClock& clock,
                        const PanelStatus& status);
 
 }  // namespace vkphong::viewer

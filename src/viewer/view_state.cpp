@@ -9,7 +9,7 @@
 namespace vkphong::viewer {
 namespace {
 
-void selectNext(ViewState& view, const scene::Controls& controls, std::ptrdiff_t delta) {
+void selectNext(ViewState& view, const viewer::Controls& controls, std::ptrdiff_t delta) {
     const auto n = static_cast<std::ptrdiff_t>(controls.parameters().size());
     if (n == 0) return;
     const auto current = static_cast<std::ptrdiff_t>(view.selectedJoint);
@@ -17,7 +17,7 @@ void selectNext(ViewState& view, const scene::Controls& controls, std::ptrdiff_t
 }
 
 // The selected parameter by `steps` * its step, clamped.
-void nudge(const ViewState& view, scene::Controls& controls, float steps) {
+void nudge(const ViewState& view, viewer::Controls& controls, float steps) {
     const std::size_t i = view.selectedJoint;
     if (i >= controls.parameters().size()) return;
     controls.setParameter(i, controls.parameterValues()[i] + steps * controls.step(i));
@@ -25,7 +25,7 @@ void nudge(const ViewState& view, scene::Controls& controls, float steps) {
 
 }  // namespace
 
-Request apply(Action action, ViewState& view, scene::Controls& controls) {
+Request apply(Action action, ViewState& view, viewer::Controls& controls) {
     switch (action) {
     case Action::ShadingEmissive: view.shading = render::ShadingMode::Emissive; break;
     case Action::ShadingAmbient: view.shading = render::ShadingMode::Ambient; break;
@@ -51,7 +51,7 @@ Request apply(Action action, ViewState& view, scene::Controls& controls) {
     return Request::None;
 }
 
-void frameAll(scene::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect) {
+void frameAll(viewer::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect) {
     if (const std::optional<scene::BoundingSphere> bounds = scene::drawnBounds(scene, parameters))
         camera.frame(scene::fitCamera(camera.camera(), *bounds, aspect));
 }
@@ -64,7 +64,7 @@ std::string cameraSummary(const scene::Camera& camera) {
     return text;
 }
 
-void keepSelection(ViewState& view, const scene::Controls& controls, const std::string& oldName) {
+void keepSelection(ViewState& view, const viewer::Controls& controls, const std::string& oldName) {
     const auto& params = controls.parameters();
     const auto it = std::find_if(params.begin(), params.end(), [&](const scene::Parameter& p) { return p.name == oldName; });
     view.selectedJoint = it == params.end() ? 0 : static_cast<std::size_t>(it - params.begin());

@@ -16,7 +16,7 @@ namespace {
 
 // theta has min -90, max 90 and a track; h1 has neither.
 scene::Scene animatedScene() {
-    return scene::parseScene(R"({"format": "vkphong-scene/1",
+    return scenefile::parseScene(R"({"format": "vkphong-scene/1",
       "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
       "parameters": {"h1": {"value": 1}, "theta": {"value": 30, "min": -90, "max": 90}},
       "materials": {"red": {"kd": [1, 0, 0]}},

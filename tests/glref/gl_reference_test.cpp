@@ -90,10 +90,10 @@ protected:
     }
 };
 
-scene::Scene load(const SceneText& text) { return scene::parseScene(text.json(), "test.json"); }
+scene::Scene load(const SceneText& text) { return scenefile::parseScene(text.json(), "test.json"); }
 
 TEST_F(GlReference, connectingPrimitivesMatchFixedFunctionGl) {
-    expectMatchesFixedFunctionGl(scene::loadScene(VKPHONG_SCENES "/connecting_primitives.json"));
+    expectMatchesFixedFunctionGl(scenefile::loadScene(VKPHONG_SCENES "/connecting_primitives.json"));
 }
 
 TEST_F(GlReference, obliquelyRotatedBoxUnderTwoLightsMatchesFixedFunctionGl) {

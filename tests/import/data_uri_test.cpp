@@ -9,7 +9,7 @@
 
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 std::string errorOf(std::string_view uri) {
@@ -53,7 +53,7 @@ TEST(DataUris, aSyntaxErrorAfterALiftedUriIsAtTheFilesLineAndColumn) {
     const std::string text = R"({"buffers": [{"uri": "data:;base64,)" + payload + R"("}] x})";
     const auto file = dir.write("m.gltf", text);
     try {
-        (void)sceneForModel(file);
+        (void)scenefile::sceneForModel(file);
         ADD_FAILURE() << "accepted";
     } catch (const std::runtime_error& e) {
         const std::string column = std::to_string(text.find(" x") + 2);  // the x's, 1-based, in the file as written
@@ -64,4 +64,4 @@ TEST(DataUris, aSyntaxErrorAfterALiftedUriIsAtTheFilesLineAndColumn) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

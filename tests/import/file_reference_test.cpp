@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 TEST(FileReferences, aPosixNameIsTakenAsWrittenWhetherOrNotItExists) {
@@ -40,4 +40,4 @@ TEST(FileReferences, aWindowsNameOutsideTheFolderIsNotLookedForThere) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

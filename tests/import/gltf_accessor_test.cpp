@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 using test::corners;
@@ -18,7 +18,7 @@ using test::normals;
 using Points = std::vector<glm::vec3>;
 
 TEST(GltfAccessors, interleavedAttributesAreReadByteStrideApart) {
-    const Scene s = sceneForModel(gltfData("strided.gltf"));
+    const scene::Scene s = scenefile::sceneForModel(gltfData("strided.gltf"));
     ASSERT_EQ(s.meshes.size(), 1u);
     EXPECT_EQ(corners(s.meshes[0]), (Points{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
     EXPECT_EQ(normals(s.meshes[0]), Points(4, glm::vec3(0, 0, 1)));  // not the padding bytes
@@ -26,7 +26,7 @@ TEST(GltfAccessors, interleavedAttributesAreReadByteStrideApart) {
 }
 
 TEST(GltfAccessors, sparseValuesReplaceTheirElementsAndFillAnAccessorWithoutBufferView) {
-    const Scene s = sceneForModel(gltfData("sparse.gltf"));
+    const scene::Scene s = scenefile::sceneForModel(gltfData("sparse.gltf"));
     ASSERT_EQ(s.meshes.size(), 2u);
     // Flat normals: each triangle its own vertices, so corners are in triangle order.
     EXPECT_EQ(corners(s.meshes[0]), (Points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
@@ -34,7 +34,7 @@ TEST(GltfAccessors, sparseValuesReplaceTheirElementsAndFillAnAccessorWithoutBuff
 }
 
 TEST(GltfAccessors, normalizedShortsAndBytesDecodeAsTheSpecificationSays) {
-    const Scene s = sceneForModel(gltfData("quantized.gltf"));
+    const scene::Scene s = scenefile::sceneForModel(gltfData("quantized.gltf"));
     ASSERT_EQ(s.meshes.size(), 2u);
     // -32768 is -1, as -32767 is; 127 is 1.
     EXPECT_EQ(corners(s.meshes[0]), (Points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, 1, 0}, {-1, 0, 0}}));
@@ -45,7 +45,7 @@ TEST(GltfAccessors, normalizedShortsAndBytesDecodeAsTheSpecificationSays) {
 }
 
 TEST(GltfAccessors, stripsAndFansBecomeTriangleListsWithTheSpecificationsWindings) {
-    const Scene s = sceneForModel(gltfData("strips_and_fans.gltf"));
+    const scene::Scene s = scenefile::sceneForModel(gltfData("strips_and_fans.gltf"));
     ASSERT_EQ(s.meshes.size(), 3u);
     // Strip (0 1 2) (1 3 2); fan (1 2 0) (2 3 0) (3 4 0): all counter-clockwise from +z.
     EXPECT_EQ(corners(s.meshes[0]), (Points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
@@ -55,8 +55,8 @@ TEST(GltfAccessors, stripsAndFansBecomeTriangleListsWithTheSpecificationsWinding
 }
 
 TEST(GltfAccessors, pointsAndLinesAreSkippedWithOneWarningNamingTheMesh) {
-    const Scene s = sceneForModel(gltfData("strips_and_fans.gltf"));
-    const Node& wire = s.root.children.at(2);
+    const scene::Scene s = scenefile::sceneForModel(gltfData("strips_and_fans.gltf"));
+    const scene::Node& wire = s.root.children.at(2);
     ASSERT_EQ(wire.name, "wire");
     EXPECT_EQ(wire.geometry.size(), 1u);  // the TRIANGLES primitive alone
     EXPECT_EQ(s.loadWarnings, std::vector<std::string>{gltfData("strips_and_fans.gltf").string() +
@@ -65,14 +65,14 @@ TEST(GltfAccessors, pointsAndLinesAreSkippedWithOneWarningNamingTheMesh) {
 }
 
 TEST(GltfAccessors, assimpsGltfWithExternalBufferAndItsGlbGiveTheSameCube) {
-    const Scene gltf = sceneForModel(gltfData("cube.gltf"));
-    const Scene glb = sceneForModel(gltfData("cube.glb"));
+    const scene::Scene gltf = scenefile::sceneForModel(gltfData("cube.gltf"));
+    const scene::Scene glb = scenefile::sceneForModel(gltfData("cube.glb"));
     ASSERT_EQ(gltf.meshes.size(), 1u);
     ASSERT_EQ(glb.meshes.size(), 1u);
     EXPECT_EQ(gltf.meshes[0].indices.size(), 36u);
     EXPECT_EQ(corners(gltf.meshes[0]), corners(glb.meshes[0]));
     EXPECT_EQ(normals(gltf.meshes[0]), normals(glb.meshes[0]));
-    for (const Vertex& v : gltf.meshes[0].vertices) {
+    for (const scene::Vertex& v : gltf.meshes[0].vertices) {
         EXPECT_EQ(glm::abs(v.position), glm::vec3(0.5f));
         EXPECT_FLOAT_EQ(glm::length(v.normal), 1.0f);
         // Each face's normal points out of the cube, along the position's largest axis.
@@ -83,9 +83,9 @@ TEST(GltfAccessors, assimpsGltfWithExternalBufferAndItsGlbGiveTheSameCube) {
 }
 
 TEST(GltfAccessors, aMeshWithoutNormalsGetsFlatOnes) {
-    const Scene s = sceneForModel(gltfData("tetrahedron.glb"));  // assimp's, from an OBJ without normals
+    const scene::Scene s = scenefile::sceneForModel(gltfData("tetrahedron.glb"));  // assimp's, from an OBJ without normals
     ASSERT_EQ(s.meshes.size(), 1u);
-    const Mesh& m = s.meshes[0];
+    const scene::Mesh& m = s.meshes[0];
     ASSERT_EQ(m.indices.size(), 12u);
     for (std::size_t t = 0; t < 12; t += 3) {
         const glm::vec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
@@ -97,4 +97,4 @@ TEST(GltfAccessors, aMeshWithoutNormalsGetsFlatOnes) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

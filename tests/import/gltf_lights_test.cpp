@@ -18,7 +18,7 @@
 #include <fstream>
 #include <numbers>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 using nlohmann::json;
@@ -45,41 +45,41 @@ std::string sceneWith(int sceneLights, int imports = 1) {
 
 std::string errorOf(const std::string& text) {
     try {
-        (void)parseScene(text, "x.json");
+        (void)scenefile::parseScene(text, "x.json");
     } catch (const SceneError& e) {
         return e.what();
     }
     return "(accepted)";
 }
 
-std::vector<Light> worldOf(const Scene& s) { return worldLights(s, s.parameterValues()); }
+std::vector<scene::Light> worldOf(const scene::Scene& s) { return scene::worldLights(s, s.parameterValues()); }
 
 void expectNear(glm::vec3 got, glm::vec3 want, float tolerance = 1e-5f) {
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], tolerance) << i;
 }
 
 TEST(GltfLights, aDirectionalLightShinesDownItsNodesMinusZWithLdColorTimesIntensityOverPi) {
-    const std::vector<Light> world = worldOf(parseScene(sceneWith(0), "x.json"));
+    const std::vector<scene::Light> world = worldOf(scenefile::parseScene(sceneWith(0), "x.json"));
     ASSERT_EQ(world.size(), 3u);
-    EXPECT_EQ(world[0].type, Light::Type::Directional);
+    EXPECT_EQ(world[0].type, scene::Light::Type::Directional);
     expectNear(world[0].toLight, {0.0f, 1.0f, 0.0f});  // Rx(-90) turns -z to -y: towards it is +y
     expectNear(world[0].intensity, {1.0f, 0.5f, 0.25f});  // (1, 0.5, 0.25) * pi / pi
 }
 
 TEST(GltfLights, aPointLightSitsAtItsNodesOriginPlacedByEveryAncestorWithInverseSquareFalloff) {
-    const std::vector<Light> world = worldOf(parseScene(sceneWith(0), "x.json"));
+    const std::vector<scene::Light> world = worldOf(scenefile::parseScene(sceneWith(0), "x.json"));
     ASSERT_EQ(world.size(), 3u);
-    EXPECT_EQ(world[1].type, Light::Type::Point);
+    EXPECT_EQ(world[1].type, scene::Light::Type::Point);
     expectNear(world[1].position, {11.0f, 2.0f, 4.0f});  // (10, 0, 0) + (1, 2, 3) + (0, 0, 1)
     expectNear(world[1].intensity, glm::vec3(2.0f));     // 2 pi candela / pi
     EXPECT_EQ(world[1].attenuation, glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
 TEST(GltfLights, aSpotsCutoffIsTheOuterConeAndItsExponentMatchesGltfsFalloffAtTheMiddleAngle) {
-    const std::vector<Light> world = worldOf(parseScene(sceneWith(0), "x.json"));
+    const std::vector<scene::Light> world = worldOf(scenefile::parseScene(sceneWith(0), "x.json"));
     ASSERT_EQ(world.size(), 3u);
-    const Light& spot = world[2];
-    EXPECT_EQ(spot.type, Light::Type::Spot);
+    const scene::Light& spot = world[2];
+    EXPECT_EQ(spot.type, scene::Light::Type::Spot);
     expectNear(spot.position, {10.0f, 5.0f, 0.0f});
     expectNear(spot.direction, {0.0f, -1.0f, 0.0f});
     expectNear(spot.intensity, {2.0f, 4.0f, 4.0f});
@@ -91,7 +91,7 @@ TEST(GltfLights, aSpotsCutoffIsTheOuterConeAndItsExponentMatchesGltfsFalloffAtTh
 }
 
 TEST(GltfLights, anIgnoredRangeIsWarnedAboutOnce) {
-    const Scene s = parseScene(sceneWith(0), "x.json");
+    const scene::Scene s = scenefile::parseScene(sceneWith(0), "x.json");
     int ranges = 0;
     for (const std::string& w : s.loadWarnings) ranges += w.find("1 light has a range: ignored") != std::string::npos;
     EXPECT_EQ(ranges, 1);
@@ -114,7 +114,7 @@ TEST(GltfLights, eachImportOfTheSameFileCountsItsLightsAgain) {
 }
 
 TEST(GltfLights, aModelViewedAloneIsLitByItsOwnLightsInsteadOfTheDefaultOnes) {
-    const Scene s = sceneForModel(test::gltfData("lights.gltf"));
+    const scene::Scene s = scenefile::sceneForModel(test::gltfData("lights.gltf"));
     EXPECT_TRUE(s.lights.empty());
     EXPECT_EQ(worldOf(s).size(), 3u);
     EXPECT_EQ(s.ambient, glm::vec3(0.2f));
@@ -128,7 +128,7 @@ protected:
     std::string errorOf(const json& d) const {
         const auto file = dir.write("model.gltf", d.dump());
         try {
-            (void)sceneForModel(file);
+            (void)scenefile::sceneForModel(file);
         } catch (const SceneError& e) {
             return e.what();
         }
@@ -189,4 +189,4 @@ TEST_F(GltfLightChecks, aNodesLightIndexMustNameALight) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

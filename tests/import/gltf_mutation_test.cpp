@@ -14,7 +14,7 @@
 
 #include <random>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 // Imports `count` mutations of `original`, each with 1 to 4 bytes set to random values.
@@ -30,7 +30,7 @@ int importMutations(const std::string& original, const std::string& name, int co
         for (int k = changes(random); k > 0; --k) bytes[where(random)] = static_cast<char>(byte(random));
         const auto file = dir.write(name, bytes);
         try {
-            (void)sceneForModel(file);
+            (void)scenefile::sceneForModel(file);
         } catch (const SceneError& e) {
             ++refused;
             EXPECT_TRUE(std::string(e.what()).starts_with(file.string() + ":")) << e.what();
@@ -50,4 +50,4 @@ TEST(GltfMutations, eachDamagedGltfImportsOrIsRefusedNamingTheFile) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -13,7 +13,7 @@
 
 #include <cstring>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 using nlohmann::json;
@@ -62,7 +62,7 @@ protected:
     std::string errorOfText(const std::string& text, const std::string& name = "model.gltf") const {
         const auto file = dir_.write(name, text);
         try {
-            (void)sceneForModel(file);
+            (void)scenefile::sceneForModel(file);
         } catch (const SceneError& e) {
             return e.what();
         }
@@ -173,7 +173,7 @@ TEST_F(GltfRefusals, externalBuffersAndImagesAreReadAndListedAsInputFiles) {
     doc["buffers"][0]["uri"] = "tri%20angle.bin";
     doc["images"] = json::parse(R"([{"uri": "wood.png"}])");
     const auto file = dir_.write("model.gltf", doc.dump());
-    EXPECT_EQ(sceneForModel(file).inputFiles,
+    EXPECT_EQ(scenefile::sceneForModel(file).inputFiles,
               (std::vector<std::filesystem::path>{file, dir_.path() / "tri angle.bin", dir_.path() / "wood.png"}));
 }
 
@@ -288,7 +288,7 @@ TEST_F(GltfRefusals, aWindowsStyleUriIsReadAsItsBaseNameBesideTheModelWithOneWar
         json doc = triangle();
         doc["buffers"][0]["uri"] = uri;
         const auto file = dir_.write("model.gltf", doc.dump());
-        const Scene s = sceneForModel(file);
+        const scene::Scene s = scenefile::sceneForModel(file);
         EXPECT_EQ(s.meshes.size(), 1u);
         EXPECT_EQ(s.loadWarnings, std::vector<std::string>{file.string() + ": buffers[0].uri: \"" + uri + "\": no such file; using " +
                                                            (dir_.path() / "tri.bin").string() +
@@ -303,7 +303,7 @@ TEST_F(GltfRefusals, aWindowsStyleUriIsReadAsItsBaseNameBesideTheModelWithOneWar
 TEST_F(GltfRefusals, aModelFileThatIsNotRegularIsRefusedUnread) {
     test::expectOnlyRegularFilesRead("pipe.glb", [](const std::filesystem::path& p) {
         try {
-            (void)sceneForModel(p);
+            (void)scenefile::sceneForModel(p);
         } catch (const SceneError& e) {
             return std::string(e.what());
         }
@@ -330,7 +330,7 @@ TEST_F(GltfRefusals, skinsAndMorphTargetsAreDrawnAsTheBaseMeshWithOneWarningEach
     doc["accessors"].push_back(json::parse(R"({"componentType": 5126, "count": 1, "type": "MAT4"})"));
     doc["meshes"][0]["primitives"][0]["targets"] = json::parse(R"([{"POSITION": 0}])");
     const auto file = dir_.write("model.gltf", doc.dump());
-    const Scene s = sceneForModel(file);
+    const scene::Scene s = scenefile::sceneForModel(file);
     EXPECT_EQ(s.meshes.size(), 1u);
     EXPECT_EQ(s.loadWarnings, (std::vector<std::string>{
                                   file.string() + ": 2 nodes are skinned: drawn in the bind pose (skins are not supported)",
@@ -346,12 +346,12 @@ TEST_F(GltfRefusals, aZeroOrNonFiniteNormalIsReplacedByItsTrianglesNormalWithOne
     doc["accessors"].push_back(json::parse(R"({"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC3"})"));
     doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2;
     const auto file = dir_.write("model.gltf", doc.dump());
-    const Scene s = sceneForModel(file);
+    const scene::Scene s = scenefile::sceneForModel(file);
     ASSERT_EQ(s.meshes.size(), 1u);
-    for (const Vertex& v : s.meshes[0].vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+    for (const scene::Vertex& v : s.meshes[0].vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
     EXPECT_EQ(s.loadWarnings, std::vector<std::string>{file.string() + ": 2 vertex normals of zero length or not finite: "
                                                                        "replaced by their triangles' normals"});
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -15,7 +15,7 @@
 
 #include <gtest/gtest.h>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 using test::gltfData;
@@ -39,20 +39,20 @@ std::string importing(const std::string& file, const std::string& extra = "") {
            extra + "}";
 }
 
-Scene parse(const std::string& text, NodePaths* paths = nullptr) { return parseScene(text, "x.json", {}, paths); }
+scene::Scene parse(const std::string& text, scenefile::NodePaths* paths = nullptr) { return scenefile::parseScene(text, "x.json", {}, paths); }
 
-std::string errorOfCamera(const Scene& s, std::size_t index) {
+std::string errorOfCamera(const scene::Scene& s, std::size_t index) {
     try {
-        (void)modelCamera(s, index, s.parameterValues(), BoundingSphere{});
+        (void)scene::modelCamera(s, index, s.parameterValues(), scene::BoundingSphere{});
     } catch (const std::invalid_argument& e) {
         return e.what();
     }
     return "";
 }
 
-DrawList drawsOf(const Scene& s) {
-    MatrixStack stack;
-    return traverse(s, s.parameterValues(), stack);
+scene::DrawList drawsOf(const scene::Scene& s) {
+    scene::MatrixStack stack;
+    return scene::traverse(s, s.parameterValues(), stack);
 }
 
 // hierarchy.gltf's edges in closed form (make_features.py writes them).
@@ -62,11 +62,11 @@ const glm::dmat4 kHand = T(0, 0.5, 0) * Rx(45) * S(1, 0.5, 1);
 const glm::dmat4 kEye = T(0, 0, 5);
 
 TEST(GltfScenes, theDefaultScenesNodesBecomeTheImportNodesChildrenWithTheirNames) {
-    NodePaths paths;
-    const Scene s = parse(sceneText(importing("hierarchy.gltf")), &paths);
-    const Node& model = s.root.children.at(0);
+    scenefile::NodePaths paths;
+    const scene::Scene s = parse(sceneText(importing("hierarchy.gltf")), &paths);
+    const scene::Node& model = s.root.children.at(0);
     ASSERT_EQ(model.children.size(), 1u);  // scene 1: "other" is only in scene 0
-    const Node& base = model.children[0];
+    const scene::Node& base = model.children[0];
     EXPECT_EQ(base.name, "base");
     ASSERT_EQ(base.children.size(), 1u);
     EXPECT_EQ(base.children[0].name, "arm");
@@ -77,8 +77,8 @@ TEST(GltfScenes, theDefaultScenesNodesBecomeTheImportNodesChildrenWithTheirNames
 }
 
 TEST(GltfScenes, anImportedNodesMatrixIsTheProductOfItsGltfAncestorsTRS) {
-    const Scene s = parse(sceneText(importing("hierarchy.gltf")));
-    const DrawList draws = drawsOf(s);
+    const scene::Scene s = parse(sceneText(importing("hierarchy.gltf")));
+    const scene::DrawList draws = drawsOf(s);
     ASSERT_EQ(draws.size(), 3u);  // arm's Plain, hand's Triangle, the box
     test::expectNear(draws[0].model, T(10, 0, 0) * kBase * kArm, 1e-5);
     test::expectNear(draws[1].model, T(10, 0, 0) * kBase * kArm * kHand, 1e-5);
@@ -86,9 +86,9 @@ TEST(GltfScenes, anImportedNodesMatrixIsTheProductOfItsGltfAncestorsTRS) {
 }
 
 TEST(GltfScenes, aJointAppendsItsOperationsOnTheRightOfTheNamedNodesEdgeOnly) {
-    Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"arm": [{"rotate": {"angle": "theta", "axis": [0, 0, 1]}}]})")));
-    ASSERT_FALSE(setParameter(s, "theta", 40.0f));
-    const DrawList draws = drawsOf(s);
+    scene::Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"arm": [{"rotate": {"angle": "theta", "axis": [0, 0, 1]}}]})")));
+    ASSERT_FALSE(scenefile::setParameter(s, "theta", 40.0f));
+    const scene::DrawList draws = drawsOf(s);
     ASSERT_EQ(draws.size(), 3u);
     test::expectNear(draws[0].model, T(10, 0, 0) * kBase * kArm * Rz(40), 1e-5);
     test::expectNear(draws[1].model, T(10, 0, 0) * kBase * kArm * Rz(40) * kHand, 1e-5);
@@ -106,9 +106,9 @@ TEST(GltfScenes, anImportNodeTakesItsChildrenFromTheFileAlone) {
 }
 
 TEST(GltfScenes, metallicRoughnessMapsToPhongAsDocumented) {
-    const Scene s = parse(sceneText(importing("hierarchy.gltf")));
-    const DrawList draws = drawsOf(s);
-    const Material& gold = s.materials.at(draws[1].material);
+    const scene::Scene s = parse(sceneText(importing("hierarchy.gltf")));
+    const scene::DrawList draws = drawsOf(s);
+    const scene::Material& gold = s.materials.at(draws[1].material);
     EXPECT_EQ(gold.name, gltfData("hierarchy.gltf").string() + ":Gold");
     const glm::vec3 base(1.0f, 0.8f, 0.2f);  // metallic 1, roughness 0.5, emissive strength 2
     test::expectNear(gold.kd, base * 0.5f, 1e-6);
@@ -118,26 +118,26 @@ TEST(GltfScenes, metallicRoughnessMapsToPhongAsDocumented) {
     test::expectNear(gold.ke, glm::vec3(0.2f, 0.4f, 0.6f), 1e-6);
     EXPECT_TRUE(s.meshes.at(draws[1].mesh).twoSided);  // doubleSided
     // A primitive without a material gets the default one and is one-sided.
-    const Material& plain = s.materials.at(draws[0].material);
+    const scene::Material& plain = s.materials.at(draws[0].material);
     test::expectNear(plain.kd, defaultModelMaterial().kd, 0.0);
     EXPECT_EQ(plain.name, gltfData("hierarchy.gltf").string() + ":default");
     EXPECT_FALSE(s.meshes.at(draws[0].mesh).twoSided);
 }
 
 TEST(GltfScenes, aDielectricKeepsItsBaseColourAsDiffuseAndGetsF0AsSpecular) {
-    const Scene s = parse(sceneText(importing("cube.gltf")));  // assimp: base 0.6, metallic 0, roughness 1
-    const Material& m = s.materials.at(drawsOf(s).at(0).material);
+    const scene::Scene s = parse(sceneText(importing("cube.gltf")));  // assimp: base 0.6, metallic 0, roughness 1
+    const scene::Material& m = s.materials.at(drawsOf(s).at(0).material);
     test::expectNear(m.kd, glm::vec3(0.6f), 1e-6);
     test::expectNear(m.ks, glm::vec3(0.04f), 1e-6);
     EXPECT_FLOAT_EQ(m.shininess, 0.0f);
 }
 
 TEST(GltfScenes, theSceneMayReplaceAnImportedMaterialByNameOrOverrideItsFields) {
-    const Scene named = parse(sceneText(importing("hierarchy.gltf", R"(, "materials": {"Gold": "red"})")));
+    const scene::Scene named = parse(sceneText(importing("hierarchy.gltf", R"(, "materials": {"Gold": "red"})")));
     EXPECT_EQ(named.materials.at(drawsOf(named)[1].material).name, "red");
-    const Scene fields = parse(sceneText(importing("hierarchy.gltf", R"(, "materials": {"Gold": {"kd": [0, 0, 1]}, "default": {"ke": [0.5, 0.5, 0.5]}})")));
-    const DrawList draws = drawsOf(fields);
-    const Material& gold = fields.materials.at(draws[1].material);
+    const scene::Scene fields = parse(sceneText(importing("hierarchy.gltf", R"(, "materials": {"Gold": {"kd": [0, 0, 1]}, "default": {"ke": [0.5, 0.5, 0.5]}})")));
+    const scene::DrawList draws = drawsOf(fields);
+    const scene::Material& gold = fields.materials.at(draws[1].material);
     test::expectNear(gold.kd, glm::vec3(0, 0, 1), 0.0);
     test::expectNear(gold.ka, glm::vec3(0, 0, 1), 0.0);  // ka follows kd unless given
     test::expectNear(gold.ks, glm::vec3(1.0f, 0.8f, 0.2f), 1e-6);  // the rest as imported
@@ -156,7 +156,7 @@ TEST(GltfScenes, overridesNamingNoMaterialOrAnUnknownSceneMaterialAreRefused) {
 }
 
 TEST(GltfScenes, aGltfCameraIsPlacedByItsNodesWorldMatrix) {
-    const Scene s = parse(sceneText(importing("hierarchy.gltf"), R"({"gltf": 0})"));
+    const scene::Scene s = parse(sceneText(importing("hierarchy.gltf"), R"({"gltf": 0})"));
     const glm::dmat4 world = T(10, 0, 0) * kBase * kArm * kEye;
     test::expectNear(s.camera.eye, glm::dvec3(world * glm::dvec4(0, 0, 0, 1)), 1e-4);
     const glm::dvec3 forward = glm::normalize(glm::dmat3(world) * glm::dvec3(0, 0, -1));
@@ -177,11 +177,11 @@ TEST(GltfScenes, aGltfCameraTheModelLacksIsRefused) {
 // A model file given alone keeps its cameras, their paths from the root, for
 // --gltf-camera: the same placement without the scene's T(10, 0, 0).
 TEST(GltfScenes, aModelFileAloneKeepsItsCamerasPlacedByTheirNodes) {
-    const Scene s = sceneForModel(gltfData("hierarchy.gltf"));
+    const scene::Scene s = scenefile::sceneForModel(gltfData("hierarchy.gltf"));
     ASSERT_TRUE(s.modelCameras.has_value());
     ASSERT_EQ(s.modelCameras->size(), 1u);
-    const BoundingSphere drawn = drawnBounds(s, {}).value();
-    const Camera c = modelCamera(s, 0, {}, drawn);
+    const scene::BoundingSphere drawn = scene::drawnBounds(s, {}).value();
+    const scene::Camera c = scene::modelCamera(s, 0, {}, drawn);
     const glm::dmat4 world = kBase * kArm * kEye;
     test::expectNear(c.eye, glm::dvec3(world * glm::dvec4(0, 0, 0, 1)), 1e-4);
     const glm::dvec3 forward = glm::normalize(glm::dmat3(world) * glm::dvec3(0, 0, -1));
@@ -190,7 +190,7 @@ TEST(GltfScenes, aModelFileAloneKeepsItsCamerasPlacedByTheirNodes) {
     EXPECT_FLOAT_EQ(c.far, 50.0f);
     EXPECT_EQ(errorOfCamera(s, 1), "camera 1 out of range (the first imported model has 1 camera)");
     // An OBJ has no cameras; a scene that imports nothing has no model at all.
-    EXPECT_EQ(errorOfCamera(sceneForModel(gltfData("cube.obj")), 0),
+    EXPECT_EQ(errorOfCamera(scenefile::sceneForModel(gltfData("cube.obj")), 0),
               "camera 0 out of range (the first imported model has no cameras)");
     EXPECT_EQ(errorOfCamera(parse(sceneText(R"({"name": "none"})")), 0),
               "no model is imported, so there is no glTF camera");
@@ -198,10 +198,10 @@ TEST(GltfScenes, aModelFileAloneKeepsItsCamerasPlacedByTheirNodes) {
 
 // Placed at the values it is given: a joint above the camera's node turns the camera.
 TEST(GltfScenes, aModelCameraFollowsTheJointsAtTheGivenValues) {
-    const Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"arm": [{"rotate": {"angle": "theta", "axis": [0, 0, 1]}}]})")));
-    const BoundingSphere drawn = drawnBounds(s, s.parameterValues()).value();
+    const scene::Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"arm": [{"rotate": {"angle": "theta", "axis": [0, 0, 1]}}]})")));
+    const scene::BoundingSphere drawn = scene::drawnBounds(s, s.parameterValues()).value();
     const std::vector<float> theta{40.0f};
-    const Camera c = modelCamera(s, 0, theta, drawn);
+    const scene::Camera c = scene::modelCamera(s, 0, theta, drawn);
     const glm::dmat4 world = T(10, 0, 0) * kBase * kArm * Rz(40) * kEye;
     test::expectNear(c.eye, glm::dvec3(world * glm::dvec4(0, 0, 0, 1)), 1e-4);
     test::expectNear(c.up, glm::normalize(glm::dmat3(world) * glm::dvec3(0, 1, 0)), 1e-5);
@@ -210,8 +210,8 @@ TEST(GltfScenes, aModelCameraFollowsTheJointsAtTheGivenValues) {
 TEST(GltfScenes, inputFilesListTheModelAndItsBuffersOnceEach) {
     const test::TempDir dir;
     const auto file = dir.write("scene.json", sceneText(importing("cube.gltf") + ", " + importing("cube.gltf")));
-    NodePaths paths;
-    const Scene s = loadScene(file, {}, &paths);
+    scenefile::NodePaths paths;
+    const scene::Scene s = scenefile::loadScene(file, {}, &paths);
     EXPECT_EQ(s.inputFiles, (std::vector<std::filesystem::path>{file, gltfData("cube.gltf"), gltfData("cube_0.bin")}));
     EXPECT_EQ(s.meshes.size(), 2u);  // the box and the cube, read once for both imports
     // The second import's nodes have JSON paths of their own.
@@ -219,7 +219,7 @@ TEST(GltfScenes, inputFilesListTheModelAndItsBuffersOnceEach) {
 }
 
 TEST(GltfScenes, importWarningsNameTheSceneFileAndTheImport) {
-    const Scene s = parse(sceneText(importing("strips_and_fans.gltf")));
+    const scene::Scene s = parse(sceneText(importing("strips_and_fans.gltf")));
     EXPECT_EQ(s.loadWarnings, std::vector<std::string>{"x.json: root.children[0].import: " +
                                                        gltfData("strips_and_fans.gltf").string() +
                                                        ": meshes[2] \"Wire\": POINTS and LINES primitives skipped "
@@ -227,9 +227,9 @@ TEST(GltfScenes, importWarningsNameTheSceneFileAndTheImport) {
 }
 
 TEST(GltfScenes, aSingularImportedTransformIsWarnedWithTheGltfNodesPath) {
-    NodePaths paths;
-    Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"hand": [{"scale": [1, "theta", 1]}]})")), &paths);
-    EXPECT_EQ(singularTransformWarnings(s, paths, s.parameterValues()),
+    scenefile::NodePaths paths;
+    scene::Scene s = parse(sceneText(importing("hierarchy.gltf", R"(, "joints": {"hand": [{"scale": [1, "theta", 1]}]})")), &paths);
+    EXPECT_EQ(scenefile::singularTransformWarnings(s, paths, s.parameterValues()),
               std::vector<std::string>{"x.json: root.children[0].import.nodes[2].transform[3].scale: singular transform "
                                        "(determinant 0): geometry below is flat"});
 }
@@ -237,24 +237,24 @@ TEST(GltfScenes, aSingularImportedTransformIsWarnedWithTheGltfNodesPath) {
 TEST(GltfScenes, importedNodesGeometryAndTrianglesCountTowardTheLimits) {
     const std::string text = sceneText(importing("hierarchy.gltf"));
     const std::string prefix = "x.json: root.children[0].import: " + gltfData("hierarchy.gltf").string() + ": ";
-    const auto errorWith = [&](const Limits& limits) {
+    const auto errorWith = [&](const scene::Limits& limits) {
         try {
-            (void)parseScene(text, "x.json", limits);
+            (void)scenefile::parseScene(text, "x.json", limits);
         } catch (const SceneError& e) {
             return std::string(e.what());
         }
         return std::string("(accepted)");
     };
-    Limits nodes;
+    scene::Limits nodes;
     nodes.nodes = 4;  // root, model, base, arm: hand is one too many
     EXPECT_EQ(errorWith(nodes), prefix + "nodes[2]: at most 4 nodes are supported");
-    Limits geometry;
+    scene::Limits geometry;
     geometry.geometry = 1;
     EXPECT_EQ(errorWith(geometry), prefix + "meshes[0].primitives[0]: at most 1 geometry items are supported");
-    Limits triangles;
+    scene::Limits triangles;
     triangles.meshTriangles = 1;
     EXPECT_EQ(errorWith(triangles), prefix + "meshes[0].primitives[0]: at most 1 triangles per model file are supported, got 2 with this primitive");
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -8,20 +8,20 @@
 
 #include <gtest/gtest.h>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 TEST(GltfTextures, aBaseColorTextureIsDecodedWithItsSamplerAndUsedByItsMaterial) {
-    const Scene s = sceneForModel(test::gltfData("textured_quad.gltf"));
+    const scene::Scene s = scenefile::sceneForModel(test::gltfData("textured_quad.gltf"));
     ASSERT_EQ(s.textures.size(), 1u);
-    const Texture& t = s.textures[0];
+    const scene::Texture& t = s.textures[0];
     EXPECT_EQ(t.width, 2u);
     EXPECT_EQ(t.height, 2u);
     EXPECT_TRUE(t.srgb);
     // make_features.py's QUAD_TEXELS, top row first, alpha 255 added.
     EXPECT_EQ(t.rgba, (std::vector<std::uint8_t>{255, 128, 64, 255, 200, 100, 50, 255, 30, 60, 90, 255, 188, 188, 188, 255}));
-    EXPECT_EQ(t.sampler, (Sampler{Wrap::ClampToEdge, Wrap::ClampToEdge, Filter::Nearest, Filter::Nearest, false,
-                                  Filter::Nearest}));
+    EXPECT_EQ(t.sampler, (scene::Sampler{scene::Wrap::ClampToEdge, scene::Wrap::ClampToEdge, scene::Filter::Nearest, scene::Filter::Nearest, false,
+                                  scene::Filter::Nearest}));
     ASSERT_EQ(s.materials.size(), 1u);
     EXPECT_EQ(s.materials[0].texture, std::optional<std::uint32_t>(0));
     EXPECT_TRUE(s.materials[0].kaFollowsKd);
@@ -29,15 +29,15 @@ TEST(GltfTextures, aBaseColorTextureIsDecodedWithItsSamplerAndUsedByItsMaterial)
 }
 
 TEST(GltfTextures, texCoordsAreReadPerVertexAndTheDefaultSamplerIsTrilinearRepeat) {
-    const Scene s = sceneForModel(test::gltfData("mipmapped_checker.gltf"));
+    const scene::Scene s = scenefile::sceneForModel(test::gltfData("mipmapped_checker.gltf"));
     ASSERT_EQ(s.textures.size(), 1u);
     EXPECT_EQ(s.textures[0].width, 64u);
-    EXPECT_EQ(s.textures[0].sampler, (Sampler{Wrap::Repeat, Wrap::Repeat, Filter::Linear, Filter::Linear, true,
-                                              Filter::Linear}));
-    const Mesh& mesh = s.meshes.at(0);
+    EXPECT_EQ(s.textures[0].sampler, (scene::Sampler{scene::Wrap::Repeat, scene::Wrap::Repeat, scene::Filter::Linear, scene::Filter::Linear, true,
+                                              scene::Filter::Linear}));
+    const scene::Mesh& mesh = s.meshes.at(0);
     ASSERT_EQ(mesh.vertices.size(), 4u);
     const float h = 0.5f / 64.0f;  // the half-texel shift of the file
-    for (const Vertex& v : mesh.vertices) {
+    for (const scene::Vertex& v : mesh.vertices) {
         // TL (-1, 1) -> (h, h), BR (1, -1) -> (4 + h, 4 + h): u = 2 (x + 1) + h, v = 2 (1 - y) + h.
         EXPECT_NEAR(v.uv.x, 2.0f * (v.position.x + 1.0f) + h, 1e-6f);
         EXPECT_NEAR(v.uv.y, 2.0f * (1.0f - v.position.y) + h, 1e-6f);
@@ -46,8 +46,8 @@ TEST(GltfTextures, texCoordsAreReadPerVertexAndTheDefaultSamplerIsTrilinearRepea
 }
 
 TEST(GltfTextures, normalizedByteColoursAreReadAsLinearRgbWithoutAlpha) {
-    const Scene s = sceneForModel(test::gltfData("vertex_colors.gltf"));
-    const Mesh& mesh = s.meshes.at(0);
+    const scene::Scene s = scenefile::sceneForModel(test::gltfData("vertex_colors.gltf"));
+    const scene::Mesh& mesh = s.meshes.at(0);
     ASSERT_EQ(mesh.vertices.size(), 6u);
     for (std::size_t i = 0; i < 3; ++i) test::expectNear(mesh.vertices[i].color, glm::vec3(255, 128, 64) / 255.0f, 1e-6);
     for (std::size_t i = 3; i < 6; ++i) test::expectNear(mesh.vertices[i].color, glm::vec3(51, 102, 153) / 255.0f, 1e-6);
@@ -62,7 +62,7 @@ TEST(GltfTextures, aSceneOverrideKeepsTheTextureAndGivingKaStopsItFollowingKd) {
     const auto scene = dir.write("s.json", R"({"format": "vkphong-scene/1", "camera": {"fit": true}, "root": {"children": [
         {"import": ")" + model + R"(", "materials": {"Textured": {"kd": [0.5, 0.5, 0.5]}}},
         {"import": ")" + model + R"(", "materials": {"Textured": {"ka": [0.1, 0.1, 0.1]}}}]}})");
-    const Scene s = loadScene(scene);
+    const scene::Scene s = scenefile::loadScene(scene);
     ASSERT_EQ(s.textures.size(), 1u);  // one file imported twice: its texture once
     ASSERT_EQ(s.materials.size(), 2u);
     EXPECT_EQ(s.materials[0].texture, std::optional<std::uint32_t>(0));
@@ -73,4 +73,4 @@ TEST(GltfTextures, aSceneOverrideKeepsTheTextureAndGivingKaStopsItFollowingKd) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -19,7 +19,7 @@
 #include <sstream>
 #include <sys/stat.h>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 using test::expectNear;
@@ -29,11 +29,11 @@ std::filesystem::path objData(const std::string& name) {
     return std::filesystem::path(VKPHONG_TEST_DATA_DIR) / "obj" / name;
 }
 
-ImportedModel import(const std::filesystem::path& file, const Limits& limits = {}, std::size_t trianglesSoFar = 0) {
-    return importObj(file, ImportBudget{limits, 0, 0, trianglesSoFar, 1});
+ImportedModel import(const std::filesystem::path& file, const scene::Limits& limits = {}, std::size_t trianglesSoFar = 0) {
+    return importObj(file, scene::ImportBudget{limits, 0, 0, trianglesSoFar, 1});
 }
 
-std::string importError(const std::filesystem::path& file, const Limits& limits = {}, std::size_t trianglesSoFar = 0) {
+std::string importError(const std::filesystem::path& file, const scene::Limits& limits = {}, std::size_t trianglesSoFar = 0) {
     try {
         (void)import(file, limits, trianglesSoFar);
     } catch (const ImportError& e) {
@@ -42,9 +42,9 @@ std::string importError(const std::filesystem::path& file, const Limits& limits 
     return "(no error)";
 }
 
-using Triangle = std::array<Vertex, 3>;
+using Triangle = std::array<scene::Vertex, 3>;
 
-std::vector<Triangle> triangles(const Mesh& mesh) {
+std::vector<Triangle> triangles(const scene::Mesh& mesh) {
     std::vector<Triangle> out;
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         out.push_back({mesh.vertices.at(mesh.indices[i]), mesh.vertices.at(mesh.indices[i + 1]),
@@ -61,7 +61,7 @@ glm::dvec3 doubledArea(const Triangle& t) {  // twice the area along the normal
 const std::string kRepaired = "3 vertex normals were zero or not finite and were replaced by their faces' normals";
 const std::string kDropped = "5 faces without area (repeated or collinear corners) were dropped";
 
-const Mesh& onlyMesh(const ImportedModel& model) {
+const scene::Mesh& onlyMesh(const ImportedModel& model) {
     EXPECT_EQ(model.meshes.size(), 1u);
     return model.meshes.at(0);
 }
@@ -75,7 +75,7 @@ TEST(ImportObj, zeroVertexNormalsAreReplacedByTheirFacesNormalsInOneWarning) {
     expectNear(t[0][0].normal, glm::dvec3(0, -r, r), 1e-6);
     expectNear(t[0][1].normal, glm::dvec3(0, -r, r), 1e-6);
     expectNear(t[0][2].normal, glm::dvec3(0, 0, 1), 1e-6);  // vn 4, good: normalised
-    for (const Vertex& v : t[1]) expectNear(v.normal, glm::dvec3(r, 0, r), 1e-6);
+    for (const scene::Vertex& v : t[1]) expectNear(v.normal, glm::dvec3(r, 0, r), 1e-6);
     EXPECT_EQ(model.warnings, std::vector<std::string>{file.string() + ": " + kRepaired});
 }
 
@@ -118,7 +118,7 @@ TEST(ImportObj, aConcavePolygonIsEarClippedInsideItsOutlineInItsPlane) {
         const glm::dvec3 n = doubledArea(tri);
         area += glm::length(n) / 2.0;
         EXPECT_GT(glm::dot(n, normal), 0.0) << "wound as the polygon";
-        for (const Vertex& v : tri) expectNear(v.normal, normal, 1e-6);
+        for (const scene::Vertex& v : tri) expectNear(v.normal, normal, 1e-6);
         for (int i = 0; i <= 10; ++i) {  // points all over the triangle, its edges included
             for (int j = 0; i + j <= 10; ++j) {
                 const glm::dvec3 a(tri[0].position), b(tri[1].position), c(tri[2].position);
@@ -180,7 +180,7 @@ TEST(ImportObj, negativeIndicesCountBackFromTheLastElementDefined) {
     }
 }
 
-void expectMaterial(const Material& m, const std::string& name, glm::vec3 ka, glm::vec3 kd, glm::vec3 ks, glm::vec3 ke,
+void expectMaterial(const scene::Material& m, const std::string& name, glm::vec3 ka, glm::vec3 kd, glm::vec3 ks, glm::vec3 ke,
                     float shininess) {
     EXPECT_EQ(m.name, name);
     expectNear(m.ka, ka, 1e-7);
@@ -196,7 +196,7 @@ TEST(ImportObj, eachMaterialsFacesAreAnItemOfGeometryWithTheMtlColours) {
     const std::filesystem::path file = objData("two_materials.obj");
     const ImportedModel model = import(file);
     ASSERT_EQ(model.roots.size(), 1u);
-    const Node& node = model.roots[0];
+    const scene::Node& node = model.roots[0];
     EXPECT_EQ(node.name, "two_materials");
     ASSERT_EQ(model.materials.size(), 3u);  // the file's, then the default
     expectMaterial(model.materials[0], "red", {0.1, 0.05, 0.05}, {0.8, 0.1, 0.1}, glm::vec3(0.5f), glm::vec3(0), 64);
@@ -208,7 +208,7 @@ TEST(ImportObj, eachMaterialsFacesAreAnItemOfGeometryWithTheMtlColours) {
     const std::array<std::size_t, 3> triangleCount{1, 2, 3};
     for (std::size_t g = 0; g < 3; ++g) {
         EXPECT_EQ(node.geometry[g].material, material[g]) << g;
-        const Mesh& mesh = model.meshes.at(node.geometry[g].mesh);
+        const scene::Mesh& mesh = model.meshes.at(node.geometry[g].mesh);
         EXPECT_EQ(mesh.indices.size(), 3 * triangleCount[g]) << g;
         EXPECT_TRUE(mesh.twoSided);
     }
@@ -224,14 +224,14 @@ TEST(ImportObj, mapKdIsATextureLoadedOnceAndTextureCoordinatesAreFlipped) {
     const std::filesystem::path file = objData("textured.obj");
     const ImportedModel model = import(file);
     ASSERT_EQ(model.textures.size(), 1u) << "two materials name mtl/checker.png";
-    const Texture& tex = model.textures[0];
+    const scene::Texture& tex = model.textures[0];
     EXPECT_EQ(tex.width, 2u);
     EXPECT_EQ(tex.height, 2u);
     EXPECT_EQ(tex.rgba, (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 255, 0, 255,  // top row: red, green
                                                    0, 0, 255, 255, 255, 255, 255, 128}));
     EXPECT_EQ(tex.name, objData("mtl/checker.png").string());
     ASSERT_EQ(model.materials.size(), 2u);
-    for (const Material& m : model.materials) {
+    for (const scene::Material& m : model.materials) {
         EXPECT_EQ(m.texture, std::optional<std::uint32_t>(0)) << m.name;
         EXPECT_FALSE(m.kaFollowsKd);
     }
@@ -241,7 +241,7 @@ TEST(ImportObj, mapKdIsATextureLoadedOnceAndTextureCoordinatesAreFlipped) {
     const std::vector<Triangle> quad = triangles(model.meshes.at(0));
     ASSERT_EQ(quad.size(), 2u);
     for (const Triangle& t : quad) {
-        for (const Vertex& v : t) {
+        for (const scene::Vertex& v : t) {
             expectNear(v.uv, glm::vec2(v.position.x, 1.0f - v.position.y), 0.0);  // vt = (x, y) there
             expectNear(v.color, glm::vec3(1), 0.0);  // white: the file has no vertex colours
         }
@@ -304,10 +304,10 @@ TEST(ImportObj, aMaterialLibraryThatIsNotARegularFileIsRefusedWithoutOpeningIt) 
 TEST(ImportObj, unknownMaterialsGetTheDefaultMaterialAndAWarningEachOnce) {
     const std::filesystem::path file = objData("unknown_material.obj");
     const ImportedModel model = import(file);
-    const Node& node = model.roots.at(0);
+    const scene::Node& node = model.roots.at(0);
     ASSERT_EQ(node.geometry.size(), 2u);
     EXPECT_EQ(model.materials.at(node.geometry[0].material).name, "red");
-    const Material& fallback = model.materials.at(node.geometry[1].material);
+    const scene::Material& fallback = model.materials.at(node.geometry[1].material);
     EXPECT_EQ(fallback.name, defaultModelMaterial().name);
     expectNear(fallback.kd, defaultModelMaterial().kd, 0.0);
     EXPECT_EQ(model.meshes.at(node.geometry[1].mesh).indices.size(), 9u) << "green, blue and green again";
@@ -327,11 +327,11 @@ TEST(ImportObj, usemtlWithoutAMaterialLibraryIsTheDefaultMaterial) {
 
 TEST(ImportObj, trianglesAreCountedAgainstTheBudgetBeforeTheFacesAreBuilt) {
     const std::filesystem::path file = objData("two_materials.obj");  // 6 triangles
-    EXPECT_EQ(import(file, Limits{.meshTriangles = 6}).triangleCount, 6u);
-    EXPECT_EQ(importError(file, Limits{.meshTriangles = 5}),
+    EXPECT_EQ(import(file, scene::Limits{.meshTriangles = 6}).triangleCount, 6u);
+    EXPECT_EQ(importError(file, scene::Limits{.meshTriangles = 5}),
               file.string() + ": at most 5 triangles per model file are supported, got 6");
-    EXPECT_EQ(import(file, Limits{.sceneTriangles = 11}, 5).triangleCount, 6u);
-    EXPECT_EQ(importError(file, Limits{.sceneTriangles = 10}, 5),
+    EXPECT_EQ(import(file, scene::Limits{.sceneTriangles = 11}, 5).triangleCount, 6u);
+    EXPECT_EQ(importError(file, scene::Limits{.sceneTriangles = 10}, 5),
               file.string() + ": at most 10 triangles in all meshes are supported, got 11 with this one");
 }
 
@@ -349,13 +349,13 @@ TEST(ImportObj, sharedCornersShareVertices) {
         }
     }
     const ImportedModel model = import(dir.write("grid.obj", text.str()));
-    const Mesh& mesh = onlyMesh(model);
+    const scene::Mesh& mesh = onlyMesh(model);
     EXPECT_EQ(mesh.vertices.size(), std::size_t((n + 1) * (n + 1)));
     EXPECT_EQ(mesh.indices.size(), std::size_t(6 * n * n));
 }
 
 TEST(LoadObj, allGroupsAreOneTwoSidedMeshWithoutReadingTheMaterials) {
-    const Mesh mesh = loadObj(objData("two_materials.obj"));
+    const scene::Mesh mesh = loadObj(objData("two_materials.obj"));
     EXPECT_EQ(mesh.indices.size(), 18u);
     EXPECT_TRUE(mesh.twoSided);
     EXPECT_EQ(loadObj(objData("missing_mtl.obj")).indices.size(), 3u) << "mtllib is not read";
@@ -363,7 +363,7 @@ TEST(LoadObj, allGroupsAreOneTwoSidedMeshWithoutReadingTheMaterials) {
 
 TEST(LoadObj, repairsAreReportedToACallerThatAsks) {
     std::vector<std::string> warnings;
-    (void)loadObj(objData("degenerate.obj"), kMaxObjTriangles, &warnings);
+    (void)loadObj(objData("degenerate.obj"), scene::kMaxObjTriangles, &warnings);
     EXPECT_EQ(warnings, std::vector<std::string>{objData("degenerate.obj").string() + ": " + kDropped});
 }
 
@@ -371,7 +371,7 @@ TEST(LoadObj, aScenesObjMeshRepairsAreItsLoadWarnings) {
     const std::string json = R"({"format": "vkphong-scene/1",
       "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]}, "materials": {"m": {"kd": [1, 1, 1]}},
       "root": {"geometry": [{"mesh": {"obj": ")" + objData("zero_normals.obj").string() + R"("}, "material": "m"}]}})";
-    const Scene s = parseScene(json, "x.json");
+    const scene::Scene s = scenefile::parseScene(json, "x.json");
     EXPECT_EQ(s.loadWarnings, std::vector<std::string>{"x.json: root.geometry[0].mesh.obj: " +
                                                        objData("zero_normals.obj").string() + ": " + kRepaired});
 }
@@ -406,9 +406,9 @@ TEST(ImportObj, anObjInASceneBringsItsMaterialsNamedForTheFile) {
     const std::string json = R"({"format": "vkphong-scene/1",
       "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
       "root": {"children": [{"import": ")" + objData("unknown_material.obj").string() + R"("}]}})";
-    const Scene s = parseScene(json, "x.json");
+    const scene::Scene s = scenefile::parseScene(json, "x.json");
     std::vector<std::string> names;
-    for (const Material& m : s.materials) names.push_back(m.name);
+    for (const scene::Material& m : s.materials) names.push_back(m.name);
     const std::string prefix = objData("unknown_material.obj").string() + ":";
     EXPECT_EQ(names, (std::vector<std::string>{prefix + "red", prefix + "default"}));
     EXPECT_EQ(s.inputFiles, (Files{objData("unknown_material.obj"), objData("two_materials.mtl")}));
@@ -424,15 +424,15 @@ TEST(ImportObj, anImportedObjsNodeIsNamedByItsImportAndBySecondImportAsNodes0) {
     const std::string json = R"({"format": "vkphong-scene/1",
       "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
       "root": {"children": [{"import": ")" + obj + R"("}, {"import": ")" + obj + R"("}]}})";
-    NodePaths paths;
-    (void)parseScene(json, "x.json", {}, &paths);
+    scenefile::NodePaths paths;
+    (void)scenefile::parseScene(json, "x.json", {}, &paths);
     EXPECT_EQ(paths.of({}).text(), "root");
     EXPECT_EQ(paths.of({0, 0}).text(), "root.children[0].import");
     EXPECT_EQ(paths.of({1, 0}).text(), "root.children[1].import.nodes[0]");
 }
 
 TEST(ImportObj, aTexturedObjGivenAloneIsASceneWithItsTexture) {
-    const Scene s = sceneForModel(objData("textured.obj"));
+    const scene::Scene s = scenefile::sceneForModel(objData("textured.obj"));
     EXPECT_EQ(s.textures.size(), 1u);
     EXPECT_EQ(s.inputFiles.size(), 3u);
     EXPECT_EQ(s.root.children.at(0).name, "textured");
@@ -442,14 +442,14 @@ TEST(ImportObj, aTexturedObjGivenAloneIsASceneWithItsTexture) {
 // "g" groups, "f  1//1" with two spaces, a material library with unused materials.
 TEST(ImportObj, assimpsExportOfTheCubeIsTwelveTrianglesWithItsFaceNormals) {
     const ImportedModel model = import(objData("cube_assimp.obj"));
-    const Mesh& mesh = onlyMesh(model);
+    const scene::Mesh& mesh = onlyMesh(model);
     EXPECT_EQ(mesh.indices.size(), 36u);
     EXPECT_EQ(mesh.vertices.size(), 24u) << "8 corners, each in 3 faces of different normals";
     for (const Triangle& t : triangles(mesh)) {
         const glm::dvec3 flat = glm::normalize(doubledArea(t));
-        for (const Vertex& v : t) EXPECT_NEAR(std::abs(glm::dot(glm::dvec3(v.normal), flat)), 1.0, 1e-6);
+        for (const scene::Vertex& v : t) EXPECT_NEAR(std::abs(glm::dot(glm::dvec3(v.normal), flat)), 1.0, 1e-6);
     }
-    const Material& m = model.materials.at(model.roots.at(0).geometry.at(0).material);
+    const scene::Material& m = model.materials.at(model.roots.at(0).geometry.at(0).material);
     EXPECT_EQ(m.name, "DefaultMaterial");
     expectNear(m.kd, glm::vec3(0.6f), 1e-7);
     EXPECT_TRUE(model.warnings.empty());
@@ -457,10 +457,10 @@ TEST(ImportObj, assimpsExportOfTheCubeIsTwelveTrianglesWithItsFaceNormals) {
 
 TEST(ImportObj, assimpsExportOfTheHierarchyKeepsItsTwoMaterials) {
     const ImportedModel model = import(objData("hierarchy_assimp.obj"));
-    const Node& node = model.roots.at(0);
+    const scene::Node& node = model.roots.at(0);
     ASSERT_EQ(node.geometry.size(), 2u);
     EXPECT_EQ(model.materials.at(node.geometry[0].material).name, "$Material_1");
-    const Material& gold = model.materials.at(node.geometry[1].material);
+    const scene::Material& gold = model.materials.at(node.geometry[1].material);
     EXPECT_EQ(gold.name, "Gold");
     expectNear(gold.kd, glm::vec3(1, 0.8, 0.2), 1e-7);
     expectNear(gold.ke, glm::vec3(0.1, 0.2, 0.3), 1e-7);
@@ -469,4 +469,4 @@ TEST(ImportObj, assimpsExportOfTheHierarchyKeepsItsTwoMaterials) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -15,7 +15,7 @@
 #include <initializer_list>
 #include <string_view>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 using namespace std::string_view_literals;
@@ -128,4 +128,4 @@ TEST(SimpleObjParse, readsNumbersToTheFloatTinyobjReads) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -11,12 +11,12 @@
 #include <sys/stat.h>
 #include <thread>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 using test::expectNear;
 
-std::string errorOf(const std::filesystem::path& file, std::size_t maxTriangles = kMaxObjTriangles) {
+std::string errorOf(const std::filesystem::path& file, std::size_t maxTriangles = scene::kMaxObjTriangles) {
     try {
         (void)loadObj(file, maxTriangles);
     } catch (const std::runtime_error& e) {
@@ -29,9 +29,9 @@ TEST(LoadObj, quadWithoutNormalsIsTriangulatedWithFlatCounterClockwiseNormals) {
     const test::TempDir dir;
     // A unit quad in the xy plane, counter-clockwise seen from +z.
     const auto file = dir.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-    const Mesh mesh = loadObj(file);
+    const scene::Mesh mesh = loadObj(file);
     ASSERT_EQ(mesh.indices.size(), 6u);
-    for (const Vertex& v : mesh.vertices) EXPECT_TRUE(v.normal == glm::vec3(0, 0, 1));
+    for (const scene::Vertex& v : mesh.vertices) EXPECT_TRUE(v.normal == glm::vec3(0, 0, 1));
     for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
         const glm::vec3 a = mesh.vertices[mesh.indices[i]].position;
         const glm::vec3 b = mesh.vertices[mesh.indices[i + 1]].position;
@@ -47,7 +47,7 @@ TEST(LoadObj, fileNormalsAreNormalisedAndSharedCornersShareVertices) {
                                 "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
                                 "vn 0 0 2\nvn 0 3 4\n"
                                 "f 1//1 2//1 3//2\nf 2//1 4//1 3//2\n");
-    const Mesh mesh = loadObj(file);
+    const scene::Mesh mesh = loadObj(file);
     ASSERT_EQ(mesh.indices.size(), 6u);
     EXPECT_EQ(mesh.vertices.size(), 4u) << "(position, normal) pairs 1/1 2/1 3/2 4/1";
     expectNear(mesh.vertices[mesh.indices[0]].normal, glm::vec3(0, 0, 1), 1e-6);
@@ -58,17 +58,17 @@ TEST(LoadObj, fileNormalsAreNormalisedAndSharedCornersShareVertices) {
 TEST(LoadObj, negativeIndicesCountFromTheEnd) {
     const test::TempDir dir;
     const auto file = dir.write("neg.obj", "v 0 0 0\nv 0 0 -1\nv 0 1 0\nf -3 -2 -1\n");
-    const Mesh mesh = loadObj(file);
+    const scene::Mesh mesh = loadObj(file);
     ASSERT_EQ(mesh.vertices.size(), 3u);
     expectNear(mesh.vertices[0].normal, glm::vec3(1, 0, 0), 1e-6);
 }
 
 TEST(LoadObj, shippedTetrahedronHasFourOutwardFlatFaces) {
-    const Mesh mesh = loadObj(std::filesystem::path(VKPHONG_ASSETS_DIR) / "meshes/tetrahedron.obj");
+    const scene::Mesh mesh = loadObj(std::filesystem::path(VKPHONG_ASSETS_DIR) / "meshes/tetrahedron.obj");
     ASSERT_EQ(mesh.indices.size(), 12u);
     EXPECT_EQ(mesh.vertices.size(), 12u) << "flat normals: one vertex per face corner";
     for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
-        const Vertex& a = mesh.vertices[mesh.indices[i]];
+        const scene::Vertex& a = mesh.vertices[mesh.indices[i]];
         const glm::vec3 centroid =
             (a.position + mesh.vertices[mesh.indices[i + 1]].position + mesh.vertices[mesh.indices[i + 2]].position) / 3.0f;
         EXPECT_NEAR(glm::dot(a.normal, glm::normalize(centroid)), 1.0, 1e-6) << "face " << i / 3;
@@ -136,7 +136,7 @@ TEST(LoadObj, trianglesOverTheLimitAreRefusedBeforeTheMeshIsBuilt) {
     const auto file = dir.write("quads.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 4 3 2 1\n");
     EXPECT_EQ(loadObj(file, 4).indices.size(), 12u);
     EXPECT_EQ(errorOf(file, 3), file.string() + ": at most 3 triangles per mesh are supported, got 4");
-    EXPECT_EQ(kMaxObjTriangles, 4'000'000u);
+    EXPECT_EQ(scene::kMaxObjTriangles, 4'000'000u);
 }
 
 // vkphong's materials come from the scene, so a material library is never opened: a
@@ -159,4 +159,4 @@ TEST(LoadObj, materialLibrariesAreNotOpened) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

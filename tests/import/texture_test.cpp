@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 std::string bigEndian32(std::uint32_t v) {
@@ -64,10 +64,10 @@ TEST_F(TextureBudget, anImageOverTheDefaultBudgetIsRefusedBeforeItIsDecoded) {
 TEST_F(TextureBudget, theBudgetVariableSetsTheLimitInBytesAndAMalformedOneIsRefused) {
     const auto model = test::gltfData("textured_quad.gltf");  // one 2 x 2 texture: 16 bytes
     ::setenv("VKPHONG_MAX_TEXTURE_BYTES", "16", 1);
-    EXPECT_EQ(sceneForModel(model).textures.size(), 1u);
+    EXPECT_EQ(scenefile::sceneForModel(model).textures.size(), 1u);
     ::setenv("VKPHONG_MAX_TEXTURE_BYTES", "15", 1);
     try {
-        (void)sceneForModel(model);
+        (void)scenefile::sceneForModel(model);
         ADD_FAILURE() << "a texture over the budget was loaded";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("images[0]: 2 x 2 texels (16 bytes decoded) are over the texture budget of "
@@ -83,4 +83,4 @@ TEST_F(TextureBudget, theBudgetVariableSetsTheLimitInBytesAndAMalformedOneIsRefu
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 constexpr uint64_t kWhole = std::numeric_limits<uint64_t>::max();
 
-scene::Scene robotArm() { return scene::loadScene(fs::path(VKPHONG_SCENES) / "robot_arm.json"); }
+scene::Scene robotArm() { return scenefile::loadScene(fs::path(VKPHONG_SCENES) / "robot_arm.json"); }
 
 void expectPartsEqualWhole(const scene::Scene& scene, RenderRequest request, uint64_t trianglesPerPart,
                            const std::string& what) {
@@ -47,13 +47,13 @@ TEST_F(FrameParts, multisampledPartsResolveOnceToTheWholeFrame) {
     RenderRequest request;
     request.samples = 4;
     request.mode = render::ShadingMode::Phong;
-    expectPartsEqualWhole(scene::loadScene(fs::path(VKPHONG_SCENES) / "phong_gallery.json"), request, 11,
+    expectPartsEqualWhole(scenefile::loadScene(fs::path(VKPHONG_SCENES) / "phong_gallery.json"), request, 11,
                           "phong_gallery, 4 samples");
 }
 
 TEST_F(FrameParts, texturedAndVertexColouredModelsInPartsAreTheWholeFrame) {
     for (const char* file : {"mipmapped_checker.gltf", "vertex_colors.gltf", "strips_and_fans.gltf"}) {
-        expectPartsEqualWhole(scene::sceneForModel(fs::path(VKPHONG_TEST_DATA_DIR) / "gltf" / file), {}, 1, file);
+        expectPartsEqualWhole(scenefile::sceneForModel(fs::path(VKPHONG_TEST_DATA_DIR) / "gltf" / file), {}, 1, file);
     }
 }
 

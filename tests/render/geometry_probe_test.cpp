@@ -12,7 +12,7 @@ namespace {
 
 class GeometryProbe : public ValidatedTest {};
 
-scene::Scene load(const SceneText& text) { return scene::parseScene(text.json(), "test.json"); }
+scene::Scene load(const SceneText& text) { return scenefile::parseScene(text.json(), "test.json"); }
 
 TEST_F(GeometryProbe, nonUniformScaleKeepsNormalsPerpendicular) {
     // M = S(1,3,1) Rx(30): the box's +z face tilts down. Its true normal comes from

@@ -57,7 +57,7 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
 }
 
 Pixels renderJson(const std::string& json, const RenderRequest& request) {
-    return renderScene(scene::parseScene(json, "test.json"), request);
+    return renderScene(scenefile::parseScene(json, "test.json"), request);
 }
 
 glm::vec3 phongDiffuse(const scene::Material& m, const scene::Scene& s, glm::vec3 N) {

@@ -41,7 +41,7 @@ protected:
         TempDirTest::SetUp();
         SceneText text;
         text.children = node(R"([ { "scale": [2, 2, 2] } ])");
-        scene_ = scene::parseScene(text.json(), "test.json");
+        scene_ = scenefile::parseScene(text.json(), "test.json");
         scene::MatrixStack stack;
         draws_ = scene::traverse(scene_, scene_.parameterValues(), stack);
         render::RendererConfig config;

@@ -26,7 +26,7 @@ using render::ShadingMode;
 
 constexpr uint32_t kSize = 129;  // odd: the centre row's pixel centres lie in the plane y = 0
 
-scene::Scene load(const SceneText& text) { return scene::parseScene(text.json(), "test.json"); }
+scene::Scene load(const SceneText& text) { return scenefile::parseScene(text.json(), "test.json"); }
 
 Pixels renderWith(const SceneText& text, ShadingMode mode, Interpolation interpolation, uint32_t size = kSize) {
     return renderJson(text.json(), {.width = size, .height = size, .mode = mode, .interpolation = interpolation});

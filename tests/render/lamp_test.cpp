@@ -64,7 +64,7 @@ glm::ivec2 nearestPixel(const scene::Scene& s, glm::vec3 world) {
 class LampInTheArm : public ValidatedTest {};
 
 TEST_F(LampInTheArm, theLitSpotIsWhereForwardKinematicsPointsTheLamp) {
-    scene::Scene s = scene::loadScene(VKPHONG_SCENES "/robot_arm_lamp.json");
+    scene::Scene s = scenefile::loadScene(VKPHONG_SCENES "/robot_arm_lamp.json");
     const float h1 = parameter(s, "h1"), h2 = parameter(s, "h2"), h3 = parameter(s, "h3");
     const scene::Light spot = s.root.children.at(1).children.at(0).children.at(0).children.at(0).lights.at(0);
     ASSERT_EQ(spot.type, scene::Light::Type::Spot);

@@ -41,19 +41,19 @@ class LeanShaders : public ValidatedTest {};
 
 TEST_F(LeanShaders, robotArmMatchesTheFullPair) {
     // Closed meshes and a two-sided plane, spot and point lights.
-    expectLeanEqualsFullInEveryMode(scene::loadScene(fs::path(VKPHONG_SCENES) / "robot_arm.json"), "robot_arm");
+    expectLeanEqualsFullInEveryMode(scenefile::loadScene(fs::path(VKPHONG_SCENES) / "robot_arm.json"), "robot_arm");
 }
 
 TEST_F(LeanShaders, texturedAndVertexColouredModelsMatchTheFullPair) {
     for (const char* file : {"textured_quad.gltf", "mipmapped_checker.gltf", "vertex_colors.gltf"}) {
-        expectLeanEqualsFullInEveryMode(scene::sceneForModel(fs::path(VKPHONG_TEST_DATA_DIR) / "gltf" / file), file);
+        expectLeanEqualsFullInEveryMode(scenefile::sceneForModel(fs::path(VKPHONG_TEST_DATA_DIR) / "gltf" / file), file);
     }
 }
 
 TEST_F(LeanShaders, multisampledImageMatchesTheFullPair) {
     RenderRequest request;
     request.samples = 4;
-    expectLeanEqualsFull(scene::loadScene(fs::path(VKPHONG_SCENES) / "phong_gallery.json"), request, "4 samples");
+    expectLeanEqualsFull(scenefile::loadScene(fs::path(VKPHONG_SCENES) / "phong_gallery.json"), request, "4 samples");
 }
 
 TEST(LeanShaderChoice, onlyTheBuiltInPairIsReplaced) {

@@ -100,7 +100,7 @@ inline SceneText groundUnder(const std::string& lights) {
     return text;
 }
 
-inline scene::Scene parseText(const SceneText& text) { return scene::parseScene(text.json(), "test.json"); }
+inline scene::Scene parseText(const SceneText& text) { return scenefile::parseScene(text.json(), "test.json"); }
 
 // Writes an OBJ of a square of side `size` in the plane y = 0, centred at the origin,
 // cut into cells x cells quads (two triangles each) with normal +y, so Gouraud shading

@@ -22,7 +22,7 @@ std::size_t coveredPixels(const Pixels& p) {
 // concave_u.obj seen face-on from distance d along its normal n = (0, -0.8, 0.6), with
 // a light from the eye's side so every covered pixel is lit.
 scene::Scene faceOnU(float d) {
-    scene::Scene s = scene::sceneForModel(data("obj/concave_u.obj"));
+    scene::Scene s = scenefile::sceneForModel(data("obj/concave_u.obj"));
     const glm::vec3 centre{1.5f, 0.6f, 0.8f}, n{0.0f, -0.8f, 0.6f};  // the outline's (1.5, 1)
     s.camera = scene::Camera{};
     s.camera.eye = centre + d * n;

@@ -19,7 +19,7 @@ scene::Scene orthographic(const SceneText& text, const std::string& height) {
     const std::string perspective = R"("fovy": 30, "near": 0.1, "far": 100)";
     json.replace(json.find(perspective), perspective.size(),
                  R"("projection": "orthographic", "height": )" + height + R"(, "near": 0.1, "far": 500)");
-    return scene::parseScene(json, "test.json");
+    return scenefile::parseScene(json, "test.json");
 }
 
 // The pixels whose colour is not the background's: their count and bounding box.
@@ -86,7 +86,7 @@ TEST_F(OrthographicProbe, aFaceOnPlaneIsLitAsInPerspective) {
     text.lights = R"({ "type": "directional", "to_light": [0.3, 0.4, 1], "intensity": [0.8, 0.6, 0.4] })";
     text.children = node(R"([ { "rotate": { "angle": 90, "axis": [1, 0, 0] } }, { "scale": [3, 1, 3] } ])", "plane");
     const scene::Scene ortho = orthographic(text, "2");
-    const scene::Scene persp = scene::parseScene(text.json(), "test.json");
+    const scene::Scene persp = scenefile::parseScene(text.json(), "test.json");
     const glm::ivec3 expected = toUnorm8(phongDiffuse(ortho.materials[0], ortho, {0, 0, 1}));
     EXPECT_TRUE(near(renderScene(ortho).center(), expected));
     EXPECT_TRUE(near(renderScene(persp).center(), expected));

@@ -16,7 +16,7 @@ namespace {
 
 // A lamp on the arm: a node light placed by the parameters.
 scene::Scene lampArm() {
-    return scene::loadScene(std::filesystem::path(VKPHONG_SCENES) / "robot_arm_lamp.json");
+    return scenefile::loadScene(std::filesystem::path(VKPHONG_SCENES) / "robot_arm_lamp.json");
 }
 
 bool sameBytes(const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; }

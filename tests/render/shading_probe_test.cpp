@@ -16,7 +16,7 @@ class ShadingProbe : public ValidatedTest {};
 
 const glm::vec3 kFaceOn{0, 0, 1};  // the box's +z face, looking at the camera
 
-scene::Scene load(const SceneText& text) { return scene::parseScene(text.json(), "test.json"); }
+scene::Scene load(const SceneText& text) { return scenefile::parseScene(text.json(), "test.json"); }
 
 TEST_F(ShadingProbe, faceOnBoxInEachShadingModeAddsOneTerm) {
     SceneText text;

@@ -58,7 +58,7 @@ SceneText probeScene(float faceDegrees, float lightDegrees, float n) {
     return text;
 }
 
-scene::Scene load(const SceneText& text) { return scene::parseScene(text.json(), "test.json"); }
+scene::Scene load(const SceneText& text) { return scenefile::parseScene(text.json(), "test.json"); }
 
 glm::ivec3 centre(const SceneText& text, ShadingMode mode, Term term = Term::All) {
     return renderJson(text.json(), {.width = kSize, .height = kSize, .mode = mode, .term = term}).center();

@@ -26,7 +26,7 @@ glm::vec3 linear(glm::ivec3 texel) { return {srgbToLinear(texel.r), srgbToLinear
 // its square (-1..1 in x and y, at z = 0) exactly filling the frame: a 90-degree field
 // of view from distance 1.
 scene::Scene faceOn(const std::string& file, float La) {
-    scene::Scene s = scene::sceneForModel(gltf(file));
+    scene::Scene s = scenefile::sceneForModel(gltf(file));
     s.lights = {{scene::Light::Type::Directional, {0.0f, 0.0f, 1.0f}, glm::vec3(1.0f)}};
     s.ambient = glm::vec3(La);
     s.camera = scene::Camera{};

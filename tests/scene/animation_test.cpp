@@ -51,7 +51,7 @@ TEST(Tracks, aLoopingAnimationWrapsAtItsDuration) {
 }
 
 Scene animated(const std::string& animation) {
-    return parseScene(test::withRoot("{}", R"("animation": )" + animation + ","), "x.json");
+    return scenefile::parseScene(test::withRoot("{}", R"("animation": )" + animation + ","), "x.json");
 }
 
 TEST(Tracks, applyingSetsTrackedParametersClampedToTheirRange) {
@@ -71,7 +71,7 @@ TEST(Tracks, applyingSetsTrackedParametersClampedToTheirRange) {
 std::string errorOf(const std::string& animation) {
     try {
         (void)animated(animation);
-    } catch (const SceneError& e) {
+    } catch (const import::SceneError& e) {
         return e.what();
     }
     return "(accepted)";

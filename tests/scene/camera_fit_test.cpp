@@ -69,7 +69,7 @@ TEST(CameraFit, theDistanceIsTheRadiusOverTheSineOfHalfTheNarrowerField) {
 }
 
 TEST(CameraFit, drawnBoundsAreCentredOnTheBoxAroundWorldSpaceVertices) {
-    const Scene s = parseScene(test::withRoot(R"({"children": [
+    const Scene s = scenefile::parseScene(test::withRoot(R"({"children": [
         {"transform": [{"translate": [1, 2, 3]}, {"scale": [2, 2, 2]}], "geometry": [{"mesh": "box", "material": "red"}]},
         {"transform": [{"translate": [1, 2, "theta"]}], "geometry": [{"mesh": "box", "material": "red"}]}]})"),
                                "x.json");
@@ -78,7 +78,7 @@ TEST(CameraFit, drawnBoundsAreCentredOnTheBoxAroundWorldSpaceVertices) {
     test::expectNear(b.center, glm::vec3(1.0f, 2.0f, (2.0f + 30.5f) / 2.0f), 1e-5);
     // The box around them spans z 2..30.5; the farthest vertices are the big box's corners at z = 2.
     EXPECT_NEAR(b.radius, std::sqrt(1.0 + 1.0 + std::pow((30.5 - 2.0) / 2.0, 2)), 1e-5);
-    const Scene empty = parseScene(test::withRoot("{}"), "x.json");
+    const Scene empty = scenefile::parseScene(test::withRoot("{}"), "x.json");
     EXPECT_FALSE(drawnBounds(empty, empty.parameterValues()));
 }
 
@@ -87,7 +87,7 @@ Scene boxScene(float size, const std::string& camera) {
     const std::string s = std::to_string(size);
     std::string text = test::withRoot(R"({"geometry": [{"mesh": "box", "material": "red",
         "transform": [{"translate": [)" + s + R"(, 0, 0]}, {"scale": [)" + s + "," + s + "," + s + "]}]}]}");
-    return parseScene(test::replaced(text, R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]})", camera), "x.json");
+    return scenefile::parseScene(test::replaced(text, R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]})", camera), "x.json");
 }
 
 TEST(CameraFit, aHugeAndATinyModelFillTheFrameAlike) {
@@ -131,7 +131,7 @@ TEST(CameraFit, encloseSphereSetsNearAndFarAroundTheSphereFromAnyEye) {
 }
 
 TEST(ModelFiles, anObjAloneIsASceneWithDefaultLightsMaterialAndAFittedCamera) {
-    const Scene s = sceneForModel(test::gltfData("cube.obj"));
+    const Scene s = scenefile::sceneForModel(test::gltfData("cube.obj"));
     ASSERT_EQ(s.root.children.size(), 1u);  // the model's node, named for the file
     EXPECT_EQ(s.root.children[0].name, "cube");
     ASSERT_EQ(s.root.children[0].geometry.size(), 1u);
@@ -144,13 +144,13 @@ TEST(ModelFiles, anObjAloneIsASceneWithDefaultLightsMaterialAndAFittedCamera) {
                          projectedExtent(s.camera, *drawnBounds(s, {}), 1.0f).y),
                 1.0, 0.02);
     EXPECT_EQ(s.inputFiles, std::vector<std::filesystem::path>{test::gltfData("cube.obj")});
-    EXPECT_TRUE(isModelFile("a/B.GLB") && isModelFile("x.gltf") && isModelFile("m.obj"));
-    EXPECT_FALSE(isModelFile("scene.json"));
+    EXPECT_TRUE(import::isModelFile("a/B.GLB") && import::isModelFile("x.gltf") && import::isModelFile("m.obj"));
+    EXPECT_FALSE(import::isModelFile("scene.json"));
 }
 
 TEST(ModelFiles, aGltfAloneKeepsItsNodesUnderTheRootAndItsMaterials) {
-    NodePaths paths;
-    const Scene s = sceneForModel(test::gltfData("hierarchy.gltf"), {}, &paths);
+    scenefile::NodePaths paths;
+    const Scene s = scenefile::sceneForModel(test::gltfData("hierarchy.gltf"), {}, &paths);
     ASSERT_EQ(s.root.children.size(), 1u);
     EXPECT_EQ(s.root.children[0].name, "base");
     EXPECT_EQ(paths.of({0}).text(), "nodes[0]");
@@ -162,9 +162,9 @@ TEST(ModelFiles, aModelThatDrawsNothingIsRefused) {
     const test::TempDir dir;
     const auto file = dir.write("empty.gltf", R"({"asset": {"version": "2.0"}, "nodes": [{"name": "lonely"}]})");
     try {
-        (void)sceneForModel(file);
+        (void)scenefile::sceneForModel(file);
         FAIL() << "accepted";
-    } catch (const SceneError& e) {
+    } catch (const import::SceneError& e) {
         EXPECT_EQ(std::string(e.what()), file.string() + ": the model draws no triangles");
     }
 }

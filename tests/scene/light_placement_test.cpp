@@ -20,7 +20,7 @@ using test::S;
 using test::T;
 
 Scene parse(const std::string& lighting, const std::string& root, const std::string& parameters = "{}") {
-    return parseScene(R"({"format": "vkphong-scene/1",
+    return scenefile::parseScene(R"({"format": "vkphong-scene/1",
         "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
         "lighting": )" + lighting + R"(, "parameters": )" + parameters + R"(, "root": )" + root + "}",
                       "t.json");

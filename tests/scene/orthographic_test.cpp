@@ -103,13 +103,13 @@ std::string withCamera(const std::string& camera) {
 }
 
 TEST(OrthographicScenes, projectionAndHeightAreRead) {
-    const Scene s = parseScene(withCamera(R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0],
+    const Scene s = scenefile::parseScene(withCamera(R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0],
         "projection": "orthographic", "height": 6.5, "near": 1, "far": 20})"), "x.json");
     EXPECT_EQ(s.camera.projection, kOrtho);
     EXPECT_EQ(s.camera.height, 6.5f);
     EXPECT_EQ(s.camera.near, 1.0f);
     EXPECT_EQ(s.camera.far, 20.0f);
-    const Scene p = parseScene(withCamera(R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0],
+    const Scene p = scenefile::parseScene(withCamera(R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0],
         "projection": "perspective", "fovy": 30})"), "x.json");
     EXPECT_EQ(p.camera.projection, kPerspective);
     EXPECT_EQ(p.camera.fovy, 30.0f);
@@ -146,7 +146,7 @@ std::string boxWithCamera(const std::string& camera) {
 }
 
 TEST(OrthographicScenes, aFittedOrthographicCameraGetsItsHeightFromTheFit) {
-    const Scene s = parseScene(boxWithCamera(R"({"fit": true, "projection": "orthographic"})"), "x.json");
+    const Scene s = scenefile::parseScene(boxWithCamera(R"({"fit": true, "projection": "orthographic"})"), "x.json");
     EXPECT_EQ(s.camera.projection, kOrtho);
     EXPECT_TRUE(s.camera.fit);
     EXPECT_NEAR(s.camera.height, 2.0 * std::sqrt(3.0) / 2.0, 1e-5);  // the unit box's diameter, at aspect 1
@@ -193,7 +193,7 @@ TEST(OrthographicFit, aPerspectiveFitLeavesTheHeightAlone) {
 
 TEST(OrthographicOrbit, dollyScalesTheHeightByPointNinePerStepAndLeavesTheEye) {
     const Camera start = lookingDownZ(kOrtho);
-    OrbitCamera orbit(start);
+    viewer::OrbitCamera orbit(start);
     orbit.dolly(1.0f);
     EXPECT_FLOAT_EQ(orbit.camera().height, 3.0f * 0.9f);
     orbit.dolly(2.0f);
@@ -205,7 +205,7 @@ TEST(OrthographicOrbit, dollyScalesTheHeightByPointNinePerStepAndLeavesTheEye) {
 }
 
 TEST(OrthographicOrbit, dollyClampsTheHeightBetweenOnePercentAndHundredTimes) {
-    OrbitCamera orbit(lookingDownZ(kOrtho));
+    viewer::OrbitCamera orbit(lookingDownZ(kOrtho));
     orbit.dolly(1000.0f);
     EXPECT_FLOAT_EQ(orbit.camera().height, 0.03f);
     orbit.dolly(-5000.0f);
@@ -215,7 +215,7 @@ TEST(OrthographicOrbit, dollyClampsTheHeightBetweenOnePercentAndHundredTimes) {
 }
 
 TEST(OrthographicOrbit, orbitTurnsTheEyeAsInPerspective) {
-    OrbitCamera ortho(lookingDownZ(kOrtho)), persp(lookingDownZ(kPerspective));
+    viewer::OrbitCamera ortho(lookingDownZ(kOrtho)), persp(lookingDownZ(kPerspective));
     ortho.orbit(360.0f, -40.0f);
     persp.orbit(360.0f, -40.0f);
     expectNear(ortho.camera().eye, glm::dvec3(persp.camera().eye), 0.0);
@@ -225,14 +225,14 @@ TEST(OrthographicOrbit, orbitTurnsTheEyeAsInPerspective) {
 // A drag of one viewport height moves the centre by the view's height, as in perspective
 // (where that is the frustum's height at the centre).
 TEST(OrthographicOrbit, panMovesTheCentreByTheHeightPerViewportHeight) {
-    OrbitCamera orbit(lookingDownZ(kOrtho));
+    viewer::OrbitCamera orbit(lookingDownZ(kOrtho));
     orbit.pan(0.0f, 600.0f, 600.0f);  // the cursor down a whole viewport: the scene follows
     expectNear(orbit.camera().center, glm::dvec3(1, 2 + 3, 0), 1e-5);
 }
 
 TEST(OrthographicOrbit, switchingToOrthographicKeepsTheSizeAtTheCentreAndTheEye) {
     const Camera start = lookingDownZ(kPerspective);
-    OrbitCamera orbit(start);
+    viewer::OrbitCamera orbit(start);
     orbit.toggleProjection();
     const Camera ortho = orbit.camera();
     EXPECT_EQ(ortho.projection, kOrtho);
@@ -248,7 +248,7 @@ TEST(OrthographicOrbit, switchingToOrthographicKeepsTheSizeAtTheCentreAndTheEye)
 }
 
 TEST(OrthographicOrbit, resetRestoresTheHeightAndFrameTakesTheFittedOne) {
-    OrbitCamera orbit(lookingDownZ(kOrtho));
+    viewer::OrbitCamera orbit(lookingDownZ(kOrtho));
     orbit.dolly(4.0f);
     orbit.reset();
     EXPECT_EQ(orbit.camera().height, 3.0f);
@@ -274,7 +274,7 @@ std::string importingWithItsCamera(const std::filesystem::path& model) {
 TEST(OrthographicGltf, anOrthographicGltfCameraIsTwiceYmagHighWithItsNearAndFar) {
     const test::TempDir dir;
     const auto model = orthographicModel(dir, R"({"xmag": 4, "ymag": 1.5, "znear": 0.5, "zfar": 40})");
-    const Scene s = parseScene(importingWithItsCamera(model), "x.json");
+    const Scene s = scenefile::parseScene(importingWithItsCamera(model), "x.json");
     EXPECT_EQ(s.camera.projection, kOrtho);
     EXPECT_EQ(s.camera.height, 3.0f);
     EXPECT_EQ(s.camera.near, 0.5f);

@@ -25,19 +25,19 @@ TEST(OneClamp, clampsToEachBoundItHas) {
 
 // --set (the loader) and the sliders (Controls) give what Parameter::clamped gives.
 TEST(OneClamp, setParameterAndTheSlidersAgreeWithIt) {
-    Scene s = parseScene(test::withRoot("{}"), "x.json");  // theta: min -90, max 90
-    Controls controls(s);
+    Scene s = scenefile::parseScene(test::withRoot("{}"), "x.json");  // theta: min -90, max 90
+    viewer::Controls controls(s);
     for (const float value : {-1000.0f, -90.0f, 12.5f, 90.0f, 1000.0f}) {
         const float expected = s.parameters[1].clamped(value);
         controls.setParameter(1, value);
         EXPECT_EQ(controls.parameterValues()[1], expected) << value;
-        (void)setParameter(s, "theta", value);
+        (void)scenefile::setParameter(s, "theta", value);
         EXPECT_EQ(s.parameters[1].value, expected) << value;
     }
 }
 
 TEST(Pose, theFilesPoseIsItsValuesAndCamera) {
-    const Scene s = parseScene(test::withRoot("{}"), "x.json");
+    const Scene s = scenefile::parseScene(test::withRoot("{}"), "x.json");
     const Pose pose = filePose(s);
     EXPECT_EQ(pose.parameters, (std::vector<float>{1.0f, 30.0f}));
     EXPECT_EQ(pose.time, 0.0f);
@@ -46,7 +46,7 @@ TEST(Pose, theFilesPoseIsItsValuesAndCamera) {
 }
 
 TEST(Pose, animationMovesThePoseNotTheScene) {
-    const Scene s = parseScene(
+    const Scene s = scenefile::parseScene(
         test::withRoot("{}", R"("animation": {"duration": 4, "tracks": {"theta": {"keys": [[0, -30], [2, 150]]}}},)"),
         "x.json");
     Pose pose = filePose(s);
@@ -61,7 +61,7 @@ TEST(Pose, animationMovesThePoseNotTheScene) {
 }
 
 TEST(Pose, posedParametersAreTheScenesWithThePosesValues) {
-    const Scene s = parseScene(test::withRoot("{}"), "x.json");
+    const Scene s = scenefile::parseScene(test::withRoot("{}"), "x.json");
     Pose pose = filePose(s);
     pose.parameters = {2.0f, -45.0f};
     const std::vector<Parameter> posed = posedParameters(s, pose);
@@ -75,10 +75,10 @@ TEST(Pose, posedParametersAreTheScenesWithThePosesValues) {
 
 // The viewer starts from the command's pose (--set), not the file's.
 TEST(Pose, controlsStartFromTheGivenPose) {
-    const Scene s = parseScene(test::withRoot("{}"), "x.json");
+    const Scene s = scenefile::parseScene(test::withRoot("{}"), "x.json");
     Pose pose = filePose(s);
     pose.parameters = {4.0f, 60.0f};
-    const Controls controls(s, pose);
+    const viewer::Controls controls(s, pose);
     EXPECT_EQ(controls.parameterValues(), pose.parameters);
 }
 

@@ -66,7 +66,7 @@ DrawList traverseFresh(const Scene& scene, std::span<const float> parameters) {
 }
 
 Scene parse(const std::string& root, const std::string& parameters = "{}") {
-    return parseScene(R"({"format": "vkphong-scene/1",
+    return scenefile::parseScene(R"({"format": "vkphong-scene/1",
         "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
         "parameters": )" + parameters +
                           R"(, "materials": {"m0": {}, "m1": {}, "m2": {}, "m3": {}, "m4": {}}, "root": )" + root + "}",
@@ -74,7 +74,7 @@ Scene parse(const std::string& root, const std::string& parameters = "{}") {
 }
 
 TEST(Traverse, robotArmThreeDrawsHaveTheClosedFormMatrices) {
-    const Scene scene = parseScene(kRobotArm, "robot.json");
+    const Scene scene = scenefile::parseScene(kRobotArm, "robot.json");
     for (const Pose& p : kPoses) {
         SCOPED_TRACE(testing::Message() << "theta " << p.theta << " phi " << p.phi << " psi " << p.psi);
         const DrawList draws = traverseFresh(scene, values(p));
@@ -97,7 +97,7 @@ TEST(Traverse, robotArmThreeDrawsHaveTheClosedFormMatrices) {
 }
 
 TEST(Traverse, robotArmLowerBoxTopIsTheForwardKinematicsTip) {
-    const Scene scene = parseScene(kRobotArm, "robot.json");
+    const Scene scene = scenefile::parseScene(kRobotArm, "robot.json");
     for (const Pose& p : kPoses) {
         const DrawList draws = traverseFresh(scene, values(p));
         const double x = -h2 * std::sin(rad(p.phi)) - h3 * std::sin(rad(p.phi + p.psi));
@@ -108,12 +108,12 @@ TEST(Traverse, robotArmLowerBoxTopIsTheForwardKinematicsTip) {
 }
 
 TEST(Traverse, usesTheGivenParameterValuesNotTheStoredOnes) {
-    Scene scene = parseScene(kRobotArm, "robot.json");
+    Scene scene = scenefile::parseScene(kRobotArm, "robot.json");
     const std::vector<float> stored = scene.parameterValues();
     const Pose other{10, 20, 30};
     expectNear(traverseFresh(scene, values(other)).at(0).model, Ry(10) * T(0, 0.75, 0) * S(2, h1, 2), 1e-5);
     expectNear(traverseFresh(scene, stored).at(0).model, Ry(30) * T(0, 0.75, 0) * S(2, h1, 2), 1e-5);
-    setParameter(scene, "theta", -45.0f);
+    scenefile::setParameter(scene, "theta", -45.0f);
     expectNear(traverseFresh(scene, scene.parameterValues()).at(0).model, Ry(-45) * T(0, 0.75, 0) * S(2, h1, 2), 1e-5);
 }
 
@@ -131,7 +131,7 @@ TEST(Traverse, geometryTransformIsNotInheritedByChildren) {
 }
 
 TEST(Traverse, leavesTheStackAsItFoundItAndStartsFromItsTop) {
-    const Scene scene = parseScene(kRobotArm, "robot.json");
+    const Scene scene = scenefile::parseScene(kRobotArm, "robot.json");
     MatrixStack stack;
     stack.translate({1, 2, 3});
     stack.push();

@@ -11,7 +11,7 @@
 #include <pthread.h>
 #include <sys/stat.h>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 using test::errorOf;
@@ -175,8 +175,8 @@ TEST(LoadSceneLimits, atMost100000GeometryItems) {
 }
 
 TEST(LoadSceneLimits, theDefaultsAreTheDocumentedOnes) {
-    const Limits defaults;
-    EXPECT_EQ(kMaxNodeDepth, 1000);
+    const scene::Limits defaults;
+    EXPECT_EQ(scene::kMaxNodeDepth, 1000);
     EXPECT_EQ(defaults.nodes, 100'000u);
     EXPECT_EQ(defaults.geometry, 100'000u);
     EXPECT_EQ(defaults.meshTriangles, 4'000'000u);
@@ -187,11 +187,11 @@ TEST(LoadSceneLimits, trianglesPerObjAreLimitedAndTheMessageNamesTheFile) {
     const test::TempDir dir;
     const auto obj = dir.write("hexagon.obj", "v 1 0 0\nv 1 1 0\nv 0 2 0\nv -1 1 0\nv -1 0 0\nv 0 -1 0\nf 1 2 3 4 5 6\n");
     const auto file = dir.write("scene.json", drawingObj("hexagon.obj"));
-    EXPECT_EQ(loadScene(file, Limits{.meshTriangles = 4}).meshes.at(0).indices.size(), 12u);
+    EXPECT_EQ(loadScene(file, scene::Limits{.meshTriangles = 4}).meshes.at(0).indices.size(), 12u);
     try {
-        (void)loadScene(file, Limits{.meshTriangles = 3});
+        (void)loadScene(file, scene::Limits{.meshTriangles = 3});
         FAIL() << "accepted 4 triangles over a limit of 3";
-    } catch (const SceneError& e) {
+    } catch (const import::SceneError& e) {
         EXPECT_EQ(std::string(e.what()), file.string() + ": root.children[0].geometry[0].mesh.obj: " + obj.string() +
                                              ": at most 3 triangles per mesh are supported, got 4");
     }
@@ -204,11 +204,11 @@ TEST(LoadSceneLimits, trianglesInAllMeshesAreLimitedCountingEachMeshOnce) {
     const auto file = dir.write("scene.json", withRoot(R"({"geometry": [{"mesh": "box", "material": "red"},
         {"mesh": {"obj": "a.obj"}, "material": "red"}, {"mesh": "box", "material": "red"},
         {"mesh": {"obj": "b.obj"}, "material": "red"}]})"));
-    EXPECT_EQ(loadScene(file, Limits{.sceneTriangles = 14}).meshes.size(), 3u);  // 12 + 1 + 1
+    EXPECT_EQ(loadScene(file, scene::Limits{.sceneTriangles = 14}).meshes.size(), 3u);  // 12 + 1 + 1
     try {
-        (void)loadScene(file, Limits{.sceneTriangles = 13});
+        (void)loadScene(file, scene::Limits{.sceneTriangles = 13});
         FAIL() << "accepted 14 triangles over a limit of 13";
-    } catch (const SceneError& e) {
+    } catch (const import::SceneError& e) {
         EXPECT_EQ(std::string(e.what()),
                   file.string() + ": root.geometry[3].mesh: at most 13 triangles in all meshes are supported, got 14 with this one");
     }
@@ -233,7 +233,7 @@ TEST(SceneInputFiles, areTheSceneFileThenEachObjOnceInFirstUseOrder) {
 
 TEST(SceneNodes, rememberTheirJsonPathAndTheSceneItsFile) {
     NodePaths paths;
-    const Scene s = parseScene(withRoot(R"({"children": [{}, {"children": [{}]}]})"), "dir/x.json", {}, &paths);
+    const scene::Scene s = parseScene(withRoot(R"({"children": [{}, {"children": [{}]}]})"), "dir/x.json", {}, &paths);
     EXPECT_EQ(s.file, std::filesystem::path("dir/x.json"));
     EXPECT_EQ(paths.of({}).text(), "root");
     EXPECT_EQ(paths.of({1}).text(), "root.children[1]");
@@ -241,12 +241,12 @@ TEST(SceneNodes, rememberTheirJsonPathAndTheSceneItsFile) {
 }
 
 TEST(JsonPathText, joinsKeysWithDotsAndKeepsLeadingIndicesAsParts) {
-    EXPECT_EQ(JsonPath().text(), "");
-    EXPECT_EQ(JsonPath().index(2).key("a").index(0).index(1).key("b").text(), "[2].a[0][1].b");
-    JsonPath deep = JsonPath().index(0);
+    EXPECT_EQ(import::JsonPath().text(), "");
+    EXPECT_EQ(import::JsonPath().index(2).key("a").index(0).index(1).key("b").text(), "[2].a[0][1].b");
+    import::JsonPath deep = import::JsonPath().index(0);
     for (int i = 0; i < 12; ++i) deep = deep.index(0);  // 13 parts
     EXPECT_EQ(deep.text(), "[0][0][0]...(5 more)...[0][0][0][0][0]");
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 using test::errorOf;
@@ -56,17 +56,17 @@ constexpr const char* kFullScene = R"({
 
 constexpr const char* kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
 
-Scene loadFullScene(const test::TempDir& dir) {
+scene::Scene loadFullScene(const test::TempDir& dir) {
     dir.write("meshes/tri.obj", kTriangleObj);
     return loadScene(dir.write("scene.json", kFullScene));
 }
 
-void expectLiteral(const Value& v, float number) {
+void expectLiteral(const scene::Value& v, float number) {
     EXPECT_FALSE(v.parameter.has_value());
     EXPECT_EQ(v.number, number);
 }
 
-void expectParameter(const Value& v, std::uint32_t index, bool negate) {
+void expectParameter(const scene::Value& v, std::uint32_t index, bool negate) {
     ASSERT_TRUE(v.parameter.has_value());
     EXPECT_EQ(*v.parameter, index);
     EXPECT_EQ(v.negate, negate);
@@ -74,7 +74,7 @@ void expectParameter(const Value& v, std::uint32_t index, bool negate) {
 
 TEST(LoadScene, readsTheCamera) {
     const test::TempDir dir;
-    const Camera c = loadFullScene(dir).camera;
+    const scene::Camera c = loadFullScene(dir).camera;
     EXPECT_TRUE(c.eye == glm::vec3(6, 5, 9));
     EXPECT_TRUE(c.center == glm::vec3(0, 2, 0));
     EXPECT_TRUE(c.up == glm::vec3(0, 1, 0));
@@ -85,11 +85,11 @@ TEST(LoadScene, readsTheCamera) {
 
 TEST(LoadScene, readsBackgroundAmbientAndNormalisesLights) {
     const test::TempDir dir;
-    const Scene s = loadFullScene(dir);
+    const scene::Scene s = loadFullScene(dir);
     expectNear(s.background, glm::dvec3(0.1, 0.2, 0.3), 1e-7);
     expectNear(s.ambient, glm::dvec3(0.25, 0.5, 0.75), 1e-7);
     ASSERT_EQ(s.lights.size(), 2u);
-    EXPECT_EQ(s.lights[0].type, Light::Type::Directional);
+    EXPECT_EQ(s.lights[0].type, scene::Light::Type::Directional);
     expectNear(s.lights[0].toLight, glm::dvec3(1.0 / 3, 2.0 / 3, 2.0 / 3), 1e-6);
     expectNear(s.lights[0].intensity, glm::dvec3(0.8, 0.7, 0.6), 1e-7);
     expectNear(s.lights[1].toLight, glm::dvec3(0, 0, -1), 1e-7);
@@ -98,7 +98,7 @@ TEST(LoadScene, readsBackgroundAmbientAndNormalisesLights) {
 
 TEST(LoadScene, readsParametersInFileOrderWithMinAndMax) {
     const test::TempDir dir;
-    const Scene s = loadFullScene(dir);
+    const scene::Scene s = loadFullScene(dir);
     ASSERT_EQ(s.parameters.size(), 3u);
     EXPECT_EQ(s.parameters[0].name, "theta");
     EXPECT_EQ(s.parameters[0].value, 30.0f);
@@ -116,48 +116,48 @@ TEST(LoadScene, readsParametersInFileOrderWithMinAndMax) {
 
 TEST(LoadScene, readsMaterialsInFileOrderWithDefaults) {
     const test::TempDir dir;
-    const Scene s = loadFullScene(dir);
+    const scene::Scene s = loadFullScene(dir);
     ASSERT_EQ(s.materials.size(), 3u);
-    const Material& red = s.materials[0];
+    const scene::Material& red = s.materials[0];
     EXPECT_EQ(red.name, "red");
     expectNear(red.ke, glm::dvec3(0.1, 0, 0), 1e-7);
     expectNear(red.ka, glm::dvec3(0.3, 0.1, 0.1), 1e-7);
     expectNear(red.kd, glm::dvec3(0.8, 0.2, 0.2), 1e-7);
     EXPECT_TRUE(red.ks == glm::vec3(0.0f));
     EXPECT_EQ(red.shininess, 1.0f);
-    const Material& shiny = s.materials[1];
+    const scene::Material& shiny = s.materials[1];
     EXPECT_EQ(shiny.name, "shiny");
     EXPECT_TRUE(shiny.ke == glm::vec3(0.0f) && shiny.ka == glm::vec3(0.0f));
     expectNear(shiny.ks, glm::dvec3(1, 0.9, 0.8), 1e-7);
     EXPECT_EQ(shiny.shininess, 32.0f);
-    const Material& blank = s.materials[2];
+    const scene::Material& blank = s.materials[2];
     EXPECT_EQ(blank.name, "blank");
     EXPECT_TRUE(blank.ke == glm::vec3(0.0f) && blank.ka == glm::vec3(0.0f) && blank.kd == glm::vec3(0.0f));
 }
 
 TEST(LoadScene, readsEveryKindOfTransformOpAndValue) {
     const test::TempDir dir;
-    const Scene s = loadFullScene(dir);
+    const scene::Scene s = loadFullScene(dir);
     EXPECT_EQ(s.root.name, "base");
     ASSERT_EQ(s.root.transform.size(), 1u);
-    const TransformOp& rotate = s.root.transform[0];
-    EXPECT_EQ(rotate.kind, TransformOp::Kind::Rotate);
+    const scene::TransformOp& rotate = s.root.transform[0];
+    EXPECT_EQ(rotate.kind, scene::TransformOp::Kind::Rotate);
     expectParameter(rotate.angle, 0, false);
     expectLiteral(rotate.vector[0], 0);
     expectLiteral(rotate.vector[1], 1);
     expectLiteral(rotate.vector[2], 0);
 
-    const TransformOp& scale = s.root.geometry.at(0).transform.at(0);
-    EXPECT_EQ(scale.kind, TransformOp::Kind::Scale);
+    const scene::TransformOp& scale = s.root.geometry.at(0).transform.at(0);
+    EXPECT_EQ(scale.kind, scene::TransformOp::Kind::Scale);
     expectLiteral(scale.vector[0], 2);
     expectParameter(scale.vector[1], 1, false);
 
-    const Node& arm = s.root.children.at(0);
+    const scene::Node& arm = s.root.children.at(0);
     EXPECT_EQ(arm.name, "arm");
     ASSERT_EQ(arm.transform.size(), 3u);
-    EXPECT_EQ(arm.transform[0].kind, TransformOp::Kind::Translate);
+    EXPECT_EQ(arm.transform[0].kind, scene::TransformOp::Kind::Translate);
     expectParameter(arm.transform[0].vector[1], 1, true);  // "-h1"
-    EXPECT_EQ(arm.transform[1].kind, TransformOp::Kind::Matrix);
+    EXPECT_EQ(arm.transform[1].kind, scene::TransformOp::Kind::Matrix);
     for (std::size_t i = 0; i < 16; ++i) {
         const float expected = i == 12 ? 4.0f : i == 13 ? 5.0f : i == 14 ? 6.0f : (i % 5 == 0 ? 1.0f : 0.0f);
         expectLiteral(arm.transform[1].matrix[i], expected);
@@ -169,18 +169,18 @@ TEST(LoadScene, readsEveryKindOfTransformOpAndValue) {
 
 TEST(LoadScene, listsEachDistinctMeshOnceInFirstUseOrderIncludingObj) {
     const test::TempDir dir;
-    const Scene s = loadFullScene(dir);
+    const scene::Scene s = loadFullScene(dir);
     EXPECT_EQ(s.meshNames, (std::vector<std::string>{"box", "meshes/tri.obj", "sphere", "cylinder", "plane"}));
     ASSERT_EQ(s.meshes.size(), 5u);
     EXPECT_EQ(s.meshes[0].vertices.size(), 24u);
     EXPECT_EQ(s.meshes[1].indices.size(), 3u) << "the OBJ triangle, relative to the scene file";
     EXPECT_TRUE(s.meshes[4].twoSided);
-    const Node& root = s.root;
+    const scene::Node& root = s.root;
     EXPECT_EQ(root.geometry[0].mesh, 0u);
     EXPECT_EQ(root.geometry[0].material, 0u);
     EXPECT_EQ(root.geometry[1].mesh, 1u);
     EXPECT_EQ(root.geometry[1].material, 1u);
-    const Node& arm = root.children[0];
+    const scene::Node& arm = root.children[0];
     EXPECT_EQ(arm.geometry[0].mesh, 0u) << "box again: the same mesh";
     EXPECT_EQ(arm.geometry[0].material, 2u);
     EXPECT_EQ(arm.geometry[1].mesh, 2u);
@@ -190,7 +190,7 @@ TEST(LoadScene, listsEachDistinctMeshOnceInFirstUseOrderIncludingObj) {
 }
 
 TEST(LoadScene, minimalSceneGetsTheDocumentedDefaults) {
-    const Scene s = parseScene(R"({"format": "vkphong-scene/1",
+    const scene::Scene s = parseScene(R"({"format": "vkphong-scene/1",
         "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]}, "root": {}})", "min.json");
     EXPECT_EQ(s.camera.fovy, 45.0f);
     EXPECT_EQ(s.camera.near, 0.1f);
@@ -357,7 +357,7 @@ TEST(LoadSceneErrors, messagesNameTheFileAsGiven) {
     try {
         (void)loadScene(file);
         FAIL();
-    } catch (const SceneError& e) {
+    } catch (const import::SceneError& e) {
         EXPECT_EQ(std::string(e.what()), file.string() + R"(: root.geometry[0].material: unknown material "blue")");
     }
 }
@@ -372,7 +372,7 @@ TEST(LoadSceneErrors, objPathsResolveRelativeToTheSceneFile) {
 }
 
 TEST(SetParameter, setsAndClampsToMinAndMax) {
-    Scene s = parseScene(withRoot("{}", R"("_": 0,)"), "x.json");
+    scene::Scene s = parseScene(withRoot("{}", R"("_": 0,)"), "x.json");
     EXPECT_EQ(setParameter(s, "theta", 45.0f), std::nullopt);
     EXPECT_EQ(s.parameters[1].value, 45.0f);
     EXPECT_EQ(setParameter(s, "theta", 1000.0f), "clamped to max 90");
@@ -386,7 +386,7 @@ TEST(SetParameter, setsAndClampsToMinAndMax) {
 }
 
 TEST(SetParameter, clampsWithOnlyOneBound) {
-    Scene s = parseScene(replaced(withRoot("{}"), R"("value": 1})", R"("value": 1, "max": 2})"), "x.json");
+    scene::Scene s = parseScene(replaced(withRoot("{}"), R"("value": 1})", R"("value": 1, "max": 2})"), "x.json");
     EXPECT_EQ(setParameter(s, "h1", 5.0f), "clamped to max 2");
     EXPECT_EQ(s.parameters[0].value, 2.0f);
     EXPECT_EQ(setParameter(s, "h1", -5.0f), std::nullopt);
@@ -394,7 +394,7 @@ TEST(SetParameter, clampsWithOnlyOneBound) {
 }
 
 TEST(SetParameter, unknownParameterIsRefusedListingTheKnownOnes) {
-    Scene s = parseScene(withRoot("{}"), "x.json");
+    scene::Scene s = parseScene(withRoot("{}"), "x.json");
     try {
         setParameter(s, "h9", 1.0f);
         FAIL();
@@ -433,4 +433,4 @@ TEST(ParseAssignment, aValueThatIsNotAFiniteFloatSaysSo) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

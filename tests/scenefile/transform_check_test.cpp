@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 namespace {
 
 using Warnings = std::vector<std::string>;
 
-Scene parse(const std::string& root, NodePaths* paths = nullptr) {
+scene::Scene parse(const std::string& root, NodePaths* paths = nullptr) {
     return parseScene(R"({"format": "vkphong-scene/1",
         "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
         "parameters": {"s": {"value": 1}, "ax": {"value": 1}},
@@ -21,7 +21,7 @@ Scene parse(const std::string& root, NodePaths* paths = nullptr) {
 
 Warnings warningsOf(const std::string& root) {
     NodePaths paths;
-    const Scene scene = parse(root, &paths);
+    const scene::Scene scene = parse(root, &paths);
     return singularTransformWarnings(scene, paths, scene.parameterValues());
 }
 
@@ -79,7 +79,7 @@ TEST(SingularTransforms, eachSingularTransformIsNamedInFileOrderEvenBelowAnother
 
 TEST(SingularTransforms, theParameterValuesGivenDecide) {
     NodePaths paths;
-    const Scene scene = parse(R"({"transform": [{"scale": ["s", 1, "-s"]}], "geometry": [)" + kBox + "]}", &paths);
+    const scene::Scene scene = parse(R"({"transform": [{"scale": ["s", 1, "-s"]}], "geometry": [)" + kBox + "]}", &paths);
     EXPECT_EQ(singularTransformWarnings(scene, paths, std::vector<float>{1, 1}), Warnings{});
     EXPECT_EQ(singularTransformWarnings(scene, paths, std::vector<float>{0, 1}),
               Warnings{"t.json: root.transform[0].scale: singular transform (determinant 0): geometry below is flat"});
@@ -105,7 +105,7 @@ TEST(SingularTransforms, aFlatProductOfNonSingularOperationsNamesTheGeometry) {
 
 TEST(SingularTransforms, aSceneTraversalRefusesGivesNoWarnings) {
     NodePaths paths;
-    const Scene scene = parse(R"({"transform": [{"rotate": {"angle": 10, "axis": ["ax", 0, 0]}}, {"scale": [0, 1, 1]}],
+    const scene::Scene scene = parse(R"({"transform": [{"rotate": {"angle": 10, "axis": ["ax", 0, 0]}}, {"scale": [0, 1, 1]}],
         "geometry": [)" + kBox + "]}", &paths);
     EXPECT_EQ(singularTransformWarnings(scene, paths, std::vector<float>{1, 0}), Warnings{});
 }
@@ -120,4 +120,4 @@ TEST(IsSingular, comparesTheDeterminantWithTheColumnLengths) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -30,8 +30,8 @@ inline std::string replaced(std::string text, const std::string& from, const std
 // The message parsing `json` as "x.json" gives.
 inline std::string errorOf(const std::string& json) {
     try {
-        (void)scene::parseScene(json, "x.json");
-    } catch (const scene::SceneError& e) {
+        (void)scenefile::parseScene(json, "x.json");
+    } catch (const import::SceneError& e) {
         return e.what();
     }
     return "(accepted)";
@@ -40,8 +40,8 @@ inline std::string errorOf(const std::string& json) {
 // The message loading `file` gives.
 inline std::string loadErrorOf(const std::filesystem::path& file) {
     try {
-        (void)scene::loadScene(file);
-    } catch (const scene::SceneError& e) {
+        (void)scenefile::loadScene(file);
+    } catch (const import::SceneError& e) {
         return e.what();
     }
     return "(accepted)";

@@ -11,7 +11,7 @@ namespace {
 
 // theta follows 0 -> 90 over 2 s (linear), clamped to its max of 60; phi is not tracked.
 scene::Scene animatedScene() {
-    return scene::parseScene(R"({"format": "vkphong-scene/1",
+    return scenefile::parseScene(R"({"format": "vkphong-scene/1",
         "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
         "parameters": {"theta": {"value": 10, "min": -60, "max": 60}, "phi": {"value": 5}},
         "animation": {"duration": 2, "loop": true, "tracks": {"theta": {"keys": [[0, 0], [2, 90]]}}},
@@ -21,7 +21,7 @@ scene::Scene animatedScene() {
 
 TEST(AnimationClock, pausedItChangesNothingAndPlayingFollowsTheTrackClamped) {
     const scene::Scene s = animatedScene();
-    scene::Controls controls(s);
+    viewer::Controls controls(s);
     AnimationClock clock(0.5f);
     clock.advance(1.0f, s, controls);
     EXPECT_FLOAT_EQ(clock.time(), 0.5f);
@@ -39,7 +39,7 @@ TEST(AnimationClock, pausedItChangesNothingAndPlayingFollowsTheTrackClamped) {
 
 TEST(AnimationClock, aSliderHoldsItsParameterWhilePlayingUntilTheTimeIsScrubbed) {
     const scene::Scene s = animatedScene();
-    scene::Controls controls(s);
+    viewer::Controls controls(s);
     AnimationClock clock;
     clock.togglePlaying();
     clock.advance(1.0f, s, controls);

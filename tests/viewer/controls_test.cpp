@@ -10,14 +10,14 @@
 #include <filesystem>
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 namespace {
 
-Scene robotArm() { return loadScene(std::filesystem::path(VKPHONG_ASSETS_DIR) / "scenes/robot_arm.json"); }
+scene::Scene robotArm() { return scenefile::loadScene(std::filesystem::path(VKPHONG_ASSETS_DIR) / "scenes/robot_arm.json"); }
 
 // A scene with just these parameters (a JSON object body) and one box.
-Scene withParameters(const std::string& parameters) {
-    return parseScene(R"({ "format": "vkphong-scene/1",
+scene::Scene withParameters(const std::string& parameters) {
+    return scenefile::parseScene(R"({ "format": "vkphong-scene/1",
         "camera": { "eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0] },
         "parameters": {)" + parameters + R"(},
         "materials": { "grey": { "kd": [0.5, 0.5, 0.5] } },
@@ -29,7 +29,7 @@ Scene withParameters(const std::string& parameters) {
 constexpr std::size_t kTheta = 0, kPsi = 2, kH1 = 3;
 
 TEST(Controls, startWithTheSceneValues) {
-    const Scene scene = robotArm();
+    const scene::Scene scene = robotArm();
     const Controls controls(scene);
     EXPECT_EQ(controls.parameterValues(), scene.parameterValues());
     ASSERT_EQ(controls.parameters().size(), 6u);
@@ -61,7 +61,7 @@ TEST(Controls, unboundedParametersAreNotClamped) {
 }
 
 TEST(Controls, outOfRangeIndexAndNonFiniteValuesAreIgnored) {
-    const Scene scene = robotArm();
+    const scene::Scene scene = robotArm();
     Controls controls(scene);
     controls.setParameter(6, 1.0f);
     controls.setParameter(kTheta, std::nanf(""));
@@ -104,4 +104,4 @@ TEST(Controls, withoutParametersEverythingIsANoOp) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

@@ -11,11 +11,11 @@
 #include <cmath>
 #include <limits>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 namespace {
 
-Scene lamps() {
-    return parseScene(R"({"format": "vkphong-scene/1",
+scene::Scene lamps() {
+    return scenefile::parseScene(R"({"format": "vkphong-scene/1",
       "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
       "materials": {"grey": {"kd": [0.5, 0.5, 0.5]}},
       "lighting": {"lights": [{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0],
@@ -28,32 +28,32 @@ Scene lamps() {
                       "edits_test.json");
 }
 
-Light spot() { return lamps().lights[0]; }
+scene::Light spot() { return lamps().lights[0]; }
 
 // The spot's `field` after an edit that sets it to `value`.
 template <typename T>
-T after(T Light::*field, T value) {
-    Light edited = spot();
+T after(T scene::Light::*field, T value) {
+    scene::Light edited = spot();
     edited.*field = value;
     return checkedLight(spot(), edited).*field;
 }
 
 TEST(LightEdits, cutoffAbove90IsTheWidestConeAnd180StaysNoCone) {
-    EXPECT_EQ(after(&Light::cutoff, 95.0f), 90.0f);
-    EXPECT_EQ(after(&Light::cutoff, -5.0f), 0.0f);
-    EXPECT_EQ(after(&Light::cutoff, 180.0f), 180.0f);
-    EXPECT_EQ(after(&Light::cutoff, 45.5f), 45.5f);
-    EXPECT_EQ(after(&Light::cutoff, std::numeric_limits<float>::quiet_NaN()), 30.0f) << "NaN keeps the old cutoff";
+    EXPECT_EQ(after(&scene::Light::cutoff, 95.0f), 90.0f);
+    EXPECT_EQ(after(&scene::Light::cutoff, -5.0f), 0.0f);
+    EXPECT_EQ(after(&scene::Light::cutoff, 180.0f), 180.0f);
+    EXPECT_EQ(after(&scene::Light::cutoff, 45.5f), 45.5f);
+    EXPECT_EQ(after(&scene::Light::cutoff, std::numeric_limits<float>::quiet_NaN()), 30.0f) << "NaN keeps the old cutoff";
 }
 
 TEST(LightEdits, exponentIsClampedTo0To128) {
-    EXPECT_EQ(after(&Light::exponent, 200.0f), 128.0f);
-    EXPECT_EQ(after(&Light::exponent, -1.0f), 0.0f);
-    EXPECT_EQ(after(&Light::exponent, 17.5f), 17.5f);
+    EXPECT_EQ(after(&scene::Light::exponent, 200.0f), 128.0f);
+    EXPECT_EQ(after(&scene::Light::exponent, -1.0f), 0.0f);
+    EXPECT_EQ(after(&scene::Light::exponent, 17.5f), 17.5f);
 }
 
 TEST(LightEdits, negativeAttenuationIsZeroAndAllZeroIsNotTaken) {
-    Light l = spot();
+    scene::Light l = spot();
     l.attenuation = {-1.0f, 2.0f, -0.5f};
     EXPECT_EQ(checkedLight(spot(), l).attenuation, glm::vec3(0.0f, 2.0f, 0.0f));
     l.attenuation = {0.0f, 0.0f, 0.0f};
@@ -63,7 +63,7 @@ TEST(LightEdits, negativeAttenuationIsZeroAndAllZeroIsNotTaken) {
 }
 
 TEST(LightEdits, aZeroDirectionIsNotTakenAndOthersAreNormalised) {
-    Light l = spot();
+    scene::Light l = spot();
     l.direction = glm::vec3(0.0f);
     EXPECT_EQ(checkedLight(spot(), l).direction, glm::vec3(0.0f, -1.0f, 0.0f));
     l.direction = {3.0f, 0.0f, 4.0f};
@@ -75,19 +75,19 @@ TEST(LightEdits, aZeroDirectionIsNotTakenAndOthersAreNormalised) {
 }
 
 TEST(LightEdits, intensityAbove1IsKeptNegativeIsZeroAndTheTypeNeverChanges) {
-    Light l = spot();
+    scene::Light l = spot();
     l.intensity = {3.0f, -1.0f, 0.5f};
-    l.type = Light::Type::Point;
+    l.type = scene::Light::Type::Point;
     l.position = {1.0f, std::numeric_limits<float>::infinity(), 2.0f};
-    const Light checked = checkedLight(spot(), l);
+    const scene::Light checked = checkedLight(spot(), l);
     EXPECT_EQ(checked.intensity, glm::vec3(3.0f, 0.0f, 0.5f));
-    EXPECT_EQ(checked.type, Light::Type::Spot);
+    EXPECT_EQ(checked.type, scene::Light::Type::Spot);
     EXPECT_EQ(checked.position, glm::vec3(0.0f, 4.0f, 0.0f)) << "a position that is not finite is not taken";
 }
 
 TEST(LightEdits, setLightReportsAChangeOnlyWhenOneWasMade) {
-    Scene s = lamps();
-    Light l = s.lights[0];
+    scene::Scene s = lamps();
+    scene::Light l = s.lights[0];
     EXPECT_FALSE(setLight(s, 0, l));
     l.attenuation = glm::vec3(0.0f);
     EXPECT_FALSE(setLight(s, 0, l)) << "a refused edit changes nothing";
@@ -98,30 +98,30 @@ TEST(LightEdits, setLightReportsAChangeOnlyWhenOneWasMade) {
 }
 
 TEST(NodeLightEdits, refsFollowTraversalOrderAndTheFrameSeesTheEdit) {
-    Scene s = lamps();
+    scene::Scene s = lamps();
     const std::vector<NodeLightRef> refs = nodeLights(s);
     ASSERT_EQ(refs.size(), 3u);
     EXPECT_EQ(refs[0].nodeName, "a");
     EXPECT_EQ(refs[2].childPath, (std::vector<std::size_t>{1, 0}));
     EXPECT_EQ(refs[2].index, 1u);
-    Light moved = *findNodeLight(s, refs[2]);
+    scene::Light moved = *findNodeLight(s, refs[2]);
     moved.position = {0.0f, 0.0f, 5.0f};
     EXPECT_TRUE(setNodeLight(s, refs[2], moved));
     // Placed by node b's translate (0, 10, 0): the k-th ref is world light 1 + k.
-    const std::vector<Light> world = worldLights(s, s.parameterValues());
+    const std::vector<scene::Light> world = scene::worldLights(s, s.parameterValues());
     ASSERT_EQ(world.size(), 4u);
     EXPECT_EQ(world[3].position, glm::vec3(0.0f, 10.0f, 5.0f));
     EXPECT_EQ(world[1].position, glm::vec3(1.0f, 0.0f, 0.0f));
 }
 
 TEST(NodeLightEdits, aRefTheTreeNoLongerHasFindsNothingAndEditsNothing) {
-    Scene s = lamps();
+    scene::Scene s = lamps();
     const NodeLightRef gone{{1, 3}, 0, "c"};
     EXPECT_EQ(findNodeLight(s, gone), nullptr);
-    EXPECT_FALSE(setNodeLight(s, gone, Light{}));
+    EXPECT_FALSE(setNodeLight(s, gone, scene::Light{}));
     const NodeLightRef past{{0}, 1, "a"};
     EXPECT_EQ(findNodeLight(s, past), nullptr);
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

@@ -8,14 +8,14 @@
 
 #include <cmath>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 namespace {
 
 using test::expectNear;
 using test::rad;
 
-Camera camera(glm::vec3 eye, glm::vec3 center, glm::vec3 up) {
-    Camera c;
+scene::Camera camera(glm::vec3 eye, glm::vec3 center, glm::vec3 up) {
+    scene::Camera c;
     c.eye = eye;
     c.center = center;
     c.up = up;
@@ -26,10 +26,10 @@ Camera camera(glm::vec3 eye, glm::vec3 center, glm::vec3 up) {
 }
 
 // The robot arm scene's camera: an oblique view, not aligned with any axis.
-const Camera kArm = camera({6, 5, 9}, {0, 2, 0}, {0, 1, 0});
-const Camera kFront = camera({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
+const scene::Camera kArm = camera({6, 5, 9}, {0, 2, 0}, {0, 1, 0});
+const scene::Camera kFront = camera({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
 
-void expectCamera(const Camera& actual, const Camera& expected, double tolerance) {
+void expectCamera(const scene::Camera& actual, const scene::Camera& expected, double tolerance) {
     expectNear(actual.eye, glm::dvec3(expected.eye), tolerance);
     expectNear(actual.center, glm::dvec3(expected.center), tolerance);
     expectNear(actual.up, glm::dvec3(expected.up), 0.0);
@@ -38,7 +38,7 @@ void expectCamera(const Camera& actual, const Camera& expected, double tolerance
     EXPECT_EQ(actual.far, expected.far);
 }
 
-glm::dvec3 offset(const Camera& c) { return glm::dvec3(c.eye - c.center); }
+glm::dvec3 offset(const scene::Camera& c) { return glm::dvec3(c.eye - c.center); }
 
 TEST(OrbitCamera, startsAtTheSceneCamera) {
     const OrbitCamera orbit(kArm);
@@ -93,7 +93,7 @@ TEST(OrbitCamera, verticalDragChangesPitchByDOverFourAndKeepsYawAndDistance) {
 // The eye stays on the same side of up, the right vector keeps its direction, and the
 // view never becomes parallel to up: lookAt stays well defined and does not flip.
 void expectNoFlipAt(const OrbitCamera& orbit, double pitchSign) {
-    const Camera c = orbit.camera();
+    const scene::Camera c = orbit.camera();
     EXPECT_NEAR(orbit.pitchDegrees(), pitchSign * OrbitCamera::kMaxPitchDegrees, 1e-5);
     expectNear(c.up, glm::dvec3(0, 1, 0), 0.0);
     const glm::dvec3 o = offset(c);
@@ -101,7 +101,7 @@ void expectNoFlipAt(const OrbitCamera& orbit, double pitchSign) {
     EXPECT_GT(o.z, 0.0) << "the eye stays on its side of the pole";
     const glm::dvec3 forward = glm::normalize(-o);
     EXPECT_NEAR(glm::length(glm::cross(forward, glm::dvec3(0, 1, 0))), std::cos(rad(89)), 1e-5);
-    const glm::mat4 view = lookAt(c.eye, c.center, c.up);
+    const glm::mat4 view = scene::lookAt(c.eye, c.center, c.up);
     expectNear(glm::vec3(view[0][0], view[1][0], view[2][0]), glm::dvec3(1, 0, 0), 1e-5);
 }
 
@@ -135,7 +135,7 @@ TEST(OrbitCamera, dollyInByManyStepsNeverReachesTheCentre) {
     const glm::vec3 forward = glm::normalize(kArm.center - kArm.eye);
     for (int i = 0; i < 1000; ++i) orbit.dolly(3.0f);
     orbit.dolly(1e9f);
-    const Camera c = orbit.camera();
+    const scene::Camera c = orbit.camera();
     EXPECT_GT(orbit.distance(), 0.0f);
     EXPECT_NEAR(orbit.distance(), 0.01 * std::sqrt(126.0), 1e-6);
     EXPECT_EQ(orbit.distance(), orbit.minDistance());
@@ -148,7 +148,7 @@ TEST(OrbitCamera, dollyOutClampsAtHalfTheFarPlane) {
     for (int i = 0; i < 1000; ++i) orbit.dolly(-3.0f);
     EXPECT_EQ(orbit.distance(), 50.0f);
     EXPECT_EQ(orbit.maxDistance(), 50.0f);
-    Camera wide = kFront;
+    scene::Camera wide = kFront;
     wide.far = 10000.0f;
     OrbitCamera far(wide);  // now 100x the distance is the nearer limit
     far.dolly(-1e6f);
@@ -159,7 +159,7 @@ TEST(OrbitCamera, panMovesCentreAndEyeByTheSameVectorAcrossTheView) {
     const float height = 600.0f, dx = 40.0f;
     OrbitCamera orbit(kArm);
     orbit.pan(dx, 0.0f, height);
-    const Camera c = orbit.camera();
+    const scene::Camera c = orbit.camera();
     const glm::dvec3 moved = glm::dvec3(c.center - kArm.center);
     expectNear(glm::dvec3(c.eye - kArm.eye), moved, 1e-5);
     const double worldPerPixel = 2 * std::sqrt(126.0) * std::tan(rad(20)) / height;
@@ -175,9 +175,9 @@ TEST(OrbitCamera, panKeepsTheGrabbedPointAtTheCentreDepthUnderTheCursor) {
     orbit.orbit(90.0f, 40.0f);
     const glm::vec3 grabbed = orbit.camera().center;  // under the cursor at the image centre
     orbit.pan(dx, dy, height);
-    const Camera c = orbit.camera();
+    const scene::Camera c = orbit.camera();
     const glm::vec4 clip =
-        perspective(c.fovy, width / height, c.near, c.far) * lookAt(c.eye, c.center, c.up) * glm::vec4(grabbed, 1);
+        scene::perspective(c.fovy, width / height, c.near, c.far) * scene::lookAt(c.eye, c.center, c.up) * glm::vec4(grabbed, 1);
     // Vulkan NDC: +y is down the image, like window coordinates.
     EXPECT_NEAR(clip.x / clip.w * width / 2, dx, 1e-3);
     EXPECT_NEAR(clip.y / clip.w * height / 2, dy, 1e-3);
@@ -206,9 +206,9 @@ TEST(OrbitCamera, resetRestoresTheSceneCameraAfterOrbitPanAndDolly) {
 TEST(OrbitCamera, frameTakesTheFittedCameraAsItsBaseUntilReset) {
     OrbitCamera orbit(kArm);
     orbit.orbit(80.0f, -20.0f);
-    const Camera now = orbit.camera();
+    const scene::Camera now = orbit.camera();
     const glm::vec3 toEye = glm::normalize(now.eye - now.center);
-    Camera fitted = now;  // what fitCamera gives: the same direction, a new centre, distance, near and far
+    scene::Camera fitted = now;  // what fitCamera gives: the same direction, a new centre, distance, near and far
     fitted.center = {100.0f, -4.0f, 30.0f};
     fitted.eye = fitted.center + 400.0f * toEye;
     fitted.near = 390.0f;
@@ -220,7 +220,7 @@ TEST(OrbitCamera, frameTakesTheFittedCameraAsItsBaseUntilReset) {
     EXPECT_NEAR(orbit.minDistance(), 4.0, 1e-4);
     EXPECT_NEAR(orbit.maxDistance(), 400.0, 1e-3) << "half the far plane is nearer than the eye";
     orbit.dolly(1.0f);
-    const Camera moved = orbit.camera();
+    const scene::Camera moved = orbit.camera();
     expectNear(moved.center, glm::dvec3(fitted.center), 0.0);
     expectNear(offset(moved), 0.9 * glm::dvec3(fitted.eye - fitted.center), 1e-2);
     EXPECT_EQ(moved.near, 390.0f);
@@ -231,7 +231,7 @@ TEST(OrbitCamera, frameTakesTheFittedCameraAsItsBaseUntilReset) {
 }
 
 TEST(OrbitCamera, worksAboutAZUpVector) {
-    const Camera zUp = camera({5, 0, 0}, {1, 1, 1}, {0, 0, 2});  // up need not be unit
+    const scene::Camera zUp = camera({5, 0, 0}, {1, 1, 1}, {0, 0, 2});  // up need not be unit
     OrbitCamera orbit(zUp);
     expectCamera(orbit.camera(), zUp, 1e-5);
     orbit.orbit(360.0f, 0.0f);  // 90 degrees about +z: the eye goes to its right, +y
@@ -247,4 +247,4 @@ TEST(OrbitCamera, worksAboutAZUpVector) {
 }
 
 }  // namespace
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

@@ -19,10 +19,10 @@ namespace {
 
 using render::ShadingMode;
 
-scene::Scene robotArm() { return scene::loadScene(std::filesystem::path(VKPHONG_SCENES) / "robot_arm.json"); }
+scene::Scene robotArm() { return scenefile::loadScene(std::filesystem::path(VKPHONG_SCENES) / "robot_arm.json"); }
 
 scene::Scene withoutParameters() {
-    return scene::parseScene(R"({ "format": "vkphong-scene/1",
+    return scenefile::parseScene(R"({ "format": "vkphong-scene/1",
         "camera": { "eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0] },
         "materials": { "grey": { "kd": [0.5, 0.5, 0.5] } },
         "root": { "geometry": [ { "mesh": "box", "material": "grey" } ] } })",
@@ -35,7 +35,7 @@ constexpr std::size_t kTheta = 0, kPsi = 2, kH1 = 3, kH3 = 5;
 class Keys : public ::testing::Test {
 protected:
     scene::Scene arm = robotArm();
-    scene::Controls controls{arm};
+    viewer::Controls controls{arm};
     ViewState view;
 
     Request press(int key, bool shift = false) {
@@ -153,7 +153,7 @@ TEST_F(Keys, unboundKeysHaveNoBinding) {
 
 TEST(KeysWithoutParameters, parameterKeysAreNoOps) {
     const scene::Scene empty = withoutParameters();
-    scene::Controls controls(empty);
+    viewer::Controls controls(empty);
     ViewState view;
     for (Action a : {Action::NextJoint, Action::PreviousJoint, Action::JointStepUp, Action::JointStepDown,
                      Action::JointBigStepUp, Action::JointBigStepDown})
@@ -166,7 +166,7 @@ TEST(KeysWithoutParameters, parameterKeysAreNoOps) {
 // drawn sphere's, the direction stays, the distance is r / sin(half the narrower field)
 // at the window's aspect and near/far enclose the sphere (camera_fit.h's closed forms).
 TEST_F(Keys, frameAllFitsTheOrbitCameraToWhatTheSlidersDrawKeepingTheDirection) {
-    scene::OrbitCamera camera(arm.camera);
+    viewer::OrbitCamera camera(arm.camera);
     camera.orbit(120.0f, -40.0f);
     camera.dolly(-20.0f);
     view.selectedJoint = 1;  // phi: the upper arm swings, and the bounds with it
@@ -177,7 +177,7 @@ TEST_F(Keys, frameAllFitsTheOrbitCameraToWhatTheSlidersDrawKeepingTheDirection) 
     const glm::vec3 direction = glm::normalize(camera.camera().eye - camera.camera().center);
     for (const float aspect : {1.0f, 16.0f / 9.0f, 9.0f / 16.0f}) {
         SCOPED_TRACE(aspect);
-        scene::OrbitCamera framed = camera;
+        viewer::OrbitCamera framed = camera;
         frameAll(framed, arm, controls.parameterValues(), aspect);
         const scene::Camera c = framed.camera();
         EXPECT_EQ(c.center, now.center);
@@ -198,9 +198,9 @@ TEST_F(Keys, frameAllFitsTheOrbitCameraToWhatTheSlidersDrawKeepingTheDirection) 
 }
 
 TEST(FrameAll, aSceneThatDrawsNothingLeavesTheCameraAlone) {
-    const scene::Scene empty = scene::parseScene(R"({ "format": "vkphong-scene/1",
+    const scene::Scene empty = scenefile::parseScene(R"({ "format": "vkphong-scene/1",
         "camera": { "eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0] }, "root": {} })", "empty.json");
-    scene::OrbitCamera camera(empty.camera);
+    viewer::OrbitCamera camera(empty.camera);
     camera.dolly(-3.0f);
     const scene::Camera before = camera.camera();
     frameAll(camera, empty, empty.parameterValues(), 1.0f);
@@ -209,9 +209,9 @@ TEST(FrameAll, aSceneThatDrawsNothingLeavesTheCameraAlone) {
 }
 
 TEST(KeepSelection, followsTheNameAcrossAReloadOrFallsBackToTheFirst) {
-    scene::Controls controls(robotArm());
+    viewer::Controls controls(robotArm());
     ViewState view;
-    controls.adoptScene(scene::parseScene(R"({ "format": "vkphong-scene/1",
+    controls.adoptScene(scenefile::parseScene(R"({ "format": "vkphong-scene/1",
         "camera": { "eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0] },
         "parameters": { "d": { "value": 4 }, "psi": { "value": 0 } },
         "root": {} })", "reload.json"));

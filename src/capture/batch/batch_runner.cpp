@@ -139,7 +139,7 @@ struct InFlight {
 
 class Batch {
 public:
-    Batch(const CaptureOptions& options, const scene::Scene& scene, const scene::NodePaths& paths,
+    Batch(const CaptureOptions& options, const scene::Scene& scene, const scenefile::NodePaths& paths,
           const batch::FramePlan& plan, batch::IndexRange frames, Outputs& outputs)
         : options_(options),
           scene_(scene),
@@ -239,7 +239,7 @@ private:
         const batch::FrameSpec spec = plan_.frame(index);
         const scene::Pose& pose = poses_.apply(spec);
         if (index == frames_.first)
-            for (const std::string& w : scene::singularTransformWarnings(scene_, paths_, pose.parameters))
+            for (const std::string& w : scenefile::singularTransformWarnings(scene_, paths_, pose.parameters))
                 std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
         const render::PreparedFrame frame = render::prepareFrame(scene_, pose, float(width()) / float(height()), shading_);
 
@@ -281,7 +281,7 @@ private:
 
     const CaptureOptions& options_;
     const scene::Scene& scene_;  // as loaded: each frame draws it at its own pose
-    const scene::NodePaths& paths_;  // for the warnings' JSON paths
+    const scenefile::NodePaths& paths_;  // for the warnings' JSON paths
     FramePoses poses_;
     const batch::FramePlan& plan_;
     const batch::IndexRange frames_;
@@ -310,7 +310,7 @@ int runBatchCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
     if (!options.batch.manifest.empty()) checkReadableOutput(options.batch.manifest, Field::Manifest);
-    scene::NodePaths paths;
+    scenefile::NodePaths paths;
     scene::Scene scene = loadSceneFile(ro, &paths);
     for (const std::string& warning : scene.loadWarnings) std::fprintf(stderr, "vkphong: warning: %s\n", warning.c_str());
     const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });

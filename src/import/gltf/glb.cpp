@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON" read little-endian
@@ -49,4 +49,4 @@ GlbChunks splitGlb(std::string_view bytes, const std::string& file) {
     return chunks;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 struct GlbChunks {
     std::string_view json;
@@ -20,4 +20,4 @@ bool isGlb(std::string_view bytes);
 // that is not JSON.
 GlbChunks splitGlb(std::string_view bytes, const std::string& file);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -10,12 +10,12 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 // More elements than the triangle limit could ever use are refused before anything
 // is allocated for them (an accessor without a buffer view costs no bytes in the file).
-constexpr std::size_t kMaxElements = 3 * kMaxObjTriangles;
+constexpr std::size_t kMaxElements = 3 * scene::kMaxObjTriangles;
 
 constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE, kUByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
               kShort = TINYGLTF_COMPONENT_TYPE_SHORT, kUShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
@@ -247,4 +247,4 @@ std::vector<std::uint32_t> AccessorReader::indices(int accessor, const std::stri
     return out;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // What an accessor is read as, and which component types that allows.
 enum class AccessorUse { Position, Normal, Index, TexCoord, Color };
@@ -56,4 +56,4 @@ private:
     std::string file_;
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -14,7 +14,7 @@
 #include <optional>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 // One element of the document and its path.
@@ -413,4 +413,4 @@ private:
 
 void checkGltfJson(const Json& document, const std::string& file) { GltfCheck(document, file).run(); }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

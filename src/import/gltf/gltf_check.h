@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // Extensions vkphong reads or may safely ignore when a file requires them.
 inline constexpr const char* kSupportedGltfExtensions[] = {"KHR_mesh_quantization",
@@ -19,4 +19,4 @@ inline constexpr const char* kSupportedGltfExtensions[] = {"KHR_mesh_quantizatio
 // wrong JSON type, a number out of its range, an index past the array it names.
 void checkGltfJson(const Json& document, const std::string& file);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what); }
@@ -142,7 +142,7 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        vkphong::scene::fail(file_ + ": " + where + ": " + what);
+        vkphong::import::fail(file_ + ": " + where + ": " + what);
     }
 
     // The payload's bytes under a name no relative uri decodes to (a NUL in a path).
@@ -287,4 +287,4 @@ GltfFile readGltfFile(const std::filesystem::path& path) {
     return out;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 struct GltfFile {
     tinygltf::Model model;
@@ -28,4 +28,4 @@ struct GltfFile {
 // missing one is refused and a viewer can watch it) and kept encoded in Image::image.
 GltfFile readGltfFile(const std::filesystem::path& path);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -13,7 +13,7 @@
 #include <set>
 #include <utility>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 [[noreturn]] void fail(const std::string& file, const std::string& where, const std::string& what) {
@@ -78,13 +78,13 @@ std::vector<int> sceneRoots(const tinygltf::Model& model, const std::vector<int>
     return roots;
 }
 
-Value literal(double x) { return Value{static_cast<float>(x), std::nullopt, false}; }
+scene::Value literal(double x) { return scene::Value{static_cast<float>(x), std::nullopt, false}; }
 
 // A translate, scale or matrix operation of the numbers `v` (3, or 16 column-major).
-TransformOp literalOp(TransformOp::Kind kind, const std::vector<double>& v) {
-    TransformOp op;
+scene::TransformOp literalOp(scene::TransformOp::Kind kind, const std::vector<double>& v) {
+    scene::TransformOp op;
     op.kind = kind;
-    if (kind == TransformOp::Kind::Matrix) {
+    if (kind == scene::TransformOp::Kind::Matrix) {
         for (std::size_t i = 0; i < op.matrix.size(); ++i) op.matrix[i] = literal(v[i]);
     } else {
         for (std::size_t i = 0; i < op.vector.size(); ++i) op.vector[i] = literal(v[i]);
@@ -94,12 +94,12 @@ TransformOp literalOp(TransformOp::Kind kind, const std::vector<double>& v) {
 
 // The quaternion (x, y, z, w), normalised, is a rotation by 2 atan2(|xyz|, w) about xyz;
 // none when it is the identity.
-std::optional<TransformOp> rotationOp(const std::vector<double>& q, const std::string& file, const std::string& where) {
+std::optional<scene::TransformOp> rotationOp(const std::vector<double>& q, const std::string& file, const std::string& where) {
     const glm::dvec3 v(q[0], q[1], q[2]);
     if (!(glm::length(glm::dvec4(v, q[3])) > 0.0)) fail(file, where + ".rotation", "a rotation quaternion must not be zero");
     if (!(glm::length(v) > 0.0)) return std::nullopt;
-    TransformOp op;
-    op.kind = TransformOp::Kind::Rotate;
+    scene::TransformOp op;
+    op.kind = scene::TransformOp::Kind::Rotate;
     op.angle = literal(2.0 * std::atan2(glm::length(v), q[3]) * 180.0 / std::numbers::pi);
     const glm::dvec3 axis = glm::normalize(v);
     op.vector = {literal(axis.x), literal(axis.y), literal(axis.z)};
@@ -108,20 +108,20 @@ std::optional<TransformOp> rotationOp(const std::vector<double>& q, const std::s
 
 // The node's edge as the operations it reads as: matrix, or translate, rotate, scale
 // (T * R * S) for the properties present, each multiplied on the right.
-Transform edgeOf(const tinygltf::Node& n, const std::string& file, const std::string& where) {
-    if (n.matrix.size() == 16) return {literalOp(TransformOp::Kind::Matrix, n.matrix)};
-    Transform t;
-    if (n.translation.size() == 3) t.push_back(literalOp(TransformOp::Kind::Translate, n.translation));
+scene::Transform edgeOf(const tinygltf::Node& n, const std::string& file, const std::string& where) {
+    if (n.matrix.size() == 16) return {literalOp(scene::TransformOp::Kind::Matrix, n.matrix)};
+    scene::Transform t;
+    if (n.translation.size() == 3) t.push_back(literalOp(scene::TransformOp::Kind::Translate, n.translation));
     if (n.rotation.size() == 4) {
         if (auto r = rotationOp(n.rotation, file, where)) t.push_back(*r);
     }
-    if (n.scale.size() == 3) t.push_back(literalOp(TransformOp::Kind::Scale, n.scale));
+    if (n.scale.size() == 3) t.push_back(literalOp(scene::TransformOp::Kind::Scale, n.scale));
     return t;
 }
 
 class Importer {
 public:
-    Importer(GltfFile&& file, const std::filesystem::path& path, const ImportBudget& budget)
+    Importer(GltfFile&& file, const std::filesystem::path& path, const scene::ImportBudget& budget)
         : gltf_(std::move(file)), model_(gltf_.model), file_(path.string()), budget_(budget),
           reader_(model_, file_) {}
 
@@ -141,10 +141,10 @@ public:
     }
 
 private:
-    Material material(std::size_t i) {
+    scene::Material material(std::size_t i) {
         const tinygltf::Material& m = model_.materials[i];
         const std::string where = "materials[" + std::to_string(i) + "]";
-        Material out = phongFromGltf(m, m.name.empty() ? where : m.name);
+        scene::Material out = phongFromGltf(m, m.name.empty() ? where : m.name);
         const tinygltf::TextureInfo& base = m.pbrMetallicRoughness.baseColorTexture;
         if (base.index >= 0) {
             out.texture = textures_.texture(base.index, where + ".pbrMetallicRoughness.baseColorTexture");
@@ -153,15 +153,15 @@ private:
         return out;
     }
 
-    Node node(std::size_t index, int depth) {
+    scene::Node node(std::size_t index, int depth) {
         const tinygltf::Node& n = model_.nodes[index];
         const std::string where = nodeAt(index);
-        if (depth > kMaxNodeDepth) fail(file_, where, "nodes nested deeper than " + std::to_string(kMaxNodeDepth));
+        if (depth > scene::kMaxNodeDepth) fail(file_, where, "nodes nested deeper than " + std::to_string(scene::kMaxNodeDepth));
         if (budget_.nodes + ++out_.nodeCount > budget_.limits.nodes) {
             fail(file_, where, "at most " + std::to_string(budget_.limits.nodes) + " nodes are supported");
         }
         out_.preorder.push_back(index);
-        Node out;
+        scene::Node out;
         out.name = n.name;
         out.transform = edgeOf(n, file_, where);
         if (n.mesh >= 0) addGeometry(std::size_t(n.mesh), out);
@@ -179,7 +179,7 @@ private:
     void noteCamera(std::size_t c, const std::string& where) {
         if (out_.cameras[c]) return;  // the first node in traversal order places it
         const tinygltf::Camera& camera = model_.cameras[c];
-        ImportedCamera imported;
+        scene::ImportedCamera imported;
         imported.nodePath = path_;
         imported.node = where;
         imported.orthographic = camera.type == "orthographic";
@@ -197,10 +197,10 @@ private:
 
     // Counted against the 8-light limit with what the scene holds already, so the
     // message names the glTF node that passes it.
-    void addLight(std::size_t light, Node& node, const std::string& where) {
-        if (budget_.lights + ++out_.lightCount > kMaxLights) {
+    void addLight(std::size_t light, scene::Node& node, const std::string& where) {
+        if (budget_.lights + ++out_.lightCount > scene::kMaxLights) {
             fail(file_, where + ".extensions.KHR_lights_punctual.light",
-                 "at most " + std::to_string(kMaxLights) + " lights are supported (the scene's and the models' together); "
+                 "at most " + std::to_string(scene::kMaxLights) + " lights are supported (the scene's and the models' together); "
                  "this is light " + std::to_string(budget_.lights + out_.lightCount));
         }
         const tinygltf::Light& l = model_.lights[light];
@@ -208,7 +208,7 @@ private:
         node.lights.push_back(lightFromGltf(l));
     }
 
-    void addGeometry(std::size_t mesh, Node& node) {
+    void addGeometry(std::size_t mesh, scene::Node& node) {
         const tinygltf::Mesh& m = model_.meshes[mesh];
         for (std::size_t k = 0; k < m.primitives.size(); ++k) {
             const tinygltf::Primitive& p = m.primitives[k];
@@ -220,7 +220,7 @@ private:
             if (budget_.geometry + ++out_.geometryCount > budget_.limits.geometry) {
                 fail(file_, where, "at most " + std::to_string(budget_.limits.geometry) + " geometry items are supported");
             }
-            Geometry g;
+            scene::Geometry g;
             g.mesh = meshIndex(mesh, k, where);
             g.material = p.material >= 0 ? std::uint32_t(p.material) : defaultMaterial();
             node.geometry.push_back(g);
@@ -301,7 +301,7 @@ private:
     GltfFile gltf_;
     const tinygltf::Model& model_;
     std::string file_;
-    ImportBudget budget_;
+    scene::ImportBudget budget_;
     AccessorReader reader_;
     ImportedModel out_;
     GltfTextures textures_{model_, file_, out_.textures};
@@ -314,7 +314,7 @@ private:
 
 }  // namespace
 
-ImportedModel importGltf(const std::filesystem::path& path, const ImportBudget& budget) {
+ImportedModel importGltf(const std::filesystem::path& path, const scene::ImportBudget& budget) {
     GltfFile file;
     try {
         file = readGltfFile(path);
@@ -332,4 +332,4 @@ ImportedModel importGltf(const std::filesystem::path& path, const ImportBudget& 
     }
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

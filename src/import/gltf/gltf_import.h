@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // Imports the default scene (or scene 0; with no scenes, every node without a parent).
 // ImportedModel::preorder gives each node's glTF index, so that warnings about their
 // transforms can name the glTF node. Throws ImportError "FILE: GLTF.PATH: what".
-ImportedModel importGltf(const std::filesystem::path& path, const ImportBudget& budget);
+ImportedModel importGltf(const std::filesystem::path& path, const scene::ImportBudget& budget);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

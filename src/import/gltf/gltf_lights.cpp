@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 float spotExponent(double inner, double outer) {
     const double m = 0.5 * (inner + outer);
@@ -14,21 +14,21 @@ float spotExponent(double inner, double outer) {
     return static_cast<float>(std::clamp(2.0 * std::log(t) / logCos, 0.0, 128.0));
 }
 
-Light lightFromGltf(const tinygltf::Light& light) {
-    Light out;
+scene::Light lightFromGltf(const tinygltf::Light& light) {
+    scene::Light out;
     const glm::vec3 color = light.color.size() == 3
                                 ? glm::vec3(float(light.color[0]), float(light.color[1]), float(light.color[2]))
                                 : glm::vec3(1.0f);
     out.intensity = color * static_cast<float>(light.intensity / std::numbers::pi);
     if (light.type == "directional") {
-        out.type = Light::Type::Directional;
+        out.type = scene::Light::Type::Directional;
         out.toLight = {0.0f, 0.0f, 1.0f};  // it shines down -z: towards it is +z
         return out;
     }
-    out.type = light.type == "spot" ? Light::Type::Spot : Light::Type::Point;
+    out.type = light.type == "spot" ? scene::Light::Type::Spot : scene::Light::Type::Point;
     out.position = glm::vec3(0.0f);
     out.attenuation = {0.0f, 0.0f, 1.0f};
-    if (out.type == Light::Type::Spot) {
+    if (out.type == scene::Light::Type::Spot) {
         out.direction = {0.0f, 0.0f, -1.0f};
         out.cutoff = std::min(static_cast<float>(light.spot.outerConeAngle * 180.0 / std::numbers::pi), 90.0f);
         out.exponent = spotExponent(light.spot.innerConeAngle, light.spot.outerConeAngle);
@@ -42,4 +42,4 @@ std::optional<std::size_t> nodeLightIndex(const tinygltf::Node& node) {
     return static_cast<std::size_t>(ext->second.Get("light").GetNumberAsInt());
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -9,14 +9,14 @@
 #include <optional>
 #include <tiny_gltf.h>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // glTF's photometric intensity (lux for directional, candela for point and spot) with
 // the Lambertian 1/pi moved into Ld: Ld = color * intensity / pi, so that a diffuse
 // surface comes out as a glTF viewer computes it before exposure and tone mapping.
 // Point and spot lights fall off with the inverse square, attenuation (0, 0, 1).
 // `range` is not representable (GL lights have none) and is ignored.
-Light lightFromGltf(const tinygltf::Light& light);
+scene::Light lightFromGltf(const tinygltf::Light& light);
 
 // GL's spot exponent approximating glTF's smooth falloff between the inner and outer
 // cone angles (radians): the exponent e with cos(m)^e equal to glTF's factor t^2 at the
@@ -27,4 +27,4 @@ float spotExponent(double inner, double outer);
 // The node's extensions.KHR_lights_punctual.light, if it has one (checked by gltf_check).
 std::optional<std::size_t> nodeLightIndex(const tinygltf::Node& node);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

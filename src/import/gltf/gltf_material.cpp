@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 float shininessFor(double roughness) {
@@ -32,11 +32,11 @@ glm::vec3 rgb(const std::vector<double>& v, glm::vec3 fallback) {
 
 }  // namespace
 
-Material phongFromGltf(const tinygltf::Material& m, std::string name) {
+scene::Material phongFromGltf(const tinygltf::Material& m, std::string name) {
     const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
     const glm::vec3 base = rgb(pbr.baseColorFactor, glm::vec3(1.0f));
     const auto metallic = static_cast<float>(std::clamp(pbr.metallicFactor, 0.0, 1.0));
-    Material out;
+    scene::Material out;
     out.name = std::move(name);
     out.kd = base * (1.0f - 0.5f * metallic);
     out.ka = out.kd;
@@ -47,4 +47,4 @@ Material phongFromGltf(const tinygltf::Material& m, std::string name) {
     return out;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

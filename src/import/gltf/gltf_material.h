@@ -9,11 +9,11 @@
 
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // kd = base * (1 - metallic / 2), ka = kd, ks = mix(0.04, base, metallic),
 // shininess = 2 / alpha^2 - 2 with alpha = roughness^2 (at most kMaxShininess),
 // ke = emissiveFactor * emissiveStrength, clamped to 1. `base` is baseColorFactor's RGB.
-Material phongFromGltf(const tinygltf::Material& m, std::string name);
+scene::Material phongFromGltf(const tinygltf::Material& m, std::string name);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

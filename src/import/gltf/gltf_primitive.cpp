@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 std::size_t cornerCount(const AccessorReader& reader, const tinygltf::Primitive& p) {
@@ -56,8 +56,8 @@ struct Attributes {
     std::vector<glm::vec2> uvs;     // absent: (0, 0)
     std::vector<glm::vec3> colors;  // absent: white
 
-    Vertex vertex(std::uint32_t v, const glm::vec3& normal) const {
-        Vertex out{positions[v], normal};
+    scene::Vertex vertex(std::uint32_t v, const glm::vec3& normal) const {
+        scene::Vertex out{positions[v], normal};
         if (!uvs.empty()) out.uv = uvs[v];
         if (!colors.empty()) out.color = colors[v];
         return out;
@@ -71,8 +71,8 @@ glm::vec3 faceNormal(const std::vector<glm::vec3>& p, const std::uint32_t* t) {
 bool usable(const glm::vec3& n) { return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) && glm::length(n) > 0.0f; }
 
 // Each triangle its own three vertices with its face normal.
-Mesh flatMesh(const Attributes& a, const std::vector<std::uint32_t>& triangles) {
-    Mesh mesh;
+scene::Mesh flatMesh(const Attributes& a, const std::vector<std::uint32_t>& triangles) {
+    scene::Mesh mesh;
     mesh.indices.reserve(triangles.size());
     mesh.vertices.reserve(triangles.size());
     for (std::size_t t = 0; t < triangles.size(); t += 3) {
@@ -196,4 +196,4 @@ PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primit
     return smoothMesh(a, std::move(triangles));
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN; POINTS and the LINE modes are not drawn.
 bool isTriangleMode(int mode);
@@ -20,7 +20,7 @@ bool isTriangleMode(int mode);
 std::size_t triangleCount(const AccessorReader& reader, const tinygltf::Primitive& p);
 
 struct PrimitiveMesh {
-    Mesh mesh;
+    scene::Mesh mesh;
     std::size_t repairedNormals = 0;  // zero or non-finite normals replaced (see primitiveMesh)
 };
 
@@ -32,4 +32,4 @@ struct PrimitiveMesh {
 // without area are dropped. Throws std::runtime_error "FILE: where...: what".
 PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& where);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

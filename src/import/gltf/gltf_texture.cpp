@@ -4,19 +4,20 @@
 
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
-Wrap wrapOf(int mode) {
-    if (mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return Wrap::ClampToEdge;
-    if (mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return Wrap::MirroredRepeat;
-    return Wrap::Repeat;
+scene::Wrap wrapOf(int mode) {
+    if (mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return scene::Wrap::ClampToEdge;
+    if (mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return scene::Wrap::MirroredRepeat;
+    return scene::Wrap::Repeat;
 }
 
 }  // namespace
 
-Sampler samplerFromGltf(const tinygltf::Sampler* s) {
-    Sampler out;
+scene::Sampler samplerFromGltf(const tinygltf::Sampler* s) {
+    using scene::Filter;
+    scene::Sampler out;
     if (!s) return out;
     out.wrapU = wrapOf(s->wrapS);
     out.wrapV = wrapOf(s->wrapT);
@@ -43,7 +44,7 @@ std::uint32_t GltfTextures::texture(int index, const std::string& where) {
     const std::string name = "images[" + std::to_string(t.source) + "]" + (image.uri.empty() ? "" : " " + image.uri);
     // readGltfFile keeps each image's encoded bytes in `image` (gltf_file.cpp).
     const std::string_view bytes(reinterpret_cast<const char*>(image.image.data()), image.image.size());
-    Texture decoded;
+    scene::Texture decoded;
     try {
         decoded = decodeTexture(bytes, name);
     } catch (const std::runtime_error& e) {
@@ -58,4 +59,4 @@ std::uint32_t GltfTextures::texture(int index, const std::string& where) {
     return at;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

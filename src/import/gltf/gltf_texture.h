@@ -13,15 +13,15 @@
 #include <utility>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // glTF's sampler (WebGL enums) in vkphong's terms. An undefined filter is linear with
 // linear mipmaps, an undefined wrap is REPEAT, as the specification's defaults.
-Sampler samplerFromGltf(const tinygltf::Sampler* sampler);
+scene::Sampler samplerFromGltf(const tinygltf::Sampler* sampler);
 
 class GltfTextures {
 public:
-    GltfTextures(const tinygltf::Model& model, std::string file, std::vector<Texture>& out)
+    GltfTextures(const tinygltf::Model& model, std::string file, std::vector<scene::Texture>& out)
         : model_(model), file_(std::move(file)), out_(out) {}
 
     // The index in `out` of textures[index] (`where`: the JSON path naming it, for
@@ -31,8 +31,8 @@ public:
 private:
     const tinygltf::Model& model_;
     std::string file_;
-    std::vector<Texture>& out_;
+    std::vector<scene::Texture>& out_;
     std::map<std::pair<int, int>, std::uint32_t> made_;  // (image, sampler) -> index in out_
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
-Mesh loadObj(const std::filesystem::path& path, std::size_t maxTriangles, std::vector<std::string>* warnings) {
+scene::Mesh loadObj(const std::filesystem::path& path, std::size_t maxTriangles, std::vector<std::string>* warnings) {
     const ObjData data = parseObj(path, nullptr);
     if (const std::size_t triangles = objTriangleCount(data); triangles > maxTriangles) {
         throw std::runtime_error(path.string() + ": at most " + std::to_string(maxTriangles) +
@@ -23,4 +23,4 @@ Mesh loadObj(const std::filesystem::path& path, std::size_t maxTriangles, std::v
     return std::move(built.groups.front().mesh);
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

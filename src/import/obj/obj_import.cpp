@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <map>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 // The names of usemtl lines no .mtl defined, each once, from tinyobjloader's warning
@@ -29,7 +29,7 @@ std::vector<std::string> unknownMaterials(const std::string& warnings) {
 
 class ObjImporter {
 public:
-    ObjImporter(const std::filesystem::path& path, const ImportBudget& budget)
+    ObjImporter(const std::filesystem::path& path, const scene::ImportBudget& budget)
         : path_(path), file_(path.string()), budget_(budget), mtl_(path) {}
 
     ImportedModel run() {
@@ -58,8 +58,8 @@ private:
 
     // Counted before the faces are built, as glTF import counts its accessors.
     void checkBudget(std::size_t triangles) const {
-        const Limits& limits = budget_.limits;
-        if (budget_.depth + 1 > kMaxNodeDepth) fail("nodes nested deeper than " + std::to_string(kMaxNodeDepth));
+        const scene::Limits& limits = budget_.limits;
+        if (budget_.depth + 1 > scene::kMaxNodeDepth) fail("nodes nested deeper than " + std::to_string(scene::kMaxNodeDepth));
         if (budget_.nodes + 1 > limits.nodes) fail("at most " + std::to_string(limits.nodes) + " nodes are supported");
         if (triangles > limits.meshTriangles) {
             fail("at most " + std::to_string(limits.meshTriangles) + " triangles per model file are supported, got " +
@@ -71,8 +71,8 @@ private:
         }
     }
 
-    Material material(const tinyobj::material_t& m, std::size_t index) {
-        Material out = phongFromMtl(m);
+    scene::Material material(const tinyobj::material_t& m, std::size_t index) {
+        scene::Material out = phongFromMtl(m);
         if (!m.diffuse_texname.empty()) out.texture = texture(m, mtl_.fileOf(index));
         return out;
     }
@@ -84,13 +84,13 @@ private:
         const std::pair key(image.string(), m.diffuse_texopt.clamp);
         if (const auto found = textureOf_.find(key); found != textureOf_.end()) return found->second;
         if (reference.warning) out_.warnings.push_back(mtl.string() + ": map_Kd of " + inQuotes(m.name) + ": " + *reference.warning);
-        Texture t;
+        scene::Texture t;
         try {
             t = loadTextureFile(image);
         } catch (const std::runtime_error& e) {
             fail(mtl.string() + ": map_Kd of " + inQuotes(m.name) + ": " + e.what());
         }
-        if (m.diffuse_texopt.clamp) t.sampler.wrapU = t.sampler.wrapV = Wrap::ClampToEdge;
+        if (m.diffuse_texopt.clamp) t.sampler.wrapU = t.sampler.wrapV = scene::Wrap::ClampToEdge;
         const auto index = static_cast<std::uint32_t>(out_.textures.size());
         out_.textures.push_back(std::move(t));
         if (std::find(out_.files.begin(), out_.files.end(), image) == out_.files.end()) out_.files.push_back(image);
@@ -103,11 +103,11 @@ private:
         if (budget_.geometry + built.groups.size() > budget_.limits.geometry) {
             fail("at most " + std::to_string(budget_.limits.geometry) + " geometry items are supported");
         }
-        Node node;
+        scene::Node node;
         node.name = path_.stem().string();
         for (ObjGroup& g : built.groups) {
             const std::uint32_t material = g.key >= 0 ? std::uint32_t(g.key) : defaultMaterial();
-            node.geometry.push_back(Geometry{static_cast<std::uint32_t>(out_.meshes.size()), material, {}});
+            node.geometry.push_back(scene::Geometry{static_cast<std::uint32_t>(out_.meshes.size()), material, {}});
             out_.meshNames.push_back(g.key >= 0 ? std::string("usemtl ").append(out_.materials[material].name)
                                                 : std::string("faces without a material"));
             out_.triangleCount += g.mesh.indices.size() / 3;
@@ -130,7 +130,7 @@ private:
 
     const std::filesystem::path& path_;
     std::string file_;
-    ImportBudget budget_;
+    scene::ImportBudget budget_;
     MtlReader mtl_;
     ImportedModel out_;
     std::map<std::pair<std::string, bool>, std::uint32_t> textureOf_;  // by image and clamping
@@ -139,7 +139,7 @@ private:
 
 }  // namespace
 
-ImportedModel importObj(const std::filesystem::path& path, const ImportBudget& budget) {
+ImportedModel importObj(const std::filesystem::path& path, const scene::ImportBudget& budget) {
     try {
         return ObjImporter(path, budget).run();
     } catch (const ImportError&) {
@@ -149,4 +149,4 @@ ImportedModel importObj(const std::filesystem::path& path, const ImportBudget& b
     }
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -7,11 +7,11 @@
 
 #include <filesystem>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // One root node named for the file's stem whose geometry is the file's triangles, each
 // `usemtl` group its own mesh and material (from the .mtl files `mtllib` names, or
 // defaultModelMaterial()). Throws ImportError "FILE: what".
-ImportedModel importObj(const std::filesystem::path& path, const ImportBudget& budget);
+ImportedModel importObj(const std::filesystem::path& path, const scene::ImportBudget& budget);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
@@ -65,7 +65,7 @@ public:
             }
         }
         for (Group& g : groups_) {
-            Mesh mesh = g.vertices.take();
+            scene::Mesh mesh = g.vertices.take();
             mesh.twoSided = true;  // docs/scene_format.md: OBJ faces are drawn from both sides
             if (!mesh.indices.empty()) out_.groups.push_back({g.key, std::move(mesh)});
         }
@@ -144,9 +144,9 @@ private:
         }
     }
 
-    Vertex vertex(std::uint32_t k, const glm::vec3& faceNormal) {
+    scene::Vertex vertex(std::uint32_t k, const glm::vec3& faceNormal) {
         const tinyobj::index_t& c = corners_[k];
-        Vertex v;
+        scene::Vertex v;
         v.position = glm::vec3(positions_[k]);
         v.normal = c.normal_index >= 0 ? normal(c.normal_index, faceNormal) : faceNormal;
         if (c.texcoord_index >= 0) {
@@ -307,4 +307,4 @@ void requireFaces(const std::filesystem::path& path, const ObjMeshes& meshes) {
     fail(path, "no faces with area in the OBJ file");
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // What tinyobjloader parsed from one file, faces untriangulated.
 struct ObjData {
@@ -34,7 +34,7 @@ std::size_t objTriangleCount(const ObjData& data);
 // The faces of one group: those whose material the caller's `groupOf` maps to `key`.
 struct ObjGroup {
     int key = 0;
-    Mesh mesh;  // two-sided (docs/scene_format.md, "OBJ files")
+    scene::Mesh mesh;  // two-sided (docs/scene_format.md, "OBJ files")
 };
 
 struct ObjMeshes {
@@ -55,4 +55,4 @@ std::vector<std::string> objWarnings(const std::filesystem::path& path, const Ob
 // Refuses a file whose faces have no area at all: "FILE: no faces with area in the OBJ file".
 void requireFaces(const std::filesystem::path& path, const ObjMeshes& meshes);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 glm::vec3 colour(const tinyobj::real_t (&rgb)[3]) {
@@ -38,8 +38,8 @@ bool MtlReader::operator()(const std::string& name, std::vector<tinyobj::materia
     return false;
 }
 
-Material phongFromMtl(const tinyobj::material_t& m) {
-    Material out;
+scene::Material phongFromMtl(const tinyobj::material_t& m) {
+    scene::Material out;
     out.name = m.name;
     out.ka = colour(m.ambient);
     out.kd = colour(m.diffuse);
@@ -49,4 +49,4 @@ Material phongFromMtl(const tinyobj::material_t& m) {
     return out;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 class MtlReader final : public tinyobj::MaterialReader {
 public:
@@ -41,6 +41,6 @@ private:
 
 // Ka, Kd, Ke, Ks as ka, kd, ke, ks (clamped to [0, 1]) and Ns as the shininess (clamped
 // to [0, kMaxShininess]), named as in the file. No texture: map_Kd is the importer's.
-Material phongFromMtl(const tinyobj::material_t& m);
+scene::Material phongFromMtl(const tinyobj::material_t& m);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

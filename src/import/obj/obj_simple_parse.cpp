@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 bool isBlank(char c) { return c == ' ' || c == '\t'; }
@@ -154,4 +154,4 @@ bool parseSimpleObj(std::string_view text, ObjData& data) {
     return true;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

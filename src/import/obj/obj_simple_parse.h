@@ -11,11 +11,11 @@
 
 #include <string_view>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // Fills `data` as tinyobj::LoadObj (untriangulated) would from `text`: one shape, no
 // materials, no warnings, no smoothing groups (nothing reads them). Returns false,
 // `data` then unspecified, where the file needs tinyobjloader.
 bool parseSimpleObj(std::string_view text, ObjData& data);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

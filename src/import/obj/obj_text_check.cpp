@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
@@ -141,4 +141,4 @@ private:
 
 void checkObjText(std::string_view text, const std::filesystem::path& path) { ObjTextCheck(text, path).run(); }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string_view>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // Throws std::runtime_error "FILE:LINE: what" for the first v, vn or vt value that is
 // not a finite float written as a decimal, or the first f index that is 0, not an
@@ -15,4 +15,4 @@ namespace vkphong::scene {
 // above the line). Quoted text is cut to 80 characters.
 void checkObjText(std::string_view text, const std::filesystem::path& path);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

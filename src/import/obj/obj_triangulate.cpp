@@ -3,7 +3,7 @@
 #include <cmath>
 #include <utility>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 double cross2(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
@@ -94,4 +94,4 @@ void EarClipper::clip(std::size_t at) {
     left_.erase(left_.begin() + static_cast<std::ptrdiff_t>(at));
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

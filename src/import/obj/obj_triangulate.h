@@ -13,7 +13,7 @@
 #include <span>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // Newell's normal of a polygon: its direction is the normal of the polygon's best-fit
 // plane, on the side from which the corners run counter-clockwise, and its length twice
@@ -43,4 +43,4 @@ private:
     std::vector<CornerTriangle> triangles_;
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -6,14 +6,14 @@
 #include <array>
 #include <cstring>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
-static_assert(sizeof(Vertex) == 11 * sizeof(float), "Vertex is floats without padding: its bytes are its key");
+static_assert(sizeof(scene::Vertex) == 11 * sizeof(float), "Vertex is floats without padding: its bytes are its key");
 
 // FNV-1a over the vertex's words, then the splitmix64 finaliser; the table uses the
 // high 32 bits, which that mixes from every word.
-std::uint32_t hashOf(const Vertex& v) {
+std::uint32_t hashOf(const scene::Vertex& v) {
     std::array<std::uint32_t, 11> words;
     std::memcpy(words.data(), &v, sizeof v);
     std::uint64_t h = 0xcbf29ce484222325ull;
@@ -25,7 +25,7 @@ std::uint32_t hashOf(const Vertex& v) {
 
 }  // namespace
 
-std::uint32_t SharedVertices::add(const Vertex& v) {
+std::uint32_t SharedVertices::add(const scene::Vertex& v) {
     if (2 * (mesh_.vertices.size() + 1) > slots_.size()) grow();
     const std::uint64_t hash = hashOf(v);
     const std::size_t mask = slots_.size() - 1;
@@ -75,4 +75,4 @@ void SharedVertices::place(std::uint64_t slot) {
     slots_[i] = slot;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

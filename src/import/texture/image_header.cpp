@@ -1,6 +1,6 @@
 #include "texture/image_header.h"
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 std::uint32_t bigEndian(std::string_view bytes, std::size_t at, std::size_t n) {
@@ -44,4 +44,4 @@ std::optional<ImageSize> pngOrJpegSize(std::string_view bytes) {
     return std::nullopt;
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

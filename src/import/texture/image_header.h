@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 struct ImageSize {
     std::uint32_t width = 0, height = 0;
@@ -17,4 +17,4 @@ struct ImageSize {
 // a header cut short.
 std::optional<ImageSize> pngOrJpegSize(std::string_view bytes);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

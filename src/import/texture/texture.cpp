@@ -14,7 +14,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 namespace {
 
 using io::bytesText;
@@ -39,8 +39,8 @@ ImageSize sizeOf(std::string_view bytes, const std::string& name) {
 void checkSize(const ImageSize& size, const std::string& name) {
     const std::string texels = std::to_string(size.width) + " x " + std::to_string(size.height) + " texels";
     if (size.width == 0 || size.height == 0) throw std::runtime_error(name + ": the image header gives " + texels);
-    if (size.width > kMaxTextureSide || size.height > kMaxTextureSide) {
-        throw std::runtime_error(name + ": " + texels + " exceed the limit of " + std::to_string(kMaxTextureSide) +
+    if (size.width > scene::kMaxTextureSide || size.height > scene::kMaxTextureSide) {
+        throw std::runtime_error(name + ": " + texels + " exceed the limit of " + std::to_string(scene::kMaxTextureSide) +
                                  " on a side");
     }
     const std::uint64_t bytes = std::uint64_t(size.width) * size.height * 4, limit = textureByteLimit();
@@ -58,7 +58,7 @@ std::uint64_t textureByteLimit() {
     });
 }
 
-Texture decodeTexture(std::string_view bytes, std::string name) {
+scene::Texture decodeTexture(std::string_view bytes, std::string name) {
     if (bytes.size() > INT_MAX) throw std::runtime_error(name + ": images over 2 GiB are not supported");
     checkSize(sizeOf(bytes, name), name);
     int w = 0, h = 0, channels = 0;
@@ -67,7 +67,7 @@ Texture decodeTexture(std::string_view bytes, std::string name) {
                                                      &stbi_image_free);
     if (!texels) cannotDecode(name);
     checkSize({std::uint32_t(w), std::uint32_t(h)}, name);  // as decoded, whatever the header said
-    Texture t;
+    scene::Texture t;
     t.name = std::move(name);
     t.width = std::uint32_t(w);
     t.height = std::uint32_t(h);
@@ -75,8 +75,8 @@ Texture decodeTexture(std::string_view bytes, std::string name) {
     return t;
 }
 
-Texture loadTextureFile(const std::filesystem::path& path) {
+scene::Texture loadTextureFile(const std::filesystem::path& path) {
     return decodeTexture(io::readInputFile(path), path.string());
 }
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // The most bytes one decoded texture may take (RGBA8, level 0), by default 256 MiB:
 // a 1 MB PNG can claim 16384 x 16384 texels, 1 GiB decoded.
@@ -24,9 +24,9 @@ std::uint64_t textureByteLimit();
 // std::runtime_error "NAME: what" for bytes it cannot decode, or, from the header before
 // anything is decoded, an image over kMaxTextureSide or textureByteLimit():
 // "NAME: 16384 x 16384 texels (1024.0 MiB decoded) are over the texture budget of 256.0 MiB (...)".
-Texture decodeTexture(std::string_view bytes, std::string name);
+scene::Texture decodeTexture(std::string_view bytes, std::string name);
 
 // Reads `path` with io::readInputFile and decodes it.
-Texture loadTextureFile(const std::filesystem::path& path);
+scene::Texture loadTextureFile(const std::filesystem::path& path);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -18,13 +18,13 @@ namespace vkphong::capture {
 
 // The scene file and its pose with the overrides. On stderr, once per call: a
 // "vkphong: note: --set NAME=VALUE: clamped to max M" per clamped override and a
-// "vkphong: warning: ..." per singular transform (scene::singularTransformWarnings).
+// "vkphong: warning: ..." per singular transform (scenefile::singularTransformWarnings).
 scene::PosedScene loadSceneWithOverrides(const RenderOptions& options);
 
 // Its two steps, for a batch that poses the scene anew per frame:
 // the file (or the model file's own scene) with no override (and, when `paths` is
 // given, where the file holds each node, for singularTransformWarnings),
-scene::Scene loadSceneFile(const RenderOptions& options, scene::NodePaths* paths = nullptr);
+scene::Scene loadSceneFile(const RenderOptions& options, scenefile::NodePaths* paths = nullptr);
 // then the pose: the file's, with the animation at `time`, --set, `values` (a frame's own,
 // after --set) and the camera options. Returns the notes for clamped values, to print
 // with printNotes.

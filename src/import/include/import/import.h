@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // Whether `path` names a model file by its extension (.gltf, .glb, .obj, any case)
 // rather than a scene.
@@ -14,6 +14,6 @@ bool isModelFile(const std::filesystem::path& path);
 
 // The model in `path`: .obj by importObj, anything else by importGltf.
 // Throws ImportError "FILE: what".
-ImportedModel importModel(const std::filesystem::path& path, const ImportBudget& budget);
+ImportedModel importModel(const std::filesystem::path& path, const scene::ImportBudget& budget);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

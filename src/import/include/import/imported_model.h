@@ -12,18 +12,18 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 struct ImportedModel {
-    std::vector<Node> roots;  // geometry indexes the meshes and materials below
-    std::vector<Mesh> meshes;
+    std::vector<scene::Node> roots;  // geometry indexes the meshes and materials below
+    std::vector<scene::Mesh> meshes;
     std::vector<std::string> meshNames;  // "meshes[0].primitives[1]"
     // The file's materials in file order (named as in the file, or "materials[N]"), then
     // defaultModelMaterial() if a primitive names none.
-    std::vector<Material> materials;
-    std::vector<Texture> textures;  // what the materials' `texture` indexes
+    std::vector<scene::Material> materials;
+    std::vector<scene::Texture> textures;  // what the materials' `texture` indexes
     // By glTF index; none if no node uses it. nodePath from the roots: roots[nodePath[0]]...
-    std::vector<std::optional<ImportedCamera>> cameras;
+    std::vector<std::optional<scene::ImportedCamera>> cameras;
     std::vector<std::size_t> preorder;  // the glTF index of each node of `roots`, depth first
     // Whether a scene file names the nodes by index (glTF: "nodes[N]"); an OBJ's one node
     // is named by the import itself (scenefile/node_paths.h).
@@ -39,4 +39,4 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

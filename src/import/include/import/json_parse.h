@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 using Json = nlohmann::ordered_json;  // keeps file order for parameters and materials
 
@@ -23,9 +23,9 @@ inline bool isComment(std::string_view key) { return key.starts_with('_') || key
 // Deeper nesting is refused while parsing, before it costs memory: room for
 // kMaxNodeDepth nodes (two levels each: the children array and the node) and for what
 // the deepest of them holds.
-inline constexpr std::size_t kMaxJsonDepth = 2 * kMaxNodeDepth + 100;
+inline constexpr std::size_t kMaxJsonDepth = 2 * scene::kMaxNodeDepth + 100;
 
 // The document in `text`; messages start with `file`.
 Json parseJson(std::string_view text, const std::string& file);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

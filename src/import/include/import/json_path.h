@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 class JsonPath {
 public:
@@ -35,4 +35,4 @@ private:
     std::shared_ptr<const Segment> last_;
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -4,11 +4,11 @@
 
 #include <stdexcept>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 class SceneError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import

@@ -18,33 +18,33 @@
 #include <utility>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 
 // Loads and validates; obj meshes resolve relative to the file's folder. The scene's
 // inputFiles are the file itself, then each OBJ it read. `paths`, when given, receives
 // where the file holds each node, for messages (singularTransformWarnings).
-Scene loadScene(const std::filesystem::path& file, const Limits& limits = {}, NodePaths* paths = nullptr);
+scene::Scene loadScene(const std::filesystem::path& file, const scene::Limits& limits = {}, NodePaths* paths = nullptr);
 
 // The same from text; `origin` names the file in messages and anchors obj paths. The
 // scene's inputFiles are the OBJs it read (the text came from no file).
-Scene parseScene(std::string_view json, const std::filesystem::path& origin, const Limits& limits = {},
+scene::Scene parseScene(std::string_view json, const std::filesystem::path& origin, const scene::Limits& limits = {},
                  NodePaths* paths = nullptr);
 
 // A parameter assignment refused, "SUBJECT: PROBLEM" with the name or the assignment as
 // subject; the caller says where the assignment came from (the command line prefixes
 // "--set ").
-class AssignmentError : public SceneError {
+class AssignmentError : public import::SceneError {
 public:
-    AssignmentError(const std::string& subject, const std::string& problem) : SceneError(subject + ": " + problem) {}
+    AssignmentError(const std::string& subject, const std::string& problem) : import::SceneError(subject + ": " + problem) {}
 };
 
 // `--set name=value`: sets the parameter, clamped to its min/max. An unknown name or a
 // value that is not finite throws AssignmentError naming it. Returns a note when the
 // value was clamped: "clamped to max 180".
-std::optional<std::string> setParameter(Scene& scene, std::string_view name, float value);
+std::optional<std::string> setParameter(scene::Scene& scene, std::string_view name, float value);
 
 // Parses "name=value" as given on the command line; throws AssignmentError if malformed:
 // "\"theta\": expected NAME=VALUE", "theta=abc: the value must be a finite number".
 std::pair<std::string, float> parseAssignment(std::string_view text);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -8,7 +8,7 @@
 
 #include <filesystem>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 
 // The model at `path` (.gltf, .glb or .obj) as a scene: its nodes under an unnamed root
 // (an OBJ as one geometry item), a key light, a fill light and ambient light (values in
@@ -18,6 +18,6 @@ namespace vkphong::scene {
 // that draws nothing is refused. Throws SceneError "MODEL: what"; the scene's
 // loadWarnings hold the import's warnings, its inputFiles the model and its files.
 // `paths`, when given, receives the nodes' JSON paths ("nodes[N]"), as loadScene gives them.
-Scene sceneForModel(const std::filesystem::path& path, const Limits& limits = {}, NodePaths* paths = nullptr);
+scene::Scene sceneForModel(const std::filesystem::path& path, const scene::Limits& limits = {}, NodePaths* paths = nullptr);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::scenefile {
 
 // Whether the upper 3x3 of `m` is singular for drawing: |det| <= kSingularRatio times
 // the product of its column lengths (Hadamard's bound on |det|, so the ratio does not
@@ -32,7 +32,7 @@ bool isSingular(const glm::mat4& m);
 // `paths` from the reader (loadScene, sceneForModel) name the nodes; `parameters` as for
 // traverse(). A scene that traversal refuses (a rotation axis that
 // the parameters make zero) gives no messages: traversal reports it.
-std::vector<std::string> singularTransformWarnings(const Scene& scene, const NodePaths& paths,
+std::vector<std::string> singularTransformWarnings(const scene::Scene& scene, const NodePaths& paths,
                                                    std::span<const float> parameters);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::scenefile

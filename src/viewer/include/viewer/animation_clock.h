@@ -18,9 +18,9 @@ public:
 
     // Playing: the clock moves on by `seconds` and the tracked parameters not held by
     // the user take their tracks' values at the new time. Paused: nothing changes.
-    void advance(float seconds, const scene::Scene& scene, scene::Controls& controls);
+    void advance(float seconds, const scene::Scene& scene, viewer::Controls& controls);
     // The panel's slider: every tracked parameter takes its value at `time`, held or not.
-    void scrub(float time, const scene::Scene& scene, scene::Controls& controls);
+    void scrub(float time, const scene::Scene& scene, viewer::Controls& controls);
 
     void togglePlaying() { playing_ = !playing_; }
     bool playing() const { return playing_; }
@@ -28,7 +28,7 @@ public:
 
 private:
     // Sets the tracked parameters at time_; `all` includes the ones the user moved.
-    void apply(const scene::Scene& scene, scene::Controls& controls, bool all);
+    void apply(const scene::Scene& scene, viewer::Controls& controls, bool all);
 
     float time_;
     bool playing_ = false;

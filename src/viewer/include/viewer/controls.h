@@ -8,19 +8,19 @@
 #include <cstddef>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 
 class Controls {
 public:
-    explicit Controls(const Scene& scene) : Controls(scene, filePose(scene)) {}
+    explicit Controls(const scene::Scene& scene) : Controls(scene, scene::filePose(scene)) {}
     // Starting from `pose`'s values (the command's --set and --time), not the file's.
-    Controls(const Scene& scene, const Pose& pose) { adoptScene(scene, pose); }
+    Controls(const scene::Scene& scene, const scene::Pose& pose) { adoptScene(scene, pose); }
 
     // Sliders and keys both go through this: clamped to the parameter's min/max where
     // it has them (Parameter::clamped). An index out of range or a non-finite value is ignored.
     void setParameter(std::size_t index, float value);
     const std::vector<float>& parameterValues() const { return values_; }  // the frame's Pose::parameters
-    const std::vector<Parameter>& parameters() const { return parameters_; }  // names, ranges
+    const std::vector<scene::Parameter>& parameters() const { return parameters_; }  // names, ranges
 
     // The amount one arrow key press adds: (max - min) / 100 with both bounds; otherwise
     // 1 when the scene's value has magnitude >= 10 (an angle in degrees), else 0.1.
@@ -29,12 +29,12 @@ public:
     // After a scene reload: parameters that still exist by name keep their values
     // (clamped to the new ranges), new ones take the value `pose` gives them (the file's
     // without one).
-    void adoptScene(const Scene& scene) { adoptScene(scene, filePose(scene)); }
-    void adoptScene(const Scene& scene, const Pose& pose);
+    void adoptScene(const scene::Scene& scene) { adoptScene(scene, scene::filePose(scene)); }
+    void adoptScene(const scene::Scene& scene, const scene::Pose& pose);
 
 private:
-    std::vector<Parameter> parameters_;  // as in the scene, value the starting pose's (step() reads it)
+    std::vector<scene::Parameter> parameters_;  // as in the scene, value the starting pose's (step() reads it)
     std::vector<float> values_;          // current values, parameters_ order
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

@@ -13,18 +13,18 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 
-bool setAmbient(Scene& scene, glm::vec3 la);
-bool setMaterial(Scene& scene, std::size_t index, const Material& material);
+bool setAmbient(scene::Scene& scene, glm::vec3 la);
+bool setMaterial(scene::Scene& scene, std::size_t index, const scene::Material& material);
 
 // `edited` made acceptable, field by field, keeping `current`'s value for a field that
 // cannot be (a zero direction, all-zero attenuation, a number that is not finite) and
 // `current`'s type: an edit changes a light, not what kind of light it is.
-Light checkedLight(const Light& current, const Light& edited);
+scene::Light checkedLight(const scene::Light& current, const scene::Light& edited);
 
 // Scene::lights[index] (world space).
-bool setLight(Scene& scene, std::size_t index, const Light& light);
+bool setLight(scene::Scene& scene, std::size_t index, const scene::Light& light);
 
 // A light held by a node: lights[index] of the node reached from the root by
 // `childPath` (child indices), in that node's frame.
@@ -36,11 +36,11 @@ struct NodeLightRef {
 
 // Every node light in traversal order: the order traverse() places them in, so the
 // k-th is worldLights()[scene.lights.size() + k].
-std::vector<NodeLightRef> nodeLights(const Scene& scene);
+std::vector<NodeLightRef> nodeLights(const scene::Scene& scene);
 
 // The node light `ref` names; null when the tree no longer has it (after a reload).
-const Light* findNodeLight(const Scene& scene, const NodeLightRef& ref);
+const scene::Light* findNodeLight(const scene::Scene& scene, const NodeLightRef& ref);
 
-bool setNodeLight(Scene& scene, const NodeLightRef& ref, const Light& light);
+bool setNodeLight(scene::Scene& scene, const NodeLightRef& ref, const scene::Light& light);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

@@ -16,8 +16,8 @@
 namespace vkphong::viewer {
 
 struct Input {
-    scene::OrbitCamera* camera = nullptr;
-    scene::Controls* controls = nullptr;
+    viewer::OrbitCamera* camera = nullptr;
+    viewer::Controls* controls = nullptr;
     ViewState* view = nullptr;
     const ImguiLayer* ui = nullptr;   // set once the UI exists
     std::vector<Request> requests;    // for the frame loop, in the order pressed

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-namespace vkphong::scene {
+namespace vkphong::viewer {
 
 class OrbitCamera {
 public:
@@ -19,7 +19,7 @@ public:
 
     // Expects a camera loadScene accepts: eye != center, up not parallel to the view.
     // Its pitch is kept as is, even beyond the limit, until the first orbit.
-    explicit OrbitCamera(const Camera& initial);
+    explicit OrbitCamera(const scene::Camera& initial);
 
     // Moves the eye with the cursor: drag right turns the eye right around the centre
     // (yaw += dx/4 degrees, the scene appears to turn left); drag up (dy < 0) raises
@@ -45,13 +45,13 @@ public:
     // distance, near and far; yaw and pitch stay. camera() is `fitted` itself until the
     // next move, and the dolly limits follow the new distance and far plane as they
     // followed the initial ones.
-    void frame(const Camera& fitted);
+    void frame(const scene::Camera& fitted);
 
     void reset();  // back to the initial camera, its projection, near, far and dolly limits
 
     // Eye from the state, projection and height as dolly and toggleProjection leave them;
     // up, fovy, near, far as given (or framed).
-    Camera camera() const;
+    scene::Camera camera() const;
     float yawDegrees() const { return state_.yaw; }
     float pitchDegrees() const { return state_.pitch; }
     float distance() const { return state_.distance; }
@@ -76,22 +76,22 @@ private:
 
     glm::vec3 direction() const;  // unit vector from the centre to the eye
     glm::vec3 right() const;      // the view's right vector, as lookAt computes it
-    void setBase(const Camera& camera, const State& state);
+    void setBase(const scene::Camera& camera, const State& state);
     void setHeight(float height);  // and its dolly limits
-    bool orthographic() const { return base_.projection == Camera::Projection::Orthographic; }
+    bool orthographic() const { return base_.projection == scene::Camera::Projection::Orthographic; }
 
-    Camera initial_;
+    scene::Camera initial_;
     glm::vec3 up_{0.0f}, front_{0.0f}, side_{0.0f};  // the turntable basis: yaw 0 faces front_
     State initialState_;
     // The camera orbited: camera() gives it itself in the base state (recomputing its eye
     // from angles rounds differently and would move edge pixels against `capture`). Its
     // projection and height are the live ones, not in State: a toggle or an orthographic
     // dolly must not recompute the eye.
-    Camera base_;
+    scene::Camera base_;
     State baseState_;
     float minDistance_ = 0.0f, maxDistance_ = 0.0f;
     State state_;
     float minHeight_ = 0.0f, maxHeight_ = 0.0f;
 };
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::viewer

@@ -28,12 +28,12 @@ struct ViewState {
 enum class Request { None, ResetCamera, FrameAll, ToggleProjection, TogglePlay, ReloadShaders, Screenshot, Quit };
 
 // Carries out `action` on the view state and the parameters (clamped, as the sliders).
-Request apply(Action action, ViewState& view, scene::Controls& controls);
+Request apply(Action action, ViewState& view, viewer::Controls& controls);
 
 // Request::FrameAll: the camera fitted to what `scene` draws at `parameters` at the
 // window's `aspect`, looking the way it looks now (scene/camera_fit.h); left as it is
 // when nothing is drawn.
-void frameAll(scene::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect);
+void frameAll(viewer::OrbitCamera& camera, const scene::Scene& scene, std::span<const float> parameters, float aspect);
 
 // The projection and the number that sizes the view, for the panel:
 // "perspective, fovy 45" or "orthographic, height 4.25" (3 significant digits).
@@ -41,6 +41,6 @@ std::string cameraSummary(const scene::Camera& camera);
 
 // After a scene reload: the selection stays on the parameter of the same name if it
 // still exists (`oldName`), else goes to the first.
-void keepSelection(ViewState& view, const scene::Controls& controls, const std::string& oldName);
+void keepSelection(ViewState& view, const viewer::Controls& controls, const std::string& oldName);
 
 }  // namespace vkphong::viewer

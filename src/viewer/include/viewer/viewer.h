@@ -92,11 +92,11 @@ private:
     ViewerConfig config_;
     platform::Window& window_;
     scene::Scene scene_;
-    scene::Controls controls_;
+    viewer::Controls controls_;
     ViewState view_;
     AnimationClock clock_;
     std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();
-    scene::OrbitCamera camera_;
+    viewer::OrbitCamera camera_;
     std::string sceneError_, shaderError_, note_;
     bool announcePresent_ = false;  // --bench: stamp the next present (reload latency)
 

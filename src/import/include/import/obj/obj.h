@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace vkphong::scene {
+namespace vkphong::import {
 
 // Loads a Wavefront OBJ as one two-sided mesh (docs/scene_format.md, "OBJ files"):
 // every face ear clipped, flat Newell normals where the file gives none, zero normals
@@ -19,7 +19,7 @@ namespace vkphong::scene {
 // input size limit); its mtllib lines are skipped, since materials come from the scene.
 // Throws std::runtime_error naming the file on failure, also over `maxTriangles`
 // triangles.
-Mesh loadObj(const std::filesystem::path& path, std::size_t maxTriangles = kMaxObjTriangles,
+scene::Mesh loadObj(const std::filesystem::path& path, std::size_t maxTriangles = scene::kMaxObjTriangles,
              std::vector<std::string>* warnings = nullptr);
 
-}  // namespace vkphong::scene
+}  // namespace vkphong::import
