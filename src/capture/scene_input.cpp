@@ -22,10 +22,10 @@ void printAll(const char* kind, const std::vector<std::string>& lines) {
 
 // One of the request's assignments, "NAME=VALUE": a note when clamped; a refusal names
 // the field it came from.
-std::optional<std::string> assign(scene::Scene& scene, const std::string& text) {
+std::optional<std::string> assign(const scene::Scene& scene, scene::Pose& pose, const std::string& text) {
     try {
         const auto [name, value] = scenefile::parseAssignment(text);
-        const auto clamped = scenefile::setParameter(scene, name, value);
+        const auto clamped = scenefile::setParameter(scene, pose, name, value);
         return clamped ? std::optional(FieldText{Field::Assignments, " " + text + ": " + *clamped}.str()) : std::nullopt;
     } catch (const scenefile::AssignmentError& e) {
         throw UsageError({Field::Assignments, " " + std::string(e.what())});
@@ -45,15 +45,11 @@ std::vector<std::string> applyOverrides(const RenderOptions& options, const scen
     if (!std::isfinite(time)) throw UsageError({Field::Time, ": must be a finite number of seconds"});
     pose = scene::filePose(scene);
     scene::applyAnimation(scene, time, pose);  // --set then overrides a tracked parameter
-    // The loader's setParameter (its names, clamp and messages) on the parameters alone.
-    scene::Scene parameters;
-    parameters.parameters = scene::posedParameters(scene, pose);
     std::vector<std::string> notes;
     for (const std::string& text : options.assignments)
-        if (auto note = assign(parameters, text)) notes.push_back(*note);
+        if (auto note = assign(scene, pose, text)) notes.push_back(*note);
     for (const auto& [name, value] : values)
-        if (auto clamped = scenefile::setParameter(parameters, name, value)) notes.push_back(name + ": " + *clamped);
-    pose.parameters = parameters.parameterValues();
+        if (auto clamped = scenefile::setParameter(scene, pose, name, value)) notes.push_back(name + ": " + *clamped);
     placeCamera(options, scene, pose);  // with the parameters' values after --set
     return notes;
 }

@@ -324,19 +324,28 @@ scene::Scene parseScene(std::string_view json, const std::filesystem::path& orig
     return scene;
 }
 
-std::optional<std::string> setParameter(scene::Scene& scene, std::string_view name, float value) {
-    for (scene::Parameter& p : scene.parameters) {
+std::optional<std::string> setParameter(const scene::Scene& scene, scene::Pose& pose, std::string_view name,
+                                        float value) {
+    for (std::size_t i = 0; i < scene.parameters.size(); ++i) {
+        const scene::Parameter& p = scene.parameters[i];
         if (p.name != name) continue;
         if (!std::isfinite(value)) throw AssignmentError(std::string(name), "value must be a finite number");
-        p.value = p.clamped(value);
-        if (p.value > value) return "clamped to min " + shortest(*p.min);
-        if (p.value < value) return "clamped to max " + shortest(*p.max);
+        const float set = pose.parameters.at(i) = p.clamped(value);
+        if (set > value) return "clamped to min " + shortest(*p.min);
+        if (set < value) return "clamped to max " + shortest(*p.max);
         return std::nullopt;
     }
     std::vector<std::string> names;
     for (const scene::Parameter& p : scene.parameters) names.push_back(p.name);
     throw AssignmentError(std::string(name),
                           "unknown parameter (parameters: " + (names.empty() ? "none" : joined(names)) + ")");
+}
+
+std::optional<std::string> setParameter(scene::Scene& scene, std::string_view name, float value) {
+    scene::Pose pose = scene::filePose(scene);
+    std::optional<std::string> note = setParameter(scene, pose, name, value);
+    for (std::size_t i = 0; i < scene.parameters.size(); ++i) scene.parameters[i].value = pose.parameters[i];
+    return note;
 }
 
 std::pair<std::string, float> parseAssignment(std::string_view text) {

@@ -385,6 +385,15 @@ TEST(SetParameter, setsAndClampsToMinAndMax) {
     EXPECT_EQ(s.parameterValues(), (std::vector<float>{-1e30f, -90.0f}));
 }
 
+TEST(SetParameter, onAPoseLeavesTheSceneAsLoaded) {
+    const scene::Scene s = parseScene(withRoot("{}", R"("_": 0,)"), "x.json");
+    scene::Pose pose = scene::filePose(s);
+    pose.parameters[0] = 7.0f;
+    EXPECT_EQ(setParameter(s, pose, "theta", 1000.0f), "clamped to max 90");
+    EXPECT_EQ(pose.parameters, (std::vector<float>{7.0f, 90.0f})) << "only theta changes, clamped";
+    EXPECT_EQ(s.parameterValues(), (std::vector<float>{1.0f, 30.0f})) << "the scene keeps the file's values";
+}
+
 TEST(SetParameter, clampsWithOnlyOneBound) {
     scene::Scene s = parseScene(replaced(withRoot("{}"), R"("value": 1})", R"("value": 1, "max": 2})"), "x.json");
     EXPECT_EQ(setParameter(s, "h1", 5.0f), "clamped to max 2");

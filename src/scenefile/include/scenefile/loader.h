@@ -6,6 +6,7 @@
 #include "scenefile/node_paths.h"
 
 #include "scene/limits.h"
+#include "scene/pose.h"
 #include "scene/scene.h"
 #include "import/scene_error.h"
 
@@ -38,9 +39,12 @@ public:
     AssignmentError(const std::string& subject, const std::string& problem) : import::SceneError(subject + ": " + problem) {}
 };
 
-// `--set name=value`: sets the parameter, clamped to its min/max. An unknown name or a
-// value that is not finite throws AssignmentError naming it. Returns a note when the
-// value was clamped: "clamped to max 180".
+// `--set name=value`: sets the pose's value of the scene's parameter `name`, clamped to
+// its min/max. An unknown name or a value that is not finite throws AssignmentError
+// naming it. Returns a note when the value was clamped: "clamped to max 180".
+std::optional<std::string> setParameter(const scene::Scene& scene, scene::Pose& pose, std::string_view name,
+                                        float value);
+// The same on the file's values (Parameter::value): the scene as if the file said so.
 std::optional<std::string> setParameter(scene::Scene& scene, std::string_view name, float value);
 
 // Parses "name=value" as given on the command line; throws AssignmentError if malformed:
