@@ -22,7 +22,9 @@ enum class Field {
 std::string fieldName(Field field);
 
 // How messages show a field from now on: fieldName until the caller installs its own.
-// Set once at start, before any message is made.
+// Set once at start, before any message is made. One process-wide setting, as a locale
+// is: messages are made deep in the capture, batch and viewer loops, and passing the
+// names down would add a parameter to every call for one fact that never changes.
 void showFieldsAs(std::function<std::string(Field)> show);
 // The field as messages show it now.
 std::string shownField(Field field);
