@@ -1,6 +1,7 @@
 // The interface between host and shaders, defined once: included by C++ (src/render)
-// and by GLSL (#include "shared.h"). Every struct uses only 16-byte members, so its
-// std140/std430 layout equals the C++ layout; C++ checks that with static_asserts.
+// and by GLSL (#include "shared.h"). Every struct uses 16-byte members (or smaller ones
+// packed into one 16-byte row), so its std140/std430 layout equals the C++ layout; C++
+// checks that with static_asserts.
 // src/render/shader_interface_table.h lists the members and slots defined here, one row
 // each, for the renderer's layouts and the shader check.
 #ifndef VKPHONG_SHARED_H
@@ -47,6 +48,18 @@
 #define SET_TEXTURE 1
 #define BINDING_BASE_COLOR_TEXTURE 0
 
+// The shader playground's sets (docs/cli.md, "Shader playground"): set 2 is the user's,
+// its Params block at binding 0 and `--texture` images at bindings 1 and up; set 3 is
+// the post pass's input, the lit image and its depth.
+#define SET_USER 2
+#define BINDING_PARAMS 0
+#define BINDING_FIRST_USER_TEXTURE 1
+#define VKPHONG_MAX_USER_TEXTURES 8
+#define VKPHONG_MAX_PARAMS_BYTES 256
+#define SET_POST 3
+#define BINDING_POST_COLOR 0
+#define BINDING_POST_DEPTH 1
+
 // Vertex input locations.
 #define LOCATION_POSITION 0
 #define LOCATION_NORMAL 1
@@ -61,6 +74,8 @@ namespace vkphong::shader {
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
 using mat4 = glm::mat4;
+using vec2 = glm::vec2;
+using uint = std::uint32_t;
 #endif
 
 // A light in world space, as OpenGL keeps it (GL 2.1, section 2.14.1): toLight.w = 0
@@ -91,6 +106,12 @@ struct FrameUniforms {
     uvec4 counts;   // x: lights, y: shading mode, z: interpolation, w: term; each also a
                     // specialization constant (SPEC_*), so every pipeline has them fixed
     GpuLight lights[VKPHONG_MAX_LIGHTS];
+    // The playground's clock (one 16-byte row, as std140 lays it out), then the mouse.
+    float time;       // seconds: --time, the batch frame's time, the viewer's clock
+    uint frame;       // the frame's index: 0 for one capture, the batch's frame number
+    vec2 resolution;  // the image's size in pixels
+    vec4 mouse;       // xy: the cursor in pixels, 0,0 top left; z: 1 while the left button
+                      // is down; all 0 headless
 };
 
 #ifdef __cplusplus
@@ -111,7 +132,10 @@ static_assert(sizeof(GpuLight) == 64);
 static_assert(sizeof(GpuMaterial) == 64);
 static_assert(offsetof(FrameUniforms, counts) == 160);
 static_assert(offsetof(FrameUniforms, lights) == 176);
-static_assert(sizeof(FrameUniforms) == 176 + 64 * VKPHONG_MAX_LIGHTS);
+static_assert(offsetof(FrameUniforms, time) == 176 + 64 * VKPHONG_MAX_LIGHTS);
+static_assert(offsetof(FrameUniforms, resolution) == offsetof(FrameUniforms, time) + 8);
+static_assert(offsetof(FrameUniforms, mouse) == offsetof(FrameUniforms, time) + 16);
+static_assert(sizeof(FrameUniforms) == 176 + 64 * VKPHONG_MAX_LIGHTS + 32);
 }  // namespace vkphong::shader
 #else
 layout(push_constant, std430) uniform DrawPush {

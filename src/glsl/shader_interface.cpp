@@ -311,11 +311,23 @@ std::string hostPushList(const ShaderInterface& host) {
     return list;
 }
 
+// Consecutive bindings of one kind and name read as one entry: "set 2 bindings 1-8 ...".
 std::string hostDescriptorList(const ShaderInterface& host) {
     std::string list;
-    for (const Descriptor& d : host.descriptors)
-        list += (list.empty() ? "" : ", ") + std::string("set ") + std::to_string(d.set) + " binding " +
-                std::to_string(d.binding) + " " + std::string(describe(d.type)) + " " + d.name;
+    const auto& all = host.descriptors;
+    for (std::size_t i = 0; i < all.size();) {
+        const Descriptor& d = all[i];
+        std::size_t end = i + 1;
+        while (end < all.size() && all[end].set == d.set && all[end].binding == all[end - 1].binding + 1 &&
+               all[end].type == d.type && all[end].name == d.name)
+            ++end;
+        const std::string bindings = end - i == 1 ? " binding " + std::to_string(d.binding)
+                                                  : " bindings " + std::to_string(d.binding) + "-" +
+                                                        std::to_string(all[end - 1].binding);
+        list += (list.empty() ? "" : ", ") + std::string("set ") + std::to_string(d.set) + bindings + " " +
+                std::string(describe(d.type)) + " " + d.name;
+        i = end;
+    }
     return list;
 }
 

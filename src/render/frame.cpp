@@ -29,6 +29,7 @@ PreparedFrame prepareFrame(const scene::Scene& scene, const scene::Pose& pose, f
     scene::MatrixStack stack;
     frame.draws = scene::traverse(scene, pose.parameters, stack, &frame.lights);
     frame.uniforms = makeFrameUniforms(scene, pose.camera, aspect, shading, frame.lights);
+    frame.uniforms.time = pose.time;  // the clock a shader reads; the frame index is the caller's
     return frame;
 }
 

@@ -56,9 +56,13 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
     const std::vector<gpu::Binding> bindings = descriptorBindings(kDescriptorSet);
     setLayout_ = gpu::makeDescriptorSetLayout(vk, bindings);
     textureSetLayout_ = gpu::makeDescriptorSetLayout(vk, descriptorBindings(kTextureSet));
+    userSetLayout_ = gpu::makeDescriptorSetLayout(vk, descriptorBindings(kUserSet));
+    postSetLayout_ = gpu::makeDescriptorSetLayout(vk, descriptorBindings(kPostSet));
     const VkDescriptorSetLayout setLayout = setLayout_.get();
-    static_assert(kDescriptorSet == 0 && kTextureSet == 1, "the pipeline layout lists the sets in order");
-    const std::array<VkDescriptorSetLayout, 2> setLayouts{setLayout, textureSetLayout_.get()};
+    static_assert(kDescriptorSet == 0 && kTextureSet == 1 && kUserSet == 2 && kPostSet == 3,
+                  "the pipeline layout lists the sets in order");
+    const std::array<VkDescriptorSetLayout, 4> setLayouts{setLayout, textureSetLayout_.get(), userSetLayout_.get(),
+                                                          postSetLayout_.get()};
     const VkPushConstantRange push{kPushStages, 0, kPushSize};
     pipelineLayout_ = gpu::makePipelineLayout(vk, setLayouts, {&push, 1});
 
@@ -227,7 +231,11 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList&
                       const shader::FrameUniforms& frame, FramePart part) {
     if (!scene_) throw std::logic_error("Renderer::record before setScene");
     const bool first = part.first == 0, last = part.end >= triangleCount(draws);
-    if (first) slots_.at(slot).uniforms.write(std::as_bytes(std::span(&frame, 1)));
+    if (first) {
+        shader::FrameUniforms written = frame;
+        written.resolution = glm::vec2(float(extent_.width), float(extent_.height));
+        slots_.at(slot).uniforms.write(std::as_bytes(std::span(&written, 1)));
+    }
 
     prepareTargets(cmd, first);
     beginRendering(cmd, background_, first, last);

@@ -1,6 +1,7 @@
 #include "shader_interface_table.h"
 
 #include <algorithm>
+#include <span>
 #include <stdexcept>
 
 namespace vkphong::render {
@@ -15,11 +16,18 @@ constexpr bool distinct(const Rows& rows, Key key) {
     return true;
 }
 static_assert(distinct(kPushMembers, &PushMemberRow::offset));
-// No two rows may claim one (set, binding).
+// No two rows may claim one (set, binding), in either table.
+constexpr bool overlap(const BindingRow& a, const BindingRow& b) {
+    return a.set == b.set && a.binding < b.binding + b.bindings && b.binding < a.binding + a.bindings;
+}
 constexpr bool distinctSlots() {
-    for (std::size_t i = 0; i < kBindings.size(); ++i)
-        for (std::size_t j = i + 1; j < kBindings.size(); ++j)
-            if (kBindings[i].set == kBindings[j].set && kBindings[i].binding == kBindings[j].binding) return false;
+    std::array<BindingRow, kBindings.size() + kPlaygroundBindings.size()> rows{};
+    std::size_t n = 0;
+    for (const BindingRow& row : kBindings) rows[n++] = row;
+    for (const BindingRow& row : kPlaygroundBindings) rows[n++] = row;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        for (std::size_t j = i + 1; j < rows.size(); ++j)
+            if (overlap(rows[i], rows[j])) return false;
     return true;
 }
 static_assert(distinctSlots());
@@ -42,10 +50,19 @@ VkDescriptorType vulkanType(glsl::DescriptorType type) {
     throw std::logic_error("an interface row with no Vulkan descriptor type");
 }
 
-glsl::Descriptor descriptorOf(const BindingRow& row) {
-    glsl::Descriptor d{row.set, row.binding, row.type, std::string(row.name), 1, row.size, {}};
+glsl::Descriptor descriptorOf(const BindingRow& row, uint32_t index) {
+    glsl::Descriptor d{row.set, row.binding + index, row.type, std::string(row.name), 1, row.size, {}};
     if (!row.array.empty()) d.members.push_back({std::string(row.array), row.size});
     return d;
+}
+
+// Each row of both tables, once per binding it covers.
+template <typename Visit>
+void forEachBinding(Visit visit) {
+    for (const std::span<const BindingRow> table : {std::span<const BindingRow>(kBindings),
+                                                    std::span<const BindingRow>(kPlaygroundBindings)})
+        for (const BindingRow& row : table)
+            for (uint32_t i = 0; i < row.bindings; ++i) visit(row, i);
 }
 
 glsl::ShaderInterface makeHostInterface() {
@@ -54,7 +71,7 @@ glsl::ShaderInterface makeHostInterface() {
     host.pushSize = kPushSize;
     for (const PushMemberRow& m : kPushMembers)
         host.push.push_back({std::string(m.name), m.offset, std::string(m.type), false, {}});
-    for (const BindingRow& b : kBindings) host.descriptors.push_back(descriptorOf(b));
+    forEachBinding([&](const BindingRow& row, uint32_t i) { host.descriptors.push_back(descriptorOf(row, i)); });
     for (const AttributeRow& a : kAttributes)
         host.inputs.push_back({std::string(a.name), a.location, std::string(a.type), 1});
     host.outputs.push_back({std::string(kColorOutput.name), kColorOutput.location, std::string(kColorOutput.type), 1});
@@ -63,15 +80,15 @@ glsl::ShaderInterface makeHostInterface() {
 
 }  // namespace
 
-gpu::Binding descriptorBinding(const BindingRow& row) {
-    return {row.binding, vulkanType(row.type), row.stages};
+gpu::Binding descriptorBinding(const BindingRow& row, uint32_t index) {
+    return {row.binding + index, vulkanType(row.type), row.stages};
 }
 
 std::vector<gpu::Binding> descriptorBindings(uint32_t set) {
     std::vector<gpu::Binding> bindings;
-    for (const BindingRow& row : kBindings) {
-        if (row.set == set) bindings.push_back(descriptorBinding(row));
-    }
+    forEachBinding([&](const BindingRow& row, uint32_t i) {
+        if (row.set == set) bindings.push_back(descriptorBinding(row, i));
+    });
     return bindings;
 }
 

@@ -45,6 +45,7 @@ struct BindingRow {
     std::string_view array;
     VkShaderStageFlags stages;
     std::string_view what;
+    uint32_t bindings = 1;  // the row covers bindings [binding, binding + bindings), alike
 };
 
 // A vertex attribute: a member of scene::Vertex, read at `location`.
@@ -84,7 +85,7 @@ inline constexpr uint32_t kDescriptorSet = 0;  // frame and materials: bound onc
 inline constexpr uint32_t kTextureSet = SET_TEXTURE;  // the texture: bound per draw
 inline constexpr BindingRow kFrameBinding{
     "Frame", kDescriptorSet, BINDING_FRAME, glsl::DescriptorType::UniformBuffer, sizeof(shader::FrameUniforms), {}, kAllStages,
-    "FrameUniforms: view, projection, eye, La, counts, lights"};
+    "FrameUniforms: view, projection, eye, La, counts, lights, time, frame, resolution, mouse"};
 inline constexpr BindingRow kMaterialsBinding{
     "Materials", kDescriptorSet, BINDING_MATERIALS, glsl::DescriptorType::StorageBuffer, sizeof(shader::GpuMaterial), "materials",
     kAllStages, "GpuMaterial: ke, ka, kd, ks (a: shininess)"};
@@ -92,6 +93,25 @@ inline constexpr BindingRow kTextureBinding{
     "baseColorTexture", kTextureSet, BINDING_BASE_COLOR_TEXTURE, glsl::DescriptorType::CombinedImageSampler, 0, {},
     VK_SHADER_STAGE_FRAGMENT_BIT, "sampler2D: the material's colour texture, linear values; white where it has none"};
 inline constexpr std::array kBindings{kFrameBinding, kMaterialsBinding, kTextureBinding};
+
+// The shader playground's (docs/cli.md, "Shader playground"): the user's set, which a
+// custom shader may declare, and the post pass's input, which only a --post shader reads.
+inline constexpr uint32_t kUserSet = SET_USER;
+inline constexpr uint32_t kPostSet = SET_POST;
+inline constexpr BindingRow kParamsBinding{
+    "Params", kUserSet, BINDING_PARAMS, glsl::DescriptorType::UniformBuffer, VKPHONG_MAX_PARAMS_BYTES, {}, kAllStages,
+    "the shader's own uniforms: float, int, vec2/3/4 members (--uniform, the viewer's sliders)"};
+inline constexpr BindingRow kUserTexturesBinding{
+    "(the shader's name)", kUserSet, BINDING_FIRST_USER_TEXTURE, glsl::DescriptorType::CombinedImageSampler, 0, {},
+    kAllStages, "sampler2D NAME bound by --texture NAME=FILE.png", VKPHONG_MAX_USER_TEXTURES};
+inline constexpr BindingRow kPostColorBinding{
+    "postColor", kPostSet, BINDING_POST_COLOR, glsl::DescriptorType::CombinedImageSampler, 0, {},
+    VK_SHADER_STAGE_FRAGMENT_BIT, "sampler2D: the lit image (--post only)"};
+inline constexpr BindingRow kPostDepthBinding{
+    "postDepth", kPostSet, BINDING_POST_DEPTH, glsl::DescriptorType::CombinedImageSampler, 0, {},
+    VK_SHADER_STAGE_FRAGMENT_BIT, "sampler2D: its window depth, 0 near to 1 far and background (--post only)"};
+inline constexpr std::array kPlaygroundBindings{kParamsBinding, kUserTexturesBinding, kPostColorBinding,
+                                                kPostDepthBinding};
 
 inline constexpr uint32_t kVertexStride = sizeof(scene::Vertex);
 inline constexpr std::array kAttributes{
@@ -108,12 +128,12 @@ inline constexpr std::array kAttributes{
 inline constexpr OutputRow kColorOutput{"color", 0, "vec4", "the colour attachment, 8-bit UNORM, must be written"};
 
 // The rows as the renderer's Vulkan objects want them.
-gpu::Binding descriptorBinding(const BindingRow& row);
-std::vector<gpu::Binding> descriptorBindings(uint32_t set);  // the rows of `set`: its layout
+gpu::Binding descriptorBinding(const BindingRow& row, uint32_t index = 0);  // the row's binding + index
+std::vector<gpu::Binding> descriptorBindings(uint32_t set);  // the rows of `set` (both tables): its layout
 // The attributes at `locations` (every row when none): what a vertex shader reads.
 gpu::VertexLayout vertexLayout(const std::optional<std::vector<uint32_t>>& locations = std::nullopt);
 
-// The rows as the shader check's expectations (glsl::checkInterface).
+// The rows as the shader check's expectations (glsl::checkInterface): both tables.
 const glsl::ShaderInterface& hostInterface();
 
 }  // namespace vkphong::render

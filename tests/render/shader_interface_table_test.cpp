@@ -65,8 +65,12 @@ std::vector<Row> expectedRows() {
     };
     const auto at = [](const char* what, uint32_t n) { return what + std::to_string(n); };
     for (const PushMemberRow& m : kPushMembers) row("push constant", at("offset ", m.offset), m.type, m.name, m.what);
-    for (const BindingRow& b : kBindings)
-        row("descriptor", at("set ", b.set) + at(" binding ", b.binding), typeCell(b), b.name, b.what);
+    const auto bindings = [&](const BindingRow& b) {
+        const std::string last = b.bindings > 1 ? "-" + std::to_string(b.binding + b.bindings - 1) : "";
+        row("descriptor", at("set ", b.set) + at(" binding ", b.binding) + last, typeCell(b), b.name, b.what);
+    };
+    for (const BindingRow& b : kBindings) bindings(b);
+    for (const BindingRow& b : kPlaygroundBindings) bindings(b);
     for (const AttributeRow& a : kAttributes) row("vertex input", at("location ", a.location), a.type, a.name, a.what);
     const OutputRow& c = kColorOutput;
     row("colour output", at("location ", c.location), c.type, c.name, c.what);

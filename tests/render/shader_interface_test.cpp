@@ -92,7 +92,7 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     EXPECT_EQ(iface.descriptors[0].name, "Frame");
     EXPECT_EQ(iface.descriptors[0].type, glsl::DescriptorType::UniformBuffer);
     EXPECT_EQ(iface.descriptors[0].binding, 0u);
-    EXPECT_EQ(iface.descriptors[0].size, 688u);
+    EXPECT_EQ(iface.descriptors[0].size, 720u);
     EXPECT_EQ(iface.descriptors[1].name, "Materials");
     EXPECT_EQ(iface.descriptors[1].type, glsl::DescriptorType::StorageBuffer);
     EXPECT_EQ(iface.descriptors[1].binding, 1u);
@@ -120,11 +120,11 @@ TEST_F(ShaderInterface, hostSideComesFromSharedHsCppTypes) {
     ASSERT_EQ(host.push.size(), 4u);
     EXPECT_EQ(host.push[2].offset, 112u);
     EXPECT_EQ(host.push[3].offset, 116u);
-    ASSERT_EQ(host.descriptors.size(), 3u);
+    ASSERT_EQ(host.descriptors.size(), 3u + 1u + 8u + 2u) << "the scene's, Params, 8 user textures, the post pass's";
     EXPECT_EQ(host.descriptors[2].set, 1u);
     EXPECT_EQ(host.descriptors[2].binding, 0u);
     EXPECT_EQ(host.descriptors[2].type, glsl::DescriptorType::CombinedImageSampler);
-    EXPECT_EQ(host.descriptors[0].size, 688u);
+    EXPECT_EQ(host.descriptors[0].size, 720u);
     EXPECT_EQ(host.descriptors[1].members.at(0).arrayStride, 64u);
 }
 
@@ -197,18 +197,21 @@ TEST_F(ShaderInterface, samplerAtABindingTheHostDoesNotHaveIsRefused) {
     EXPECT_EQ(result.errors[0], (dir / "tex.frag").string() +
                                     ": descriptor set 0 binding 2 (combined image sampler \"tex\") does not exist on "
                                     "the host (host: set 0 binding 0 uniform buffer Frame, set 0 binding 1 storage "
-                                    "buffer Materials, set 1 binding 0 combined image sampler baseColorTexture)");
+                                    "buffer Materials, set 1 binding 0 combined image sampler baseColorTexture, set 2 binding 0 "
+                                    "uniform buffer Params, set 2 bindings 1-8 combined image sampler (the shader's "
+                                    "name), set 3 binding 0 combined image sampler postColor, set 3 binding 1 "
+                                    "combined image sampler postDepth)");
 }
 
 TEST_F(ShaderInterface, otherSetsArraysOversizedBlocksAndWrongStridesAreRefused) {
     const auto result = compile("many.frag", kHeader + kColor +
-                                                 "layout(set = 2, binding = 0) uniform U { vec4 x; } u;\n"
-                                                 "layout(set = 0, binding = 0) uniform F { vec4 a[44]; } f;\n"
+                                                 "layout(set = 4, binding = 0) uniform U { vec4 x; } u;\n"
+                                                 "layout(set = 0, binding = 0) uniform F { vec4 a[46]; } f;\n"
                                                  "struct M { vec4 kd; };\n"
                                                  "layout(set = 0, binding = 1) readonly buffer Materials { M m[]; };\n"
                                                  "void main() { outColor = u.x + f.a[43] + m[0].kd; }\n");
-    EXPECT_TRUE(hasError(result, "descriptor set 2 binding 0 (uniform buffer \"U\") does not exist on the host"));
-    EXPECT_TRUE(hasError(result, "uniform buffer \"F\" (set 0 binding 0) is 704 bytes, the host's Frame is 688"));
+    EXPECT_TRUE(hasError(result, "descriptor set 4 binding 0 (uniform buffer \"U\") does not exist on the host"));
+    EXPECT_TRUE(hasError(result, "uniform buffer \"F\" (set 0 binding 0) is 736 bytes, the host's Frame is 720"));
     EXPECT_TRUE(hasError(result, "storage buffer \"Materials\" (set 0 binding 1) member \"m\" has a 16-byte stride, "
                                  "the host's Materials buffer is one array \"materials\" of 64-byte elements"));
 

@@ -105,6 +105,8 @@ private:
     VkFormat depthFormat_;
     gpu::UniqueDescriptorSetLayout setLayout_;         // set kDescriptorSet: frame, materials
     gpu::UniqueDescriptorSetLayout textureSetLayout_;  // set kTextureSet: one texture
+    gpu::UniqueDescriptorSetLayout userSetLayout_;     // set kUserSet: Params and --texture images
+    gpu::UniqueDescriptorSetLayout postSetLayout_;     // set kPostSet: the post pass's inputs
     gpu::UniquePipelineLayout pipelineLayout_;
     std::optional<ProgramCache> programs_;  // the pipelines, specialised per frame and draw
     gpu::UniqueDescriptorPool descriptorPool_;
