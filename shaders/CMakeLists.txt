@@ -1,5 +1,7 @@
 vkphong_compile_shader(PHONG_VERT ${CMAKE_CURRENT_SOURCE_DIR}/phong.vert)
 vkphong_compile_shader(PHONG_FRAG ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag)
+# The playground's full-screen triangle: the post pass and the no-scene mode.
+vkphong_compile_shader(SCREEN_VERT ${CMAKE_CURRENT_SOURCE_DIR}/screen.vert)
 
 # The lean built-in pairs (varyings.glsl): each without the varyings phong.frag does not
 # read for one interpolation mode ("lit": Phong and flat; "gouraud") with or without a
@@ -27,7 +29,7 @@ foreach(mode lit gouraud)
 endforeach()
 
 # The built-in shaders, embedded as SPIR-V arrays so the binary runs from anywhere.
-add_library(vkphong_builtin_shaders INTERFACE ${PHONG_VERT} ${PHONG_FRAG} ${lean_headers})
+add_library(vkphong_builtin_shaders INTERFACE ${PHONG_VERT} ${PHONG_FRAG} ${SCREEN_VERT} ${lean_headers})
 target_include_directories(vkphong_builtin_shaders INTERFACE ${CMAKE_BINARY_DIR}/shaders)
-add_custom_target(vkphong_spirv DEPENDS ${PHONG_VERT} ${PHONG_FRAG} ${lean_headers})
+add_custom_target(vkphong_spirv DEPENDS ${PHONG_VERT} ${PHONG_FRAG} ${SCREEN_VERT} ${lean_headers})
 add_dependencies(vkphong_builtin_shaders vkphong_spirv)

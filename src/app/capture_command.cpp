@@ -73,6 +73,7 @@ void checkNotBatchOptions(const BatchOptions& batch) {
 }  // namespace
 
 int runCaptureCommand(const CaptureOptions& capture) {
+    checkSceneOrShader(capture.render);
     if (capture.batch.requested()) checkBatchCombinations(capture);
     else checkNotBatchOptions(capture.batch);
     return runCapture(capture);

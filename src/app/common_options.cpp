@@ -2,14 +2,18 @@
 
 #include "cli_checks.h"
 
+#include "capture/errors.h"
 #include "image/image_limits.h"
+
+#include <string>
 
 using namespace vkphong::capture;
 
 namespace vkphong::app {
 
 void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
-    cmd.add_option("scene", o.scene, "Scene file (vkphong-scene/1 JSON)")->required()->check(CLI::ExistingFile);
+    cmd.add_option("scene", o.scene, "Scene file (vkphong-scene/1 JSON) or model; none: --frag over the whole image")
+        ->check(CLI::ExistingFile);
     cmd.add_option("--width", o.width, "Image width in pixels")->check(integerIn(1, vkphong::image::kMaxImageSide));
     cmd.add_option("--height", o.height, "Image height in pixels")->check(integerIn(1, vkphong::image::kMaxImageSide));
     cmd.add_option("--set", o.assignments, "Override a scene parameter: NAME=VALUE (clamped to min/max)")
@@ -22,7 +26,11 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--interpolation", o.interpolation, "Where lighting is computed: flat, gouraud, phong (per fragment)");
     cmd.add_option("--term", o.term, "Show one term only: ke, ambient, diffuse, specular (default all)");
     cmd.add_option("--vert", o.vert, "Custom vertex shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
-    cmd.add_option("--frag", o.frag, "Custom fragment shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
+    cmd.add_option("--frag", o.frag, "Custom fragment shader (GLSL, compiled at start); with no SCENE, the whole image")
+        ->check(CLI::ExistingFile);
+    cmd.add_option("--post", o.post, "Post-processing pass: a fragment shader over the lit image (postColor, postDepth)")
+        ->check(CLI::ExistingFile)
+        ->type_name("P.frag");
     cmd.add_option("--device", o.device, "Vulkan device: an index or whole words of a name, as `vkphong info` lists them");
     cmd.add_option("--samples", o.samples, "Multisample count (1 = none)")->check(integerIn(1, 64));
     cmd.add_option("--gltf-camera", o.gltfCamera,
@@ -40,6 +48,26 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_flag("--fit", o.fit,
                  "Fit the camera to what is drawn (after --set), looking from its direction after the options above");
     cmd.add_flag("--validate", o.validate, "Enable the Khronos validation layer; any message fails the run");
+}
+
+void checkSceneOrShader(const RenderOptions& o) {
+    if (!o.scene.empty()) return;
+    if (o.frag.empty())
+        throw UsageError("a SCENE file is required (or --frag F.frag alone: a shader drawn over the whole image)");
+    const auto refuse = [](bool given, const char* option, const char* why) {
+        if (given) throw UsageError(std::string(option) + ": not without a scene (" + why + ")");
+    };
+    const char* noCamera = "the --frag shader is drawn over the whole image, seen through no camera";
+    refuse(!o.post.empty(), "--post", "the --frag shader is the image; write the effect into it");
+    refuse(!o.vert.empty(), "--vert", "a full-screen triangle runs the --frag shader");
+    refuse(!o.assignments.empty(), "--set", "there are no scene parameters");
+    refuse(!o.eye.empty(), "--eye", noCamera);
+    refuse(!o.center.empty(), "--center", noCamera);
+    refuse(!o.up.empty(), "--up", noCamera);
+    refuse(o.fovy.has_value(), "--fovy", noCamera);
+    refuse(o.ortho.has_value(), "--ortho", noCamera);
+    refuse(o.fit, "--fit", noCamera);
+    refuse(o.gltfCamera.has_value(), "--gltf-camera", noCamera);
 }
 
 void addConfineOption(CLI::App& cmd, std::filesystem::path& folder) {

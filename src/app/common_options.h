@@ -14,6 +14,9 @@
 namespace vkphong::app {
 
 void addRenderOptions(CLI::App& cmd, capture::RenderOptions& o);
+// A SCENE, or --frag alone (docs/cli.md, "Shader playground"), and then none of the
+// options that need a scene; throws UsageError naming the option.
+void checkSceneOrShader(const capture::RenderOptions& o);
 
 // docs/limits.md, "Rendering untrusted files".
 void addConfineOption(CLI::App& cmd, std::filesystem::path& folder);

@@ -53,9 +53,13 @@ std::vector<VkExtent2D> parseSizes(const std::string& text) {
 viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     const RenderOptions& ro = options.render;
     viewer::ViewerConfig config;
-    config.scenePath = ro.scene;
+    // With no scene the shader is what is watched and named, and F12 writes beside it.
+    config.noScene = ro.scene.empty();
+    config.scenePath = config.noScene ? ro.frag : ro.scene;
     config.loadScene = [ro] { return loadSceneWithOverrides(ro); };
-    config.shaders = render::shaderPaths(ro.vert, ro.frag);
+    config.shaders = config.noScene ? render::shaderPaths() : render::shaderPaths(ro.vert, ro.frag);
+    const std::filesystem::path& screen = config.noScene ? ro.frag : ro.post;
+    if (!screen.empty()) config.screenShaders = render::screenShaderPaths(screen);
     config.shading = shadingFromOptions(ro);
     config.samples = ro.samples;
     config.device = ro.device;
@@ -69,7 +73,7 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     for (const std::string& s : options.resizes)
         for (const VkExtent2D size : parseSizes(s)) config.resizes.push_back(size);
     if (!options.noMetadata)
-        config.metadata = [scene = ro.scene, command = options.commandLine](
+        config.metadata = [scene = config.scenePath, command = options.commandLine](
                               const std::vector<scene::Parameter>& parameters, const render::ShadingOptions& shading,
                               float time, VkPhysicalDevice device) {
             // The scene file as it is now: the viewer reloads it when it changes.
@@ -85,6 +89,7 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
 
 int runView(const ViewOptions& options) {
     const RenderOptions& ro = options.render;
+    checkSceneOrShader(ro);
     viewer::ViewerConfig config = viewerConfig(options);
     // Checked now, not at exit: a bad path must not cost the user the session.
     const std::optional<io::OutputFile> screenshotFile =

@@ -83,10 +83,7 @@ int runCapture(const CaptureOptions& options) {
     scene::PosedScene posed = loadSceneWithOverrides(ro);
     const render::PreparedFrame frame =
         render::prepareFrame(posed.scene, posed.pose, float(ro.width) / float(ro.height), shading);
-    render::RendererConfig config;
-    config.extent = {ro.width, ro.height};
-    config.samples = ro.samples;
-    config.shaders = captureShaders(ro);
+    const render::RendererConfig config = captureRendererConfig(ro);
     // Every input is read now (imports, buffers, images, shader includes): none may be
     // an output, the heat map's included.
     output.refuseInputs();

@@ -7,9 +7,9 @@
 
 namespace vkphong::capture {
 
-render::ShaderCode captureShaders(const RenderOptions& options) {
-    const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
-    if (!paths.custom) return render::builtinShaders();
+namespace {
+
+render::ShaderCode compiled(const render::ShaderPaths& paths) {
     // A custom stage is checked against its partner, so the built-in one is compiled
     // from source too.
     render::ShaderFiles files(paths);
@@ -18,11 +18,32 @@ render::ShaderCode captureShaders(const RenderOptions& options) {
     return std::move(compiled.code);
 }
 
+}  // namespace
+
+render::ShaderCode captureShaders(const RenderOptions& options) {
+    if (options.scene.empty()) return render::builtinShaders();  // --frag is the screen shader
+    const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
+    return paths.custom ? compiled(paths) : render::builtinShaders();
+}
+
+render::RendererConfig captureRendererConfig(const RenderOptions& options) {
+    render::RendererConfig config;
+    config.extent = {options.width, options.height};
+    config.samples = options.samples;
+    config.shaders = captureShaders(options);
+    config.noScene = options.scene.empty();
+    const std::filesystem::path& screen = config.noScene ? options.frag : options.post;
+    if (!screen.empty()) config.screenShader = compiled(render::screenShaderPaths(screen)).fragment;
+    return config;
+}
+
 std::future<CaptureProvenance> startCaptureProvenance(const CaptureOptions& options) {
     if (options.noMetadata) return std::async(std::launch::deferred, [] { return CaptureProvenance{}; });
-    io::checkInputFile(options.render.scene);
-    return std::async(std::launch::async, [&options] {
-        return CaptureProvenance{io::sha256HexOfFile(options.render.scene), options.commandLine, options.render.time};
+    // With no scene, what the image is made from is the fragment shader.
+    const std::filesystem::path& source = options.render.scene.empty() ? options.render.frag : options.render.scene;
+    io::checkInputFile(source);
+    return std::async(std::launch::async, [&options, source] {
+        return CaptureProvenance{io::sha256HexOfFile(source), options.commandLine, options.render.time};
     });
 }
 

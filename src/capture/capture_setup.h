@@ -15,6 +15,10 @@ namespace vkphong::capture {
 // glsl::ShaderError with the compiler's messages.
 render::ShaderCode captureShaders(const RenderOptions& options);
 
+// The renderer for the options: size, samples, the scene's shaders, and the playground's
+// full-screen shader (--post, or --frag with no scene). Throws as captureShaders does.
+render::RendererConfig captureRendererConfig(const RenderOptions& options);
+
 // The provenance of the metadata (none with --no-metadata), made while the scene loads:
 // the hash of a large model takes a fraction of a second the other core is idle for.
 // Streamed, so the file is not held twice; the file is checked first (here, on the

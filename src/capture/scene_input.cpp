@@ -35,6 +35,7 @@ std::optional<std::string> assign(const scene::Scene& scene, scene::Pose& pose, 
 }  // namespace
 
 scene::Scene loadSceneFile(const RenderOptions& options, scenefile::NodePaths* paths) {
+    if (options.scene.empty()) return {};  // --frag alone: nothing to draw but the shader
     // A model file alone is a scene of its own (docs/cli.md, "Additions").
     return import::isModelFile(options.scene) ? scenefile::sceneForModel(options.scene, {}, paths)
                                               : scenefile::loadScene(options.scene, {}, paths);

@@ -31,7 +31,8 @@ std::array<VkPipelineShaderStageCreateInfo, 2> shaderStages(const PipelineDesc& 
 VkPipelineVertexInputStateCreateInfo vertexInputState(const VertexLayout& layout,
                                                       const VkVertexInputBindingDescription* binding) {
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = 1;
+    // No attributes (a full-screen triangle made from gl_VertexIndex): no vertex buffer.
+    vertexInput.vertexBindingDescriptionCount = layout.attributes.empty() ? 0 : 1;
     vertexInput.pVertexBindingDescriptions = binding;
     vertexInput.vertexAttributeDescriptionCount = static_cast<uint32_t>(layout.attributes.size());
     vertexInput.pVertexAttributeDescriptions = layout.attributes.data();
@@ -135,7 +136,7 @@ UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc) {
     info.pViewportState = &viewport;
     info.pRasterizationState = &raster;
     info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depth;
+    info.pDepthStencilState = desc.depthFormat == VK_FORMAT_UNDEFINED ? nullptr : &depth;
     info.pColorBlendState = &blend;
     info.pDynamicState = &dynamic;
     info.layout = desc.layout;

@@ -12,7 +12,9 @@ add_library(vkphong_render STATIC
   frame_parts.cpp
   shader_files.cpp
   shader_check.cpp
-  shader_interface_table.cpp)
+  shader_interface_table.cpp
+  screen_pass.cpp
+  user_set.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkphong_render
   PUBLIC vkphong_gpu vkphong_glsl vkphong_scene vkphong_shader_interface vkphong_io vkphong_image

@@ -3,6 +3,7 @@
 #include "shader_interface_table.h"
 
 #include "gpu/buffer.h"
+#include "gpu/check.h"
 #include "gpu/descriptors.h"
 #include "gpu/memory.h"
 
@@ -33,6 +34,28 @@ VkFormat chooseDepthFormat(const gpu::Device& device) {
         if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return format;
     }
     throw std::runtime_error("the device offers no depth attachment format");
+}
+
+// Dynamic rendering of the whole extent into one colour attachment and, unless null, a depth one.
+void beginRenderingTo(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAttachmentInfo& color,
+                      const VkRenderingAttachmentInfo* depth) {
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, extent};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &color;
+    info.pDepthAttachment = depth;
+    vkCmdBeginRendering(cmd, &info);
+}
+
+// The post pass reads texel for pixel: nearest, clamped at the edges.
+gpu::UniqueSampler makePostSampler(VkDevice device) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = info.minFilter = VK_FILTER_NEAREST;
+    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler sampler;
+    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
+    return gpu::UniqueSampler(device, sampler);
 }
 
 shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided) {
@@ -73,8 +96,19 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
     for (uint32_t i = 0; i < config.framesInFlight; ++i)
         slots_.push_back({gpu::Buffer(device, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
                           gpu::allocateDescriptorSet(vk, descriptorPool_.get(), setLayout)});
+    user_.emplace(device, userSetLayout_.get(), config.framesInFlight);
 
+    noScene_ = config.noScene;
+    if (noScene_ && !config.screenShader) throw std::logic_error("a renderer with no scene needs a screen shader");
+    if (config.screenShader) screen_.emplace(vk, pipelineLayout_.get(), colorFormat_, *config.screenShader);
+    if (post()) {
+        postSampler_ = makePostSampler(vk);
+        const std::vector<gpu::Binding> post = descriptorBindings(kPostSet);
+        postPool_ = gpu::makeDescriptorPool(vk, post, 1);
+        postSet_ = gpu::allocateDescriptorSet(vk, postPool_.get(), postSetLayout_.get());
+    }
     createTargets();
+    if (noScene_) writeDescriptors();  // no setScene to write the frame's
 }
 
 void Renderer::createTargets() {
@@ -86,10 +120,32 @@ void Renderer::createTargets() {
     msaa_ = samples_ == VK_SAMPLE_COUNT_1_BIT ? gpu::Image() : gpu::allocateFor("the multisampled colour image" + size, [&] {
         return gpu::Image(device_, {extent_, colorFormat_, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples_});
     });
+    // A post pass samples the depth: the image itself, or with samples > 1 its resolve.
+    const bool sampleDepth = post() && samples_ == VK_SAMPLE_COUNT_1_BIT;
+    const VkImageUsageFlags depthUsage =
+        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (sampleDepth ? VK_IMAGE_USAGE_SAMPLED_BIT : 0);
     depth_ = gpu::allocateFor("the depth image" + size, [&] {
-        return gpu::Image(device_, {extent_, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
-                                    VK_IMAGE_ASPECT_DEPTH_BIT});
+        return gpu::Image(device_, {extent_, depthFormat_, depthUsage, samples_, VK_IMAGE_ASPECT_DEPTH_BIT});
     });
+    if (!post()) return;
+    lit_ = gpu::allocateFor("the lit image" + size, [&] {
+        return gpu::Image(device_, {extent_, colorFormat_,
+                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
+    });
+    if (!sampleDepth)
+        depthResolve_ = gpu::allocateFor("the resolved depth image" + size, [&] {
+            return gpu::Image(device_, {extent_, depthFormat_,
+                                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                        VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT});
+        });
+    writePostDescriptors();
+}
+
+void Renderer::writePostDescriptors() {
+    gpu::writeImageDescriptor(device_.get(), postSet_, descriptorBinding(kPostColorBinding), lit_.view(),
+                              postSampler_.get());
+    gpu::writeImageDescriptor(device_.get(), postSet_, descriptorBinding(kPostDepthBinding), postDepth().view(),
+                              postSampler_.get());
 }
 
 void Renderer::resize(VkExtent2D extent) {
@@ -98,6 +154,7 @@ void Renderer::resize(VkExtent2D extent) {
 }
 
 void Renderer::setScene(const scene::Scene& scene) {
+    if (noScene_) return;  // the screen shader is the image
     scene_.reset();  // the device is idle between frames here; free the old buffers first
     textures_.reset();
     scene_.emplace(device_, scene);
@@ -109,8 +166,10 @@ void Renderer::setScene(const scene::Scene& scene) {
 void Renderer::writeDescriptors() {
     for (const Slot& slot : slots_) {
         gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kFrameBinding), slot.uniforms.get());
-        gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kMaterialsBinding),
-                                   scene_->materials().get());
+        // With no scene there are no materials: a screen shader may not read them.
+        if (scene_)
+            gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kMaterialsBinding),
+                                       scene_->materials().get());
     }
 }
 
@@ -120,35 +179,40 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background, 
     const bool resolve = samples_ != VK_SAMPLE_COUNT_1_BIT;
     const VkAttachmentLoadOp load = first ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = resolve ? msaa_.view() : color_.view();
+    color.imageView = resolve ? msaa_.view() : sceneColor().view();
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = load;
     color.storeOp = resolve && last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     color.clearValue.color = {{background.r, background.g, background.b, 1.0f}};
     if (resolve && last) {
         color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-        color.resolveImageView = color_.view();
+        color.resolveImageView = sceneColor().view();
         color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     }
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = depth_.view();
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = load;
-    depth.storeOp = last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    depth.storeOp = last && !post() ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     depth.clearValue.depthStencil = {1.0f, 0};
+    if (post() && resolve && last) {  // the post pass samples sample 0 of each pixel
+        depth.resolveMode = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+        depth.resolveImageView = depthResolve_.view();
+        depth.resolveImageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    }
 
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, extent_};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &color;
-    info.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
+    beginRenderingTo(cmd, extent_, color, &depth);
 }
 
 void Renderer::setShaders(const ShaderCode& shaders) { programs_->setShaders(shaders); }
 
+void Renderer::setScreenShader(const std::vector<uint32_t>& fragment) {
+    if (!screen_) throw std::logic_error("Renderer::setScreenShader without a screen pass");
+    screen_->setShader(fragment);
+}
+
 uint64_t Renderer::triangleCount(const scene::DrawList& draws) const {
+    if (noScene_) return 0;
     if (!scene_) throw std::logic_error("Renderer::triangleCount before setScene");
     uint64_t count = 0;
     for (const scene::Draw& draw : draws) count += scene_->mesh(draw.mesh).indexCount / 3;
@@ -157,8 +221,7 @@ uint64_t Renderer::triangleCount(const scene::DrawList& draws) const {
 
 void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,
                        const scene::DrawList& draws, FramePart part) {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kDescriptorSet, 1,
-                            &slots_[slot].set, 0, nullptr);
+    bindFrameSets(cmd, slot);
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, extent_};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -209,7 +272,7 @@ void Renderer::prepareTargets(VkCommandBuffer cmd, bool first) const {
         VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
     const VkImageLayout colorLayout = first ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     if (!msaa_.get() || first)
-        gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+        gpu::transition(cmd, sceneColor().get(), VK_IMAGE_ASPECT_COLOR_BIT,
                         {colorLayout, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                          first ? VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT : attachmentStages,
                          first ? VkAccessFlags2{0} : VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, attachmentStages,
@@ -225,22 +288,75 @@ void Renderer::prepareTargets(VkCommandBuffer cmd, bool first) const {
                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStages,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStages,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+    if (post() && msaa_.get() && first)  // written by the last part's resolve
+        gpu::transition(cmd, depthResolve_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, depthStages | attachmentStages,
+                         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+}
+
+void Renderer::bindFrameSets(VkCommandBuffer cmd, uint32_t slot) const {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kDescriptorSet, 1,
+                            &slots_[slot].set, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kUserSet, 1,
+                            &userFrameSet_, 0, nullptr);
+}
+
+// The scene pass's colour and depth (or its resolve), written as attachments, become
+// images the post pass samples.
+void Renderer::readScenePass(VkCommandBuffer cmd) const {
+    constexpr VkPipelineStageFlags2 written = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+                                              VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                                              VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    constexpr VkAccessFlags2 writes =
+        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    gpu::transition(cmd, lit_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                    {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, written,
+                     writes, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    gpu::transition(cmd, postDepth().get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                    {VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, written,
+                     writes, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+}
+
+// The screen pass into color_: every pixel is written, so what it held is discarded.
+void Renderer::drawScreen(VkCommandBuffer cmd, uint32_t slot) const {
+    if (post()) readScenePass(cmd);
+    gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = color_.view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    beginRenderingTo(cmd, extent_, color, nullptr);
+    bindFrameSets(cmd, slot);
+    if (post())
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kPostSet, 1, &postSet_,
+                                0, nullptr);
+    screen_->record(cmd, extent_);
+    vkCmdEndRendering(cmd);
 }
 
 void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
                       const shader::FrameUniforms& frame, FramePart part) {
-    if (!scene_) throw std::logic_error("Renderer::record before setScene");
+    if (!scene_ && !noScene_) throw std::logic_error("Renderer::record before setScene");
     const bool first = part.first == 0, last = part.end >= triangleCount(draws);
     if (first) {
         shader::FrameUniforms written = frame;
         written.resolution = glm::vec2(float(extent_.width), float(extent_.height));
         slots_.at(slot).uniforms.write(std::as_bytes(std::span(&written, 1)));
+        userFrameSet_ = user_->prepare(slot);
     }
 
-    prepareTargets(cmd, first);
-    beginRendering(cmd, background_, first, last);
-    drawAll(cmd, slot, frame, draws, part);
-    vkCmdEndRendering(cmd);
+    if (!noScene_) {
+        prepareTargets(cmd, first);
+        beginRendering(cmd, background_, first, last);
+        drawAll(cmd, slot, frame, draws, part);
+        vkCmdEndRendering(cmd);
+    }
+    if (last && screen_) drawScreen(cmd, slot);
 
     if (last)
         gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,

@@ -28,6 +28,10 @@ ShaderPaths shaderPaths(const std::filesystem::path& vert, const std::filesystem
             !vert.empty() || !frag.empty()};
 }
 
+ShaderPaths screenShaderPaths(const std::filesystem::path& frag) {
+    return {glsl::builtinShaderDir() / "screen.vert", frag, true};
+}
+
 glsl::CompileResult compileShaderFile(const std::filesystem::path& file) {
     return glsl::compileGlslFile(file, hostInterface());
 }

@@ -75,6 +75,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       clock_(config_.time),
       camera_(posed.pose.camera),
       shaderFiles_(config_.shaders),
+      screenFiles_(config_.screenShaders ? std::optional<render::ShaderFiles>(*config_.screenShaders) : std::nullopt),
       surface_(instance.get(), window),
       device_(instance, {config_.device, {VK_KHR_SWAPCHAIN_EXTENSION_NAME}, surface_.get()}),
       presenter_(device_, window, surface_.get(), config_.vsync),
@@ -86,7 +87,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       sceneWatch_(watchedSceneFiles(config_.scenePath, scene_)),
       // Checked every frame: a few stat calls cost microseconds, and edits show up a
       // poll sooner. The first compile (rendererConfig) has listed every include.
-      shaderWatch_(shaderFiles_.dependencies(), std::chrono::milliseconds(0)),
+      shaderWatch_(shaderDependencies(), std::chrono::milliseconds(0)),
       times_(config_.bench),
       generation_(presenter_.generation()) {
     // Before the first resize frees an image (heap_policy.h): resident memory then stays
@@ -120,7 +121,23 @@ render::RendererConfig Viewer::rendererConfig() {
         if (config_.shaders.custom) throw glsl::ShaderError(compiled.errors);
         shaderError_ = compiled.errors;
     }
+    config.noScene = config_.noScene;
+    if (screenFiles_) {  // always the user's: failing its first compile is bad input
+        render::ShaderFiles::Compiled screen = screenFiles_->compile();
+        if (!screen.errors.empty()) throw glsl::ShaderError(screen.errors);
+        config.screenShader = std::move(screen.code.fragment);
+    }
     return config;
+}
+
+std::vector<std::filesystem::path> Viewer::shaderDependencies() const {
+    std::vector<std::filesystem::path> files = shaderFiles_.dependencies();
+    if (screenFiles_) files.insert(files.end(), screenFiles_->dependencies().begin(), screenFiles_->dependencies().end());
+    return files;
+}
+
+glm::vec4 Viewer::mouse() const {
+    return {float(input_.lastX), float(input_.lastY), input_.rotating ? 1.0f : 0.0f, 0.0f};
 }
 
 void Viewer::run() {
@@ -177,8 +194,10 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     const VkExtent2D extent = presenter_.swapchain().extent();
     render::ShadingOptions shading = config_.shading;
     shading.mode = view_.shading;
-    const render::PreparedFrame prepared =
+    render::PreparedFrame prepared =
         render::prepareFrame(scene_, pose(), float(extent.width) / float(extent.height), shading);
+    prepared.uniforms.frame = static_cast<uint32_t>(presented_);
+    prepared.uniforms.mouse = mouse();
     renderer_.record(frame.cmd, frame.slot, prepared.draws, prepared.uniforms);
     // Into the UI layer's draw lists: never in what the viewer shows without the panel.
     if (view_.panelVisible && view_.lightMarkers)
@@ -231,18 +250,29 @@ void Viewer::reloadScene() {
     }
 }
 
-// After an edit (or F5); the last good shaders stay on failure.
+// After an edit (or F5); the last good shaders stay on failure, each pair's own.
 void Viewer::reloadShaders() {
     render::ShaderFiles::Compiled compiled = shaderFiles_.compile();
-    shaderWatch_.watch(shaderFiles_.dependencies());  // includes may have changed
+    std::optional<render::ShaderFiles::Compiled> screen;
+    if (screenFiles_) screen = screenFiles_->compile();
+    shaderWatch_.watch(shaderDependencies());  // includes may have changed
+    if (compiled.errors.empty() || (screen && screen->errors.empty())) waitForGpu();
     if (compiled.errors.empty()) {
-        waitForGpu();
         try {
             renderer_.setShaders(compiled.code);
         } catch (const std::exception& e) {
             compiled.errors = config_.shaders.fragment.string() + ": the pipeline could not be built: " + e.what();
         }
     }
+    if (screen && screen->errors.empty()) {
+        try {
+            renderer_.setScreenShader(screen->code.fragment);
+        } catch (const std::exception& e) {
+            screen->errors = config_.screenShaders->fragment.string() + ": the pipeline could not be built: " + e.what();
+        }
+    }
+    if (screen && !screen->errors.empty())
+        compiled.errors += (compiled.errors.empty() ? "" : "\n") + screen->errors;
     if (!compiled.errors.empty()) {
         shaderError_ = compiled.errors;
         std::fprintf(stderr, "vkphong: error: %s\n(keeping the last good shaders)\n", compiled.errors.c_str());

@@ -247,3 +247,31 @@ TEST(ViewerWithoutDisplay, failsWithOneClearMessage) {
 
 }  // namespace
 }  // namespace vkphong::test
+
+namespace vkphong::test {
+namespace {
+
+// The shader playground in the window (docs/shaders.md): a post pass over the scene and a
+// shader with no scene present what capture writes (the clock paused at --time).
+TEST_F(Viewer, postPassAndNoSceneShaderPresentWhatCaptureWrites) {
+    const std::string outline = kScenes + "/../../shaders/experiments/outline.frag";
+    const std::string wave = kScenes + "/../../shaders/experiments/wave.frag";
+    const std::string scene = kScenes + "/robot_arm.json";
+    const fs::path post = dir / "post.png", alone = dir / "alone.png";
+    expectClean(vkphong({"view", scene, "--post", outline, "--frames", "5", "--no-ui", "--screenshot", post.string()}));
+    std::vector<std::string> postCapture = kSize;
+    postCapture.insert(postCapture.end(), {"--post", outline});
+    EXPECT_EQ(compare(readPng(post.string()), capture(scene, postCapture), 0).pixels, 0);
+
+    expectClean(vkphong({"view", "--frag", wave, "--time", "0.25", "--frames", "5", "--no-ui", "--screenshot",
+                         alone.string()}));
+    const fs::path out = dir / "wave.png";
+    std::vector<std::string> args{"capture", "--frag", wave, "--time", "0.25", "-o", out.string()};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    const RunResult r = runCommand(VKPHONG_BINARY, args, env());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(compare(readPng(alone.string()), readPng(out.string()), 0).pixels, 0);
+}
+
+}  // namespace
+}  // namespace vkphong::test

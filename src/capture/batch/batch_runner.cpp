@@ -241,7 +241,8 @@ private:
         if (index == frames_.first)
             for (const std::string& w : scenefile::singularTransformWarnings(scene_, paths_, pose.parameters))
                 std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
-        const render::PreparedFrame frame = render::prepareFrame(scene_, pose, float(width()) / float(height()), shading_);
+        render::PreparedFrame frame = render::prepareFrame(scene_, pose, float(width()) / float(height()), shading_);
+        frame.uniforms.frame = static_cast<uint32_t>(index);  // frame.frame: the frame's number, as in its name
 
         InFlight info{index, outputs_.name(index), poses_.parametersJson(), spec.time, {}};
         if (!options_.noMetadata && !outputs_.raw) {
@@ -316,10 +317,7 @@ int runBatchCapture(const CaptureOptions& options) {
     const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });
     const batch::IndexRange frames = asUsage([&] { return shardFrames(options.batch, plan.count()); });
     Outputs outputs = asUsage([&] { return checkedOutputs(options, frames); });
-    render::RendererConfig config;
-    config.extent = {ro.width, ro.height};
-    config.samples = ro.samples;
-    config.shaders = captureShaders(ro);
+    render::RendererConfig config = captureRendererConfig(ro);
     config.framesInFlight = kFramesInFlight;
     Batch job = asUsage([&] { return Batch(options, scene, paths, plan, frames, outputs); });
     refuseFramesOverInputs(outputs, frames);

@@ -13,13 +13,14 @@
 namespace vkphong::capture {
 
 struct RenderOptions {
-    std::filesystem::path scene;
+    std::filesystem::path scene;  // empty: no scene, --frag drawn over the whole image
     uint32_t width = 1280, height = 720;
     std::vector<std::string> assignments;  // --set NAME=VALUE
     std::string shading = "diffuse";
     std::string interpolation = "phong";  // --interpolation flat|gouraud|phong
     std::string term = "all";             // --term ke|ambient|diffuse|specular
     std::filesystem::path vert, frag;      // custom shaders; empty = built-in
+    std::filesystem::path post;            // --post P.frag: a full-screen pass over the lit image
     std::string device;                    // --device NAME: whole words or an index
     uint32_t samples = 1;
     bool validate = false;                 // --validate (or VKPHONG_VALIDATION)

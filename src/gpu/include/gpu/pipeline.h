@@ -22,7 +22,7 @@ struct PipelineDesc {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VertexLayout vertexLayout;
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
-    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment, no depth test
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     // Values of specialization constants 0, 1, 2, ... (32-bit each), for both stages.
     std::vector<uint32_t> specialization;

@@ -8,6 +8,8 @@
 #include "render/program_cache.h"
 #include "render/scene_buffers.h"
 #include "render/scene_textures.h"
+#include "render/screen_pass.h"
+#include "render/user_set.h"
 #include "shared.h"
 
 #include "gpu/device.h"
@@ -38,6 +40,11 @@ struct RendererConfig {
     // interpolation and texturing (builtin_variants.h); false: the full pair (tests
     // compare the two).
     bool leanBuiltins = true;
+    // The shader playground (screen_pass.h): a fragment shader drawn over the whole image
+    // after the scene, reading the lit image and its depth (--post); or, with noScene, the
+    // --frag shader as the whole image, no scene drawn (setScene need not be called).
+    std::optional<std::vector<uint32_t>> screenShader;
+    bool noScene = false;
 };
 
 // A part of a frame: the triangles [first, end) of a draw list, counted through its
@@ -74,6 +81,11 @@ public:
     // Rewrites the material buffer (same count) after edits; the device must be idle.
     void updateMaterials(std::span<const scene::Material> materials) { scene_->updateMaterials(materials); }
     void resize(VkExtent2D extent);            // the device must be idle
+    // Swaps in a new screen-pass shader (config.screenShader was given): if building its
+    // pipeline throws, the old one stays. The device must be idle.
+    void setScreenShader(const std::vector<uint32_t>& fragment);
+    // The shader playground's set 2: the Params block's bytes and the --texture images.
+    UserSet& userSet() { return *user_; }
 
     // Records the frame into `cmd` using uniform slot `slot`; on completion the colour
     // target is in TRANSFER_SRC_OPTIMAL layout.
@@ -88,10 +100,18 @@ public:
 private:
     void createTargets();
     void writeDescriptors();
+    void writePostDescriptors();
     void beginRendering(VkCommandBuffer cmd, const glm::vec3& background, bool first, bool last) const;
     void prepareTargets(VkCommandBuffer cmd, bool first) const;
     void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws,
                  FramePart part);
+    void drawScreen(VkCommandBuffer cmd, uint32_t slot) const;
+    void readScenePass(VkCommandBuffer cmd) const;  // the post pass's inputs, to sample
+    void bindFrameSets(VkCommandBuffer cmd, uint32_t slot) const;
+    bool post() const { return screen_.has_value() && !noScene_; }
+    // What the scene pass renders into: color_, or with a post pass the image it reads.
+    const gpu::Image& sceneColor() const { return post() ? lit_ : color_; }
+    const gpu::Image& postDepth() const { return msaa_.get() ? depthResolve_ : depth_; }
 
     struct Slot {
         gpu::Buffer uniforms;
@@ -113,10 +133,19 @@ private:
     std::vector<Slot> slots_;
     std::optional<SceneBuffers> scene_;
     std::optional<SceneTextures> textures_;
+    std::optional<UserSet> user_;
+    VkDescriptorSet userFrameSet_ = VK_NULL_HANDLE;  // the user set of the frame being recorded
+    std::optional<ScreenPass> screen_;
+    bool noScene_ = false;
+    gpu::UniqueSampler postSampler_;
+    gpu::UniqueDescriptorPool postPool_;
+    VkDescriptorSet postSet_ = VK_NULL_HANDLE;
     glm::vec3 background_{0.0f};
     gpu::Image color_;  // single-sampled: what is read back or presented
-    gpu::Image msaa_;   // samples > 1 only: resolved into color_
+    gpu::Image msaa_;   // samples > 1 only: resolved into color_ (or lit_)
     gpu::Image depth_;
+    gpu::Image lit_;           // with a post pass: the scene's image, which it samples
+    gpu::Image depthResolve_;  // with a post pass and samples > 1: depth sample 0, sampled
 };
 
 }  // namespace vkphong::render

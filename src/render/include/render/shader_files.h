@@ -24,6 +24,10 @@ struct ShaderPaths {
 };
 ShaderPaths shaderPaths(const std::filesystem::path& vert = {}, const std::filesystem::path& frag = {});
 
+// The pair of a full-screen fragment shader (--post, or --frag with no scene): the
+// built-in screen.vert in the shader folder, which gives it no varyings, and `frag`.
+ShaderPaths screenShaderPaths(const std::filesystem::path& frag);
+
 // glsl::compileGlslFile checked against this renderer's interface (hostInterface()).
 glsl::CompileResult compileShaderFile(const std::filesystem::path& file);
 

@@ -25,6 +25,8 @@
 #include "scene/pose.h"
 #include "scene/scene.h"
 
+#include <glm/vec4.hpp>
+
 #include <cstdio>
 #include <chrono>
 #include <filesystem>
@@ -43,6 +45,10 @@ struct ViewerConfig {
     // input; built-in ones failing (a broken edit, a missing source tree) fall back to
     // the SPIR-V built into the binary.
     render::ShaderPaths shaders = render::shaderPaths();
+    // The playground's full-screen pass (docs/shaders.md): --post over the lit image, or with
+    // noScene the --frag shader as the whole image. Compiled, checked and watched the same way.
+    std::optional<render::ShaderPaths> screenShaders;
+    bool noScene = false;
     render::ShadingOptions shading;
     uint32_t samples = 1;
     std::string device;  // --device
@@ -81,6 +87,8 @@ private:
     void frame();
     void reloadScene();
     void reloadShaders();
+    std::vector<std::filesystem::path> shaderDependencies() const;  // both pairs' files
+    glm::vec4 mouse() const;  // frame.mouse: the cursor in pixels, z 1 while the left button is down
     bool takeRequest(Request request);  // true, once, if a key asked for it
     void onSwapchainRecreated();
     void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
@@ -101,6 +109,7 @@ private:
     bool announcePresent_ = false;  // --bench: stamp the next present (reload latency)
 
     render::ShaderFiles shaderFiles_;
+    std::optional<render::ShaderFiles> screenFiles_;
     platform::Surface surface_;
     gpu::Device device_;
     Presenter presenter_;

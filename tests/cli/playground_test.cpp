@@ -1,0 +1,134 @@
+// The shader playground (docs/cli.md, "Shader playground"; docs/shaders.md): the clock and
+// frame uniforms, the no-scene mode and the post pass, checked on the PNGs capture writes
+// against what the shaders' formulas give.
+#include "cli_fixture.h"
+
+#include "png_compare.h"
+
+#include <cmath>
+
+namespace vkphong::test {
+namespace {
+
+const fs::path kExperiments = fs::path(kScenes) / ".." / ".." / "shaders" / "experiments";
+
+const std::string kHeader = "#version 460\n#extension GL_GOOGLE_include_directive : require\n#include \"shared.h\"\n"
+                            "layout(location = 0) out vec4 outColor;\n";
+
+// What the UNORM image stores for v: round(255 v), clamped.
+int unorm(double v) { return int(std::lround(255.0 * std::clamp(v, 0.0, 1.0))); }
+
+// A box 2 units on a side, face on, in an orthographic view 4 units high: at 200 x 100
+// it covers columns 75-124 and rows 25-74 (tests/cli/ortho_option_test.cpp).
+const std::string kBoxScene = R"({ "format": "vkphong-scene/1",
+    "camera": { "eye": [0, 0, 10], "center": [0, 0, 0], "up": [0, 1, 0], "projection": "orthographic", "height": 4 },
+    "lighting": { "ambient": [0.3, 0.3, 0.3], "lights": [ { "type": "directional", "to_light": [0.3, 0.5, 1] } ] },
+    "materials": { "m": { "ka": [1, 1, 1], "kd": [0.7, 0.7, 0.7] } },
+    "root": { "transform": [ { "scale": [2, 2, 2] } ], "geometry": [ { "mesh": "box", "material": "m" } ] } })";
+
+class Playground : public Cli {
+protected:
+    Image run(std::vector<std::string> args, const std::string& out) const {
+        args.insert(args.begin(), "capture");
+        for (const std::string& a : {std::string("-o"), (dir / out).string(), std::string("--validate")}) args.push_back(a);
+        const RunResult r = vkphong(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err, "");
+        return readPng((dir / out).string());
+    }
+};
+
+// No scene: the shader over the whole image, gl_FragCoord at pixel centres, --time the
+// clock, the image size the resolution, frame 0 and no mouse headless.
+TEST_F(Playground, aShaderWithNoSceneSeesTheClockTheResolutionAndEachPixelCentre) {
+    const fs::path frag = write("clock.frag", kHeader + R"(void main() {
+        outColor = vec4(frame.time / 4.0, frame.resolution.x / 1000.0 + frame.resolution.y / 10000.0,
+                        (gl_FragCoord.x - 0.5) / 255.0, 1.0 - float(frame.frame) - length(frame.mouse));
+    })");
+    const Image image = run({"--frag", frag.string(), "--time", "1.5", "--width", "200", "--height", "10"}, "clock.png");
+    ASSERT_EQ(image.width, 200);
+    for (int x : {0, 1, 77, 199}) {
+        EXPECT_EQ(image.channel(x, 3, 0), unorm(1.5 / 4.0)) << x;  // 96
+        EXPECT_EQ(image.channel(x, 3, 1), unorm(0.2 + 0.001)) << x;
+        EXPECT_EQ(image.channel(x, 3, 2), x) << "gl_FragCoord.x is x + 0.5";
+        EXPECT_EQ(image.channel(x, 3, 3), 255) << "frame 0, mouse 0";
+    }
+}
+
+// A batch of a time-driven shader is deterministic: frame f of --frames at --fps F has
+// frame.time f / F and frame.frame f.
+TEST_F(Playground, aBatchGivesEachFrameItsTimeAndNumber) {
+    const fs::path frag = write("frames.frag", kHeader + R"(void main() {
+        outColor = vec4(frame.time / 4.0, float(frame.frame) * 50.0 / 255.0, 0.0, 1.0);
+    })");
+    std::vector<std::string> args{"capture", "--frag", frag.string(), "--frames", "0:2", "--fps", "2",
+                                  "--width", "8", "--height", "8", "-o", (dir / "f%d.png").string()};
+    const RunResult r = vkphong(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (int f = 0; f <= 2; ++f) {
+        const Image image = readPng((dir / ("f" + std::to_string(f) + ".png")).string());
+        EXPECT_EQ(image.channel(4, 4, 0), unorm(f / 2.0 / 4.0)) << f;
+        EXPECT_EQ(image.channel(4, 4, 1), 50 * f) << f;
+    }
+}
+
+// The outline example marks both sides of every depth jump: around the face-on box, the
+// box's outermost pixels and the background's next to them turn black; everything else is
+// the lit image.
+TEST_F(Playground, theOutlineExampleFindsTheEdgesOfAFaceOnBox) {
+    const fs::path scene = write("box.json", kBoxScene);
+    const std::vector<std::string> size{"--width", "200", "--height", "100"};
+    std::vector<std::string> plainArgs{scene.string()}, postArgs{scene.string(), "--post",
+                                                                 (kExperiments / "outline.frag").string()};
+    plainArgs.insert(plainArgs.end(), size.begin(), size.end());
+    postArgs.insert(postArgs.end(), size.begin(), size.end());
+    const Image plain = run(plainArgs, "plain.png"), post = run(postArgs, "post.png");
+    const auto black = [&](int x, int y) {
+        return post.channel(x, y, 0) == 0 && post.channel(x, y, 1) == 0 && post.channel(x, y, 2) == 0;
+    };
+    for (int y : {25, 50, 74}) {
+        EXPECT_TRUE(black(74, y) && black(75, y) && black(124, y) && black(125, y)) << y;
+        EXPECT_GT(plain.channel(75, y, 0), 0) << "the box was lit there";
+    }
+    EXPECT_TRUE(black(100, 24) && black(100, 25) && black(100, 74) && black(100, 75));
+    // The box's ring of 50 * 4 - 4 pixels changed (the background was black already).
+    EXPECT_EQ(compare(plain, post, 0).pixels, 196);
+    EXPECT_EQ(plain.channel(100, 50, 0), post.channel(100, 50, 0));
+}
+
+// postDepth is the window depth: 1 for the background; the box's front face, at eye
+// distance 9 between the fit near and far planes, less.
+TEST_F(Playground, thePostPassReadsTheWindowDepth) {
+    const fs::path scene = write("box.json", kBoxScene);
+    const fs::path frag = write("depth.frag", kHeader + R"(
+        layout(set = SET_POST, binding = BINDING_POST_DEPTH) uniform sampler2D postDepth;
+        void main() { outColor = vec4(vec3(texelFetch(postDepth, ivec2(gl_FragCoord.xy), 0).r), 1.0); })");
+    for (const char* samples : {"1", "4"}) {
+        const Image image = run({scene.string(), "--post", frag.string(), "--width", "200", "--height", "100",
+                                 "--samples", samples},
+                                std::string("depth") + samples + ".png");
+        EXPECT_EQ(image.channel(10, 10, 0), 255) << samples;
+        EXPECT_LT(image.channel(100, 50, 0), 255) << samples;
+    }
+}
+
+TEST_F(Playground, badInputIsRefusedNamingTheFileOrTheOption) {
+    const fs::path scene = write("box.json", kBoxScene);
+    const fs::path broken = write("broken.frag", kHeader + "void main() { outColor = vec4(nope); }\n");
+    const std::string out = (dir / "x.png").string();
+    const RunResult post = vkphong({"capture", scene.string(), "--post", broken.string(), "-o", out});
+    EXPECT_EQ(post.status, 2) << post.err;
+    EXPECT_NE(post.err.find(broken.string() + ":5:"), std::string::npos) << post.err;
+    expectFailure(vkphong({"capture", "-o", out}), 2, "a SCENE file is required (or --frag F.frag alone");
+    const fs::path frag = write("ok.frag", kHeader + "void main() { outColor = vec4(1.0); }\n");
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--post", frag.string(), "-o", out}), 2,
+                  "--post: not without a scene");
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--set", "a=1", "-o", out}), 2,
+                  "--set: not without a scene (there are no scene parameters)");
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--eye", "0,0,1", "-o", out}), 2,
+                  "--eye: not without a scene");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace vkphong::test
