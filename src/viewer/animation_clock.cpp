@@ -5,8 +5,8 @@
 namespace vkphong::viewer {
 
 void AnimationClock::advance(float seconds, const scene::Scene& scene, viewer::Controls& controls) {
-    if (!playing_ || !scene.animation) return;
-    time_ += seconds;
+    if (!playing_) return;
+    time_ += seconds;  // frame.time runs with or without an animation to follow it
     apply(scene, controls, false);
 }
 

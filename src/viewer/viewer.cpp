@@ -94,6 +94,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
     // flat over any number of resizes.
     keepLargeAllocationsMapped();
     renderer_.setScene(scene_);
+    if (config_.noScene) clock_.togglePlaying();  // a shader alone: its clock runs from the start
     installInputCallbacks(window, input_);
     input_.ui = &ui_;
     window.setTitle("vkphong: " + config_.scenePath.filename().string() + " (" + surfaceInfo_ + ")");

@@ -252,10 +252,15 @@ namespace vkphong::test {
 namespace {
 
 // The shader playground in the window (docs/shaders.md): a post pass over the scene and a
-// shader with no scene present what capture writes (the clock paused at --time).
+// shader with no scene present what capture writes (a shader that does not read the
+// clock, which runs from the start with no scene).
 TEST_F(Viewer, postPassAndNoSceneShaderPresentWhatCaptureWrites) {
     const std::string outline = kScenes + "/../../shaders/experiments/outline.frag";
-    const std::string wave = kScenes + "/../../shaders/experiments/wave.frag";
+    const fs::path gradient = dir / "gradient.frag";
+    std::ofstream(gradient) << "#version 460\n#extension GL_GOOGLE_include_directive : require\n#include \"shared.h\"\n"
+                               "layout(location = 0) out vec4 outColor;\n"
+                               "void main() { outColor = vec4(gl_FragCoord.xy / frame.resolution, 0.5, 1.0); }\n";
+    const std::string wave = gradient.string();
     const std::string scene = kScenes + "/robot_arm.json";
     const fs::path post = dir / "post.png", alone = dir / "alone.png";
     expectClean(vkphong({"view", scene, "--post", outline, "--frames", "5", "--no-ui", "--screenshot", post.string()}));

@@ -16,8 +16,9 @@ class AnimationClock {
 public:
     explicit AnimationClock(float time = 0.0f) : time_(time) {}
 
-    // Playing: the clock moves on by `seconds` and the tracked parameters not held by
-    // the user take their tracks' values at the new time. Paused: nothing changes.
+    // Playing: the clock moves on by `seconds` (shaders read it as frame.time) and the
+    // tracked parameters not held by the user take their tracks' values at the new
+    // time. Paused: nothing changes.
     void advance(float seconds, const scene::Scene& scene, viewer::Controls& controls);
     // The panel's slider: every tracked parameter takes its value at `time`, held or not.
     void scrub(float time, const scene::Scene& scene, viewer::Controls& controls);
