@@ -4,7 +4,11 @@
 # and io; never sees Vulkan: no Vulkan object is needed to compile or check a shader.
 add_library(vkphong_glsl STATIC
   glsl_compiler.cpp
-  shader_interface.cpp)
+  live_uses.cpp
+  member_comment.cpp
+  shader_interface.cpp
+  spec_constant_reads.cpp
+  user_inputs.cpp)
 target_include_directories(vkphong_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_glsl BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
@@ -14,4 +18,4 @@ target_link_libraries(vkphong_glsl
           glslang::glslang-default-resource-limits)
 # Debian's glslang is built without RTTI: UBSan's vptr check on calls into its classes
 # would need typeinfo the library does not have (a no-op flag outside the asan preset).
-set_source_files_properties(glsl_compiler.cpp shader_interface.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+set_source_files_properties(glsl_compiler.cpp live_uses.cpp shader_interface.cpp spec_constant_reads.cpp user_inputs.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)

@@ -1,6 +1,7 @@
 #include "glsl/glsl_compiler.h"
 
 #include "io/input_file.h"
+#include "user_inputs_reflect.h"
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
@@ -222,9 +223,9 @@ void initializeGlslangOnce() {
     });
 }
 
-// Compiles and reflects; no interface check.
+// Compiles, reflects and checks against `host`.
 CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderStage stage,
-                          const std::vector<fs::path>& includeDirs) {
+                          const std::vector<fs::path>& includeDirs, const ShaderInterface& host) {
     initializeGlslangOnce();
     const EShLanguage language = stage == ShaderStage::Vertex ? EShLangVertex : EShLangFragment;
     CompileResult result;
@@ -259,12 +260,19 @@ CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderS
     }
     glslang::SpvOptions options;
     glslang::GlslangToSpv(*program.getIntermediate(language), result.spirv, &options);
-    if (std::optional<ShaderInterface> reflected = reflectInterface(program, result.spirv)) {
-        result.shaderInterface = std::move(*reflected);
-    } else {
+    std::optional<ShaderInterface> reflected = reflectInterface(program, result.spirv);
+    if (!reflected) {
         result.errors.push_back(nameText + ": glslang could not reflect the shader's interface");
         result.spirv.clear();
+        return result;
     }
+    result.shaderInterface = std::move(*reflected);
+    result.errors = checkInterface(name, stage, result.shaderInterface, host);
+    const std::vector<std::string> userErrors = reflectUserInputs(*program.getIntermediate(language), result.spirv,
+                                                                  result.shaderInterface, host, result.dependencies,
+                                                                  result.userInputs);
+    result.errors.insert(result.errors.end(), userErrors.begin(), userErrors.end());
+    if (!result.ok()) result.spirv.clear();
     return result;
 }
 
@@ -295,12 +303,7 @@ CompileResult compileGlslFile(const fs::path& file, const ShaderInterface& host)
         return result;
     }
     const ShaderStage stage = stageOf(file);
-    CompileResult result = compileGlsl(text, file, stage, {builtinShaderDir()});
-    if (result.ok()) {
-        result.errors = checkInterface(file, stage, result.shaderInterface, host);
-        if (!result.ok()) result.spirv.clear();
-    }
-    return result;
+    return compileGlsl(text, file, stage, {builtinShaderDir()}, host);
 }
 
 }  // namespace vkphong::glsl

@@ -1,5 +1,7 @@
 #include "glsl/shader_interface.h"
 
+#include "glslang_types.h"
+
 #include <glslang/Include/Types.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/spirv.hpp>
@@ -57,7 +59,8 @@ const char* vectorPrefix(glslang::TBasicType type) {
     }
 }
 
-// The type as GLSL spells it: "mat4", "uvec4", "GpuMaterial", "sampler2D", "vec4[3]".
+}  // namespace
+
 std::string typeName(const TType& type) {
     std::string name;
     if (type.isStruct()) {
@@ -82,6 +85,8 @@ std::string typeName(const TType& type) {
         }
     return name;
 }
+
+namespace {
 
 uint32_t locationCount(const TType& type);
 
@@ -176,9 +181,8 @@ void addVariable(std::vector<StageVariable>& into, const glslang::TObjectReflect
     into.push_back({variable.name, q.layoutLocation, typeName(type), locationCount(type)});
 }
 
-// Whether word `i` of an instruction in a function is a literal, for those that carry
-// small numbers an id could equal. Elsewhere a literal may pass for an id, which can
-// only count a variable as used: a shader is never refused for it.
+}  // namespace
+
 bool isLiteralWord(spv::Op op, std::size_t i) {
     switch (op) {
     case spv::OpExtInst: return i == 4;           // the GLSL.std.450 instruction's number
@@ -189,6 +193,21 @@ bool isLiteralWord(spv::Op op, std::size_t i) {
     }
 }
 
+void forEachInstruction(std::span<const uint32_t> spirv,
+                        const std::function<void(spv::Op, std::span<const uint32_t>, bool)>& visit) {
+    bool inFunction = false;                        // functions come last in a module
+    for (std::size_t at = 5; at < spirv.size();) {  // after the header
+        const auto op = static_cast<spv::Op>(spirv[at] & spv::OpCodeMask);
+        const std::size_t count = spirv[at] >> spv::WordCountShift;
+        if (count == 0 || at + count > spirv.size()) break;  // malformed: glslang never writes that
+        inFunction = inFunction || op == spv::OpFunction;
+        visit(op, spirv.subspan(at, count), inFunction);
+        at += count;
+    }
+}
+
+namespace {
+
 // The locations of the Output variables that an instruction in a function (a store, an
 // access chain, a call taking it as an out argument, ...) or an initializer refers to.
 // A conservative "may be written": a reference that only reads still counts, but an
@@ -196,21 +215,15 @@ bool isLiteralWord(spv::Op op, std::size_t i) {
 std::set<uint32_t> usedOutputLocations(std::span<const uint32_t> spirv) {
     std::set<uint32_t> outputs, used;
     std::map<uint32_t, uint32_t> locations;  // id -> Location decoration
-    bool inFunction = false;                 // functions come last in a module
-    for (std::size_t at = 5; at < spirv.size();) {  // after the header
-        const auto op = static_cast<spv::Op>(spirv[at] & spv::OpCodeMask);
-        const std::size_t count = spirv[at] >> spv::WordCountShift;
-        if (count == 0 || at + count > spirv.size()) break;  // malformed: glslang never writes that
-        const std::span<const uint32_t> words = spirv.subspan(at, count);
-        at += count;
-        inFunction = inFunction || op == spv::OpFunction;
+    forEachInstruction(spirv, [&](spv::Op op, std::span<const uint32_t> words, bool inFunction) {
+        const std::size_t count = words.size();
         if (op == spv::OpDecorate && count >= 4 && words[2] == spv::DecorationLocation) locations[words[1]] = words[3];
         if (op == spv::OpVariable && count >= 4 && words[3] == spv::StorageClassOutput) outputs.insert(words[2]);
         if (op == spv::OpVariable && count >= 5) used.insert(words[2]);  // initialized: written
-        if (!inFunction || op == spv::OpLine || op == spv::OpNoLine) continue;
+        if (!inFunction || op == spv::OpLine || op == spv::OpNoLine) return;
         for (std::size_t i = 1; i < count; ++i)
             if (!isLiteralWord(op, i)) used.insert(words[i]);
-    }
+    });
     std::set<uint32_t> result;
     for (const uint32_t id : outputs)
         if (used.count(id) && locations.count(id)) result.insert(locations[id]);

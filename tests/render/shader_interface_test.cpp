@@ -4,6 +4,7 @@
 #include "compile_shader.h"
 #include "gpu_environment.h"
 #include "scene_text.h"
+#include "shader_test_dir.h"
 
 #include "glsl/glsl_compiler.h"
 #include "render/shader_files.h"
@@ -36,15 +37,8 @@ std::string allErrors(const glsl::CompileResult& result) {
                                          << allErrors(result);
 }
 
-class ShaderInterface : public TempDirTest {
+class ShaderInterface : public ShaderTestDir {
 protected:
-    fs::path write(const std::string& name, const std::string& text) const {
-        std::ofstream(dir / name) << text;
-        return dir / name;
-    }
-    glsl::CompileResult compile(const std::string& name, const std::string& text) const {
-        return render::compileShaderFile(write(name, text));
-    }
     static glsl::CompileResult builtin(const std::string& name) {
         return render::compileShaderFile(glsl::builtinShaderDir() / name);
     }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "glsl/shader_interface.h"
+#include "glsl/user_inputs.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -23,6 +24,7 @@ struct CompileResult {
     // failed (a refused include; one not found, at each place it was looked for).
     std::vector<std::filesystem::path> dependencies;
     ShaderInterface shaderInterface;                  // what the shader uses, once it compiled
+    UserInputs userInputs;                            // its Params members, textures, mode reads, once it compiled
     bool ok() const { return errors.empty(); }
 };
 
@@ -42,7 +44,8 @@ ShaderStage stageOf(const std::filesystem::path& file);
 // Reads and compiles `file`; includes search its folder, then builtinShaderDir(). The
 // file and every include must be a regular file within io::inputSizeLimit(), and
 // includes nest at most 32 deep (a cycle says "include recursion: a -> b -> a"). A
-// shader that compiles is then checked against `host` (checkInterface): any mismatch
+// shader that compiles is then checked against `host` (checkInterface) and its user
+// inputs read (user_inputs.h: a bad Params member or comment is an error): any mismatch
 // is an error too, and leaves spirv empty. Throws io::InputFileError only for a
 // malformed VKPHONG_MAX_INPUT_BYTES, which no file can fix.
 CompileResult compileGlslFile(const std::filesystem::path& file, const ShaderInterface& host);
