@@ -117,6 +117,8 @@ TEST_F(UserInputs, anUnusedBlockListsItsMembersAsDead) {
     EXPECT_EQ(result.userInputs.members[1].offset, 16u);
     EXPECT_EQ(result.userInputs.paramsSize, 28u);
     EXPECT_EQ(result.userInputs.members[0].range->min, -1.0f);
+    // glslang's reflection (even with EShReflectionAllBlockVariables) drops the whole block.
+    for (const glsl::Descriptor& d : result.shaderInterface.descriptors) EXPECT_NE(d.set, 2u) << d.name;
 }
 
 TEST_F(UserInputs, noParamsBlockMeansSizeZero) {
