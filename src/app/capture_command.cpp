@@ -51,6 +51,7 @@ void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
 void checkBatchCombinations(const CaptureOptions& options) {
     const BatchOptions& b = options.batch;
     if (!options.reference.ref.empty()) throw UsageError("--ref: not with a batch (compare each frame with vkphong compare)");
+    if (!options.pixel.empty()) throw UsageError("--pixel: not with a batch (print one frame's pixel with --time)");
     if (!b.frames.empty() && options.render.time != 0.0f)
         throw UsageError("--time: not with --frames, which gives each frame its time");
     if (b.fps && b.frames.empty()) throw UsageError("--fps: only with --frames");
@@ -88,6 +89,9 @@ CLI::App* addCaptureCommand(CLI::App& app, CaptureOptions& capture, std::filesys
     CLI::Option* ref = cmd->add_option("--ref", capture.reference.ref,
                                        "Compare with this PNG: exit 3 on a mismatch, the difference image beside the output");
     for (CLI::Option* option : addCompareRule(*cmd, capture.reference.rule)) option->needs(ref);
+    cmd->add_option("--pixel", capture.pixel,
+                    "Print what the shaders' debugPrintfEXT calls print for this pixel (0,0 top left) on stderr")
+        ->type_name("X,Y");
     addBatchOptions(*cmd, capture.batch);
     addConfineOption(*cmd, confine);
     return cmd;

@@ -23,6 +23,7 @@ add_library(vkphong_capture STATIC
   scene_input.cpp
   capture.cpp
   capture_setup.cpp
+  pixel_printf.cpp
   compare.cpp
   metadata.cpp
   reference_check.cpp

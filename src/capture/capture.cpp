@@ -2,6 +2,7 @@
 
 #include "batch/batch_runner.h"
 #include "capture_setup.h"
+#include "pixel_printf.h"
 #include "capture/errors.h"
 #include "capture/metadata.h"
 #include "capture/output_check.h"
@@ -78,6 +79,7 @@ int runCapture(const CaptureOptions& options) {
     const io::OutputFile output = checkedOutput(options.output, ro);
     std::optional<ReferenceCheck> reference;
     if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
+    const std::optional<render::Pixel> pixel = pixelOption(options.pixel, ro);
     const render::ShadingOptions shading = shadingFromOptions(ro);
     std::future<CaptureProvenance> hashing = startCaptureProvenance(options);
     scene::PosedScene posed = loadSceneWithOverrides(ro);
@@ -87,6 +89,7 @@ int runCapture(const CaptureOptions& options) {
     config.extent = {ro.width, ro.height};
     config.samples = ro.samples;
     config.shaders = captureShaders(ro);
+    const bool printing = pixel && pixelPrintfWanted(config.shaders, ro);
     // Every input is read now (imports, buffers, images, shader includes): none may be
     // an output, the heat map's included.
     output.refuseInputs();
@@ -94,7 +97,12 @@ int runCapture(const CaptureOptions& options) {
     const CaptureProvenance origin = hashing.get();
     timer.mark("scene");
 
-    gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
+    // Before the normal pass, which releases the scene's meshes once uploaded.
+    const bool validating = ro.validate || gpu::validationRequestedByEnvironment();
+    const int printfMessages = printing ? printPixel(ro, posed.scene, frame, config, *pixel) : 0;
+    if (printing) timer.mark("printf");
+    if (validating && validationFailed(printfMessages)) return kExitFailure;
+    gpu::Instance instance({validating, {}, {}});
     timer.mark("instance");
     const Rendered rendered = renderFrame(options, {posed.scene, posed.pose, frame, config, shading, origin}, instance, timer);
     timer.mark("teardown");

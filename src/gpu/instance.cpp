@@ -6,11 +6,26 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 namespace vkphong::gpu {
 namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+// The layer (1.3.239) sends each debugPrintfEXT as an INFO message with the id
+// "UNASSIGNED-DEBUG-PRINTF" (later layers: "WARNING-DEBUG-PRINTF") and the text
+// "Validation Information: [ ID ] Object 0: ...; | MessageID = 0x92394c89 | TEXT".
+bool isShaderPrintf(const VkDebugUtilsMessengerCallbackDataEXT* data) {
+    return data->pMessageIdName && std::strstr(data->pMessageIdName, "DEBUG-PRINTF");
+}
+
+std::string_view printfText(std::string_view message) {
+    const std::size_t id = message.find("| MessageID = ");
+    const std::size_t bar = id == std::string_view::npos ? id : message.find(" | ", id + 2);
+    return bar == std::string_view::npos ? message : message.substr(bar + 3);
+}
 
 VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                               VkDebugUtilsMessageTypeFlagsEXT type,
@@ -18,10 +33,17 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
                                               void* user) {
     // GENERAL messages are loader chatter (PITFALLS.md). VALIDATION findings are errors of
     // ours and are counted; PERFORMANCE hints (e.g. a custom vertex shader that does not
-    // read the normal) are shown but do not fail a run.
+    // read the normal) are shown but do not fail a run. Shader printf is INFO: only an
+    // instance made for it asks for INFO, and hands those to its sink.
+    auto* messages = static_cast<Instance::Messages*>(user);
+    // (Its warnings, such as "message was truncated", stay validation messages.)
+    if (messages->shaderPrintf && severity == VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT && isShaderPrintf(data)) {
+        messages->shaderPrintf(printfText(data->pMessage));
+        return VK_FALSE;
+    }
     if (severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) return VK_FALSE;
     if (type & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT) {
-        static_cast<std::atomic<int>*>(user)->fetch_add(1);
+        messages->count.fetch_add(1);
         std::fprintf(stderr, "vkphong: validation: %s\n", data->pMessage);
     } else if (type & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) {
         std::fprintf(stderr, "vkphong: performance hint: %s\n", data->pMessage);
@@ -39,15 +61,18 @@ bool layerAvailable(const char* name) {
     return false;
 }
 
-VkDebugUtilsMessengerCreateInfoEXT messengerInfo(std::atomic<int>* counter) {
+VkDebugUtilsMessengerCreateInfoEXT messengerInfo(Instance::Messages* messages) {
     VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    // Without INFO the layer's printf never reaches the callback (measured: the first
+    // try of shader printf printed nothing for this reason, PITFALLS.md).
     info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                           VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+                           VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT |
+                           (messages->shaderPrintf ? VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT : 0);
     info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                        VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                        VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     info.pfnUserCallback = onDebugMessage;
-    info.pUserData = counter;
+    info.pUserData = messages;
     return info;
 }
 
@@ -61,10 +86,13 @@ bool validationRequestedByEnvironment() {
 Instance::Instance(const InstanceOptions& options) {
     std::vector<const char*> extensions = options.extensions;
     std::vector<const char*> layers;
-    if (options.validation) {
+    messages_->shaderPrintf = options.shaderPrintf;
+    const bool layer = options.validation || options.shaderPrintf;
+    if (layer) {
         if (!layerAvailable(kValidationLayer))
             throw std::runtime_error(
-                "validation requested but VK_LAYER_KHRONOS_validation is not installed "
+                std::string(options.validation ? "validation" : "shader printf") +
+                " requested but VK_LAYER_KHRONOS_validation is not installed "
                 "(Debian: vulkan-validationlayers)");
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -76,8 +104,13 @@ Instance::Instance(const InstanceOptions& options) {
 
     // Chained into the create info, the messenger also sees instance creation itself.
     VkDebugUtilsMessengerCreateInfoEXT debug = messengerInfo(messages_.get());
+    // The layer's printf is a validation feature, asked for in the instance's pNext.
+    const VkValidationFeatureEnableEXT enable = VK_VALIDATION_FEATURE_ENABLE_DEBUG_PRINTF_EXT;
+    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT, &debug};
+    features.enabledValidationFeatureCount = 1;
+    features.pEnabledValidationFeatures = &enable;
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-    info.pNext = options.validation ? &debug : nullptr;
+    info.pNext = options.shaderPrintf ? static_cast<const void*>(&features) : layer ? &debug : nullptr;
     info.pApplicationInfo = &app;
     info.enabledLayerCount = static_cast<uint32_t>(layers.size());
     info.ppEnabledLayerNames = layers.data();
@@ -89,7 +122,7 @@ Instance::Instance(const InstanceOptions& options) {
                             "(is one installed? Debian: mesa-vulkan-drivers)");
     VK_CHECK(created);
 
-    if (options.validation) {
+    if (layer) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
         if (!create || create(instance_, &debug, nullptr, &messenger_) != VK_SUCCESS) {

@@ -9,6 +9,7 @@ add_library(vkphong_render STATIC
   builtin_variants.cpp
   capture.cpp
   capture_ring.cpp
+  pixel_printf.cpp
   frame_parts.cpp
   shader_files.cpp
   shader_check.cpp

@@ -160,7 +160,7 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kDescriptorSet, 1,
                             &slots_[slot].set, 0, nullptr);
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent_};
+    const VkRect2D scissor = scissor_.value_or(VkRect2D{{0, 0}, extent_});
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     const VkBuffer vertices = scene_->vertices().get();

@@ -37,6 +37,7 @@ struct CaptureOptions {
     ReferenceOptions reference;            // --ref, --tolerance, --max-fraction
     std::vector<std::string> commandLine;  // argv, for vkphong.command
     BatchOptions batch;
+    std::string pixel;                     // --pixel X,Y: shader printf of that pixel (pixel_printf.h)
 };
 
 // One frame, or a batch (batch_capture.h) when options.batch asks for one.

@@ -74,6 +74,9 @@ public:
     // Rewrites the material buffer (same count) after edits; the device must be idle.
     void updateMaterials(std::span<const scene::Material> materials) { scene_->updateMaterials(materials); }
     void resize(VkExtent2D extent);            // the device must be idle
+    // Draws only inside `rect` from the next record on (pixel_printf.h: one pixel, so only
+    // its fragments run); none: the whole image.
+    void setScissor(std::optional<VkRect2D> rect) { scissor_ = rect; }
 
     // Records the frame into `cmd` using uniform slot `slot`; on completion the colour
     // target is in TRANSFER_SRC_OPTIMAL layout.
@@ -114,6 +117,7 @@ private:
     std::optional<SceneBuffers> scene_;
     std::optional<SceneTextures> textures_;
     glm::vec3 background_{0.0f};
+    std::optional<VkRect2D> scissor_;
     gpu::Image color_;  // single-sampled: what is read back or presented
     gpu::Image msaa_;   // samples > 1 only: resolved into color_
     gpu::Image depth_;
