@@ -5,6 +5,7 @@
 // image unchanged, and each refusal and note.
 #include "cli_fixture.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace vkphong::test {
@@ -24,17 +25,31 @@ const std::string kPrintingFrag = R"(#version 460
 #include "shared.h"
 layout(location = 0) out vec4 outColor;
 void main() {
-    debugPrintfEXT("v=%.3f", gl_FragCoord.x * 1000.0 + gl_FragCoord.y * 10.0 + frame.time);
+    debugPrintfEXT("v=%.3f\nt=%.2f", gl_FragCoord.x * 1000.0 + gl_FragCoord.y * 10.0 + frame.time, frame.time);
     outColor = vec4(gl_FragCoord.xy / 64.0, 0.5, 1.0);
 }
 )";
 
-// What kPrintingFrag prints at pixel x, y (gl_FragCoord is the pixel's centre) at `time`.
-std::string expectedLine(int x, int y, double time) {
-    char text[96];
-    std::snprintf(text, sizeof text, "vkphong: printf (%d,%d): v=%.3f", x, y, (x + 0.5) * 1000.0 + (y + 0.5) * 10.0 + time);
-    return text;
+// What kPrintingFrag prints at pixel x, y (gl_FragCoord is the pixel's centre) at `time`:
+// a line per line of its text.
+std::vector<std::string> expectedLines(int x, int y, double time) {
+    char value[96], clock[96];
+    std::snprintf(value, sizeof value, "vkphong: printf (%d,%d): v=%.3f", x, y, (x + 0.5) * 1000.0 + (y + 0.5) * 10.0 + time);
+    std::snprintf(clock, sizeof clock, "vkphong: printf (%d,%d): t=%.2f", x, y, time);
+    return {value, clock};
 }
+
+// A vertex shader that prints once, for the first vertex of each draw.
+const std::string kPrintingVert = R"(#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_debug_printf : require
+#include "shared.h"
+layout(location = LOCATION_POSITION) in vec3 inPosition;
+void main() {
+    if (gl_VertexIndex == 0) debugPrintfEXT("vertex 0");
+    gl_Position = frame.projection * frame.view * draw.model * vec4(inPosition, 1.0);
+}
+)";
 
 // The lines of `err` that are printf output.
 std::vector<std::string> printfLines(const std::string& err) {
@@ -64,12 +79,12 @@ protected:
 TEST_F(PixelPrintf, printsTheShadersFormulaForThatPixelOnly) {
     const RunResult r = capture("a.png", {"--frag", frag.string(), "--time", "0.25", "--pixel", "29,11"});
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(printfLines(r.err), std::vector<std::string>{expectedLine(29, 11, 0.25)}) << r.err;
+    EXPECT_EQ(printfLines(r.err), expectedLines(29, 11, 0.25)) << r.err;
     EXPECT_EQ(r.err.find("validation:"), std::string::npos) << r.err;
     // Another pixel and time: the value follows them.
     const RunResult other = capture("b.png", {"--frag", frag.string(), "--time", "2", "--pixel", "0,15"});
     ASSERT_EQ(other.status, 0) << other.err;
-    EXPECT_EQ(printfLines(other.err), std::vector<std::string>{expectedLine(0, 15, 2.0)}) << other.err;
+    EXPECT_EQ(printfLines(other.err), expectedLines(0, 15, 2.0)) << other.err;
 }
 
 TEST_F(PixelPrintf, theImageIsTheSameWithAndWithoutPixel) {
@@ -98,6 +113,21 @@ TEST_F(PixelPrintf, aShaderWithoutPrintfIsANoteAndTheImageIsWritten) {
               "vkphong: note: --pixel: neither the built-in vertex shader nor the built-in fragment shader calls "
               "debugPrintfEXT: nothing to print\n");
     EXPECT_TRUE(fs::exists(dir / "a.png"));
+}
+
+// The vertex shader runs for every vertex whatever the scissor: said once, and its output
+// arrives with the fragment shader's.
+TEST_F(PixelPrintf, aVertexShaderThatPrintsIsANote) {
+    const fs::path vert = write("print.vert", kPrintingVert);
+    const RunResult r = capture("a.png", {"--vert", vert.string(), "--frag", frag.string(), "--pixel", "3,4"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("vkphong: note: --pixel: " + vert.string() +
+                         " calls debugPrintfEXT: it prints for every vertex drawn, not only for the pixel\n"),
+              std::string::npos)
+        << r.err;
+    const std::vector<std::string> lines = printfLines(r.err);
+    EXPECT_NE(std::find(lines.begin(), lines.end(), "vkphong: printf (3,4): vertex 0"), lines.end()) << r.err;
+    EXPECT_NE(std::find(lines.begin(), lines.end(), expectedLines(3, 4, 0.0)[0]), lines.end()) << r.err;
 }
 
 TEST_F(PixelPrintf, aPixelNothingIsDrawnAtIsANote) {
