@@ -86,6 +86,9 @@ public:
     void setScreenShader(const std::vector<uint32_t>& fragment);
     // The shader playground's set 2: the Params block's bytes and the --texture images.
     UserSet& userSet() { return *user_; }
+    // Draws only inside `rect` from the next record on (pixel_printf.h: one pixel, so only
+    // its fragments run); none: the whole image.
+    void setScissor(std::optional<VkRect2D> rect) { scissor_ = rect; }
 
     // Records the frame into `cmd` using uniform slot `slot`; on completion the colour
     // target is in TRANSFER_SRC_OPTIMAL layout.
@@ -141,6 +144,7 @@ private:
     gpu::UniqueDescriptorPool postPool_;
     VkDescriptorSet postSet_ = VK_NULL_HANDLE;
     glm::vec3 background_{0.0f};
+    std::optional<VkRect2D> scissor_;
     gpu::Image color_;  // single-sampled: what is read back or presented
     gpu::Image msaa_;   // samples > 1 only: resolved into color_ (or lit_)
     gpu::Image depth_;
