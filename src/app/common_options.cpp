@@ -31,6 +31,16 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--post", o.post, "Post-processing pass: a fragment shader over the lit image (postColor, postDepth)")
         ->check(CLI::ExistingFile)
         ->type_name("P.frag");
+    cmd.add_option("--uniform", o.uniforms, "Set a member of the shaders' Params block: NAME=VALUE (a vector: X,Y,Z)")
+        ->type_name("NAME=VALUE")
+        ->allow_extra_args(false)
+        ->default_str("");
+    cmd.add_option("--texture", o.textures,
+                   "Bind an image to the shaders' sampler2D NAME: NAME=FILE.png, sampled as stored, or "
+                   "NAME=FILE.png:srgb, decoded from sRGB")
+        ->type_name("NAME=FILE")
+        ->allow_extra_args(false)
+        ->default_str("");
     cmd.add_option("--device", o.device, "Vulkan device: an index or whole words of a name, as `vkphong info` lists them");
     cmd.add_option("--samples", o.samples, "Multisample count (1 = none)")->check(integerIn(1, 64));
     cmd.add_option("--gltf-camera", o.gltfCamera,

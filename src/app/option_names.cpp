@@ -29,6 +29,9 @@ std::string optionName(capture::Field field) {
     case Field::ShardCount: return "--shard-count";
     case Field::Manifest: return "--manifest";
     case Field::Progress: return "--progress";
+    case Field::Uniforms: return "--uniform";
+    case Field::Textures: return "--texture";
+    case Field::Pixel: return "--pixel";
     }
     return capture::fieldName(field);
 }

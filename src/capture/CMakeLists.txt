@@ -24,6 +24,7 @@ add_library(vkphong_capture STATIC
   capture.cpp
   capture_setup.cpp
   pixel_printf.cpp
+  playground_inputs.cpp
   compare.cpp
   metadata.cpp
   reference_check.cpp

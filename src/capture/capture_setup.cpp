@@ -1,39 +1,58 @@
 #include "capture_setup.h"
 
+#include "capture/playground_inputs.h"
+
 #include "glsl/glsl_compiler.h"
 #include "io/input_file.h"
 #include "io/sha256.h"
+#include "glsl/user_values.h"
 #include "render/shader_files.h"
 
 namespace vkphong::capture {
 
 namespace {
 
-render::ShaderCode compiled(const render::ShaderPaths& paths) {
+std::string joinedLines(const std::vector<std::string>& lines) {
+    std::string text;
+    for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+    return text;
+}
+
+render::ShaderFiles::Compiled compiled(const render::ShaderPaths& paths) {
     // A custom stage is checked against its partner, so the built-in one is compiled
     // from source too.
     render::ShaderFiles files(paths);
     render::ShaderFiles::Compiled compiled = files.compile();
     if (!compiled.errors.empty()) throw glsl::ShaderError(compiled.errors);
-    return std::move(compiled.code);
+    return compiled;
+}
+
+// The scene's pair: --vert/--frag compiled where given (with what they let the user set).
+render::ShaderFiles::Compiled sceneShaders(const RenderOptions& options) {
+    const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
+    if (options.scene.empty() || !paths.custom) return {render::builtinShaders(), {}, {}};  // none to set
+    return compiled(paths);
 }
 
 }  // namespace
 
-render::ShaderCode captureShaders(const RenderOptions& options) {
-    if (options.scene.empty()) return render::builtinShaders();  // --frag is the screen shader
-    const render::ShaderPaths paths = render::shaderPaths(options.vert, options.frag);
-    return paths.custom ? compiled(paths) : render::builtinShaders();
-}
+render::ShaderCode captureShaders(const RenderOptions& options) { return sceneShaders(options).code; }
 
 render::RendererConfig captureRendererConfig(const RenderOptions& options) {
     render::RendererConfig config;
     config.extent = {options.width, options.height};
     config.samples = options.samples;
-    config.shaders = captureShaders(options);
+    render::ShaderFiles::Compiled scene = sceneShaders(options);
+    config.shaders = std::move(scene.code);
     config.noScene = options.scene.empty();
     const std::filesystem::path& screen = config.noScene ? options.frag : options.post;
-    if (!screen.empty()) config.screenShader = compiled(render::screenShaderPaths(screen)).fragment;
+    if (!screen.empty()) {
+        render::ShaderFiles::Compiled pass = compiled(render::screenShaderPaths(screen));
+        config.screenShader = std::move(pass.code.fragment);
+        const std::vector<std::string> conflicts = glsl::mergeUserInputs(scene.user, pass.user, screen.string());
+        if (!conflicts.empty()) throw glsl::ShaderError(joinedLines(conflicts));
+    }
+    config.user = userSetContents(playgroundInputs(options, scene.user));
     return config;
 }
 

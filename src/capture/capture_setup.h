@@ -15,8 +15,10 @@ namespace vkphong::capture {
 // glsl::ShaderError with the compiler's messages.
 render::ShaderCode captureShaders(const RenderOptions& options);
 
-// The renderer for the options: size, samples, the scene's shaders, and the playground's
-// full-screen shader (--post, or --frag with no scene). Throws as captureShaders does.
+// The renderer for the options: size, samples, the scene's shaders, the playground's
+// full-screen shader (--post, or --frag with no scene) and what set 2 starts with (the
+// Params defaults and --uniform, the --texture images). Throws as captureShaders does, and
+// UsageError for a --uniform or --texture the shaders do not declare.
 render::RendererConfig captureRendererConfig(const RenderOptions& options);
 
 // The provenance of the metadata (none with --no-metadata), made while the scene loads:

@@ -16,8 +16,9 @@ std::string fieldName(Field field) {
     static constexpr std::array kNames{"width",  "height", "assignments", "time",     "shading", "interpolation",
                                        "term",   "device", "samples",     "gltfCamera", "eye",   "center",
                                        "up",     "fovy",   "ortho",       "output",   "frames",  "fps",
-                                       "sweeps", "params", "shard",       "shardCount", "manifest", "progress"};
-    static_assert(kNames.size() == std::size_t(Field::Progress) + 1, "a name for each field");
+                                       "sweeps", "params", "shard",       "shardCount", "manifest", "progress",
+                                       "uniforms", "textures", "pixel"};
+    static_assert(kNames.size() == std::size_t(Field::Pixel) + 1, "a name for each field");
     return kNames[std::size_t(field)];
 }
 

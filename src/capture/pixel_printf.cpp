@@ -19,7 +19,9 @@ bool parseCoordinate(std::string_view text, uint32_t& value) {
     return error == std::errc() && end == text.data() + text.size() && !text.empty();
 }
 
-void note(const std::string& text) { std::fprintf(stderr, "vkphong: note: --pixel: %s\n", text.c_str()); }
+void note(const std::string& text) {
+    std::fprintf(stderr, "vkphong: note: %s\n", FieldText{Field::Pixel, ": " + text}.str().c_str());
+}
 
 std::string shaderName(const std::filesystem::path& file, const char* builtin) {
     return file.empty() ? std::string(builtin) : file.string();
@@ -33,17 +35,21 @@ std::optional<render::Pixel> pixelOption(const std::string& text, const RenderOp
     render::Pixel pixel;
     if (comma == std::string::npos || !parseCoordinate(std::string_view(text).substr(0, comma), pixel.x) ||
         !parseCoordinate(std::string_view(text).substr(comma + 1), pixel.y))
-        throw UsageError("--pixel " + text + ": expected X,Y, two whole numbers (0,0 is the top left pixel)");
+        throw UsageError({Field::Pixel, " " + text + ": expected X,Y, two whole numbers (0,0 is the top left pixel)"});
     if (pixel.x >= options.width || pixel.y >= options.height)
-        throw UsageError("--pixel " + text + ": outside the " + std::to_string(options.width) + "x" +
-                         std::to_string(options.height) + " image (X 0.." + std::to_string(options.width - 1) +
-                         ", Y 0.." + std::to_string(options.height - 1) + ")");
+        throw UsageError({Field::Pixel, " " + text + ": outside the " + std::to_string(options.width) + "x" +
+                                            std::to_string(options.height) + " image (X 0.." +
+                                            std::to_string(options.width - 1) + ", Y 0.." +
+                                            std::to_string(options.height - 1) + ")"});
     return pixel;
 }
 
-bool pixelPrintfWanted(const render::ShaderCode& shaders, const RenderOptions& options) {
-    const bool vertex = render::callsDebugPrintf(shaders.vertex);
-    const bool fragment = render::callsDebugPrintf(shaders.fragment);
+bool pixelPrintfWanted(const render::RendererConfig& config, const RenderOptions& options) {
+    const render::ShaderCode& shaders = config.shaders;
+    const bool vertex = !config.noScene && render::callsDebugPrintf(shaders.vertex);
+    // The scene's fragment shader, and the screen pass's (--post, or --frag with no scene).
+    const bool fragment = (!config.noScene && render::callsDebugPrintf(shaders.fragment)) ||
+                          (config.screenShader && render::callsDebugPrintf(*config.screenShader));
     if (vertex)
         note(shaderName(options.vert, "the vertex shader") +
              " calls debugPrintfEXT: it prints for every vertex drawn, not only for the pixel");

@@ -22,7 +22,7 @@ std::optional<render::Pixel> pixelOption(const std::string& text, const RenderOp
 
 // Whether the pass has anything to print: notes on stderr when the shaders call no
 // debugPrintfEXT (nothing to do) or the vertex shader does (it prints for every vertex).
-bool pixelPrintfWanted(const render::ShaderCode& shaders, const RenderOptions& options);
+bool pixelPrintfWanted(const render::RendererConfig& config, const RenderOptions& options);
 
 // The printf pass on its own instance and device, the scene's meshes still in `scene`;
 // prints the lines (or a note that nothing was printed there). Returns the count of

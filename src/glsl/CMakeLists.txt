@@ -8,7 +8,8 @@ add_library(vkphong_glsl STATIC
   member_comment.cpp
   shader_interface.cpp
   spec_constant_reads.cpp
-  user_inputs.cpp)
+  user_inputs.cpp
+  user_values.cpp)
 target_include_directories(vkphong_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.
 target_include_directories(vkphong_glsl BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)

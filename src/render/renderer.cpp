@@ -97,6 +97,7 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
         slots_.push_back({gpu::Buffer(device, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
                           gpu::allocateDescriptorSet(vk, descriptorPool_.get(), setLayout)});
     user_.emplace(device, userSetLayout_.get(), config.framesInFlight);
+    user_->set(config.user);
 
     noScene_ = config.noScene;
     if (noScene_ && !config.screenShader) throw std::logic_error("a renderer with no scene needs a screen shader");
@@ -335,7 +336,7 @@ void Renderer::drawScreen(VkCommandBuffer cmd, uint32_t slot) const {
     if (post())
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kPostSet, 1, &postSet_,
                                 0, nullptr);
-    screen_->record(cmd, extent_);
+    screen_->record(cmd, extent_, scissor_.value_or(VkRect2D{{0, 0}, extent_}));
     vkCmdEndRendering(cmd);
 }
 

@@ -33,10 +33,9 @@ void ScreenPass::setShader(const std::vector<uint32_t>& fragment) {
     std::swap(program_, next);
 }
 
-void ScreenPass::record(VkCommandBuffer cmd, VkExtent2D extent) const {
+void ScreenPass::record(VkCommandBuffer cmd, VkExtent2D extent, const VkRect2D& scissor) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, program_.pipeline.get());
     const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);

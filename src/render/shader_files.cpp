@@ -3,6 +3,7 @@
 #include "shader_interface_table.h"
 
 #include "glsl/shader_interface.h"
+#include "glsl/user_values.h"
 
 #include <algorithm>
 
@@ -54,10 +55,12 @@ ShaderFiles::Compiled ShaderFiles::compile() {
         errors = glsl::checkVaryings(fragment_, fragment.shaderInterface, vertex_.filename().string(),
                                     vertex.shaderInterface);
     }
-    if (!errors.empty()) return {{}, joined(errors)};
+    glsl::UserInputs user = fragment.userInputs;
+    if (errors.empty()) errors = glsl::mergeUserInputs(user, vertex.userInputs, vertex_.string());
+    if (!errors.empty()) return {{}, joined(errors), {}};
     std::vector<uint32_t> inputs;
     for (const glsl::StageVariable& v : vertex.shaderInterface.inputs) inputs.push_back(v.location);
-    return {{vertex.spirv, fragment.spirv, std::move(inputs)}, {}};
+    return {{vertex.spirv, fragment.spirv, std::move(inputs)}, {}, std::move(user)};
 }
 
 }  // namespace vkphong::render

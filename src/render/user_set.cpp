@@ -75,6 +75,11 @@ void UserSet::writeTexture(uint32_t index) {
         gpu::writeImageDescriptor(device_.get(), slot.set, binding, images_[index].view(), samplers_[index].get());
 }
 
+void UserSet::set(const UserSetContents& contents) {
+    setParams(contents.params);
+    for (const UserTexture& t : contents.textures) setTexture(t.binding, t.image);
+}
+
 VkDescriptorSet UserSet::prepare(uint32_t slot) {
     Slot& s = slots_.at(slot);
     s.params.write(params_);

@@ -21,7 +21,8 @@ struct ShownAs {
 
 TEST(FieldText, showsEachFieldByItsRequestName) {
     EXPECT_EQ(fieldName(Field::ShardCount), "shardCount");
-    EXPECT_EQ(fieldName(Field::Progress), "progress");  // the last has one too
+    EXPECT_EQ(fieldName(Field::Progress), "progress");
+    EXPECT_EQ(fieldName(Field::Pixel), "pixel");  // the last has one too
     const FieldText text{Field::Eye, "/", Field::Center, ": the eye must differ from the centre"};
     EXPECT_EQ(text.str(), "eye/center: the eye must differ from the centre");
     EXPECT_EQ(text.str(dashed), "--eye/--center: the eye must differ from the centre");

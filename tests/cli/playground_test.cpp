@@ -5,6 +5,7 @@
 
 #include "png_compare.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vkphong::test {
@@ -110,6 +111,74 @@ TEST_F(Playground, thePostPassReadsTheWindowDepth) {
         EXPECT_EQ(image.channel(10, 10, 0), 255) << samples;
         EXPECT_LT(image.channel(100, 50, 0), 255) << samples;
     }
+}
+
+// The Params block: each member at its comment's default, --uniform changing it, the
+// pixel as the shader's formula gives it (values chosen away from rounding ties).
+TEST_F(Playground, uniformsStartAtTheirDefaultAndUniformSetsThem) {
+    const fs::path frag = write("params.frag", kHeader + R"(
+        layout(set = SET_USER, binding = BINDING_PARAMS) uniform Params {
+            float gain;  // range 0 2 default 0.5
+            vec3 tint;   // default 0,0.2,0
+            int bands;   // range 1 10 default 3
+        } params;
+        void main() { outColor = vec4(params.gain * 0.25, params.tint.y, float(params.bands) / 20.0, 1.0); })");
+    const Image defaults = run({"--frag", frag.string(), "--width", "4", "--height", "4"}, "defaults.png");
+    EXPECT_EQ(defaults.channel(1, 1, 0), unorm(0.125));
+    EXPECT_EQ(defaults.channel(1, 1, 1), unorm(0.2));
+    EXPECT_EQ(defaults.channel(1, 1, 2), unorm(0.15));
+    const Image set = run({"--frag", frag.string(), "--width", "4", "--height", "4", "--uniform", "gain=1",
+                           "--uniform", "tint=0,0.4,0", "--uniform", "bands=7"},
+                          "set.png");
+    EXPECT_EQ(set.channel(1, 1, 0), unorm(0.25));
+    EXPECT_EQ(set.channel(1, 1, 1), unorm(0.4));
+    EXPECT_EQ(set.channel(1, 1, 2), unorm(0.35));
+    const std::string out = (dir / "x.png").string();
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--uniform", "gian=1", "-o", out}), 2,
+                  "--uniform gian: unknown uniform (Params members: gain, tint, bands)");
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--uniform", "tint=1,2", "-o", out}), 2,
+                  "--uniform tint: vec3 takes 3 numbers (or one for all), got 2");
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--uniform", "bands=2.5", "-o", out}), 2,
+                  "--uniform bands: int takes a whole number");
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--uniform", "gain", "-o", out}), 2,
+                  "--uniform \"gain\": expected NAME=VALUE");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+// A --texture image read back through a pass-through shader: the stored bytes as they are
+// (UNORM), or decoded from sRGB with :srgb. The image is a binary PPM written here, which
+// stb_image (the decoder) reads like a PNG.
+TEST_F(Playground, aBoundTextureIsSampledAsStoredOrDecodedFromSrgb) {
+    const std::vector<int> texels{10, 20, 30, 128, 64, 255, 0, 255, 1, 77, 88, 99};
+    std::string ppm = "P6\n2 2\n255\n";
+    for (int v : texels) ppm.push_back(char(v));
+    write("tex.ppm", ppm);
+    const fs::path frag = write("pass.frag", kHeader + R"(
+        layout(set = SET_USER, binding = 3) uniform sampler2D tex;
+        void main() { outColor = texelFetch(tex, ivec2(gl_FragCoord.xy), 0); })");
+    const std::string tex = (dir / "tex.ppm").string();
+    const Image stored = run({"--frag", frag.string(), "--width", "2", "--height", "2", "--texture", "tex=" + tex},
+                             "stored.png");
+    const Image srgb = run({"--frag", frag.string(), "--width", "2", "--height", "2", "--texture",
+                            "tex=" + tex + ":srgb"},
+                           "srgb.png");
+    const auto linear = [](int c) {
+        const double v = c / 255.0;
+        return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    };
+    for (int i = 0; i < 4; ++i)
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(stored.channel(i % 2, i / 2, c), texels[3 * i + c]) << i << " " << c;
+            EXPECT_NEAR(srgb.channel(i % 2, i / 2, c), unorm(linear(texels[3 * i + c])), 1) << i << " " << c;
+        }
+    const std::string out = (dir / "x.png").string();
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "-o", out}), 2,
+                  "sampler2D tex (" + frag.string() + ":6) is bound by nothing: give --texture tex=FILE.png");
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--texture", "tx=" + tex, "-o", out}), 2,
+                  "--texture tx: unknown texture (samplers: tex)");
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--texture", "tex=" + (dir / "none.png").string(),
+                           "-o", out}),
+                  2, "--texture tex: ");
 }
 
 TEST_F(Playground, badInputIsRefusedNamingTheFileOrTheOption) {

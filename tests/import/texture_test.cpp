@@ -1,7 +1,7 @@
 // Texture sizes are checked from the image's header before anything is decoded: the
 // side limit, the decoded-texture budget (VKPHONG_MAX_TEXTURE_BYTES) and its message.
 #include "scenefile/model_scene.h"
-#include "texture/texture.h"
+#include "import/texture.h"
 
 #include "gltf_data.h"
 

@@ -1,6 +1,6 @@
 #include "gltf/gltf_texture.h"
 
-#include "texture/texture.h"
+#include "import/texture.h"
 
 #include <stdexcept>
 

@@ -5,7 +5,7 @@
 #include "import/json_parse.h"
 #include "obj/obj_mesh.h"
 #include "obj/obj_mtl.h"
-#include "texture/texture.h"
+#include "import/texture.h"
 
 #include <algorithm>
 #include <map>

@@ -1,4 +1,4 @@
-#include "texture/texture.h"
+#include "import/texture.h"
 
 #include "texture/image_header.h"
 

@@ -21,6 +21,8 @@ struct RenderOptions {
     std::string term = "all";             // --term ke|ambient|diffuse|specular
     std::filesystem::path vert, frag;      // custom shaders; empty = built-in
     std::filesystem::path post;            // --post P.frag: a full-screen pass over the lit image
+    std::vector<std::string> uniforms;     // --uniform NAME=VALUE: a Params member of the shaders
+    std::vector<std::string> textures;     // --texture NAME=FILE.png[:srgb]: a sampler2D of the shaders
     std::string device;                    // --device NAME: whole words or an index
     uint32_t samples = 1;
     bool validate = false;                 // --validate (or VKPHONG_VALIDATION)

@@ -45,6 +45,7 @@ struct RendererConfig {
     // --frag shader as the whole image, no scene drawn (setScene need not be called).
     std::optional<std::vector<uint32_t>> screenShader;
     bool noScene = false;
+    UserSetContents user;  // the shaders' Params and --texture images to start with
 };
 
 // A part of a frame: the triangles [first, end) of a draw list, counted through its

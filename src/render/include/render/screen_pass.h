@@ -20,8 +20,8 @@ public:
     void setShader(const std::vector<uint32_t>& fragment);
 
     // Inside dynamic rendering to a target of `extent` with no depth attachment, the
-    // descriptor sets it reads already bound: draws the triangle.
-    void record(VkCommandBuffer cmd, VkExtent2D extent) const;
+    // descriptor sets it reads already bound: draws the triangle, inside `scissor`.
+    void record(VkCommandBuffer cmd, VkExtent2D extent, const VkRect2D& scissor) const;
 
 private:
     struct Program {

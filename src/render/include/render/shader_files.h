@@ -41,6 +41,9 @@ public:
     struct Compiled {
         ShaderCode code;
         std::string errors;  // empty when both passed
+        // What the pair lets its user set (set 2): the fragment shader's, with the vertex
+        // shader's members and samplers; the mode reads are the fragment shader's.
+        glsl::UserInputs user;
     };
     Compiled compile();
 

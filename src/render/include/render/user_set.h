@@ -16,6 +16,16 @@
 
 namespace vkphong::render {
 
+// What set 2 starts with: the Params bytes and the images by binding.
+struct UserTexture {
+    uint32_t binding = 0;
+    scene::Texture image;
+};
+struct UserSetContents {
+    std::vector<std::byte> params;
+    std::vector<UserTexture> textures;
+};
+
 class UserSet {
 public:
     // `layout`: set kUserSet's layout, as the pipeline layout holds it.
@@ -27,6 +37,8 @@ public:
     // The image sampled at `binding` (BINDING_FIRST_USER_TEXTURE and up), sampled as
     // stored (UNORM) or decoded from sRGB as texture.srgb says. The device must be idle.
     void setTexture(uint32_t binding, const scene::Texture& texture);
+
+    void set(const UserSetContents& contents);  // setParams and setTexture of each
 
     // Copies the params into `slot`'s buffer; the set to bind for that frame.
     VkDescriptorSet prepare(uint32_t slot);

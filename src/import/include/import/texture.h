@@ -1,5 +1,5 @@
-// Decoding the images that become textures (glTF images, OBJ map_Kd) into the scene's
-// plain Texture, within the texture budget.
+// Decoding images into the scene's plain Texture, within the texture budget: the textures
+// of glTF images and OBJ map_Kd, and the images a shader samples (--texture).
 #pragma once
 
 #include "scene/limits.h"
