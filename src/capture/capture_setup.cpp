@@ -1,5 +1,6 @@
 #include "capture_setup.h"
 
+#include "capture/errors.h"
 #include "capture/playground_inputs.h"
 
 #include "glsl/glsl_compiler.h"
@@ -7,6 +8,8 @@
 #include "io/sha256.h"
 #include "glsl/user_values.h"
 #include "render/shader_files.h"
+
+#include <cstdio>
 
 namespace vkphong::capture {
 
@@ -34,6 +37,22 @@ render::ShaderFiles::Compiled sceneShaders(const RenderOptions& options) {
     return compiled(paths);
 }
 
+// "--shading phong" given to a fragment shader that never reads the mode (docs/shaders.md,
+// "Warnings"): said once, before anything renders.
+void warnIgnoredModes(const RenderOptions& options, const glsl::UserInputs& fragment, const std::filesystem::path& file) {
+    const auto warn = [&](bool given, bool read, Field field, const std::string& value) {
+        if (!given || read) return;
+        const std::string text = FieldText{field, " " + value + ": " + file.string() +
+                                                      " never reads it (no code of it uses that specialization "
+                                                      "constant or frame.counts)"}
+                                     .str();
+        std::fprintf(stderr, "vkphong: warning: %s\n", text.c_str());
+    };
+    warn(options.shading != "diffuse", fragment.readsShading, Field::Shading, options.shading);
+    warn(options.interpolation != "phong", fragment.readsInterpolation, Field::Interpolation, options.interpolation);
+    warn(options.term != "all", fragment.readsTerm, Field::Term, options.term);
+}
+
 }  // namespace
 
 render::ShaderCode captureShaders(const RenderOptions& options) { return sceneShaders(options).code; }
@@ -46,12 +65,17 @@ render::RendererConfig captureRendererConfig(const RenderOptions& options) {
     config.shaders = std::move(scene.code);
     config.noScene = options.scene.empty();
     const std::filesystem::path& screen = config.noScene ? options.frag : options.post;
+    glsl::UserInputs screenUser;
     if (!screen.empty()) {
         render::ShaderFiles::Compiled pass = compiled(render::screenShaderPaths(screen));
         config.screenShader = std::move(pass.code.fragment);
+        screenUser = pass.user;
         const std::vector<std::string> conflicts = glsl::mergeUserInputs(scene.user, pass.user, screen.string());
         if (!conflicts.empty()) throw glsl::ShaderError(joinedLines(conflicts));
     }
+    // The image's fragment shader: the scene's custom one, or with no scene the --frag shader.
+    if (config.noScene) warnIgnoredModes(options, screenUser, options.frag);
+    else if (!options.frag.empty()) warnIgnoredModes(options, scene.user, options.frag);
     config.user = userSetContents(playgroundInputs(options, scene.user));
     return config;
 }

@@ -181,6 +181,25 @@ TEST_F(Playground, aBoundTextureIsSampledAsStoredOrDecodedFromSrgb) {
                   2, "--texture tex: ");
 }
 
+// A custom fragment shader that never reads the mode is told so once; one that does is not.
+TEST_F(Playground, anOptionTheFragmentShaderIgnoresIsWarnedAbout) {
+    const fs::path shaders = kExperiments / "..";
+    const std::string out = (dir / "x.png").string();
+    const RunResult ignored = vkphong({"capture", kRobot, "--frag", (shaders / "template.frag").string(), "--shading",
+                                       "phong", "--term", "diffuse", "--width", "8", "--height", "8", "-o", out});
+    EXPECT_EQ(ignored.status, 0) << ignored.err;
+    EXPECT_NE(ignored.err.find("vkphong: warning: --shading phong: " + (shaders / "template.frag").string() +
+                               " never reads it"),
+              std::string::npos)
+        << ignored.err;
+    EXPECT_NE(ignored.err.find("vkphong: warning: --term diffuse: "), std::string::npos) << ignored.err;
+    EXPECT_EQ(ignored.err.find("--interpolation"), std::string::npos) << "not given: not warned about";
+    const RunResult read = vkphong({"capture", kRobot, "--frag", (shaders / "phong.frag").string(), "--shading",
+                                    "phong", "--term", "diffuse", "--width", "8", "--height", "8", "-o", out});
+    EXPECT_EQ(read.status, 0) << read.err;
+    EXPECT_EQ(read.err, "");
+}
+
 TEST_F(Playground, badInputIsRefusedNamingTheFileOrTheOption) {
     const fs::path scene = write("box.json", kBoxScene);
     const fs::path broken = write("broken.frag", kHeader + "void main() { outColor = vec4(nope); }\n");
