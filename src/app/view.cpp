@@ -6,6 +6,7 @@
 #include "capture/errors.h"
 #include "capture/metadata.h"
 #include "capture/output_check.h"
+#include "capture/playground_inputs.h"
 #include "capture/scene_input.h"
 
 #include "image/image_limits.h"
@@ -60,6 +61,12 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     config.shaders = config.noScene ? render::shaderPaths() : render::shaderPaths(ro.vert, ro.frag);
     const std::filesystem::path& screen = config.noScene ? ro.frag : ro.post;
     if (!screen.empty()) config.screenShaders = render::screenShaderPaths(screen);
+    config.playground = [ro](const glsl::UserInputs& user) {
+        PlaygroundInputs inputs = playgroundInputs(ro, user);
+        viewer::ViewerConfig::Playground playground{std::move(inputs.values), userSetContents(inputs), {}};
+        for (const BoundTexture& t : inputs.textures) playground.files.push_back(t.file);
+        return playground;
+    };
     config.shading = shadingFromOptions(ro);
     config.samples = ro.samples;
     config.device = ro.device;

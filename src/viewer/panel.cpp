@@ -1,5 +1,7 @@
 #include "panel.h"
 
+#include "uniform_panel.h"
+
 #include "viewer/key_bindings.h"
 
 #include "viewer/edits.h"
@@ -186,7 +188,7 @@ void keepOnScreenAfterResize() {
 }  // namespace
 
 PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewState& view, AnimationClock& clock,
-                       const PanelStatus& status) {
+                       glsl::UserValues& uniforms, const PanelStatus& status) {
     PanelChanges changes;
     ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize({360, 0}, ImGuiCond_FirstUseEver);
@@ -202,6 +204,7 @@ PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewStat
         animationControls(scene, controls, clock);
         parameterSliders(controls, view);
     }
+    uniformControls(uniforms);
     if (ImGui::CollapsingHeader("lights")) lightEditors(scene, view);
     if (ImGui::CollapsingHeader("materials")) changes.materials = materialEditors(scene);
     keyHelp();

@@ -10,6 +10,7 @@
 #include "viewer/view_state.h"
 
 #include "viewer/controls.h"
+#include "glsl/user_values.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -29,7 +30,8 @@ struct PanelChanges {
     bool materials = false;  // the material buffer must be rewritten
 };
 
+// `uniforms`: the shaders' Params values, a control each (uniform_panel.h).
 PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewState& view, AnimationClock& clock,
-                       const PanelStatus& status);
+                       glsl::UserValues& uniforms, const PanelStatus& status);
 
 }  // namespace vkphong::viewer

@@ -6,6 +6,7 @@
 #include "view_message.h"
 
 #include "glsl/glsl_compiler.h"
+#include "glsl/user_values.h"
 #include "io/output_file.h"
 #include "render/frame.h"
 #include "image/png_file.h"
@@ -60,6 +61,12 @@ std::vector<std::filesystem::path> watchedSceneFiles(const std::filesystem::path
     return files;
 }
 
+std::string joinedLines(const std::vector<std::string>& lines) {
+    std::string text;
+    for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+    return text;
+}
+
 std::string surfaceDescription(const platform::Swapchain& swapchain, bool vsync) {
     return std::string(platform::formatName(swapchain.format())) + ", " + (vsync ? "FIFO" : "no vsync");
 }
@@ -88,6 +95,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       // Checked every frame: a few stat calls cost microseconds, and edits show up a
       // poll sooner. The first compile (rendererConfig) has listed every include.
       shaderWatch_(shaderDependencies(), std::chrono::milliseconds(0)),
+      textureWatch_(textureFiles_),
       times_(config_.bench),
       generation_(presenter_.generation()) {
     // Before the first resize frees an image (heap_policy.h): resident memory then stays
@@ -123,12 +131,42 @@ render::RendererConfig Viewer::rendererConfig() {
         shaderError_ = compiled.errors;
     }
     config.noScene = config_.noScene;
+    glsl::UserInputs user = compiled.user;
     if (screenFiles_) {  // always the user's: failing its first compile is bad input
         render::ShaderFiles::Compiled screen = screenFiles_->compile();
+        if (screen.errors.empty()) screen.errors = joinedLines(glsl::mergeUserInputs(user, screen.user, config_.screenShaders->fragment.string()));
         if (!screen.errors.empty()) throw glsl::ShaderError(screen.errors);
         config.screenShader = std::move(screen.code.fragment);
     }
+    config.user = adoptPlayground(user, true);
     return config;
+}
+
+render::UserSetContents Viewer::adoptPlayground(const glsl::UserInputs& user, bool start) {
+    if (!config_.playground) return {};
+    ViewerConfig::Playground playground = config_.playground(user);
+    if (start) userValues_ = std::move(playground.values);
+    else userValues_.adopt(user);  // a member that stays keeps its slider's value
+    user_ = user;
+    textureFiles_ = std::move(playground.files);
+    for (const glsl::UserMember& m : user.members)
+        if (!m.live) viewMessage(config_.info, "uniform %s is optimised away: main() never reads it", m.name.c_str());
+    return {userValues_.bytes(), std::move(playground.textures.textures)};
+}
+
+// An edited --texture image: read again, the last good one kept if it cannot be.
+void Viewer::reloadTextures() {
+    try {
+        render::UserSetContents contents = adoptPlayground(user_, false);
+        textureWatch_.watch(textureFiles_);
+        waitForGpu();
+        for (const render::UserTexture& t : contents.textures) renderer_.userSet().setTexture(t.binding, t.image);
+        shaderError_.clear();
+        viewMessage(config_.info, "textures reloaded");
+    } catch (const std::exception& e) {
+        shaderError_ = e.what();
+        std::fprintf(stderr, "vkphong: error: %s (keeping the last good images)\n", e.what());
+    }
 }
 
 std::vector<std::filesystem::path> Viewer::shaderDependencies() const {
@@ -159,6 +197,7 @@ void Viewer::frame() {
         frameAll(camera_, scene_, controls_.parameterValues(), float(extent.width) / float(extent.height));
     }
     if (shaderWatch_.changed() || reloadAsked) reloadShaders();
+    if (textureWatch_.changed()) reloadTextures();
     if (takeRequest(Request::TogglePlay)) clock_.togglePlaying();
     const auto now = std::chrono::steady_clock::now();
     clock_.advance(std::chrono::duration<float>(now - lastFrame_).count(), scene_, controls_);
@@ -166,7 +205,7 @@ void Viewer::frame() {
 
     ui_.newFrame();
     const PanelChanges changes =
-        view_.panelVisible ? drawPanel(scene_, controls_, view_, clock_,
+        view_.panelVisible ? drawPanel(scene_, controls_, view_, clock_, userValues_,
                                        {config_.scenePath.filename().string(), surfaceInfo_,
                                         sceneError_ + (sceneError_.empty() ? "" : "\n") + shaderError_,
                                         times_.recentMedianMs(), note_, cameraSummary(camera_.camera())})
@@ -198,6 +237,7 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     render::PreparedFrame prepared =
         render::prepareFrame(scene_, pose(), float(extent.width) / float(extent.height), shading);
     prepared.uniforms.frame = static_cast<uint32_t>(presented_);
+    renderer_.userSet().setParams(userValues_.bytes());  // the sliders' values, this frame on
     prepared.uniforms.mouse = mouse();
     renderer_.record(frame.cmd, frame.slot, prepared.draws, prepared.uniforms);
     // Into the UI layer's draw lists: never in what the viewer shows without the panel.
@@ -251,37 +291,50 @@ void Viewer::reloadScene() {
     }
 }
 
-// After an edit (or F5); the last good shaders stay on failure, each pair's own.
+// After an edit (or F5); the last good shaders stay on failure.
 void Viewer::reloadShaders() {
     render::ShaderFiles::Compiled compiled = shaderFiles_.compile();
     std::optional<render::ShaderFiles::Compiled> screen;
     if (screenFiles_) screen = screenFiles_->compile();
     shaderWatch_.watch(shaderDependencies());  // includes may have changed
-    if (compiled.errors.empty() || (screen && screen->errors.empty())) waitForGpu();
-    if (compiled.errors.empty()) {
-        try {
-            renderer_.setShaders(compiled.code);
-        } catch (const std::exception& e) {
-            compiled.errors = config_.shaders.fragment.string() + ": the pipeline could not be built: " + e.what();
-        }
-    }
-    if (screen && screen->errors.empty()) {
-        try {
-            renderer_.setScreenShader(screen->code.fragment);
-        } catch (const std::exception& e) {
-            screen->errors = config_.screenShaders->fragment.string() + ": the pipeline could not be built: " + e.what();
-        }
-    }
-    if (screen && !screen->errors.empty())
-        compiled.errors += (compiled.errors.empty() ? "" : "\n") + screen->errors;
-    if (!compiled.errors.empty()) {
-        shaderError_ = compiled.errors;
-        std::fprintf(stderr, "vkphong: error: %s\n(keeping the last good shaders)\n", compiled.errors.c_str());
+    std::string errors = compiled.errors;
+    if (screen && !screen->errors.empty()) errors += (errors.empty() ? "" : "\n") + screen->errors;
+    if (errors.empty()) errors = swapShaders(compiled, screen ? &*screen : nullptr);
+    if (!errors.empty()) {
+        shaderError_ = errors;
+        std::fprintf(stderr, "vkphong: error: %s\n(keeping the last good shaders)\n", errors.c_str());
         return;
     }
     shaderError_.clear();
     announcePresent_ = true;
     viewMessage(config_.info, "shaders reloaded");
+}
+
+// Both pairs compiled: their set 2 checked against the command line, then both swapped
+// in, or neither; the error otherwise.
+std::string Viewer::swapShaders(const render::ShaderFiles::Compiled& scene, const render::ShaderFiles::Compiled* screen) {
+    glsl::UserInputs user = scene.user;
+    if (screen) {
+        const std::vector<std::string> conflicts =
+            glsl::mergeUserInputs(user, screen->user, config_.screenShaders->fragment.string());
+        if (!conflicts.empty()) return joinedLines(conflicts);
+    }
+    render::UserSetContents contents;
+    try {
+        contents = adoptPlayground(user, false);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    waitForGpu();
+    try {
+        renderer_.setShaders(scene.code);
+        if (screen) renderer_.setScreenShader(screen->code.fragment);
+    } catch (const std::exception& e) {
+        return config_.shaders.fragment.string() + ": the pipeline could not be built: " + e.what();
+    }
+    for (const render::UserTexture& t : contents.textures) renderer_.userSet().setTexture(t.binding, t.image);
+    textureWatch_.watch(textureFiles_);
+    return {};
 }
 
 // F12: the frame just presented (with the panel, if shown), written beside the scene.

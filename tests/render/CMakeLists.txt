@@ -14,6 +14,7 @@ add_executable(render_tests
   shader_compile_test.cpp
   shader_interface_test.cpp
   user_inputs_test.cpp
+  user_values_test.cpp
   shader_interface_table_test.cpp
   hot_reload_test.cpp
   device_choice_test.cpp

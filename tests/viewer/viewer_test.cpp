@@ -253,13 +253,14 @@ namespace {
 
 // The shader playground in the window (docs/shaders.md): a post pass over the scene and a
 // shader with no scene present what capture writes (a shader that does not read the
-// clock, which runs from the start with no scene).
+// clock, which runs from the start with no scene), --uniform set alike.
 TEST_F(Viewer, postPassAndNoSceneShaderPresentWhatCaptureWrites) {
     const std::string outline = kScenes + "/../../shaders/experiments/outline.frag";
     const fs::path gradient = dir / "gradient.frag";
     std::ofstream(gradient) << "#version 460\n#extension GL_GOOGLE_include_directive : require\n#include \"shared.h\"\n"
                                "layout(location = 0) out vec4 outColor;\n"
-                               "void main() { outColor = vec4(gl_FragCoord.xy / frame.resolution, 0.5, 1.0); }\n";
+                               "layout(set = 2, binding = 0) uniform Params { float blue; } params;\n"
+                               "void main() { outColor = vec4(gl_FragCoord.xy / frame.resolution, params.blue, 1.0); }\n";
     const std::string wave = gradient.string();
     const std::string scene = kScenes + "/robot_arm.json";
     const fs::path post = dir / "post.png", alone = dir / "alone.png";
@@ -268,10 +269,10 @@ TEST_F(Viewer, postPassAndNoSceneShaderPresentWhatCaptureWrites) {
     postCapture.insert(postCapture.end(), {"--post", outline});
     EXPECT_EQ(compare(readPng(post.string()), capture(scene, postCapture), 0).pixels, 0);
 
-    expectClean(vkphong({"view", "--frag", wave, "--time", "0.25", "--frames", "5", "--no-ui", "--screenshot",
+    expectClean(vkphong({"view", "--frag", wave, "--uniform", "blue=0.7", "--frames", "5", "--no-ui", "--screenshot",
                          alone.string()}));
     const fs::path out = dir / "wave.png";
-    std::vector<std::string> args{"capture", "--frag", wave, "--time", "0.25", "-o", out.string()};
+    std::vector<std::string> args{"capture", "--frag", wave, "--uniform", "blue=0.7", "-o", out.string()};
     args.insert(args.end(), kSize.begin(), kSize.end());
     const RunResult r = runCommand(VKPHONG_BINARY, args, env());
     ASSERT_EQ(r.status, 0) << r.err;

@@ -18,6 +18,7 @@
 #include "platform/window.h"
 #include "image/png_file.h"
 #include "render/renderer.h"
+#include "glsl/user_values.h"
 #include "render/shader_files.h"
 #include "render/shading.h"
 #include "viewer/controls.h"
@@ -49,6 +50,14 @@ struct ViewerConfig {
     // noScene the --frag shader as the whole image. Compiled, checked and watched the same way.
     std::optional<render::ShaderPaths> screenShaders;
     bool noScene = false;
+    // The shaders' set 2 from the command line (--uniform, --texture), for what they
+    // declare: throws for a --uniform or --texture they lack, or a sampler nothing binds.
+    struct Playground {
+        glsl::UserValues values;                 // the defaults, then --uniform
+        render::UserSetContents textures;        // its params unused: values give them
+        std::vector<std::filesystem::path> files;  // the images, watched
+    };
+    std::function<Playground(const glsl::UserInputs&)> playground;
     render::ShadingOptions shading;
     uint32_t samples = 1;
     std::string device;  // --device
@@ -88,6 +97,11 @@ private:
     void reloadScene();
     void reloadShaders();
     std::vector<std::filesystem::path> shaderDependencies() const;  // both pairs' files
+    // The shaders' set 2 for `user`: the values kept where members stay (or the command's
+    // at the start), the images read anew. Throws as ViewerConfig::playground does.
+    render::UserSetContents adoptPlayground(const glsl::UserInputs& user, bool start);
+    void reloadTextures();
+    std::string swapShaders(const render::ShaderFiles::Compiled& scene, const render::ShaderFiles::Compiled* screen);
     glm::vec4 mouse() const;  // frame.mouse: the cursor in pixels, z 1 while the left button is down
     bool takeRequest(Request request);  // true, once, if a key asked for it
     void onSwapchainRecreated();
@@ -110,6 +124,9 @@ private:
 
     render::ShaderFiles shaderFiles_;
     std::optional<render::ShaderFiles> screenFiles_;
+    glsl::UserInputs user_;         // what the shaders on screen let their user set
+    glsl::UserValues userValues_;   // the Params values: --uniform, then the sliders
+    std::vector<std::filesystem::path> textureFiles_;  // the --texture images
     platform::Surface surface_;
     gpu::Device device_;
     Presenter presenter_;
@@ -118,7 +135,7 @@ private:
     Input input_;
     ImguiLayer ui_;
     FrameComposer composer_;
-    FileWatch sceneWatch_, shaderWatch_;
+    FileWatch sceneWatch_, shaderWatch_, textureWatch_;
     FrameTimes times_;
     uint64_t generation_ = 0;
     int presented_ = 0;
