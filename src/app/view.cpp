@@ -60,7 +60,7 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     config.loadScene = [ro] { return loadSceneWithOverrides(ro); };
     config.shaders = config.noScene ? render::shaderPaths() : render::shaderPaths(ro.vert, ro.frag);
     const std::filesystem::path& screen = config.noScene ? ro.frag : ro.post;
-    if (!screen.empty()) config.screenShaders = render::screenShaderPaths(screen);
+    if (!screen.empty()) config.screenShaders = render::screenShaderPaths(screen, !config.noScene);
     config.playground = [ro](const glsl::UserInputs& user) {
         PlaygroundInputs inputs = playgroundInputs(ro, user);
         viewer::ViewerConfig::Playground playground{std::move(inputs.values), userSetContents(inputs), {}};

@@ -67,7 +67,7 @@ render::RendererConfig captureRendererConfig(const RenderOptions& options) {
     const std::filesystem::path& screen = config.noScene ? options.frag : options.post;
     glsl::UserInputs screenUser;
     if (!screen.empty()) {
-        render::ShaderFiles::Compiled pass = compiled(render::screenShaderPaths(screen));
+        render::ShaderFiles::Compiled pass = compiled(render::screenShaderPaths(screen, !config.noScene));
         config.screenShader = std::move(pass.code.fragment);
         screenUser = pass.user;
         const std::vector<std::string> conflicts = glsl::mergeUserInputs(scene.user, pass.user, screen.string());

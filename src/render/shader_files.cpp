@@ -15,6 +15,16 @@ void addUnique(std::vector<std::filesystem::path>& to, const std::vector<std::fi
         if (std::find(to.begin(), to.end(), f) == to.end()) to.push_back(f);
 }
 
+// Set 3 is bound only for the post pass: a scene's shader or one with no scene that reads
+// it would sample nothing.
+void refusePostInputs(const std::filesystem::path& file, const glsl::ShaderInterface& shader,
+                      std::vector<std::string>& errors) {
+    for (const glsl::Descriptor& d : shader.descriptors)
+        if (d.set == kPostSet)
+            errors.push_back(file.string() + ": " + d.name + " (set 3 binding " + std::to_string(d.binding) +
+                             ") is the post pass's input: only a --post shader, run after a scene, reads it");
+}
+
 std::string joined(const std::vector<std::string>& lines) {
     std::string text;
     for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
@@ -29,16 +39,17 @@ ShaderPaths shaderPaths(const std::filesystem::path& vert, const std::filesystem
             !vert.empty() || !frag.empty()};
 }
 
-ShaderPaths screenShaderPaths(const std::filesystem::path& frag) {
-    return {glsl::builtinShaderDir() / "screen.vert", frag, true};
+ShaderPaths screenShaderPaths(const std::filesystem::path& frag, bool post) {
+    return {glsl::builtinShaderDir() / "screen.vert", frag, true, post};
 }
 
 glsl::CompileResult compileShaderFile(const std::filesystem::path& file) {
     return glsl::compileGlslFile(file, hostInterface());
 }
 
-ShaderFiles::ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment)
-    : vertex_(std::move(vertex)), fragment_(std::move(fragment)), dependencies_{vertex_, fragment_} {}
+ShaderFiles::ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment, bool postInputs)
+    : vertex_(std::move(vertex)), fragment_(std::move(fragment)), postInputs_(postInputs),
+      dependencies_{vertex_, fragment_} {}
 
 ShaderFiles::Compiled ShaderFiles::compile() {
     const glsl::CompileResult vertex = compileShaderFile(vertex_);
@@ -54,6 +65,10 @@ ShaderFiles::Compiled ShaderFiles::compile() {
     if (errors.empty()) {
         errors = glsl::checkVaryings(fragment_, fragment.shaderInterface, vertex_.filename().string(),
                                     vertex.shaderInterface);
+    }
+    if (errors.empty() && !postInputs_) {
+        refusePostInputs(vertex_, vertex.shaderInterface, errors);
+        refusePostInputs(fragment_, fragment.shaderInterface, errors);
     }
     glsl::UserInputs user = fragment.userInputs;
     if (errors.empty()) errors = glsl::mergeUserInputs(user, vertex.userInputs, vertex_.string());

@@ -215,6 +215,11 @@ TEST_F(Playground, badInputIsRefusedNamingTheFileOrTheOption) {
                   "--set: not without a scene (there are no scene parameters)");
     expectFailure(vkphong({"capture", "--frag", frag.string(), "--eye", "0,0,1", "-o", out}), 2,
                   "--eye: not without a scene");
+    // The post pass's inputs exist only for a --post shader run after a scene.
+    const std::string outline = (kExperiments / "outline.frag").string();
+    expectFailure(vkphong({"capture", scene.string(), "--frag", outline, "-o", out}), 2,
+                  "postColor (set 3 binding 0) is the post pass's input: only a --post shader");
+    expectFailure(vkphong({"capture", "--frag", outline, "-o", out}), 2, "is the post pass's input");
     EXPECT_FALSE(fs::exists(out));
 }
 

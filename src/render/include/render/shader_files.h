@@ -20,21 +20,23 @@ namespace vkphong::render {
 // that decides it, for capture, the viewer and `shader check`.
 struct ShaderPaths {
     std::filesystem::path vertex, fragment;
-    bool custom = false;  // either stage was given
+    bool custom = false;      // either stage was given
+    bool postInputs = false;  // a --post pass: it may read postColor and postDepth (set 3)
 };
 ShaderPaths shaderPaths(const std::filesystem::path& vert = {}, const std::filesystem::path& frag = {});
 
 // The pair of a full-screen fragment shader (--post, or --frag with no scene): the
-// built-in screen.vert in the shader folder, which gives it no varyings, and `frag`.
-ShaderPaths screenShaderPaths(const std::filesystem::path& frag);
+// built-in screen.vert in the shader folder, which gives it no varyings, and `frag`;
+// `post`: it runs after a scene and may read the lit image and its depth.
+ShaderPaths screenShaderPaths(const std::filesystem::path& frag, bool post);
 
 // glsl::compileGlslFile checked against this renderer's interface (hostInterface()).
 glsl::CompileResult compileShaderFile(const std::filesystem::path& file);
 
 class ShaderFiles {
 public:
-    ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment);
-    explicit ShaderFiles(const ShaderPaths& paths) : ShaderFiles(paths.vertex, paths.fragment) {}
+    ShaderFiles(std::filesystem::path vertex, std::filesystem::path fragment, bool postInputs = false);
+    explicit ShaderFiles(const ShaderPaths& paths) : ShaderFiles(paths.vertex, paths.fragment, paths.postInputs) {}
 
     // Compiles and checks both files, and the fragment shader's inputs against the vertex
     // shader's outputs. Returns the SPIR-V, or the errors ("file:line: message" lines).
@@ -53,6 +55,7 @@ public:
 
 private:
     std::filesystem::path vertex_, fragment_;
+    bool postInputs_ = false;
     std::vector<std::filesystem::path> dependencies_;
 };
 
