@@ -67,6 +67,20 @@ std::string joinedLines(const std::vector<std::string>& lines) {
     return text;
 }
 
+// docs/shaders.md, "Warnings": a mode a custom fragment shader never reads, named once.
+std::string ignoredModes(const glsl::UserInputs& fragment, const render::ShadingOptions& shading) {
+    std::string list;
+    const auto add = [&](bool given, bool read, const std::string& what) {
+        if (given && !read) list += (list.empty() ? "" : ", ") + what;
+    };
+    add(shading.mode != render::ShadingMode::Diffuse, fragment.readsShading,
+        std::string("shading ") + render::shadingModeName(shading.mode));
+    add(shading.interpolation != render::Interpolation::Phong, fragment.readsInterpolation,
+        std::string("interpolation ") + render::interpolationName(shading.interpolation));
+    add(shading.term != render::Term::All, fragment.readsTerm, std::string("term ") + render::termName(shading.term));
+    return list;
+}
+
 std::string surfaceDescription(const platform::Swapchain& swapchain, bool vsync) {
     return std::string(platform::formatName(swapchain.format())) + ", " + (vsync ? "FIFO" : "no vsync");
 }
@@ -175,6 +189,15 @@ std::vector<std::filesystem::path> Viewer::shaderDependencies() const {
     return files;
 }
 
+void Viewer::warnIgnoredModes(const render::ShadingOptions& shading) {
+    if (!config_.shaders.custom || config_.noScene) return;
+    const std::string ignored = ignoredModes(user_, shading);
+    if (ignored.empty() || ignored == lastIgnored_) return;
+    lastIgnored_ = ignored;
+    note_ = config_.shaders.fragment.filename().string() + " never reads " + ignored;
+    viewMessage(config_.info, "warning: %s never reads %s", config_.shaders.fragment.string().c_str(), ignored.c_str());
+}
+
 glm::vec4 Viewer::mouse() const {
     return {float(input_.lastX), float(input_.lastY), input_.rotating ? 1.0f : 0.0f, 0.0f};
 }
@@ -237,6 +260,7 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     render::PreparedFrame prepared =
         render::prepareFrame(scene_, pose(), float(extent.width) / float(extent.height), shading);
     prepared.uniforms.frame = static_cast<uint32_t>(presented_);
+    warnIgnoredModes(shading);
     renderer_.userSet().setParams(userValues_.bytes());  // the sliders' values, this frame on
     prepared.uniforms.mouse = mouse();
     renderer_.record(frame.cmd, frame.slot, prepared.draws, prepared.uniforms);

@@ -281,3 +281,27 @@ TEST_F(Viewer, postPassAndNoSceneShaderPresentWhatCaptureWrites) {
 
 }  // namespace
 }  // namespace vkphong::test
+
+namespace vkphong::test {
+namespace {
+
+// docs/shaders.md, "Warnings": a custom fragment shader that never reads the mode it is
+// given is named once, with the modes it ignores; one that reads them is not.
+TEST_F(Viewer, aModeTheCustomFragmentShaderIgnoresIsNamedOnce) {
+    const std::string scene = kScenes + "/robot_arm.json";
+    const std::string shaders = kScenes + "/../../shaders/";
+    const RunResult ignored = vkphong({"view", scene, "--frag", shaders + "template.frag", "--shading", "phong",
+                                       "--term", "diffuse", "--frames", "3", "--no-ui"});
+    expectClean(ignored);
+    const std::string line = "never reads shading phong, term diffuse";
+    const std::size_t first = ignored.out.find(line);
+    EXPECT_NE(first, std::string::npos) << ignored.out;
+    EXPECT_EQ(ignored.out.find(line, first + 1), std::string::npos) << "once, not per frame";
+    const RunResult read = vkphong({"view", scene, "--frag", shaders + "phong.frag", "--shading", "phong", "--frames",
+                                    "3", "--no-ui"});
+    expectClean(read);
+    EXPECT_EQ(read.out.find("never reads"), std::string::npos) << read.out;
+}
+
+}  // namespace
+}  // namespace vkphong::test

@@ -102,7 +102,8 @@ private:
     render::UserSetContents adoptPlayground(const glsl::UserInputs& user, bool start);
     void reloadTextures();
     std::string swapShaders(const render::ShaderFiles::Compiled& scene, const render::ShaderFiles::Compiled* screen);
-    glm::vec4 mouse() const;  // frame.mouse: the cursor in pixels, z 1 while the left button is down
+    glm::vec4 mouse() const;
+    void warnIgnoredModes(const render::ShadingOptions& shading);  // once per set of ignored modes  // frame.mouse: the cursor in pixels, z 1 while the left button is down
     bool takeRequest(Request request);  // true, once, if a key asked for it
     void onSwapchainRecreated();
     void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
@@ -127,6 +128,7 @@ private:
     glsl::UserInputs user_;         // what the shaders on screen let their user set
     glsl::UserValues userValues_;   // the Params values: --uniform, then the sliders
     std::vector<std::filesystem::path> textureFiles_;  // the --texture images
+    std::string lastIgnored_;  // the modes last warned about (warnIgnoredModes)
     platform::Surface surface_;
     gpu::Device device_;
     Presenter presenter_;
