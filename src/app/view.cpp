@@ -61,9 +61,9 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     config.shaders = config.noScene ? render::shaderPaths() : render::shaderPaths(ro.vert, ro.frag);
     const std::filesystem::path& screen = config.noScene ? ro.frag : ro.post;
     if (!screen.empty()) config.screenShaders = render::screenShaderPaths(screen, !config.noScene);
-    config.playground = [ro](const glsl::UserInputs& user) {
-        PlaygroundInputs inputs = playgroundInputs(ro, user);
-        viewer::ViewerConfig::Playground playground{std::move(inputs.values), userSetContents(inputs), {}};
+    config.playground = [ro](const glsl::UserInputs& user, std::span<const scene::Parameter> parameters) {
+        PlaygroundInputs inputs = playgroundInputs(ro, user, parameters);
+        viewer::ViewerConfig::Playground playground{inputs.user, std::move(inputs.values), userSetContents(inputs), {}};
         for (const BoundTexture& t : inputs.textures) playground.files.push_back(t.file);
         return playground;
     };

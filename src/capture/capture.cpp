@@ -85,7 +85,7 @@ int runCapture(const CaptureOptions& options) {
     scene::PosedScene posed = loadSceneWithOverrides(ro);
     const render::PreparedFrame frame =
         render::prepareFrame(posed.scene, posed.pose, float(ro.width) / float(ro.height), shading);
-    const render::RendererConfig config = captureRendererConfig(ro);
+    const render::RendererConfig config = captureRendererConfig(ro, posed.scene.parameters);
     const bool printing = pixel && pixelPrintfWanted(config, ro);
     // Every input is read now (imports, buffers, images, shader includes): none may be
     // an output, the heat map's included.

@@ -57,7 +57,7 @@ void warnIgnoredModes(const RenderOptions& options, const glsl::UserInputs& frag
 
 render::ShaderCode captureShaders(const RenderOptions& options) { return sceneShaders(options).code; }
 
-render::RendererConfig captureRendererConfig(const RenderOptions& options) {
+render::RendererConfig captureRendererConfig(const RenderOptions& options, std::span<const scene::Parameter> parameters) {
     render::RendererConfig config;
     config.extent = {options.width, options.height};
     config.samples = options.samples;
@@ -76,7 +76,7 @@ render::RendererConfig captureRendererConfig(const RenderOptions& options) {
     // The image's fragment shader: the scene's custom one, or with no scene the --frag shader.
     if (config.noScene) warnIgnoredModes(options, screenUser, options.frag);
     else if (!options.frag.empty()) warnIgnoredModes(options, scene.user, options.frag);
-    config.user = userSetContents(playgroundInputs(options, scene.user));
+    config.user = userSetContents(playgroundInputs(options, scene.user, parameters));
     return config;
 }
 

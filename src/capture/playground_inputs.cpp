@@ -5,6 +5,7 @@
 #include "import/texture.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vkphong::capture {
 namespace {
@@ -31,6 +32,18 @@ BoundTexture bind(const TextureOption& option, const glsl::UserInputs& user) {
     return {sampler->binding, option.file, std::move(image)};
 }
 
+void rangesFromParameters(glsl::UserInputs& user, std::span<const scene::Parameter> parameters) {
+    for (glsl::UserMember& m : user.members) {
+        const auto p = std::find_if(parameters.begin(), parameters.end(),
+                                    [&](const scene::Parameter& q) { return q.name == m.name; });
+        if (p == parameters.end()) continue;
+        if (!m.range && p->min && p->max) m.range = glsl::UserRange{*p->min, *p->max};
+        const bool scalar = glsl::componentCount(m.type) == 1;
+        if (m.defaultValue.empty() && scalar && (m.type != glsl::UserType::Int || p->value == std::round(p->value)))
+            m.defaultValue = {p->value};
+    }
+}
+
 }  // namespace
 
 TextureOption parseTextureOption(const std::string& text) {
@@ -46,9 +59,12 @@ TextureOption parseTextureOption(const std::string& text) {
     return option;
 }
 
-PlaygroundInputs playgroundInputs(const RenderOptions& options, const glsl::UserInputs& user) {
+PlaygroundInputs playgroundInputs(const RenderOptions& options, const glsl::UserInputs& user,
+                                  std::span<const scene::Parameter> parameters) {
     PlaygroundInputs inputs;
-    inputs.values.adopt(user);
+    inputs.user = user;
+    rangesFromParameters(inputs.user, parameters);
+    inputs.values.adopt(inputs.user);
     for (const std::string& text : options.uniforms) {
         try {
             const auto [name, value] = glsl::parseUniform(text);

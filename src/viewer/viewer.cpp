@@ -158,9 +158,9 @@ render::RendererConfig Viewer::rendererConfig() {
 
 render::UserSetContents Viewer::adoptPlayground(const glsl::UserInputs& user, bool start) {
     if (!config_.playground) return {};
-    ViewerConfig::Playground playground = config_.playground(user);
+    ViewerConfig::Playground playground = config_.playground(user, scene_.parameters);
     if (start) userValues_ = std::move(playground.values);
-    else userValues_.adopt(user);  // a member that stays keeps its slider's value
+    else userValues_.adopt(playground.user);  // a member that stays keeps its slider's value
     user_ = user;
     textureFiles_ = std::move(playground.files);
     for (const glsl::UserMember& m : user.members)

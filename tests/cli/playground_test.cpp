@@ -145,6 +145,27 @@ TEST_F(Playground, uniformsStartAtTheirDefaultAndUniformSetsThem) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// A member whose comment gives no default takes the scene parameter of its name's value
+// (and its range); the comment's own default wins over it.
+TEST_F(Playground, aMemberWithoutADefaultTakesTheSceneParameterOfItsName) {
+    std::string text = kBoxScene;
+    text.replace(text.find("\"camera\""), 0, R"("parameters": { "gain": { "value": 0.3, "min": 0, "max": 2 } }, )");
+    const fs::path scene = write("box.json", text);
+    const fs::path post = write("gain.frag", kHeader + R"(
+        layout(set = SET_USER, binding = BINDING_PARAMS) uniform Params {
+            float gain;
+            float other;  // default 0.2
+        } params;
+        void main() { outColor = vec4(params.gain / 2.0, params.other, 0.0, 1.0); })");
+    const Image image = run({scene.string(), "--post", post.string(), "--width", "20", "--height", "10"}, "gain.png");
+    EXPECT_EQ(image.channel(1, 1, 0), unorm(0.15));
+    EXPECT_EQ(image.channel(1, 1, 1), unorm(0.2));
+    const Image set = run({scene.string(), "--post", post.string(), "--width", "20", "--height", "10", "--set",
+                           "gain=1.8"},
+                          "set.png");
+    EXPECT_EQ(set.channel(1, 1, 0), unorm(0.15)) << "the file's value is the default; --set moves the parameter only";
+}
+
 // A --texture image read back through a pass-through shader: the stored bytes as they are
 // (UNORM), or decoded from sRGB with :srgb. The image is a binary PPM written here, which
 // stb_image (the decoder) reads like a PNG.

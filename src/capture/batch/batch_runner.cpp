@@ -317,7 +317,7 @@ int runBatchCapture(const CaptureOptions& options) {
     const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });
     const batch::IndexRange frames = asUsage([&] { return shardFrames(options.batch, plan.count()); });
     Outputs outputs = asUsage([&] { return checkedOutputs(options, frames); });
-    render::RendererConfig config = captureRendererConfig(ro);
+    render::RendererConfig config = captureRendererConfig(ro, scene.parameters);
     config.framesInFlight = kFramesInFlight;
     Batch job = asUsage([&] { return Batch(options, scene, paths, plan, frames, outputs); });
     refuseFramesOverInputs(outputs, frames);

@@ -8,6 +8,7 @@
 #include "glsl/user_inputs.h"
 #include "glsl/user_values.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
 #include "scene/texture.h"
 
 #include <cstdint>
@@ -33,14 +34,17 @@ struct BoundTexture {
 };
 
 struct PlaygroundInputs {
+    glsl::UserInputs user;  // as given, with ranges and defaults from the scene's parameters
     glsl::UserValues values;
     std::vector<BoundTexture> textures;
 };
 
-// For shaders that declare `user`: throws UsageError for an unknown or malformed
-// --uniform or --texture, and for a sampler no --texture binds ("sampler2D noise
-// (a.frag:7) is bound by nothing: give --texture noise=FILE.png").
-PlaygroundInputs playgroundInputs(const RenderOptions& options, const glsl::UserInputs& user);
+// For shaders that declare `user`: a member whose comment gives no range or default takes
+// them from the scene parameter of its name (its min and max; a scalar its value). Throws
+// UsageError for an unknown or malformed --uniform or --texture, and for a sampler no
+// --texture binds ("sampler2D noise (a.frag:7) is bound by nothing: give --texture noise=FILE.png").
+PlaygroundInputs playgroundInputs(const RenderOptions& options, const glsl::UserInputs& user,
+                                  std::span<const scene::Parameter> parameters);
 
 // What the renderer's user set starts with: the Params bytes and every image.
 render::UserSetContents userSetContents(const PlaygroundInputs& inputs);

@@ -53,11 +53,12 @@ struct ViewerConfig {
     // The shaders' set 2 from the command line (--uniform, --texture), for what they
     // declare: throws for a --uniform or --texture they lack, or a sampler nothing binds.
     struct Playground {
+        glsl::UserInputs user;                   // with ranges from the scene's parameters
         glsl::UserValues values;                 // the defaults, then --uniform
         render::UserSetContents textures;        // its params unused: values give them
         std::vector<std::filesystem::path> files;  // the images, watched
     };
-    std::function<Playground(const glsl::UserInputs&)> playground;
+    std::function<Playground(const glsl::UserInputs&, std::span<const scene::Parameter>)> playground;
     render::ShadingOptions shading;
     uint32_t samples = 1;
     std::string device;  // --device
