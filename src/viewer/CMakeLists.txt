@@ -17,6 +17,7 @@ target_link_libraries(vkphong_viewer_controls PUBLIC vkphong_scene PRIVATE vkpho
 # The window-side program: frame loop, presenter, panel, input, file watching.
 add_library(vkphong_viewer STATIC
   uniform_panel.cpp
+  pixel_printer.cpp
   key_bindings.cpp
   view_state.cpp
   animation_clock.cpp

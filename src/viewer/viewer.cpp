@@ -153,6 +153,7 @@ render::RendererConfig Viewer::rendererConfig() {
         config.screenShader = std::move(screen.code.fragment);
     }
     config.user = adoptPlayground(user, true);
+    printerConfig_ = config;
     return config;
 }
 
@@ -175,6 +176,8 @@ void Viewer::reloadTextures() {
         textureWatch_.watch(textureFiles_);
         waitForGpu();
         for (const render::UserTexture& t : contents.textures) renderer_.userSet().setTexture(t.binding, t.image);
+        printerConfig_.user = std::move(contents);
+        printerStale_ = true;
         shaderError_.clear();
         viewMessage(config_.info, "textures reloaded");
     } catch (const std::exception& e) {
@@ -187,6 +190,36 @@ std::vector<std::filesystem::path> Viewer::shaderDependencies() const {
     std::vector<std::filesystem::path> files = shaderFiles_.dependencies();
     if (screenFiles_) files.insert(files.end(), screenFiles_->dependencies().begin(), screenFiles_->dependencies().end());
     return files;
+}
+
+// At most once per 30 frames for a still cursor (the clock may move what it prints),
+// at once when it moves or the printer was made anew.
+void Viewer::printPixel(const render::PreparedFrame& frame) {
+    if (!configPrints(printerConfig_)) return;
+    const VkExtent2D extent = printerConfig_.extent;
+    const render::Pixel pixel{std::min(uint32_t(std::max(input_.lastX, 0.0)), extent.width - 1),
+                              std::min(uint32_t(std::max(input_.lastY, 0.0)), extent.height - 1)};
+    const bool moved = !printedPixel_ || printedPixel_->x != pixel.x || printedPixel_->y != pixel.y;
+    if (!printerStale_ && !moved && presented_ % 30 != 0) return;
+    try {
+        if (printerStale_) {
+            printer_.reset();  // its device first: one printf device at a time
+            printer_ = std::make_unique<PixelPrinter>(config_.device, printerConfig_, scene_);
+            printerStale_ = false;
+        }
+        std::vector<std::string> lines = printer_->print(frame.draws, frame.uniforms, userValues_.bytes(), pixel);
+        for (std::string& line : lines)
+            if (line.starts_with("vkphong: ")) line.erase(0, 9);  // viewMessage adds "vkphong view: "
+        if (lines.empty()) lines.push_back("printf (" + std::to_string(pixel.x) + "," + std::to_string(pixel.y) + "): nothing printed");
+        if (lines != printed_)
+            for (const std::string& line : lines) viewMessage(config_.info, "%s", line.c_str());
+        printed_ = std::move(lines);
+    } catch (const std::exception& e) {
+        printed_ = {std::string("printf: ") + e.what()};
+        printerConfig_.screenShader.reset();  // said once: stop trying
+        printerConfig_.shaders = render::builtinShaders();
+    }
+    printedPixel_ = pixel;
 }
 
 void Viewer::warnIgnoredModes(const render::ShadingOptions& shading) {
@@ -231,7 +264,8 @@ void Viewer::frame() {
         view_.panelVisible ? drawPanel(scene_, controls_, view_, clock_, userValues_,
                                        {config_.scenePath.filename().string(), surfaceInfo_,
                                         sceneError_ + (sceneError_.empty() ? "" : "\n") + shaderError_,
-                                        times_.recentMedianMs(), note_, cameraSummary(camera_.camera())})
+                                        times_.recentMedianMs(), note_ + (note_.empty() ? "" : "\n") + joinedLines(printed_),
+                                        cameraSummary(camera_.camera())})
                            : PanelChanges{};
     if (changes.materials) {
         waitForGpu();  // the material buffer is shared by the frames in flight
@@ -261,6 +295,7 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
         render::prepareFrame(scene_, pose(), float(extent.width) / float(extent.height), shading);
     prepared.uniforms.frame = static_cast<uint32_t>(presented_);
     warnIgnoredModes(shading);
+    printPixel(prepared);
     renderer_.userSet().setParams(userValues_.bytes());  // the sliders' values, this frame on
     prepared.uniforms.mouse = mouse();
     renderer_.record(frame.cmd, frame.slot, prepared.draws, prepared.uniforms);
@@ -291,6 +326,8 @@ bool Viewer::takeRequest(Request request) { return std::erase(input_.requests, r
 void Viewer::onSwapchainRecreated() {
     generation_ = presenter_.generation();
     renderer_.resize(presenter_.swapchain().extent());  // the presenter has waited for the device
+    printerConfig_.extent = presenter_.swapchain().extent();
+    printerStale_ = true;
     ui_.onSwapchainRecreated(presenter_.swapchain());
 }
 
@@ -306,6 +343,7 @@ void Viewer::reloadScene() {
         waitForGpu();
         scene_ = std::move(next.scene);
         renderer_.setScene(scene_);
+        printerStale_ = true;
         sceneWatch_.watch(watchedSceneFiles(config_.scenePath, scene_));  // the OBJs may have changed
         sceneError_.clear();
         viewMessage(config_.info, "reloaded %s", config_.scenePath.string().c_str());
@@ -358,6 +396,10 @@ std::string Viewer::swapShaders(const render::ShaderFiles::Compiled& scene, cons
     }
     for (const render::UserTexture& t : contents.textures) renderer_.userSet().setTexture(t.binding, t.image);
     textureWatch_.watch(textureFiles_);
+    printerConfig_.shaders = scene.code;
+    if (screen) printerConfig_.screenShader = screen->code.fragment;
+    printerConfig_.user = std::move(contents);
+    printerStale_ = true;
     return {};
 }
 

@@ -305,3 +305,36 @@ TEST_F(Viewer, aModeTheCustomFragmentShaderIgnoresIsNamedOnce) {
 
 }  // namespace
 }  // namespace vkphong::test
+
+namespace vkphong::test {
+namespace {
+
+// debugPrintfEXT in the viewer (docs/shaders.md, "printf"): what the shader prints for the
+// pixel under the cursor (0,0 here: Xvfb's cursor never moves) is shown once while it
+// stays the same, and the window's pixels are what capture writes.
+TEST_F(Viewer, printfOfThePixelUnderTheCursorIsShownOnceAndChangesNoPixel) {
+    const fs::path frag = dir / "print.frag";
+    std::ofstream(frag) << "#version 460\n#extension GL_GOOGLE_include_directive : require\n"
+                           "#extension GL_EXT_debug_printf : require\n#include \"shared.h\"\n"
+                           "layout(location = 0) out vec4 outColor;\n"
+                           "void main() {\n"
+                           "    debugPrintfEXT(\"at %.1f,%.1f half %.2f\", gl_FragCoord.x, gl_FragCoord.y, 0.5);\n"
+                           "    outColor = vec4(gl_FragCoord.xy / frame.resolution, 0.25, 1.0);\n"
+                           "}\n";
+    const fs::path shot = dir / "view.png";
+    const RunResult r = vkphong({"view", "--frag", frag.string(), "--frames", "40", "--no-ui", "--screenshot",
+                                 shot.string()});
+    expectClean(r);
+    const std::string line = "vkphong view: printf (0,0): at 0.5,0.5 half 0.50\n";
+    const std::size_t first = r.out.find(line);
+    EXPECT_NE(first, std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find(line, first + 1), std::string::npos) << "the same lines: shown once";
+    const fs::path out = dir / "capture.png";
+    std::vector<std::string> args{"capture", "--frag", frag.string(), "-o", out.string()};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    ASSERT_EQ(runCommand(VKPHONG_BINARY, args, env()).status, 0);
+    EXPECT_EQ(compare(readPng(shot.string()), readPng(out.string()), 0).pixels, 0);
+}
+
+}  // namespace
+}  // namespace vkphong::test

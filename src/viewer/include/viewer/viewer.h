@@ -11,6 +11,7 @@
 #include "viewer/imgui_layer.h"
 #include "viewer/input.h"
 #include "viewer/presenter.h"
+#include "viewer/pixel_printer.h"
 #include "viewer/view_state.h"
 
 #include "gpu/device.h"
@@ -19,6 +20,7 @@
 #include "image/png_file.h"
 #include "render/renderer.h"
 #include "glsl/user_values.h"
+#include "render/frame.h"
 #include "render/shader_files.h"
 #include "render/shading.h"
 #include "viewer/controls.h"
@@ -104,7 +106,8 @@ private:
     void reloadTextures();
     std::string swapShaders(const render::ShaderFiles::Compiled& scene, const render::ShaderFiles::Compiled* screen);
     glm::vec4 mouse() const;
-    void warnIgnoredModes(const render::ShadingOptions& shading);  // once per set of ignored modes  // frame.mouse: the cursor in pixels, z 1 while the left button is down
+    void warnIgnoredModes(const render::ShadingOptions& shading);  // once per set of ignored modes
+    void printPixel(const render::PreparedFrame& frame);  // the shaders' printf at the cursor  // frame.mouse: the cursor in pixels, z 1 while the left button is down
     bool takeRequest(Request request);  // true, once, if a key asked for it
     void onSwapchainRecreated();
     void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
@@ -130,6 +133,9 @@ private:
     glsl::UserValues userValues_;   // the Params values: --uniform, then the sliders
     std::vector<std::filesystem::path> textureFiles_;  // the --texture images
     std::string lastIgnored_;  // the modes last warned about (warnIgnoredModes)
+    // debugPrintfEXT at the cursor (pixel_printer.h): what the window's renderer was made
+    // with, kept in step, for a printer made anew when it is stale.
+    render::RendererConfig printerConfig_;
     platform::Surface surface_;
     gpu::Device device_;
     Presenter presenter_;
@@ -139,6 +145,10 @@ private:
     ImguiLayer ui_;
     FrameComposer composer_;
     FileWatch sceneWatch_, shaderWatch_, textureWatch_;
+    std::unique_ptr<PixelPrinter> printer_;
+    bool printerStale_ = true;
+    std::optional<render::Pixel> printedPixel_;
+    std::vector<std::string> printed_;  // its last lines, shown in the panel
     FrameTimes times_;
     uint64_t generation_ = 0;
     int presented_ = 0;
