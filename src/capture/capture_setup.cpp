@@ -15,12 +15,6 @@ namespace vkphong::capture {
 
 namespace {
 
-std::string joinedLines(const std::vector<std::string>& lines) {
-    std::string text;
-    for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
-    return text;
-}
-
 render::ShaderFiles::Compiled compiled(const render::ShaderPaths& paths) {
     // A custom stage is checked against its partner, so the built-in one is compiled
     // from source too.
@@ -40,17 +34,18 @@ render::ShaderFiles::Compiled sceneShaders(const RenderOptions& options) {
 // "--shading phong" given to a fragment shader that never reads the mode (docs/shaders.md,
 // "Warnings"): said once, before anything renders.
 void warnIgnoredModes(const RenderOptions& options, const glsl::UserInputs& fragment, const std::filesystem::path& file) {
-    const auto warn = [&](bool given, bool read, Field field, const std::string& value) {
-        if (!given || read) return;
-        const std::string text = FieldText{field, " " + value + ": " + file.string() +
+    using Which = render::IgnoredChoice::Which;
+    for (const render::IgnoredChoice& c : render::ignoredChoices(shadingFromOptions(options), fragment.readsShading,
+                                                                 fragment.readsInterpolation, fragment.readsTerm)) {
+        const Field field = c.which == Which::Mode ? Field::Shading
+                            : c.which == Which::Interpolation ? Field::Interpolation
+                                                              : Field::Term;
+        const std::string text = FieldText{field, " " + c.value + ": " + file.string() +
                                                       " never reads it (no code of it uses that specialization "
                                                       "constant or frame.counts)"}
                                      .str();
         std::fprintf(stderr, "vkphong: warning: %s\n", text.c_str());
-    };
-    warn(options.shading != "diffuse", fragment.readsShading, Field::Shading, options.shading);
-    warn(options.interpolation != "phong", fragment.readsInterpolation, Field::Interpolation, options.interpolation);
-    warn(options.term != "all", fragment.readsTerm, Field::Term, options.term);
+    }
 }
 
 }  // namespace
@@ -71,7 +66,7 @@ render::RendererConfig captureRendererConfig(const RenderOptions& options, std::
         config.screenShader = std::move(pass.code.fragment);
         screenUser = pass.user;
         const std::vector<std::string> conflicts = glsl::mergeUserInputs(scene.user, pass.user, screen.string());
-        if (!conflicts.empty()) throw glsl::ShaderError(joinedLines(conflicts));
+        if (!conflicts.empty()) throw glsl::ShaderError(glsl::errorLines(conflicts));
     }
     // The image's fragment shader: the scene's custom one, or with no scene the --frag shader.
     if (config.noScene) warnIgnoredModes(options, screenUser, options.frag);

@@ -278,6 +278,12 @@ CompileResult compileGlsl(std::string_view source, const fs::path& name, ShaderS
 
 }  // namespace
 
+std::string errorLines(const std::vector<std::string>& errors) {
+    std::string text;
+    for (const std::string& line : errors) text += (text.empty() ? "" : "\n") + line;
+    return text;
+}
+
 fs::path builtinShaderDir() {
     if (const char* dir = std::getenv("VKPHONG_SHADER_DIR"); dir && *dir) return dir;
     return VKPHONG_GLSL_INCLUDE_DIR;  // glslangValidator's -I (cmake/Shaders.cmake)

@@ -35,6 +35,12 @@ Image::Image(const Device& device, const ImageDesc& desc) {
     view_ = UniqueImageView(device.get(), view);
 }
 
+UniqueSampler makeSampler(VkDevice device, const VkSamplerCreateInfo& info) {
+    VkSampler sampler;
+    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
+    return UniqueSampler(device, sampler);
+}
+
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = t.srcStage;

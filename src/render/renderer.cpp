@@ -3,7 +3,6 @@
 #include "shader_interface_table.h"
 
 #include "gpu/buffer.h"
-#include "gpu/check.h"
 #include "gpu/descriptors.h"
 #include "gpu/memory.h"
 
@@ -53,9 +52,7 @@ gpu::UniqueSampler makePostSampler(VkDevice device) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = info.minFilter = VK_FILTER_NEAREST;
     info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VkSampler sampler;
-    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
-    return gpu::UniqueSampler(device, sampler);
+    return gpu::makeSampler(device, info);
 }
 
 shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided) {

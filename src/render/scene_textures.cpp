@@ -2,7 +2,6 @@
 
 #include "shader_interface_table.h"
 
-#include "gpu/check.h"
 #include "gpu/texture_upload.h"
 
 #include <array>
@@ -23,18 +22,12 @@ VkFilter filter(scene::Filter f) { return f == scene::Filter::Nearest ? VK_FILTE
 
 constexpr std::array<std::uint8_t, 4> kWhite{255, 255, 255, 255};
 
+}  // namespace
+
 gpu::TextureImage uploadOf(const scene::Texture& t) {
     return {t.width, t.height, t.rgba, t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, t.sampler.mipmaps,
             t.name};
 }
-
-gpu::UniqueSampler makeSampler(VkDevice device, const VkSamplerCreateInfo& info) {
-    VkSampler sampler;
-    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
-    return gpu::UniqueSampler(device, sampler);
-}
-
-}  // namespace
 
 VkSamplerCreateInfo samplerInfo(const scene::Sampler& s, uint32_t mipLevels) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -61,7 +54,7 @@ SceneTextures::SceneTextures(const gpu::Device& device, const scene::Scene& scen
     for (uint32_t i = 0; i < count; ++i) {
         const scene::Sampler sampler = i == 0 ? scene::Sampler{} : scene.textures[i - 1].sampler;
         const uint32_t levels = uploads[i].mipmaps ? gpu::mipLevelCount(uploads[i].width, uploads[i].height) : 1;
-        samplers_.push_back(makeSampler(device.get(), samplerInfo(sampler, levels)));
+        samplers_.push_back(gpu::makeSampler(device.get(), samplerInfo(sampler, levels)));
         sets_.push_back(gpu::allocateDescriptorSet(device.get(), pool_.get(), layout));
         gpu::writeImageDescriptor(device.get(), sets_.back(), binding, images_[i].view(), samplers_.back().get());
     }

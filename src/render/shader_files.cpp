@@ -25,12 +25,6 @@ void refusePostInputs(const std::filesystem::path& file, const glsl::ShaderInter
                              ") is the post pass's input: only a --post shader, run after a scene, reads it");
 }
 
-std::string joined(const std::vector<std::string>& lines) {
-    std::string text;
-    for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
-    return text;
-}
-
 }  // namespace
 
 ShaderPaths shaderPaths(const std::filesystem::path& vert, const std::filesystem::path& frag) {
@@ -72,7 +66,7 @@ ShaderFiles::Compiled ShaderFiles::compile() {
     }
     glsl::UserInputs user = fragment.userInputs;
     if (errors.empty()) errors = glsl::mergeUserInputs(user, vertex.userInputs, vertex_.string());
-    if (!errors.empty()) return {{}, joined(errors), {}};
+    if (!errors.empty()) return {{}, glsl::errorLines(errors), {}};
     std::vector<uint32_t> inputs;
     for (const glsl::StageVariable& v : vertex.shaderInterface.inputs) inputs.push_back(v.location);
     return {{vertex.spirv, fragment.spirv, std::move(inputs)}, {}, std::move(user)};

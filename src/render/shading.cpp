@@ -85,4 +85,16 @@ std::string shadingModeList() { return list(kModes, shadingModeName); }
 std::string interpolationList() { return list(kInterpolations, interpolationName); }
 std::string termList() { return list(kTerms, termName); }
 
+std::vector<IgnoredChoice> ignoredChoices(const ShadingOptions& shading, bool readsMode, bool readsInterpolation,
+                                          bool readsTerm) {
+    using Which = IgnoredChoice::Which;
+    const ShadingOptions defaults;
+    std::vector<IgnoredChoice> ignored;
+    if (shading.mode != defaults.mode && !readsMode) ignored.push_back({Which::Mode, shadingModeName(shading.mode)});
+    if (shading.interpolation != defaults.interpolation && !readsInterpolation)
+        ignored.push_back({Which::Interpolation, interpolationName(shading.interpolation)});
+    if (shading.term != defaults.term && !readsTerm) ignored.push_back({Which::Term, termName(shading.term)});
+    return ignored;
+}
+
 }  // namespace vkphong::render

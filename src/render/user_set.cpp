@@ -3,7 +3,6 @@
 #include "render/scene_textures.h"
 #include "shader_interface_table.h"
 
-#include "gpu/check.h"
 #include "gpu/descriptors.h"
 #include "gpu/texture_upload.h"
 
@@ -15,13 +14,6 @@ namespace vkphong::render {
 namespace {
 
 constexpr std::array<std::uint8_t, 4> kBlack{0, 0, 0, 255};
-
-gpu::UniqueSampler makeSampler(VkDevice device, const scene::Sampler& sampler, uint32_t levels) {
-    const VkSamplerCreateInfo info = samplerInfo(sampler, levels);
-    VkSampler made;
-    VK_CHECK(vkCreateSampler(device, &info, nullptr, &made));
-    return gpu::UniqueSampler(device, made);
-}
 
 uint32_t textureIndex(uint32_t binding) {
     const uint32_t index = binding - BINDING_FIRST_USER_TEXTURE;
@@ -46,7 +38,7 @@ UserSet::UserSet(const gpu::Device& device, VkDescriptorSetLayout layout, uint32
                                                {1, 1, kBlack, VK_FORMAT_R8G8B8A8_UNORM, false, "black"});
     images_ = gpu::uploadTextures(device, black);
     for (uint32_t i = 0; i < VKPHONG_MAX_USER_TEXTURES; ++i) {
-        samplers_.push_back(makeSampler(device.get(), scene::Sampler{}, 1));
+        samplers_.push_back(gpu::makeSampler(device.get(), samplerInfo(scene::Sampler{}, 1)));
         writeTexture(i);
     }
 }
@@ -59,12 +51,10 @@ void UserSet::setParams(std::span<const std::byte> bytes) {
 
 void UserSet::setTexture(uint32_t binding, const scene::Texture& texture) {
     const uint32_t index = textureIndex(binding);
-    const gpu::TextureImage upload{texture.width, texture.height, texture.rgba,
-                                   texture.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
-                                   texture.sampler.mipmaps, texture.name};
+    const gpu::TextureImage upload = uploadOf(texture);
     std::vector<gpu::Image> uploaded = gpu::uploadTextures(device_, {&upload, 1});
     const uint32_t levels = upload.mipmaps ? gpu::mipLevelCount(upload.width, upload.height) : 1;
-    samplers_[index] = makeSampler(device_.get(), texture.sampler, levels);
+    samplers_[index] = gpu::makeSampler(device_.get(), samplerInfo(texture.sampler, levels));
     images_[index] = std::move(uploaded.front());
     writeTexture(index);
 }

@@ -61,23 +61,15 @@ std::vector<std::filesystem::path> watchedSceneFiles(const std::filesystem::path
     return files;
 }
 
-std::string joinedLines(const std::vector<std::string>& lines) {
-    std::string text;
-    for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
-    return text;
-}
-
-// docs/shaders.md, "Warnings": a mode a custom fragment shader never reads, named once.
+// docs/shaders.md, "Warnings": "shading phong, term diffuse", what the fragment shader ignores.
 std::string ignoredModes(const glsl::UserInputs& fragment, const render::ShadingOptions& shading) {
+    using Which = render::IgnoredChoice::Which;
     std::string list;
-    const auto add = [&](bool given, bool read, const std::string& what) {
-        if (given && !read) list += (list.empty() ? "" : ", ") + what;
-    };
-    add(shading.mode != render::ShadingMode::Diffuse, fragment.readsShading,
-        std::string("shading ") + render::shadingModeName(shading.mode));
-    add(shading.interpolation != render::Interpolation::Phong, fragment.readsInterpolation,
-        std::string("interpolation ") + render::interpolationName(shading.interpolation));
-    add(shading.term != render::Term::All, fragment.readsTerm, std::string("term ") + render::termName(shading.term));
+    for (const render::IgnoredChoice& c :
+         render::ignoredChoices(shading, fragment.readsShading, fragment.readsInterpolation, fragment.readsTerm)) {
+        const char* what = c.which == Which::Mode ? "shading " : c.which == Which::Interpolation ? "interpolation " : "term ";
+        list += (list.empty() ? "" : ", ") + std::string(what) + c.value;
+    }
     return list;
 }
 
@@ -148,7 +140,7 @@ render::RendererConfig Viewer::rendererConfig() {
     glsl::UserInputs user = compiled.user;
     if (screenFiles_) {  // always the user's: failing its first compile is bad input
         render::ShaderFiles::Compiled screen = screenFiles_->compile();
-        if (screen.errors.empty()) screen.errors = joinedLines(glsl::mergeUserInputs(user, screen.user, config_.screenShaders->fragment.string()));
+        if (screen.errors.empty()) screen.errors = glsl::errorLines(glsl::mergeUserInputs(user, screen.user, config_.screenShaders->fragment.string()));
         if (!screen.errors.empty()) throw glsl::ShaderError(screen.errors);
         config.screenShader = std::move(screen.code.fragment);
     }
@@ -177,7 +169,7 @@ void Viewer::reloadTextures() {
         waitForGpu();
         for (const render::UserTexture& t : contents.textures) renderer_.userSet().setTexture(t.binding, t.image);
         printerConfig_.user = std::move(contents);
-        printerStale_ = true;
+        renewPrinter();
         shaderError_.clear();
         viewMessage(config_.info, "textures reloaded");
     } catch (const std::exception& e) {
@@ -192,10 +184,15 @@ std::vector<std::filesystem::path> Viewer::shaderDependencies() const {
     return files;
 }
 
+void Viewer::renewPrinter() {
+    printerStale_ = true;
+    printerFailed_ = false;
+}
+
 // At most once per 30 frames for a still cursor (the clock may move what it prints),
 // at once when it moves or the printer was made anew.
 void Viewer::printPixel(const render::PreparedFrame& frame) {
-    if (!configPrints(printerConfig_)) return;
+    if (printerFailed_ || !configPrints(printerConfig_)) return;
     const VkExtent2D extent = printerConfig_.extent;
     const render::Pixel pixel{std::min(uint32_t(std::max(input_.lastX, 0.0)), extent.width - 1),
                               std::min(uint32_t(std::max(input_.lastY, 0.0)), extent.height - 1)};
@@ -216,8 +213,7 @@ void Viewer::printPixel(const render::PreparedFrame& frame) {
         printed_ = std::move(lines);
     } catch (const std::exception& e) {
         printed_ = {std::string("printf: ") + e.what()};
-        printerConfig_.screenShader.reset();  // said once: stop trying
-        printerConfig_.shaders = render::builtinShaders();
+        printerFailed_ = true;  // said once: tried again after the next reload or resize
     }
     printedPixel_ = pixel;
 }
@@ -264,7 +260,7 @@ void Viewer::frame() {
         view_.panelVisible ? drawPanel(scene_, controls_, view_, clock_, userValues_,
                                        {config_.scenePath.filename().string(), surfaceInfo_,
                                         sceneError_ + (sceneError_.empty() ? "" : "\n") + shaderError_,
-                                        times_.recentMedianMs(), note_ + (note_.empty() ? "" : "\n") + joinedLines(printed_),
+                                        times_.recentMedianMs(), note_ + (note_.empty() ? "" : "\n") + glsl::errorLines(printed_),
                                         cameraSummary(camera_.camera())})
                            : PanelChanges{};
     if (changes.materials) {
@@ -327,7 +323,7 @@ void Viewer::onSwapchainRecreated() {
     generation_ = presenter_.generation();
     renderer_.resize(presenter_.swapchain().extent());  // the presenter has waited for the device
     printerConfig_.extent = presenter_.swapchain().extent();
-    printerStale_ = true;
+    renewPrinter();
     ui_.onSwapchainRecreated(presenter_.swapchain());
 }
 
@@ -343,7 +339,7 @@ void Viewer::reloadScene() {
         waitForGpu();
         scene_ = std::move(next.scene);
         renderer_.setScene(scene_);
-        printerStale_ = true;
+        renewPrinter();
         sceneWatch_.watch(watchedSceneFiles(config_.scenePath, scene_));  // the OBJs may have changed
         sceneError_.clear();
         viewMessage(config_.info, "reloaded %s", config_.scenePath.string().c_str());
@@ -379,7 +375,7 @@ std::string Viewer::swapShaders(const render::ShaderFiles::Compiled& scene, cons
     if (screen) {
         const std::vector<std::string> conflicts =
             glsl::mergeUserInputs(user, screen->user, config_.screenShaders->fragment.string());
-        if (!conflicts.empty()) return joinedLines(conflicts);
+        if (!conflicts.empty()) return glsl::errorLines(conflicts);
     }
     render::UserSetContents contents;
     try {
@@ -399,7 +395,7 @@ std::string Viewer::swapShaders(const render::ShaderFiles::Compiled& scene, cons
     printerConfig_.shaders = scene.code;
     if (screen) printerConfig_.screenShader = screen->code.fragment;
     printerConfig_.user = std::move(contents);
-    printerStale_ = true;
+    renewPrinter();
     return {};
 }
 

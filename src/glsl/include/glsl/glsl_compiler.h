@@ -35,6 +35,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Errors as ShaderError::what() and the viewer's panel show them: one per line.
+std::string errorLines(const std::vector<std::string>& errors);
+
 // The project's shaders/ folder: $VKPHONG_SHADER_DIR if set, else the source tree's.
 std::filesystem::path builtinShaderDir();
 

@@ -44,6 +44,9 @@ struct Transition {
 };
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t);
 
+// A sampler of `info`'s state, for the images above.
+UniqueSampler makeSampler(VkDevice device, const VkSamplerCreateInfo& info);
+
 // Copies a whole 4-byte-per-pixel colour image (in TRANSFER_SRC_OPTIMAL) into `buffer`,
 // tightly packed, and makes the bytes visible to the host once the submission is done.
 void copyToHost(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer);

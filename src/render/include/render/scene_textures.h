@@ -6,6 +6,7 @@
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
 #include "gpu/image.h"
+#include "gpu/texture_upload.h"
 #include "scene/scene.h"
 
 #include <optional>
@@ -27,6 +28,9 @@ private:
     gpu::UniqueDescriptorPool pool_;
     std::vector<VkDescriptorSet> sets_;
 };
+
+// A texture as the upload takes it: RGBA8, sampled as sRGB or UNORM as texture.srgb says.
+gpu::TextureImage uploadOf(const scene::Texture& texture);
 
 // scene::Sampler as Vulkan's sampler state (linear, nearest, repeat, clamp, mirror;
 // the mip chain used only when the texture has one).

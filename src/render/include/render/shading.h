@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace vkphong::render {
 
@@ -55,5 +56,15 @@ std::string interpolationList();  // "flat, gouraud, phong"
 std::optional<Term> parseTerm(std::string_view name);
 const char* termName(Term term);
 std::string termList();  // "all, ke, ambient, diffuse, specular"
+
+// A choice of `shading` away from its default that a fragment shader never reads
+// (docs/shaders.md, "Warnings"): which one, and its value's name ("phong").
+struct IgnoredChoice {
+    enum class Which { Mode, Interpolation, Term } which;
+    std::string value;
+};
+// The reads are glsl::UserInputs' readsShading, readsInterpolation and readsTerm.
+std::vector<IgnoredChoice> ignoredChoices(const ShadingOptions& shading, bool readsMode, bool readsInterpolation,
+                                          bool readsTerm);
 
 }  // namespace vkphong::render

@@ -107,7 +107,8 @@ private:
     std::string swapShaders(const render::ShaderFiles::Compiled& scene, const render::ShaderFiles::Compiled* screen);
     glm::vec4 mouse() const;
     void warnIgnoredModes(const render::ShadingOptions& shading);  // once per set of ignored modes
-    void printPixel(const render::PreparedFrame& frame);  // the shaders' printf at the cursor  // frame.mouse: the cursor in pixels, z 1 while the left button is down
+    void printPixel(const render::PreparedFrame& frame);  // the shaders' printf at the cursor
+    void renewPrinter();  // what it draws changed: made anew, and tried again after a failure  // frame.mouse: the cursor in pixels, z 1 while the left button is down
     bool takeRequest(Request request);  // true, once, if a key asked for it
     void onSwapchainRecreated();
     void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
@@ -146,7 +147,8 @@ private:
     FrameComposer composer_;
     FileWatch sceneWatch_, shaderWatch_, textureWatch_;
     std::unique_ptr<PixelPrinter> printer_;
-    bool printerStale_ = true;
+    bool printerStale_ = true;    // made anew before its next print
+    bool printerFailed_ = false;  // could not be made or print: not tried until renewed
     std::optional<render::Pixel> printedPixel_;
     std::vector<std::string> printed_;  // its last lines, shown in the panel
     FrameTimes times_;
