@@ -200,6 +200,11 @@ TEST_F(Playground, aBoundTextureIsSampledAsStoredOrDecodedFromSrgb) {
     expectFailure(vkphong({"capture", "--frag", frag.string(), "--texture", "tex=" + (dir / "none.png").string(),
                            "-o", out}),
                   2, "--texture tex: ");
+    // A --texture image is an input: the command never writes over it.
+    const std::string before = readBytes(tex);
+    expectFailure(vkphong({"capture", "--frag", frag.string(), "--texture", "tex=" + tex, "-o", tex}), 2,
+                  "is an input of this command");
+    EXPECT_EQ(readBytes(tex), before);
 }
 
 // A custom fragment shader that never reads the mode is told so once; one that does is not.
