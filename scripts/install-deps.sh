@@ -18,7 +18,7 @@ packages=(
   libpng-dev nettle-dev libimgui-dev libtinyobjloader-dev libtinygltf-dev libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
   xvfb xauth xdotool
-  assimp-utils
+  assimp-utils assimp-testmodels
   slurm-wlm munge ffmpeg
 )
 

@@ -54,7 +54,9 @@ SceneBuffers::SceneBuffers(const gpu::Device& device, const scene::Scene& scene)
         vertices_.write(std::as_bytes(std::span(mesh.vertices)), ranges_[i].vertexOffset * sizeof(scene::Vertex));
         indices_.write(std::as_bytes(std::span(mesh.indices)), ranges_[i].firstIndex * sizeof(uint32_t));
     }
-    for (const scene::Material& m : scene.materials) textures_.push_back(m.texture);
+    for (const scene::Material& m : scene.materials) {
+        textures_.push_back(m.texture ? std::optional(m.texture->texture) : std::nullopt);
+    }
     const auto materials = toGpu(scene.materials);
     materials_ = gpu::makeBuffer(device, std::as_bytes(std::span(materials)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 }

@@ -155,7 +155,7 @@ void ModelImports::merge(const Reader& import, const Loaded& loaded, std::vector
                 to = static_cast<std::uint32_t>(scene_.materials.size());
                 scene::Material m = materials[g.material];
                 m.name = prefix + m.name;
-                if (m.texture) *m.texture += loaded.textureBase;
+                if (m.texture) m.texture->texture += loaded.textureBase;
                 scene_.materials.push_back(std::move(m));
             }
             g.material = *to;

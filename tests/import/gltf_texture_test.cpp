@@ -23,7 +23,7 @@ TEST(GltfTextures, aBaseColorTextureIsDecodedWithItsSamplerAndUsedByItsMaterial)
     EXPECT_EQ(t.sampler, (scene::Sampler{scene::Wrap::ClampToEdge, scene::Wrap::ClampToEdge, scene::Filter::Nearest, scene::Filter::Nearest, false,
                                   scene::Filter::Nearest}));
     ASSERT_EQ(s.materials.size(), 1u);
-    EXPECT_EQ(s.materials[0].texture, std::optional<std::uint32_t>(0));
+    EXPECT_EQ(s.materials[0].texture, scene::TextureMap{0});
     EXPECT_TRUE(s.materials[0].kaFollowsKd);
     test::expectNear(s.materials[0].kd, glm::vec3(0.8f, 0.9f, 1.0f), 1e-6);
 }
@@ -41,7 +41,7 @@ TEST(GltfTextures, texCoordsAreReadPerVertexAndTheDefaultSamplerIsTrilinearRepea
         // TL (-1, 1) -> (h, h), BR (1, -1) -> (4 + h, 4 + h): u = 2 (x + 1) + h, v = 2 (1 - y) + h.
         EXPECT_NEAR(v.uv.x, 2.0f * (v.position.x + 1.0f) + h, 1e-6f);
         EXPECT_NEAR(v.uv.y, 2.0f * (1.0f - v.position.y) + h, 1e-6f);
-        test::expectNear(v.color, glm::vec3(1.0f), 0.0);  // no COLOR_0: white
+        test::expectNear(glm::vec3(v.color), glm::vec3(1.0f), 0.0);  // no COLOR_0: white
     }
 }
 
@@ -49,8 +49,8 @@ TEST(GltfTextures, normalizedByteColoursAreReadAsLinearRgbWithoutAlpha) {
     const scene::Scene s = scenefile::sceneForModel(test::gltfData("vertex_colors.gltf"));
     const scene::Mesh& mesh = s.meshes.at(0);
     ASSERT_EQ(mesh.vertices.size(), 6u);
-    for (std::size_t i = 0; i < 3; ++i) test::expectNear(mesh.vertices[i].color, glm::vec3(255, 128, 64) / 255.0f, 1e-6);
-    for (std::size_t i = 3; i < 6; ++i) test::expectNear(mesh.vertices[i].color, glm::vec3(51, 102, 153) / 255.0f, 1e-6);
+    for (std::size_t i = 0; i < 3; ++i) test::expectNear(glm::vec3(mesh.vertices[i].color), glm::vec3(255, 128, 64) / 255.0f, 1e-6);
+    for (std::size_t i = 3; i < 6; ++i) test::expectNear(glm::vec3(mesh.vertices[i].color), glm::vec3(51, 102, 153) / 255.0f, 1e-6);
     EXPECT_TRUE(s.textures.empty());
     EXPECT_FALSE(s.materials.at(0).texture);
     EXPECT_TRUE(s.materials.at(0).kaFollowsKd);  // the default material: ka follows kd too
@@ -65,10 +65,10 @@ TEST(GltfTextures, aSceneOverrideKeepsTheTextureAndGivingKaStopsItFollowingKd) {
     const scene::Scene s = scenefile::loadScene(scene);
     ASSERT_EQ(s.textures.size(), 1u);  // one file imported twice: its texture once
     ASSERT_EQ(s.materials.size(), 2u);
-    EXPECT_EQ(s.materials[0].texture, std::optional<std::uint32_t>(0));
+    EXPECT_EQ(s.materials[0].texture, scene::TextureMap{0});
     EXPECT_TRUE(s.materials[0].kaFollowsKd);
     test::expectNear(s.materials[0].ka, glm::vec3(0.5f), 0.0);
-    EXPECT_EQ(s.materials[1].texture, std::optional<std::uint32_t>(0));
+    EXPECT_EQ(s.materials[1].texture, scene::TextureMap{0});
     EXPECT_FALSE(s.materials[1].kaFollowsKd);
 }
 

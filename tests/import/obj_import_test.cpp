@@ -232,7 +232,7 @@ TEST(ImportObj, mapKdIsATextureLoadedOnceAndTextureCoordinatesAreFlipped) {
     EXPECT_EQ(tex.name, objData("mtl/checker.png").string());
     ASSERT_EQ(model.materials.size(), 2u);
     for (const scene::Material& m : model.materials) {
-        EXPECT_EQ(m.texture, std::optional<std::uint32_t>(0)) << m.name;
+        EXPECT_EQ(m.texture, scene::TextureMap{0}) << m.name;
         EXPECT_FALSE(m.kaFollowsKd);
     }
     expectNear(model.materials[0].ka, glm::vec3(0.2f), 1e-7);
@@ -243,7 +243,7 @@ TEST(ImportObj, mapKdIsATextureLoadedOnceAndTextureCoordinatesAreFlipped) {
     for (const Triangle& t : quad) {
         for (const scene::Vertex& v : t) {
             expectNear(v.uv, glm::vec2(v.position.x, 1.0f - v.position.y), 0.0);  // vt = (x, y) there
-            expectNear(v.color, glm::vec3(1), 0.0);  // white: the file has no vertex colours
+            expectNear(glm::vec3(v.color), glm::vec3(1), 0.0);  // white: the file has no vertex colours
         }
     }
     const std::vector<Triangle> again = triangles(model.meshes.at(1));
@@ -271,9 +271,9 @@ TEST(ImportObj, windowsStyleMtllibAndMapKdNamesAreReadAsTheirBaseNamesWithAWarni
 TEST(ImportObj, vertexColoursAreReadAndClamped) {
     const std::vector<Triangle> t = triangles(onlyMesh(import(objData("colours.obj"))));
     ASSERT_EQ(t.size(), 1u);
-    expectNear(t[0][0].color, glm::vec3(1, 0, 0), 0.0);
-    expectNear(t[0][1].color, glm::vec3(0, 1, 0), 0.0);
-    expectNear(t[0][2].color, glm::vec3(0, 0, 1), 0.0);
+    expectNear(glm::vec3(t[0][0].color), glm::vec3(1, 0, 0), 0.0);
+    expectNear(glm::vec3(t[0][1].color), glm::vec3(0, 1, 0), 0.0);
+    expectNear(glm::vec3(t[0][2].color), glm::vec3(0, 0, 1), 0.0);
 }
 
 TEST(ImportObj, aMissingMaterialLibraryIsAnErrorNamingItAndTheObj) {

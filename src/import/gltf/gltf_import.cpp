@@ -147,7 +147,7 @@ private:
         scene::Material out = phongFromGltf(m, m.name.empty() ? where : m.name);
         const tinygltf::TextureInfo& base = m.pbrMetallicRoughness.baseColorTexture;
         if (base.index >= 0) {
-            out.texture = textures_.texture(base.index, where + ".pbrMetallicRoughness.baseColorTexture");
+            out.texture = scene::TextureMap{textures_.texture(base.index, where + ".pbrMetallicRoughness.baseColorTexture")};
             if (base.texCoord != 0) ++otherTexCoords_;
         }
         return out;

@@ -59,7 +59,7 @@ struct Attributes {
     scene::Vertex vertex(std::uint32_t v, const glm::vec3& normal) const {
         scene::Vertex out{positions[v], normal};
         if (!uvs.empty()) out.uv = uvs[v];
-        if (!colors.empty()) out.color = colors[v];
+        if (!colors.empty()) out.color = glm::vec4(colors[v], 1.0f);
         return out;
     }
 };

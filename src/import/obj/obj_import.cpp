@@ -73,7 +73,7 @@ private:
 
     scene::Material material(const tinyobj::material_t& m, std::size_t index) {
         scene::Material out = phongFromMtl(m);
-        if (!m.diffuse_texname.empty()) out.texture = texture(m, mtl_.fileOf(index));
+        if (!m.diffuse_texname.empty()) out.texture = scene::TextureMap{texture(m, mtl_.fileOf(index))};
         return out;
     }
 

@@ -155,7 +155,7 @@ private:
         }
         if (!attrib_.colors.empty()) {
             const auto rgb = fetch<3>(attrib_.colors, c.vertex_index, "vertex colour");
-            v.color = glm::clamp(glm::vec3(rgb[0], rgb[1], rgb[2]), 0.0f, 1.0f);
+            v.color = glm::vec4(glm::clamp(glm::vec3(rgb[0], rgb[1], rgb[2]), 0.0f, 1.0f), 1.0f);
         }
         return v;
     }

@@ -9,12 +9,13 @@
 namespace vkphong::import {
 namespace {
 
-static_assert(sizeof(scene::Vertex) == 11 * sizeof(float), "Vertex is floats without padding: its bytes are its key");
+constexpr std::size_t kVertexWords = 18;
+static_assert(sizeof(scene::Vertex) == kVertexWords * sizeof(float), "Vertex is floats without padding: its bytes are its key");
 
 // FNV-1a over the vertex's words, then the splitmix64 finaliser; the table uses the
 // high 32 bits, which that mixes from every word.
 std::uint32_t hashOf(const scene::Vertex& v) {
-    std::array<std::uint32_t, 11> words;
+    std::array<std::uint32_t, kVertexWords> words;
     std::memcpy(words.data(), &v, sizeof v);
     std::uint64_t h = 0xcbf29ce484222325ull;
     for (const std::uint32_t w : words) h = (h ^ w) * 0x100000001b3ull;

@@ -1,5 +1,6 @@
-// Triangle meshes as plain CPU data: what the renderer uploads, and what the scene
-// names with "mesh". Counter-clockwise triangles seen from outside are front faces.
+// Meshes as plain CPU data: what the renderer uploads, and what the scene names with
+// "mesh". Triangles, or the points and lines a model file can hold (glTF modes 0-3,
+// OBJ `p` and `l`). Counter-clockwise triangles seen from outside are front faces.
 #pragma once
 
 #include <cstddef>
@@ -15,12 +16,22 @@ struct Vertex {
     glm::vec3 position;
     glm::vec3 normal;          // unit length
     glm::vec2 uv{0.0f};        // TEXCOORD_0: (0, 0) is the image's top-left corner, as in glTF
-    glm::vec3 color{1.0f};     // COLOR_0 or OBJ vertex colour, linear RGB; multiplies kd
+    // COLOR_0 or the OBJ vertex colour, linear RGBA, interpolated across the face: rgb
+    // multiplies kd (and ka where it follows kd), a multiplies the material's alpha.
+    glm::vec4 color{1.0f};
+    // TANGENT (glTF): xyz the unit tangent along +u, w the bitangent's sign (+1 or -1);
+    // all 0 where the mesh brings none (a normal map then derives one per fragment).
+    glm::vec4 tangent{0.0f};
+    glm::vec2 uv1{0.0f};  // TEXCOORD_1, for a texture whose texCoord is 1
 };
+
+// What the indices list: triangles (3 each), lines (2 each) or points (1 each).
+enum class Primitive { Triangles, Lines, Points };
 
 struct Mesh {
     std::vector<Vertex> vertices;
-    std::vector<std::uint32_t> indices;  // triangle list
+    std::vector<std::uint32_t> indices;  // a list of `primitive`s
+    Primitive primitive = Primitive::Triangles;
     bool twoSided = false;  // drawn from both sides (the plane); closed meshes are not
 };
 

@@ -43,15 +43,49 @@ struct Parameter {
     float clamped(float v) const;
 };
 
+// A texture as a material samples it (glTF's textureInfo).
+struct TextureMap {
+    std::uint32_t texture = 0;   // index into Scene::textures
+    std::uint32_t texCoord = 0;  // 0: Vertex::uv (TEXCOORD_0), 1: Vertex::uv1
+    // KHR_texture_transform: the uv the map is sampled at is uvTransform * (uv, 1), its
+    // translation * rotation * scale (glTF's order); the identity without the extension.
+    glm::mat3 uvTransform{1.0f};
+    // normalTexture.scale (the normal's xy scaled), occlusionTexture.strength (how much
+    // of the occlusion applies); 1 for the other maps.
+    float strength = 1.0f;
+    bool operator==(const TextureMap&) const = default;
+};
+
+// How a material's alpha (baseColorFactor's a times the texel's and the vertex's)
+// applies (glTF's alphaMode): ignored, a cutoff, or blended over what is behind.
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// glTF's metallic-roughness factors, kept with their texture (G roughness, B metallic)
+// so ks, n and kd follow it per texel by the formulas import/gltf/gltf_material.cpp
+// uses for the factors alone.
+struct MetallicRoughness {
+    TextureMap map;
+    glm::vec3 base{1.0f};  // baseColorFactor's rgb
+    float metallic = 1.0f, roughness = 1.0f;
+};
+
 struct Material {
     std::string name;
     glm::vec3 ke{0.0f}, ka{0.0f}, kd{0.0f};
     glm::vec3 ks{0.0f};     // specular (project addition), default 0
     float shininess = 1.0f;  // specular exponent n, default 1
-    // A colour texture (index into Scene::textures): kd is kd * texel * vertex colour, and
-    // so is ka when kaFollowsKd (an imported material's ka is its kd unless a scene sets it).
-    std::optional<std::uint32_t> texture;
+    // A colour texture: kd is kd * texel * vertex colour, and so is ka when kaFollowsKd
+    // (an imported material's ka is its kd unless a scene sets it).
+    std::optional<TextureMap> texture;
     bool kaFollowsKd = false;
+    // Material maps (glTF; docs/scene_format.md, "Material maps"), each a factor of one
+    // term of the equation: emissive scales ke, occlusion scales ka La, normal turns N,
+    // metallicRoughness sets ks, n and kd per texel.
+    std::optional<TextureMap> emissiveMap, occlusionMap, normalMap;
+    std::optional<MetallicRoughness> metallicRoughness;
+    float alpha = 1.0f;  // baseColorFactor's a
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;  // Mask: fragments with alpha below it are discarded
 };
 
 // OpenGL's fixed-function lights (GL 2.1, section 2.14.1; docs/scene_format.md, "Point

@@ -1,5 +1,5 @@
-// Images that modulate a material's kd (glTF baseColorTexture, OBJ map_Kd) as plain
-// CPU data: decoded RGBA8 texels and how they are sampled. The renderer uploads them,
+// Images a material samples (glTF baseColorTexture and the other maps, OBJ map_Kd) as
+// plain CPU data: decoded RGBA8 texels and how they are sampled. The renderer uploads them,
 // builds the mipmaps on the GPU and samples them (docs/scene_format.md, "Textures").
 // Decoding is import's (import/image/texture.h).
 #pragma once
@@ -26,8 +26,10 @@ struct Texture {
     std::string name;  // the file or "FILE: images[N]", for messages and the panel
     std::uint32_t width = 0, height = 0;
     std::vector<std::uint8_t> rgba;  // width * height texels, top row first
-    // Colour textures are sRGB-encoded (glTF requires it of baseColorTexture; OBJ files
-    // are painted images): sampled as sRGB, so lighting sees linear values.
+    // Colour textures (base colour, emissive) are sRGB-encoded (glTF requires it; OBJ
+    // files are painted images); data maps (normal, occlusion, metallic-roughness) are
+    // not. Whether sampling decodes sRGB is the colour encoding's choice
+    // (docs/scene_format.md, "Colour encoding"): only colour textures ever are.
     bool srgb = true;
     Sampler sampler;
 };
