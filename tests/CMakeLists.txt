@@ -18,7 +18,7 @@ function(vkphong_add_binary_test name source)
   target_link_libraries(${name} PRIVATE GTest::gtest_main vkphong_test_support vkphong_warnings)
   target_compile_definitions(${name} PRIVATE
     VKPHONG_BINARY="$<TARGET_FILE:vkphong>"
-    VKPHONG_SCENES="${CMAKE_SOURCE_DIR}/assets/scenes")
+    VKPHONG_SCENES="${CMAKE_SOURCE_DIR}/assets/scenes" VKPHONG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   add_dependencies(${name} vkphong)
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")
 endfunction()

@@ -47,6 +47,10 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
                    "Start from camera N of the model (a model file, or the scene's first import), placed by its "
                    "node after --set; the options below then change it")
         ->type_name("N");
+    cmd.add_option("--animation", o.animation,
+                   "Play glTF animation N of the model (a model file, or the scene's first import) in place of "
+                   "the one it plays (a model file: its first)")
+        ->type_name("N");
     cmd.add_option("--eye", o.eye, "Camera eye X,Y,Z (replaces the scene's)");
     cmd.add_option("--center", o.center, "Camera centre X,Y,Z, the point looked at");
     cmd.add_option("--up", o.up, "Camera up X,Y,Z");
@@ -78,6 +82,7 @@ void checkSceneOrShader(const RenderOptions& o) {
     refuse(o.ortho.has_value(), "--ortho", noCamera);
     refuse(o.fit, "--fit", noCamera);
     refuse(o.gltfCamera.has_value(), "--gltf-camera", noCamera);
+    refuse(o.animation.has_value(), "--animation", "there is no model to animate");
 }
 
 void addConfineOption(CLI::App& cmd, std::filesystem::path& folder) {

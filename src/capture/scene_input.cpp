@@ -3,6 +3,7 @@
 #include "camera_placement.h"
 
 #include "scene/animation.h"
+#include "scene/model_animation.h"
 #include "scenefile/loader.h"
 #include "scenefile/model_scene.h"
 #include "scenefile/transform_check.h"
@@ -37,8 +38,16 @@ std::optional<std::string> assign(const scene::Scene& scene, scene::Pose& pose, 
 scene::Scene loadSceneFile(const RenderOptions& options, scenefile::NodePaths* paths) {
     if (options.scene.empty()) return {};  // --frag alone: nothing to draw but the shader
     // A model file alone is a scene of its own (docs/cli.md, "Additions").
-    return import::isModelFile(options.scene) ? scenefile::sceneForModel(options.scene, {}, paths)
-                                              : scenefile::loadScene(options.scene, {}, paths);
+    scene::Scene scene = import::isModelFile(options.scene) ? scenefile::sceneForModel(options.scene, {}, paths)
+                                                            : scenefile::loadScene(options.scene, {}, paths);
+    if (options.animation) {
+        try {
+            scene::selectModelAnimation(scene, *options.animation);
+        } catch (const std::out_of_range& e) {
+            throw UsageError({Field::Animation, " " + std::to_string(*options.animation) + ": " + scene.file.string() + ": " + e.what()});
+        }
+    }
+    return scene;
 }
 
 std::vector<std::string> applyOverrides(const RenderOptions& options, const scene::Scene& scene, float time,

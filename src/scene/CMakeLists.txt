@@ -10,6 +10,7 @@ add_library(vkphong_scene STATIC
   camera_projection.cpp
   model_camera.cpp
   animation.cpp
+  model_animation.cpp
   pose.cpp)
 target_include_directories(vkphong_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Searched before the system paths: a Vulkan or GLFW include here fails to compile.

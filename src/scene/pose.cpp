@@ -12,6 +12,10 @@ void applyAnimation(const Scene& scene, float t, Pose& pose) {
     const float at = animationTime(*scene.animation, t);
     for (const Track& track : scene.animation->tracks)
         pose.parameters.at(track.parameter) = scene.parameters.at(track.parameter).clamped(trackValue(track, at));
+    for (const Channel& channel : scene.animation->channels) {
+        const std::vector<float> v = channelValue(channel, at);
+        for (std::uint32_t j = 0; j < channel.width; ++j) pose.parameters.at(channel.parameter + j) = v[j];
+    }
 }
 
 std::vector<Parameter> posedParameters(const Scene& scene, const Pose& pose) {

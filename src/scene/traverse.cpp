@@ -1,6 +1,7 @@
 #include "scene/traverse.h"
 
 #include <cmath>
+#include <glm/gtc/quaternion.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +10,17 @@ namespace {
 
 glm::vec3 resolve3(const std::array<Value, 3>& v, std::span<const float> parameters) {
     return {resolve(v[0], parameters), resolve(v[1], parameters), resolve(v[2], parameters)};
+}
+
+// The rotation by the quaternion (x, y, z, w) the values give, normalised first (the
+// components are parameters: --set or an animation's CUBICSPLINE can leave it off unit
+// length); all zeros is the identity rather than a NaN matrix.
+glm::mat4 resolveQuaternion(const TransformOp& op, std::span<const float> parameters) {
+    const glm::vec3 xyz = resolve3(op.vector, parameters);
+    const glm::quat q(resolve(op.angle, parameters), xyz.x, xyz.y, xyz.z);  // glm takes w first
+    const float length = glm::length(q);
+    if (!(length > 0.0f)) return glm::mat4(1.0f);
+    return glm::mat4_cast(q / length);
 }
 
 glm::mat4 resolveMatrix(const std::array<Value, 16>& v, std::span<const float> parameters) {
@@ -90,6 +102,7 @@ void apply(const Transform& t, std::span<const float> parameters, MatrixStack& s
             break;
         case TransformOp::Kind::Scale: stack.scale(resolve3(op.vector, parameters)); break;
         case TransformOp::Kind::Matrix: stack.multiply(resolveMatrix(op.matrix, parameters)); break;
+        case TransformOp::Kind::Quaternion: stack.multiply(resolveQuaternion(op, parameters)); break;
         }
     }
 }

@@ -1,6 +1,7 @@
 #include "import_reader.h"
 
 #include "import/import.h"
+#include "scene/model_animation.h"
 
 #include <algorithm>
 #include <cctype>
@@ -27,7 +28,67 @@ std::string listed(const std::vector<std::string>& names) {
     return out;
 }
 
+// Every parameter reference in the nodes' transforms moved by `base` (the model's
+// parameters now follow the scene's).
+void offsetParameters(std::vector<scene::Node>& roots, std::uint32_t base) {
+    const auto move = [base](scene::Value& v) {
+        if (v.parameter) *v.parameter += base;
+    };
+    eachNode(roots, [&](scene::Node& n) {
+        for (scene::TransformOp& op : n.transform) {
+            for (scene::Value& v : op.vector) move(v);
+            move(op.angle);
+            for (scene::Value& v : op.matrix) move(v);
+        }
+    });
+}
+
+// Animation `spec` ("animation": N or a name) of `animations`, or an error naming them.
+std::size_t chosenAnimation(const Reader& spec, const std::vector<scene::Animation>& animations) {
+    std::string names;
+    for (std::size_t i = 0; i < animations.size(); ++i) names += (i ? ", " : "") + std::to_string(i) + " " + import::inQuotes(animations[i].name);
+    const std::string have = animations.empty() ? "the model has no animations"
+                                                : "the model has " + std::to_string(animations.size()) + ": " + names;
+    if (spec.json().is_number_unsigned()) {
+        const auto i = spec.json().get<std::size_t>();
+        if (i < animations.size()) return i;
+        spec.fail("no animation " + std::to_string(i) + " (" + have + ")");
+    }
+    if (!spec.json().is_string()) spec.expected("an animation's index or name");
+    for (std::size_t i = 0; i < animations.size(); ++i)
+        if (animations[i].name == spec.string()) return i;
+    spec.fail("no animation named " + import::inQuotes(spec.string()) + " (" + have + ")");
+}
+
 }  // namespace
+
+// The model's parameters (its animated nodes' translation, rotation and scale) join the
+// scene's, named "FILE:nodes[3].rotation.x" ("FILE#2:..." for the file's second import,
+// whose nodes move on their own); its animations follow them. The first import's become
+// Scene::modelAnimations; "animation" plays one.
+void ModelImports::addAnimations(const Reader& r, const import::ImportedModel& model, std::vector<scene::Node>& roots) {
+    const Reader import = r.at("import");
+    const auto base = static_cast<std::uint32_t>(scene_.parameters.size());
+    const int count = ++importsOf_[import.string()];
+    const std::string prefix = import.string() + (count > 1 ? "#" + std::to_string(count) : "") + ":";
+    for (scene::Parameter p : model.parameters) {
+        p.name = prefix + p.name;
+        scene_.parameters.push_back(std::move(p));
+    }
+    offsetParameters(roots, base);
+    std::vector<scene::Animation> animations = model.animations;
+    for (scene::Animation& a : animations)
+        for (scene::Channel& c : a.channels) c.parameter += base;
+    const bool first = std::exchange(firstImport_, false);
+    if (first) scene_.modelAnimations = animations;
+    const auto spec = r.find("animation");
+    if (!spec) return;
+    const std::size_t chosen = chosenAnimation(*spec, animations);
+    if (first) return scene::selectModelAnimation(scene_, chosen);
+    if (!scene_.animation) scene_.animation = animations[chosen];  // a later import's: played, not selectable
+    else scene_.animation->channels.insert(scene_.animation->channels.end(), animations[chosen].channels.begin(),
+                                           animations[chosen].channels.end());
+}
 
 void ModelImports::read(const Reader& r, scene::Node& node, int depth, const std::vector<std::size_t>& treePath,
                         LoadCounts& counts) {
@@ -53,6 +114,7 @@ void ModelImports::read(const Reader& r, scene::Node& node, int depth, const std
     std::vector<scene::Material> materials = model.materials;
     std::vector<std::optional<std::uint32_t>> mapped(materials.size());
     if (auto m = r.find("materials")) mapped = overrides(*m, materials);
+    addAnimations(r, model, roots);  // before the joints: it moves the model's parameter references
     if (auto j = r.find("joints")) applyJoints(*j, roots);
     merge(import, loaded, std::move(materials), mapped, roots);
     node.children = std::move(roots);
@@ -155,7 +217,10 @@ void ModelImports::merge(const Reader& import, const Loaded& loaded, std::vector
                 to = static_cast<std::uint32_t>(scene_.materials.size());
                 scene::Material m = materials[g.material];
                 m.name = prefix + m.name;
-                if (m.texture) m.texture->texture += loaded.textureBase;
+                for (auto* map : {&m.texture, &m.emissiveMap, &m.occlusionMap, &m.normalMap}) {
+                    if (*map) (*map)->texture += loaded.textureBase;
+                }
+                if (m.metallicRoughness) m.metallicRoughness->map.texture += loaded.textureBase;
                 scene_.materials.push_back(std::move(m));
             }
             g.material = *to;

@@ -43,6 +43,7 @@ private:
     Loaded& load(const Reader& path, int depth, const LoadCounts& counts);
     void applyJoints(const Reader& joints, std::vector<scene::Node>& roots) const;
     std::vector<std::optional<std::uint32_t>> overrides(const Reader& materials, std::vector<scene::Material>& imported) const;
+    void addAnimations(const Reader& r, const import::ImportedModel& model, std::vector<scene::Node>& roots);
     void merge(const Reader& import, const Loaded& loaded, std::vector<scene::Material> materials,
                const std::vector<std::optional<std::uint32_t>>& mapped, std::vector<scene::Node>& roots);
 
@@ -53,6 +54,8 @@ private:
     TransformReader readTransform_;
     std::map<std::string, Loaded> loaded_;  // by the path as opened: a file imported twice is read once
     std::optional<std::size_t> sceneMaterials_;  // the scene file's own, before any import's
+    std::map<std::string, int> importsOf_;       // how often each file was imported so far
+    bool firstImport_ = true;
 };
 
 }  // namespace vkphong::scenefile

@@ -131,7 +131,7 @@ private:
         if (depth > scene::kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(scene::kMaxNodeDepth));
         if (++counts_.nodes > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
         const bool imports = r.find("import").has_value();
-        if (imports) r.fields({"name", "transform", "geometry", "lights", "import", "joints", "materials"});
+        if (imports) r.fields({"name", "transform", "geometry", "lights", "import", "joints", "materials", "animation"});
         else r.fields({"name", "transform", "geometry", "lights", "children"});
         scene::Node node;
         paths_.set(treePath_, r.path());

@@ -1,6 +1,7 @@
 #include "scenefile/model_scene.h"
 
 #include "scene/camera_fit.h"
+#include "scene/model_animation.h"
 #include "import/import.h"
 #include "scene/traverse.h"
 
@@ -34,6 +35,9 @@ void addModel(scene::Scene& scene, const std::filesystem::path& path, const scen
     scene.root.children = std::move(model.roots);
     scene.modelCameras = std::move(model.cameras);  // their paths from the roots: from the root
     scene.inputFiles = std::move(model.files);
+    scene.parameters = std::move(model.parameters);
+    scene.modelAnimations = std::move(model.animations);
+    if (!scene.modelAnimations.empty()) scene::selectModelAnimation(scene, 0);  // the first plays
     scene.loadWarnings = std::move(model.warnings);
 }
 
@@ -45,9 +49,10 @@ scene::Scene sceneForModel(const std::filesystem::path& path, const scene::Limit
     addModel(scene, path, limits, paths);
     // A model that brings its own lights (KHR_lights_punctual) is lit by them alone, as
     // its author lit it, with the same ambient so unlit sides are not black.
-    if (scene::worldLights(scene, {}).empty()) addDefaultLights(scene);
+    const std::vector<float> values = scene.parameterValues();  // an animated model's rest pose
+    if (scene::worldLights(scene, values).empty()) addDefaultLights(scene);
     else scene.ambient = glm::vec3(0.2f);
-    const std::optional<scene::BoundingSphere> bounds = scene::drawnBounds(scene, {});
+    const std::optional<scene::BoundingSphere> bounds = scene::drawnBounds(scene, values);
     if (!bounds) throw import::SceneError(path.string() + ": the model draws no triangles");
     scene::Camera camera;
     camera.eye = scene::kDefaultFitDirection;

@@ -31,6 +31,7 @@ const char* keyOf(scene::TransformOp::Kind kind) {
     case scene::TransformOp::Kind::Rotate: return "rotate";
     case scene::TransformOp::Kind::Scale: return "scale";
     case scene::TransformOp::Kind::Matrix: return "matrix";
+    case scene::TransformOp::Kind::Quaternion: return "rotation";  // only an import makes these
     }
     return "";
 }

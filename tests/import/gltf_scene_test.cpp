@@ -102,7 +102,7 @@ TEST(GltfScenes, anUnknownJointNameIsRefusedListingTheModelsNodeNames) {
 
 TEST(GltfScenes, anImportNodeTakesItsChildrenFromTheFileAlone) {
     EXPECT_EQ(test::errorOf(sceneText(importing("cube.glb", R"(, "children": [])"))),
-              "x.json: root.children[0].children: unknown field (known: name, transform, geometry, lights, import, joints, materials)");
+              "x.json: root.children[0].children: unknown field (known: name, transform, geometry, lights, import, joints, materials, animation)");
 }
 
 TEST(GltfScenes, metallicRoughnessMapsToPhongAsDocumented) {

@@ -184,6 +184,10 @@ void AccessorReader::checkKind(const tinygltf::Accessor& a, AccessorUse use, con
              (t == kFloat ? !a.normalized : (t == kUByte || t == kUShort) && a.normalized);
         wanted = "a COLOR accessor must be VEC3 or VEC4 of FLOAT, normalized UNSIGNED_BYTE or normalized UNSIGNED_SHORT";
         break;
+    case AccessorUse::Keyframes:  // the type is the caller's (keyframes() checks it)
+        ok = t == kFloat ? !a.normalized : a.normalized && t != kUInt;
+        wanted = "an animation accessor must be of FLOAT, or of normalized BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT";
+        break;
     case AccessorUse::Index:
         ok = a.type == TINYGLTF_TYPE_SCALAR && (t == kUByte || t == kUShort || t == kUInt) && !a.normalized;
         wanted = "an index accessor must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT";
@@ -235,6 +239,26 @@ std::vector<glm::vec3> AccessorReader::color(int accessor, const std::string& wh
          [&](std::size_t i, int c, double v) {
              if (c < 3) out[i][c] = std::isfinite(v) ? std::clamp(static_cast<float>(v), 0.0f, 1.0f) : 0.0f;
          });
+    return out;
+}
+
+std::vector<float> AccessorReader::keyframes(int accessor, int components, const std::string& where) const {
+    const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
+    const std::string at = where + ": accessors[" + std::to_string(accessor) + "]";
+    const int type = components == 1 ? TINYGLTF_TYPE_SCALAR : components;  // TINYGLTF_TYPE_VECn is n
+    if (a.type != type) {
+        throw std::runtime_error(file_ + ": " + at + ": expected " + typeName(type) + ", got " + typeName(a.type));
+    }
+    checkKind(a, AccessorUse::Keyframes, at);
+    std::vector<float> out;
+    const auto n = std::size_t(components);
+    read(accessor, components, where, [&] { zeros(out, a.count * n); },
+         [&](std::size_t i, int c, double v) { out[i * n + std::size_t(c)] = static_cast<float>(v); });
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        if (!std::isfinite(out[i])) {
+            throw std::runtime_error(file_ + ": " + at + ": element " + std::to_string(i / n) + " is not finite");
+        }
+    }
     return out;
 }
 

@@ -14,7 +14,7 @@
 namespace vkphong::import {
 
 // What an accessor is read as, and which component types that allows.
-enum class AccessorUse { Position, Normal, Index, TexCoord, Color };
+enum class AccessorUse { Position, Normal, Index, TexCoord, Color, Keyframes };
 
 // Reads one model's accessors. Messages: "FILE: USE: accessors[N]: what", where USE is
 // the JSON path that names the accessor ("meshes[0].primitives[1].attributes.NORMAL").
@@ -34,6 +34,11 @@ public:
 
     // A SCALAR index accessor (unsigned byte, short or int).
     std::vector<std::uint32_t> indices(int accessor, const std::string& where) const;
+
+    // An animation sampler's input (SCALAR times, `components` 1) or output (VEC3 of
+    // translations or scales: 3; VEC4 rotations: 4; FLOAT, or normalized integers for
+    // rotations as KHR_mesh_quantization allows), the components of all elements in order.
+    std::vector<float> keyframes(int accessor, int components, const std::string& where) const;
 
     // The accessor's element count, unread (for the triangle limits).
     std::size_t count(int accessor) const { return model_.accessors.at(std::size_t(accessor)).count; }

@@ -1,6 +1,7 @@
 #include "gltf/gltf_import.h"
 
 #include "gltf/gltf_accessor.h"
+#include "gltf/gltf_animation.h"
 #include "gltf/gltf_file.h"
 #include "gltf/gltf_lights.h"
 #include "gltf/gltf_material.h"
@@ -136,6 +137,7 @@ public:
             out_.roots.push_back(node(std::size_t(r), budget_.depth + 1));
             path_.pop_back();
         }
+        out_.animations = animations_.read();
         addWarnings();
         return std::move(out_);
     }
@@ -163,7 +165,7 @@ private:
         out_.preorder.push_back(index);
         scene::Node out;
         out.name = n.name;
-        out.transform = edgeOf(n, file_, where);
+        out.transform = animations_.animates(index) ? animations_.edge(n, index, out_.parameters) : edgeOf(n, file_, where);
         if (n.mesh >= 0) addGeometry(std::size_t(n.mesh), out);
         if (n.skin >= 0) ++skinned_;
         if (n.camera >= 0) noteCamera(std::size_t(n.camera), where);
@@ -269,6 +271,7 @@ private:
     }
 
     void addWarnings() {
+        for (std::string& w : animations_.warnings()) out_.warnings.push_back(std::move(w));
         for (const std::size_t mesh : skippedIn_) {
             const std::string& name = model_.meshes[mesh].name;
             out_.warnings.push_back(file_ + ": meshes[" + std::to_string(mesh) + "]" + (name.empty() ? "" : " \"" + name + "\"") +
@@ -303,6 +306,7 @@ private:
     std::string file_;
     scene::ImportBudget budget_;
     AccessorReader reader_;
+    GltfAnimations animations_{model_, reader_, file_};
     ImportedModel out_;
     GltfTextures textures_{model_, file_, out_.textures};
     std::vector<std::size_t> path_;  // child indices down to the node being built

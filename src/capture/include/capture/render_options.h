@@ -32,6 +32,7 @@ struct RenderOptions {
     bool fit = false;                      // --fit: framed from the camera's direction after the overrides
     std::optional<uint32_t> gltfCamera;    // --gltf-camera N: the model's camera N, before the overrides
     float time = 0.0f;                     // --time T: the animation's clock, seconds
+    std::optional<uint32_t> animation;     // --animation N: which of the model's glTF animations plays
 };
 
 // --shading MODE; throws UsageError naming the modes for an unknown one.

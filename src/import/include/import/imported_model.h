@@ -24,6 +24,10 @@ struct ImportedModel {
     std::vector<scene::Texture> textures;  // what the materials' `texture` indexes
     // By glTF index; none if no node uses it. nodePath from the roots: roots[nodePath[0]]...
     std::vector<std::optional<scene::ImportedCamera>> cameras;
+    // The animated nodes' translation, rotation and scale components, which their
+    // transforms read, and the file's animations driving them (gltf/gltf_animation.h).
+    std::vector<scene::Parameter> parameters;
+    std::vector<scene::Animation> animations;
     std::vector<std::size_t> preorder;  // the glTF index of each node of `roots`, depth first
     // Whether a scene file names the nodes by index (glTF: "nodes[N]"); an OBJ's one node
     // is named by the import itself (scenefile/node_paths.h).

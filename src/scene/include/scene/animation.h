@@ -17,6 +17,17 @@ namespace vkphong::scene {
 //           (v[i+1] - v[i-1]) / (t[i+1] - t[i-1]), one-sided at the first and last key
 float trackValue(const Track& track, float t);
 
+// A glTF channel's `width` values at `t` seconds (glTF 2.0, "Animations" and Appendix C):
+// before the first key the first value, after the last the last.
+//   step:        the value of the last key at or before t
+//   linear:      straight between the two keys around t; a rotation: slerp on the
+//                shorter arc (the second key negated when their dot product is below 0)
+//   cubicspline: (2s^3 - 3s^2 + 1) v_k + (s^3 - 2s^2 + s) h b_k + (-2s^3 + 3s^2) v_k+1
+//                + (s^3 - s^2) h a_k+1, h = t_k+1 - t_k, s = (t - t_k) / h, with b_k the
+//                out-tangent of key k and a_k+1 the in-tangent of the next
+// A rotation's result is normalised.
+std::vector<float> channelValue(const Channel& channel, float t);
+
 // `t` as the animation's tracks see it: wrapped into [0, duration) when it loops.
 float animationTime(const Animation& animation, float t);
 
@@ -25,7 +36,7 @@ float animationTime(const Animation& animation, float t);
 // scene as loaded and animates a Pose: pose.h.)
 void applyAnimation(Scene& scene, float t);
 
-// Whether parameter `index` is driven by a track.
+// Whether parameter `index` is driven by a track or a channel.
 bool isAnimated(const Scene& scene, std::size_t index);
 
 }  // namespace vkphong::scene

@@ -25,10 +25,13 @@ struct Value {
 };
 
 struct TransformOp {
-    enum class Kind { Translate, Rotate, Scale, Matrix };
+    // Quaternion: a glTF node's rotation (x, y, z, w) where an animation drives it, as a
+    // quaternion so that it can be interpolated as one (slerp); normalised where applied,
+    // the identity when all four are 0.
+    enum class Kind { Translate, Rotate, Scale, Matrix, Quaternion };
     Kind kind = Kind::Translate;
-    std::array<Value, 3> vector{};   // translate, scale: x y z; rotate: the axis
-    Value angle{};                   // rotate: degrees
+    std::array<Value, 3> vector{};   // translate, scale: x y z; rotate: the axis; quaternion: x y z
+    Value angle{};                   // rotate: degrees; quaternion: w
     std::array<Value, 16> matrix{};  // matrix: column-major
 };
 using Transform = std::vector<TransformOp>;
@@ -141,10 +144,30 @@ struct Track {
     std::vector<glm::vec2> keys;  // (time, value), times strictly increasing, at least one
 };
 
+// A glTF animation channel (docs/scene_format.md, "glTF animation"): keyframes of a node's
+// translation, rotation or scale, driving `width` consecutive parameters the node's
+// transform reads (3: x y z; 4: a quaternion x y z w).
+struct Channel {
+    // glTF's: Step holds each key's value; Linear is a straight line between keys, or
+    // slerp for a rotation; CubicSpline is the Hermite curve through the keys with the
+    // file's tangents.
+    enum class Interpolation { Step, Linear, CubicSpline };
+    std::uint32_t parameter = 0;  // the first of the `width` parameters, Scene::parameters
+    std::uint32_t width = 3;
+    bool rotation = false;  // a unit quaternion: slerp between keys, results normalised
+    Interpolation interpolation = Interpolation::Linear;
+    std::vector<float> times;   // seconds, increasing, at least one
+    // `width` floats per key; CubicSpline: in-tangent, value, out-tangent per key (3 width).
+    std::vector<float> values;
+    std::string target;  // "nodes[3].rotation", for messages
+};
+
 struct Animation {
     float duration = 0.0f;  // where a looping animation wraps; the last key's time unless given
     bool loop = false;
     std::vector<Track> tracks;  // in file order
+    std::vector<Channel> channels;  // a glTF animation's, in file order
+    std::string name;  // a glTF animation's name, or "animations[N]"; empty for a scene file's
 };
 
 // A glTF camera and the first node of the model's scene that carries it.
@@ -175,6 +198,13 @@ struct Scene {
     // none where no node carries one. No value: no model. "camera": {"gltf": N} and
     // --gltf-camera N choose from these (model_camera.h).
     std::optional<std::vector<std::optional<ImportedCamera>>> modelCameras;
+    // The glTF animations of the model when the scene is a model file, or of the scene's
+    // first imported model, by index, their channels driving the parameters the import
+    // made of the animated nodes' translation, rotation and scale. `animation` holds one
+    // of them (merged into the scene file's own, if any) where modelAnimation says;
+    // --animation N and an import's "animation" choose (scene/model_animation.h).
+    std::vector<Animation> modelAnimations;
+    std::optional<std::size_t> modelAnimation;
     std::filesystem::path file;  // the scene file as named to the loader; messages start with it
     // The files the scene was read from, each once: the scene file (unless parsed from
     // text), then each OBJ and each imported model followed by its buffers and images,
