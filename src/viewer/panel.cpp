@@ -17,9 +17,12 @@
 namespace vkphong::viewer {
 namespace {
 
-void parameterSliders(viewer::Controls& controls, ViewState& view) {
+// The scene's own parameters (`modelNodes` false), or the components of the animated
+// glTF nodes, which a walking figure has hundreds of: those under a closed tree node.
+void parameterSliders(viewer::Controls& controls, ViewState& view, bool modelNodes) {
     const auto& params = controls.parameters();
     for (std::size_t i = 0; i < params.size(); ++i) {
+        if (params[i].modelNode != modelNodes) continue;
         float value = controls.parameterValues()[i];
         const bool selected = i == view.selectedJoint;
         const std::string label = (selected ? "> " : "  ") + params[i].name;
@@ -202,7 +205,13 @@ PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewStat
     shadingCombo(view);
     if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
         animationControls(scene, controls, clock);
-        parameterSliders(controls, view);
+        parameterSliders(controls, view, false);
+        const auto& params = controls.parameters();
+        const auto nodes = std::count_if(params.begin(), params.end(), [](const scene::Parameter& p) { return p.modelNode; });
+        if (nodes && ImGui::TreeNode("animated nodes", "animated glTF nodes (%d values)", int(nodes))) {
+            parameterSliders(controls, view, true);
+            ImGui::TreePop();
+        }
     }
     uniformControls(uniforms);
     if (ImGui::CollapsingHeader("lights")) lightEditors(scene, view);

@@ -64,7 +64,7 @@ scene::Transform GltfAnimations::edge(const tinygltf::Node& n, std::size_t index
                 continue;
             }
             values[std::size_t(p)][j] = parameterValue(static_cast<std::uint32_t>(parameters.size()));
-            parameters.push_back({where + "." + kPathNames[p] + "." + kComponents[j], static_cast<float>(v), {}, {}});
+            parameters.push_back({where + "." + kPathNames[p] + "." + kComponents[j], static_cast<float>(v), {}, {}, true});
         }
     }
     using Kind = scene::TransformOp::Kind;

@@ -40,6 +40,9 @@ struct Parameter {
     std::string name;
     float value = 0.0f;  // the file's value: where a Pose starts (pose.h)
     std::optional<float> min, max;
+    // A glTF node's translation, rotation or scale component that an animation drives
+    // (glTF animation): the viewer lists these apart from the scene's own.
+    bool modelNode = false;
 
     // `v` clamped to [min, max] where the parameter has them: the one clamp of --set,
     // the animation tracks and the viewer's sliders.
