@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
 #include "lighting.glsl"
+#include "unlit.glsl"
 #include "varyings.glsl"
 
 #if VARY_LIT
@@ -52,6 +53,7 @@ vec3 fragmentLight(vec3 texel) {
     // The same product phong.vert forms, of the provoking vertex's colour.
     GpuMaterial material = withColor(materials[draw.material], vertexColor);
 #endif
+    if (PRIMITIVE != PRIMITIVE_TRIANGLES) return unlitLight(withTexel(material, texel));
     return illuminate(withTexel(material, texel), worldPosition, N, V);
 #else
     return vec3(0.0);  // a lean Gouraud variant: never reached

@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
 #include "lighting.glsl"
+#include "unlit.glsl"
 #include "varyings.glsl"
 
 layout(location = LOCATION_POSITION) in vec3 inPosition;
@@ -63,11 +64,14 @@ void main() {
         vec3 V = viewVector(world.xyz);
         if (draw.twoSided != 0u) N = facingEye(N, V);
         // Clamped per vertex, as OpenGL's fixed-function lighting does before smoothing.
-        gouraudColor = clamp(illuminate(m, world.xyz, N, V), 0.0, 1.0);
+        bool unlit = PRIMITIVE != PRIMITIVE_TRIANGLES;  // points, lines: no normal (unlit.glsl)
+        gouraudColor = clamp(unlit ? unlitLight(m) : illuminate(m, world.xyz, N, V), 0.0, 1.0);
 #if VARY_TEXCOORD
-        gouraudTextured = clamp(illuminate(texturedPart(m), world.xyz, N, V), 0.0, 1.0);
+        GpuMaterial part = texturedPart(m);
+        gouraudTextured = clamp(unlit ? unlitLight(part) : illuminate(part, world.xyz, N, V), 0.0, 1.0);
 #endif
     }
 #endif
     gl_Position = frame.projection * frame.view * world;
+    gl_PointSize = 1.0;  // read only when the draw is of points: one pixel each
 }

@@ -40,6 +40,12 @@
 // compiled sampler per pipeline (about 90 ms on the first frame), which untextured
 // scenes need not pay.
 #define SPEC_TEXTURED 4
+// What the draw's mesh holds (scene::Mesh::primitive): points and lines have no normal
+// and are lit by the unlit rule (unlit.glsl); the pipeline's topology follows it.
+#define SPEC_PRIMITIVE 5
+#define PRIMITIVE_TRIANGLES 0u
+#define PRIMITIVE_LINES 1u
+#define PRIMITIVE_POINTS 2u
 
 // Descriptor bindings: set 0 for the frame and the materials, set 1 for the draw's
 // texture (bound per draw; a shader that samples no texture need not declare it).
@@ -150,6 +156,7 @@ layout(constant_id = SPEC_SHADING_MODE) const uint SHADING_MODE = SHADING_DIFFUS
 layout(constant_id = SPEC_INTERPOLATION) const uint INTERPOLATION = INTERPOLATION_PHONG;
 layout(constant_id = SPEC_TERM) const uint TERM = TERM_ALL;
 layout(constant_id = SPEC_TEXTURED) const uint TEXTURED = 1u;
+layout(constant_id = SPEC_PRIMITIVE) const uint PRIMITIVE = PRIMITIVE_TRIANGLES;
 
 layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
     FrameUniforms frame;

@@ -25,6 +25,11 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--shading", o.shading, "Shading mode: emissive, ambient, diffuse, phong, blinn");
     cmd.add_option("--interpolation", o.interpolation, "Where lighting is computed: flat, gouraud, phong (per fragment)");
     cmd.add_option("--term", o.term, "Show one term only: ke, ambient, diffuse, specular (default all)");
+    cmd.add_option("--color", o.color,
+                   "Colour encoding: linear (textures as stored, the image holds I as computed) or srgb (colour "
+                   "textures decoded, the image sRGB-encoded); default the scene's: srgb for a model file, else "
+                   "its \"color\" (linear)")
+        ->type_name("ENCODING");
     cmd.add_option("--vert", o.vert, "Custom vertex shader (GLSL, compiled at start)")->check(CLI::ExistingFile);
     cmd.add_option("--frag", o.frag, "Custom fragment shader (GLSL, compiled at start); with no SCENE, the whole image")
         ->check(CLI::ExistingFile);

@@ -32,6 +32,7 @@ std::string optionName(capture::Field field) {
     case Field::Uniforms: return "--uniform";
     case Field::Textures: return "--texture";
     case Field::Pixel: return "--pixel";
+    case Field::Color: return "--color";
     }
     return capture::fieldName(field);
 }

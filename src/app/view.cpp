@@ -68,6 +68,7 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
         return playground;
     };
     config.shading = shadingFromOptions(ro);
+    if (!ro.color.empty()) config.color = colorEncodingOption(ro, nullptr);
     config.samples = ro.samples;
     config.device = ro.device;
     config.frames = options.frames;
@@ -82,10 +83,10 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     if (!options.noMetadata)
         config.metadata = [scene = config.scenePath, command = options.commandLine](
                               const std::vector<scene::Parameter>& parameters, const render::ShadingOptions& shading,
-                              float time, VkPhysicalDevice device) {
+                              scene::ColorEncoding color, float time, VkPhysicalDevice device) {
             // The scene file as it is now: the viewer reloads it when it changes.
             const CaptureProvenance origin{io::sha256HexOfFile(scene), command, time};
-            return captureMetadata(origin, parameters, shading, device);
+            return captureMetadata(origin, parameters, shading, color, device);
         };
     // `--screenshot -` puts the PNG on stdout: the progress lines go to stderr.
     config.info = options.screenshot == "-" ? stderr : stdout;

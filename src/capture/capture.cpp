@@ -61,7 +61,7 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
     const std::vector<image::PngText> metadata =
         options.noMetadata ? std::vector<image::PngText>{}
                            : captureMetadata(job.origin, scene::posedParameters(job.scene, job.pose), job.shading,
-                                             device.physical());
+                                             job.config.encoding, device.physical());
     Rendered rendered;
     rendered.png = image::encodePng(job.config.extent.width, job.config.extent.height, pixels, metadata);
     if (!options.reference.ref.empty()) rendered.rgba.assign(pixels.begin(), pixels.end());
@@ -85,7 +85,7 @@ int runCapture(const CaptureOptions& options) {
     scene::PosedScene posed = loadSceneWithOverrides(ro);
     const render::PreparedFrame frame =
         render::prepareFrame(posed.scene, posed.pose, float(ro.width) / float(ro.height), shading);
-    const render::RendererConfig config = captureRendererConfig(ro, posed.scene.parameters);
+    const render::RendererConfig config = captureRendererConfig(ro, posed.scene);
     const bool printing = pixel && pixelPrintfWanted(config, ro);
     // Every input is read now (imports, buffers, images, shader includes): none may be
     // an output, the heat map's included.

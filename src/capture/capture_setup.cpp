@@ -52,9 +52,10 @@ void warnIgnoredModes(const RenderOptions& options, const glsl::UserInputs& frag
 
 render::ShaderCode captureShaders(const RenderOptions& options) { return sceneShaders(options).code; }
 
-render::RendererConfig captureRendererConfig(const RenderOptions& options, std::span<const scene::Parameter> parameters) {
+render::RendererConfig captureRendererConfig(const RenderOptions& options, const scene::Scene& loaded) {
     render::RendererConfig config;
     config.extent = {options.width, options.height};
+    config.encoding = colorEncodingOption(options, options.scene.empty() ? nullptr : &loaded);
     config.samples = options.samples;
     render::ShaderFiles::Compiled scene = sceneShaders(options);
     config.shaders = std::move(scene.code);
@@ -71,7 +72,7 @@ render::RendererConfig captureRendererConfig(const RenderOptions& options, std::
     // The image's fragment shader: the scene's custom one, or with no scene the --frag shader.
     if (config.noScene) warnIgnoredModes(options, screenUser, options.frag);
     else if (!options.frag.empty()) warnIgnoredModes(options, scene.user, options.frag);
-    config.user = userSetContents(playgroundInputs(options, scene.user, parameters));
+    config.user = userSetContents(playgroundInputs(options, scene.user, loaded.parameters));
     return config;
 }
 

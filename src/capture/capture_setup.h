@@ -19,8 +19,9 @@ render::ShaderCode captureShaders(const RenderOptions& options);
 // full-screen shader (--post, or --frag with no scene) and what set 2 starts with (the
 // Params defaults and --uniform, the --texture images). Throws as captureShaders does, and
 // UsageError for a --uniform or --texture the shaders do not declare.
-// `parameters`: the scene's, whose ranges a Params member of the same name takes.
-render::RendererConfig captureRendererConfig(const RenderOptions& options, std::span<const scene::Parameter> parameters);
+// `scene`: its parameters' ranges a Params member of the same name takes, its colour
+// encoding unless --color overrides it (no scene file: linear).
+render::RendererConfig captureRendererConfig(const RenderOptions& options, const scene::Scene& scene);
 
 // The provenance of the metadata (none with --no-metadata), made while the scene loads:
 // the hash of a large model takes a fraction of a second the other core is idle for.

@@ -17,8 +17,8 @@ std::string fieldName(Field field) {
                                        "term",   "device", "samples",     "gltfCamera", "eye",   "center",
                                        "up",     "fovy",   "ortho",       "output",   "frames",  "fps",
                                        "sweeps", "params", "shard",       "shardCount", "manifest", "progress",
-                                       "uniforms", "textures", "pixel"};
-    static_assert(kNames.size() == std::size_t(Field::Pixel) + 1, "a name for each field");
+                                       "uniforms", "textures", "pixel", "color"};
+    static_assert(kNames.size() == std::size_t(Field::Color) + 1, "a name for each field");
     return kNames[std::size_t(field)];
 }
 

@@ -34,11 +34,12 @@ std::string parametersJson(const std::vector<scene::Parameter>& parameters) {
     return batch::parametersJson(values);  // the manifest's form
 }
 
-std::string shadingJson(const render::ShadingOptions& shading) {
+std::string shadingJson(const render::ShadingOptions& shading, scene::ColorEncoding color) {
     std::string json = "{\"mode\":\"";
     json.append(render::shadingModeName(shading.mode)).append("\",\"interpolation\":\"");
     json.append(render::interpolationName(shading.interpolation)).append("\",\"term\":\"");
-    return json.append(render::termName(shading.term)).append("\"}");
+    json.append(render::termName(shading.term)).append("\",\"color\":\"");
+    return json.append(scene::colorEncodingName(color)).append("\"}");
 }
 
 std::string driverDescription(VkPhysicalDevice device) {
@@ -66,7 +67,8 @@ std::string shellQuoted(const std::vector<std::string>& words) {
 
 std::vector<image::PngText> captureMetadata(const CaptureProvenance& provenance,
                                              const std::vector<scene::Parameter>& parameters,
-                                             const render::ShadingOptions& shading, VkPhysicalDevice device) {
+                                             const render::ShadingOptions& shading, scene::ColorEncoding color,
+                                             VkPhysicalDevice device) {
     VkPhysicalDeviceProperties properties;
     vkGetPhysicalDeviceProperties(device, &properties);
     return {
@@ -74,7 +76,7 @@ std::vector<image::PngText> captureMetadata(const CaptureProvenance& provenance,
         {"vkphong.scene-sha256", provenance.sceneSha256},
         {"vkphong.parameters", parametersJson(parameters)},
         {"vkphong.time", shortestFloat(provenance.time)},
-        {"vkphong.shading", shadingJson(shading)},
+        {"vkphong.shading", shadingJson(shading, color)},
         {"vkphong.device", properties.deviceName},
         {"vkphong.driver", driverDescription(device)},
         {"vkphong.command", shellQuoted(provenance.commandLine)},

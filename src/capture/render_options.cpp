@@ -19,6 +19,12 @@ render::Term termOption(const std::string& name) {
     throw UsageError({Field::Term, " " + name + ": unknown term (terms: " + render::termList() + ")"});
 }
 
+scene::ColorEncoding colorEncodingOption(const RenderOptions& options, const scene::Scene* scene) {
+    if (options.color.empty()) return scene ? scene->color : scene::ColorEncoding::Linear;
+    if (auto encoding = scene::parseColorEncoding(options.color)) return *encoding;
+    throw UsageError({Field::Color, " " + options.color + ": unknown encoding (encodings: linear, srgb)"});
+}
+
 render::ShadingOptions shadingFromOptions(const RenderOptions& options) {
     return {shadingModeOption(options.shading), interpolationOption(options.interpolation), termOption(options.term)};
 }

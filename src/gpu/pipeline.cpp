@@ -39,9 +39,9 @@ VkPipelineVertexInputStateCreateInfo vertexInputState(const VertexLayout& layout
     return vertexInput;
 }
 
-VkPipelineInputAssemblyStateCreateInfo triangleList() {
+VkPipelineInputAssemblyStateCreateInfo listOf(VkPrimitiveTopology topology) {
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    assembly.topology = topology;
     return assembly;
 }
 
@@ -117,7 +117,7 @@ UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc) {
     const std::array<VkPipelineShaderStageCreateInfo, 2> stages = shaderStages(desc, &specialization);
     const VkVertexInputBindingDescription binding{0, desc.vertexLayout.stride, VK_VERTEX_INPUT_RATE_VERTEX};
     const VkPipelineVertexInputStateCreateInfo vertexInput = vertexInputState(desc.vertexLayout, &binding);
-    const VkPipelineInputAssemblyStateCreateInfo assembly = triangleList();
+    const VkPipelineInputAssemblyStateCreateInfo assembly = listOf(desc.topology);
     const VkPipelineViewportStateCreateInfo viewport = oneViewport();
     const VkPipelineRasterizationStateCreateInfo raster = filledPolygons();
     const VkPipelineMultisampleStateCreateInfo multisample = multisampleState(desc.samples);

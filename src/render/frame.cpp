@@ -23,9 +23,21 @@ shader::GpuLight toGpu(const scene::Light& light) {
     return out;
 }
 
+// A light of the camera light kit (Light::followsCamera) from eye space into world space.
+scene::Light placedFromEye(scene::Light light, const glm::mat4& eyeToWorld) {
+    const glm::mat3 turn(eyeToWorld);
+    light.toLight = glm::normalize(turn * light.toLight);
+    light.direction = glm::normalize(turn * light.direction);
+    light.position = glm::vec3(eyeToWorld * glm::vec4(light.position, 1.0f));
+    return light;
+}
+
 PreparedFrame prepareFrame(const scene::Scene& scene, const scene::Pose& pose, float aspect, ShadingOptions shading) {
     PreparedFrame frame;
     frame.lights = scene.lights;  // traverse appends the nodes' lamps
+    const glm::mat4 eyeToWorld = glm::inverse(scene::lookAt(pose.camera.eye, pose.camera.center, pose.camera.up));
+    for (scene::Light& light : frame.lights)
+        if (light.followsCamera) light = placedFromEye(light, eyeToWorld);
     scene::MatrixStack stack;
     frame.draws = scene::traverse(scene, pose.parameters, stack, &frame.lights);
     frame.uniforms = makeFrameUniforms(scene, pose.camera, aspect, shading, frame.lights);

@@ -13,12 +13,13 @@ ProgramKey programKey(const shader::FrameUniforms& frame) {
 }
 
 std::vector<uint32_t> specialization(const ProgramKey& key) {
-    std::vector<uint32_t> values(SPEC_TEXTURED + 1);
+    std::vector<uint32_t> values(SPEC_PRIMITIVE + 1);
     values[SPEC_LIGHT_COUNT] = key.lightCount;
     values[SPEC_SHADING_MODE] = key.mode;
     values[SPEC_INTERPOLATION] = key.interpolation;
     values[SPEC_TERM] = key.term;
     values[SPEC_TEXTURED] = key.textured ? 1u : 0u;
+    values[SPEC_PRIMITIVE] = key.primitive;
     return values;
 }
 
@@ -51,6 +52,9 @@ gpu::UniquePipeline ProgramCache::build(const Program& program, const ProgramKey
     gpu::PipelineDesc desc{modules.vertex.get(), modules.fragment.get(), target_.layout, program.vertexLayout,
                            target_.color,        target_.depth,          target_.samples};
     desc.specialization = specialization(key);
+    desc.topology = key.primitive == PRIMITIVE_LINES    ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST
+                    : key.primitive == PRIMITIVE_POINTS ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
+                                                        : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     return gpu::makeGraphicsPipeline(device_, desc);
 }
 

@@ -35,6 +35,17 @@ VkFormat chooseDepthFormat(const gpu::Device& device) {
     throw std::runtime_error("the device offers no depth attachment format");
 }
 
+// The colour target's format: the asked UNORM one, or with srgb its SRGB twin (same
+// bytes per texel, so copies to a UNORM swapchain image stay plain copies).
+VkFormat targetFormat(VkFormat unorm, scene::ColorEncoding encoding) {
+    if (encoding == scene::ColorEncoding::Linear) return unorm;
+    switch (unorm) {
+    case VK_FORMAT_R8G8B8A8_UNORM: return VK_FORMAT_R8G8B8A8_SRGB;
+    case VK_FORMAT_B8G8R8A8_UNORM: return VK_FORMAT_B8G8R8A8_SRGB;
+    default: return unorm;  // already SRGB
+    }
+}
+
 // Dynamic rendering of the whole extent into one colour attachment and, unless null, a depth one.
 void beginRenderingTo(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAttachmentInfo& color,
                       const VkRenderingAttachmentInfo* depth) {
@@ -70,7 +81,8 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
     : device_(device),
       extent_(config.extent),
       samples_(sampleCount(device, config.samples)),
-      colorFormat_(config.colorFormat),
+      encoding_(config.encoding),
+      colorFormat_(targetFormat(config.colorFormat, config.encoding)),
       depthFormat_(chooseDepthFormat(device)) {
     VkDevice vk = device.get();
     const std::vector<gpu::Binding> bindings = descriptorBindings(kDescriptorSet);
@@ -156,7 +168,7 @@ void Renderer::setScene(const scene::Scene& scene) {
     scene_.reset();  // the device is idle between frames here; free the old buffers first
     textures_.reset();
     scene_.emplace(device_, scene);
-    textures_.emplace(device_, scene, textureSetLayout_.get());
+    textures_.emplace(device_, scene, textureSetLayout_.get(), encoding_);
     background_ = scene.background;
     writeDescriptors();
 }
@@ -213,7 +225,7 @@ uint64_t Renderer::triangleCount(const scene::DrawList& draws) const {
     if (noScene_) return 0;
     if (!scene_) throw std::logic_error("Renderer::triangleCount before setScene");
     uint64_t count = 0;
-    for (const scene::Draw& draw : draws) count += scene_->mesh(draw.mesh).indexCount / 3;
+    for (const scene::Draw& draw : draws) count += scene_->mesh(draw.mesh).primitiveCount();
     return count;
 }
 
@@ -230,20 +242,21 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
     vkCmdBindIndexBuffer(cmd, scene_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
 
     ProgramKey key = programKey(frame);
-    std::optional<bool> boundTextured;  // of the bound pipeline: looked up only when it changes
+    std::optional<ProgramKey> boundKey;  // of the bound pipeline: looked up only when it changes
     std::optional<VkDescriptorSet> boundTexture;
-    uint64_t next = 0;  // the list's triangles before this draw
+    uint64_t next = 0;  // the list's primitives before this draw
     for (const scene::Draw& draw : draws) {
         const MeshRange& mesh = scene_->mesh(draw.mesh);
         const uint64_t start = next;
-        next += mesh.indexCount / 3;
+        next += mesh.primitiveCount();
         const uint64_t from = std::max(start, part.first), to = std::min(next, part.end);
         if (from >= to) continue;  // wholly in another part
         const std::optional<uint32_t> textureIndex = scene_->texture(draw.material);
         key.textured = textureIndex.has_value();
-        if (boundTextured != key.textured) {
+        key.primitive = mesh.primitive;
+        if (boundKey != key) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, programs_->pipeline(key));
-            boundTextured = key.textured;
+            boundKey = key;
         }
         const VkDescriptorSet texture = textures_->set(textureIndex);
         if (boundTexture != texture) {
@@ -256,7 +269,8 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
         vkCmdSetCullMode(cmd, mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
         const shader::DrawPush push = pushFor(draw, mesh.twoSided);
         vkCmdPushConstants(cmd, pipelineLayout_.get(), kPushStages, 0, kPushSize, &push);
-        vkCmdDrawIndexed(cmd, uint32_t(3 * (to - from)), 1, mesh.firstIndex + uint32_t(3 * (from - start)),
+        const uint32_t n = mesh.perPrimitive;
+        vkCmdDrawIndexed(cmd, uint32_t(n * (to - from)), 1, mesh.firstIndex + uint32_t(n * (from - start)),
                          mesh.vertexOffset, 0);
     }
 }

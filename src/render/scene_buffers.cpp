@@ -16,6 +16,15 @@ shader::GpuMaterial toGpu(const scene::Material& m) {
             glm::vec4(m.ks, m.shininess)};
 }
 
+// Where a mesh is in the buffers, and what it lists.
+MeshRange rangeOf(const scene::Mesh& mesh, std::size_t firstIndex, std::size_t vertexOffset) {
+    MeshRange range{static_cast<uint32_t>(firstIndex), static_cast<uint32_t>(mesh.indices.size()),
+                    static_cast<int32_t>(vertexOffset), mesh.twoSided};
+    if (mesh.primitive == scene::Primitive::Lines) range.primitive = PRIMITIVE_LINES, range.perPrimitive = 2;
+    if (mesh.primitive == scene::Primitive::Points) range.primitive = PRIMITIVE_POINTS, range.perPrimitive = 1;
+    return range;
+}
+
 std::vector<shader::GpuMaterial> toGpu(std::span<const scene::Material> materials) {
     std::vector<shader::GpuMaterial> out;
     for (const auto& m : materials) out.push_back(toGpu(m));
@@ -28,8 +37,7 @@ std::vector<shader::GpuMaterial> toGpu(std::span<const scene::Material> material
 SceneBuffers::SceneBuffers(const gpu::Device& device, const scene::Scene& scene) {
     std::size_t vertexCount = 0, indexCount = 0;
     for (const scene::Mesh& mesh : scene.meshes) {
-        ranges_.push_back({static_cast<uint32_t>(indexCount), static_cast<uint32_t>(mesh.indices.size()),
-                           static_cast<int32_t>(vertexCount), mesh.twoSided});
+        ranges_.push_back(rangeOf(mesh, indexCount, vertexCount));
         vertexCount += mesh.vertices.size();
         indexCount += mesh.indices.size();
     }

@@ -24,8 +24,8 @@ constexpr std::array<std::uint8_t, 4> kWhite{255, 255, 255, 255};
 
 }  // namespace
 
-gpu::TextureImage uploadOf(const scene::Texture& t) {
-    return {t.width, t.height, t.rgba, t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, t.sampler.mipmaps,
+gpu::TextureImage uploadOf(const scene::Texture& t, bool decode) {
+    return {t.width, t.height, t.rgba, t.srgb && decode ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, t.sampler.mipmaps,
             t.name};
 }
 
@@ -43,9 +43,11 @@ VkSamplerCreateInfo samplerInfo(const scene::Sampler& s, uint32_t mipLevels) {
     return info;
 }
 
-SceneTextures::SceneTextures(const gpu::Device& device, const scene::Scene& scene, VkDescriptorSetLayout layout) {
+SceneTextures::SceneTextures(const gpu::Device& device, const scene::Scene& scene, VkDescriptorSetLayout layout,
+                             scene::ColorEncoding encoding) {
     std::vector<gpu::TextureImage> uploads{{1, 1, kWhite, VK_FORMAT_R8G8B8A8_UNORM, false, "white"}};
-    for (const scene::Texture& t : scene.textures) uploads.push_back(uploadOf(t));
+    const bool decode = encoding == scene::ColorEncoding::Srgb;
+    for (const scene::Texture& t : scene.textures) uploads.push_back(uploadOf(t, decode));
     images_ = gpu::uploadTextures(device, uploads);
 
     const gpu::Binding binding = descriptorBinding(kTextureBinding);

@@ -1,7 +1,7 @@
 // The scene file contract (docs/scene_format.md), read strictly. Choices beyond the contract:
 //  - Required: format, camera.eye/center/up, root, and in each light type and to_light,
 //    in each parameter value, in each geometry mesh and material. Everything else is
-//    optional with these defaults: camera fovy 45, near 0.1, far 100; background and
+//    optional with these defaults: color "linear"; camera fovy 45, near 0.1, far 100; background and
 //    lighting.ambient [0, 0, 0]; no lights; light intensity [1, 1, 1]; no parameters;
 //    no materials; material ke, ka, kd, ks [0, 0, 0] and shininess 1; a node with no
 //    name, transform, geometry or children.
@@ -52,10 +52,13 @@ public:
 
     scene::Scene read(const import::Json& document) {
         const Reader top(document, file_, {});
-        top.fields({"format", "camera", "background", "lighting", "parameters", "materials", "animation", "root"});
+        top.fields({"format", "color", "camera", "background", "lighting", "parameters", "materials", "animation", "root"});
         readFormat(top.at("format"));
         const Reader camera = top.at("camera");
         if (!placedAfterTree(camera)) scene_.camera = readLookAtCamera(camera);
+        if (auto r = top.find("color"))
+            scene_.color = r->choice<scene::ColorEncoding>(
+                "colour encoding", {{"linear", scene::ColorEncoding::Linear}, {"srgb", scene::ColorEncoding::Srgb}});
         if (auto r = top.find("background")) scene_.background = r->colour();
         if (auto r = top.find("lighting")) readLighting(*r);
         if (auto r = top.find("parameters")) readParameters(*r);
@@ -211,8 +214,12 @@ private:
         return index;
     }
 
+    // Points and lines count one each, as the renderer counts its primitives.
     void countTriangles(const Reader& r, const scene::Mesh& mesh) {
-        counts_.triangles += mesh.indices.size() / 3;
+        const std::size_t perPrimitive = mesh.primitive == scene::Primitive::Lines    ? 2
+                                         : mesh.primitive == scene::Primitive::Points ? 1
+                                                                                      : 3;
+        counts_.triangles += mesh.indices.size() / perPrimitive;
         if (counts_.triangles > limits_.sceneTriangles) {
             r.fail("at most " + std::to_string(limits_.sceneTriangles) +
                    " triangles in all meshes are supported, got " + std::to_string(counts_.triangles) + " with this one");

@@ -4,17 +4,34 @@
 #include "import/import.h"
 #include "scene/traverse.h"
 
+#include <glm/gtc/constants.hpp>
+
 #include <algorithm>
+#include <cmath>
 
 namespace vkphong::scenefile {
 namespace {
 
-// A key light from above, right and in front (the default camera's side), a dimmer fill
-// from the left, and ambient light so that faces turned from both are not black.
-void addDefaultLights(scene::Scene& scene) {
-    scene.ambient = glm::vec3(0.2f);
-    scene.lights.push_back({scene::Light::Type::Directional, glm::normalize(glm::vec3(1.0f, 2.0f, 1.5f)), glm::vec3(0.8f)});
-    scene.lights.push_back({scene::Light::Type::Directional, glm::normalize(glm::vec3(-1.5f, 0.5f, 0.5f)), glm::vec3(0.3f)});
+// A directional light of the camera light kit, `elevation` degrees above the view axis
+// and `azimuth` to its right, in eye space (x right, y up, the eye looking along -z).
+scene::Light kitLight(float elevation, float azimuth, float intensity) {
+    const float e = glm::radians(elevation), a = glm::radians(azimuth);
+    scene::Light light{scene::Light::Type::Directional,
+                       glm::vec3(std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)), glm::vec3(intensity)};
+    light.followsCamera = true;
+    return light;
+}
+
+// The camera light kit (VTK's and f3d's placement, docs/scene_format.md "A model file
+// alone"): a key light above and right of the eye, a fill from below left and a head
+// light from the eye itself, all moving with the camera so every side seen is lit.
+// A white face-on surface comes out 0.1 + 0.7 * 0.633 + 0.2 * 0.255 + 0.3 = 0.89, and no
+// orientation exceeds 0.97 (La plus the length of the summed light vectors).
+void addCameraLightKit(scene::Scene& scene) {
+    scene.ambient = glm::vec3(0.1f);
+    scene.lights.push_back(kitLight(50.0f, 10.0f, 0.7f));    // key
+    scene.lights.push_back(kitLight(-75.0f, -10.0f, 0.2f));  // fill
+    scene.lights.push_back(kitLight(0.0f, 0.0f, 0.3f));      // head
 }
 
 // The model under the root: its nodes, meshes, materials and textures as imported.
@@ -42,10 +59,11 @@ void addModel(scene::Scene& scene, const std::filesystem::path& path, const scen
 scene::Scene sceneForModel(const std::filesystem::path& path, const scene::Limits& limits, NodePaths* paths) {
     scene::Scene scene;
     scene.file = path;
+    scene.color = scene::ColorEncoding::Srgb;  // glTF's (and every model viewer's) encoding
     addModel(scene, path, limits, paths);
     // A model that brings its own lights (KHR_lights_punctual) is lit by them alone, as
     // its author lit it, with the same ambient so unlit sides are not black.
-    if (scene::worldLights(scene, {}).empty()) addDefaultLights(scene);
+    if (scene::worldLights(scene, {}).empty()) addCameraLightKit(scene);
     else scene.ambient = glm::vec3(0.2f);
     const std::optional<scene::BoundingSphere> bounds = scene::drawnBounds(scene, {});
     if (!bounds) throw import::SceneError(path.string() + ": the model draws no triangles");

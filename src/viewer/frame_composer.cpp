@@ -24,6 +24,13 @@ constexpr Use kCopiedFrom{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAG
                           VK_ACCESS_2_TRANSFER_READ_BIT};
 constexpr Use kPresented{VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, 0};
 
+// The format with the same bytes per texel that a plain copy keeps: SRGB as its UNORM twin.
+VkFormat bytesOf(VkFormat format) {
+    if (format == VK_FORMAT_B8G8R8A8_SRGB) return VK_FORMAT_B8G8R8A8_UNORM;
+    if (format == VK_FORMAT_R8G8B8A8_SRGB) return VK_FORMAT_R8G8B8A8_UNORM;
+    return format;
+}
+
 void move(VkCommandBuffer cmd, VkImage image, const Use& from, const Use& to) {
     gpu::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
                     {from.layout, to.layout, from.stage, from.access, to.stage, to.access});
@@ -53,7 +60,9 @@ void FrameComposer::record(VkCommandBuffer cmd, VkImage source, VkFormat sourceF
 
 void FrameComposer::copyIn(VkCommandBuffer cmd, VkImage source, VkFormat sourceFormat,
                            const ComposeTarget& target) const {
-    if (sourceFormat == target.format) {
+    // An SRGB target and its UNORM twin hold the same bytes: copied as they are, the window
+    // shows what capture writes (a blit would decode the sRGB values to linear ones).
+    if (bytesOf(sourceFormat) == bytesOf(target.format)) {
         // A plain copy: on lavapipe ~10x cheaper than the blit, which runs a shader.
         VkImageCopy region{};
         region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

@@ -117,6 +117,10 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
 
 Viewer::~Viewer() { waitForGpu(); }
 
+scene::ColorEncoding Viewer::encoding() const {
+    return config_.color.value_or(config_.noScene ? scene::ColorEncoding::Linear : scene_.color);
+}
+
 // The first shaders are compiled through shaderFiles_ so that its dependencies (every
 // include) are known before the first frame. Custom shaders that fail are bad input;
 // built-in ones whose source is missing or broken fall back to the SPIR-V built into
@@ -126,6 +130,7 @@ render::RendererConfig Viewer::rendererConfig() {
     config.samples = config_.samples;
     config.framesInFlight = Presenter::kFramesInFlight;
     config.extent = presenter_.swapchain().extent();
+    config.encoding = encoding();
     const VkFormat format = presenter_.swapchain().format();
     if (format == VK_FORMAT_B8G8R8A8_UNORM || format == VK_FORMAT_R8G8B8A8_UNORM)
         config.colorFormat = format;  // then the final copy needs no conversion
@@ -338,6 +343,10 @@ void Viewer::reloadScene() {
         keepSelection(view_, controls_, selectedName);
         waitForGpu();
         scene_ = std::move(next.scene);
+        if (encoding() != renderer_.encoding())
+            std::fprintf(stderr, "vkphong: warning: %s: the colour encoding is now %s: shown as %s until a restart\n",
+                         config_.scenePath.string().c_str(), scene::colorEncodingName(encoding()),
+                         scene::colorEncodingName(renderer_.encoding()));
         renderer_.setScene(scene_);
         renewPrinter();
         sceneWatch_.watch(watchedSceneFiles(config_.scenePath, scene_));  // the OBJs may have changed
@@ -423,7 +432,8 @@ std::vector<uint8_t> Viewer::screenshotPng() const {
     if (config_.metadata) {
         render::ShadingOptions shading = config_.shading;
         shading.mode = view_.shading;
-        text = config_.metadata(scene::posedParameters(scene_, pose()), shading, clock_.time(), device_.physical());
+        text = config_.metadata(scene::posedParameters(scene_, pose()), shading, renderer_.encoding(), clock_.time(),
+                                device_.physical());
     }
     return image::encodePng(composer_.width(), composer_.height(), composer_.rgba(presenter_.swapchain().format()),
                              text);

@@ -18,7 +18,8 @@ TEST(Metadata, captureChunksInOrder) {
     const gpu::Device device(instance, {});
     const CaptureProvenance provenance{"0123abcd", {"vkphong", "capture", "arm.json", "-o", "a b.png"}, 1.25f};
     const std::vector<image::PngText> chunks =
-        captureMetadata(provenance, {{"theta", 30.0f}}, {render::ShadingMode::Phong}, device.physical());
+        captureMetadata(provenance, {{"theta", 30.0f}}, {render::ShadingMode::Phong}, scene::ColorEncoding::Linear,
+                        device.physical());
     std::vector<std::string> keys;
     for (const image::PngText& chunk : chunks) keys.push_back(chunk.key);
     EXPECT_EQ(keys, (std::vector<std::string>{"Software", "vkphong.scene-sha256", "vkphong.parameters", "vkphong.time",
@@ -29,7 +30,7 @@ TEST(Metadata, captureChunksInOrder) {
     EXPECT_EQ(chunks[1].value, "0123abcd");
     EXPECT_EQ(chunks[2].value, "{\"theta\":30}");
     EXPECT_EQ(chunks[3].value, "1.25");
-    EXPECT_EQ(chunks[4].value, "{\"mode\":\"phong\",\"interpolation\":\"phong\",\"term\":\"all\"}");
+    EXPECT_EQ(chunks[4].value, "{\"mode\":\"phong\",\"interpolation\":\"phong\",\"term\":\"all\",\"color\":\"linear\"}");
     EXPECT_EQ(chunks[5].value.rfind("llvmpipe", 0), 0u) << chunks[5].value;
     EXPECT_EQ(chunks[6].value, driverDescription(device.physical()));
     EXPECT_EQ(chunks[6].value.rfind("llvmpipe, Mesa ", 0), 0u) << chunks[6].value;

@@ -16,10 +16,12 @@ TEST(Metadata, parametersInFileOrderInShortestForm) {
     EXPECT_EQ(parametersJson({}), "{}");
 }
 
-TEST(Metadata, shadingNamesItsThreeWords) {
-    EXPECT_EQ(shadingJson({}), "{\"mode\":\"diffuse\",\"interpolation\":\"phong\",\"term\":\"all\"}");
-    EXPECT_EQ(shadingJson({render::ShadingMode::Blinn, render::Interpolation::Gouraud, render::Term::Emissive}),
-              "{\"mode\":\"blinn\",\"interpolation\":\"gouraud\",\"term\":\"ke\"}");
+TEST(Metadata, shadingNamesItsFourWords) {
+    EXPECT_EQ(shadingJson({}, scene::ColorEncoding::Linear),
+              "{\"mode\":\"diffuse\",\"interpolation\":\"phong\",\"term\":\"all\",\"color\":\"linear\"}");
+    EXPECT_EQ(shadingJson({render::ShadingMode::Blinn, render::Interpolation::Gouraud, render::Term::Emissive},
+                          scene::ColorEncoding::Srgb),
+              "{\"mode\":\"blinn\",\"interpolation\":\"gouraud\",\"term\":\"ke\",\"color\":\"srgb\"}");
 }
 
 TEST(Metadata, theCommandReadsBackInAShell) {

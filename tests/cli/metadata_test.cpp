@@ -57,7 +57,7 @@ TEST_F(Metadata, infoPrintsEveryKeyOfACaptureWithTheValuesUsed) {
     // phi clamped to its max 150; the rest are the file's values.
     EXPECT_EQ(keys["vkphong.parameters"], R"({"theta":60,"phi":150,"psi":-50,"h1":1,"h2":2,"h3":1.6})");
     EXPECT_EQ(keys["vkphong.time"], "0");
-    EXPECT_EQ(keys["vkphong.shading"], R"({"mode":"phong","interpolation":"gouraud","term":"all"})");
+    EXPECT_EQ(keys["vkphong.shading"], R"({"mode":"phong","interpolation":"gouraud","term":"all","color":"linear"})");
     EXPECT_NE(keys["vkphong.device"].find("llvmpipe"), std::string::npos) << info.out;
     EXPECT_EQ(keys["vkphong.driver"].rfind("llvmpipe, Mesa ", 0), 0u) << info.out;
     std::string command = binary();
@@ -65,6 +65,27 @@ TEST_F(Metadata, infoPrintsEveryKeyOfACaptureWithTheValuesUsed) {
     command.append(" --set theta=60 --set phi=1000 --shading phong --interpolation gouraud --width 64 --height 48");
     EXPECT_EQ(keys["vkphong.command"], command);
     EXPECT_EQ(keys.size(), 8u) << info.out;
+}
+
+// docs/cli.md, "--color": a model file is srgb unless told, a scene file linear, and
+// the PNG says which; another word is refused before anything renders.
+TEST_F(Metadata, theShadingRecordsTheColourEncodingUsed) {
+    const std::string model = kScenes + "/../../tests/data/gltf/textured_quad.gltf";
+    const auto shading = [&](std::vector<std::string> args) {
+        const fs::path out = dir / "c.png";
+        args.insert(args.end(), {"-o", out.string()});
+        args.insert(args.end(), kSize.begin(), kSize.end());
+        const RunResult capture = vkphong(args);
+        EXPECT_EQ(capture.status, 0) << capture.err;
+        return infoLines(vkphong({"info", out.string()}).out)["vkphong.shading"];
+    };
+    EXPECT_NE(shading({"capture", model}).find(R"("color":"srgb")"), std::string::npos);
+    EXPECT_NE(shading({"capture", model, "--color", "linear"}).find(R"("color":"linear")"), std::string::npos);
+    EXPECT_NE(shading({"capture", kRobot, "--color", "srgb"}).find(R"("color":"srgb")"), std::string::npos);
+    const RunResult bad = vkphong({"capture", model, "--color", "gamma", "-o", (dir / "bad.png").string()});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--color gamma: unknown encoding (encodings: linear, srgb)"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "bad.png"));
 }
 
 TEST_F(Metadata, theChunksAreTextChunksInTheFile) {

@@ -59,6 +59,38 @@ void setLight(GLenum light, const scene::Light& l) {
     glLightf(light, GL_SPOT_EXPONENT, spot ? l.exponent : 0.0f);
 }
 
+GLint glFilter(scene::Filter f) { return f == scene::Filter::Nearest ? GL_NEAREST : GL_LINEAR; }
+
+GLint glWrap(scene::Wrap w) {
+    switch (w) {
+    case scene::Wrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case scene::Wrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+    case scene::Wrap::Repeat: break;
+    }
+    return GL_REPEAT;
+}
+
+// The material's colour texture as fixed-function GL applies it: the texels as stored
+// (a linear scene samples them so), GL_MODULATE over the lit colour, the scene's
+// filters and wraps. Level 0 only: a mip chain is refused rather than approximated.
+void bindTexture(const scene::Scene& scene, const scene::Material& m) {
+    if (!m.texture) {
+        glDisable(GL_TEXTURE_2D);
+        return;
+    }
+    const scene::Texture& t = scene.textures.at(m.texture->texture);
+    if (t.sampler.mipmaps) throw std::runtime_error(t.name + ": the GL reference draws no mipmaps");
+    glEnable(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, glFilter(t.sampler.mag));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glFilter(t.sampler.min));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(t.sampler.wrapU));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(t.sampler.wrapV));
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    // Row 0 of the upload is t = 0: the image's top row, where scene uv (u, 0) samples.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(t.width), GLsizei(t.height), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 t.rgba.data());
+}
+
 struct ContextDeleter {
     void operator()(osmesa_context* c) const {
         OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // not current while destroyed
@@ -118,6 +150,7 @@ std::vector<std::uint8_t> renderFixedFunctionGl(const scene::Scene& scene, std::
         setRgb(GL_FRONT_AND_BACK, GL_AMBIENT, m.ka);
         setRgb(GL_FRONT_AND_BACK, GL_DIFFUSE, m.kd);
         glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, black);
+        bindTexture(scene, m);
 
         // A closed mesh is culled from behind; a mirroring model matrix reverses the
         // winding, which GL leaves to the program (decided here from det, not Draw::mirrored).
@@ -133,6 +166,7 @@ std::vector<std::uint8_t> renderFixedFunctionGl(const scene::Scene& scene, std::
         for (std::uint32_t index : mesh.indices) {
             const scene::Vertex& v = mesh.vertices.at(index);
             glNormal3f(v.normal.x, v.normal.y, v.normal.z);
+            glTexCoord2f(v.uv.x, v.uv.y);
             glVertex3f(v.position.x, v.position.y, v.position.z);
         }
         glEnd();

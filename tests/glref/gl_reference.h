@@ -15,7 +15,9 @@ namespace vkphong::test {
 // lights (scene::worldLights: directional, point and spot, with GL's attenuation and
 // spot parameters) placed under the view matrix alone (fixed in world space). With a
 // positional light GL_SMOOTH: lit per vertex and interpolated, as fixed-function GL
-// does; otherwise GL_FLAT. Returns RGBA8
+// does; otherwise GL_FLAT. A material's colour texture is applied with GL_MODULATE,
+// its texels as stored (what a linear scene samples), with the scene's filters and
+// wraps, level 0 only (a texture with mipmaps throws). Returns RGBA8
 // bytes, top row first, rows tightly packed. Throws std::runtime_error if OSMesa
 // cannot make a context.
 std::vector<std::uint8_t> renderFixedFunctionGl(const scene::Scene& scene, std::uint32_t width,

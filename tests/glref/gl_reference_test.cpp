@@ -138,5 +138,23 @@ TEST_F(GlReference, saturatingLightMatchesFixedFunctionGl) {
     expectMatchesFixedFunctionGl(load(text));
 }
 
+// Issue 20's colour encoding: a scene file keeps GL's semantics, its textures sampled as
+// stored, so a textured OBJ it imports matches GL_MODULATE with the same texture.
+TEST_F(GlReference, aTexturedObjInALinearSceneMatchesGlModulate) {
+    SceneText text;
+    text.eye = "[0.5, 0.5, 2.2]";
+    text.ambient = "[0, 0, 0]";  // GL modulates ka La too; vkphong only where ka follows kd
+    text.lights = R"({ "type": "directional", "to_light": [0.3, 0.2, 1], "intensity": [0.9, 0.8, 0.7] })";
+    text.children = R"({ "import": ")" + std::string(VKPHONG_TEST_DATA_DIR) + R"(/obj/textured.obj" })";
+    scene::Scene s = load(text);
+    ASSERT_EQ(s.color, scene::ColorEncoding::Linear);
+    ASSERT_EQ(s.textures.size(), 1u);
+    scene::Texture& checker = s.textures[0];
+    checker.sampler.mag = checker.sampler.min = scene::Filter::Nearest;  // GL_NEAREST, level 0, in both
+    checker.sampler.mipmaps = false;
+    s.camera.center = {0.5f, 0.5f, 0.0f};
+    expectMatchesFixedFunctionGl(s);
+}
+
 }  // namespace
 }  // namespace vkphong::test

@@ -45,6 +45,7 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     config.samples = request.samples;
     config.shaders = request.shaders;
     config.leanBuiltins = request.leanBuiltins;
+    config.encoding = request.color.value_or(scene.color);
     render::Renderer renderer(device(), config);
     renderer.setScene(scene);
     const render::ShadingOptions shading{request.mode, request.interpolation, request.term};

@@ -37,6 +37,7 @@ struct RenderRequest {
     render::ShaderCode shaders = render::builtinShaders();
     bool leanBuiltins = true;  // RendererConfig::leanBuiltins
     uint64_t trianglesPerPart = render::kTrianglesPerPart;  // render/frame_parts.h
+    std::optional<scene::ColorEncoding> color;  // --color; none: the scene's, as capture does
 };
 
 Pixels renderJson(const std::string& json, const RenderRequest& request = {});

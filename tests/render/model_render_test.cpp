@@ -58,7 +58,8 @@ TEST_F(ModelRender, aTwoSidedSurfaceIsLitOnTheSideTheEyeSees) {
     back.lights[0].toLight = -back.lights[0].toLight;
     front.ambient = back.ambient = glm::vec3(0.0f);
     const glm::ivec3 lit = toUnorm8(glm::vec3(0.8f));  // the default material's kd, N.L = 1
-    const Pixels a = renderScene(front), b = renderScene(back);
+    const RenderRequest linear{.color = scene::ColorEncoding::Linear};  // I as computed
+    const Pixels a = renderScene(front, linear), b = renderScene(back, linear);
     EXPECT_TRUE(near(a.at(32, 40), lit));  // the outline's (1.5, 0.5)
     EXPECT_TRUE(near(b.at(32, 40), lit));
 }

@@ -16,7 +16,7 @@ TEST(ProgramKey, eachNamedFieldMakesADistinctKey) {
     const std::vector<std::function<void(ProgramKey&)>> changes{
         [](ProgramKey& k) { k.lightCount = 3; }, [](ProgramKey& k) { k.mode = SHADING_DIFFUSE; },
         [](ProgramKey& k) { k.interpolation = INTERPOLATION_GOURAUD; }, [](ProgramKey& k) { k.term = TERM_AMBIENT; },
-        [](ProgramKey& k) { k.textured = true; }};
+        [](ProgramKey& k) { k.textured = true; }, [](ProgramKey& k) { k.primitive = PRIMITIVE_LINES; }};
     std::set<ProgramKey> keys{kBase};
     for (const auto& change : changes) {
         ProgramKey key = kBase;
@@ -24,17 +24,19 @@ TEST(ProgramKey, eachNamedFieldMakesADistinctKey) {
         EXPECT_NE(key, kBase);
         EXPECT_TRUE(keys.insert(key).second) << "a field shares another's key";
     }
-    EXPECT_EQ(keys.size(), 6u);
+    EXPECT_EQ(keys.size(), 7u);
 }
 
 TEST(ProgramKey, eachFieldIsItsSpecializationConstant) {
-    const std::vector<uint32_t> values = specialization({5, SHADING_DIFFUSE, INTERPOLATION_GOURAUD, TERM_AMBIENT, true});
-    ASSERT_EQ(values.size(), std::size_t(SPEC_TEXTURED + 1));
+    const std::vector<uint32_t> values =
+        specialization({5, SHADING_DIFFUSE, INTERPOLATION_GOURAUD, TERM_AMBIENT, true, PRIMITIVE_POINTS});
+    ASSERT_EQ(values.size(), std::size_t(SPEC_PRIMITIVE + 1));
     EXPECT_EQ(values[SPEC_LIGHT_COUNT], 5u);
     EXPECT_EQ(values[SPEC_SHADING_MODE], SHADING_DIFFUSE);
     EXPECT_EQ(values[SPEC_INTERPOLATION], INTERPOLATION_GOURAUD);
     EXPECT_EQ(values[SPEC_TERM], TERM_AMBIENT);
     EXPECT_EQ(values[SPEC_TEXTURED], 1u);
+    EXPECT_EQ(values[SPEC_PRIMITIVE], PRIMITIVE_POINTS);
 }
 
 TEST(ProgramKey, aFramesKeyIsItsCountsUntextured) {

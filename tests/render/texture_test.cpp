@@ -1,10 +1,12 @@
-// Textures and vertex colours on the GPU: imported glTF squares drawn face-on, each pixel
-// checked against kd * texel (sRGB decoded) * Ld * N.L + ka * texel * La on the CPU.
+// Textures and vertex colours on the GPU: imported glTF squares drawn face-on (model
+// files: the srgb encoding), each pixel checked against kd * texel (sRGB decoded) * Ld *
+// N.L + ka * texel * La on the CPU, sRGB-encoded as the target stores it.
 #include "gpu_environment.h"
 
 #include "gpu/memory.h"
 #include "scenefile/model_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vkphong::test {
@@ -21,6 +23,15 @@ float srgbToLinear(int byte) {
 }
 
 glm::vec3 linear(glm::ivec3 texel) { return {srgbToLinear(texel.r), srgbToLinear(texel.g), srgbToLinear(texel.b)}; }
+
+// What the SRGB target stores for linear I (IEC 61966-2-1): a model file's encoding.
+glm::ivec3 toSrgb8(glm::vec3 I) {
+    const auto encode = [](float c) {
+        c = std::clamp(c, 0.0f, 1.0f);
+        return int(std::lround(255.0f * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f)));
+    };
+    return {encode(I.r), encode(I.g), encode(I.b)};
+}
 
 // The model alone, lit by one white light from the eye's side (N.L = 1) and ambient La,
 // its square (-1..1 in x and y, at z = 0) exactly filling the frame: a 90-degree field
@@ -50,7 +61,7 @@ TEST_F(Textures, eachTexelScalesKdAndKaAfterItsSrgbDecode) {
     const std::array<glm::uvec2, 4> centres{{{16, 16}, {48, 16}, {16, 48}, {48, 48}}};
     for (std::size_t i = 0; i < 4; ++i) {
         const glm::vec3 c = kd * linear(texels[i]);
-        const glm::ivec3 expected = toUnorm8(c * 1.0f + c * 0.25f);
+        const glm::ivec3 expected = toSrgb8(c * 1.0f + c * 0.25f);
         EXPECT_TRUE(near(p.at(centres[i].x, centres[i].y), expected)) << "quarter " << i;
     }
     // The decode matters: 128 read as 0.502 would give 0.9 * 0.502 * 1.25 = 0.565 in green.
@@ -62,7 +73,7 @@ TEST_F(Textures, mipmapsAverageAFineCheckerboardToItsLinearMean) {
     // linear values, gives the mean 0.5 (level 0 alone gives 0 or 1 per pixel).
     const scene::Scene s = faceOn("mipmapped_checker.gltf", 0.0f);
     const Pixels p = renderScene(s, {.width = 4, .height = 4});
-    const glm::ivec3 grey = toUnorm8(glm::vec3(1.0f * 0.5f));  // kd = 1 (no factor), N.L = 1
+    const glm::ivec3 grey = toSrgb8(glm::vec3(1.0f * 0.5f));  // kd = 1 (no factor), N.L = 1
     for (uint32_t y = 0; y < 4; ++y) {
         for (uint32_t x = 0; x < 4; ++x) EXPECT_TRUE(near(p.at(x, y), grey, 2)) << x << "," << y;
     }
@@ -73,8 +84,8 @@ TEST_F(Textures, vertexColoursScaleKdAndKaOfTheDefaultMaterial) {
     const glm::vec3 kd(0.8f);  // defaultModelMaterial(); ka follows it
     const Pixels p = renderScene(s);
     const glm::vec3 upperLeft = glm::vec3(255, 128, 64) / 255.0f, lowerRight = glm::vec3(51, 102, 153) / 255.0f;
-    EXPECT_TRUE(near(p.at(8, 8), toUnorm8(kd * upperLeft * 1.25f)));
-    EXPECT_TRUE(near(p.at(56, 56), toUnorm8(kd * lowerRight * 1.25f)));
+    EXPECT_TRUE(near(p.at(8, 8), toSrgb8(kd * upperLeft * 1.25f)));
+    EXPECT_TRUE(near(p.at(56, 56), toSrgb8(kd * lowerRight * 1.25f)));
 }
 
 TEST_F(Textures, gouraudModulatesTheInterpolatedKdTermByTheTexel) {
@@ -84,8 +95,8 @@ TEST_F(Textures, gouraudModulatesTheInterpolatedKdTermByTheTexel) {
     s.lights[0].intensity = glm::vec3(0.6f);
     const Pixels p = renderScene(s, {.interpolation = render::Interpolation::Gouraud});
     const glm::vec3 c = glm::vec3(0.8f, 0.9f, 1.0f) * linear({30, 60, 90});
-    EXPECT_TRUE(near(p.at(16, 48), toUnorm8(c * 0.8f)));
-    EXPECT_TRUE(near(p.at(48, 16), toUnorm8(glm::vec3(0.8f, 0.9f, 1.0f) * linear({200, 100, 50}) * 0.8f)));
+    EXPECT_TRUE(near(p.at(16, 48), toSrgb8(c * 0.8f)));
+    EXPECT_TRUE(near(p.at(48, 16), toSrgb8(glm::vec3(0.8f, 0.9f, 1.0f) * linear({200, 100, 50}) * 0.8f)));
 }
 
 // Running out of memory cannot be forced on lavapipe without a validation error, so the

@@ -130,15 +130,17 @@ TEST(CameraFit, encloseSphereSetsNearAndFarAroundTheSphereFromAnyEye) {
     EXPECT_FLOAT_EQ(c.near, c.far * 1e-4f);
 }
 
-TEST(ModelFiles, anObjAloneIsASceneWithDefaultLightsMaterialAndAFittedCamera) {
+TEST(ModelFiles, anObjAloneIsASceneWithTheLightKitMaterialAndAFittedCamera) {
     const Scene s = scenefile::sceneForModel(test::gltfData("cube.obj"));
     ASSERT_EQ(s.root.children.size(), 1u);  // the model's node, named for the file
     EXPECT_EQ(s.root.children[0].name, "cube");
     ASSERT_EQ(s.root.children[0].geometry.size(), 1u);
     ASSERT_EQ(s.materials.size(), 1u);
     EXPECT_EQ(s.materials[0].name, "default");
-    EXPECT_EQ(s.lights.size(), 2u);
-    test::expectNear(s.ambient, glm::vec3(0.2f), 0.0);
+    ASSERT_EQ(s.lights.size(), 3u);  // the camera light kit: key, fill, head
+    for (const Light& l : s.lights) EXPECT_TRUE(l.followsCamera);
+    test::expectNear(s.ambient, glm::vec3(0.1f), 0.0);
+    EXPECT_EQ(s.color, ColorEncoding::Srgb);
     EXPECT_TRUE(s.camera.fit);
     EXPECT_NEAR(std::max(projectedExtent(s.camera, *drawnBounds(s, {}), 1.0f).x,
                          projectedExtent(s.camera, *drawnBounds(s, {}), 1.0f).y),

@@ -96,6 +96,17 @@ TEST(LoadScene, readsBackgroundAmbientAndNormalisesLights) {
     EXPECT_TRUE(s.lights[1].intensity == glm::vec3(1.0f)) << "intensity defaults to 1";
 }
 
+// docs/scene_format.md, "Colour encoding": linear unless the file says srgb.
+TEST(LoadScene, readsTheColourEncodingLinearByDefault) {
+    const std::string root = R"({"name": "r"})";
+    EXPECT_EQ(parseScene(withRoot(root), "x.json").color, scene::ColorEncoding::Linear);
+    EXPECT_EQ(parseScene(withRoot(root, R"("color": "srgb",)"), "x.json").color, scene::ColorEncoding::Srgb);
+    EXPECT_EQ(parseScene(withRoot(root, R"("color": "linear",)"), "x.json").color, scene::ColorEncoding::Linear);
+    EXPECT_EQ(errorOf(withRoot(root, R"("color": "gamma",)")),
+              "x.json: color: unknown colour encoding \"gamma\" (supported: linear, srgb)");
+    EXPECT_EQ(errorOf(withRoot(root, R"("color": 1,)")), "x.json: color: expected a string, got a number");
+}
+
 TEST(LoadScene, readsParametersInFileOrderWithMinAndMax) {
     const test::TempDir dir;
     const scene::Scene s = loadFullScene(dir);
@@ -265,7 +276,7 @@ std::vector<BadScene> badScenes() {
          R"(x.json: format: unsupported format "vkphong-scene/2" (expected "vkphong-scene/1"))"},
         {"format of the wrong type", R"({"format": 1, "camera": {}, "root": {}})", "x.json: format: expected a string, got a number"},
         {"unknown top-level key", withRoot("{}", R"("materail": {},)"),
-         "x.json: materail: unknown field (known: format, camera, background, lighting, parameters, materials, animation, root)"},
+         "x.json: materail: unknown field (known: format, color, camera, background, lighting, parameters, materials, animation, root)"},
         {"unknown nested key", withRoot(R"({"geometry": [{"mesh": "box", "materail": "red"}]})"),
          "x.json: root.geometry[0].materail: unknown field (known: mesh, material, transform)"},
         {"colour above 1", withRoot("{}", R"("background": [0, 1.5, 0],)"),

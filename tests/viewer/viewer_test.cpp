@@ -338,3 +338,30 @@ TEST_F(Viewer, printfOfThePixelUnderTheCursorIsShownOnceAndChangesNoPixel) {
 
 }  // namespace
 }  // namespace vkphong::test
+
+namespace vkphong::test {
+namespace {
+
+// docs/scene_format.md, "Colour encoding": the window shows the bytes capture writes in
+// both encodings, a textured model (srgb by default, and --color linear) and a scene
+// file (linear by default, and --color srgb), with and without a post pass.
+TEST_F(Viewer, theWindowShowsWhatCaptureWritesInBothEncodings) {
+    const std::string model = kScenes + "/../../tests/data/gltf/textured_quad.gltf";
+    const std::string scene = kScenes + "/robot_arm.json";
+    const std::string outline = kScenes + "/../../shaders/experiments/outline.frag";
+    const std::vector<std::vector<std::string>> cases{
+        {model}, {model, "--color", "linear"}, {scene, "--color", "srgb"}, {scene, "--color", "srgb", "--post", outline}};
+    for (const std::vector<std::string>& c : cases) {
+        const fs::path shot = dir / "view.png";
+        std::vector<std::string> view{"view"};
+        view.insert(view.end(), c.begin(), c.end());
+        view.insert(view.end(), {"--frames", "5", "--no-ui", "--screenshot", shot.string()});
+        expectClean(vkphong(view));
+        std::vector<std::string> options = kSize;
+        options.insert(options.end(), c.begin() + 1, c.end());
+        EXPECT_EQ(compare(readPng(shot.string()), capture(c[0], options), 0).pixels, 0) << c.size() << " " << c.back();
+    }
+}
+
+}  // namespace
+}  // namespace vkphong::test

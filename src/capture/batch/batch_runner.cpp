@@ -248,7 +248,8 @@ private:
         if (!options_.noMetadata && !outputs_.raw) {
             CaptureProvenance origin = origin_;
             origin.time = spec.time;
-            info.text = captureMetadata(origin, scene::posedParameters(scene_, pose), shading_, device.physical());
+            info.text = captureMetadata(origin, scene::posedParameters(scene_, pose), shading_, renderer.encoding(),
+                                        device.physical());
         }
         if (ring.full()) deliver(ring, encoders);
         ring.submit(renderer, frame.draws, frame.uniforms);
@@ -317,7 +318,7 @@ int runBatchCapture(const CaptureOptions& options) {
     const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });
     const batch::IndexRange frames = asUsage([&] { return shardFrames(options.batch, plan.count()); });
     Outputs outputs = asUsage([&] { return checkedOutputs(options, frames); });
-    render::RendererConfig config = captureRendererConfig(ro, scene.parameters);
+    render::RendererConfig config = captureRendererConfig(ro, scene);
     config.framesInFlight = kFramesInFlight;
     Batch job = asUsage([&] { return Batch(options, scene, paths, plan, frames, outputs); });
     refuseFramesOverInputs(outputs, frames);

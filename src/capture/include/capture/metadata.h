@@ -26,14 +26,15 @@ struct CaptureProvenance {
 // `parameters` with the values drawn.
 std::vector<image::PngText> captureMetadata(const CaptureProvenance& provenance,
                                              const std::vector<scene::Parameter>& parameters,
-                                             const render::ShadingOptions& shading, VkPhysicalDevice device);
+                                             const render::ShadingOptions& shading, scene::ColorEncoding color,
+                                             VkPhysicalDevice device);
 
 // {"theta":60,"phi":30}: every parameter in file order, each float in its shortest
 // round-trip form.
 std::string parametersJson(const std::vector<scene::Parameter>& parameters);
 
-// {"mode":"diffuse","interpolation":"phong","term":"all"}
-std::string shadingJson(const render::ShadingOptions& shading);
+// {"mode":"diffuse","interpolation":"phong","term":"all","color":"linear"}
+std::string shadingJson(const render::ShadingOptions& shading, scene::ColorEncoding color);
 
 // "llvmpipe, Mesa 22.3.6 (LLVM 15.0.6)": VkPhysicalDeviceDriverProperties' name and info.
 std::string driverDescription(VkPhysicalDevice device);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "render/shading.h"
+#include "scene/scene.h"
 
 #include <cstdint>
 #include <optional>
@@ -32,6 +33,7 @@ struct RenderOptions {
     bool fit = false;                      // --fit: framed from the camera's direction after the overrides
     std::optional<uint32_t> gltfCamera;    // --gltf-camera N: the model's camera N, before the overrides
     float time = 0.0f;                     // --time T: the animation's clock, seconds
+    std::string color;                     // --color linear|srgb; empty: the scene's (a model file's srgb)
 };
 
 // --shading MODE; throws UsageError naming the modes for an unknown one.
@@ -41,6 +43,9 @@ render::Interpolation interpolationOption(const std::string& name);
 render::Term termOption(const std::string& name);
 // All three from the options.
 render::ShadingOptions shadingFromOptions(const RenderOptions& options);
+// The colour encoding: --color when given (UsageError naming the two for another
+// word), else the scene's (`scene` null: no scene, the --frag shader alone: linear).
+scene::ColorEncoding colorEncodingOption(const RenderOptions& options, const scene::Scene* scene);
 
 
 }  // namespace vkphong::capture

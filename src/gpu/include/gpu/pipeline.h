@@ -24,6 +24,7 @@ struct PipelineDesc {
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment, no depth test
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;  // or LINE_LIST, POINT_LIST
     // Values of specialization constants 0, 1, 2, ... (32-bit each), for both stages.
     std::vector<uint32_t> specialization;
 };

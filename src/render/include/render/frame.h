@@ -14,8 +14,9 @@
 
 namespace vkphong::render {
 
-// What one frame draws: the draws, every light in world space (Scene::lights, then the
-// nodes' lamps placed by the same walk) and the uniforms.
+// What one frame draws: the draws, every light in world space (Scene::lights, those
+// that follow the camera placed by the pose's view, then the nodes' lamps placed by the
+// same walk) and the uniforms.
 struct PreparedFrame {
     scene::DrawList draws;
     std::vector<scene::Light> lights;
@@ -30,6 +31,9 @@ PreparedFrame prepareFrame(const scene::Scene& scene, const scene::Pose& pose, f
 // traversal placed; scene::worldLights gives the same).
 shader::FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::Camera& camera, float aspect,
                                         ShadingOptions shading, std::span<const scene::Light> lights);
+
+// A light given in eye space (Light::followsCamera) placed in world space.
+scene::Light placedFromEye(scene::Light light, const glm::mat4& eyeToWorld);
 
 // A light as the shaders read it (shared.h's GpuLight).
 shader::GpuLight toGpu(const scene::Light& light);

@@ -26,19 +26,21 @@ struct ShaderCode {
 };
 ShaderCode builtinShaders();  // shaders/phong.vert and phong.frag, built in
 
-// What a pipeline is specialised for: the frame's counts and the draw's texturing, the
-// specialization constants SPEC_LIGHT_COUNT .. SPEC_TEXTURED of shaders/shared.h.
+// What a pipeline is specialised for: the frame's counts and the draw's texturing and
+// primitive, the specialization constants SPEC_LIGHT_COUNT .. SPEC_PRIMITIVE of
+// shaders/shared.h (the primitive also sets the pipeline's topology).
 struct ProgramKey {
     uint32_t lightCount = 0;
     uint32_t mode = 0;           // SHADING_*
     uint32_t interpolation = 0;  // INTERPOLATION_*
     uint32_t term = 0;           // TERM_*
     bool textured = false;
+    uint32_t primitive = PRIMITIVE_TRIANGLES;  // PRIMITIVE_*
 
     auto operator<=>(const ProgramKey&) const = default;
 };
 
-// The key of a frame's draws (FrameUniforms::counts), untextured.
+// The key of a frame's draws (FrameUniforms::counts), untextured triangles.
 ProgramKey programKey(const shader::FrameUniforms& frame);
 
 // The specialization constants' values, by constant id (SPEC_*).

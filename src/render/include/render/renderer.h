@@ -1,5 +1,5 @@
-// The renderer core shared by capture and the viewer: it owns an offscreen
-// R8G8B8A8_UNORM colour target (plus depth, plus a multisampled target when
+// The renderer core shared by capture and the viewer: it owns an offscreen 8-bit
+// RGBA colour target, UNORM or SRGB by the colour encoding (plus depth, plus a multisampled target when
 // samples > 1), records the drawing of a DrawList into it with dynamic rendering
 // into the caller's command buffer, and leaves it ready to be read back (capture.h)
 // or copied to a swapchain image (the viewer).
@@ -36,6 +36,12 @@ struct RendererConfig {
     // An 8-bit UNORM format; the viewer asks for its swapchain's (B8G8R8A8) so the final
     // copy is a plain copy, not a converting blit. Same bytes per channel either way.
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    // docs/scene_format.md, "Colour encoding". Linear: textures sampled as stored, the
+    // target is colorFormat and holds I as computed. Srgb: the scene's colour textures
+    // (Texture::srgb) sampled decoded, and the target is colorFormat's SRGB twin, so the
+    // hardware encodes what the shaders write (blending in linear); the bytes read back
+    // or copied to the swapchain are the encoded ones either way.
+    scene::ColorEncoding encoding = scene::ColorEncoding::Linear;
     // With the built-in pair, each pipeline is built from the lean pair for its
     // interpolation and texturing (builtin_variants.h); false: the full pair (tests
     // compare the two).
@@ -48,8 +54,8 @@ struct RendererConfig {
     UserSetContents user;  // the shaders' Params and --texture images to start with
 };
 
-// A part of a frame: the triangles [first, end) of a draw list, counted through its
-// draws in order (each draw's indexCount / 3). The first part clears the targets, the
+// A part of a frame: the primitives (triangles, lines, points) [first, end) of a draw
+// list, counted through its draws in order (each draw's MeshRange::primitiveCount()). The first part clears the targets, the
 // last resolves and leaves the colour target for reading; the default is the whole.
 struct FramePart {
     uint64_t first = 0;
@@ -95,10 +101,12 @@ public:
     // target is in TRANSFER_SRC_OPTIMAL layout.
     void record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
                 const shader::FrameUniforms& frame, FramePart part = {});
-    uint64_t triangleCount(const scene::DrawList& draws) const;  // in the scene's meshes
+    // The primitives (triangles, lines, points) of `draws` in the scene's meshes.
+    uint64_t triangleCount(const scene::DrawList& draws) const;
 
     VkImage colorImage() const { return color_.get(); }
-    VkFormat colorFormat() const { return colorFormat_; }
+    VkFormat colorFormat() const { return colorFormat_; }  // SRGB when encoding is srgb
+    scene::ColorEncoding encoding() const { return encoding_; }
     VkExtent2D extent() const { return extent_; }
 
 private:
@@ -125,6 +133,7 @@ private:
     const gpu::Device& device_;
     VkExtent2D extent_;
     VkSampleCountFlagBits samples_;
+    scene::ColorEncoding encoding_;
     VkFormat colorFormat_;
     VkFormat depthFormat_;
     gpu::UniqueDescriptorSetLayout setLayout_;         // set kDescriptorSet: frame, materials

@@ -3,6 +3,8 @@
 // shader indexes with the push constant's material index.
 #pragma once
 
+#include "shared.h"
+
 #include "gpu/buffer.h"
 #include "scene/scene.h"
 
@@ -17,6 +19,9 @@ struct MeshRange {
     uint32_t indexCount = 0;
     int32_t vertexOffset = 0;
     bool twoSided = false;
+    uint32_t primitive = PRIMITIVE_TRIANGLES;  // shared.h's PRIMITIVE_*, from scene::Mesh::primitive
+    uint32_t perPrimitive = 3;                 // indices per primitive: 3, 2 or 1
+    uint64_t primitiveCount() const { return indexCount / perPrimitive; }
 };
 
 class SceneBuffers {

@@ -16,8 +16,10 @@ namespace vkphong::render {
 
 class SceneTextures {
 public:
-    // `layout`: set kTextureSet's layout, as the pipeline layout holds it.
-    SceneTextures(const gpu::Device& device, const scene::Scene& scene, VkDescriptorSetLayout layout);
+    // `layout`: set kTextureSet's layout, as the pipeline layout holds it. `encoding`:
+    // srgb samples colour textures (Texture::srgb) decoded, linear every texture as stored.
+    SceneTextures(const gpu::Device& device, const scene::Scene& scene, VkDescriptorSetLayout layout,
+                  scene::ColorEncoding encoding);
 
     // The set to bind for a material's texture; the white texture's for none.
     VkDescriptorSet set(std::optional<uint32_t> texture) const { return sets_.at(texture ? *texture + 1 : 0); }
@@ -29,8 +31,9 @@ private:
     std::vector<VkDescriptorSet> sets_;
 };
 
-// A texture as the upload takes it: RGBA8, sampled as sRGB or UNORM as texture.srgb says.
-gpu::TextureImage uploadOf(const scene::Texture& texture);
+// A texture as the upload takes it: RGBA8, sampled as sRGB or UNORM as texture.srgb says,
+// or UNORM (as stored) whatever it says when `decode` is false.
+gpu::TextureImage uploadOf(const scene::Texture& texture, bool decode = true);
 
 // scene::Sampler as Vulkan's sampler state (linear, nearest, repeat, clamp, mirror;
 // the mip chain used only when the texture has one).

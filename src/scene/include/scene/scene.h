@@ -3,6 +3,7 @@
 // the camera. Plain data; no Vulkan.
 #pragma once
 
+#include "scene/color_encoding.h"
 #include "scene/limits.h"
 #include "scene/mesh.h"
 #include "scene/texture.h"
@@ -104,6 +105,10 @@ struct Light {
     float cutoff = kNoCone;                  // spot: degrees, 0..90, or kNoCone
     float exponent = 0.0f;                   // spot: 0..128
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k0, k1, k2: att = 1 / (k0 + k1 d + k2 d^2)
+    // A light of the camera light kit (a model file seen alone): toLight, position and
+    // direction are in eye space, placed in world space from each frame's view matrix
+    // (render::prepareFrame), so the light moves with the camera.
+    bool followsCamera = false;
 };
 
 struct Camera {
@@ -162,6 +167,9 @@ struct Scene {
     Camera camera;
     glm::vec3 background{0.0f};
     glm::vec3 ambient{0.0f};  // La
+    // "color" (a scene file, default linear); a model file seen alone is srgb. The
+    // command line's --color overrides it (docs/scene_format.md, "Colour encoding").
+    ColorEncoding color = ColorEncoding::Linear;
     std::vector<Light> lights;          // lighting.lights, in world space; nodes hold more
     std::vector<Parameter> parameters;  // in file order
     std::vector<Material> materials;    // in file order

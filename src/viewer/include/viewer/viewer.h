@@ -62,6 +62,10 @@ struct ViewerConfig {
     };
     std::function<Playground(const glsl::UserInputs&, std::span<const scene::Parameter>)> playground;
     render::ShadingOptions shading;
+    // --color; none: the first scene's (docs/scene_format.md, "Colour encoding"), linear
+    // with no scene. Fixed for the viewer's life: a reload that changes "color" is told
+    // it takes a restart.
+    std::optional<scene::ColorEncoding> color;
     uint32_t samples = 1;
     std::string device;  // --device
     int frames = 0;      // quit after this many presented frames (0: until closed)
@@ -75,7 +79,8 @@ struct ViewerConfig {
     // screen: the parameters' values, the shading, the animation time, the device. Unset:
     // screenshots carry none.
     using Metadata = std::function<std::vector<image::PngText>(
-        const std::vector<scene::Parameter>&, const render::ShadingOptions&, float time, VkPhysicalDevice)>;
+        const std::vector<scene::Parameter>&, const render::ShadingOptions&, scene::ColorEncoding, float time,
+        VkPhysicalDevice)>;
     Metadata metadata;
 };
 
@@ -96,6 +101,7 @@ public:
 
 private:
     render::RendererConfig rendererConfig();
+    scene::ColorEncoding encoding() const;  // --color, else the scene's
     void frame();
     void reloadScene();
     void reloadShaders();
