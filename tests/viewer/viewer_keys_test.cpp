@@ -164,3 +164,42 @@ TEST_F(ViewerKeys, lightMarkerKeyDrawsAMarkerWhereTheLampProjectsAndOnlyWithTheP
 
 }  // namespace
 }  // namespace vkphong::test
+
+namespace vkphong::test {
+namespace {
+
+// Issue 20 problem 8 in the window: two left drags of 360 pixels orbit the camera half
+// way round a model (0.25 degrees a pixel), and the face the eye then looks at, turned
+// from where the view started, is lit by the light kit that moved with it (world-fixed
+// lights lit it by ambient alone).
+TEST_F(ViewerKeys, orbitingAModelKeepsTheFaceTowardsTheCameraLit) {
+    for (const char* file : {"cube_assimp.obj", "cube_assimp.mtl"})
+        fs::copy_file(kScenes + "/../../tests/data/obj/" + file, dir / file);
+    const std::string model = (dir / "cube_assimp.obj").string();
+    std::vector<std::string> args{"view", model, "--no-ui", "--eye", "0,0,4", "--center", "0,0,0"};
+    args.insert(args.end(), kSize.begin(), kSize.end());
+    Process viewer(vkphongBinary(), args, env());
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    const RunResult found = runCommand("/usr/bin/xdotool", {"search", "--sync", "--name", "^vkphong"}, xdotoolEnv());
+    ASSERT_EQ(found.status, 0) << found.err;
+    const std::string window = found.out.substr(0, found.out.find('\n'));
+    for (int drag = 0; drag < 2; ++drag) {
+        const RunResult moved = runCommand(
+            "/usr/bin/xdotool", {"mousemove", "--window", window, "--sync", "140", "180", "mousedown", "1", "sleep", "0.3",
+                                 "mousemove", "--window", window, "--sync", "500", "180", "sleep", "0.3", "mouseup", "1",
+                                 "sleep", "0.3"},
+            xdotoolEnv());
+        ASSERT_EQ(moved.status, 0) << moved.err;
+    }
+    type({"F12"});
+    ASSERT_TRUE(viewer.waitForOutput("screenshot written to", 10)) << viewer.out() << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+    const Image shot = readPng((dir / "cube_assimp-0001.png").string());
+    ASSERT_EQ(shot.width, 640);
+    // The -z face seen head-on: kd 0.6 lit 0.894, about 200 in sRGB; ambient alone is 0.
+    EXPECT_GT(shot.channel(320, 180, 1), 150);
+    EXPECT_EQ(viewer.err().find("validation"), std::string::npos) << viewer.err();
+}
+
+}  // namespace
+}  // namespace vkphong::test
