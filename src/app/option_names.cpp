@@ -33,6 +33,7 @@ std::string optionName(capture::Field field) {
     case Field::Textures: return "--texture";
     case Field::Pixel: return "--pixel";
     case Field::Animation: return "--animation";
+    case Field::Color: return "--color";
     }
     return capture::fieldName(field);
 }

@@ -40,7 +40,7 @@ const Outcome kOutcomes[] = {
     {"OBJ/number_formats.obj", Refused, 0, 0, R"(vkphong: error: /usr/share/assimp/models/OBJ/number_formats.obj:11: "3.1+e2" is not a numb)"},
     {"OBJ/point_cloud.obj", Refused, 0, 0, R"(no faces with area in the OBJ file)"},
     {"OBJ/regr01.obj", Renders, 2177, 3267, ""},  // 2722 today, 1 warnings
-    {"OBJ/regr_3429812.obj", Renders, 0, 1, ""},  // 0 today
+    {"OBJ/regr_3429812.obj", Renders, 64, 97, ""},  // one quad facing away from the world lights: lit by the camera light kit (80 pixels)
     {"OBJ/space_in_material_name.obj", Renders, 526, 790, ""},  // 658 today, 1 warnings
     {"OBJ/spider.obj", Renders, 707, 1061, ""},  // 884 today, 6 warnings
     {"OBJ/testline.obj", Refused, 0, 0, R"(no faces with area in the OBJ file)"},
