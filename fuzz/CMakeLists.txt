@@ -14,18 +14,13 @@ function(vkphong_add_fuzz name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-# The parsers are compiled here too, instrumented: Debian ships tinygltf and tinyobjloader
-# as shared libraries built without coverage or ASan, which would leave the fuzzer blind
-# inside them.
+# tinygltf is compiled here too, instrumented: Debian ships it as a shared library built
+# without coverage or ASan, which would leave the fuzzer blind inside it. The OBJ and MTL
+# readers are vkphong's own (src/import/obj), instrumented with the libraries.
 vkphong_add_fuzz(fuzz_gltf fuzz_gltf.cpp tinygltf_instrumented.cpp)
 target_link_libraries(fuzz_gltf PRIVATE vkphong_import_internals)  # its internal headers
 target_link_libraries(fuzz_gltf PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)
-vkphong_add_fuzz(fuzz_obj fuzz_obj.cpp tinyobj_instrumented.cpp)
+vkphong_add_fuzz(fuzz_obj fuzz_obj.cpp)
 target_link_libraries(fuzz_obj PRIVATE vkphong_import_internals)  # its internal headers
-target_link_libraries(fuzz_obj PRIVATE tinyobjloader::tinyobjloader)
 # Third-party code: its warnings are not ours to fix.
 set_source_files_properties(tinygltf_instrumented.cpp PROPERTIES COMPILE_OPTIONS -w)
-# tinyobjloader 2.0.0rc10 converts a `vw` line's joint id to int unchecked (a float out of
-# int's range is undefined behaviour, tiny_obj_loader.h:2669); vkphong reads no skin
-# weights, and the finding would stop every run (docs/limits.md, "Fuzzing").
-set_source_files_properties(tinyobj_instrumented.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=float-cast-overflow")

@@ -15,7 +15,7 @@ packages=(
   libvulkan-dev vulkan-tools mesa-vulkan-drivers vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev nlohmann-json3-dev libcli11-dev libstb-dev
-  libpng-dev nettle-dev libimgui-dev libtinyobjloader-dev libtinygltf-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libpng-dev nettle-dev libimgui-dev libtinygltf-dev libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
   xvfb xauth xdotool
   assimp-utils assimp-testmodels

@@ -23,8 +23,8 @@ add_library(vkphong_import STATIC
   obj/obj.cpp
   obj/obj_mesh.cpp
   obj/obj_mtl.cpp
-  obj/obj_simple_parse.cpp
-  obj/obj_text_check.cpp
+  obj/obj_reader.cpp
+  obj/obj_text.cpp
   obj/obj_triangulate.cpp
   obj/shared_vertices.cpp
   obj/obj_import.cpp
@@ -35,7 +35,7 @@ target_include_directories(vkphong_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_include_directories(vkphong_import BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_import
   PUBLIC vkphong_scene vkphong_io
-  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB)
+  PRIVATE vkphong_warnings nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF PkgConfig::STB)
 # vkphong_import's internal headers, for the tests that read them (never for a library).
 add_library(vkphong_import_internals INTERFACE)
 target_include_directories(vkphong_import_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 
 #include "import/json_parse.h"
 
+#include <algorithm>
 #include <system_error>
 
 namespace vkphong::import {
@@ -30,13 +31,21 @@ std::string windowsBaseName(const std::string& name) {
 
 }  // namespace
 
-FileReference resolveFileReference(const std::filesystem::path& folder, const std::string& name) {
+FileReference resolveFileReference(const std::filesystem::path& folder, const std::string& name, bool backslashSeparates) {
     FileReference out{folder / name, std::nullopt};
     const bool windows = hasDriveLetter(name) || name.find('\\') != std::string::npos;
     if (!windows) return out;
     // The name as written is looked for only inside the folder, so that whether a file
     // exists outside it never shows (docs/limits.md, "Rendering untrusted files").
     if (isInside(folder, out.path) && isThere(out.path)) return out;
+    // "textures\wood.png", ".\wood.png": a relative Windows path, its backslashes separators.
+    std::string slashed = name;
+    std::replace(slashed.begin(), slashed.end(), '\\', '/');
+    const std::filesystem::path relative = folder / std::filesystem::path(slashed).lexically_normal();
+    if (backslashSeparates && !hasDriveLetter(name) && isInside(folder, relative) && isThere(relative)) {
+        out.path = relative;
+        return out;
+    }
     const std::string base = windowsBaseName(name);
     if (base.empty() || base == "." || base == ".." || !isThere(folder / base)) return out;
     out.path = folder / base;

@@ -16,9 +16,13 @@ struct FileReference {
 };
 
 // `name` (decoded, as written) relative to `folder`; when it has a drive letter or a
-// backslash and that path is not a file inside `folder`, folder / its base name if that
-// one exists, with the warning "NAME: no such file; using PATH (the name's base name
+// backslash and that path is not a file inside `folder`: if `backslashSeparates` (OBJ
+// and MTL names, which Windows tools write with them) and there is no drive letter, the
+// name with its backslashes read as separators if that is a file inside `folder` (no
+// warning: that is the path the file means); else folder / its base name if that one
+// exists, with the warning "NAME: no such file; using PATH (the name's base name
 // beside the model)". Nothing outside `folder` is looked at.
-FileReference resolveFileReference(const std::filesystem::path& folder, const std::string& name);
+FileReference resolveFileReference(const std::filesystem::path& folder, const std::string& name,
+                                   bool backslashSeparates = false);
 
 }  // namespace vkphong::import

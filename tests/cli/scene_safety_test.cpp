@@ -147,7 +147,7 @@ TEST_F(SceneSafety, anEmptyGlbOrOneWithoutTheMagicIsNamedSoNotParsedAsJson) {
     expectRefused(capture(text), text.string() + ": not a GLB file (it does not start with \"glTF\")");
 }
 
-// Issue 17 item 11: tinyobjloader reads "nan" as 0 and wraps indices past INT_MAX.
+// Issue 17 item 11: tinyobjloader (the reader then) read "nan" as 0 and wrapped indices past INT_MAX.
 TEST_F(SceneSafety, objNumbersThatWouldBeReadAsOthersAreRefusedAtTheirLine) {
     const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
     const fs::path nan = write("nan.obj", "v nan 1 0\n" + tri + "f 2 3 4\n");
@@ -171,7 +171,7 @@ TEST_F(SceneSafety, aTextureOverTheBudgetOrTheSideLimitIsRefusedFromItsHeader) {
     write("big.png", pngHeader(16384, 16384));
     write("m.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd big.png\n");
     const fs::path model = write("m.obj", "mtllib m.mtl\nusemtl wood\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n");
-    const std::string prefix = model.string() + ": " + (dir / "m.mtl").string() + ": map_Kd of \"wood\": " +
+    const std::string prefix = model.string() + ": " + (dir / "m.mtl").string() + ":3: map_Kd of \"wood\": " +
                                (dir / "big.png").string() + ": ";
     expectRefused(capture(model), prefix + "16384 x 16384 texels (1024.0 MiB decoded) are over the texture budget of "
                                            "256.0 MiB (set VKPHONG_MAX_TEXTURE_BYTES to raise it)");

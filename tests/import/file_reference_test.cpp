@@ -1,5 +1,5 @@
-// Names written on Windows read as their base name beside the model, and nothing outside
-// the model's folder looked at to decide it.
+// Names written on Windows read with their backslashes as separators, else as their base
+// name beside the model, and nothing outside the model's folder looked at to decide it.
 #include "file_reference.h"
 
 #include "test_util.h"
@@ -27,6 +27,23 @@ TEST(FileReferences, aWindowsNameIsItsBaseNameBesideTheModelUnlessItNamesAFileTh
     dir.write(R"(odd\name.png)", "x");  // a POSIX file name with a backslash in it is read as it is
     EXPECT_EQ(resolveFileReference(dir.path(), R"(odd\name.png)").path, dir.path() / R"(odd\name.png)");
     EXPECT_EQ(resolveFileReference(dir.path(), R"(C:\maps\none.png)").path, dir.path() / R"(C:\maps\none.png)");
+}
+
+// Issue 20 problem 3: assimp's spider.mtl says `map_Kd .\wal67ar_small.jpg`. OBJ and MTL
+// names only: a glTF uri is a URI, its backslashes no separators.
+TEST(FileReferences, aRelativeWindowsPathHasItsBackslashesReadAsSeparators) {
+    const test::TempDir dir;
+    std::filesystem::create_directories(dir.path() / "maps");
+    dir.write("maps/wood.png", "x");
+    dir.write("wal.jpg", "x");
+    const FileReference nested = resolveFileReference(dir.path(), R"(maps\wood.png)", true);
+    EXPECT_EQ(nested.path, dir.path() / "maps/wood.png");
+    EXPECT_FALSE(nested.warning) << "no stand-in: that is the path Windows means";
+    const FileReference dot = resolveFileReference(dir.path(), R"(.\wal.jpg)", true);
+    EXPECT_EQ(dot.path, dir.path() / "wal.jpg");
+    EXPECT_FALSE(dot.warning);
+    EXPECT_EQ(resolveFileReference(dir.path(), R"(maps\wood.png)").path, dir.path() / R"(maps\wood.png)")
+        << "a glTF uri's: as written";
 }
 
 TEST(FileReferences, aWindowsNameOutsideTheFolderIsNotLookedForThere) {

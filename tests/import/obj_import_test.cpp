@@ -154,17 +154,26 @@ TEST(ImportObj, aStraightCornerOfAPolygonCostsNoAreaAndNoWarning) {
     EXPECT_TRUE(model.warnings.empty());
 }
 
-TEST(ImportObj, facesOfMoreThan255CornersAreRefusedRatherThanMisread) {
+// Issue 20 problem 5: tinyobjloader kept a face's corner count in a byte and refused
+// past 255; a 300-gon is 298 triangles covering its area.
+TEST(ImportObj, aFaceOfThreeHundredCornersIsEarClippedAsAnyOther) {
     const test::TempDir dir;
     std::ostringstream text;
-    for (int k = 0; k < 300; ++k) {
-        const double a = k * 2 * std::numbers::pi / 300;
+    text.precision(17);
+    constexpr int n = 300;
+    for (int k = 0; k < n; ++k) {
+        const double a = k * 2 * std::numbers::pi / n;
         text << "v " << std::cos(a) << ' ' << std::sin(a) << " 0\n";
     }
     text << 'f';
-    for (int k = 1; k <= 300; ++k) text << ' ' << k;
-    const auto file = dir.write("circle.obj", text.str() + "\n");
-    EXPECT_EQ(importError(file), file.string() + ": faces of more than 255 corners are not supported");
+    for (int k = 1; k <= n; ++k) text << ' ' << k;
+    const ImportedModel model = import(dir.write("circle.obj", text.str() + "\n"));
+    const std::vector<Triangle> t = triangles(onlyMesh(model));
+    ASSERT_EQ(t.size(), std::size_t(n - 2));
+    double area = 0.0;
+    for (const Triangle& tri : t) area += glm::length(doubledArea(tri)) / 2.0;
+    EXPECT_NEAR(area, n / 2.0 * std::sin(2 * std::numbers::pi / n), 1e-5);  // the regular n-gon's
+    EXPECT_TRUE(model.warnings.empty());
 }
 
 TEST(ImportObj, negativeIndicesCountBackFromTheLastElementDefined) {
@@ -252,20 +261,21 @@ TEST(ImportObj, mapKdIsATextureLoadedOnceAndTextureCoordinatesAreFlipped) {
 }
 
 // Files exported on Windows: `mtllib` and `map_Kd` names with drive letters or backslashes.
-TEST(ImportObj, windowsStyleMtllibAndMapKdNamesAreReadAsTheirBaseNamesWithAWarningEach) {
+// A relative name's backslashes are separators (issue 20 problem 3); a name with a drive
+// letter is read as its base name, with a warning.
+TEST(ImportObj, windowsStyleMtllibAndMapKdNamesAreReadAsTheirPathsOrBaseNames) {
     const test::TempDir dir;
-    std::filesystem::copy_file(objData("mtl/checker.png"), dir.path() / "checker.png");
-    dir.write("looks.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd C:\\Users\\me\\checker.png\n");
-    const auto file = dir.write("m.obj", "mtllib .\\looks.mtl\nusemtl wood\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n");
+    std::filesystem::create_directories(dir.path() / "looks");
+    std::filesystem::copy_file(objData("mtl/checker.png"), dir.path() / "looks/checker.png");  // beside the .mtl
+    dir.write("looks/looks.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd C:\\Users\\me\\checker.png\n");
+    const auto file = dir.write("m.obj", "mtllib .\\looks\\looks.mtl\nusemtl wood\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n");
     const ImportedModel model = import(file);
     EXPECT_EQ(model.textures.size(), 1u);
-    EXPECT_EQ(model.files, (Files{file, dir.path() / "looks.mtl", dir.path() / "checker.png"}));
-    EXPECT_EQ(model.warnings, (std::vector<std::string>{
-                                  file.string() + ": mtllib: \".\\looks.mtl\": no such file; using " +
-                                      (dir.path() / "looks.mtl").string() + " (the name's base name beside the model)",
-                                  (dir.path() / "looks.mtl").string() + ": map_Kd of \"wood\": \"C:\\Users\\me\\checker.png\": "
-                                      "no such file; using " + (dir.path() / "checker.png").string() +
-                                      " (the name's base name beside the model)"}));
+    const std::filesystem::path mtl = dir.path() / "looks/looks.mtl";
+    EXPECT_EQ(model.files, (Files{file, mtl, dir.path() / "looks/checker.png"}));
+    EXPECT_EQ(model.warnings, (std::vector<std::string>{mtl.string() + ":3: map_Kd of \"wood\": \"C:\\Users\\me\\checker.png\": "
+                                                        "no such file; using " + (dir.path() / "looks/checker.png").string() +
+                                                        " (the name's base name beside the model)"}));
 }
 
 TEST(ImportObj, vertexColoursAreReadAndClamped) {
@@ -276,21 +286,50 @@ TEST(ImportObj, vertexColoursAreReadAndClamped) {
     expectNear(glm::vec3(t[0][2].color), glm::vec3(0, 0, 1), 0.0);
 }
 
-TEST(ImportObj, aMissingMaterialLibraryIsAnErrorNamingItAndTheObj) {
+// Issue 20 problem 3: what f3d, assimp and Blender do, not a refusal.
+TEST(ImportObj, aMissingMaterialLibraryIsOneWarningNamingItAndTheDefaultMaterialDraws) {
     const std::filesystem::path file = objData("missing_mtl.obj");
-    const std::string message = importError(file);
-    const std::string start = file.string() + ": " + objData("nowhere.mtl").string() + ": ";
-    EXPECT_EQ(message.rfind(start, 0), 0u) << message;
-    EXPECT_NE(message.find("No such file"), std::string::npos) << message;
+    const ImportedModel model = import(file);
+    EXPECT_EQ(model.warnings, std::vector<std::string>{file.string() + ":1: mtllib: " + objData("nowhere.mtl").string() +
+                                                       ": No such file or directory"});
+    ASSERT_EQ(model.materials.size(), 1u);
+    EXPECT_EQ(model.materials[0].name, defaultModelMaterial().name);
+    EXPECT_EQ(model.files, Files{file});
+    EXPECT_EQ(model.triangleCount, 1u);
 }
 
-TEST(ImportObj, aMissingMapKdImageIsAnErrorNamingItTheMtlAndTheMaterial) {
+TEST(ImportObj, aMissingMapKdImageIsOneWarningNamingItAndTheMaterialDrawsUntextured) {
     const std::filesystem::path file = objData("missing_image.obj");
+    const ImportedModel model = import(file);
+    EXPECT_EQ(model.warnings, std::vector<std::string>{objData("missing_image.mtl").string() + ":3: map_Kd of \"painted\": " +
+                                                       objData("nowhere.png").string() +
+                                                       ": No such file or directory; the material is drawn untextured"});
+    ASSERT_EQ(model.materials.size(), 1u);
+    EXPECT_EQ(model.materials[0].name, "painted");
+    EXPECT_FALSE(model.materials[0].texture);
+    EXPECT_TRUE(model.textures.empty());
+}
+
+TEST(ImportObj, aMapKdImageThatDoesNotDecodeIsOneWarningAndTheMaterialDrawsUntextured) {
+    const test::TempDir dir;
+    dir.write("bad.png", "not a PNG at all");
+    dir.write("m.mtl", "newmtl a\nmap_Kd bad.png\n");
+    const auto file = dir.write("m.obj", "mtllib m.mtl\nusemtl a\n" + std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    const ImportedModel model = import(file);
+    ASSERT_EQ(model.warnings.size(), 1u);
+    const std::string& w = model.warnings[0];
+    EXPECT_EQ(w.rfind((dir.path() / "m.mtl").string() + ":2: map_Kd of \"a\": " + (dir.path() / "bad.png").string(), 0), 0u) << w;
+    EXPECT_TRUE(w.ends_with("; the material is drawn untextured")) << w;
+    EXPECT_FALSE(model.materials.at(0).texture);
+}
+
+TEST(ImportObj, aMapKdImageThatIsNotARegularFileIsStillRefused) {
+    const test::TempDir dir;
+    ASSERT_EQ(::mkfifo((dir.path() / "fifo.png").c_str(), 0600), 0);
+    dir.write("m.mtl", "newmtl a\nmap_Kd fifo.png\n");
+    const auto file = dir.write("m.obj", "mtllib m.mtl\nusemtl a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     const std::string message = importError(file);
-    const std::string start = file.string() + ": " + objData("missing_image.mtl").string() +
-                              ": map_Kd of \"painted\": " + objData("nowhere.png").string() + ": ";
-    EXPECT_EQ(message.rfind(start, 0), 0u) << message;
-    EXPECT_NE(message.find("No such file"), std::string::npos) << message;
+    EXPECT_NE(message.find("not a regular file (a FIFO)"), std::string::npos) << message;
 }
 
 TEST(ImportObj, aMaterialLibraryThatIsNotARegularFileIsRefusedWithoutOpeningIt) {

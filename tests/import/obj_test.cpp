@@ -1,4 +1,4 @@
-// Wavefront OBJ loading through tinyobjloader: triangulation, flat normals where the
+// Wavefront OBJ loading as a scene's mesh: triangulation, flat normals where the
 // file has none, normals from the file where it has them, errors naming the file.
 #include "import/obj/obj.h"
 
@@ -95,8 +95,8 @@ TEST(LoadObj, outOfRangeIndexThrowsNamingTheFile) {
     EXPECT_NE(message.find("bad.obj"), std::string::npos) << message;
 }
 
-// tinyobjloader reads "nan" and "inf" as 0 and wraps indices past INT_MAX (atoi): each
-// is refused at its line, as an index past its list is (docs/scene_format.md, "Indices").
+// tinyobjloader (the reader before vkphong's own) read "nan" and "inf" as 0 and wrapped
+// indices past INT_MAX (atoi): each is refused at its line, as an index past its list is (docs/scene_format.md, "Indices").
 TEST(LoadObj, numbersTinyobjloaderWouldReadOtherwiseAreRefusedAtTheirLine) {
     const test::TempDir dir;
     const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
@@ -125,6 +125,18 @@ TEST(LoadObj, numbersTinyobjloaderWouldReadOtherwiseAreRefusedAtTheirLine) {
     EXPECT_EQ(loadObj(dir.write("ok.obj", "v 1e-400 0 0 # a\nv +1 0 0\nv .5 1 0\nvn 0 0 1\nf 1//1 2//1 3//-1\n"))
                   .indices.size(),
               3u);
+}
+
+// One mesh is one primitive: a scene's obj mesh keeps the faces and says what it left out.
+TEST(LoadObj, linesAndPointsAreLeftOutOfASceneMeshWithAWarning) {
+    const test::TempDir dir;
+    const auto file = dir.write("mixed.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 2 3\np 1 2\n");
+    std::vector<std::string> warnings;
+    EXPECT_EQ(loadObj(file, scene::kMaxObjTriangles, &warnings).indices.size(), 3u);
+    EXPECT_EQ(warnings, std::vector<std::string>{file.string() + ": 2 l and p lines are not drawn in a scene's obj mesh "
+                                                                 "(faces only; \"import\" the file to draw them)"});
+    const auto lines = dir.write("lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n");
+    EXPECT_EQ(errorOf(lines), lines.string() + ": the OBJ file has no faces (a scene's obj mesh draws faces only)");
 }
 
 TEST(LoadObj, onlyRegularFilesAreReadAndTheOthersAreNamedByKind) {

@@ -47,18 +47,22 @@ const std::vector<CornerTriangle>& EarClipper::triangulate(std::span<const glm::
         left_.push_back(static_cast<std::uint32_t>(i));
     }
     std::size_t start = 0;  // after the last cut, where the next ear most likely is
+    // Once no corner is an ear the polygon's edges cross: ear tests (each a pass over the
+    // corners) are skipped from then on, so such a face costs n^2, not n^3.
+    bool simple = true;
     while (left_.size() > 3) {
         std::size_t best = 0;
         bool found = false;
         for (std::size_t k = 0; k < left_.size() && !found; ++k) {
             const std::size_t at = (start + k) % left_.size();
-            if (isEar(at)) {
+            if (simple && isEar(at)) {
                 best = at;
                 found = true;
             } else if (turn(at) > turn(best)) {
                 best = at;
             }
         }
+        simple = simple && found;
         clip(best);  // an ear, or failing one (edges crossing) the most convex corner
         start = best % left_.size();
     }

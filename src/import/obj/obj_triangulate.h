@@ -29,8 +29,9 @@ class EarClipper {
 public:
     // The polygon's n - 2 triangles, counter-clockwise about `normal` (the polygon's
     // Newell normal, not zero) as the polygon is. A polygon that is not simple (its edges
-    // cross) has no ear at some step: the most convex corner is cut then, so there are
-    // still n - 2 triangles covering it as well as its winding allows.
+    // cross) has no ear at some step: the most convex corner is cut then and at every
+    // later step (no more ear tests), so there are still n - 2 triangles covering it as
+    // well as its winding allows.
     const std::vector<CornerTriangle>& triangulate(std::span<const glm::dvec3> corners, const glm::dvec3& normal);
 
 private:

@@ -21,7 +21,7 @@ using io::bytesText;
 
 [[noreturn]] void cannotDecode(const std::string& name) {
     const char* reason = stbi_failure_reason();
-    throw std::runtime_error(name + ": cannot decode the image" + (reason && *reason ? " (" + std::string(reason) + ")" : ""));
+    throw UndecodableImage(name + ": cannot decode the image" + (reason && *reason ? " (" + std::string(reason) + ")" : ""));
 }
 
 // The size from the header, PNG and JPEG read here (stb_image's probe fails on those
@@ -38,7 +38,7 @@ ImageSize sizeOf(std::string_view bytes, const std::string& name) {
 // Refuses, before a byte is decoded, a size stb_image would allocate for whatever it is.
 void checkSize(const ImageSize& size, const std::string& name) {
     const std::string texels = std::to_string(size.width) + " x " + std::to_string(size.height) + " texels";
-    if (size.width == 0 || size.height == 0) throw std::runtime_error(name + ": the image header gives " + texels);
+    if (size.width == 0 || size.height == 0) throw UndecodableImage(name + ": the image header gives " + texels);
     if (size.width > scene::kMaxTextureSide || size.height > scene::kMaxTextureSide) {
         throw std::runtime_error(name + ": " + texels + " exceed the limit of " + std::to_string(scene::kMaxTextureSide) +
                                  " on a side");

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -20,8 +21,15 @@ inline constexpr std::uint64_t kDefaultTextureBytes = std::uint64_t(256) << 20;
 // malformed value is a std::runtime_error, not silently the default.
 std::uint64_t textureByteLimit();
 
+// Bytes that are no image stb_image reads (a truncated or mislabelled file): an importer
+// may draw the model without the texture, where a limit below is always a refusal.
+class UndecodableImage : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 // Decodes a PNG, JPEG, BMP, TGA or other image stb_image reads into RGBA8. Throws
-// std::runtime_error "NAME: what" for bytes it cannot decode, or, from the header before
+// UndecodableImage "NAME: cannot decode the image (why)" for bytes it cannot decode, or, from the header before
 // anything is decoded, an image over kMaxTextureSide or textureByteLimit():
 // "NAME: 16384 x 16384 texels (1024.0 MiB decoded) are over the texture budget of 256.0 MiB (...)".
 scene::Texture decodeTexture(std::string_view bytes, std::string name);
