@@ -69,6 +69,15 @@ TEST(ObjCorpus, materialNamesWithSpacesAreWholeNames) {
     test::expectNear(materialOf(concave, 0).kd, glm::vec3(0.141176f, 0.184314f, 0.411765f), 1e-6);
 }
 
+// Blender's `newmtl ` and `usemtl ` (no name): that material, as tinyobjloader had it.
+TEST(ObjCorpus, anEmptyMaterialNameIsAName) {
+    CORPUS_FILE(file, "OBJ/empty_mat.obj");
+    const ImportedModel model = import(file);
+    EXPECT_TRUE(model.warnings.empty()) << model.warnings.front();
+    EXPECT_EQ(materialOf(model, 0).name, "");
+    EXPECT_EQ(materialOf(model, 0).ka, glm::vec3(0.0f)) << "the file's Ka, not the default material's";
+}
+
 // Problem 5: one face of 936 corners (a quad gone round 234 times), refused before.
 TEST(ObjCorpus, aFaceOf936CornersIsTriangulated) {
     CORPUS_FILE(file, "OBJ/box_longline.obj");

@@ -62,10 +62,10 @@ TEST(ObjReader, usemtlAndMtllibNamesKeepTheirSpaces) {
                                   "usemtl  Hard Shiny Plastic White \nf 1 2 3\nusemtl red\nf 1 2 3\n"
                                   "usemtl Hard Shiny Plastic White\nf 1 2 3\nusemtl\nf 1 2 3\n",
                               kFile);
-    EXPECT_EQ(d.materials, (std::vector<std::string>{"Hard Shiny Plastic White", "red"}));
+    EXPECT_EQ(d.materials, (std::vector<std::string>{"Hard Shiny Plastic White", "red", ""}));
     ASSERT_EQ(d.runs.size(), 4u);
     EXPECT_EQ(d.runs[2].material, 0);
-    EXPECT_EQ(d.runs[3].material, -1) << "a usemtl without a name is no material";
+    EXPECT_EQ(d.runs[3].material, 2) << "a usemtl without a name names the newmtl without one";
     ASSERT_EQ(d.libraries.size(), 1u);
     EXPECT_EQ(d.libraries[0].text, "my looks.mtl");
     EXPECT_EQ(d.libraries[0].line, 1u);

@@ -71,7 +71,7 @@ private:
             const auto found = std::find_if(libraries.materials.begin(), libraries.materials.end(),
                                             [&](const MtlMaterial& m) { return m.phong.name == name; });
             out.push_back(found == libraries.materials.end() ? -1 : int(found - libraries.materials.begin()));
-            if (out.back() < 0) unknown.push_back(name);
+            if (out.back() < 0 && !name.empty()) unknown.push_back(name);  // "usemtl" alone names nothing to warn of
         }
         const std::string tail = " drawn with the default material";
         for (std::size_t i = 0; i < libraries.missing.size(); ++i) {

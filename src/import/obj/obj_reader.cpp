@@ -151,27 +151,29 @@ private:
     ObjCorner corner(const char*& at, const char* end) const {
         const char* const start = at;
         ObjCorner c;
+        const auto partEnds = [&] { return at == end || isBlank(*at); };
         c.v = index(at, end, kVertex);
-        if (at == end || isBlank(*at)) return c;
-        c.vt = index(++at, end, kTexCoord);
-        if (at == end || isBlank(*at)) return c;
-        c.vn = index(++at, end, kNormal);
-        if (at != end && !isBlank(*at)) {
+        if (partEnds()) return c;
+        ++at;  // the '/'
+        if (!partEnds() && *at != '/') c.vt = index(at, end, kTexCoord);  // else none: "1//3", "1/"
+        if (partEnds()) return c;
+        ++at;
+        if (!partEnds()) c.vn = index(at, end, kNormal);
+        if (!partEnds()) {
             fail("corner " + inQuotes(std::string_view(start, std::size_t(std::find_if(at, end, isBlank) - start))) +
                  " has more than three parts");
         }
         return c;
     }
 
-    // The part of a corner at `at`, which moves to its end (a '/', a blank or `end`); -1
-    // for an empty vt or vn part. Every message is built out of line: this runs for each corner.
+    // The part of a corner at `at`, which moves to its end (a '/', a blank or `end`).
+    // Every message is built out of line: this runs for each corner.
     std::int32_t index(const char*& at, const char* end, Kind kind) const {
         const char* const start = at;
         std::int32_t value = 0;
         const auto [next, error] = std::from_chars(at, end, value);
         at = next;
         const bool ended = next == end || *next == '/' || isBlank(*next);
-        if (next == start && ended && kind != kVertex) return -1;
         if (error == std::errc::invalid_argument || !ended) indexError(start, end, kind, " is not an integer");
         if (error == std::errc() && value == 0) indexError(start, end, kind, ": OBJ indices start at 1 (negative ones count back)");
         const bool positive = error == std::errc() ? value > 0 : *start != '-';  // from_chars leaves no value past the range
@@ -194,12 +196,9 @@ private:
         return std::int64_t(kind == kNormal ? data_.normals.size() / 3 : data_.texcoords.size() / 2);
     }
 
-    // An empty name ("usemtl" alone) is no material, as before any usemtl.
+    // An empty name ("usemtl" alone) is a name too: Blender writes `newmtl ` and
+    // `usemtl ` for a material it has no name for.
     void useMaterial(std::string name) {
-        if (name.empty()) {
-            material_ = -1;
-            return;
-        }
         const auto [it, added] = materialOf_.emplace(std::move(name), std::int32_t(data_.materials.size()));
         if (added) data_.materials.push_back(it->first);
         material_ = it->second;

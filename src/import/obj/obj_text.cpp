@@ -11,8 +11,6 @@
 namespace vkphong::import {
 namespace {
 
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
-
 // "big-endian" or "little-endian" for UTF-16 text, nullptr for anything else.
 const char* utf16Order(std::string_view b) {
     if (b.size() < 2) return nullptr;
@@ -39,19 +37,9 @@ std::string_view trimmedText(std::string_view s) {
     return s;
 }
 
-RealStatus readReal(std::string_view t, float& out) {
-    const std::string_view unsigned_ = t.substr(!t.empty() && (t[0] == '+' || t[0] == '-') ? 1 : 0);
-    if (unsigned_.empty() || !(isDigit(unsigned_[0]) || unsigned_[0] == '.')) return RealStatus::NotANumber;
-    const char* first = t.data() + (t[0] == '+' ? 1 : 0);  // from_chars takes no '+'
-    double value = 0.0;
-    const auto [next, error] = std::from_chars(first, t.data() + t.size(), value);
-    if (error == std::errc::invalid_argument || next != t.data() + t.size()) return RealStatus::NotANumber;
-    if (error == std::errc::result_out_of_range) {  // from_chars leaves `value`: which way?
-        value = std::strtod(std::string(t).c_str(), nullptr);
-        if (!std::isinf(value)) value = 0.0;  // an underflow
-    }
-    out = static_cast<float>(value);
-    return std::isfinite(out) ? RealStatus::Ok : RealStatus::OutOfRange;
+double outOfRangeValue(std::string_view token) {
+    const double value = std::strtod(std::string(token).c_str(), nullptr);
+    return std::isinf(value) ? value : 0.0;
 }
 
 std::string realError(std::string_view token, RealStatus status) {

@@ -3,8 +3,11 @@
 // the reader prefixes with FILE:LINE.
 #pragma once
 
+#include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace vkphong::import {
@@ -47,11 +50,28 @@ void forEachLine(std::string_view text, Visit&& visit) {
     }
 }
 
+// What a decimal std::from_chars found out of a double's range is: infinite (an
+// overflow, signed) or 0 (an underflow); from_chars leaves its value unset.
+double outOfRangeValue(std::string_view token);
+
 // A decimal as OBJ writers print them: an optional sign, then digits or '.', an optional
 // exponent ("-1", "+.5", "2.", "1e-3"), the whole token. "nan", "inf", "0x1p3" are not.
 enum class RealStatus { Ok, NotANumber, OutOfRange };
 // An underflow reads as 0; past a float's range is OutOfRange, `out` then infinite.
-RealStatus readReal(std::string_view token, float& out);
+// Inline, as nextToken: it runs for every value of a file.
+inline RealStatus readReal(std::string_view t, float& out) {
+    const std::string_view unsigned_ = t.substr(!t.empty() && (t[0] == '+' || t[0] == '-') ? 1 : 0);
+    if (unsigned_.empty() || !((unsigned_[0] >= '0' && unsigned_[0] <= '9') || unsigned_[0] == '.')) {
+        return RealStatus::NotANumber;
+    }
+    const char* first = t.data() + (t[0] == '+' ? 1 : 0);  // from_chars takes no '+'
+    double value = 0.0;
+    const auto [next, error] = std::from_chars(first, t.data() + t.size(), value);
+    if (error == std::errc::invalid_argument || next != t.data() + t.size()) return RealStatus::NotANumber;
+    if (error == std::errc::result_out_of_range) value = outOfRangeValue(t);
+    out = static_cast<float>(value);
+    return std::isfinite(out) ? RealStatus::Ok : RealStatus::OutOfRange;
+}
 
 // The message for a token readReal refused: "\"x\" is not a number" or "\"1e39\" is out
 // of range (a float's largest is 3.4e38)".
