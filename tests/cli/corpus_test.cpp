@@ -26,26 +26,26 @@ struct Outcome {
 const Outcome kOutcomes[] = {
     {"OBJ/WusonOBJ.obj", Renders, 968, 1454, ""},  // 1211 today
     {"OBJ/box.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
-    {"OBJ/box_UTF16BE.obj", Refused, 0, 0, R"(no faces with area in the OBJ file)"},
-    {"OBJ/box_longline.obj", Refused, 0, 0, R"(faces of more than 255 corners are not supported)"},
+    {"OBJ/box_UTF16BE.obj", Refused, 0, 0, R"(the file is UTF-16 (big-endian) text; OBJ files are read as UTF-8 or ASCII)"},
+    {"OBJ/box_longline.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
     {"OBJ/box_mat_with_spaces.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
     {"OBJ/box_without_lineending.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
     {"OBJ/concave_polygon.obj", Renders, 526, 790, ""},  // 658 today
-    {"OBJ/cube_mtllib_after_g.obj", Refused, 0, 0, R"(/usr/share/assimp/models/OBJ/cube_mtllib_after_g.mat: No such file or directory)"},
+    {"OBJ/cube_mtllib_after_g.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
     {"OBJ/cube_usemtl.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
     {"OBJ/cube_with_vertexcolors.obj", Renders, 3663, 5495, ""},  // 4579 today
     {"OBJ/cube_with_vertexcolors_uni.obj", Renders, 1710, 2566, ""},  // 2138 today
     {"OBJ/empty_mat.obj", Renders, 1992, 2989, ""},  // 2490 today
     {"OBJ/multiple_spaces.obj", Renders, 2022, 3034, ""},  // 2528 today
     {"OBJ/number_formats.obj", Refused, 0, 0, R"(vkphong: error: /usr/share/assimp/models/OBJ/number_formats.obj:11: "3.1+e2" is not a numb)"},
-    {"OBJ/point_cloud.obj", Refused, 0, 0, R"(no faces with area in the OBJ file)"},
+    {"OBJ/point_cloud.obj", Renders, 3, 3, ""},  // three bare vertices drawn as 1-pixel points
     {"OBJ/regr01.obj", Renders, 2177, 3267, ""},  // 2722 today, 1 warnings
     {"OBJ/regr_3429812.obj", Renders, 64, 97, ""},  // one quad facing away from the world lights: lit by the camera light kit (80 pixels)
     {"OBJ/space_in_material_name.obj", Renders, 526, 790, ""},  // 658 today, 1 warnings
     {"OBJ/spider.obj", Renders, 707, 1061, ""},  // 884 today, 6 warnings
-    {"OBJ/testline.obj", Refused, 0, 0, R"(no faces with area in the OBJ file)"},
-    {"OBJ/testmixed.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
-    {"OBJ/testpoints.obj", Refused, 0, 0, R"(no faces with area in the OBJ file)"},
+    {"OBJ/testline.obj", Renders, 408, 614, ""},  // 511 today, 1 warnings
+    {"OBJ/testmixed.obj", Renders, 3766, 5650, ""},  // 4708 today, 1 warnings
+    {"OBJ/testpoints.obj", Renders, 6, 10, ""},  // 8 today, 1 warnings
     {"glTF/BoxTextured-glTF-Binary/BoxTextured.glb", Refused, 0, 0, R"(GLB version 1 (glTF 1.0) is not supported (vkphong reads glTF 2.0))"},
     {"glTF/BoxTextured-glTF-Embedded/BoxTextured.gltf", Refused, 0, 0, R"(asset.version: glTF 1.0 is not supported (vkphong reads glTF 2.0))"},
     {"glTF/BoxTextured-glTF-MaterialsCommon/BoxTextured.gltf", Refused, 0, 0, R"(asset.version: glTF 1.0 is not supported (vkphong reads glTF 2.0))"},
@@ -99,7 +99,7 @@ const Outcome kOutcomes[] = {
     {"glTF2/wrongTypes/badObject.gltf", Refused, 0, 0, R"(materials[0].pbrMetallicRoughness: expected an object, got an array)"},
     {"glTF2/wrongTypes/badString.gltf", Renders, 3663, 5495, ""},  // 4579 today
     {"glTF2/wrongTypes/badUint.gltf", Refused, 0, 0, R"(materials[0].pbrMetallicRoughness.baseColorTexture.index: expected a non-negative integer,)"},
-    {"invalid/empty.obj", Refused, 0, 0, R"(no faces with area in the OBJ file)"},
+    {"invalid/empty.obj", Refused, 0, 0, R"(the OBJ file has no faces, lines or points)"},
     {"invalid/malformed.obj", Refused, 0, 0, R"(vkphong: error: /usr/share/assimp/models/invalid/malformed.obj:23: vertex index "12" out o)"},
     {"invalid/malformed2.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
 };
