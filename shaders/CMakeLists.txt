@@ -4,26 +4,31 @@ vkphong_compile_shader(PHONG_FRAG ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag)
 vkphong_compile_shader(SCREEN_VERT ${CMAKE_CURRENT_SOURCE_DIR}/screen.vert)
 
 # The lean built-in pairs (varyings.glsl): each without the varyings phong.frag does not
-# read for one interpolation mode ("lit": Phong and flat; "gouraud") with or without a
-# texture. src/render/builtin_variants.cpp picks one per pipeline when both stages are
-# built in.
+# read for one interpolation mode ("lit": Phong and flat; "gouraud"), with or without
+# material maps ("textured") and with or without vertex colours ("colored").
+# src/render/builtin_variants.cpp picks one per pipeline when both stages are built in.
 set(lean_headers)
 foreach(mode lit gouraud)
   foreach(textured 0 1)
-    if(mode STREQUAL "lit")
-      set(defines VARY_LIT=1 VARY_GOURAUD=0 VARY_MATERIAL=0)
-    else()
-      set(defines VARY_LIT=0 VARY_GOURAUD=1)
-    endif()
-    list(APPEND defines VARY_TEXCOORD=${textured})
-    set(suffix ${mode})
-    if(textured)
-      string(APPEND suffix _textured)
-    endif()
-    foreach(stage vert frag)
-      vkphong_compile_shader_variant(header ${CMAKE_CURRENT_SOURCE_DIR}/phong.${stage}
-                                     phong_${suffix}.${stage} "${defines}")
-      list(APPEND lean_headers ${header})
+    foreach(colored 0 1)
+      if(mode STREQUAL "lit")
+        set(defines VARY_LIT=1 VARY_GOURAUD=0 VARY_MATERIAL=0)
+      else()
+        set(defines VARY_LIT=0 VARY_GOURAUD=1)
+      endif()
+      list(APPEND defines VARY_TEXCOORD=${textured} VARY_COLOR=${colored})
+      set(suffix ${mode})
+      if(textured)
+        string(APPEND suffix _textured)
+      endif()
+      if(colored)
+        string(APPEND suffix _colored)
+      endif()
+      foreach(stage vert frag)
+        vkphong_compile_shader_variant(header ${CMAKE_CURRENT_SOURCE_DIR}/phong.${stage}
+                                       phong_${suffix}.${stage} "${defines}")
+        list(APPEND lean_headers ${header})
+      endforeach()
     endforeach()
   endforeach()
 endforeach()

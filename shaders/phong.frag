@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
 #include "lighting.glsl"
+#include "material_maps.glsl"
 #include "varyings.glsl"
 
 #if VARY_LIT
@@ -9,8 +10,6 @@ layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 #if VARY_MATERIAL
 layout(location = 2) flat in GpuMaterial material;
-#else
-layout(location = 2) flat in vec3 vertexColor;
 #endif
 #endif
 #if VARY_GOURAUD
@@ -18,26 +17,50 @@ layout(location = 6) in vec3 gouraudColor;
 #endif
 #if VARY_TEXCOORD
 layout(location = 7) in vec2 texcoord;
+layout(location = 10) in vec2 texcoord1;
 #endif
 #if VARY_GOURAUD && VARY_TEXCOORD
 layout(location = 8) in vec3 gouraudTextured;
 #endif
+#if VARY_COLOR
+layout(location = 9) in vec4 vertexColor;
+#endif
+#if VARY_LIT && VARY_TEXCOORD
+layout(location = 11) in vec4 worldTangent;
+#endif
 
 layout(location = 0) out vec4 outColor;
 
+// What the fragment's maps are sampled with and scaled by.
+struct Surface {
+    vec2 uv0, uv1;
+    vec4 color;  // the interpolated vertex colour
+    vec4 base;   // the base colour texel
+};
+
 // Lit per vertex (phong.vert); the texel scales the kd part, which the vertex computed
-// with a white texel: exact while no vertex value was clamped.
-vec3 gouraudLight(vec3 texel) {
-#if VARY_GOURAUD && VARY_TEXCOORD
-    return gouraudColor + gouraudTextured * (texel - 1.0);
-#elif VARY_GOURAUD
-    return gouraudColor;  // untextured: texel - 1.0 is zero
+// with a white texel: exact while no vertex value was clamped. The emissive and
+// occlusion maps scale their terms here; normal and metallic-roughness maps, which
+// change N, ks and n, need the equation per fragment.
+vec3 gouraudLight(Surface s) {
+#if VARY_GOURAUD
+    vec3 I = gouraudColor;
+#if VARY_TEXCOORD
+    I += gouraudTextured * (s.base.rgb - 1.0);  // untextured: base - 1.0 is zero
+#endif
+    if (hasMap(MAP_EMISSIVE | MAP_OCCLUSION)) {
+        GpuMaterial m = withTexel(withColor(materials[draw.material], s.color.rgb), s.base.rgb);
+        if (shows(TERM_EMISSIVE)) I += emissive(m) * (emissiveTexel(s.uv0, s.uv1) - 1.0);
+        if (SHADING_MODE >= SHADING_AMBIENT && shows(TERM_AMBIENT))
+            I += ambient(m, frame.ambient.rgb) * (occlusionFactor(s.uv0, s.uv1) - 1.0);
+    }
+    return I;
 #else
     return vec3(0.0);  // a lean variant for the other modes: never reached
 #endif
 }
 
-vec3 fragmentLight(vec3 texel) {
+vec3 fragmentLight(Surface s) {
 #if VARY_LIT
     vec3 V = viewVector(worldPosition);
     vec3 N = normalize(worldNormal);
@@ -48,25 +71,44 @@ vec3 fragmentLight(vec3 texel) {
         N = dot(face, N) < 0.0 ? -face : face;
     }
     if (draw.twoSided != 0u) N = facingEye(N, V);
-#if !VARY_MATERIAL
-    // The same product phong.vert forms, of the provoking vertex's colour.
-    GpuMaterial material = withColor(materials[draw.material], vertexColor);
+#if VARY_TEXCOORD
+    N = normalMapped(N, worldTangent, s.uv0, s.uv1);
 #endif
-    return illuminate(withTexel(material, texel), worldPosition, N, V);
+#if !VARY_MATERIAL
+    GpuMaterial material = materials[draw.material];
+#endif
+    return illuminate(mappedMaterial(material, s.color, s.base.rgb, s.uv0, s.uv1), worldPosition, N, V);
 #else
     return vec3(0.0);  // a lean Gouraud variant: never reached
 #endif
 }
 
-void main() {
-    // Linear: sRGB images decode here. TEXTURED is a constant: untextured pipelines do
-    // not sample at all.
+Surface surface() {
+    Surface s;
 #if VARY_TEXCOORD
-    vec3 texel = TEXTURED != 0u ? texture(baseColorTexture, texcoord).rgb : vec3(1.0);
+    s.uv0 = texcoord;
+    s.uv1 = texcoord1;
 #else
-    vec3 texel = vec3(1.0);
+    s.uv0 = s.uv1 = vec2(0.0);
 #endif
-    vec3 I = INTERPOLATION == INTERPOLATION_GOURAUD ? gouraudLight(texel) : fragmentLight(texel);
-    // The UNORM target clamps to [0, 1]; no gamma curve is applied.
-    outColor = vec4(I, 1.0);
+#if VARY_COLOR
+    s.color = vertexColor;
+#else
+    s.color = vec4(1.0);  // a lean variant: the mesh has no vertex colours
+#endif
+    // MAPS is a constant: a pipeline without maps does not sample at all.
+    s.base = baseColorTexel(s.uv0, s.uv1);
+    return s;
+}
+
+void main() {
+    Surface s = surface();
+    // Alpha: the material's times the texel's times the vertex's; Opaque ignores it.
+    float alpha = 1.0;
+    if (ALPHA_MODE != ALPHA_OPAQUE) alpha = materialMaps[draw.material].base.a * s.base.a * s.color.a;
+    if (ALPHA_MODE == ALPHA_MASK && alpha < materialMaps[draw.material].factors.z) discard;
+    vec3 I = INTERPOLATION == INTERPOLATION_GOURAUD ? gouraudLight(s) : fragmentLight(s);
+    // The UNORM target clamps to [0, 1]. Blend: the pipeline mixes by alpha and keeps the
+    // image's alpha 1.
+    outColor = vec4(I, ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 }

@@ -7,18 +7,18 @@
 layout(location = LOCATION_POSITION) in vec3 inPosition;
 layout(location = LOCATION_NORMAL) in vec3 inNormal;
 layout(location = LOCATION_TEXCOORD) in vec2 inTexcoord;
-layout(location = LOCATION_COLOR) in vec3 inColor;
+layout(location = LOCATION_COLOR) in vec4 inColor;
+layout(location = LOCATION_TANGENT) in vec4 inTangent;
+layout(location = LOCATION_TEXCOORD1) in vec2 inTexcoord1;
 
 #if VARY_LIT
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 // The material is the same for the whole draw: fetched once per vertex here rather than
-// once per fragment (on a CPU rasteriser, per-fragment buffer loads dominate). Its kd
-// (and ka, where ka follows kd) already carries this vertex's colour.
+// once per fragment (on a CPU rasteriser, per-fragment buffer loads dominate). The
+// vertex colour is not in it: that is interpolated (vertexColor).
 #if VARY_MATERIAL
 layout(location = 2) flat out GpuMaterial material;  // locations 2..5
-#else
-layout(location = 2) flat out vec3 vertexColor;
 #endif
 #endif
 #if VARY_GOURAUD
@@ -28,11 +28,22 @@ layout(location = 6) out vec3 gouraudColor;
 #endif
 #if VARY_TEXCOORD
 layout(location = 7) out vec2 texcoord;
+layout(location = 10) out vec2 texcoord1;
 #endif
 #if VARY_GOURAUD && VARY_TEXCOORD
 // Gouraud: the part of gouraudColor that kd (and ka following it) contribute, which the
 // fragment's texel modulates (phong.frag).
 layout(location = 8) out vec3 gouraudTextured;
+#endif
+#if VARY_COLOR
+// RGBA, interpolated across the face as glTF and OBJ mean it: rgb scales kd (and ka
+// following it), a the alpha.
+layout(location = 9) out vec4 vertexColor;
+#endif
+#if VARY_LIT && VARY_TEXCOORD
+// The world tangent (xyz) and the bitangent's sign (w), mirrored models included; all 0
+// where the mesh has none and its UVs give none (the normal map then leaves N as it is).
+layout(location = 11) out vec4 worldTangent;
 #endif
 
 void main() {
@@ -40,18 +51,25 @@ void main() {
     // The normal matrix is the inverse transpose of the model matrix's 3x3 part,
     // computed on the CPU, so non-uniform and negative scales keep N perpendicular.
     vec3 normal = draw.normalMatrix * inNormal;
-    GpuMaterial m = withColor(materials[draw.material], inColor);
 #if VARY_LIT
     worldPosition = world.xyz;
     worldNormal = normal;
 #if VARY_MATERIAL
-    material = m;
-#else
-    vertexColor = inColor;
+    material = materials[draw.material];
 #endif
 #endif
 #if VARY_TEXCOORD
     texcoord = inTexcoord;
+    texcoord1 = inTexcoord1;
+#endif
+#if VARY_COLOR
+    vertexColor = inColor;
+#endif
+#if VARY_LIT && VARY_TEXCOORD
+    // A tangent is a direction in the surface: it moves with the model matrix. A mirror
+    // (det < 0) reverses the handedness cross(N, T) gives, so the sign turns with it.
+    mat3 model3 = mat3(draw.model);
+    worldTangent = vec4(model3 * inTangent.xyz, determinant(model3) < 0.0 ? -inTangent.w : inTangent.w);
 #endif
 #if VARY_GOURAUD
     gouraudColor = vec3(0.0);
@@ -59,6 +77,7 @@ void main() {
     gouraudTextured = vec3(0.0);
 #endif
     if (INTERPOLATION == INTERPOLATION_GOURAUD) {
+        GpuMaterial m = withColor(materials[draw.material], inColor.rgb);
         vec3 N = normalize(normal);
         vec3 V = viewVector(world.xyz);
         if (draw.twoSided != 0u) N = facingEye(N, V);

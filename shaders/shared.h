@@ -29,24 +29,44 @@
 #define TERM_DIFFUSE 3u   // sum kd Ld max(0, L.N)
 #define TERM_SPECULAR 4u  // sum ks Ld (R.V or N.H)^n
 
-// Specialization constants: the light count, shading mode, interpolation, term and
-// whether the draw is textured are compiled into each pipeline. llvmpipe runs a loop with a uniform trip count lane by lane, several
-// times slower than the unrolled loop a constant count gives (docs/performance.md).
+// Specialization constants: the light count, shading mode, interpolation, term, the
+// draw's material maps and its alpha mode are compiled into each pipeline. llvmpipe runs
+// a loop with a uniform trip count lane by lane, several times slower than the unrolled
+// loop a constant count gives (docs/performance.md).
 #define SPEC_LIGHT_COUNT 0
 #define SPEC_SHADING_MODE 1
 #define SPEC_INTERPOLATION 2
 #define SPEC_TERM 3
-// 1 for the draws of a textured material, 0 for the rest: sampling costs llvmpipe a
-// compiled sampler per pipeline (about 90 ms on the first frame), which untextured
-// scenes need not pay.
-#define SPEC_TEXTURED 4
+// The maps the draw's material has, a bitmask of MAP_*; 0 for the rest: sampling costs
+// llvmpipe a compiled sampler per pipeline (about 90 ms on the first frame), which
+// untextured scenes need not pay. (Before the maps it was SPEC_TEXTURED, 0 or 1: a
+// material with only a base colour texture is still 1.)
+#define SPEC_MAPS 4
+#define SPEC_TEXTURED SPEC_MAPS
+#define MAP_BASE_COLOR 1u
+#define MAP_EMISSIVE 2u
+#define MAP_OCCLUSION 4u
+#define MAP_NORMAL 8u
+#define MAP_METALLIC_ROUGHNESS 16u
+// The draw's material's alpha mode (glTF alphaMode): ignored, a cutoff (fragments
+// below it discarded) or blended over what is behind (docs/scene_format.md, "Alpha").
+#define SPEC_ALPHA_MODE 5
+#define ALPHA_OPAQUE 0u
+#define ALPHA_MASK 1u
+#define ALPHA_BLEND 2u
 
 // Descriptor bindings: set 0 for the frame and the materials, set 1 for the draw's
-// texture (bound per draw; a shader that samples no texture need not declare it).
+// material's maps (bound per draw; a shader need declare only those it samples). An
+// absent map is a neutral 1x1 texel: white, or the flat normal (0.5, 0.5, 1).
 #define BINDING_FRAME 0
 #define BINDING_MATERIALS 1
+#define BINDING_MATERIAL_MAPS 2
 #define SET_TEXTURE 1
 #define BINDING_BASE_COLOR_TEXTURE 0
+#define BINDING_EMISSIVE_TEXTURE 1
+#define BINDING_OCCLUSION_TEXTURE 2
+#define BINDING_NORMAL_TEXTURE 3
+#define BINDING_METALLIC_ROUGHNESS_TEXTURE 4
 
 // The shader playground's sets (docs/cli.md, "Shader playground"): set 2 is the user's,
 // its Params block at binding 0 and `--texture` images at bindings 1 and up; set 3 is
@@ -65,6 +85,8 @@
 #define LOCATION_NORMAL 1
 #define LOCATION_TEXCOORD 2
 #define LOCATION_COLOR 3
+#define LOCATION_TANGENT 4
+#define LOCATION_TEXCOORD1 5
 
 #ifdef __cplusplus
 #include <cstddef>
@@ -94,6 +116,25 @@ struct GpuMaterial {
     vec4 ka;  // a: 1 when ka follows kd, so the texel and vertex colour modulate it too
     vec4 kd;
     vec4 ks;  // rgb: ks, a: shininess n (the specular terms)
+};
+
+// How a material map is sampled: at the uv of its texCoord set through its
+// KHR_texture_transform, u' = dot(u.xyz, (uv, 1)) and v' = dot(v.xyz, (uv, 1)).
+struct GpuTextureMap {
+    vec4 u;  // xyz: uvTransform's first row; w: texCoord (0: TEXCOORD_0, 1: TEXCOORD_1)
+    vec4 v;  // xyz: uvTransform's second row; w: strength (normal scale, occlusion strength)
+};
+
+// What a material's maps need besides GpuMaterial (which stays four rows: phong.vert
+// passes it as a flat varying), by the same index.
+struct GpuMaterialMaps {
+    GpuTextureMap baseColor;
+    GpuTextureMap emissive;
+    GpuTextureMap occlusion;
+    GpuTextureMap normal;
+    GpuTextureMap metallicRoughness;
+    vec4 base;     // rgb: baseColorFactor's rgb (for the metallic-roughness map); a: alpha
+    vec4 factors;  // x: metallic, y: roughness (factors of the texel's B and G); z: alphaCutoff
 };
 
 struct FrameUniforms {
@@ -130,6 +171,8 @@ static_assert(offsetof(DrawPush, material) == 112);
 static_assert(offsetof(DrawPush, twoSided) == 116);
 static_assert(sizeof(GpuLight) == 64);
 static_assert(sizeof(GpuMaterial) == 64);
+static_assert(sizeof(GpuTextureMap) == 32);
+static_assert(sizeof(GpuMaterialMaps) == 192);
 static_assert(offsetof(FrameUniforms, counts) == 160);
 static_assert(offsetof(FrameUniforms, lights) == 176);
 static_assert(offsetof(FrameUniforms, time) == 176 + 64 * VKPHONG_MAX_LIGHTS);
@@ -149,7 +192,10 @@ layout(constant_id = SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 layout(constant_id = SPEC_SHADING_MODE) const uint SHADING_MODE = SHADING_DIFFUSE;
 layout(constant_id = SPEC_INTERPOLATION) const uint INTERPOLATION = INTERPOLATION_PHONG;
 layout(constant_id = SPEC_TERM) const uint TERM = TERM_ALL;
-layout(constant_id = SPEC_TEXTURED) const uint TEXTURED = 1u;
+layout(constant_id = SPEC_MAPS) const uint MAPS = MAP_BASE_COLOR;
+layout(constant_id = SPEC_ALPHA_MODE) const uint ALPHA_MODE = ALPHA_OPAQUE;
+// The constant's meaning before the other maps: 1 with a base colour texture.
+#define TEXTURED (MAPS & MAP_BASE_COLOR)
 
 layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
     FrameUniforms frame;
@@ -159,9 +205,17 @@ layout(set = 0, binding = BINDING_MATERIALS, std430) readonly buffer Materials {
     GpuMaterial materials[];
 };
 
-// The material's colour texture: a white texel where it has none. sRGB-encoded images
-// use an sRGB format, so sampling returns linear values.
+layout(set = 0, binding = BINDING_MATERIAL_MAPS, std430) readonly buffer MaterialMaps {
+    GpuMaterialMaps materialMaps[];
+};
+
+// The material's maps: a neutral texel where it has none. Colour images (base colour,
+// emissive) sampled as their format says (sRGB-decoded or as stored); data maps as stored.
 layout(set = SET_TEXTURE, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D baseColorTexture;
+layout(set = SET_TEXTURE, binding = BINDING_EMISSIVE_TEXTURE) uniform sampler2D emissiveTexture;
+layout(set = SET_TEXTURE, binding = BINDING_OCCLUSION_TEXTURE) uniform sampler2D occlusionTexture;
+layout(set = SET_TEXTURE, binding = BINDING_NORMAL_TEXTURE) uniform sampler2D normalTexture;
+layout(set = SET_TEXTURE, binding = BINDING_METALLIC_ROUGHNESS_TEXTURE) uniform sampler2D metallicRoughnessTexture;
 #endif
 
 #endif

@@ -2,8 +2,9 @@
 // build says otherwise: the files as shipped (and as compiled from source at run time)
 // have the full interface of docs/shaders.md. shaders/CMakeLists.txt also compiles lean
 // pairs, each without the varyings the fragment shader does not read for one
-// interpolation mode and texturing, because lavapipe stores every declared output of
-// every vertex (for a million vertices, tens of MiB and a tenth of the draw).
+// interpolation mode, texturing and vertex colouring, because lavapipe stores every
+// declared output of every vertex (for a million vertices, tens of MiB and a tenth of
+// the draw).
 #ifndef VKPHONG_VARYINGS_GLSL
 #define VKPHONG_VARYINGS_GLSL
 
@@ -13,12 +14,14 @@
 #ifndef VARY_GOURAUD      // gouraudColor (and gouraudTextured if VARY_TEXCOORD)
 #define VARY_GOURAUD 1
 #endif
-#ifndef VARY_TEXCOORD     // texcoord
+#ifndef VARY_TEXCOORD     // texcoord, texcoord1 (and with VARY_LIT the tangent): the maps
 #define VARY_TEXCOORD 1
 #endif
-// With VARY_LIT: the flat material (locations 2..5) if 1; if 0, the flat vertex colour
-// alone at location 2, the fragment shader reading the material from the buffer: one
-// interpolated input per triangle where the material takes four.
+#ifndef VARY_COLOR        // vertexColor, interpolated: a mesh with vertex colours
+#define VARY_COLOR 1
+#endif
+// With VARY_LIT: the flat material (locations 2..5) if 1; if 0, the fragment shader
+// reads the material from the buffer itself: no flat input where the material takes four.
 #ifndef VARY_MATERIAL
 #define VARY_MATERIAL 1
 #endif

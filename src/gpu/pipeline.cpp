@@ -67,20 +67,29 @@ VkPipelineMultisampleStateCreateInfo multisampleState(VkSampleCountFlagBits samp
     return multisample;
 }
 
-// The nearest surface wins and is written.
-VkPipelineDepthStencilStateCreateInfo depthLess() {
+// The nearest surface wins and is written (blended surfaces are tested only).
+VkPipelineDepthStencilStateCreateInfo depthLess(bool write) {
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_TRUE;
+    depth.depthWriteEnable = write ? VK_TRUE : VK_FALSE;
     depth.depthCompareOp = VK_COMPARE_OP_LESS;
     return depth;
 }
 
-// No blending: the fragment's colour replaces all four channels.
-VkPipelineColorBlendAttachmentState writeAllChannels() {
+// No blending: the fragment's colour replaces all four channels. Blending: rgb becomes
+// a src + (1 - a) dst, and alpha stays the image's (0 src + 1 dst).
+VkPipelineColorBlendAttachmentState writeAllChannels(bool blend) {
     VkPipelineColorBlendAttachmentState blendAttachment{};
     blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                      VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    if (!blend) return blendAttachment;
+    blendAttachment.blendEnable = VK_TRUE;
+    blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blendAttachment.colorBlendOp = VK_BLEND_OP_ADD;
+    blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
     return blendAttachment;
 }
 
@@ -121,8 +130,8 @@ UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc) {
     const VkPipelineViewportStateCreateInfo viewport = oneViewport();
     const VkPipelineRasterizationStateCreateInfo raster = filledPolygons();
     const VkPipelineMultisampleStateCreateInfo multisample = multisampleState(desc.samples);
-    const VkPipelineDepthStencilStateCreateInfo depth = depthLess();
-    const VkPipelineColorBlendAttachmentState blendAttachment = writeAllChannels();
+    const VkPipelineDepthStencilStateCreateInfo depth = depthLess(!desc.blend);
+    const VkPipelineColorBlendAttachmentState blendAttachment = writeAllChannels(desc.blend);
     const VkPipelineColorBlendStateCreateInfo blend = colorBlendState(&blendAttachment);
     const VkPipelineDynamicStateCreateInfo dynamic = dynamicState();
     const VkPipelineRenderingCreateInfo rendering = renderingFormats(desc);

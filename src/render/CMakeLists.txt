@@ -4,6 +4,9 @@ add_library(vkphong_render STATIC
   frame.cpp
   scene_buffers.cpp
   scene_textures.cpp
+  material_maps.cpp
+  mesh_tangents.cpp
+  draw_order.cpp
   renderer.cpp
   program_cache.cpp
   builtin_variants.cpp

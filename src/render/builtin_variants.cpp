@@ -6,14 +6,23 @@
 #include "phong.vert.h"
 #include "phong_gouraud.frag.h"
 #include "phong_gouraud.vert.h"
+#include "phong_gouraud_colored.frag.h"
+#include "phong_gouraud_colored.vert.h"
 #include "phong_gouraud_textured.frag.h"
 #include "phong_gouraud_textured.vert.h"
+#include "phong_gouraud_textured_colored.frag.h"
+#include "phong_gouraud_textured_colored.vert.h"
 #include "phong_lit.frag.h"
 #include "phong_lit.vert.h"
+#include "phong_lit_colored.frag.h"
+#include "phong_lit_colored.vert.h"
 #include "phong_lit_textured.frag.h"
 #include "phong_lit_textured.vert.h"
+#include "phong_lit_textured_colored.frag.h"
+#include "phong_lit_textured_colored.vert.h"
 
 #include <algorithm>
+#include <array>
 #include <iterator>
 
 namespace vkphong::render {
@@ -40,13 +49,18 @@ bool isBuiltinPair(std::span<const uint32_t> vertex, std::span<const uint32_t> f
     return same(vertex, phong_vert_spv) && same(fragment, phong_frag_spv);
 }
 
-ShaderWords leanBuiltinPair(bool gouraud, bool textured) {
-    if (gouraud) {
-        return textured ? pair(phong_gouraud_textured_vert_spv, phong_gouraud_textured_frag_spv)
-                        : pair(phong_gouraud_vert_spv, phong_gouraud_frag_spv);
-    }
-    return textured ? pair(phong_lit_textured_vert_spv, phong_lit_textured_frag_spv)
-                    : pair(phong_lit_vert_spv, phong_lit_frag_spv);
+ShaderWords leanBuiltinPair(bool gouraud, bool textured, bool colored) {
+    // By gouraud * 4 + textured * 2 + colored, as shaders/CMakeLists.txt names them.
+    static const std::array<ShaderWords, 8> pairs{
+        pair(phong_lit_vert_spv, phong_lit_frag_spv),
+        pair(phong_lit_colored_vert_spv, phong_lit_colored_frag_spv),
+        pair(phong_lit_textured_vert_spv, phong_lit_textured_frag_spv),
+        pair(phong_lit_textured_colored_vert_spv, phong_lit_textured_colored_frag_spv),
+        pair(phong_gouraud_vert_spv, phong_gouraud_frag_spv),
+        pair(phong_gouraud_colored_vert_spv, phong_gouraud_colored_frag_spv),
+        pair(phong_gouraud_textured_vert_spv, phong_gouraud_textured_frag_spv),
+        pair(phong_gouraud_textured_colored_vert_spv, phong_gouraud_textured_colored_frag_spv)};
+    return pairs[(gouraud ? 4 : 0) + (textured ? 2 : 0) + (colored ? 1 : 0)];
 }
 
 }  // namespace vkphong::render

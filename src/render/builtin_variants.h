@@ -1,7 +1,7 @@
 // The lean built-in shader pairs (shaders/varyings.glsl, shaders/CMakeLists.txt): the
 // built-in phong.vert and phong.frag compiled without the varyings phong.frag does not
-// read for one interpolation mode and texturing (and, for Phong and flat, with the flat
-// vertex colour in place of the flat material, which phong.frag then reads itself).
+// read for one interpolation mode, texturing and vertex colouring (and, for Phong and
+// flat, without the flat material, which phong.frag then reads itself).
 // lavapipe stores every declared vertex output of every vertex, so on a million vertices
 // the full interface costs tens of MiB and a tenth of the draw; the image is the same.
 #pragma once
@@ -21,7 +21,7 @@ struct ShaderWords {
 bool isBuiltinPair(std::span<const uint32_t> vertex, std::span<const uint32_t> fragment);
 
 // The lean pair for a pipeline: Gouraud interpolation or not (Phong and flat read the
-// same varyings), with a texture or not.
-ShaderWords leanBuiltinPair(bool gouraud, bool textured);
+// same varyings), with material maps or not, with vertex colours or not.
+ShaderWords leanBuiltinPair(bool gouraud, bool textured, bool colored);
 
 }  // namespace vkphong::render

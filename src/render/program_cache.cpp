@@ -9,16 +9,17 @@ namespace vkphong::render {
 
 ProgramKey programKey(const shader::FrameUniforms& frame) {
     // counts = (lights, mode, interpolation, term).
-    return {frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w, false};
+    return {frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w};
 }
 
 std::vector<uint32_t> specialization(const ProgramKey& key) {
-    std::vector<uint32_t> values(SPEC_TEXTURED + 1);
+    std::vector<uint32_t> values(SPEC_ALPHA_MODE + 1);
     values[SPEC_LIGHT_COUNT] = key.lightCount;
     values[SPEC_SHADING_MODE] = key.mode;
     values[SPEC_INTERPOLATION] = key.interpolation;
     values[SPEC_TERM] = key.term;
-    values[SPEC_TEXTURED] = key.textured ? 1u : 0u;
+    values[SPEC_MAPS] = key.maps;
+    values[SPEC_ALPHA_MODE] = key.alphaMode;
     return values;
 }
 
@@ -36,12 +37,12 @@ ProgramCache::Program ProgramCache::makeProgram(const ShaderCode& shaders) const
 
 // The lean pair for `key` (builtin_variants.h), its modules made on first use.
 const ProgramCache::ModulePair& ProgramCache::leanModules(const ProgramKey& key) {
-    const bool gouraud = key.interpolation == INTERPOLATION_GOURAUD;
-    auto found = leanModules_.find({gouraud, key.textured});
+    const LeanChoice choice{key.interpolation == INTERPOLATION_GOURAUD, key.maps != 0, key.colored};
+    auto found = leanModules_.find(choice);
     if (found == leanModules_.end()) {
-        const ShaderWords words = leanBuiltinPair(gouraud, key.textured);
+        const ShaderWords words = leanBuiltinPair(choice.gouraud, choice.textured, choice.colored);
         ModulePair modules{gpu::makeShaderModule(device_, words.vertex), gpu::makeShaderModule(device_, words.fragment)};
-        found = leanModules_.emplace(std::pair{gouraud, key.textured}, std::move(modules)).first;
+        found = leanModules_.emplace(choice, std::move(modules)).first;
     }
     return found->second;
 }
@@ -51,10 +52,13 @@ gpu::UniquePipeline ProgramCache::build(const Program& program, const ProgramKey
     gpu::PipelineDesc desc{modules.vertex.get(), modules.fragment.get(), target_.layout, program.vertexLayout,
                            target_.color,        target_.depth,          target_.samples};
     desc.specialization = specialization(key);
+    desc.blend = key.alphaMode == ALPHA_BLEND;
     return gpu::makeGraphicsPipeline(device_, desc);
 }
 
-VkPipeline ProgramCache::pipeline(const ProgramKey& key) {
+VkPipeline ProgramCache::pipeline(const ProgramKey& asked) {
+    ProgramKey key = asked;
+    if (!program_.lean) key.colored = false;  // only the lean pairs differ by it: one pipeline, not two
     lastKey_ = key;
     auto found = program_.pipelines.find(key);
     if (found == program_.pipelines.end()) found = program_.pipelines.emplace(key, build(program_, key)).first;

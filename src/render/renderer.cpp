@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "draw_order.h"
 #include "shader_interface_table.h"
 
 #include "gpu/buffer.h"
@@ -165,9 +166,11 @@ void Renderer::writeDescriptors() {
     for (const Slot& slot : slots_) {
         gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kFrameBinding), slot.uniforms.get());
         // With no scene there are no materials: a screen shader may not read them.
-        if (scene_)
-            gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kMaterialsBinding),
-                                       scene_->materials().get());
+        if (!scene_) continue;
+        gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kMaterialsBinding),
+                                   scene_->materials().get());
+        gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kMaterialMapsBinding),
+                                   scene_->materialMaps().get());
     }
 }
 
@@ -229,27 +232,33 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, scene_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
 
-    ProgramKey key = programKey(frame);
-    std::optional<bool> boundTextured;  // of the bound pipeline: looked up only when it changes
-    std::optional<VkDescriptorSet> boundTexture;
-    uint64_t next = 0;  // the list's triangles before this draw
-    for (const scene::Draw& draw : draws) {
+    const ProgramKey frameKey = programKey(frame);
+    std::optional<ProgramKey> boundKey;  // of the bound pipeline: looked up only when it changes
+    std::optional<VkDescriptorSet> boundMaps;
+    uint64_t next = 0;  // the list's triangles before this draw, in drawing order
+    const auto blended = [&](const scene::Draw& d) { return scene_->material(d.material).alphaMode == ALPHA_BLEND; };
+    const auto centre = [&](const scene::Draw& d) { return scene_->mesh(d.mesh).centre; };
+    for (const std::size_t index : drawOrder(draws, blended, centre, frame.view)) {
+        const scene::Draw& draw = draws[index];
         const MeshRange& mesh = scene_->mesh(draw.mesh);
         const uint64_t start = next;
         next += mesh.indexCount / 3;
         const uint64_t from = std::max(start, part.first), to = std::min(next, part.end);
         if (from >= to) continue;  // wholly in another part
-        const std::optional<uint32_t> textureIndex = scene_->texture(draw.material);
-        key.textured = textureIndex.has_value();
-        if (boundTextured != key.textured) {
+        ProgramKey key = frameKey;
+        key.maps = scene_->material(draw.material).maps;
+        key.alphaMode = scene_->material(draw.material).alphaMode;
+        key.colored = mesh.colored;
+        if (boundKey != key) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, programs_->pipeline(key));
-            boundTextured = key.textured;
+            boundKey = key;
         }
-        const VkDescriptorSet texture = textures_->set(textureIndex);
-        if (boundTexture != texture) {
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kTextureSet, 1,
-                                    &texture, 0, nullptr);
-            boundTexture = texture;
+        // Draws without maps share the neutral set: fewer binds, as before the maps.
+        const VkDescriptorSet maps = textures_->set(key.maps ? std::optional(draw.material) : std::nullopt);
+        if (boundMaps != maps) {
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kTextureSet, 1, &maps,
+                                    0, nullptr);
+            boundMaps = maps;
         }
         // A mirrored model matrix (det < 0) reverses the winding on screen.
         vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);

@@ -2,6 +2,8 @@
 
 #include "shader_interface_table.h"
 
+#include "render/material_maps.h"
+
 #include "gpu/texture_upload.h"
 
 #include <array>
@@ -21,6 +23,9 @@ VkSamplerAddressMode addressMode(scene::Wrap wrap) {
 VkFilter filter(scene::Filter f) { return f == scene::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
 
 constexpr std::array<std::uint8_t, 4> kWhite{255, 255, 255, 255};
+// A tangent-space normal of (0, 0, 1), as near as 8 bits get: what an absent normal map gives.
+constexpr std::array<std::uint8_t, 4> kFlatNormal{128, 128, 255, 255};
+constexpr uint32_t kNeutralImages = 2;  // images_[0] white, [1] the flat normal
 
 }  // namespace
 
@@ -44,19 +49,34 @@ VkSamplerCreateInfo samplerInfo(const scene::Sampler& s, uint32_t mipLevels) {
 }
 
 SceneTextures::SceneTextures(const gpu::Device& device, const scene::Scene& scene, VkDescriptorSetLayout layout) {
-    std::vector<gpu::TextureImage> uploads{{1, 1, kWhite, VK_FORMAT_R8G8B8A8_UNORM, false, "white"}};
+    std::vector<gpu::TextureImage> uploads{{1, 1, kWhite, VK_FORMAT_R8G8B8A8_UNORM, false, "white"},
+                                           {1, 1, kFlatNormal, VK_FORMAT_R8G8B8A8_UNORM, false, "flat normal"}};
     for (const scene::Texture& t : scene.textures) uploads.push_back(uploadOf(t));
     images_ = gpu::uploadTextures(device, uploads);
-
-    const gpu::Binding binding = descriptorBinding(kTextureBinding);
-    const auto count = static_cast<uint32_t>(uploads.size());
-    pool_ = gpu::makeDescriptorPool(device.get(), {&binding, 1}, count);
-    for (uint32_t i = 0; i < count; ++i) {
-        const scene::Sampler sampler = i == 0 ? scene::Sampler{} : scene.textures[i - 1].sampler;
+    for (uint32_t i = 0; i < uploads.size(); ++i) {
+        const scene::Sampler sampler = i < kNeutralImages ? scene::Sampler{} : scene.textures[i - kNeutralImages].sampler;
         const uint32_t levels = uploads[i].mipmaps ? gpu::mipLevelCount(uploads[i].width, uploads[i].height) : 1;
         samplers_.push_back(gpu::makeSampler(device.get(), samplerInfo(sampler, levels)));
-        sets_.push_back(gpu::allocateDescriptorSet(device.get(), pool_.get(), layout));
-        gpu::writeImageDescriptor(device.get(), sets_.back(), binding, images_[i].view(), samplers_.back().get());
+    }
+
+    std::vector<gpu::Binding> bindings;
+    for (const BindingRow& row : kMapBindings) bindings.push_back(descriptorBinding(row));
+    const auto sets = static_cast<uint32_t>(scene.materials.size() + 1);
+    pool_ = gpu::makeDescriptorPool(device.get(), bindings, sets);
+    writeSet(device, layout, bindings, scene::Material{});  // sets_[0]: no maps
+    for (const scene::Material& m : scene.materials) writeSet(device, layout, bindings, m);
+}
+
+// A set of every map binding: the material's image where it has the map, else a neutral one.
+void SceneTextures::writeSet(const gpu::Device& device, VkDescriptorSetLayout layout,
+                             std::span<const gpu::Binding> bindings, const scene::Material& material) {
+    sets_.push_back(gpu::allocateDescriptorSet(device.get(), pool_.get(), layout));
+    const auto maps = mapsOf(material);
+    for (std::size_t b = 0; b < maps.size(); ++b) {
+        const uint32_t neutral = kMapBindings[b].binding == BINDING_NORMAL_TEXTURE ? 1 : 0;
+        const uint32_t image = maps[b] ? maps[b]->texture + kNeutralImages : neutral;
+        gpu::writeImageDescriptor(device.get(), sets_.back(), bindings[b], images_.at(image).view(),
+                                  samplers_.at(image).get());
     }
 }
 

@@ -82,17 +82,38 @@ inline constexpr std::array kPushMembers{
 };
 
 inline constexpr uint32_t kDescriptorSet = 0;  // frame and materials: bound once per frame
-inline constexpr uint32_t kTextureSet = SET_TEXTURE;  // the texture: bound per draw
+inline constexpr uint32_t kTextureSet = SET_TEXTURE;  // the material's maps: bound per draw
 inline constexpr BindingRow kFrameBinding{
     "Frame", kDescriptorSet, BINDING_FRAME, glsl::DescriptorType::UniformBuffer, sizeof(shader::FrameUniforms), {}, kAllStages,
     "FrameUniforms: view, projection, eye, La, counts, lights, time, frame, resolution, mouse"};
 inline constexpr BindingRow kMaterialsBinding{
     "Materials", kDescriptorSet, BINDING_MATERIALS, glsl::DescriptorType::StorageBuffer, sizeof(shader::GpuMaterial), "materials",
     kAllStages, "GpuMaterial: ke, ka, kd, ks (a: shininess)"};
-inline constexpr BindingRow kTextureBinding{
-    "baseColorTexture", kTextureSet, BINDING_BASE_COLOR_TEXTURE, glsl::DescriptorType::CombinedImageSampler, 0, {},
-    VK_SHADER_STAGE_FRAGMENT_BIT, "sampler2D: the material's colour texture, linear values; white where it has none"};
-inline constexpr std::array kBindings{kFrameBinding, kMaterialsBinding, kTextureBinding};
+inline constexpr BindingRow kMaterialMapsBinding{
+    "MaterialMaps", kDescriptorSet, BINDING_MATERIAL_MAPS, glsl::DescriptorType::StorageBuffer,
+    sizeof(shader::GpuMaterialMaps), "materialMaps", kAllStages,
+    "GpuMaterialMaps: each map's texCoord, uv transform and strength; base colour factor, alpha, metallic, roughness, cutoff"};
+// The material's maps, one combined image sampler each (render/scene_textures.h).
+constexpr BindingRow mapBinding(std::string_view name, uint32_t binding, std::string_view what) {
+    return {name, kTextureSet, binding, glsl::DescriptorType::CombinedImageSampler, 0, {}, VK_SHADER_STAGE_FRAGMENT_BIT,
+            what};
+}
+inline constexpr BindingRow kTextureBinding = mapBinding(
+    "baseColorTexture", BINDING_BASE_COLOR_TEXTURE, "sampler2D: the base colour map (scales kd, alpha); white where it has none");
+inline constexpr BindingRow kEmissiveTextureBinding = mapBinding(
+    "emissiveTexture", BINDING_EMISSIVE_TEXTURE, "sampler2D: the emissive map (scales ke); white where it has none");
+inline constexpr BindingRow kOcclusionTextureBinding = mapBinding(
+    "occlusionTexture", BINDING_OCCLUSION_TEXTURE, "sampler2D: the occlusion map (r scales ka La); white where it has none");
+inline constexpr BindingRow kNormalTextureBinding = mapBinding(
+    "normalTexture", BINDING_NORMAL_TEXTURE, "sampler2D: the tangent-space normal map; (0.5, 0.5, 1) where it has none");
+inline constexpr BindingRow kMetallicRoughnessTextureBinding =
+    mapBinding("metallicRoughnessTexture", BINDING_METALLIC_ROUGHNESS_TEXTURE,
+               "sampler2D: G roughness, B metallic (kd, ks, n); white where it has none");
+inline constexpr std::array kMapBindings{kTextureBinding, kEmissiveTextureBinding, kOcclusionTextureBinding,
+                                         kNormalTextureBinding, kMetallicRoughnessTextureBinding};
+inline constexpr std::array kBindings{kFrameBinding,           kMaterialsBinding,     kMaterialMapsBinding,
+                                      kTextureBinding,         kEmissiveTextureBinding, kOcclusionTextureBinding,
+                                      kNormalTextureBinding,   kMetallicRoughnessTextureBinding};
 
 // The shader playground's (docs/cli.md, "Shader playground"): the user's set, which a
 // custom shader may declare, and the post pass's input, which only a --post shader reads.
@@ -121,8 +142,12 @@ inline constexpr std::array kAttributes{
                  "object space, unit length"},
     AttributeRow{"texcoord", LOCATION_TEXCOORD, "vec2", VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv),
                  "TEXCOORD_0: (0, 0) is the image's top-left corner"},
-    AttributeRow{"color", LOCATION_COLOR, "vec3", VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, color),
-                 "vertex colour, linear RGB (white where the model has none); multiplies kd"},
+    AttributeRow{"color", LOCATION_COLOR, "vec4", VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, color),
+                 "vertex colour, linear RGBA (white where the model has none): rgb multiplies kd, a the alpha"},
+    AttributeRow{"tangent", LOCATION_TANGENT, "vec4", VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent),
+                 "TANGENT: xyz along +u, w the bitangent's sign; all 0 where the model has none"},
+    AttributeRow{"texcoord1", LOCATION_TEXCOORD1, "vec2", VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv1),
+                 "TEXCOORD_1, for a map whose texCoord is 1"},
 };
 
 inline constexpr OutputRow kColorOutput{"color", 0, "vec4", "the colour attachment, 8-bit UNORM, must be written"};

@@ -94,13 +94,16 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     EXPECT_EQ(iface.descriptors[1].members[0].name, "materials");
     EXPECT_EQ(iface.descriptors[1].members[0].arrayStride, 64u);
 
-    ASSERT_EQ(iface.inputs.size(), 4u);  // gl_VertexIndex and friends are left out
+    ASSERT_EQ(iface.inputs.size(), 6u);  // gl_VertexIndex and friends are left out
     EXPECT_EQ(iface.inputs[0].name, "inPosition");
     EXPECT_EQ(iface.inputs[0].type, "vec3");
     EXPECT_EQ(iface.inputs[1].location, 1u);
     EXPECT_EQ(iface.inputs[2].name, "inTexcoord");
     EXPECT_EQ(iface.inputs[2].type, "vec2");
     EXPECT_EQ(iface.inputs[3].location, 3u);
+    EXPECT_EQ(iface.inputs[3].type, "vec4");  // RGBA
+    EXPECT_EQ(iface.inputs[4].name, "inTangent");
+    EXPECT_EQ(iface.inputs[5].name, "inTexcoord1");
     const auto material = std::find_if(iface.outputs.begin(), iface.outputs.end(),
                                        [](const glsl::StageVariable& v) { return v.name == "material"; });
     ASSERT_NE(material, iface.outputs.end());
@@ -114,10 +117,13 @@ TEST_F(ShaderInterface, hostSideComesFromSharedHsCppTypes) {
     ASSERT_EQ(host.push.size(), 4u);
     EXPECT_EQ(host.push[2].offset, 112u);
     EXPECT_EQ(host.push[3].offset, 116u);
-    ASSERT_EQ(host.descriptors.size(), 3u + 1u + 8u + 2u) << "the scene's, Params, 8 user textures, the post pass's";
-    EXPECT_EQ(host.descriptors[2].set, 1u);
-    EXPECT_EQ(host.descriptors[2].binding, 0u);
-    EXPECT_EQ(host.descriptors[2].type, glsl::DescriptorType::CombinedImageSampler);
+    ASSERT_EQ(host.descriptors.size(), 3u + 5u + 1u + 8u + 2u)
+        << "the scene's buffers, its 5 maps, Params, 8 user textures, the post pass's";
+    EXPECT_EQ(host.descriptors[2].members.at(0).arrayStride, 192u);  // GpuMaterialMaps
+    EXPECT_EQ(host.descriptors[3].set, 1u);
+    EXPECT_EQ(host.descriptors[3].binding, 0u);
+    EXPECT_EQ(host.descriptors[3].type, glsl::DescriptorType::CombinedImageSampler);
+    EXPECT_EQ(host.descriptors[7].binding, 4u);
     EXPECT_EQ(host.descriptors[0].size, 720u);
     EXPECT_EQ(host.descriptors[1].members.at(0).arrayStride, 64u);
 }
@@ -185,13 +191,17 @@ TEST_F(ShaderInterface, storageBufferWhereTheHostBindsAUniformBufferIsRefusedNam
 
 TEST_F(ShaderInterface, samplerAtABindingTheHostDoesNotHaveIsRefused) {
     const auto result = compile("tex.frag", kHeader + kColor +
-                                                "layout(set = 0, binding = 2) uniform sampler2D tex;\n"
+                                                "layout(set = 0, binding = 3) uniform sampler2D tex;\n"
                                                 "void main() { outColor = texture(tex, vec2(0.5)); }\n");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
     EXPECT_EQ(result.errors[0], (dir / "tex.frag").string() +
-                                    ": descriptor set 0 binding 2 (combined image sampler \"tex\") does not exist on "
+                                    ": descriptor set 0 binding 3 (combined image sampler \"tex\") does not exist on "
                                     "the host (host: set 0 binding 0 uniform buffer Frame, set 0 binding 1 storage "
-                                    "buffer Materials, set 1 binding 0 combined image sampler baseColorTexture, set 2 binding 0 "
+                                    "buffer Materials, set 0 binding 2 storage buffer MaterialMaps, set 1 binding 0 "
+                                    "combined image sampler baseColorTexture, set 1 binding 1 combined image sampler "
+                                    "emissiveTexture, set 1 binding 2 combined image sampler occlusionTexture, set 1 "
+                                    "binding 3 combined image sampler normalTexture, set 1 binding 4 combined image "
+                                    "sampler metallicRoughnessTexture, set 2 binding 0 "
                                     "uniform buffer Params, set 2 bindings 1-8 combined image sampler (the shader's "
                                     "name), set 3 binding 0 combined image sampler postColor, set 3 binding 1 "
                                     "combined image sampler postDepth)");
@@ -219,12 +229,13 @@ TEST_F(ShaderInterface, otherSetsArraysOversizedBlocksAndWrongStridesAreRefused)
 TEST_F(ShaderInterface, vertexInputTheHostDoesNotProvideIsRefused) {
     const auto result = compile("uv.vert", kHeader +
                                                "layout(location = 0) in vec3 inPosition;\n"
-                                               "layout(location = 5) in vec2 uv;\n"
+                                               "layout(location = 6) in vec2 uv;\n"
                                                "void main() { gl_Position = vec4(inPosition + vec3(uv, 0.0), 1.0); }\n");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
     EXPECT_EQ(result.errors[0], (dir / "uv.vert").string() +
-                                    ": vertex input \"uv\" at location 5 does not exist (host: location 0 vec3 "
-                                    "position, location 1 vec3 normal, location 2 vec2 texcoord, location 3 vec3 color)");
+                                    ": vertex input \"uv\" at location 6 does not exist (host: location 0 vec3 "
+                                    "position, location 1 vec3 normal, location 2 vec2 texcoord, location 3 vec4 color, "
+                                    "location 4 vec4 tangent, location 5 vec2 texcoord1)");
 }
 
 TEST_F(ShaderInterface, vertexInputsReadAsFloatVectorsPassAndIntegersAreRefused) {
@@ -288,7 +299,7 @@ TEST_F(ShaderInterface, fragmentInputsMustBeWrittenByTheVertexShader) {
     const auto vert = builtin("phong.vert");
     const auto frag = compile("v.frag", kHeader + kColor +
                                             "layout(location = 1) in vec4 worldNormal;\n"
-                                            "layout(location = 9) in vec3 tangent;\n"
+                                            "layout(location = 12) in vec3 tangent;\n"
                                             "void main() { outColor = worldNormal + vec4(tangent, 0.0); }\n");
     ASSERT_TRUE(frag.ok()) << allErrors(frag);  // the host's interface is fine
     const std::vector<std::string> errors =
@@ -298,7 +309,7 @@ TEST_F(ShaderInterface, fragmentInputsMustBeWrittenByTheVertexShader) {
                              ": fragment input \"worldNormal\" at location 1 is vec4, phong.vert writes vec3 "
                              "worldNormal there");
     EXPECT_EQ(errors[1].rfind((dir / "v.frag").string() +
-                                  ": fragment input \"tangent\" at location 9 is not written by phong.vert (it writes "
+                                  ": fragment input \"tangent\" at location 12 is not written by phong.vert (it writes "
                                   "location 0 vec3 worldPosition, location 1 vec3 worldNormal, locations 2-5 "
                                   "GpuMaterial material",
                               0),
@@ -308,7 +319,7 @@ TEST_F(ShaderInterface, fragmentInputsMustBeWrittenByTheVertexShader) {
 
 TEST_F(ShaderInterface, refusedShaderThrowsShaderErrorWithTheMessage) {
     const fs::path file = write("tex.frag", kHeader + kColor +
-                                                "layout(set = 0, binding = 2) uniform sampler2D tex;\n"
+                                                "layout(set = 0, binding = 3) uniform sampler2D tex;\n"
                                                 "void main() { outColor = texture(tex, vec2(0.5)); }\n");
     try {
         compileGlslFileOrThrow(file);

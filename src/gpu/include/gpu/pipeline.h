@@ -26,6 +26,9 @@ struct PipelineDesc {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     // Values of specialization constants 0, 1, 2, ... (32-bit each), for both stages.
     std::vector<uint32_t> specialization;
+    // Blended over what is drawn: colour mixed by the fragment's alpha (src-alpha,
+    // one-minus-src-alpha), the image's alpha kept, depth tested but not written.
+    bool blend = false;
 };
 
 UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc);

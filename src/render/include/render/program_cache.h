@@ -1,6 +1,6 @@
 // The pipelines a Renderer draws with and the shader modules they are built from: the
 // given pair's, or, when the given pair is the built-in one, the lean built-in pair for
-// each pipeline's interpolation and texturing (builtin_variants.h). Each is built on
+// each pipeline's interpolation, texturing and vertex colouring (builtin_variants.h). Each is built on
 // first use and kept, so a mode switch in the viewer costs nothing after the first.
 #pragma once
 
@@ -26,19 +26,23 @@ struct ShaderCode {
 };
 ShaderCode builtinShaders();  // shaders/phong.vert and phong.frag, built in
 
-// What a pipeline is specialised for: the frame's counts and the draw's texturing, the
-// specialization constants SPEC_LIGHT_COUNT .. SPEC_TEXTURED of shaders/shared.h.
+// What a pipeline is specialised for: the frame's counts and the draw's maps and alpha
+// mode, the specialization constants SPEC_LIGHT_COUNT .. SPEC_ALPHA_MODE of
+// shaders/shared.h; and whether the draw's mesh has vertex colours, which only picks the
+// lean pair (no constant: the full pair reads them either way).
 struct ProgramKey {
     uint32_t lightCount = 0;
     uint32_t mode = 0;           // SHADING_*
     uint32_t interpolation = 0;  // INTERPOLATION_*
     uint32_t term = 0;           // TERM_*
-    bool textured = false;
+    uint32_t maps = 0;           // MAP_* bits
+    uint32_t alphaMode = 0;      // ALPHA_*: blending also sets the pipeline's blend and depth writes
+    bool colored = false;
 
     auto operator<=>(const ProgramKey&) const = default;
 };
 
-// The key of a frame's draws (FrameUniforms::counts), untextured.
+// The key of a frame's draws (FrameUniforms::counts), without maps, opaque, uncoloured.
 ProgramKey programKey(const shader::FrameUniforms& frame);
 
 // The specialization constants' values, by constant id (SPEC_*).
@@ -63,6 +67,10 @@ public:
     void setShaders(const ShaderCode& shaders);
 
 private:
+    struct LeanChoice {
+        bool gouraud, textured, colored;
+        auto operator<=>(const LeanChoice&) const = default;
+    };
     struct ModulePair {
         gpu::UniqueShaderModule vertex, fragment;
     };
@@ -82,7 +90,7 @@ private:
     VkDevice device_;
     PipelineTarget target_;
     bool leanBuiltins_;
-    std::map<std::pair<bool, bool>, ModulePair> leanModules_;  // by (Gouraud, textured), made on first use
+    std::map<LeanChoice, ModulePair> leanModules_;  // made on first use
     Program program_;
     std::optional<ProgramKey> lastKey_;  // the last pipeline asked for
 };

@@ -1,6 +1,6 @@
 // The scene's meshes and materials on the GPU: all meshes in one vertex and one
-// index buffer, each mesh a range; materials in a storage buffer the fragment
-// shader indexes with the push constant's material index.
+// index buffer, each mesh a range; materials in two storage buffers (GpuMaterial and
+// GpuMaterialMaps) the shaders index with the push constant's material index.
 #pragma once
 
 #include "gpu/buffer.h"
@@ -17,6 +17,14 @@ struct MeshRange {
     uint32_t indexCount = 0;
     int32_t vertexOffset = 0;
     bool twoSided = false;
+    bool colored = false;     // some vertex's colour is not white: the draw reads vertex colours
+    glm::vec3 centre{0.0f};   // of the mesh's bounds, object space (the blended draws' order)
+};
+
+// What the pipeline of a material's draws is specialised for.
+struct MaterialState {
+    uint32_t maps = 0;       // MAP_* of shaders/shared.h
+    uint32_t alphaMode = 0;  // ALPHA_*
 };
 
 class SceneBuffers {
@@ -29,16 +37,17 @@ public:
     const gpu::Buffer& vertices() const { return vertices_; }
     const gpu::Buffer& indices() const { return indices_; }
     const gpu::Buffer& materials() const { return materials_; }
+    const gpu::Buffer& materialMaps() const { return materialMaps_; }
     const MeshRange& mesh(uint32_t index) const { return ranges_.at(index); }
-    // The texture (index into Scene::textures) of material `index`, if it has one.
-    std::optional<uint32_t> texture(uint32_t material) const { return textures_.at(material); }
+    const MaterialState& material(uint32_t material) const { return states_.at(material); }
 
 private:
     std::vector<MeshRange> ranges_;
-    std::vector<std::optional<uint32_t>> textures_;  // by material
+    std::vector<MaterialState> states_;  // by material
     gpu::Buffer vertices_;
     gpu::Buffer indices_;
     gpu::Buffer materials_;
+    gpu::Buffer materialMaps_;
 };
 
 }  // namespace vkphong::render

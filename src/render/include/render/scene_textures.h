@@ -1,6 +1,7 @@
 // The scene's textures on the GPU: one image (with its mip chain) and sampler per
-// scene::Texture, plus a 1x1 white texture for materials without one, and a descriptor
-// set (set kTextureSet) for each that a draw binds.
+// scene::Texture, plus neutral 1x1 texels (white; the flat normal) for the maps a
+// material lacks, and a descriptor set (set kTextureSet, one binding per map) for each
+// material, which its draws bind.
 #pragma once
 
 #include "gpu/descriptors.h"
@@ -10,6 +11,7 @@
 #include "scene/scene.h"
 
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace vkphong::render {
@@ -19,11 +21,15 @@ public:
     // `layout`: set kTextureSet's layout, as the pipeline layout holds it.
     SceneTextures(const gpu::Device& device, const scene::Scene& scene, VkDescriptorSetLayout layout);
 
-    // The set to bind for a material's texture; the white texture's for none.
-    VkDescriptorSet set(std::optional<uint32_t> texture) const { return sets_.at(texture ? *texture + 1 : 0); }
+    // The set to bind for a material's draws (an index into Scene::materials); none:
+    // every binding neutral.
+    VkDescriptorSet set(std::optional<uint32_t> material) const { return sets_.at(material ? *material + 1 : 0); }
 
 private:
-    std::vector<gpu::Image> images_;  // [0]: white; then Scene::textures in order
+    void writeSet(const gpu::Device& device, VkDescriptorSetLayout layout, std::span<const gpu::Binding> bindings,
+                  const scene::Material& material);
+
+    std::vector<gpu::Image> images_;  // [0]: white, [1]: the flat normal; then Scene::textures in order
     std::vector<gpu::UniqueSampler> samplers_;
     gpu::UniqueDescriptorPool pool_;
     std::vector<VkDescriptorSet> sets_;
