@@ -338,6 +338,9 @@ TEST_F(ShaderInterface, templatesRenderTheBuiltInDiffuseImage) {
     RenderRequest templates;
     templates.shaders = {compileGlslFileOrThrow(glsl::builtinShaderDir() / "template.vert"),
                          compileGlslFileOrThrow(glsl::builtinShaderDir() / "template.frag")};
+    // What template.vert reads, as the command line's reflection gives it: fed no other attribute.
+    templates.shaders.vertexInputs = std::vector<uint32_t>{LOCATION_POSITION, LOCATION_NORMAL, LOCATION_TEXCOORD,
+                                                           LOCATION_COLOR};
     const Pixels expected = renderJson(text.json());  // built-in, diffuse
     const Pixels actual = renderJson(text.json(), templates);
     EXPECT_NE(expected.center(), glm::ivec3(28, 51, 107));  // the box covers the centre
