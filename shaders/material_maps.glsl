@@ -11,29 +11,37 @@ bool hasMap(uint bit) {
     return (MAPS & bit) != 0u;
 }
 
-// The uv `map` is sampled at: TEXCOORD_0 or _1 as its texCoord says, through its
-// KHR_texture_transform (the identity without one).
-vec2 mapUv(GpuTextureMap map, vec2 uv0, vec2 uv1) {
-    vec3 uv = vec3(map.u.w == 1.0 ? uv1 : uv0, 1.0);
-    return vec2(dot(map.u.xyz, uv), dot(map.v.xyz, uv));
+// `map` sampled at the uv of its texCoord set through its KHR_texture_transform (the
+// identity without one). The level of detail comes from the varyings' own derivatives
+// carried through the transform's linear part, not from derivatives of the transformed
+// uv: lavapipe's helper lanes (the 2x2 quad's pixels outside the triangle) read the
+// MaterialMaps buffer as zeros, so along every triangle edge those would pick a wrong
+// mip level, a line of wrong texels.
+vec4 sampleMap(sampler2D image, GpuTextureMap map, vec2 uv0, vec2 uv1) {
+    vec2 dx0 = dFdx(uv0), dy0 = dFdy(uv0), dx1 = dFdx(uv1), dy1 = dFdy(uv1);
+    bool second = map.u.w == 1.0;
+    vec3 uv = vec3(second ? uv1 : uv0, 1.0);
+    mat2 linear = mat2(map.u.x, map.v.x, map.u.y, map.v.y);  // columns: d(uv')/du, d(uv')/dv
+    return textureGrad(image, vec2(dot(map.u.xyz, uv), dot(map.v.xyz, uv)), linear * (second ? dx1 : dx0),
+                       linear * (second ? dy1 : dy0));
 }
 
 // The base colour texel: rgb scales kd (and ka following it), a the alpha.
 vec4 baseColorTexel(vec2 uv0, vec2 uv1) {
     if (!hasMap(MAP_BASE_COLOR)) return vec4(1.0);
-    return texture(baseColorTexture, mapUv(materialMaps[draw.material].baseColor, uv0, uv1));
+    return sampleMap(baseColorTexture, materialMaps[draw.material].baseColor, uv0, uv1);
 }
 
 // glTF's occlusion rule: 1 + strength (r - 1), 1 where there is no map.
 float occlusionFactor(vec2 uv0, vec2 uv1) {
     if (!hasMap(MAP_OCCLUSION)) return 1.0;
     GpuTextureMap map = materialMaps[draw.material].occlusion;
-    return 1.0 + map.v.w * (texture(occlusionTexture, mapUv(map, uv0, uv1)).r - 1.0);
+    return 1.0 + map.v.w * (sampleMap(occlusionTexture, map, uv0, uv1).r - 1.0);
 }
 
 vec3 emissiveTexel(vec2 uv0, vec2 uv1) {
     if (!hasMap(MAP_EMISSIVE)) return vec3(1.0);
-    return texture(emissiveTexture, mapUv(materialMaps[draw.material].emissive, uv0, uv1)).rgb;
+    return sampleMap(emissiveTexture, materialMaps[draw.material].emissive, uv0, uv1).rgb;
 }
 
 // The Blinn-Phong exponent with the width of the Beckmann distribution for glTF's
@@ -50,7 +58,7 @@ float shininessForRoughness(float roughness) {
 GpuMaterial withMetallicRoughness(GpuMaterial m, vec2 uv0, vec2 uv1) {
     if (!hasMap(MAP_METALLIC_ROUGHNESS)) return m;
     GpuMaterialMaps maps = materialMaps[draw.material];
-    vec3 texel = texture(metallicRoughnessTexture, mapUv(maps.metallicRoughness, uv0, uv1)).rgb;
+    vec3 texel = sampleMap(metallicRoughnessTexture, maps.metallicRoughness, uv0, uv1).rgb;
     float metallic = maps.factors.x * texel.b, roughness = maps.factors.y * texel.g;
     m.kd.rgb = maps.base.rgb * (1.0 - 0.5 * metallic);
     if (m.ka.a == 1.0) m.ka.rgb = m.kd.rgb;
@@ -75,7 +83,7 @@ GpuMaterial mappedMaterial(GpuMaterial m, vec4 color, vec3 base, vec2 uv0, vec2 
 vec3 normalMapped(vec3 N, vec4 tangent, vec2 uv0, vec2 uv1) {
     if (!hasMap(MAP_NORMAL) || dot(tangent.xyz, tangent.xyz) == 0.0) return N;
     GpuTextureMap map = materialMaps[draw.material].normal;
-    vec3 t = texture(normalTexture, mapUv(map, uv0, uv1)).rgb * 2.0 - 1.0;
+    vec3 t = sampleMap(normalTexture, map, uv0, uv1).rgb * 2.0 - 1.0;
     t.xy *= map.v.w;
     vec3 T = normalize(tangent.xyz - N * dot(N, tangent.xyz));
     vec3 B = cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);

@@ -3,9 +3,10 @@
 // to the normal, and the sign that makes cross(N, T) w point up the image (-dP/dv: uv's v
 // runs down it), glTF's convention. Lengyel's method: MikkTSpace's frame wherever a
 // vertex's triangles agree, which is every vertex of a mesh whose UVs are not mirrored or
-// split around it. Per-fragment derivatives would need no pass over the mesh, but
-// lavapipe's derivatives are wrong in the 2x2 quads a triangle's edge cuts, which shows
-// as a line of wrong pixels along every edge.
+// split around it. A frame from per-fragment derivatives of position and uv would need
+// no pass over the mesh, but it is constant per triangle (faceted on a curved mesh) and
+// on lavapipe it drew a line of wrong pixels along every triangle edge (the helper lanes
+// of the quads an edge cuts read the map's uv transform from the buffer as zeros).
 #pragma once
 
 #include "scene/mesh.h"

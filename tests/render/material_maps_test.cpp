@@ -156,6 +156,24 @@ TEST_F(MaterialMaps, textureTransformMovesTexelsWhereTheFormulaSays) {
     EXPECT_GT(checked, 60);
 }
 
+TEST_F(MaterialMaps, pixelsAlongATrianglesEdgeSampleTheRightMipLevel) {
+    // Magnified 32 times: level 0 everywhere. A wrong level of detail in the 2x2 quads
+    // the diagonal cuts (the helper lanes' uv) would show the 1x1 level's mean there.
+    scene::Material m = diffuseOnly(glm::vec3(1.0f));
+    m.texture = map(0);
+    scene::Scene s = squareScene({square()}, {m});
+    s.textures = {texture(2, 2, kTexels)};
+    s.textures[0].sampler.mipmaps = true;
+    s.textures[0].sampler.min = scene::Filter::Linear;
+    const Pixels p = renderScene(s);
+    for (uint32_t i = 2; i < kSize - 2; ++i) {
+        if (i >= 30 && i < 34) continue;  // where the quarters meet
+        const std::size_t texel = (i < 32) ? 0 : 3;  // the diagonal runs through TL and BR
+        for (const uint32_t x : {i - 1, i, i + 1})
+            EXPECT_TRUE(near(p.at(x, i), toUnorm8(unorm(kTexels[texel])))) << x << "," << i;
+    }
+}
+
 TEST_F(MaterialMaps, texCoordOneSamplesByTheSecondUvSet) {
     scene::Mesh mesh = square();
     for (scene::Vertex& v : mesh.vertices) v.uv1 = {1.0f - v.uv.x, 1.0f - v.uv.y};  // turned half a turn
