@@ -11,6 +11,7 @@ layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) flat in GpuMaterial material;
 layout(location = 7) in vec2 texcoord;
+layout(location = 9) in vec4 vertexColor;
 
 layout(location = 0) out vec4 outColor;
 
@@ -21,7 +22,8 @@ void main() {
     // The texel scales kd (TEXTURED, a specialization constant, is 0 for a material
     // without a texture; sampling its white texture would give the same).
     vec3 texel = TEXTURED != 0u ? texture(baseColorTexture, texcoord).rgb : vec3(1.0);
-    GpuMaterial m = withTexel(material, texel);
+    // The vertex colour and the texel scale kd (and ka where it follows kd).
+    GpuMaterial m = withTexel(withColor(material, vertexColor.rgb), texel);
     vec3 I = emissive(m) + ambient(m, frame.ambient.rgb);
     // LIGHT_COUNT is a specialization constant: the scene's light count.
     for (uint i = 0u; i < LIGHT_COUNT; ++i) {

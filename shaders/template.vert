@@ -11,19 +11,21 @@
 layout(location = LOCATION_POSITION) in vec3 inPosition;
 layout(location = LOCATION_NORMAL) in vec3 inNormal;
 layout(location = LOCATION_TEXCOORD) in vec2 inTexcoord;
-layout(location = LOCATION_COLOR) in vec3 inColor;  // white where the model has none
+layout(location = LOCATION_COLOR) in vec4 inColor;  // RGBA, white where the model has none
 
 // What template.frag reads, at the locations phong.vert uses for the same values.
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) flat out GpuMaterial material;  // a struct of 4 vec4: locations 2-5
 layout(location = 7) out vec2 texcoord;
+layout(location = 9) out vec4 vertexColor;  // interpolated across the face
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
     worldPosition = world.xyz;
     worldNormal = draw.normalMatrix * inNormal;  // inverse transpose, from the host
-    material = withColor(materials[draw.material], inColor);  // kd (and ka following it) * colour
+    material = materials[draw.material];
     texcoord = inTexcoord;
+    vertexColor = inColor;
     gl_Position = frame.projection * frame.view * world;
 }

@@ -1,8 +1,11 @@
 // Vertex colours interpolated across the triangle (issue 20 problem 2), in every
 // interpolation mode: each pixel is the barycentric mix of its triangle's corner
 // colours, times kd N.L (here 1).
+#include "compile_shader.h"
 #include "gpu_environment.h"
 #include "material_scene.h"
+
+#include "glsl/glsl_compiler.h"
 
 namespace vkphong::test {
 namespace {
@@ -47,6 +50,15 @@ TEST_F(VertexColors, flatLightsWithTheFaceNormalAndKeepsTheInterpolatedColour) {
     const Pixels p = renderScene(s, {.width = kSize, .height = kSize, .interpolation = render::Interpolation::Flat});
     for (const glm::uvec2 at : {glm::uvec2(10, 50), glm::uvec2(50, 10), glm::uvec2(12, 12), glm::uvec2(52, 52)})
         EXPECT_TRUE(near(p.at(at.x, at.y), toUnorm8(interpolated(worldAt(at.x, at.y, kSize))))) << at.x << "," << at.y;
+}
+
+TEST_F(VertexColors, theTemplatesInterpolateThemAsTheBuiltInShadersDo) {
+    const scene::Scene s = squareScene({square(0.0f, kRgbw)}, {diffuseOnly(glm::vec3(1.0f))});
+    RenderRequest templates{.width = kSize, .height = kSize};
+    templates.shaders = {compileGlslFileOrThrow(glsl::builtinShaderDir() / "template.vert"),
+                         compileGlslFileOrThrow(glsl::builtinShaderDir() / "template.frag"),
+                         std::vector<uint32_t>{LOCATION_POSITION, LOCATION_NORMAL, LOCATION_TEXCOORD, LOCATION_COLOR}};
+    EXPECT_EQ(renderScene(s, templates).rgba, renderScene(s, {.width = kSize, .height = kSize}).rgba);
 }
 
 }  // namespace
