@@ -34,7 +34,7 @@ const Outcome kOutcomes[] = {
     {"OBJ/cube_mtllib_after_g.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
     {"OBJ/cube_usemtl.obj", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
     {"OBJ/cube_with_vertexcolors.obj", Renders, 3663, 5495, ""},  // 4579 today
-    {"OBJ/cube_with_vertexcolors_uni.obj", Renders, 1710, 2566, ""},  // 2138 today
+    {"OBJ/cube_with_vertexcolors_uni.obj", Renders, 3663, 5495, ""},  // 4579 today
     {"OBJ/empty_mat.obj", Renders, 1992, 2989, ""},  // 2490 today
     {"OBJ/multiple_spaces.obj", Renders, 2022, 3034, ""},  // 2528 today
     {"OBJ/number_formats.obj", Refused, 0, 0, R"(vkphong: error: /usr/share/assimp/models/OBJ/number_formats.obj:11: "3.1+e2" is not a numb)"},

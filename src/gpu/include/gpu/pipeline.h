@@ -27,6 +27,9 @@ struct PipelineDesc {
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;  // or LINE_LIST, POINT_LIST
     // Values of specialization constants 0, 1, 2, ... (32-bit each), for both stages.
     std::vector<uint32_t> specialization;
+    // Blended over what is drawn: colour mixed by the fragment's alpha (src-alpha,
+    // one-minus-src-alpha), the image's alpha kept, depth tested but not written.
+    bool blend = false;
 };
 
 UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc);
