@@ -18,6 +18,8 @@ add_library(vkphong_import STATIC
   gltf/gltf_animation.cpp
   gltf/gltf_primitive.cpp
   gltf/gltf_material.cpp
+  gltf/gltf_material_maps.cpp
+  gltf/gltf_reader_error.cpp
   gltf/gltf_texture.cpp
   gltf/gltf_import.cpp
   gltf/gltf_lights.cpp

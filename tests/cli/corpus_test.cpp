@@ -46,13 +46,13 @@ const Outcome kOutcomes[] = {
     {"OBJ/testline.obj", Renders, 408, 614, ""},  // 511 today, 1 warnings
     {"OBJ/testmixed.obj", Renders, 3766, 5650, ""},  // 4708 today, 1 warnings
     {"OBJ/testpoints.obj", Renders, 6, 10, ""},  // 8 today, 1 warnings
-    {"glTF/BoxTextured-glTF-Binary/BoxTextured.glb", Refused, 0, 0, R"(GLB version 1 (glTF 1.0) is not supported (vkphong reads glTF 2.0))"},
-    {"glTF/BoxTextured-glTF-Embedded/BoxTextured.gltf", Refused, 0, 0, R"(asset.version: glTF 1.0 is not supported (vkphong reads glTF 2.0))"},
-    {"glTF/BoxTextured-glTF-MaterialsCommon/BoxTextured.gltf", Refused, 0, 0, R"(asset.version: glTF 1.0 is not supported (vkphong reads glTF 2.0))"},
-    {"glTF/BoxTextured-glTF/BoxTextured.gltf", Refused, 0, 0, R"(asset.version: glTF 1.0 is not supported (vkphong reads glTF 2.0))"},
-    {"glTF/CesiumMilkTruck/CesiumMilkTruck.gltf", Refused, 0, 0, R"(asset.version: expected a string, got a number)"},
-    {"glTF/IncorrectVertexArrays/Cube_v1.gltf", Refused, 0, 0, R"(asset.version: glTF 1.0 is not supported (vkphong reads glTF 2.0))"},
-    {"glTF/TwoBoxes/TwoBoxes.gltf", Refused, 0, 0, R"(asset.version: glTF 1.0 is not supported (vkphong reads glTF 2.0))"},
+    {"glTF/BoxTextured-glTF-Binary/BoxTextured.glb", Refused, 0, 0, R"(glTF 1.0 is not supported (GLB version 1); vkphong reads glTF 2.0)"},
+    {"glTF/BoxTextured-glTF-Embedded/BoxTextured.gltf", Refused, 0, 0, R"(glTF 1.0 is not supported (asset.version "1.0"); vkphong reads glTF 2.0)"},
+    {"glTF/BoxTextured-glTF-MaterialsCommon/BoxTextured.gltf", Refused, 0, 0, R"(glTF 1.0 is not supported (asset.version "1.0"); vkphong reads glTF 2.0)"},
+    {"glTF/BoxTextured-glTF/BoxTextured.gltf", Refused, 0, 0, R"(glTF 1.0 is not supported (asset.version "1.0"); vkphong reads glTF 2.0)"},
+    {"glTF/CesiumMilkTruck/CesiumMilkTruck.gltf", Refused, 0, 0, R"(glTF 1.0 is not supported (asset.version 1); vkphong reads glTF 2.0)"},
+    {"glTF/IncorrectVertexArrays/Cube_v1.gltf", Refused, 0, 0, R"(glTF 1.0 is not supported (asset.version "1.0"); vkphong reads glTF 2.0)"},
+    {"glTF/TwoBoxes/TwoBoxes.gltf", Refused, 0, 0, R"(glTF 1.0 is not supported (asset.version "1.0"); vkphong reads glTF 2.0)"},
     {"glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb", Renders, 1709, 2565, ""},  // 2137 today
     {"glTF2/BoxBadNormals-glTF-Binary/BoxBadNormals.glb", Renders, 3663, 5495, ""},  // 4579 today, 1 warnings
     {"glTF2/BoxTexcoords-glTF/boxTexcoords.gltf", Renders, 3663, 5495, ""},  // 4579 today
@@ -63,7 +63,7 @@ const Outcome kOutcomes[] = {
     {"glTF2/BoxTextured-glTF/BoxTextured.gltf", Renders, 3663, 5495, ""},  // 4579 today
     {"glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", Refused, 0, 0, R"(meshes[0].primitives[0].attributes.POSITION: accessors[2]: position 0 is not finite)"},
     {"glTF2/ClearCoat-glTF/ClearCoatTest.gltf", Renders, 1033, 1551, ""},  // 1292 today
-    {"glTF2/IncorrectVertexArrays/Cube.gltf", Renders, 2029, 3045, ""},  // 2537 today, 4 warnings
+    {"glTF2/IncorrectVertexArrays/Cube.gltf", Renders, 2071, 3107, ""},  // 2589 today, with its lines
     {"glTF2/IndexOutOfRange/AllIndicesOutOfRange.gltf", Refused, 0, 0, R"(meshes[0].primitives[0].indices: accessors[0]: element 0: index out of range (24 vertices))"},
     {"glTF2/IndexOutOfRange/IndexOutOfRange.gltf", Refused, 0, 0, R"(meshes[0].primitives[0].indices: accessors[0]: element 0: index out of range (24 vertices))"},
     {"glTF2/MissingBin/BoxTextured.gltf", Refused, 0, 0, R"(buffers[0].uri: /usr/share/assimp/models/glTF2/MissingBin/BoxTextured0.bin: No such file o)"},
@@ -73,17 +73,17 @@ const Outcome kOutcomes[] = {
     {"glTF2/TestNoRootNode/SceneWithoutNodes.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
     {"glTF2/cameras/Cameras.gltf", Renders, 2670, 4006, ""},  // 3338 today
     {"glTF2/draco/2CylinderEngine.gltf", Refused, 0, 0, R"(extensionsRequired[0]: the file requires extension KHR_draco_mesh_compression, which vkpho)"},
-    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
-    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
-    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
-    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
+    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", Renders, 198, 298, ""},  // 248 today (points)
+    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", Renders, 166, 250, ""},  // 208 today (lines)
+    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf", Renders, 166, 250, ""},  // 208 today (lines)
+    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf", Renders, 166, 250, ""},  // 208 today (lines)
     {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_04.gltf", Renders, 2332, 3499, ""},  // 2915 today
     {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_05.gltf", Renders, 2332, 3499, ""},  // 2915 today
     {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_06.gltf", Renders, 2332, 3499, ""},  // 2915 today
-    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_07.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
-    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_08.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
-    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_09.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
-    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_10.gltf", Refused, 0, 0, R"(the model draws no triangles)"},
+    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_07.gltf", Renders, 198, 298, ""},  // 248 today (points)
+    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_08.gltf", Renders, 166, 250, ""},  // 208 today (lines)
+    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_09.gltf", Renders, 166, 250, ""},  // 208 today (lines)
+    {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_10.gltf", Renders, 166, 250, ""},  // 208 today (lines)
     {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_11.gltf", Renders, 2332, 3499, ""},  // 2915 today
     {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_12.gltf", Renders, 2332, 3499, ""},  // 2915 today
     {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_13.gltf", Renders, 2332, 3499, ""},  // 2915 today

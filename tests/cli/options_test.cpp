@@ -141,7 +141,8 @@ TEST_F(Options, aModelFileAloneIsCapturedFramed) {
         args.insert(args.end(), size.begin(), size.end());
         const RunResult r = vkphong(args);
         EXPECT_EQ(r.status, 0) << r.err;
-        EXPECT_EQ(r.err, "");
+        EXPECT_EQ(r.err, "vkphong: warning: " + data + model +
+                             ": extension KHR_materials_pbrSpecularGlossiness is not supported: ignored (drawn as without it)\n");
         return readBytes(dir / out);
     };
     const std::string glb = capture("cube.glb", "glb.png"), gltf = capture("cube.gltf", "gltf.png");

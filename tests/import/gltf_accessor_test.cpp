@@ -46,7 +46,7 @@ TEST(GltfAccessors, normalizedShortsAndBytesDecodeAsTheSpecificationSays) {
 
 TEST(GltfAccessors, stripsAndFansBecomeTriangleListsWithTheSpecificationsWindings) {
     const scene::Scene s = scenefile::sceneForModel(gltfData("strips_and_fans.gltf"));
-    ASSERT_EQ(s.meshes.size(), 3u);
+    ASSERT_EQ(s.meshes.size(), 5u);  // with the Wire's lines, points and triangles
     // Strip (0 1 2) (1 3 2); fan (1 2 0) (2 3 0) (3 4 0): all counter-clockwise from +z.
     EXPECT_EQ(corners(s.meshes[0]), (Points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
     EXPECT_EQ(corners(s.meshes[1]), (Points{{1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, 0, 0},
@@ -54,14 +54,16 @@ TEST(GltfAccessors, stripsAndFansBecomeTriangleListsWithTheSpecificationsWinding
     for (std::size_t m = 0; m < 2; ++m) EXPECT_EQ(normals(s.meshes[m]), Points(s.meshes[m].vertices.size(), glm::vec3(0, 0, 1)));
 }
 
-TEST(GltfAccessors, pointsAndLinesAreSkippedWithOneWarningNamingTheMesh) {
+TEST(GltfAccessors, pointsAndLinesBesideTrianglesAreMeshesOfTheirOwnWithoutWarnings) {
     const scene::Scene s = scenefile::sceneForModel(gltfData("strips_and_fans.gltf"));
     const scene::Node& wire = s.root.children.at(2);
     ASSERT_EQ(wire.name, "wire");
-    EXPECT_EQ(wire.geometry.size(), 1u);  // the TRIANGLES primitive alone
-    EXPECT_EQ(s.loadWarnings, std::vector<std::string>{gltfData("strips_and_fans.gltf").string() +
-                                                       ": meshes[2] \"Wire\": POINTS and LINES primitives skipped "
-                                                       "(vkphong draws triangles)"});
+    ASSERT_EQ(wire.geometry.size(), 3u);
+    EXPECT_EQ(s.meshes.at(wire.geometry[0].mesh).primitive, scene::Primitive::Lines);
+    EXPECT_EQ(corners(s.meshes.at(wire.geometry[0].mesh)), (Points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}));
+    EXPECT_EQ(s.meshes.at(wire.geometry[1].mesh).primitive, scene::Primitive::Points);
+    EXPECT_EQ(s.meshes.at(wire.geometry[2].mesh).primitive, scene::Primitive::Triangles);
+    EXPECT_TRUE(s.loadWarnings.empty());
 }
 
 TEST(GltfAccessors, assimpsGltfWithExternalBufferAndItsGlbGiveTheSameCube) {

@@ -68,6 +68,15 @@ protected:
         }
         return "(accepted)";
     }
+    // The scene `doc` written as model.gltf makes (for its warnings).
+    scene::Scene sceneOf(const json& doc) const { return scenefile::sceneForModel(dir_.write("model.gltf", doc.dump())); }
+    // `doc` with image wood.png as its material's base colour.
+    static json textured(json doc) {
+        doc["images"] = json::parse(R"([{"uri": "wood.png"}])");
+        doc["textures"] = json::parse(R"([{"source": 0}])");
+        doc["materials"][0]["pbrMetallicRoughness"] = json::parse(R"({"baseColorTexture": {"index": 0}})");
+        return doc;
+    }
     // What every message starts with.
     std::string file() const { return (dir_.path() / "model.gltf").string() + ": "; }
 
@@ -94,11 +103,16 @@ TEST_F(GltfRefusals, requiredExtensionsVkphongLacksAreNamed) {
 TEST_F(GltfRefusals, glTF1AndOtherVersionsAreRefused) {
     json doc = triangle();
     doc["asset"]["version"] = "1.0";
-    EXPECT_EQ(errorOf(doc), file() + "asset.version: glTF 1.0 is not supported (vkphong reads glTF 2.0)");
+    EXPECT_EQ(errorOf(doc), file() + "glTF 1.0 is not supported (asset.version \"1.0\"); vkphong reads glTF 2.0");
+    doc["asset"]["version"] = 1.0;
+    EXPECT_EQ(errorOf(doc), file() + "glTF 1.0 is not supported (asset.version 1.0); vkphong reads glTF 2.0");
     doc["asset"]["version"] = "3.0";
     EXPECT_EQ(errorOf(doc), file() + "asset.version: unsupported glTF version \"3.0\" (vkphong reads glTF 2.0)");
     doc.erase("asset");
     EXPECT_EQ(errorOf(doc), file() + "missing property \"asset\"");
+    doc["meshes"] = json::parse(R"({"box": {"primitives": []}})");  // 1.0's objects by id
+    EXPECT_EQ(errorOf(doc), file() + "glTF 1.0 is not supported (its meshes, nodes or accessors are objects by id); "
+                                     "vkphong reads glTF 2.0");
 }
 
 TEST_F(GltfRefusals, wrongJsonTypesAreRefusedWithTheirPath) {
@@ -150,14 +164,11 @@ TEST_F(GltfRefusals, anAccessorOrBufferViewPastItsBufferIsRefused) {
                                      "past the end of their buffer view");
 }
 
-TEST_F(GltfRefusals, aMissingBufferOrImageIsRefusedNamingItsUri) {
+TEST_F(GltfRefusals, aMissingBufferIsRefusedNamingItsUri) {
     json doc = triangle();
     doc["buffers"][0]["uri"] = "missing%20file.bin";
     EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: " + (dir_.path() / "missing file.bin").string() +
                                      ": No such file or directory");
-    doc = triangle();
-    doc["images"] = json::parse(R"([{"uri": "wood.png"}])");
-    EXPECT_EQ(errorOf(doc), file() + "images[0].uri: " + (dir_.path() / "wood.png").string() + ": No such file or directory");
     dir_.write("short.bin", std::string(10, '\0'));
     doc = triangle();
     doc["buffers"][0]["uri"] = "short.bin";
@@ -177,14 +188,41 @@ TEST_F(GltfRefusals, externalBuffersAndImagesAreReadAndListedAsInputFiles) {
               (std::vector<std::filesystem::path>{file, dir_.path() / "tri angle.bin", dir_.path() / "wood.png"}));
 }
 
-TEST_F(GltfRefusals, anImageAMaterialUsesThatCannotBeDecodedIsRefusedNamingIt) {
-    json doc = triangle();
+// Issue 20, problem 3: a missing or undecodable image is one warning, and the maps
+// using it are left off; the model draws as without them.
+TEST_F(GltfRefusals, aMissingImageIsOneWarningAndItsMapsAreLeftOff) {
+    json doc = textured(triangle());
+    doc["materials"][0]["emissiveTexture"] = json::parse(R"({"index": 0})");
+    const scene::Scene s = sceneOf(doc);
+    EXPECT_EQ(s.loadWarnings, std::vector<std::string>{file() + "images[0].uri: " + (dir_.path() / "wood.png").string() +
+                                                       ": No such file or directory: the map is left off (drawn as "
+                                                       "without it)"});
+    EXPECT_TRUE(s.textures.empty());
+    EXPECT_FALSE(s.materials.at(0).texture);
+    EXPECT_FALSE(s.materials.at(0).emissiveMap);
+    doc["images"][0]["uri"] = "https://example.com/wood.png";  // not fetched: as missing
+    EXPECT_EQ(sceneOf(doc).loadWarnings,
+              std::vector<std::string>{file() + "images[0].uri: remote URIs are not fetched (\"https://example.com/wood.png\"): "
+                                                "the map is left off (drawn as without it)"});
+    doc["images"][0]["uri"] = "folder";  // not a regular file: refused, as every such input
+    std::filesystem::create_directory(dir_.path() / "folder");
+    EXPECT_EQ(errorOf(doc).find(file() + "images[0].uri: "), 0u) << errorOf(doc);
+}
+
+TEST_F(GltfRefusals, anImageThatCannotBeDecodedIsOneWarningNamingItAndItsMapsAreLeftOff) {
     dir_.write("wood.png", "not a PNG");
-    doc["images"] = json::parse(R"([{"uri": "wood.png"}])");
-    doc["textures"] = json::parse(R"([{"source": 0}])");
-    doc["materials"][0]["pbrMetallicRoughness"] = json::parse(R"({"baseColorTexture": {"index": 0}})");
-    EXPECT_EQ(errorOf(doc), file() + "materials[0].pbrMetallicRoughness.baseColorTexture: images[0] wood.png: "
-                                     "cannot decode the image (unknown image type)");
+    json doc = textured(triangle());
+    doc["materials"][0]["occlusionTexture"] = json::parse(R"({"index": 0})");
+    const scene::Scene s = sceneOf(doc);
+    EXPECT_EQ(s.loadWarnings, std::vector<std::string>{file() + "materials[0].pbrMetallicRoughness.baseColorTexture: "
+                                                       "images[0] wood.png: cannot decode the image (unknown image "
+                                                       "type): the map is left off (drawn as without it)"});
+    EXPECT_TRUE(s.textures.empty());
+    EXPECT_FALSE(s.materials.at(0).texture || s.materials.at(0).occlusionMap);
+    doc["images"][0]["uri"] = "data:image/png;base64,iVBO%%%";
+    EXPECT_EQ(sceneOf(doc).loadWarnings,
+              std::vector<std::string>{file() + "images[0].uri: invalid base64 at character 27 of the data: URI: the map "
+                                                "is left off (drawn as without it)"});
     doc["textures"][0]["sampler"] = 2;
     EXPECT_EQ(errorOf(doc), file() + "textures[0].sampler: index 2 out of range (0 samplers)");
 }
@@ -226,7 +264,7 @@ TEST_F(GltfRefusals, aBrokenGlbContainerIsRefused) {
     std::string glb = "glTF";
     glb += std::string("\x01\0\0\0", 4) + std::string("\x14\0\0\0", 4) + std::string(8, '\0');
     EXPECT_EQ(errorOfText(glb, "model.glb"), (dir_.path() / "model.glb").string() +
-                                                 ": GLB version 1 (glTF 1.0) is not supported (vkphong reads glTF 2.0)");
+                                                 ": glTF 1.0 is not supported (GLB version 1); vkphong reads glTF 2.0");
     glb[4] = 2;
     glb[12] = 100;  // a JSON chunk of 100 bytes in a 20-byte file
     EXPECT_EQ(errorOfText(glb, "model.glb"), (dir_.path() / "model.glb").string() +
@@ -253,9 +291,18 @@ TEST_F(GltfRefusals, fieldsTinygltfWouldRefuseInItsOwnWordsAreRefusedWithTheirPa
     doc = triangle();
     doc["materials"][0]["normalTexture"] = json::parse(R"({"scale": 1})");
     EXPECT_EQ(errorOf(doc), file() + "materials[0].normalTexture: missing property \"index\"");
+    doc = triangle();  // tinygltf requires a uri of a .gltf's buffer
+    doc["buffers"][0].erase("uri");
+    EXPECT_EQ(errorOf(doc), file() + "buffers[0]: missing property \"uri\" (only a GLB's buffer 0 may have none)");
     doc = triangle();
-    doc["images"] = json::parse(R"([{"uri": "data:image/png;base64,iVBO%%%"}])");
-    EXPECT_EQ(errorOf(doc), file() + "images[0].uri: invalid base64 at character 27 of the data: URI");
+    doc["animations"] = json::parse(R"([{"samplers": [{"input": 0, "output": 0}],
+                                         "channels": [{"sampler": 0, "target": {"path": "rotation"}}]}])");
+    EXPECT_EQ(errorOf(doc), file() + "animations[0].channels[0].target: missing property \"node\"");
+    doc["animations"][0]["channels"][0]["sampler"] = 1;
+    EXPECT_EQ(errorOf(doc), file() + "animations[0].channels[0].sampler: index 1 out of range (1 samplers in this animation)");
+    doc = triangle();  // optional, though tinygltf says it is missing
+    doc["skins"] = json::parse(R"([{"joints": [0]}])");
+    EXPECT_EQ(errorOf(doc), "(accepted)");
     doc = triangle();
     doc["buffers"][0]["uri"] = "data:application/octet-stream," + std::string(500, 'x');
     EXPECT_EQ(errorOf(doc), file() + "buffers[0].uri: a data: URI that is not base64 (\"data:application/octet-stream\"): "

@@ -219,11 +219,11 @@ TEST(GltfScenes, inputFilesListTheModelAndItsBuffersOnceEach) {
 }
 
 TEST(GltfScenes, importWarningsNameTheSceneFileAndTheImport) {
-    const scene::Scene s = parse(sceneText(importing("strips_and_fans.gltf")));
+    const scene::Scene s = parse(sceneText(importing("material_maps.gltf")));
     EXPECT_EQ(s.loadWarnings, std::vector<std::string>{"x.json: root.children[0].import: " +
-                                                       gltfData("strips_and_fans.gltf").string() +
-                                                       ": meshes[2] \"Wire\": POINTS and LINES primitives skipped "
-                                                       "(vkphong draws triangles)"});
+                                                       gltfData("material_maps.gltf").string() +
+                                                       ": extension KHR_materials_clearcoat is not supported: ignored "
+                                                       "(drawn as without it)"});
 }
 
 TEST(GltfScenes, aSingularImportedTransformIsWarnedWithTheGltfNodesPath) {

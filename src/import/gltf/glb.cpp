@@ -24,7 +24,7 @@ GlbChunks splitGlb(std::string_view bytes, const std::string& file) {
     const auto fail = [&](const std::string& what) { throw std::runtime_error(file + ": " + what); };
     if (bytes.size() < 20) fail("a GLB file of " + std::to_string(bytes.size()) + " bytes is too short");
     const std::uint32_t version = word(bytes, 4);
-    if (version == 1) fail("GLB version 1 (glTF 1.0) is not supported (vkphong reads glTF 2.0)");
+    if (version == 1) fail("glTF 1.0 is not supported (GLB version 1); vkphong reads glTF 2.0");
     // The header's fields are never printed: they are the file's bytes, whatever it is.
     if (version != 2) fail("unsupported GLB version (vkphong reads version 2)");
     const std::uint32_t length = word(bytes, 8);

@@ -188,6 +188,10 @@ void AccessorReader::checkKind(const tinygltf::Accessor& a, AccessorUse use, con
         ok = t == kFloat ? !a.normalized : a.normalized && t != kUInt;
         wanted = "an animation accessor must be of FLOAT, or of normalized BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT";
         break;
+    case AccessorUse::Tangent:
+        ok = a.type == TINYGLTF_TYPE_VEC4 && (t == kFloat ? !a.normalized : (t == kByte || t == kShort) && a.normalized);
+        wanted = "a TANGENT accessor must be VEC4 of FLOAT, normalized BYTE or normalized SHORT";
+        break;
     case AccessorUse::Index:
         ok = a.type == TINYGLTF_TYPE_SCALAR && (t == kUByte || t == kUShort || t == kUInt) && !a.normalized;
         wanted = "an index accessor must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT";
@@ -202,15 +206,33 @@ void AccessorReader::checkKind(const tinygltf::Accessor& a, AccessorUse use, con
     throw std::runtime_error(file_ + ": " + where + ": " + wanted + ", got " + got);
 }
 
-std::vector<glm::vec3> AccessorReader::vec3(int accessor, AccessorUse use, const std::string& where) const {
+template <int N>
+std::vector<glm::vec<N, float>> AccessorReader::floats(int accessor, AccessorUse use, const std::string& where) const {
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, use, where + ": accessors[" + std::to_string(accessor) + "]");
-    std::vector<glm::vec3> out;
-    read(accessor, 3, where, [&] { zeros(out, a.count); },
+    std::vector<glm::vec<N, float>> out;
+    read(accessor, N, where, [&] { zeros(out, a.count); },
          [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
+    return out;
+}
+
+namespace {
+
+template <int N>
+bool finite(const glm::vec<N, float>& v) {
+    for (int c = 0; c < N; ++c) {
+        if (!std::isfinite(v[c])) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::vector<glm::vec3> AccessorReader::vec3(int accessor, AccessorUse use, const std::string& where) const {
+    std::vector<glm::vec3> out = floats<3>(accessor, use, where);
     if (use != AccessorUse::Position) return out;
     for (std::size_t i = 0; i < out.size(); ++i) {
-        if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z)) {
+        if (!finite(out[i])) {
             throw std::runtime_error(file_ + ": " + where + ": accessors[" + std::to_string(accessor) + "]: position " +
                                      std::to_string(i) + " is not finite");
         }
@@ -219,26 +241,30 @@ std::vector<glm::vec3> AccessorReader::vec3(int accessor, AccessorUse use, const
 }
 
 std::vector<glm::vec2> AccessorReader::vec2(int accessor, const std::string& where) const {
-    const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
-    checkKind(a, AccessorUse::TexCoord, where + ": accessors[" + std::to_string(accessor) + "]");
-    std::vector<glm::vec2> out;
-    read(accessor, 2, where, [&] { zeros(out, a.count); },
-         [&](std::size_t i, int c, double v) { out[i][c] = static_cast<float>(v); });
+    std::vector<glm::vec2> out = floats<2>(accessor, AccessorUse::TexCoord, where);
     for (glm::vec2& uv : out) {
-        if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = glm::vec2(0.0f);  // a texel, not a crash
+        if (!finite(uv)) uv = glm::vec2(0.0f);  // a texel, not a crash
     }
     return out;
 }
 
-std::vector<glm::vec3> AccessorReader::color(int accessor, const std::string& where) const {
+std::vector<glm::vec4> AccessorReader::color(int accessor, const std::string& where) const {
     const tinygltf::Accessor& a = model_.accessors.at(std::size_t(accessor));
     checkKind(a, AccessorUse::Color, where + ": accessors[" + std::to_string(accessor) + "]");
     const int components = a.type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
-    std::vector<glm::vec3> out;
-    read(accessor, components, where, [&] { zeros(out, a.count); },
-         [&](std::size_t i, int c, double v) {
-             if (c < 3) out[i][c] = std::isfinite(v) ? std::clamp(static_cast<float>(v), 0.0f, 1.0f) : 0.0f;
-         });
+    std::vector<glm::vec4> out;
+    const glm::vec4 none(0.0f, 0.0f, 0.0f, components == 4 ? 0.0f : 1.0f);  // a VEC3's alpha is 1
+    read(accessor, components, where, [&] { out.assign(a.count, none); }, [&](std::size_t i, int c, double v) {
+        out[i][c] = std::isfinite(v) ? std::clamp(static_cast<float>(v), 0.0f, 1.0f) : 0.0f;
+    });
+    return out;
+}
+
+std::vector<glm::vec4> AccessorReader::tangent(int accessor, const std::string& where) const {
+    std::vector<glm::vec4> out = floats<4>(accessor, AccessorUse::Tangent, where);
+    for (glm::vec4& t : out) {
+        if (!finite(t)) t = glm::vec4(0.0f);  // no tangent: the renderer derives one
+    }
     return out;
 }
 

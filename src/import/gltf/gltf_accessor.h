@@ -14,7 +14,7 @@
 namespace vkphong::import {
 
 // What an accessor is read as, and which component types that allows.
-enum class AccessorUse { Position, Normal, Index, TexCoord, Color, Keyframes };
+enum class AccessorUse { Position, Normal, Index, TexCoord, Color, Tangent, Keyframes };
 
 // Reads one model's accessors. Messages: "FILE: USE: accessors[N]: what", where USE is
 // the JSON path that names the accessor ("meshes[0].primitives[1].attributes.NORMAL").
@@ -29,8 +29,12 @@ public:
     // A TEXCOORD_n accessor (VEC2) as (u, v).
     std::vector<glm::vec2> vec2(int accessor, const std::string& where) const;
 
-    // A COLOR_n accessor (VEC3 or VEC4) as linear RGB; alpha is not used (no blending).
-    std::vector<glm::vec3> color(int accessor, const std::string& where) const;
+    // A COLOR_n accessor (VEC3 or VEC4) as linear RGBA in [0, 1]; a VEC3's alpha is 1.
+    std::vector<glm::vec4> color(int accessor, const std::string& where) const;
+
+    // A TANGENT accessor (VEC4: xyz the tangent, w the bitangent's sign), normalized
+    // integers as KHR_mesh_quantization allows; a non-finite one becomes 0 (none).
+    std::vector<glm::vec4> tangent(int accessor, const std::string& where) const;
 
     // A SCALAR index accessor (unsigned byte, short or int).
     std::vector<std::uint32_t> indices(int accessor, const std::string& where) const;
@@ -54,6 +58,9 @@ private:
     void read(int index, int components, const std::string& where, Begin begin, Put put) const;
     template <typename Put>
     void readSparse(const tinygltf::Accessor& a, int components, const std::string& where, Put put) const;
+    // A VEC2, VEC3 or VEC4 accessor of a kind `use` allows, read as floats.
+    template <int N>
+    std::vector<glm::vec<N, float>> floats(int accessor, AccessorUse use, const std::string& where) const;
     // The type and component type `use` allows, and a count within reach of the limits.
     void checkKind(const tinygltf::Accessor& a, AccessorUse use, const std::string& where) const;
 

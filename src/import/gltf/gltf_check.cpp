@@ -1,7 +1,9 @@
 // What is checked follows the glTF 2.0 specification's schema for the properties vkphong
 // reads (asset, scenes, nodes, meshes, accessors, buffer views, buffers, images,
-// materials, cameras, KHR_lights_punctual lights); properties it does not read (animations, samplers, extras) pass
-// unchecked, as extensions it does not know do unless the file requires them.
+// materials and their textureInfos with KHR_texture_transform, cameras, KHR_lights_punctual
+// lights) and what tinygltf requires of the rest (animations, skins), so that no tinygltf
+// message reaches the user; extras pass unchecked, as extensions it does not know do
+// unless the file requires them.
 #include "gltf/gltf_check.h"
 
 #include "import/json_path.h"
@@ -63,10 +65,7 @@ public:
             string(b, "uri");
             count(b, "byteLength", 1, true);
         });
-        each("images", [&](const At& i) {
-            string(i, "uri");
-            index(i, "bufferView", "bufferViews");
-        });
+        each("images", [&](const At& i) { checkImage(i); });
         each("textures", [&](const At& t) {
             index(t, "source", "images");
             index(t, "sampler", "samplers");
@@ -76,8 +75,15 @@ public:
         });
         each("materials", [&](const At& m) { checkMaterial(m); });
         each("cameras", [&](const At& c) { checkCamera(c); });
-        each("skins", [&](const At& s) { indices(s, "joints", "nodes"); });
+        each("skins", [&](const At& s) {
+            indices(s, "joints", "nodes");
+            index(s, "inverseBindMatrices", "accessors");
+            index(s, "skeleton", "nodes");
+        });
+        each("animations", [&](const At& a) { checkAnimation(a); });
     }
+
+    std::vector<std::string> warnings() const { return warnings_; }
 
 private:
     [[noreturn]] void fail(const JsonPath& path, const std::string& what) const {
@@ -190,14 +196,29 @@ private:
         if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) fail(at->path, "unknown value " + (*at)->dump());
     }
 
+    // glTF 1.0 is named as such (issue 20): its version may be a number, and its
+    // top-level collections are objects keyed by id where 2.0 has arrays.
     void checkAsset() const {
-        const At asset = *find(top_, "asset", true);
-        const At version = *find(asset, "version", true);
+        const std::optional<At> asset = find(top_, "asset");
+        const auto gltf1 = [&](const std::string& why) {
+            fail({}, "glTF 1.0 is not supported (" + why + "); vkphong reads glTF 2.0");
+        };
+        if (!asset && looksLikeGltf1()) gltf1("its meshes, nodes or accessors are objects by id");
+        const At version = *find(*find(top_, "asset", true), "version", true);
+        if (version->is_number()) gltf1("asset.version " + version->dump());
         if (!version->is_string()) expected(version, "a string");
         const std::string v = version->get<std::string>();
-        if (v.starts_with("1.")) fail(version.path, "glTF " + v + " is not supported (vkphong reads glTF 2.0)");
+        if (v.starts_with("1.")) gltf1("asset.version " + inQuotes(v));
         if (!v.starts_with("2.")) fail(version.path, "unsupported glTF version \"" + v + "\" (vkphong reads glTF 2.0)");
     }
+
+    bool looksLikeGltf1() const {
+        return std::any_of(std::begin(kCollections), std::end(kCollections), [&](const char* key) {
+            const auto it = top_->find(key);
+            return it != top_->end() && it->is_object();
+        });
+    }
+    static constexpr const char* kCollections[] = {"meshes", "nodes", "accessors", "bufferViews", "buffers"};
 
     void checkExtensions() const {
         for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
@@ -304,6 +325,44 @@ private:
         }
     }
 
+    void checkImage(const At& i) const {
+        string(i, "uri");
+        index(i, "bufferView", "bufferViews");
+        string(i, "mimeType");
+        const bool uri = bool(find(i, "uri")), view = bool(find(i, "bufferView"));
+        if (uri && view) fail(i.path, "an image has either \"uri\" or \"bufferView\", not both");
+        if (!uri && !view) fail(i.path, "missing property \"uri\" (or \"bufferView\")");
+    }
+
+    // What tinygltf requires of an animation (its reading is gltf_animation.cpp's).
+    void checkAnimation(const At& a) const {
+        const At samplers = *find(a, "samplers", true);
+        if (!samplers->is_array()) expected(samplers, "an array");
+        for (std::size_t i = 0; i < samplers->size(); ++i) {
+            const At s{&(*samplers)[i], samplers.path.index(i)};
+            index(s, "input", "accessors", true);
+            index(s, "output", "accessors", true);
+            const std::optional<At> interpolation = find(s, "interpolation");
+            if (interpolation && *interpolation->json != "LINEAR" && *interpolation->json != "STEP" &&
+                *interpolation->json != "CUBICSPLINE") {
+                fail(interpolation->path, "expected \"LINEAR\", \"STEP\" or \"CUBICSPLINE\", got " + shown(**interpolation));
+            }
+        }
+        const At channels = *find(a, "channels", true);
+        if (!channels->is_array()) expected(channels, "an array");
+        for (std::size_t i = 0; i < channels->size(); ++i) {
+            const At c{&(*channels)[i], channels.path.index(i)};
+            const std::uint64_t sampler = *count(c, "sampler", 0, true);
+            if (sampler >= samplers->size()) {
+                fail(c.path.key("sampler"), "index " + std::to_string(sampler) + " out of range (" +
+                                                std::to_string(samplers->size()) + " samplers in this animation)");
+            }
+            const At target = *find(c, "target", true);
+            index(target, "node", "nodes", true);
+            string(target, "path", true);
+        }
+    }
+
     void checkMaterial(const At& m) const {
         string(m, "name");
         if (const std::optional<At> pbr = find(m, "pbrMetallicRoughness")) {
@@ -314,8 +373,15 @@ private:
             textureInfo(*pbr, "metallicRoughnessTexture");
         }
         for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"}) textureInfo(m, key);
+        if (auto normal = find(m, "normalTexture")) number(*normal, "scale", -3.4e38, 3.4e38);
+        if (auto occlusion = find(m, "occlusionTexture")) number(*occlusion, "strength", 0.0, 1.0);
         numbers(m, "emissiveFactor", 3, 0.0, 1.0);
         boolean(m, "doubleSided");
+        if (const std::optional<At> mode = find(m, "alphaMode");
+            mode && *mode->json != "OPAQUE" && *mode->json != "MASK" && *mode->json != "BLEND") {
+            fail(mode->path, "expected \"OPAQUE\", \"MASK\" or \"BLEND\", got " + shown(**mode));
+        }
+        number(m, "alphaCutoff", 0.0, 3.4e38);
         if (const std::optional<At> extensions = find(m, "extensions")) {
             if (auto strength = find(*extensions, "KHR_materials_emissive_strength")) {
                 number(*strength, "emissiveStrength", 0.0, 3.4e38);
@@ -328,6 +394,18 @@ private:
         if (auto texture = find(o, key)) {
             index(*texture, "index", "textures", true);
             count(*texture, "texCoord", 0, false);
+            const std::optional<At> extensions = find(*texture, "extensions");
+            const auto transform = extensions ? find(*extensions, "KHR_texture_transform") : std::nullopt;
+            if (transform && !(*transform)->is_object()) {  // tinygltf drops it: the map is drawn untransformed
+                warnings_.push_back(file_ + ": " + transform->path.text() + ": expected an object, got " + typeOf(**transform) +
+                                    ": ignored");
+            } else if (transform) {
+                const double big = 3.4e38;
+                numbers(*transform, "offset", 2, -big, big);
+                number(*transform, "rotation", -big, big);
+                numbers(*transform, "scale", 2, -big, big);
+                count(*transform, "texCoord", 0, false);
+            }
         }
     }
 
@@ -407,10 +485,15 @@ private:
 
     At top_;
     const std::string& file_;
+    mutable std::vector<std::string> warnings_;  // the checks are const: they only look
 };
 
 }  // namespace
 
-void checkGltfJson(const Json& document, const std::string& file) { GltfCheck(document, file).run(); }
+std::vector<std::string> checkGltfJson(const Json& document, const std::string& file) {
+    GltfCheck check(document, file);
+    check.run();
+    return check.warnings();
+}
 
 }  // namespace vkphong::import

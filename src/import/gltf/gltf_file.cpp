@@ -4,8 +4,11 @@
 #include "file_reference.h"
 #include "gltf/glb.h"
 #include "gltf/gltf_check.h"
+#include "gltf/gltf_reader_error.h"
+#include "gltf/gltf_texture.h"
 #include "import/json_parse.h"
 
+#include "io/confine.h"
 #include "io/input_file.h"
 
 #include <algorithm>
@@ -106,7 +109,8 @@ bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::stri
 }
 
 // Reads each uri of `array` ("buffers" or "images") ahead: an external file is read,
-// refused when missing, irregular or short, with its JSON path; a data: URI is decoded
+// refused when missing, irregular or short, with its JSON path (an image is warned
+// about instead, and left without bytes); a data: URI is decoded
 // here, in one pass, and replaced in `document` by a name tinygltf asks the reader for,
 // so tinygltf never sees (nor copies, nor echoes) the payload.
 class ReadAhead {
@@ -124,15 +128,16 @@ public:
             const std::string where = std::string(array) + "[" + std::to_string(i) + "].uri";
             const auto byteLength = item.find("byteLength");
             const std::size_t need = byteLength == item.end() ? 0 : byteLength->get<std::size_t>();
-            const std::string& value = uri->get_ref<const std::string&>();
-            if (const std::optional<std::string_view> liftedUri = lifted_.find(value)) {
-                *uri = decodeOne(*liftedUri, where, need);
+            image_ = std::string(array) == "images";
+            try {
+                readUri(*uri, where, need);
+            } catch (const UnreadImage& e) {
+                // A missing or broken image leaves its maps off (gltf_texture.h) rather than
+                // refusing the model; tinygltf is asked for a name never read ahead, and
+                // gives the image no bytes.
+                out_.warnings.push_back(std::string(e.what()) + ": " + kLeftOff);
+                *uri = kDataName + where;
                 ++replaced_;
-            } else if (isDataUri(value)) {
-                *uri = decodeOne(value, where, need);
-                ++replaced_;
-            } else {
-                readOne(uri->get<std::string>(), where, need);
             }
         }
     }
@@ -141,8 +146,42 @@ public:
     bool replacedAny() const { return replaced_ > 0; }
 
 private:
+    void readUri(Json& uri, const std::string& where, std::size_t need) {
+        const std::string& value = uri.get_ref<const std::string&>();
+        if (const std::optional<std::string_view> liftedUri = lifted_.find(value)) {
+            uri = decodeOne(*liftedUri, where, need);
+            ++replaced_;
+        } else if (isDataUri(value)) {
+            uri = decodeOne(value, where, need);
+            ++replaced_;
+        } else {
+            readOne(uri.get<std::string>(), where, need);
+        }
+    }
+
     [[noreturn]] void fail(const std::string& where, const std::string& what) const {
         vkphong::import::fail(file_ + ": " + where + ": " + what);
+    }
+
+    // An image that is missing, empty, remote or a broken data: URI is not read (a
+    // warning); a buffer is refused. Limits and the confine fence refuse either.
+    struct UnreadImage : std::runtime_error {
+        using std::runtime_error::runtime_error;
+    };
+    [[noreturn]] void failUnlessImage(const std::string& where, const std::string& what) const {
+        if (image_) throw UnreadImage(file_ + ": " + where + ": " + what);
+        fail(where, what);
+    }
+
+    // Whether `path` does not exist (one outside the confine fence counts as there: it
+    // is refused whether or not it exists).
+    static bool missing(const std::filesystem::path& path) {
+        try {
+            std::error_code ec;
+            return !std::filesystem::exists(io::confinedPath(path), ec);
+        } catch (const io::InputFileError&) {
+            return false;
+        }
     }
 
     // The payload's bytes under a name no relative uri decodes to (a NUL in a path).
@@ -151,13 +190,13 @@ private:
         try {
             bytes = decodeDataUri(uri);
         } catch (const std::runtime_error& e) {
-            fail(where, e.what());
+            failUnlessImage(where, e.what());
         }
         if (bytes.size() < need) {
             fail(where, "the data: URI holds " + std::to_string(bytes.size()) + " bytes, but the buffer's byteLength is " +
                             std::to_string(need));
         }
-        if (bytes.empty()) fail(where, "the data: URI holds no bytes");
+        if (bytes.empty()) failUnlessImage(where, "the data: URI holds no bytes");
         const std::string name = kDataName + where;
         keep(tinygltfName(folder_.string(), name), std::move(bytes), need);
         return name;
@@ -168,8 +207,8 @@ private:
     void readOne(const std::string& uri, const std::string& where, std::size_t need) {
         if (const std::string scheme = schemeOf(uri); !scheme.empty()) {
             const bool remote = scheme == "http:" || scheme == "https:" || scheme == "ftp:";
-            fail(where, remote ? "remote URIs are not fetched (" + inQuotes(uri) + ")"
-                               : "URIs of scheme " + inQuotes(scheme) + " are not read (only paths and data: URIs)");
+            failUnlessImage(where, remote ? "remote URIs are not fetched (" + inQuotes(uri) + ")"
+                                          : "URIs of scheme " + inQuotes(scheme) + " are not read (only paths and data: URIs)");
         }
         const FileReference reference = resolveFileReference(folder_, percentDecoded(uri));
         const std::filesystem::path& path = reference.path;
@@ -177,9 +216,10 @@ private:
         try {
             bytes = io::readInputFile(path);
         } catch (const io::InputFileError& e) {
+            if (missing(path)) failUnlessImage(where, e.what());
             fail(where, e.what());
         }
-        if (bytes.empty()) fail(where, path.string() + ": the file is empty");
+        if (bytes.empty()) failUnlessImage(where, path.string() + ": the file is empty");
         if (bytes.size() < need) {
             fail(where, path.string() + ": " + std::to_string(bytes.size()) + " bytes, but the buffer's byteLength is " +
                             std::to_string(need));
@@ -201,6 +241,7 @@ private:
     Resources& resources_;
     GltfFile& out_;
     std::size_t replaced_ = 0;
+    bool image_ = false;  // reading "images" (else "buffers")
 };
 
 // A GLB of `json` and the original BIN chunk, for tinygltf after data: URIs were replaced.
@@ -221,10 +262,10 @@ std::string rebuiltGlb(const std::string& json, std::string_view bin) {
     return out;
 }
 
-// tinygltf's first message, cut to 80 characters: it may quote the file.
-std::string firstLine(const std::string& text) {
-    std::string line = text.substr(0, std::min(text.find('\n'), kMaxQuoted));
-    return line.empty() ? "could not read the file" : line;
+// The JSON tinygltf was given, parsed again to find where its message points (only
+// when it refused the file: the document is not kept while tinygltf reads).
+Json documentGiven(const std::string& bytes, bool glb, const std::string& file) {
+    return parseJson(glb ? splitGlb(bytes, file).json : std::string_view(bytes), file);
 }
 
 // The document, its long data: URIs lifted out (data_uri.h); a syntax error is reported
@@ -257,9 +298,8 @@ GltfFile readGltfFile(const std::filesystem::path& path) {
     const GlbChunks chunks = glb ? splitGlb(bytes, file) : GlbChunks{std::string_view(bytes), {}};
     const LiftedDataUris lifted = liftDataUris(chunks.json);
     Json document = parseLifted(lifted, chunks.json, file);
-    checkGltfJson(document, file);
-
     GltfFile out;
+    out.warnings = checkGltfJson(document, file);
     out.files.push_back(path);
     Resources resources;
     ReadAhead ahead(path, lifted, resources, out);
@@ -280,7 +320,9 @@ GltfFile readGltfFile(const std::filesystem::path& path) {
     const bool ok = glb ? loader.LoadBinaryFromMemory(&out.model, &err, &warn,
                                                       reinterpret_cast<const unsigned char*>(bytes.data()), size, base)
                         : loader.LoadASCIIFromString(&out.model, &err, &warn, bytes.data(), size, base);
-    if (!ok || !err.empty()) fail(file + ": tinygltf: " + firstLine(err));
+    // Not `!err.empty()`: tinygltf also reports an optional property it wrongly requires
+    // (a skin's inverseBindMatrices) there, and still reads the file.
+    if (!ok) fail(readerError(err, documentGiven(bytes, glb, file), file));
     for (tinygltf::Image& image : out.model.images) {
         if (image.uri.starts_with(kDataName)) image.uri.clear();  // as tinygltf leaves a data: URI's
     }

@@ -21,11 +21,13 @@ struct GltfFile {
 };
 
 // Throws std::runtime_error "PATH: ...": "model.gltf: buffers[0].uri: models/a.bin: No
-// such file or directory", "model.gltf: asset.version: glTF 1.0 is not supported ...",
+// such file or directory", "model.gltf: glTF 1.0 is not supported (asset.version 1); ...",
 // "model.gltf: buffers[0].uri: invalid base64 at character 9 of the data: URI"; messages
-// quote no more than 80 characters of the file and no byte of a buffer.
+// quote no more than 80 characters of the file and no byte of a buffer; tinygltf's own
+// are put in these words (gltf_reader_error.h).
 // The buffers' bytes are checked against their byteLength; images are read (so that a
-// missing one is refused and a viewer can watch it) and kept encoded in Image::image.
+// viewer can watch them) and kept encoded in Image::image: one that cannot be read is a
+// warning and has no bytes (its maps are left off, gltf_texture.h).
 GltfFile readGltfFile(const std::filesystem::path& path);
 
 }  // namespace vkphong::import

@@ -2,12 +2,15 @@
 
 #include "gltf/gltf_accessor.h"
 #include "gltf/gltf_animation.h"
+#include "gltf/gltf_check.h"
 #include "gltf/gltf_file.h"
 #include "gltf/gltf_lights.h"
 #include "gltf/gltf_material.h"
+#include "gltf/gltf_material_maps.h"
 #include "gltf/gltf_primitive.h"
 #include "gltf/gltf_texture.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -147,11 +150,7 @@ private:
         const tinygltf::Material& m = model_.materials[i];
         const std::string where = "materials[" + std::to_string(i) + "]";
         scene::Material out = phongFromGltf(m, m.name.empty() ? where : m.name);
-        const tinygltf::TextureInfo& base = m.pbrMetallicRoughness.baseColorTexture;
-        if (base.index >= 0) {
-            out.texture = scene::TextureMap{textures_.texture(base.index, where + ".pbrMetallicRoughness.baseColorTexture")};
-            if (base.texCoord != 0) ++otherTexCoords_;
-        }
+        maps_.add(m, where, out);
         return out;
     }
 
@@ -214,10 +213,6 @@ private:
         const tinygltf::Mesh& m = model_.meshes[mesh];
         for (std::size_t k = 0; k < m.primitives.size(); ++k) {
             const tinygltf::Primitive& p = m.primitives[k];
-            if (!isTriangleMode(p.mode)) {
-                skippedIn_.insert(mesh);
-                continue;
-            }
             const std::string where = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(k) + "]";
             if (budget_.geometry + ++out_.geometryCount > budget_.limits.geometry) {
                 fail(file_, where, "at most " + std::to_string(budget_.limits.geometry) + " geometry items are supported");
@@ -272,11 +267,6 @@ private:
 
     void addWarnings() {
         for (std::string& w : animations_.warnings()) out_.warnings.push_back(std::move(w));
-        for (const std::size_t mesh : skippedIn_) {
-            const std::string& name = model_.meshes[mesh].name;
-            out_.warnings.push_back(file_ + ": meshes[" + std::to_string(mesh) + "]" + (name.empty() ? "" : " \"" + name + "\"") +
-                                    ": POINTS and LINES primitives skipped (vkphong draws triangles)");
-        }
         if (skinned_) {
             out_.warnings.push_back(file_ + ": " + std::to_string(skinned_) + (skinned_ == 1 ? " node is" : " nodes are") +
                                     " skinned: drawn in the bind pose (skins are not supported)");
@@ -286,9 +276,13 @@ private:
                                     (morphed_.size() == 1 ? " mesh has" : " meshes have") +
                                     " morph targets: drawn as the base mesh (morph targets are not supported)");
         }
-        if (otherTexCoords_) {
-            out_.warnings.push_back(file_ + ": " + std::to_string(otherTexCoords_) +
-                                    " base colour textures name a texCoord other than 0: sampled with TEXCOORD_0");
+        maps_.addWarnings();
+        for (const std::string& extension : model_.extensionsUsed) {
+            const auto listed = [&](const auto& list) {
+                return std::find(std::begin(list), std::end(list), extension) != std::end(list);
+            };
+            if (listed(kSupportedGltfExtensions) || listed(kHarmlessGltfExtensions)) continue;
+            out_.warnings.push_back(file_ + ": extension " + extension + " is not supported: ignored (drawn as without it)");
         }
         if (!rangesIgnored_.empty()) {
             out_.warnings.push_back(file_ + ": " + std::to_string(rangesIgnored_.size()) +
@@ -308,12 +302,13 @@ private:
     AccessorReader reader_;
     GltfAnimations animations_{model_, reader_, file_};
     ImportedModel out_;
-    GltfTextures textures_{model_, file_, out_.textures};
+    GltfTextures textures_{model_, file_, out_.textures, out_.warnings};
+    MaterialMaps maps_{textures_, file_, out_.warnings};
     std::vector<std::size_t> path_;  // child indices down to the node being built
     std::map<std::pair<std::size_t, std::size_t>, std::uint32_t> meshOf_;
     std::optional<std::uint32_t> defaultMaterial_;
-    std::set<std::size_t> skippedIn_, morphed_, rangesIgnored_;
-    std::size_t skinned_ = 0, repairedNormals_ = 0, otherTexCoords_ = 0;
+    std::set<std::size_t> morphed_, rangesIgnored_;
+    std::size_t skinned_ = 0, repairedNormals_ = 0;
 };
 
 }  // namespace

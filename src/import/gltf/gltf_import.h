@@ -1,7 +1,7 @@
 // glTF 2.0 models (.gltf, .glb) as scene nodes, meshes and materials
 // (docs/scene_format.md, "Imported models"): each glTF node of the default scene becomes a
 // Node with its name, its matrix or translation/rotation/scale as edge operations and
-// its triangle primitives as geometry. Plain data; the loader and sceneForModel merge it.
+// its primitives (triangles, lines or points) as geometry. Plain data; the loader and sceneForModel merge it.
 #pragma once
 
 #include "import/imported_model.h"

@@ -32,6 +32,8 @@ glm::vec3 rgb(const std::vector<double>& v, glm::vec3 fallback) {
 
 }  // namespace
 
+glm::vec3 emissiveOf(const tinygltf::Material& m) { return rgb(m.emissiveFactor, glm::vec3(0.0f)) * emissiveStrength(m); }
+
 scene::Material phongFromGltf(const tinygltf::Material& m, std::string name) {
     const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
     const glm::vec3 base = rgb(pbr.baseColorFactor, glm::vec3(1.0f));
@@ -43,7 +45,7 @@ scene::Material phongFromGltf(const tinygltf::Material& m, std::string name) {
     out.kaFollowsKd = true;  // a texture or vertex colour then modulates both
     out.ks = glm::mix(glm::vec3(0.04f), base, metallic);
     out.shininess = shininessFor(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
-    out.ke = glm::min(rgb(m.emissiveFactor, glm::vec3(0.0f)) * emissiveStrength(m), glm::vec3(1.0f));
+    out.ke = glm::min(emissiveOf(m), glm::vec3(1.0f));
     return out;
 }
 

@@ -16,4 +16,8 @@ namespace vkphong::import {
 // ke = emissiveFactor * emissiveStrength, clamped to 1. `base` is baseColorFactor's RGB.
 scene::Material phongFromGltf(const tinygltf::Material& m, std::string name);
 
+// emissiveFactor * KHR_materials_emissive_strength, unclamped: the ke of a material with
+// an emissiveTexture, whose texels it scales (without one, a ke past 1 shows as 1 anyway).
+glm::vec3 emissiveOf(const tinygltf::Material& m);
+
 }  // namespace vkphong::import

@@ -53,13 +53,16 @@ std::vector<std::uint32_t> drawnTriangles(std::vector<std::uint32_t> corners, in
 // A primitive's vertex attributes, each as long as `positions` or empty (absent).
 struct Attributes {
     std::vector<glm::vec3> positions, normals;
-    std::vector<glm::vec2> uvs;     // absent: (0, 0)
-    std::vector<glm::vec3> colors;  // absent: white
+    std::vector<glm::vec2> uvs, uvs1;  // TEXCOORD_0 and _1; absent: (0, 0)
+    std::vector<glm::vec4> colors;     // absent: white
+    std::vector<glm::vec4> tangents;   // absent: 0 (none)
 
     scene::Vertex vertex(std::uint32_t v, const glm::vec3& normal) const {
         scene::Vertex out{positions[v], normal};
         if (!uvs.empty()) out.uv = uvs[v];
-        if (!colors.empty()) out.color = glm::vec4(colors[v], 1.0f);
+        if (!uvs1.empty()) out.uv1 = uvs1[v];
+        if (!colors.empty()) out.color = colors[v];
+        if (!tangents.empty()) out.tangent = tangents[v];
         return out;
     }
 };
@@ -99,8 +102,28 @@ std::vector<glm::vec3> faceNormalSums(const std::vector<glm::vec3>& positions,
     return sums;
 }
 
-// The vertices the triangles use, in first-use order, with the file's normals; the
-// triangles' indices are rewritten in place to become the mesh's.
+// The vertices `elements` use, in first-use order, each with normalOf(v); the
+// elements' indices are rewritten in place to become the mesh's.
+template <typename NormalOf>
+scene::Mesh remappedMesh(const Attributes& a, std::vector<std::uint32_t> elements, NormalOf normalOf) {
+    scene::Mesh mesh;
+    mesh.vertices.reserve(std::min(a.positions.size(), elements.size()));
+    io::adviseHugePages(mesh.vertices);
+    constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> remap(a.positions.size(), kUnused);
+    for (std::uint32_t& corner : elements) {
+        const std::uint32_t v = corner;
+        if (remap[v] == kUnused) {
+            remap[v] = static_cast<std::uint32_t>(mesh.vertices.size());
+            mesh.vertices.push_back(a.vertex(v, normalOf(v)));
+        }
+        corner = remap[v];
+    }
+    mesh.indices = std::move(elements);
+    return mesh;
+}
+
+// The triangles' vertices with the file's normals, normalised.
 PrimitiveMesh smoothMesh(const Attributes& a, std::vector<std::uint32_t> triangles) {
     // Only a file normal that is zero or not finite needs the face normals: most files
     // have none, and for a million triangles the sums cost a tenth of the import. They
@@ -108,25 +131,40 @@ PrimitiveMesh smoothMesh(const Attributes& a, std::vector<std::uint32_t> triangl
     std::vector<glm::vec3> sums;
     if (!std::all_of(a.normals.begin(), a.normals.end(), usable)) sums = faceNormalSums(a.positions, triangles);
     PrimitiveMesh out;
-    out.mesh.vertices.reserve(std::min(a.positions.size(), triangles.size()));
-    io::adviseHugePages(out.mesh.vertices);
-    constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> remap(a.positions.size(), kUnused);
-    for (std::uint32_t& corner : triangles) {
-        const std::uint32_t v = corner;
-        if (remap[v] == kUnused) {
-            remap[v] = static_cast<std::uint32_t>(out.mesh.vertices.size());
-            glm::vec3 n = a.normals[v];
-            if (!usable(n)) {
-                ++out.repairedNormals;
-                n = usable(sums[v]) ? sums[v] : glm::vec3(0.0f, 0.0f, 1.0f);
-            }
-            out.mesh.vertices.push_back(a.vertex(v, glm::normalize(n)));
+    out.mesh = remappedMesh(a, std::move(triangles), [&](std::uint32_t v) {
+        glm::vec3 n = a.normals[v];
+        if (!usable(n)) {
+            ++out.repairedNormals;
+            n = usable(sums[v]) ? sums[v] : glm::vec3(0.0f, 0.0f, 1.0f);
         }
-        corner = remap[v];
-    }
-    out.mesh.indices = std::move(triangles);
+        return glm::normalize(n);
+    });
     return out;
+}
+
+// The line list a LINES, LINE_LOOP or LINE_STRIP primitive makes of `corners`: pairs,
+// or each corner joined to the next (and a loop's last back to the first).
+std::vector<std::uint32_t> lineList(std::vector<std::uint32_t> corners, int mode) {
+    if (mode == TINYGLTF_MODE_LINE) {
+        corners.resize(corners.size() / 2 * 2);  // a lone last corner is no line
+        return corners;
+    }
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i + 1 < corners.size(); ++i) out.insert(out.end(), {corners[i], corners[i + 1]});
+    if (mode == TINYGLTF_MODE_LINE_LOOP && corners.size() > 2) out.insert(out.end(), {corners.back(), corners.front()});
+    return out;
+}
+
+// Points and lines have no face: each vertex keeps the file's normal, or 0 (the renderer
+// lights them without one).
+scene::Mesh pointOrLineMesh(const Attributes& a, std::vector<std::uint32_t> corners, int mode) {
+    scene::Mesh mesh = remappedMesh(a, mode == TINYGLTF_MODE_POINTS ? std::move(corners) : lineList(std::move(corners), mode),
+                                    [&](std::uint32_t v) {
+                                        if (a.normals.empty() || !usable(a.normals[v])) return glm::vec3(0.0f);
+                                        return glm::normalize(a.normals[v]);
+                                    });
+    mesh.primitive = mode == TINYGLTF_MODE_POINTS ? scene::Primitive::Points : scene::Primitive::Lines;
+    return mesh;
 }
 
 // The optional attribute `name` read with `read`, which must give one element per vertex.
@@ -153,45 +191,66 @@ bool isTriangleMode(int mode) {
 
 std::size_t triangleCount(const AccessorReader& reader, const tinygltf::Primitive& p) {
     const std::size_t corners = cornerCount(reader, p);
-    if (p.mode == TINYGLTF_MODE_TRIANGLES) return corners / 3;
-    return corners >= 3 ? corners - 2 : 0;
+    switch (p.mode) {
+    case TINYGLTF_MODE_POINTS: return corners;
+    case TINYGLTF_MODE_LINE: return corners / 2;
+    case TINYGLTF_MODE_LINE_LOOP:
+    case TINYGLTF_MODE_LINE_STRIP: return corners;
+    case TINYGLTF_MODE_TRIANGLES: return corners / 3;
+    default: return corners >= 3 ? corners - 2 : 0;  // strips and fans
+    }
 }
 
-PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& where) {
-    const std::string& file = reader.file();
-    const auto position = p.attributes.find("POSITION");
-    if (position == p.attributes.end()) throw std::runtime_error(file + ": " + where + ".attributes: no POSITION");
-    std::vector<glm::vec3> positions =
-        reader.vec3(position->second, AccessorUse::Position, where + ".attributes.POSITION");
+namespace {
 
+// The primitive's corners: its indices, checked against the vertices, or 0..n-1.
+std::vector<std::uint32_t> cornersOf(const AccessorReader& reader, const tinygltf::Primitive& p, std::size_t vertices,
+                                     const std::string& where) {
     std::vector<std::uint32_t> corners;
-    if (p.indices >= 0) {
-        corners = reader.indices(p.indices, where + ".indices");
-        for (std::size_t i = 0; i < corners.size(); ++i) {
-            if (corners[i] >= positions.size()) {
-                // Not the value read: a buffer may be any file's bytes (docs/limits.md).
-                throw std::runtime_error(file + ": " + where + ".indices: accessors[" + std::to_string(p.indices) +
-                                         "]: element " + std::to_string(i) + ": index out of range (" +
-                                         std::to_string(positions.size()) + " vertices)");
-            }
-        }
-    } else {
-        corners.reserve(positions.size());  // not resize(): GCC 12 warns falsely (-Wnull-dereference) on that
-        for (std::size_t i = 0; i < positions.size(); ++i) corners.push_back(static_cast<std::uint32_t>(i));
+    if (p.indices < 0) {
+        corners.reserve(vertices);  // not resize(): GCC 12 warns falsely (-Wnull-dereference) on that
+        for (std::size_t i = 0; i < vertices; ++i) corners.push_back(static_cast<std::uint32_t>(i));
+        return corners;
     }
-    std::vector<std::uint32_t> triangles = drawnTriangles(std::move(corners), p.mode);
+    corners = reader.indices(p.indices, where + ".indices");
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        if (corners[i] >= vertices) {
+            // Not the value read: a buffer may be any file's bytes (docs/limits.md).
+            throw std::runtime_error(reader.file() + ": " + where + ".indices: accessors[" + std::to_string(p.indices) +
+                                     "]: element " + std::to_string(i) + ": index out of range (" +
+                                     std::to_string(vertices) + " vertices)");
+        }
+    }
+    return corners;
+}
 
+Attributes attributesOf(const AccessorReader& reader, const tinygltf::Primitive& p, std::vector<glm::vec3> positions,
+                        const std::string& where) {
     Attributes a;
     a.positions = std::move(positions);
     const std::size_t n = a.positions.size();
-    const auto vec3 = [&](AccessorUse use) {
-        return [&reader, use](int accessor, const std::string& at) { return reader.vec3(accessor, use, at); };
-    };
-    a.normals = optionalAttribute(reader, p, "NORMAL", n, where, vec3(AccessorUse::Normal));
-    a.uvs = optionalAttribute(reader, p, "TEXCOORD_0", n, where,
-                              [&](int accessor, const std::string& at) { return reader.vec2(accessor, at); });
+    const auto uv = [&](int accessor, const std::string& at) { return reader.vec2(accessor, at); };
+    const auto normal = [&](int accessor, const std::string& at) { return reader.vec3(accessor, AccessorUse::Normal, at); };
+    a.normals = optionalAttribute(reader, p, "NORMAL", n, where, normal);
+    a.uvs = optionalAttribute(reader, p, "TEXCOORD_0", n, where, uv);
+    a.uvs1 = optionalAttribute(reader, p, "TEXCOORD_1", n, where, uv);
     a.colors = optionalAttribute(reader, p, "COLOR_0", n, where,
                                  [&](int accessor, const std::string& at) { return reader.color(accessor, at); });
+    a.tangents = optionalAttribute(reader, p, "TANGENT", n, where,
+                                   [&](int accessor, const std::string& at) { return reader.tangent(accessor, at); });
+    return a;
+}
+
+}  // namespace
+
+PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& where) {
+    const auto position = p.attributes.find("POSITION");
+    if (position == p.attributes.end()) throw std::runtime_error(reader.file() + ": " + where + ".attributes: no POSITION");
+    std::vector<glm::vec3> positions = reader.vec3(position->second, AccessorUse::Position, where + ".attributes.POSITION");
+    std::vector<std::uint32_t> corners = cornersOf(reader, p, positions.size(), where);
+    const Attributes a = attributesOf(reader, p, std::move(positions), where);
+    if (!isTriangleMode(p.mode)) return {pointOrLineMesh(a, std::move(corners), p.mode), 0};
+    std::vector<std::uint32_t> triangles = drawnTriangles(std::move(corners), p.mode);
     if (a.normals.empty()) return {flatMesh(a, triangles), 0};
     return smoothMesh(a, std::move(triangles));
 }

@@ -1,6 +1,7 @@
 // One glTF mesh primitive as a vkphong Mesh (internal to the scene library): the
-// triangle modes made into a triangle list, indices checked against the vertices, and
-// the file's normals used, or flat ones computed where it has none.
+// triangle modes made into a triangle list, the line modes into a line list, points as
+// points, indices checked against the vertices, and the file's normals used, or flat
+// ones computed for triangles where it has none.
 #pragma once
 
 #include "gltf/gltf_accessor.h"
@@ -13,10 +14,11 @@
 
 namespace vkphong::import {
 
-// TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN; POINTS and the LINE modes are not drawn.
+// TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (the others are POINTS and the LINE modes).
 bool isTriangleMode(int mode);
 
-// How many triangles the primitive makes, from its accessors' counts, before any is read.
+// How many triangles the primitive makes, from its accessors' counts, before any is read;
+// a point or line counts as one (the limits bound memory, and each costs no more).
 std::size_t triangleCount(const AccessorReader& reader, const tinygltf::Primitive& p);
 
 struct PrimitiveMesh {
@@ -24,8 +26,11 @@ struct PrimitiveMesh {
     std::size_t repairedNormals = 0;  // zero or non-finite normals replaced (see primitiveMesh)
 };
 
-// The primitive at `where` ("meshes[0].primitives[1]"), which must have a triangle mode.
-// Triangles that repeat a vertex (a strip's restarts) are dropped. With NORMAL, each
+// The primitive at `where` ("meshes[0].primitives[1]"), of any mode (0-6). POINTS keeps
+// its corners; LINES pairs them (a lone last one dropped); LINE_STRIP joins each to the
+// next and LINE_LOOP the last back to the first, as a line list; their vertices keep the
+// file's normals, or 0 without. Triangles that repeat a vertex (a strip's restarts) are
+// dropped. With NORMAL, each triangle
 // vertex keeps its normal, normalised; one of zero length or not finite is replaced by
 // the normalised sum of its triangles' normals (counted in repairedNormals). Without,
 // each triangle gets three vertices of its own with its flat normal, and triangles

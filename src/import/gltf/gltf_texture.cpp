@@ -33,30 +33,52 @@ scene::Sampler samplerFromGltf(const tinygltf::Sampler* s) {
     return out;
 }
 
-std::uint32_t GltfTextures::texture(int index, const std::string& where) {
-    const auto fail = [&](const std::string& what) { throw std::runtime_error(file_ + ": " + where + ": " + what); };
-    if (index < 0 || std::size_t(index) >= model_.textures.size()) fail("no texture " + std::to_string(index));
-    const tinygltf::Texture& t = model_.textures[std::size_t(index)];
-    if (t.source < 0) fail("textures[" + std::to_string(index) + "] has no image vkphong can read (only PNG and JPEG sources)");
-    const auto key = std::make_pair(t.source, t.sampler);
-    if (const auto found = made_.find(key); found != made_.end()) return found->second;
-    const tinygltf::Image& image = model_.images.at(std::size_t(t.source));
-    const std::string name = "images[" + std::to_string(t.source) + "]" + (image.uri.empty() ? "" : " " + image.uri);
-    // readGltfFile keeps each image's encoded bytes in `image` (gltf_file.cpp).
-    const std::string_view bytes(reinterpret_cast<const char*>(image.image.data()), image.image.size());
-    scene::Texture decoded;
-    try {
-        decoded = decodeTexture(bytes, name);
-    } catch (const std::runtime_error& e) {
-        fail(e.what());
+std::optional<std::uint32_t> GltfTextures::texture(int index, const std::string& where, bool srgb) {
+    if (index < 0 || std::size_t(index) >= model_.textures.size()) {
+        throw std::runtime_error(file_ + ": " + where + ": no texture " + std::to_string(index));
     }
-    decoded.name = file_ + ": " + name;
-    decoded.srgb = true;  // baseColorTexture is sRGB-encoded (glTF 2.0, 3.9.2)
-    decoded.sampler = samplerFromGltf(t.sampler >= 0 ? &model_.samplers.at(std::size_t(t.sampler)) : nullptr);
+    const tinygltf::Texture& t = model_.textures[std::size_t(index)];
+    if (t.source < 0) {  // only an extension's source (KTX2, WebP...)
+        if (unusable_.insert(-1 - index).second) {
+            warnings_.push_back(file_ + ": " + where + ": textures[" + std::to_string(index) +
+                                "] has no image vkphong can read (only PNG and JPEG sources): " + kLeftOff);
+        }
+        return std::nullopt;
+    }
+    const auto key = std::make_tuple(t.source, t.sampler, srgb);
+    if (const auto found = made_.find(key); found != made_.end()) return found->second;
+    std::optional<scene::Texture> decoded = decode(t.source, where);
+    if (!decoded) return std::nullopt;
+    decoded->srgb = srgb;
+    decoded->sampler = samplerFromGltf(t.sampler >= 0 ? &model_.samplers.at(std::size_t(t.sampler)) : nullptr);
     const auto at = static_cast<std::uint32_t>(out_.size());
-    out_.push_back(std::move(decoded));
+    out_.push_back(std::move(*decoded));
     made_.emplace(key, at);
     return at;
+}
+
+std::optional<scene::Texture> GltfTextures::decode(int source, const std::string& where) {
+    if (unusable_.contains(source)) return std::nullopt;
+    const tinygltf::Image& image = model_.images.at(std::size_t(source));
+    const std::string name = "images[" + std::to_string(source) + "]" + (image.uri.empty() ? "" : " " + image.uri);
+    // readGltfFile keeps each image's encoded bytes in `image` (gltf_file.cpp); none when
+    // the file could not be read, which it has warned about.
+    if (image.image.empty()) {
+        unusable_.insert(source);
+        return std::nullopt;
+    }
+    const std::string_view bytes(reinterpret_cast<const char*>(image.image.data()), image.image.size());
+    try {
+        scene::Texture decoded = decodeTexture(bytes, name);
+        decoded.name = file_ + ": " + name;
+        return decoded;
+    } catch (const TextureLimitError& e) {  // refuses the model, as every limit
+        throw std::runtime_error(file_ + ": " + where + ": " + e.what());
+    } catch (const std::runtime_error& e) {
+        unusable_.insert(source);
+        warnings_.push_back(file_ + ": " + where + ": " + e.what() + ": " + kLeftOff);
+        return std::nullopt;
+    }
 }
 
 }  // namespace vkphong::import

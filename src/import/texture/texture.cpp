@@ -40,12 +40,12 @@ void checkSize(const ImageSize& size, const std::string& name) {
     const std::string texels = std::to_string(size.width) + " x " + std::to_string(size.height) + " texels";
     if (size.width == 0 || size.height == 0) throw UndecodableImage(name + ": the image header gives " + texels);
     if (size.width > scene::kMaxTextureSide || size.height > scene::kMaxTextureSide) {
-        throw std::runtime_error(name + ": " + texels + " exceed the limit of " + std::to_string(scene::kMaxTextureSide) +
+        throw TextureLimitError(name + ": " + texels + " exceed the limit of " + std::to_string(scene::kMaxTextureSide) +
                                  " on a side");
     }
     const std::uint64_t bytes = std::uint64_t(size.width) * size.height * 4, limit = textureByteLimit();
     if (bytes > limit) {
-        throw std::runtime_error(name + ": " + texels + " (" + bytesText(bytes) + " decoded) are over the texture budget of " +
+        throw TextureLimitError(name + ": " + texels + " (" + bytesText(bytes) + " decoded) are over the texture budget of " +
                                  bytesText(limit) + " (set VKPHONG_MAX_TEXTURE_BYTES to raise it)");
     }
 }
@@ -54,12 +54,12 @@ void checkSize(const ImageSize& size, const std::string& name) {
 
 std::uint64_t textureByteLimit() {
     return io::byteLimitFromEnvironment("VKPHONG_MAX_TEXTURE_BYTES", kDefaultTextureBytes, [](const std::string& text) {
-        throw std::runtime_error("VKPHONG_MAX_TEXTURE_BYTES: expected a positive integer (bytes), got " + text.substr(0, 80));
+        throw TextureLimitError("VKPHONG_MAX_TEXTURE_BYTES: expected a positive integer (bytes), got " + text.substr(0, 80));
     });
 }
 
 scene::Texture decodeTexture(std::string_view bytes, std::string name) {
-    if (bytes.size() > INT_MAX) throw std::runtime_error(name + ": images over 2 GiB are not supported");
+    if (bytes.size() > INT_MAX) throw TextureLimitError(name + ": images over 2 GiB are not supported");
     checkSize(sizeOf(bytes, name), name);
     int w = 0, h = 0, channels = 0;
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());

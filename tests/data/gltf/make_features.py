@@ -282,10 +282,81 @@ def lights():
                     extensions={"KHR_lights_punctual": punctual}, extensionsUsed=["KHR_lights_punctual"])
 
 
+def points_and_lines():
+    """One mesh "Wire" of only points and lines over the unit square's corners (0, 0, 0),
+    (1, 0, 0), (1, 1, 0), (0, 1, 0) in that order: POINTS with NORMAL (0, 0, 1), then
+    LINES, LINE_LOOP and LINE_STRIP over the indices 0 1 2 3, without normals."""
+    buf = Buffer()
+    accessors = [
+        {"bufferView": buf.view(floats(0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0)), "componentType": 5126, "count": 4,
+         "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+        {"bufferView": buf.view(floats(*[0, 0, 1] * 4)), "componentType": 5126, "count": 4, "type": "VEC3"},
+        {"bufferView": buf.view(bytes([0, 1, 2, 3])), "componentType": 5121, "count": 4, "type": "SCALAR"},
+    ]
+    lines = [{"attributes": {"POSITION": 0}, "indices": 2, "mode": mode} for mode in (1, 2, 3)]
+    meshes = [{"name": "Wire", "primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "mode": 0}] + lines}]
+    return document(buf, accessors, meshes, [{"name": "wire", "mesh": 0}], [{"nodes": [0]}])
+
+
+# The 2x2 texels of material_maps.gltf's one image, used as colour and as data.
+MAP_TEXELS = [(255, 0, 0), (0, 255, 0), (0, 0, 255), (128, 128, 128)]
+
+
+def material_maps():
+    """The square with every glTF material map and per-vertex attribute vkphong reads.
+    Vertices (TL, TR, BR, BL) carry COLOR_0 as float VEC4 (alpha 0.25 0.5 0.75 1),
+    TANGENT (1, 0, 0, -1), TEXCOORD_1 = TEXCOORD_0 / 2. Material 0 "Maps": base colour
+    (0.5, 0.6, 0.7, alpha 0.4) with image 0 as baseColorTexture (texture 0) and
+    occlusionTexture (texture 0 again, strength 0.25: one image used as colour and as
+    data), emissiveTexture (texture 1, image 0 with another sampler) with
+    KHR_texture_transform (offset (0.5, 0.25), rotation pi/2, scale (2, 3), texCoord 1),
+    emissiveFactor (1, 0.5, 0.25) times KHR_materials_emissive_strength 2, normalTexture
+    (texture 2, image 1) scale 0.5, metallicRoughnessTexture (texture 2) at texCoord 1
+    with metallic 0.3 and roughness 0.6; alphaMode MASK, alphaCutoff 0.3. Material 1
+    "Glass" on a second primitive: BLEND. KHR_materials_clearcoat is used but not read."""
+    buf = Buffer()
+    uvs = [(0, 0), (1, 0), (1, 1), (0, 1)]
+    accessors, attributes = quad_with(buf, {"COLOR_0": 4, "TANGENT": 5, "TEXCOORD_1": 6}, uvs)
+    accessors += [
+        {"bufferView": buf.view(floats(1, 0, 0, 0.25, 0, 1, 0, 0.5, 0, 0, 1, 0.75, 1, 1, 1, 1)), "componentType": 5126,
+         "count": 4, "type": "VEC4"},
+        {"bufferView": buf.view(floats(*[1, 0, 0, -1] * 4)), "componentType": 5126, "count": 4, "type": "VEC4"},
+        {"bufferView": buf.view(floats(*sum(((u / 2, v / 2) for u, v in uvs), ()))), "componentType": 5126,
+         "count": 4, "type": "VEC2"},
+    ]
+    meshes = [{"name": "Quad", "primitives": [{"attributes": attributes, "indices": 3, "material": 0},
+                                              {"attributes": attributes, "indices": 3, "material": 1}]}]
+    transform = {"KHR_texture_transform": {"offset": [0.5, 0.25], "rotation": math.pi / 2, "scale": [2, 3],
+                                           "texCoord": 1}}
+    materials = [
+        {"name": "Maps",
+         "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.6, 0.7, 0.4], "baseColorTexture": {"index": 0},
+                                  "metallicFactor": 0.3, "roughnessFactor": 0.6,
+                                  "metallicRoughnessTexture": {"index": 2, "texCoord": 1}},
+         "occlusionTexture": {"index": 0, "strength": 0.25},
+         "emissiveTexture": {"index": 1, "extensions": transform},
+         "emissiveFactor": [1, 0.5, 0.25],
+         "normalTexture": {"index": 2, "scale": 0.5},
+         "alphaMode": "MASK", "alphaCutoff": 0.3,
+         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2},
+                        "KHR_materials_clearcoat": {"clearcoatFactor": 1}}},
+        {"name": "Glass", "alphaMode": "BLEND", "pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 0.5]}},
+    ]
+    flat = [(128, 128, 255)] * 4  # a normal map's "straight up"
+    return document(buf, accessors, meshes, [{"name": "quad", "mesh": 0}], [{"nodes": [0]}],
+                    materials=materials,
+                    textures=[{"source": 0, "sampler": 0}, {"source": 0}, {"source": 1}],
+                    samplers=[{"magFilter": 9728, "minFilter": 9728}],
+                    images=[{"uri": image_uri(png(2, 2, MAP_TEXELS))}, {"uri": image_uri(png(2, 2, flat))}],
+                    extensionsUsed=["KHR_texture_transform", "KHR_materials_emissive_strength",
+                                    "KHR_materials_clearcoat"])
+
+
 for name, make in [("strided", strided), ("sparse", sparse), ("quantized", quantized),
                    ("strips_and_fans", strips_and_fans), ("hierarchy", hierarchy),
                    ("textured_quad", textured_quad), ("mipmapped_checker", mipmapped_checker),
-                   ("vertex_colors", vertex_colors), ("lights", lights)]:
+                   ("vertex_colors", vertex_colors), ("lights", lights), ("points_and_lines", points_and_lines),
+                   ("material_maps", material_maps)]:
     with open(name + ".gltf", "w") as f:
         json.dump(make(), f, indent=1)
         f.write("\n")

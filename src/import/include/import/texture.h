@@ -17,6 +17,13 @@ namespace vkphong::import {
 // a 1 MB PNG can claim 16384 x 16384 texels, 1 GiB decoded.
 inline constexpr std::uint64_t kDefaultTextureBytes = std::uint64_t(256) << 20;
 
+// A limit the image passes (its side, the budget, 2 GiB) or a malformed budget: a model
+// with a missing or undecodable image draws without it, but one past a limit is refused
+// (docs/limits.md).
+struct TextureLimitError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 // The budget in force: VKPHONG_MAX_TEXTURE_BYTES (a positive integer) or the default. A
 // malformed value is a std::runtime_error, not silently the default.
 std::uint64_t textureByteLimit();
