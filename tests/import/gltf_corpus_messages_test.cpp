@@ -1,6 +1,7 @@
 // What vkphong says of the broken and old glTF files of Debian's assimp-testmodels (issue
 // 20, problem 9): glTF 1.0 named as such, and every refusal in vkphong's words with the
 // file and a JSON path, never tinygltf's text.
+#include "gltf/gltf_reader_error.h"
 #include "scenefile/model_scene.h"
 
 #include <gtest/gtest.h>
@@ -79,6 +80,29 @@ TEST(GltfCorpusMessages, noRefusalOfTheCorpusQuotesTinygltf) {
         }
     }
     EXPECT_GT(files, 40u);
+}
+
+}  // namespace
+}  // namespace vkphong::import
+
+namespace vkphong::import {
+namespace {
+
+// The net below the own check: tinygltf's messages in vkphong's form, at the first JSON
+// path that shows the problem.
+TEST(GltfReaderErrors, tinygltfsMessagesGetAJsonPathAndVkphongsWords) {
+    const Json doc = Json::parse(R"({"samplers": [{"name": "a"}, {"name": 5}], "bufferViews": [{"buffer": 0}, {"byteLength": 4}],
+                                     "buffers": [{"byteLength": 4}]})");
+    EXPECT_EQ(readerError("'name' property is not a string type.\n", doc, "m.gltf"), "m.gltf: samplers[1].name: expected a string");
+    EXPECT_EQ(readerError("'byteLength' property is missing in BufferView.\n", doc, "m.gltf"),
+              "m.gltf: bufferViews[0]: missing property \"byteLength\"");
+    EXPECT_EQ(readerError("'uri' is missing from non binary glTF file buffer.\n", doc, "m.gltf"),
+              "m.gltf: buffers[0]: missing property \"uri\" (only a GLB's buffer 0 may have none)");
+    EXPECT_EQ(readerError("Invalid image data for image[3] name = \"x\"\n", doc, "m.gltf"),
+              "m.gltf: images[3]: the image could not be read");
+    EXPECT_EQ(readerError("'joints' property is missing in Widget.\n", doc, "m.gltf"),
+              "m.gltf: missing property \"joints\" in a Widget");
+    EXPECT_EQ(readerError("something new\n", doc, "m.gltf"), "m.gltf: not valid glTF 2.0 (something new)");
 }
 
 }  // namespace
