@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace vkphong::import {
 namespace {
 
@@ -216,6 +218,22 @@ TEST(GltfScenes, inputFilesListTheModelAndItsBuffersOnceEach) {
     EXPECT_EQ(s.meshes.size(), 2u);  // the box and the cube, read once for both imports
     // The second import's nodes have JSON paths of their own.
     EXPECT_EQ(paths.of({1, 0}).text(), "root.children[1].import.nodes[0]");
+}
+
+// Each import's textures follow the scene's: every map of the second import points past
+// the first's one texture.
+TEST(GltfScenes, everyMapOfASecondImportPointsAtItsOwnTextures) {
+    const scene::Scene s = parse(sceneText(importing("textured_quad.gltf") + ", " + importing("material_maps.gltf")));
+    ASSERT_EQ(s.textures.size(), 5u);
+    const auto maps = std::find_if(s.materials.begin(), s.materials.end(), [](const scene::Material& m) {
+        return m.name.ends_with(":Maps");
+    });
+    ASSERT_NE(maps, s.materials.end());
+    EXPECT_EQ(maps->texture->texture, 1u);  // material_maps.gltf's own 0..3, after textured_quad.gltf's one
+    EXPECT_EQ(maps->emissiveMap->texture, 2u);
+    EXPECT_EQ(maps->occlusionMap->texture, 3u);
+    EXPECT_EQ(maps->normalMap->texture, 4u);
+    EXPECT_EQ(maps->metallicRoughness->map.texture, 4u);
 }
 
 TEST(GltfScenes, importWarningsNameTheSceneFileAndTheImport) {
