@@ -58,6 +58,19 @@ void addModel(scene::Scene& scene, const std::filesystem::path& path, const scen
     scene.loadWarnings = std::move(model.warnings);
 }
 
+std::size_t geometryIn(const scene::Node& node) {
+    std::size_t n = node.geometry.size();
+    for (const scene::Node& child : node.children) n += geometryIn(child);
+    return n;
+}
+
+// Why a model that loaded draws nothing, in the user's terms.
+std::string whyNothingDrawn(const scene::Scene& scene) {
+    if (scene.root.children.empty()) return "its scene holds no nodes";
+    if (geometryIn(scene.root) == 0) return "none of its nodes holds a mesh";
+    return "its meshes hold no faces with area, lines or points";
+}
+
 }  // namespace
 
 scene::Scene sceneForModel(const std::filesystem::path& path, const scene::Limits& limits, NodePaths* paths) {
@@ -71,7 +84,7 @@ scene::Scene sceneForModel(const std::filesystem::path& path, const scene::Limit
     if (scene::worldLights(scene, values).empty()) addCameraLightKit(scene);
     else scene.ambient = glm::vec3(0.2f);
     const std::optional<scene::BoundingSphere> bounds = scene::drawnBounds(scene, values);
-    if (!bounds) throw import::SceneError(path.string() + ": the model draws no triangles");
+    if (!bounds) throw import::SceneError(path.string() + ": the model draws nothing: " + whyNothingDrawn(scene));
     scene::Camera camera;
     camera.eye = scene::kDefaultFitDirection;
     camera.center = glm::vec3(0.0f);

@@ -167,7 +167,7 @@ TEST(ModelFiles, aModelThatDrawsNothingIsRefused) {
         (void)scenefile::sceneForModel(file);
         FAIL() << "accepted";
     } catch (const import::SceneError& e) {
-        EXPECT_EQ(std::string(e.what()), file.string() + ": the model draws no triangles");
+        EXPECT_EQ(std::string(e.what()), file.string() + ": the model draws nothing: none of its nodes holds a mesh");
     }
 }
 
