@@ -65,7 +65,7 @@ const Outcome kOutcomes[] = {
     {"glTF2/ClearCoat-glTF/ClearCoatTest.gltf", Renders, 1033, 1551, ""},  // 1292 drawn when looked at, 1 warning
     {"glTF2/IncorrectVertexArrays/Cube.gltf", Renders, 2071, 3107, ""},  // 2589 drawn when looked at
     {"glTF2/IndexOutOfRange/AllIndicesOutOfRange.gltf", Refused, 0, 0, R"(meshes[0].primitives[0].indices: accessors[0]: element 0: index out of range (24 vertices))"},
-    {"glTF2/IndexOutOfRange/IndexOutOfRange.gltf", Refused, 0, 0, R"(meshes[0].primitives[0].indices: accessors[0]: element 0: index out of range (24 vertices))"},
+    {"glTF2/IndexOutOfRange/IndexOutOfRange.gltf", Renders, 3277, 4917, ""},  // a box less the triangle whose index is past the vertices (4097 drawn when looked at, 1 warning)
     {"glTF2/MissingBin/BoxTextured.gltf", Refused, 0, 0, R"(buffers[0].uri: /usr/share/assimp/models/glTF2/MissingBin/BoxTextured0.bin: No such file o)"},
     {"glTF2/RecursiveNodes/RecursiveNodes.gltf", Refused, 0, 0, R"(nodes[1]: node 1 is its own ancestor (the node graph has a cycle))"},
     {"glTF2/SchemaFailures/sceneWrongType.gltf", Refused, 0, 0, R"(scene: expected a non-negative integer, got a string)"},

@@ -137,6 +137,19 @@ TEST_F(GltfRefusals, wrongJsonTypesAreRefusedWithTheirPath) {
     EXPECT_EQ(errorOfText("{\"asset\": "), file().substr(0, file().size() - 2) + ":1:11: syntax error: unexpected end of input; expected '[', '{', or a literal");
 }
 
+// IndexOutOfRange.gltf of assimp's corpus: f3d and assimp draw the triangles left.
+TEST_F(GltfRefusals, aTriangleIndexingPastTheVerticesIsDroppedWithAWarningWhileOthersRemain) {
+    json doc = triangle({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2, 0, 1, 5});
+    doc["accessors"][1]["count"] = 6;
+    doc["bufferViews"][1]["byteLength"] = 12;
+    doc["buffers"][0]["byteLength"] = 48;
+    const scene::Scene s = sceneOf(doc);
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].indices.size(), 3u);
+    ASSERT_EQ(s.loadWarnings.size(), 1u);
+    EXPECT_EQ(s.loadWarnings[0], (dir_.path() / "model.gltf").string() + ": 1 triangle indexes past their primitive's vertices: dropped");
+}
+
 TEST_F(GltfRefusals, indicesOutOfRangeAreRefused) {
     json doc = triangle();
     doc["nodes"][0]["mesh"] = 3;

@@ -233,6 +233,7 @@ private:
         PrimitiveMesh built = primitiveMesh(reader_, p, where);
         built.mesh.twoSided = p.material >= 0 && model_.materials[std::size_t(p.material)].doubleSided;
         repairedNormals_ += built.repairedNormals;
+        droppedTriangles_ += built.droppedTriangles;
         if (!p.targets.empty()) morphed_.insert(mesh);
         out_.meshes.push_back(std::move(built.mesh));
         out_.meshNames.push_back(where);
@@ -289,6 +290,11 @@ private:
                                     (rangesIgnored_.size() == 1 ? " light has" : " lights have") +
                                     " a range: ignored (the inverse-square falloff goes on past it)");
         }
+        if (droppedTriangles_) {
+            out_.warnings.push_back(file_ + ": " + std::to_string(droppedTriangles_) +
+                                    (droppedTriangles_ == 1 ? " triangle indexes" : " triangles index") +
+                                    " past their primitive's vertices: dropped");
+        }
         if (repairedNormals_) {
             out_.warnings.push_back(file_ + ": " + std::to_string(repairedNormals_) +
                                     " vertex normals of zero length or not finite: replaced by their triangles' normals");
@@ -308,7 +314,7 @@ private:
     std::map<std::pair<std::size_t, std::size_t>, std::uint32_t> meshOf_;
     std::optional<std::uint32_t> defaultMaterial_;
     std::set<std::size_t> morphed_, rangesIgnored_;
-    std::size_t skinned_ = 0, repairedNormals_ = 0;
+    std::size_t skinned_ = 0, repairedNormals_ = 0, droppedTriangles_ = 0;
 };
 
 }  // namespace

@@ -203,9 +203,26 @@ std::size_t triangleCount(const AccessorReader& reader, const tinygltf::Primitiv
 
 namespace {
 
-// The primitive's corners: its indices, checked against the vertices, or 0..n-1.
+// A TRIANGLES list less the triangles with a corner past the vertices, counted in
+// `dropped` (f3d and assimp draw the rest of such a file too); none left: nothing.
+std::vector<std::uint32_t> validTriangles(const std::vector<std::uint32_t>& corners, std::size_t vertices,
+                                          std::size_t& dropped) {
+    std::vector<std::uint32_t> kept;
+    for (std::size_t t = 0; t + 2 < corners.size(); t += 3) {
+        if (corners[t] < vertices && corners[t + 1] < vertices && corners[t + 2] < vertices) {
+            kept.insert(kept.end(), corners.begin() + std::ptrdiff_t(t), corners.begin() + std::ptrdiff_t(t + 3));
+        } else {
+            ++dropped;
+        }
+    }
+    return kept;
+}
+
+// The primitive's corners: its indices, checked against the vertices, or 0..n-1. In a
+// TRIANGLES primitive the triangles an index past the vertices spoils are dropped (see
+// validTriangles) while some are left; otherwise such an index is refused.
 std::vector<std::uint32_t> cornersOf(const AccessorReader& reader, const tinygltf::Primitive& p, std::size_t vertices,
-                                     const std::string& where) {
+                                     const std::string& where, std::size_t& dropped) {
     std::vector<std::uint32_t> corners;
     if (p.indices < 0) {
         corners.reserve(vertices);  // not resize(): GCC 12 warns falsely (-Wnull-dereference) on that
@@ -213,6 +230,11 @@ std::vector<std::uint32_t> cornersOf(const AccessorReader& reader, const tinyglt
         return corners;
     }
     corners = reader.indices(p.indices, where + ".indices");
+    if (p.mode == TINYGLTF_MODE_TRIANGLES) {
+        std::vector<std::uint32_t> kept = validTriangles(corners, vertices, dropped);
+        if (!kept.empty()) return kept;
+        dropped = 0;  // none left: refused below, naming the first bad index
+    }
     for (std::size_t i = 0; i < corners.size(); ++i) {
         if (corners[i] >= vertices) {
             // Not the value read: a buffer may be any file's bytes (docs/limits.md).
@@ -247,12 +269,14 @@ PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primit
     const auto position = p.attributes.find("POSITION");
     if (position == p.attributes.end()) throw std::runtime_error(reader.file() + ": " + where + ".attributes: no POSITION");
     std::vector<glm::vec3> positions = reader.vec3(position->second, AccessorUse::Position, where + ".attributes.POSITION");
-    std::vector<std::uint32_t> corners = cornersOf(reader, p, positions.size(), where);
+    std::size_t dropped = 0;
+    std::vector<std::uint32_t> corners = cornersOf(reader, p, positions.size(), where, dropped);
     const Attributes a = attributesOf(reader, p, std::move(positions), where);
     if (!isTriangleMode(p.mode)) return {pointOrLineMesh(a, std::move(corners), p.mode), 0};
     std::vector<std::uint32_t> triangles = drawnTriangles(std::move(corners), p.mode);
-    if (a.normals.empty()) return {flatMesh(a, triangles), 0};
-    return smoothMesh(a, std::move(triangles));
+    PrimitiveMesh out = a.normals.empty() ? PrimitiveMesh{flatMesh(a, triangles), 0} : smoothMesh(a, std::move(triangles));
+    out.droppedTriangles = dropped;
+    return out;
 }
 
 }  // namespace vkphong::import

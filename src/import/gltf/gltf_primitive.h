@@ -24,6 +24,7 @@ std::size_t triangleCount(const AccessorReader& reader, const tinygltf::Primitiv
 struct PrimitiveMesh {
     scene::Mesh mesh;
     std::size_t repairedNormals = 0;  // zero or non-finite normals replaced (see primitiveMesh)
+    std::size_t droppedTriangles = 0;  // with an index past the vertices (TRIANGLES only)
 };
 
 // The primitive at `where` ("meshes[0].primitives[1]"), of any mode (0-6). POINTS keeps
@@ -34,7 +35,8 @@ struct PrimitiveMesh {
 // vertex keeps its normal, normalised; one of zero length or not finite is replaced by
 // the normalised sum of its triangles' normals (counted in repairedNormals). Without,
 // each triangle gets three vertices of its own with its flat normal, and triangles
-// without area are dropped. Throws std::runtime_error "FILE: where...: what".
+// without area are dropped. A TRIANGLES primitive's triangles with an index past the
+// vertices are dropped (counted in droppedTriangles) while some are left. Throws std::runtime_error "FILE: where...: what".
 PrimitiveMesh primitiveMesh(const AccessorReader& reader, const tinygltf::Primitive& p, const std::string& where);
 
 }  // namespace vkphong::import
