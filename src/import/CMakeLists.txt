@@ -16,6 +16,7 @@ add_library(vkphong_import STATIC
   gltf/gltf_file.cpp
   gltf/gltf_accessor.cpp
   gltf/gltf_animation.cpp
+  gltf/gltf_texture_info.cpp
   gltf/gltf_primitive.cpp
   gltf/gltf_material.cpp
   gltf/gltf_material_maps.cpp

@@ -95,10 +95,10 @@ const Outcome kOutcomes[] = {
     {"glTF2/textureTransform/TextureTransformTest.gltf", Renders, 1880, 2821, ""},  // 2350 drawn when looked at
     {"glTF2/wrongTypes/badArray.gltf", Refused, 0, 0, R"(meshes[0].primitives: expected a non-empty array, got an object)"},
     {"glTF2/wrongTypes/badExtension.gltf", Renders, 3663, 5495, ""},  // 4579 drawn when looked at, 1 warning
-    {"glTF2/wrongTypes/badNumber.gltf", Refused, 0, 0, R"(materials[0].normalTexture: missing property "index")"},
+    {"glTF2/wrongTypes/badNumber.gltf", Renders, 3663, 5495, ""},  // a normalTexture without "index", left off with a warning (4579 drawn when looked at)
     {"glTF2/wrongTypes/badObject.gltf", Refused, 0, 0, R"(materials[0].pbrMetallicRoughness: expected an object, got an array)"},
     {"glTF2/wrongTypes/badString.gltf", Renders, 3663, 5495, ""},  // 4579 drawn when looked at
-    {"glTF2/wrongTypes/badUint.gltf", Refused, 0, 0, R"(materials[0].pbrMetallicRoughness.baseColorTexture.index: expected a non-negative integer,)"},
+    {"glTF2/wrongTypes/badUint.gltf", Renders, 3663, 5495, ""},  // a baseColorTexture of index -1, left off with a warning (4579 drawn when looked at)
     {"invalid/empty.obj", Refused, 0, 0, R"(the OBJ file has no faces, lines or points)"},
     {"invalid/malformed.obj", Refused, 0, 0, R"(vkphong: error: /usr/share/assimp/models/invalid/malformed.obj:23: vertex index "12" out o)"},
     {"invalid/malformed2.obj", Renders, 3663, 5495, ""},  // 4579 drawn when looked at, 2 warnings

@@ -46,17 +46,17 @@ TEST(GltfCorpusMessages, theWrongTypesFilesAreRefusedAtTheirJsonPathOrRead) {
         const char* file;
         const char* message;  // after "FILE: "
     } cases[] = {
-        {"glTF2/wrongTypes/badNumber.gltf", "materials[0].normalTexture: missing property \"index\""},
         {"glTF2/wrongTypes/badArray.gltf", "meshes[0].primitives: expected a non-empty array, got an object"},
         {"glTF2/wrongTypes/badObject.gltf", "materials[0].pbrMetallicRoughness: expected an object, got an array"},
-        {"glTF2/wrongTypes/badUint.gltf",
-         "materials[0].pbrMetallicRoughness.baseColorTexture.index: expected a non-negative integer, got -1"},
         {"glTF2/SchemaFailures/sceneWrongType.gltf", "scene: expected a non-negative integer, got a string"},
     };
     for (const auto& c : cases) EXPECT_EQ(refusalOf(c.file), (kCorpus / c.file).string() + ": " + c.message);
     // A scene's name of the wrong type is not read; a KHR_texture_transform that is not
     // an object is warned about and ignored.
     EXPECT_EQ(refusalOf("glTF2/wrongTypes/badString.gltf"), "(accepted)");
+    // A texture reference naming no texture is left off with a warning (as f3d draws it).
+    EXPECT_EQ(refusalOf("glTF2/wrongTypes/badNumber.gltf"), "(accepted)");
+    EXPECT_EQ(refusalOf("glTF2/wrongTypes/badUint.gltf"), "(accepted)");
     const scene::Scene s = scenefile::sceneForModel(kCorpus / "glTF2/wrongTypes/badExtension.gltf");
     EXPECT_EQ(s.loadWarnings, std::vector<std::string>{(kCorpus / "glTF2/wrongTypes/badExtension.gltf").string() +
                                                        ": materials[0].pbrMetallicRoughness.baseColorTexture.extensions."

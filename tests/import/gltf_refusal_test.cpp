@@ -150,6 +150,24 @@ TEST_F(GltfRefusals, aTriangleIndexingPastTheVerticesIsDroppedWithAWarningWhileO
     EXPECT_EQ(s.loadWarnings[0], (dir_.path() / "model.gltf").string() + ": 1 triangle indexes past their primitive's vertices: dropped");
 }
 
+// wrongTypes/badNumber.gltf and badUint.gltf of assimp's corpus: a texture reference
+// naming no texture leaves that map off, as f3d and assimp draw such a file.
+TEST_F(GltfRefusals, aTextureReferenceWithoutAValidIndexIsLeftOffWithAWarning) {
+    json doc = triangle();
+    doc["materials"][0]["normalTexture"] = json::parse(R"({"scale": 1})");
+    doc["materials"][0]["pbrMetallicRoughness"] = json::parse(R"({"baseColorTexture": {"index": -1}})");
+    const scene::Scene s = sceneOf(doc);
+    ASSERT_EQ(s.meshes.size(), 1u);  // the data: URI buffer still read after the document is rewritten
+    EXPECT_EQ(s.meshes[0].indices.size(), 3u);
+    EXPECT_FALSE(s.materials.at(0).normalMap);
+    EXPECT_FALSE(s.materials.at(0).texture);
+    const std::string f = (dir_.path() / "model.gltf").string();
+    EXPECT_EQ(s.loadWarnings, (std::vector<std::string>{
+                                  f + ": materials[0].normalTexture: missing property \"index\": ignored (drawn without this map)",
+                                  f + ": materials[0].pbrMetallicRoughness.baseColorTexture: index: expected a non-negative "
+                                      "integer, got -1: ignored (drawn without this map)"}));
+}
+
 TEST_F(GltfRefusals, indicesOutOfRangeAreRefused) {
     json doc = triangle();
     doc["nodes"][0]["mesh"] = 3;
@@ -301,9 +319,7 @@ TEST_F(GltfRefusals, fieldsTinygltfWouldRefuseInItsOwnWordsAreRefusedWithTheirPa
     doc["accessors"][0]["sparse"] = json::parse(R"({"count": 2147483648, "indices": {"bufferView": 1, "componentType": 5123},
                                                     "values": {"bufferView": 0}})");
     EXPECT_EQ(errorOf(doc), file() + "accessors[0].sparse.count: 2147483648 sparse values for 3 elements");
-    doc = triangle();
-    doc["materials"][0]["normalTexture"] = json::parse(R"({"scale": 1})");
-    EXPECT_EQ(errorOf(doc), file() + "materials[0].normalTexture: missing property \"index\"");
+    // (a normalTexture without "index": left off with a warning, see above)
     doc = triangle();  // tinygltf requires a uri of a .gltf's buffer
     doc["buffers"][0].erase("uri");
     EXPECT_EQ(errorOf(doc), file() + "buffers[0]: missing property \"uri\" (only a GLB's buffer 0 may have none)");

@@ -6,6 +6,7 @@
 #include "gltf/gltf_check.h"
 #include "gltf/gltf_reader_error.h"
 #include "gltf/gltf_texture.h"
+#include "gltf/gltf_texture_info.h"
 #include "import/json_parse.h"
 
 #include "io/confine.h"
@@ -299,13 +300,16 @@ GltfFile readGltfFile(const std::filesystem::path& path) {
     const LiftedDataUris lifted = liftDataUris(chunks.json);
     Json document = parseLifted(lifted, chunks.json, file);
     GltfFile out;
-    out.warnings = checkGltfJson(document, file);
+    out.warnings = dropUnnamedTextures(document, file);
+    const bool dropped = !out.warnings.empty();
+    const std::vector<std::string> checked = checkGltfJson(document, file);
+    out.warnings.insert(out.warnings.end(), checked.begin(), checked.end());
     out.files.push_back(path);
     Resources resources;
     ReadAhead ahead(path, lifted, resources, out);
     ahead.read(document, "buffers");
     ahead.read(document, "images");
-    if (ahead.replacedAny()) {  // tinygltf reads the document without its payloads
+    if (ahead.replacedAny() || dropped) {  // tinygltf reads the document without its payloads
         const std::string json = document.dump();
         bytes = glb ? rebuiltGlb(json, chunks.bin) : json;
     }
