@@ -67,7 +67,7 @@ TEST_F(Playground, aBatchGivesEachFrameItsTimeAndNumber) {
     const RunResult r = vkphong(args);
     ASSERT_EQ(r.status, 0) << r.err;
     for (int f = 0; f <= 2; ++f) {
-        const Image image = readPng((dir / ("f" + std::to_string(f) + ".png")).string());
+        const Image image = readPng((dir / std::string("f").append(std::to_string(f)).append(".png")).string());
         EXPECT_EQ(image.channel(4, 4, 0), unorm(f / 2.0 / 4.0)) << f;
         EXPECT_EQ(image.channel(4, 4, 1), 50 * f) << f;
     }

@@ -66,7 +66,8 @@ std::vector<Row> expectedRows() {
     const auto at = [](const char* what, uint32_t n) { return what + std::to_string(n); };
     for (const PushMemberRow& m : kPushMembers) row("push constant", at("offset ", m.offset), m.type, m.name, m.what);
     const auto bindings = [&](const BindingRow& b) {
-        const std::string last = b.bindings > 1 ? "-" + std::to_string(b.binding + b.bindings - 1) : "";
+        // append(), not "-" + to_string(): GCC 12 warns falsely (-Wrestrict) on the operator+.
+        const std::string last = b.bindings > 1 ? std::string("-").append(std::to_string(b.binding + b.bindings - 1)) : "";
         row("descriptor", at("set ", b.set) + at(" binding ", b.binding) + last, typeCell(b), b.name, b.what);
     };
     for (const BindingRow& b : kBindings) bindings(b);
