@@ -28,7 +28,7 @@ void PartSubmitter::waitFor(uint32_t buffer) {
 
 FramePart PartSubmitter::submitLeading(Renderer& renderer, uint32_t slot, const scene::DrawList& draws,
                                        const shader::FrameUniforms& frame) {
-    const uint64_t total = renderer.triangleCount(draws);
+    const uint64_t total = renderer.primitiveCount(draws);
     if (total <= trianglesPerPart_) return {};
     if (!commandPool_) {
         commandPool_ = gpu::makeCommandPool(device_);

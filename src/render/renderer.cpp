@@ -224,9 +224,9 @@ void Renderer::setScreenShader(const std::vector<uint32_t>& fragment) {
     screen_->setShader(fragment);
 }
 
-uint64_t Renderer::triangleCount(const scene::DrawList& draws) const {
+uint64_t Renderer::primitiveCount(const scene::DrawList& draws) const {
     if (noScene_) return 0;
-    if (!scene_) throw std::logic_error("Renderer::triangleCount before setScene");
+    if (!scene_) throw std::logic_error("Renderer::primitiveCount before setScene");
     uint64_t count = 0;
     for (const scene::Draw& draw : draws) count += scene_->mesh(draw.mesh).primitiveCount();
     return count;
@@ -363,7 +363,7 @@ void Renderer::drawScreen(VkCommandBuffer cmd, uint32_t slot) const {
 void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
                       const shader::FrameUniforms& frame, FramePart part) {
     if (!scene_ && !noScene_) throw std::logic_error("Renderer::record before setScene");
-    const bool first = part.first == 0, last = part.end >= triangleCount(draws);
+    const bool first = part.first == 0, last = part.end >= primitiveCount(draws);
     if (first) {
         shader::FrameUniforms written = frame;
         written.resolution = glm::vec2(float(extent_.width), float(extent_.height));

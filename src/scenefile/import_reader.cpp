@@ -75,7 +75,7 @@ void ModelImports::addAnimations(const Reader& r, const import::ImportedModel& m
         p.name = prefix + p.name;
         scene_.parameters.push_back(std::move(p));
     }
-    offsetParameters(roots, base);
+    if (!model.parameters.empty()) offsetParameters(roots, base);  // only an animated model's nodes read any
     std::vector<scene::Animation> animations = model.animations;
     for (scene::Animation& a : animations)
         for (scene::Channel& c : a.channels) c.parameter += base;

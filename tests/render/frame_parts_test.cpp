@@ -64,7 +64,7 @@ TEST_F(FrameParts, theLastPartIsLeftToTheCaller) {
     const scene::DrawList draws = scene::traverse(scene, scene.parameterValues(), stack);
     render::Renderer renderer(device(), {});
     renderer.setScene(scene);
-    const uint64_t total = renderer.triangleCount(draws);
+    const uint64_t total = renderer.primitiveCount(draws);
     ASSERT_GT(total, 20u);
     const shader::FrameUniforms frame = render::prepareFrame(scene, scene::filePose(scene), 1.0f, {}).uniforms;
 

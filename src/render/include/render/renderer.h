@@ -102,7 +102,7 @@ public:
     void record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
                 const shader::FrameUniforms& frame, FramePart part = {});
     // The primitives (triangles, lines, points) of `draws` in the scene's meshes.
-    uint64_t triangleCount(const scene::DrawList& draws) const;
+    uint64_t primitiveCount(const scene::DrawList& draws) const;
 
     VkImage colorImage() const { return color_.get(); }
     VkFormat colorFormat() const { return colorFormat_; }  // SRGB when encoding is srgb
