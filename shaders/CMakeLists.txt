@@ -33,6 +33,15 @@ foreach(mode lit gouraud)
   endforeach()
 endforeach()
 
+# The instruments (docs/instruments.md): the ID and depth pass draws with the lit textured
+# coloured vertex shader above and phong.frag writing draw index and eye depth; the probe
+# with the full pair's vertex shader and phong.frag recording the terms of one pixel.
+vkphong_compile_shader_variant(header ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag phong_instruments.frag
+                               "VARY_LIT=1;VARY_GOURAUD=0;VARY_MATERIAL=0;VARY_TEXCOORD=1;VARY_COLOR=1;INSTRUMENTS=1")
+list(APPEND lean_headers ${header})
+vkphong_compile_shader_variant(header ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag phong_probe.frag "PROBE=1")
+list(APPEND lean_headers ${header})
+
 # The built-in shaders, embedded as SPIR-V arrays so the binary runs from anywhere.
 add_library(vkphong_builtin_shaders INTERFACE ${PHONG_VERT} ${PHONG_FRAG} ${SCREEN_VERT} ${lean_headers})
 target_include_directories(vkphong_builtin_shaders INTERFACE ${CMAKE_BINARY_DIR}/shaders)

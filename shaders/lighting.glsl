@@ -7,6 +7,14 @@
 #ifndef VKPHONG_LIGHTING_GLSL
 #define VKPHONG_LIGHTING_GLSL
 
+// The probe variant (-DPROBE=1, docs/instruments.md) records each term as it is added;
+// in every other build the macro is nothing.
+#if defined(PROBE) && PROBE
+#define PROBE_RECORD(field, value) probe.field = vec4(value, 0.0)
+#else
+#define PROBE_RECORD(field, value)
+#endif
+
 vec3 emissive(GpuMaterial m) {
     return m.ke.rgb;
 }
@@ -110,18 +118,29 @@ vec3 illuminate(GpuMaterial m, vec3 P, vec3 N, vec3 V) {
     vec3 I = vec3(0.0);
     if (shows(TERM_EMISSIVE)) {
         I += emissive(m);
+        PROBE_RECORD(ke, emissive(m));
     }
     if (SHADING_MODE >= SHADING_AMBIENT && shows(TERM_AMBIENT)) {
         I += ambient(m, frame.ambient.rgb);
+        PROBE_RECORD(ambient, ambient(m, frame.ambient.rgb));
     }
     if (SHADING_MODE >= SHADING_DIFFUSE) {
         for (uint i = 0u; i < LIGHT_COUNT; ++i) {
             GpuLight light = frame.lights[i];
             vec3 L;
             vec3 Ld = light.intensity.rgb * lightAt(light, P, L);
-            if (shows(TERM_DIFFUSE)) I += diffuse(m, Ld, L, N);
-            if (SHADING_MODE == SHADING_PHONG && shows(TERM_SPECULAR)) I += specularPhong(m, Ld, L, N, V);
-            if (SHADING_MODE == SHADING_BLINN && shows(TERM_SPECULAR)) I += specularBlinn(m, Ld, L, N, V);
+            if (shows(TERM_DIFFUSE)) {
+                I += diffuse(m, Ld, L, N);
+                PROBE_RECORD(diffuse[i], diffuse(m, Ld, L, N));
+            }
+            if (SHADING_MODE == SHADING_PHONG && shows(TERM_SPECULAR)) {
+                I += specularPhong(m, Ld, L, N, V);
+                PROBE_RECORD(specular[i], specularPhong(m, Ld, L, N, V));
+            }
+            if (SHADING_MODE == SHADING_BLINN && shows(TERM_SPECULAR)) {
+                I += specularBlinn(m, Ld, L, N, V);
+                PROBE_RECORD(specular[i], specularBlinn(m, Ld, L, N, V));
+            }
         }
     }
     return I;

@@ -30,7 +30,20 @@ layout(location = 9) in vec4 vertexColor;
 layout(location = 11) in vec4 worldTangent;
 #endif
 
+// The instrument pass (-DINSTRUMENTS=1) and the probe (-DPROBE=1) write the draw's index
+// + 1 and the eye-space depth z along the view axis (its float bits) instead of a colour
+// (docs/instruments.md); the probe also records the pixel's terms (GpuProbe).
+#if !defined(INSTRUMENTS)
+#define INSTRUMENTS 0
+#endif
+#if !defined(PROBE)
+#define PROBE 0
+#endif
+#if INSTRUMENTS || PROBE
+layout(location = 0) out uvec2 outInstrument;
+#else
 layout(location = 0) out vec4 outColor;
+#endif
 
 // What the fragment's maps are sampled with and scaled by.
 struct Surface {
@@ -75,6 +88,8 @@ vec3 fragmentLight(Surface s) {
 #if VARY_TEXCOORD
     N = normalMapped(N, worldTangent, s.uv0, s.uv1);
 #endif
+    PROBE_RECORD(position, worldPosition);
+    PROBE_RECORD(normal, N);
 #if !VARY_MATERIAL
     GpuMaterial material = materials[draw.material];
 #endif
@@ -85,6 +100,28 @@ vec3 fragmentLight(Surface s) {
     return vec3(0.0);  // a lean Gouraud variant: never reached
 #endif
 }
+
+#if INSTRUMENTS || PROBE
+// z along the view axis in eye space (positive in front of the eye), for perspective and
+// orthographic cameras alike.
+float eyeDepth() {
+    return -(frame.view * vec4(worldPosition, 1.0)).z;
+}
+#endif
+
+#if PROBE
+// The probe draws only the draw the instrument pass found at the pixel (scissored to it);
+// of that draw's fragments there, the one at the depth found is the visible one.
+bool probed() {
+    return draw.drawIndex + 1u == probe.target.x && floatBitsToUint(eyeDepth()) == probe.target.y;
+}
+
+void probeRecord(Surface s) {
+    vec3 I = fragmentLight(s);
+    probe.sum = vec4(I, 0.0);
+    probe.target.z = 1u;
+}
+#endif
 
 Surface surface() {
     Surface s;
@@ -110,8 +147,20 @@ void main() {
     float alpha = 1.0;
     if (ALPHA_MODE != ALPHA_OPAQUE) alpha = materialMaps[draw.material].base.a * s.base.a * s.color.a;
     if (ALPHA_MODE == ALPHA_MASK && alpha < materialMaps[draw.material].factors.z) discard;
+#if INSTRUMENTS || PROBE
+    // A blended fragment of alpha 0 leaves the image as it was: it covers nothing.
+    if (ALPHA_MODE == ALPHA_BLEND && alpha <= 0.0) discard;
+    outInstrument = uvec2(draw.drawIndex + 1u, floatBitsToUint(eyeDepth()));
+#endif
+#if PROBE
+    if (!probed()) discard;  // another fragment of the draw: leave the pixel as found
+    probeRecord(s);
+#elif INSTRUMENTS
+    return;
+#else
     vec3 I = INTERPOLATION == INTERPOLATION_GOURAUD ? gouraudLight(s) : fragmentLight(s);
     // The UNORM target clamps to [0, 1]. Blend: the pipeline mixes by alpha and keeps the
     // image's alpha 1.
     outColor = vec4(I, ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
+#endif
 }

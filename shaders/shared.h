@@ -67,6 +67,9 @@
 #define BINDING_FRAME 0
 #define BINDING_MATERIALS 1
 #define BINDING_MATERIAL_MAPS 2
+// The probe's record of one pixel (instruments, GpuProbe), written only by the probe
+// variant of phong.frag (-DPROBE=1).
+#define BINDING_PROBE 3
 #define SET_TEXTURE 1
 #define BINDING_BASE_COLOR_TEXTURE 0
 #define BINDING_EMISSIVE_TEXTURE 1
@@ -161,6 +164,21 @@ struct FrameUniforms {
                       // is down; all 0 headless
 };
 
+// What the probe pipeline writes for the probed pixel (docs/instruments.md): the host sets
+// `target`, the fragment of that draw at that depth fills the rest. The terms are each
+// light's after attenuation and spot; a term the shading mode or --term leaves out stays 0.
+struct GpuProbe {
+    uvec4 target;    // x: the draw index + 1 to report, y: the eye depth's bits the
+                     // instrument pass found there; z (written): 1 once a fragment matched
+    vec4 position;   // xyz: P, world space
+    vec4 normal;     // xyz: N as lit (normal map applied, turned to the eye if two-sided)
+    vec4 ke;         // rgb: ke
+    vec4 ambient;    // rgb: ka La
+    vec4 diffuse[VKPHONG_MAX_LIGHTS];   // rgb: kd Ld max(0, L.N), Ld after att and spot
+    vec4 specular[VKPHONG_MAX_LIGHTS];  // rgb: the specular term of the mode
+    vec4 sum;        // rgb: I before the target clamps it
+};
+
 #ifdef __cplusplus
 // Per-draw push constants. GLSL declares the same block below; mat3 columns are
 // vec4-aligned in std430, hence three vec4 here. lavapipe offers exactly 128 bytes.
@@ -169,12 +187,15 @@ struct DrawPush {
     vec4 normalMatrix[3];  // columns of inverse(transpose(mat3(model)))
     std::uint32_t material;
     std::uint32_t twoSided;  // 1: lit on the side facing the eye (N flipped where N.V < 0)
-    std::uint32_t pad[2];
+    std::uint32_t drawIndex;  // the draw's index in its DrawList: the instruments' draw identity
+    std::uint32_t pad;
 };
 static_assert(sizeof(DrawPush) <= 128, "push constants must fit lavapipe's 128 bytes");
 static_assert(offsetof(DrawPush, normalMatrix) == 64);
 static_assert(offsetof(DrawPush, material) == 112);
 static_assert(offsetof(DrawPush, twoSided) == 116);
+static_assert(offsetof(DrawPush, drawIndex) == 120);
+static_assert(sizeof(GpuProbe) == 16 * (6 + 2 * VKPHONG_MAX_LIGHTS));
 static_assert(sizeof(GpuLight) == 64);
 static_assert(sizeof(GpuMaterial) == 64);
 static_assert(sizeof(GpuTextureMap) == 32);
@@ -192,6 +213,7 @@ layout(push_constant, std430) uniform DrawPush {
     layout(offset = 64) mat3 normalMatrix;
     layout(offset = 112) uint material;
     layout(offset = 116) uint twoSided;
+    layout(offset = 120) uint drawIndex;
 } draw;
 
 layout(constant_id = SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
@@ -215,6 +237,12 @@ layout(set = 0, binding = BINDING_MATERIALS, std430) readonly buffer Materials {
 layout(set = 0, binding = BINDING_MATERIAL_MAPS, std430) readonly buffer MaterialMaps {
     GpuMaterialMaps materialMaps[];
 };
+
+#if defined(PROBE) && PROBE
+layout(set = 0, binding = BINDING_PROBE, std430) buffer Probe {
+    GpuProbe probe;
+};
+#endif
 
 // The material's maps: a neutral texel where it has none. Colour images (base colour,
 // emissive) sampled as their format says (sRGB-decoded or as stored); data maps as stored.

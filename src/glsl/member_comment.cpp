@@ -38,7 +38,7 @@ std::optional<float> number(std::string_view word, UserType type) {
 }
 
 std::string quoted(std::string_view word) {
-    return "'" + std::string(word) + "'";
+    return std::string("'").append(word).append("'");  // GCC 12 warns falsely on "'" + ...
 }
 
 class Reader {

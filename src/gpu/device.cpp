@@ -138,8 +138,14 @@ Device::Device(const Instance& instance, const DeviceOptions& options) {
     // Lets a custom fragment shader leave some of the vertex shader's outputs unread.
     features13.maintenance4 = supported13.maintenance4;
 
+    // The probe's fragment shader writes the terms of its pixel to a storage buffer
+    // (render/instrument_pipelines.h); lavapipe and desktop drivers offer it.
+    VkPhysicalDeviceFeatures features{};
+    features.fragmentStoresAndAtomics = supported.features.fragmentStoresAndAtomics;
+
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &features13;
+    info.pEnabledFeatures = &features;
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queue;
     info.enabledExtensionCount = static_cast<uint32_t>(options.extensions.size());

@@ -4,6 +4,8 @@
 
 #include "phong.frag.h"
 #include "phong.vert.h"
+#include "phong_instruments.frag.h"
+#include "phong_probe.frag.h"
 #include "phong_gouraud.frag.h"
 #include "phong_gouraud.vert.h"
 #include "phong_gouraud_colored.frag.h"
@@ -62,5 +64,9 @@ ShaderWords leanBuiltinPair(bool gouraud, bool textured, bool colored) {
         pair(phong_gouraud_textured_colored_vert_spv, phong_gouraud_textured_colored_frag_spv)};
     return pairs[(gouraud ? 4 : 0) + (textured ? 2 : 0) + (colored ? 1 : 0)];
 }
+
+ShaderWords instrumentPair() { return pair(phong_lit_textured_colored_vert_spv, phong_instruments_frag_spv); }
+
+ShaderWords probePair() { return pair(phong_vert_spv, phong_probe_frag_spv); }
 
 }  // namespace vkphong::render

@@ -24,4 +24,10 @@ bool isBuiltinPair(std::span<const uint32_t> vertex, std::span<const uint32_t> f
 // same varyings), with material maps or not, with vertex colours or not.
 ShaderWords leanBuiltinPair(bool gouraud, bool textured, bool colored);
 
+// The instruments' pairs (shaders/CMakeLists.txt): the lit textured coloured vertex shader
+// with phong.frag writing draw index and eye depth; the full vertex shader with
+// phong.frag recording one pixel's terms (render/instruments.h).
+ShaderWords instrumentPair();
+ShaderWords probePair();
+
 }  // namespace vkphong::render

@@ -4,6 +4,8 @@
 #include "gpu/image.h"
 #include "gpu/memory.h"
 
+#include <stdexcept>
+
 namespace vkphong::render {
 
 Capture::Capture(const gpu::Device& device, uint64_t trianglesPerPart)
@@ -31,6 +33,30 @@ std::span<const uint8_t> Capture::readback(const Renderer& renderer) {
     gpu::endCommands(cmd_);
     gpu::submitAndWait(device_, cmd_);
     return {reinterpret_cast<const uint8_t*>(readback_.data()), size};
+}
+
+std::span<const glm::uvec2> Capture::readbackInstruments(const Renderer& renderer) {
+    if (!renderer.hasInstruments()) throw std::logic_error("Capture::readbackInstruments without instruments");
+    const VkExtent2D extent = renderer.extent();
+    const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
+    if (instrumentReadback_.size() != pixels * sizeof(glm::uvec2))
+        instrumentReadback_ = gpu::allocateFor(gpu::readbackBufferName(extent), [&] {
+            return gpu::Buffer(device_, pixels * sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        });
+    gpu::beginCommands(cmd_);
+    gpu::copyToHost(cmd_, renderer.instrumentImage(), extent, instrumentReadback_.get());
+    gpu::endCommands(cmd_);
+    gpu::submitAndWait(device_, cmd_);
+    return {reinterpret_cast<const glm::uvec2*>(instrumentReadback_.data()), pixels};
+}
+
+const shader::GpuProbe& Capture::probe(Renderer& renderer, const scene::DrawList& draws,
+                                       const shader::FrameUniforms& frame, const ProbeTarget& target) {
+    gpu::beginCommands(cmd_);
+    renderer.recordProbe(cmd_, 0, draws, frame, target);
+    gpu::endCommands(cmd_);
+    gpu::submitAndWait(device_, cmd_);
+    return renderer.probeResult();
 }
 
 }  // namespace vkphong::render

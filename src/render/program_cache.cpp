@@ -12,6 +12,12 @@ ProgramKey programKey(const shader::FrameUniforms& frame) {
     return {frame.counts.x, frame.counts.y, frame.counts.z, frame.counts.w};
 }
 
+VkPrimitiveTopology topologyOf(uint32_t primitive) {
+    return primitive == PRIMITIVE_LINES    ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST
+           : primitive == PRIMITIVE_POINTS ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
+                                           : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+}
+
 std::vector<uint32_t> specialization(const ProgramKey& key) {
     std::vector<uint32_t> values(SPEC_PRIMITIVE + 1);
     values[SPEC_LIGHT_COUNT] = key.lightCount;
@@ -53,9 +59,7 @@ gpu::UniquePipeline ProgramCache::build(const Program& program, const ProgramKey
     gpu::PipelineDesc desc{modules.vertex.get(), modules.fragment.get(), target_.layout, program.vertexLayout,
                            target_.color,        target_.depth,          target_.samples};
     desc.specialization = specialization(key);
-    desc.topology = key.primitive == PRIMITIVE_LINES    ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST
-                    : key.primitive == PRIMITIVE_POINTS ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
-                                                        : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    desc.topology = topologyOf(key.primitive);
     desc.blend = key.alphaMode == ALPHA_BLEND;
     return gpu::makeGraphicsPipeline(device_, desc);
 }

@@ -67,8 +67,9 @@ gpu::UniqueSampler makePostSampler(VkDevice device) {
     return gpu::makeSampler(device, info);
 }
 
-shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided) {
+shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided, std::size_t index) {
     shader::DrawPush push{};
+    push.drawIndex = uint32_t(index);
     push.model = draw.model;
     for (int c = 0; c < 3; ++c) push.normalMatrix[c] = glm::vec4(draw.normal[c], 0.0f);
     push.material = draw.material;
@@ -118,6 +119,8 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
         postPool_ = gpu::makeDescriptorPool(vk, post, 1);
         postSet_ = gpu::allocateDescriptorSet(vk, postPool_.get(), postSetLayout_.get());
     }
+    probe_ = gpu::Buffer(device, sizeof(shader::GpuProbe), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    if (config.instruments) instrumentPipelines_.emplace(vk, pipelineLayout_.get(), depthFormat_);
     createTargets();
     if (noScene_) writeDescriptors();  // no setScene to write the frame's
 }
@@ -138,6 +141,7 @@ void Renderer::createTargets() {
     depth_ = gpu::allocateFor("the depth image" + size, [&] {
         return gpu::Image(device_, {extent_, depthFormat_, depthUsage, samples_, VK_IMAGE_ASPECT_DEPTH_BIT});
     });
+    if (instrumentPipelines_) createInstrumentTargets(size);
     if (!post()) return;
     lit_ = gpu::allocateFor("the lit image" + size, [&] {
         return gpu::Image(device_, {extent_, colorFormat_,
@@ -177,6 +181,7 @@ void Renderer::setScene(const scene::Scene& scene) {
 void Renderer::writeDescriptors() {
     for (const Slot& slot : slots_) {
         gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kFrameBinding), slot.uniforms.get());
+        gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kProbeBinding), probe_.get());
         // With no scene there are no materials: a screen shader may not read them.
         if (!scene_) continue;
         gpu::writeBufferDescriptor(device_.get(), slot.set, descriptorBinding(kMaterialsBinding),
@@ -233,7 +238,7 @@ uint64_t Renderer::primitiveCount(const scene::DrawList& draws) const {
 }
 
 void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,
-                       const scene::DrawList& draws, FramePart part) {
+                       const scene::DrawList& draws, FramePart part, DrawPass pass) {
     bindFrameSets(cmd, slot);
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
     const VkRect2D scissor = scissor_.value_or(VkRect2D{{0, 0}, extent_});
@@ -256,14 +261,16 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
         const uint64_t start = next;
         next += mesh.primitiveCount();
         const uint64_t from = std::max(start, part.first), to = std::min(next, part.end);
-        if (from >= to) continue;  // wholly in another part
+        if (from >= to || (pass.only && *pass.only != index)) continue;  // wholly in another part
         ProgramKey key = frameKey;
         key.maps = scene_->material(draw.material).maps;
         key.alphaMode = scene_->material(draw.material).alphaMode;
         key.colored = mesh.colored;
         key.primitive = mesh.primitive;
         if (boundKey != key) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, programs_->pipeline(key));
+            const VkPipeline pipeline = pass.instrument ? instrumentPipelines_->pipeline(*pass.instrument, key)
+                                                        : programs_->pipeline(key);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             boundKey = key;
         }
         // Draws without maps share the neutral set: fewer binds, as before the maps.
@@ -276,7 +283,7 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
         // A mirrored model matrix (det < 0) reverses the winding on screen.
         vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         vkCmdSetCullMode(cmd, mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-        const shader::DrawPush push = pushFor(draw, mesh.twoSided);
+        const shader::DrawPush push = pushFor(draw, mesh.twoSided, index);
         vkCmdPushConstants(cmd, pipelineLayout_.get(), kPushStages, 0, kPushSize, &push);
         const uint32_t n = mesh.perPrimitive;
         vkCmdDrawIndexed(cmd, uint32_t(n * (to - from)), 1, mesh.firstIndex + uint32_t(n * (from - start)),
@@ -376,6 +383,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList&
         beginRendering(cmd, background_, first, last);
         drawAll(cmd, slot, frame, draws, part);
         vkCmdEndRendering(cmd);
+        if (instrumentPipelines_) recordInstrumentPass(cmd, slot, frame, draws, part, first, last);
     }
     if (last && screen_) drawScreen(cmd, slot);
 

@@ -21,8 +21,9 @@ constexpr bool overlap(const BindingRow& a, const BindingRow& b) {
     return a.set == b.set && a.binding < b.binding + b.bindings && b.binding < a.binding + a.bindings;
 }
 constexpr bool distinctSlots() {
-    std::array<BindingRow, kBindings.size() + kPlaygroundBindings.size()> rows{};
+    std::array<BindingRow, kBindings.size() + kPlaygroundBindings.size() + 1> rows{};
     std::size_t n = 0;
+    rows[n++] = kProbeBinding;
     for (const BindingRow& row : kBindings) rows[n++] = row;
     for (const BindingRow& row : kPlaygroundBindings) rows[n++] = row;
     for (std::size_t i = 0; i < rows.size(); ++i)
@@ -89,6 +90,7 @@ std::vector<gpu::Binding> descriptorBindings(uint32_t set) {
     forEachBinding([&](const BindingRow& row, uint32_t i) {
         if (row.set == set) bindings.push_back(descriptorBinding(row, i));
     });
+    if (set == kProbeBinding.set) bindings.push_back(descriptorBinding(kProbeBinding));
     return bindings;
 }
 

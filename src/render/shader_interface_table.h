@@ -79,6 +79,8 @@ inline constexpr std::array kPushMembers{
     PushMemberRow{"material", offsetof(shader::DrawPush, material), "uint", "index into materials[]"},
     PushMemberRow{"twoSided", offsetof(shader::DrawPush, twoSided), "uint",
                   "1: drawn from both sides and lit on the side facing the eye"},
+    PushMemberRow{"drawIndex", offsetof(shader::DrawPush, drawIndex), "uint",
+                  "the draw's index in its draw list (the instruments' draw identity)"},
 };
 
 inline constexpr uint32_t kDescriptorSet = 0;  // frame and materials: bound once per frame
@@ -93,6 +95,11 @@ inline constexpr BindingRow kMaterialMapsBinding{
     "MaterialMaps", kDescriptorSet, BINDING_MATERIAL_MAPS, glsl::DescriptorType::StorageBuffer,
     sizeof(shader::GpuMaterialMaps), "materialMaps", kAllStages,
     "GpuMaterialMaps: each map's texCoord, uv transform and strength; base colour factor, alpha, metallic, roughness, cutoff"};
+// The instruments' own binding: in set 0's layout, but not a part of the interface a
+// shader may declare (only the probe variant of phong.frag writes it).
+inline constexpr BindingRow kProbeBinding{
+    "Probe", kDescriptorSet, BINDING_PROBE, glsl::DescriptorType::StorageBuffer, sizeof(shader::GpuProbe), {},
+    VK_SHADER_STAGE_FRAGMENT_BIT, "GpuProbe: one pixel's terms, written by the probe (docs/instruments.md)"};
 // The material's maps, one combined image sampler each (render/scene_textures.h).
 constexpr BindingRow mapBinding(std::string_view name, uint32_t binding, std::string_view what) {
     return {name, kTextureSet, binding, glsl::DescriptorType::CombinedImageSampler, 0, {}, VK_SHADER_STAGE_FRAGMENT_BIT,

@@ -52,19 +52,23 @@ glm::vec3 turned(const glm::mat4& m, const glm::vec3& d) {
 struct Out {
     DrawList& draws;
     std::vector<Light>* lights;  // null: not wanted
+    std::uint32_t nextNode = 0;  // the preorder index the next node visited takes
 };
 
-void visit(const Node& node, std::span<const float> parameters, MatrixStack& stack, const Out& out) {
+void visit(const Node& node, std::span<const float> parameters, MatrixStack& stack, Out& out) {
+    const std::uint32_t index = out.nextNode++;
     stack.push();
     applyNamed(node.transform, parameters, stack, node.name);
     if (out.lights) {
         for (const Light& light : node.lights) out.lights->push_back(placed(light, stack.top()));
     }
-    for (const Geometry& g : node.geometry) {
+    for (std::uint32_t k = 0; k < node.geometry.size(); ++k) {
+        const Geometry& g = node.geometry[k];
         stack.push();
         applyNamed(g.transform, parameters, stack, node.name);
         const glm::mat4& model = stack.top();
-        out.draws.push_back({g.mesh, g.material, model, normalMatrix(model), glm::determinant(glm::mat3(model)) < 0.0f});
+        out.draws.push_back(
+            {index, k, g.mesh, g.material, model, normalMatrix(model), glm::determinant(glm::mat3(model)) < 0.0f});
         stack.pop();
     }
     for (const Node& child : node.children) visit(child, parameters, stack, out);
@@ -112,7 +116,8 @@ DrawList traverse(const Scene& scene, std::span<const float> parameters, MatrixS
     DrawList draws;
     const std::size_t depth = stack.depth();
     try {
-        visit(scene.root, parameters, stack, Out{draws, nodeLights});
+        Out out{draws, nodeLights};
+        visit(scene.root, parameters, stack, out);
     } catch (...) {
         while (stack.depth() > depth) stack.pop();  // the stack is as on entry, even then
         throw;

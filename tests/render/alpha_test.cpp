@@ -103,7 +103,7 @@ TEST_F(Alpha, blendMultipliesMaterialTexelAndVertexAlpha) {
 
 TEST(DrawOrder, blendedDrawsComeLastBackToFrontByTheirCentreInViewSpace) {
     // Without a device: the order is computed from the meshes' bounds and the draws' matrices.
-    scene::Draw front{0, 1}, back{0, 1}, opaque{0, 0};
+    scene::Draw front{.mesh = 0, .material = 1}, back{.mesh = 0, .material = 1}, opaque{.mesh = 0, .material = 0};
     front.model = glm::translate(glm::mat4(1.0f), {0, 0, 2});
     back.model = glm::translate(glm::mat4(1.0f), {0, 0, -3});
     const glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));

@@ -67,8 +67,8 @@ TEST_F(ShaderInterface, builtInShadersAndTemplatesPassTheirOwnCheck) {
 TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     const glsl::ShaderInterface iface = builtin("phong.vert").shaderInterface;
     EXPECT_EQ(iface.pushBlock, "DrawPush");
-    EXPECT_EQ(iface.pushSize, 120u);
-    ASSERT_EQ(iface.push.size(), 4u);
+    EXPECT_EQ(iface.pushSize, 124u);
+    ASSERT_EQ(iface.push.size(), 5u);
     EXPECT_EQ(iface.push[0].name, "model");
     EXPECT_EQ(iface.push[0].offset, 0u);
     EXPECT_EQ(iface.push[0].type, "mat4");
@@ -81,6 +81,8 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
     EXPECT_NE(iface.push[2].where.find("shared.h:"), std::string::npos) << iface.push[2].where;
     EXPECT_EQ(iface.push[3].name, "twoSided");
     EXPECT_EQ(iface.push[3].offset, 116u);
+    EXPECT_EQ(iface.push[4].name, "drawIndex");
+    EXPECT_EQ(iface.push[4].offset, 120u);
 
     ASSERT_EQ(iface.descriptors.size(), 2u);
     EXPECT_EQ(iface.descriptors[0].name, "Frame");
@@ -114,9 +116,10 @@ TEST_F(ShaderInterface, reflectionOfTheBuiltInVertexShaderMatchesSharedH) {
 TEST_F(ShaderInterface, hostSideComesFromSharedHsCppTypes) {
     const glsl::ShaderInterface& host = render::hostInterface();
     EXPECT_EQ(host.pushSize, 128u);
-    ASSERT_EQ(host.push.size(), 4u);
+    ASSERT_EQ(host.push.size(), 5u);
     EXPECT_EQ(host.push[2].offset, 112u);
     EXPECT_EQ(host.push[3].offset, 116u);
+    EXPECT_EQ(host.push[4].offset, 120u);
     ASSERT_EQ(host.descriptors.size(), 3u + 5u + 1u + 8u + 2u)
         << "the scene's buffers, its 5 maps, Params, 8 user textures, the post pass's";
     EXPECT_EQ(host.descriptors[2].members.at(0).arrayStride, 192u);  // GpuMaterialMaps
@@ -158,14 +161,14 @@ TEST_F(ShaderInterface, pushMemberTheHostDoesNotHaveIsRefusedListingTheHostMembe
     const auto result = compile("extra.frag", kHeader + kColor +
                                                   "layout(push_constant) uniform P {\n"
                                                   "    layout(offset = 112) uint material;\n"
-                                                  "    layout(offset = 120) uint flags;\n"
+                                                  "    layout(offset = 124) uint flags;\n"
                                                   "};\n"
                                                   "void main() { outColor = vec4(float(material + flags)); }\n");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
     EXPECT_EQ(result.errors[0], (dir / "extra.frag").string() +
-                                    ":6: push constant member \"flags\" (uint at offset 120) does not exist on the host "
+                                    ":6: push constant member \"flags\" (uint at offset 124) does not exist on the host "
                                     "(host: model at 0 mat4, normalMatrix at 64 mat3, material at 112 uint, twoSided at "
-                                    "116 uint)");
+                                    "116 uint, drawIndex at 120 uint)");
 }
 
 TEST_F(ShaderInterface, pushMemberOfAnotherTypeOrRowMajorIsRefused) {

@@ -47,8 +47,12 @@ void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, c
 // A sampler of `info`'s state, for the images above.
 UniqueSampler makeSampler(VkDevice device, const VkSamplerCreateInfo& info);
 
-// Copies a whole 4-byte-per-pixel colour image (in TRANSFER_SRC_OPTIMAL) into `buffer`,
-// tightly packed, and makes the bytes visible to the host once the submission is done.
+// Copies a whole colour image (in TRANSFER_SRC_OPTIMAL) into `buffer`, its texels
+// tightly packed (4 bytes each for RGBA8, 8 for the instruments' R32G32_UINT), and makes the bytes visible to the host once the submission is done.
 void copyToHost(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer);
+
+// Makes what `stage` wrote with `access` (a copy, a shader's storage writes) visible to
+// the host once the submission is done.
+void makeVisibleToHost(VkCommandBuffer cmd, VkPipelineStageFlags2 stage, VkAccessFlags2 access);
 
 }  // namespace vkphong::gpu

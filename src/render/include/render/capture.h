@@ -30,12 +30,23 @@ public:
     // buffer this object keeps: valid until the next readback.
     std::span<const uint8_t> readback(const Renderer& renderer);
 
+    // With config.instruments, after render(): the instrument image, per pixel x the
+    // covering draw's index + 1 (0: background) and y its eye depth's float bits
+    // (+infinity for background), top row first. Valid until the next readback.
+    std::span<const glm::uvec2> readbackInstruments(const Renderer& renderer);
+
+    // After render() of the same draws and frame: the probe of `target`, submitted and
+    // waited for (Renderer::recordProbe); target.z of the result is 1 if it matched.
+    const shader::GpuProbe& probe(Renderer& renderer, const scene::DrawList& draws,
+                                  const shader::FrameUniforms& frame, const ProbeTarget& target);
+
 private:
     const gpu::Device& device_;
     gpu::UniqueCommandPool commandPool_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
     PartSubmitter parts_;
     gpu::Buffer readback_;                  // made on first readback, again when the size changes
+    gpu::Buffer instrumentReadback_;        // the same, for the instrument image
 };
 
 }  // namespace vkphong::render

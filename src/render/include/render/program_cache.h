@@ -47,6 +47,9 @@ struct ProgramKey {
 // The key of a frame's draws (FrameUniforms::counts): triangles without maps, opaque, uncoloured.
 ProgramKey programKey(const shader::FrameUniforms& frame);
 
+// The pipeline topology of a PRIMITIVE_* value.
+VkPrimitiveTopology topologyOf(uint32_t primitive);
+
 // The specialization constants' values, by constant id (SPEC_*).
 std::vector<uint32_t> specialization(const ProgramKey& key);
 

@@ -5,6 +5,7 @@
 // or copied to a swapchain image (the viewer).
 #pragma once
 
+#include "render/instrument_pipelines.h"
 #include "render/program_cache.h"
 #include "render/scene_buffers.h"
 #include "render/scene_textures.h"
@@ -52,6 +53,16 @@ struct RendererConfig {
     std::optional<std::vector<uint32_t>> screenShader;
     bool noScene = false;
     UserSetContents user;  // the shaders' Params and --texture images to start with
+    // The instruments (docs/instruments.md): after the scene, an ID and depth pass at one
+    // sample per pixel into instrumentImage(), and recordProbe. The built-in shaders only.
+    bool instruments = false;
+};
+
+// The pixel the probe reports (0,0 top left) and what the instrument pass found there.
+struct ProbeTarget {
+    uint32_t drawIndex = 0;  // in the DrawList
+    VkOffset2D pixel{0, 0};
+    uint32_t depthBits = 0;  // the instrument image's y at the pixel
 };
 
 // A part of a frame: the primitives (triangles, lines, points) [first, end) of a draw
@@ -101,6 +112,16 @@ public:
     // target is in TRANSFER_SRC_OPTIMAL layout.
     void record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
                 const shader::FrameUniforms& frame, FramePart part = {});
+    // With config.instruments: records the probe of `target` (after a record() of the same
+    // draws and frame, whose instrument image it draws into); after the submission,
+    // probeResult() holds the terms. Uses uniform slot `slot` as record() left it.
+    void recordProbe(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
+                     const shader::FrameUniforms& frame, const ProbeTarget& target);
+    const shader::GpuProbe& probeResult() const;
+    // The instrument image (kInstrumentFormat) after record(), in TRANSFER_SRC_OPTIMAL.
+    VkImage instrumentImage() const { return instruments_.get(); }
+    bool hasInstruments() const { return instrumentPipelines_.has_value(); }
+
     // The primitives (triangles, lines, points) of `draws` in the scene's meshes.
     uint64_t primitiveCount(const scene::DrawList& draws) const;
 
@@ -115,8 +136,18 @@ private:
     void writePostDescriptors();
     void beginRendering(VkCommandBuffer cmd, const glm::vec3& background, bool first, bool last) const;
     void prepareTargets(VkCommandBuffer cmd, bool first) const;
+    // What a pass of drawAll draws with: the colour pass's programs, or an instrument
+    // pipeline; `only`: that draw alone (the probe).
+    struct DrawPass {
+        std::optional<InstrumentPipelines::Kind> instrument;
+        std::optional<std::size_t> only;
+    };
     void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws,
-                 FramePart part);
+                 FramePart part, DrawPass pass = {});
+    void createInstrumentTargets(const std::string& size);
+    void recordInstrumentPass(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,
+                              const scene::DrawList& draws, FramePart part, bool first, bool last);
+    void beginInstrumentRendering(VkCommandBuffer cmd, VkAttachmentLoadOp load, bool depth) const;
     void drawScreen(VkCommandBuffer cmd, uint32_t slot) const;
     void readScenePass(VkCommandBuffer cmd) const;  // the post pass's inputs, to sample
     void bindFrameSets(VkCommandBuffer cmd, uint32_t slot) const;
@@ -160,6 +191,11 @@ private:
     gpu::Image depth_;
     gpu::Image lit_;           // with a post pass: the scene's image, which it samples
     gpu::Image depthResolve_;  // with a post pass and samples > 1: depth sample 0, sampled
+    // The instruments (config.instruments): their pipelines, image and depth, one sample.
+    std::optional<InstrumentPipelines> instrumentPipelines_;
+    gpu::Image instruments_;
+    gpu::Image instrumentDepth_;
+    gpu::Buffer probe_;  // GpuProbe, host-visible; set 0's BINDING_PROBE in every slot
 };
 
 }  // namespace vkphong::render

@@ -14,6 +14,10 @@
 namespace vkphong::scene {
 
 struct Draw {
+    // What drew it (draw_names.h names them): its node's index in the tree's preorder
+    // (the root 0) and the geometry's index in that node.
+    std::uint32_t node = 0;
+    std::uint32_t geometry = 0;
     std::uint32_t mesh = 0;
     std::uint32_t material = 0;
     glm::mat4 model{1.0f};
