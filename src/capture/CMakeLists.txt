@@ -24,6 +24,9 @@ add_library(vkphong_capture STATIC
   capture.cpp
   capture_setup.cpp
   pixel_printf.cpp
+  probe.cpp
+  probe_json.cpp
+  probe_text.cpp
   playground_inputs.cpp
   compare.cpp
   metadata.cpp

@@ -19,4 +19,9 @@ add_executable(capture_device_tests metadata_device_test.cpp)
 target_link_libraries(capture_device_tests PRIVATE vkphong_capture GTest::gtest_main vkphong_warnings)
 gtest_discover_tests(capture_device_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")
 
+# The probe's sums against capture's PNG at every pixel of a small image (lavapipe).
+add_executable(capture_probe_tests probe_every_pixel_test.cpp)
+target_link_libraries(capture_probe_tests PRIVATE vkphong_capture GTest::gtest_main vkphong_warnings)
+gtest_discover_tests(capture_probe_tests PROPERTIES ENVIRONMENT "${VKPHONG_TEST_ENV}")
+
 add_subdirectory(batch)

@@ -19,5 +19,6 @@ target_compile_definitions(own_input_tests PRIVATE VKPHONG_SHADER_DIR="${CMAKE_S
 vkphong_add_binary_test(confine_tests confine_test.cpp)
 target_compile_definitions(confine_tests PRIVATE VKPHONG_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
 vkphong_add_binary_test(pixel_printf_tests pixel_printf_test.cpp)
+vkphong_add_binary_test(probe_tests probe_test.cpp)
 vkphong_add_binary_test(gltf_animation_cli_tests gltf_animation_cli_test.cpp)
 vkphong_add_binary_test(corpus_tests corpus_test.cpp)
