@@ -127,8 +127,6 @@ ProbeReport ProbeSession::State::header(std::uint32_t x, std::uint32_t y) const 
         report.notes.push_back("--samples " + std::to_string(config.samples) +
                                ": rgba8 is the resolved pixel, its samples mixed; the terms are at the pixel's "
                                "centre, so rgba8 is the clamped sum only where every sample sees this draw");
-    if (config.encoding == scene::ColorEncoding::Srgb)
-        report.notes.push_back("--color srgb: rgba8 is the clamped sum sRGB-encoded");
     return report;
 }
 
@@ -142,7 +140,7 @@ void ProbeSession::State::addSurfaceNotes(ProbeReport& report, const scene::Draw
     if (primitive != scene::Primitive::Triangles)
         report.notes.push_back("mesh " + report.draw->names.mesh + " is " + primitiveName(primitive) +
                                ", which have no normal and are lit as I = ke + ka La + kd: the probe records "
-                               "only the sum, and N is not used");
+                               "only the sum");
 }
 
 ProbeSession::ProbeSession(const gpu::Instance& instance, const RenderOptions& options)
@@ -156,7 +154,12 @@ ProbeReport ProbeSession::probe(std::uint32_t x, std::uint32_t y) {
     State& s = *state_;
     ProbeReport report = s.header(x, y);
     const glm::uvec2 found = s.ids.at(std::size_t(y) * report.width + x);
-    if (found.x == 0) return report;  // background: no draw, no terms
+    const bool srgb = s.config.encoding == scene::ColorEncoding::Srgb;
+    if (found.x == 0) {  // background: no draw, no terms
+        if (srgb) report.notes.push_back("--color srgb: rgba8 is the background colour sRGB-encoded");
+        return report;
+    }
+    if (srgb) report.notes.push_back("--color srgb: rgba8 is the clamped sum sRGB-encoded");
     const std::uint32_t index = found.x - 1;
     const scene::Draw& draw = s.frame.draws.at(index);
     const shader::GpuProbe& p = s.capture.probe(s.renderer, s.frame.draws, s.frame.uniforms,
@@ -169,10 +172,11 @@ ProbeReport ProbeSession::probe(std::uint32_t x, std::uint32_t y) {
     report.normal = p.normal;
     report.depth = std::bit_cast<float>(found.y);
     const std::uint32_t lights = std::min<std::uint32_t>(s.frame.uniforms.counts.x, std::uint32_t(s.frame.lights.size()));
-    for (std::uint32_t i = 0; i < lights; ++i)
-        report.lights.push_back(lightSeenFrom(s.frame.lights[i], report.position, report.normal));
     report.terms = termsOf(p, lights);
     report.terms->unlit = s.posed.scene.meshes.at(draw.mesh).primitive != scene::Primitive::Triangles;
+    if (report.lit())
+        for (std::uint32_t i = 0; i < lights; ++i)
+            report.lights.push_back(lightSeenFrom(s.frame.lights[i], report.position, report.normal));
     for (int c = 0; c < 3; ++c) report.clamped[c] = report.terms->sum[c] < 0.0f || report.terms->sum[c] > 1.0f;
     s.addSurfaceNotes(report, draw);
     return report;

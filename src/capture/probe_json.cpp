@@ -85,7 +85,7 @@ std::string probeJson(const ProbeReport& r) {
     const bool covered = r.draw.has_value();
     out["draw"] = covered ? drawJson(*r.draw) : json(nullptr);
     out["position"] = covered ? vector(r.position) : json(nullptr);
-    out["normal"] = covered ? vector(r.normal) : json(nullptr);
+    out["normal"] = r.lit() ? vector(r.normal) : json(nullptr);
     out["depth"] = covered ? json(shortest(r.depth)) : json(nullptr);
     out["lights"] = covered ? lightsJson(r.lights) : json(nullptr);
     out["terms"] = r.terms ? termsJson(*r.terms) : json(nullptr);

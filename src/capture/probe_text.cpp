@@ -88,10 +88,10 @@ std::string probeText(const ProbeReport& r) {
         text += format("draw %u: node %s, geometry %u, mesh %s, material %s\n", d.index, d.names.node.c_str(),
                        d.names.geometry, d.names.mesh.c_str(), d.names.material.c_str());
         text += "P = " + point(r.position) + format("   world space, eye depth %.4f\n", double(r.depth));
-        text += "N = " + point(r.normal) + "   world space, as lit\n";
+        if (r.lit()) text += "N = " + point(r.normal) + "   world space, as lit\n";
+        const std::size_t lights = r.terms->diffuse.size();
         text += format("shading %s, interpolation %s, %zu light%s, colour %s, samples %u\n\n", r.mode.c_str(),
-                       r.interpolation.c_str(), r.lights.size(), r.lights.size() == 1 ? "" : "s", r.color.c_str(),
-                       r.samples);
+                       r.interpolation.c_str(), lights, lights == 1 ? "" : "s", r.color.c_str(), r.samples);
         text += termLines(r);
     }
     text += byteLines(r);

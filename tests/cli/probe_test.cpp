@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 namespace vkphong::test {
 namespace {
@@ -268,6 +269,31 @@ TEST_F(Probe, termLeavesOnlyItsTermAndSamplesSayWhatRgba8IsThen) {
     EXPECT_NE(multi["notes"][0].get<std::string>().find("resolved"), std::string::npos);
     const Image image = captureImage(scene, "c.png", kSize, kSize, {"--samples", "4"});
     for (int c = 0; c < 3; ++c) EXPECT_EQ(multi["rgba8"][c].get<int>(), image.channel(kCentre, kCentre, c));
+}
+
+TEST_F(Probe, pointsAndLinesReportOnlyTheirSumWithNoNormalAndSaySo) {
+    // The glTF's points and wire square: the first pixel of the capture that is not background.
+    const fs::path model = fs::path(VKPHONG_TEST_DATA_DIR) / "gltf/points_and_lines.gltf";
+    const Image image = captureImage(model, "c.png", kSize, kSize);
+    int x = 0, y = 0;
+    const auto background = [&](int px, int py) {
+        for (int c = 0; c < 3; ++c)
+            if (image.channel(px, py, c) != image.channel(0, 0, c)) return false;
+        return true;
+    };
+    while (y < kSize && background(x, y)) std::tie(x, y) = x + 1 < kSize ? std::pair(x + 1, y) : std::pair(0, y + 1);
+    ASSERT_LT(y, kSize) << "nothing drawn";
+    const json p = probe(model, x, y);
+    ASSERT_FALSE(p["draw"].is_null());
+    EXPECT_TRUE(p["normal"].is_null());
+    EXPECT_TRUE(p["terms"]["ke"].is_null());
+    EXPECT_TRUE(p["terms"]["diffuse"].is_null());
+    EXPECT_EQ(p["terms"]["sum"].size(), 3u);
+    EXPECT_EQ(p["color"], "srgb");  // a model file alone
+    const std::string notes = p["notes"].dump();
+    EXPECT_TRUE(notes.find(" is points, ") != std::string::npos || notes.find(" is lines, ") != std::string::npos)
+        << notes;
+    EXPECT_NE(notes.find("sRGB-encoded"), std::string::npos) << notes;
 }
 
 TEST_F(Probe, aPixelOutsideTheImageOrMalformedIsRefusedNamingPixel) {

@@ -60,12 +60,15 @@ struct ProbeReport {
     std::uint32_t samples = 1;
     // None for a background pixel; then the fields below are unset or empty.
     std::optional<ProbeDraw> draw;
-    glm::vec3 position{0.0f}, normal{0.0f};  // P and N (as lit), world space
+    glm::vec3 position{0.0f}, normal{0.0f};  // P and N (as lit), world space; N only where lit()
     float depth = 0.0f;                      // eye-space z along the view axis
     std::optional<ProbeTerms> terms;         // none for background and for lines and points
-    std::vector<ProbeLight> lights;
+    std::vector<ProbeLight> lights;  // where lit()
     std::array<bool, 3> clamped{};  // which of r, g, b the sum has outside [0, 1]
     std::vector<std::string> notes;  // where the sum and rgba8 part ways (samples, sRGB, blending)
+
+    // A triangle's fragment: the terms, N and each light's L.N hold (lines and points have no N).
+    bool lit() const { return terms && !terms->unlit; }
 };
 
 // Refuses what the probe cannot report: --vert, --frag, --post (the probe runs the built-in
