@@ -47,6 +47,17 @@ void addBatchOptions(CLI::App& cmd, BatchOptions& b) {
         ->group(group);
 }
 
+// docs/cli.md, "Depth and ID images".
+void addInstrumentOptions(CLI::App& cmd, InstrumentFiles& files) {
+    const char* group = "Depth and ID images (16-bit grey PNGs; a batch: patterns like --output)";
+    cmd.add_option("--output-depth", files.depth, "Eye depth per pixel, 0 at the camera's near plane, 65535 at far")
+        ->type_name("D.png")
+        ->group(group);
+    cmd.add_option("--output-ids", files.ids, "The covering draw's index + 1 per pixel (0 background), legend I.json beside")
+        ->type_name("I.png")
+        ->group(group);
+}
+
 // Options that only a batch takes, or that a batch does not (docs/cli.md, "Additions").
 void checkBatchCombinations(const CaptureOptions& options) {
     const BatchOptions& b = options.batch;
@@ -93,6 +104,7 @@ CLI::App* addCaptureCommand(CLI::App& app, CaptureOptions& capture, std::filesys
     cmd->add_option("--pixel", capture.pixel,
                     "Print what the shaders' debugPrintfEXT calls print for this pixel (0,0 top left) on stderr")
         ->type_name("X,Y");
+    addInstrumentOptions(*cmd, capture.instruments);
     addBatchOptions(*cmd, capture.batch);
     addConfineOption(*cmd, confine);
     return cmd;

@@ -34,6 +34,8 @@ std::string optionName(capture::Field field) {
     case Field::Pixel: return "--pixel";
     case Field::Animation: return "--animation";
     case Field::Color: return "--color";
+    case Field::OutputDepth: return "--output-depth";
+    case Field::OutputIds: return "--output-ids";
     }
     return capture::fieldName(field);
 }

@@ -29,11 +29,13 @@ add_library(vkphong_capture STATIC
   metadata.cpp
   reference_check.cpp
   output_check.cpp
+  instrument_outputs.cpp
   batch/batch_runner.cpp
   batch/batch_progress.cpp
   batch/manifest_file.cpp
   batch/frame_encoders.cpp
-  batch/interruption.cpp)
+  batch/interruption.cpp
+  batch/instrument_readbacks.cpp)
 add_dependencies(vkphong_capture vkphong_version)
 target_include_directories(vkphong_capture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkphong_capture

@@ -15,6 +15,7 @@
 #include "render/frame.h"
 #include "image/png_file.h"
 #include "render/renderer.h"
+#include "scene/draw_names.h"
 #include "scene/pose.h"
 
 #include <future>
@@ -25,9 +26,10 @@
 namespace vkphong::capture {
 namespace {
 
-// What rendering gives back: the PNG, and the pixels for --ref.
+// What rendering gives back: the PNG, the pixels for --ref, the instruments when asked.
 struct Rendered {
     std::vector<uint8_t> png, rgba;
+    InstrumentFrame instruments;
 };
 
 // What the device is given, all made and checked before it exists.
@@ -39,6 +41,18 @@ struct Job {
     const render::ShadingOptions& shading;
     const CaptureProvenance& origin;
 };
+
+// --output-depth / --output-ids: what their files are made from, read back.
+InstrumentFrame instrumentFrame(const Job& job, std::span<const glm::uvec2> pixels,
+                                const std::vector<image::PngText>& metadata) {
+    return {job.config.extent.width,
+            job.config.extent.height,
+            {pixels.begin(), pixels.end()},
+            job.pose.camera.near,
+            job.pose.camera.far,
+            idLegendJson(job.scene, scene::nodePaths(job.scene.root), job.frame.draws),
+            metadata};
+}
 
 // Device, pipeline, one frame, readback and PNG; every device object is gone when it
 // returns, so the validation layer has reported any leak by then.
@@ -65,6 +79,7 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
     Rendered rendered;
     rendered.png = image::encodePng(job.config.extent.width, job.config.extent.height, pixels, metadata);
     if (!options.reference.ref.empty()) rendered.rgba.assign(pixels.begin(), pixels.end());
+    if (job.config.instruments) rendered.instruments = instrumentFrame(job, capture.readbackInstruments(renderer), metadata);
     timer.mark("png");
     return rendered;
 }
@@ -76,7 +91,10 @@ int runCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
     // Everything about the input and the output is checked before any Vulkan object exists.
+    checkInstrumentRequest(options.instruments, ro);
     const io::OutputFile output = checkedOutput(options.output, ro);
+    const InstrumentOutputs instrumentOutputs =
+        checkedInstrumentOutputs(options.instruments.depth, options.instruments.ids, ro);
     std::optional<ReferenceCheck> reference;
     if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
     const std::optional<render::Pixel> pixel = pixelOption(options.pixel, ro);
@@ -85,11 +103,15 @@ int runCapture(const CaptureOptions& options) {
     scene::PosedScene posed = loadSceneWithOverrides(ro);
     const render::PreparedFrame frame =
         render::prepareFrame(posed.scene, posed.pose, float(ro.width) / float(ro.height), shading);
-    const render::RendererConfig config = captureRendererConfig(ro, posed.scene);
+    render::RendererConfig config = captureRendererConfig(ro, posed.scene);
+    config.instruments = options.instruments.requested();
+    if (config.instruments) checkIdCapacity(frame.draws.size());
     const bool printing = pixel && pixelPrintfWanted(config, ro);
     // Every input is read now (imports, buffers, images, shader includes): none may be
     // an output, the heat map's included.
     output.refuseInputs();
+    for (const auto* file : {&instrumentOutputs.depth, &instrumentOutputs.ids, &instrumentOutputs.legend})
+        if (*file) (*file)->refuseInputs();
     if (reference) reference->refuseInputs();
     const CaptureProvenance origin = hashing.get();
     timer.mark("scene");
@@ -105,6 +127,8 @@ int runCapture(const CaptureOptions& options) {
     timer.mark("teardown");
     if (validationFailed(instance)) return kExitFailure;
 
+    // The instruments first: the colour image, the one always asked for, is written last.
+    writeInstruments(instrumentOutputs, rendered.instruments);
     output.write(rendered.png);
     timer.mark("write");
     return reference ? reference->finish(rendered.rgba) : kExitOk;

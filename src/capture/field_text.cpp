@@ -17,8 +17,9 @@ std::string fieldName(Field field) {
                                        "term",   "device", "samples",     "gltfCamera", "eye",   "center",
                                        "up",     "fovy",   "ortho",       "output",   "frames",  "fps",
                                        "sweeps", "params", "shard",       "shardCount", "manifest", "progress",
-                                       "uniforms", "textures", "pixel", "animation", "color"};
-    static_assert(kNames.size() == std::size_t(Field::Color) + 1, "a name for each field");
+                                       "uniforms", "textures", "pixel", "animation", "color",
+                                       "outputDepth", "outputIds"};
+    static_assert(kNames.size() == std::size_t(Field::OutputIds) + 1, "a name for each field");
     return kNames[std::size_t(field)];
 }
 

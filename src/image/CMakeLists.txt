@@ -6,6 +6,7 @@ find_package(ZLIB REQUIRED)  # the PNG chunk walk's CRCs and inflate; libpng nee
 add_library(vkphong_image STATIC
   png_file.cpp
   png_read.cpp
+  png_grey16.cpp
   png_chunks.cpp
   png_text_read.cpp
   complete_png.cpp

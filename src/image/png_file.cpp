@@ -1,5 +1,7 @@
 #include "image/png_file.h"
 
+#include "png_encode.h"
+
 #include <png.h>
 
 #include <vector>
@@ -15,18 +17,19 @@ void append(png_structp png, png_bytep data, png_size_t size) {
 void flush(png_structp) {}
 
 // libpng reports errors by longjmp, so this frame holds no C++ objects to unwind.
-bool encodeRows(png_structp png, png_infop info, uint32_t width, uint32_t height, const uint8_t* rgba,
-                std::span<png_text> text) {
+bool encodeRows(png_structp png, png_infop info, const RawImage& image, std::span<png_text> text) {
     if (setjmp(png_jmpbuf(png))) return false;
     if (!text.empty()) png_set_text(png, info, text.data(), static_cast<int>(text.size()));
-    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    const bool grey = image.layout == PngLayout::Grey16;
+    png_set_IHDR(png, info, image.width, image.height, grey ? 16 : 8, grey ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB_ALPHA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     // Rendered images are long flat spans: the "up" filter with light deflate is
     // ~15x faster than libpng's defaults (and stb's) for a file ~2x larger (bench/).
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_set_compression_level(png, 3);
     png_write_info(png, info);
-    for (uint32_t y = 0; y < height; ++y) png_write_row(png, rgba + std::size_t(y) * width * 4);
+    const std::size_t rowBytes = std::size_t(image.width) * (grey ? 2 : 4);
+    for (uint32_t y = 0; y < image.height; ++y) png_write_row(png, image.bytes + std::size_t(y) * rowBytes);
     png_write_end(png, info);
     return true;
 }
@@ -47,19 +50,23 @@ std::vector<png_text> pngTextChunks(std::span<const PngText> text) {
 
 }  // namespace
 
-std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
-                               std::span<const PngText> text) {
-    if (rgba.size() != size_t(width) * height * 4) throw std::invalid_argument("encodePng: wrong pixel count");
+std::vector<uint8_t> encodeRaw(const RawImage& image, std::span<const PngText> text) {
     std::vector<png_text> chunks = pngTextChunks(text);
     std::vector<uint8_t> out;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!info) throw WriteError("cannot start the PNG encoder (out of memory)");
     png_set_write_fn(png, &out, append, flush);
-    const bool encoded = encodeRows(png, info, width, height, rgba.data(), chunks);
+    const bool encoded = encodeRows(png, info, image, chunks);
     png_destroy_write_struct(&png, &info);
     if (!encoded) throw WriteError("cannot encode the PNG");
     return out;
+}
+
+std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
+                               std::span<const PngText> text) {
+    if (rgba.size() != size_t(width) * height * 4) throw std::invalid_argument("encodePng: wrong pixel count");
+    return encodeRaw({width, height, PngLayout::Rgba8, rgba.data()}, text);
 }
 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,

@@ -1,43 +1,19 @@
 #include "image/png_read.h"
 
 #include "png_chunks.h"
+#include "png_memory_reader.h"
 #include "image/png_text_read.h"
 
 #include "io/input_file.h"
 
 #include <png.h>
 
-#include <cstring>
-#include <memory>
 
 namespace vkphong::image {
 
 using image::kMaxImageSide;  // the one limit, shared with --width and --height
 
 namespace {
-
-// What libpng's callbacks see: the bytes left to read and the last error message. Plain
-// data, since libpng leaves its frames by longjmp.
-struct Reader {
-    const char* data = nullptr;
-    std::size_t size = 0, offset = 0;
-    char error[256] = "";
-};
-
-void readBytes(png_structp png, png_bytep out, png_size_t length) {
-    auto* reader = static_cast<Reader*>(png_get_io_ptr(png));
-    if (reader->size - reader->offset < length) png_error(png, "the file ends early (truncated)");
-    std::memcpy(out, reader->data + reader->offset, length);
-    reader->offset += length;
-}
-
-[[noreturn]] void onError(png_structp png, png_const_charp message) {
-    auto* reader = static_cast<Reader*>(png_get_error_ptr(png));
-    std::snprintf(reader->error, sizeof reader->error, "%s", message);
-    png_longjmp(png, 1);
-}
-
-void onWarning(png_structp, png_const_charp) {}  // a benign oddity is not the user's problem here
 
 // The header, and the conversions that make any PNG RGBA8.
 bool readHeader(png_structp png, png_infop info, uint32_t& width, uint32_t& height) {
@@ -106,18 +82,8 @@ PngSize pngHeaderSize(std::string_view bytes) {
 DecodedPng decodePng(std::string_view bytes) {
     pngHeaderSize(bytes);  // our words for a missing signature or an oversized image
     Reader reader{bytes.data(), bytes.size(), 0, ""};
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &reader, onError, onWarning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-        png_destroy_read_struct(&png, nullptr, nullptr);
-        throw std::bad_alloc();
-    }
-    // Destroyed however decodeInto leaves.
-    const auto release = [&](void*) { png_destroy_read_struct(&png, &info, nullptr); };
-    const std::unique_ptr<void, decltype(release)> guard(&reader, release);
-    png_set_read_fn(png, &reader, readBytes);
     DecodedPng image;
-    decodeInto(png, info, reader, image);
+    withPngReader(reader, [&](png_structp png, png_infop info) { decodeInto(png, info, reader, image); });
     image.text = readPngText(bytes).text;
     return image;
 }

@@ -4,6 +4,7 @@
 #include "capture_setup.h"
 #include "capture/errors.h"
 #include "batch/frame_encoders.h"
+#include "batch/instrument_readbacks.h"
 #include "batch/interruption.h"
 #include "batch/manifest_file.h"
 #include "capture/metadata.h"
@@ -23,6 +24,7 @@
 #include "render/capture_ring.h"
 #include "render/frame.h"
 #include "render/renderer.h"
+#include "scene/draw_names.h"
 #include "scene/pose.h"
 #include "scenefile/transform_check.h"
 
@@ -31,6 +33,7 @@
 #include <cstdlib>
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string_view>
@@ -68,16 +71,41 @@ batch::IndexRange shardFrames(const BatchOptions& b, std::size_t total) {
     return batch::shardRange(shard.value_or(batch::Shard{}), total);
 }
 
-// The frames' files: a pattern, or raw frames on stdout.
+// The frames' files: a pattern, or raw frames on stdout; the depth and ID images'
+// patterns when asked for.
 struct Outputs {
     std::optional<batch::OutputPattern> pattern;
     std::optional<io::OutputFile> raw;  // "-"
+    std::optional<batch::OutputPattern> depth, ids;
 
     std::string name(std::size_t index) const { return pattern ? pattern->path(index) : std::string("-"); }
+    std::string depthName(std::size_t index) const { return depth ? depth->path(index) : std::string(); }
+    std::string idsName(std::size_t index) const { return ids ? ids->path(index) : std::string(); }
+    // Every file frame `index` writes.
+    std::vector<std::string> names(std::size_t index) const {
+        std::vector<std::string> all{name(index)};
+        if (depth) all.push_back(depthName(index));
+        if (ids) all.insert(all.end(), {idsName(index), legendPath(idsName(index)).string()});
+        return all;
+    }
+    InstrumentOutputs instruments(std::size_t index, const RenderOptions& options) const {
+        return checkedInstrumentOutputs(depthName(index), idsName(index), options);
+    }
 };
+
+void addInstrumentPatterns(const CaptureOptions& options, Outputs& outputs) {
+    const InstrumentFiles& files = options.instruments;
+    // Raw frames are one stream; the images and the legend would need streams of their own.
+    if (options.output == "-" && files.requested())
+        throw UsageError({files.depth.empty() ? Field::OutputIds : Field::OutputDepth,
+                          ": not with -o - (write the frames to files, or capture the images one by one)"});
+    if (!files.depth.empty()) outputs.depth.emplace(files.depth.string(), Field::OutputDepth);
+    if (!files.ids.empty()) outputs.ids.emplace(files.ids.string(), Field::OutputIds);
+}
 
 Outputs checkedOutputs(const CaptureOptions& options, batch::IndexRange frames) {
     Outputs outputs;
+    addInstrumentPatterns(options, outputs);
     if (options.output == "-") {
         outputs.raw.emplace(checkedOutput("-", options.render));
         return outputs;
@@ -86,18 +114,20 @@ Outputs checkedOutputs(const CaptureOptions& options, batch::IndexRange frames) 
     // The first and last frames' folders and names are checked now; a pattern with the
     // number in a folder name has its other folders checked frame by frame.
     if (frames.first < frames.end) {
-        checkedOutput(outputs.pattern->path(frames.first), options.render);
-        checkedOutput(outputs.pattern->path(frames.end - 1), options.render);
+        for (const std::size_t index : {frames.first, frames.end - 1}) {
+            checkedOutput(outputs.pattern->path(index), options.render);
+            outputs.instruments(index, options.render);
+        }
     }
     return outputs;
 }
 
-// Every frame's file, once the scene, --params and the shaders are read: none may be
-// one of them (a stat a frame).
+// Every frame's files, once the scene, --params and the shaders are read: none may be
+// one of them (a stat a file).
 void refuseFramesOverInputs(const Outputs& outputs, batch::IndexRange frames) {
     if (!outputs.pattern) return;
     for (std::size_t index = frames.first; index < frames.end; ++index)
-        io::refuseOverwritingInput(outputs.pattern->path(index));
+        for (const std::string& file : outputs.names(index)) io::refuseOverwritingInput(file);
 }
 
 // --- One frame's pose --------------------------------------------------------------------
@@ -133,6 +163,8 @@ struct InFlight {
     std::string parametersJson;
     float time = 0.0f;
     std::vector<image::PngText> text;
+    float near = 0.0f, far = 1.0f;  // the frame's camera, for the depth image
+    std::string legend;             // the ID image's, when asked for
 };
 
 // --- The batch ---------------------------------------------------------------------------
@@ -161,6 +193,10 @@ public:
         render::Renderer renderer(device, config);
         renderer.setScene(scene_);
         render::CaptureRing ring(device, renderer, kFramesInFlight);
+        if (config.instruments) readbacks_.emplace(device, renderer, kFramesInFlight);
+        // Gone with the device's other objects here, not when the Batch goes after the device.
+        const std::unique_ptr<void, void (*)(void*)> releaseReadbacks(
+            &readbacks_, [](void* r) { static_cast<std::optional<InstrumentReadbacks>*>(r)->reset(); });
         FrameEncoders encoders(config.extent.width, config.extent.height, encoderThreads());
         InterruptGuard guard;
         progress_.begin();
@@ -200,13 +236,16 @@ private:
         for (std::size_t index = frames_.first; index < frames_.end; ++index) {
             const std::string file = outputs_.name(index);
             const std::vector<std::string> listed = manifest_.listedSha256(index);
-            bool done = image::isCompletePng(file, width(), height());
+            bool done = image::isCompletePng(file, width(), height()) && instrumentsComplete(index);
             if (done && !listed.empty()) {
                 const std::string sha = io::sha256HexOfFile(file);  // streamed
                 done = std::find(listed.begin(), listed.end(), sha) != listed.end();
                 if (done && listed.size() > 1) onDisk[index] = sha;
             }
-            if (!done) checkedOutput(file, options_.render);
+            if (!done) {
+                checkedOutput(file, options_.render);
+                outputs_.instruments(index, options_.render);
+            }
             done_[index - frames_.first] = done;
         }
         std::set<std::size_t> kept;  // each frame's first good line only
@@ -219,6 +258,33 @@ private:
         });
     }
 
+    // --skip-existing: the frame's depth and ID images are complete 16-bit PNGs of this
+    // size, and its legend a file (each is written whole, by rename).
+    bool instrumentsComplete(std::size_t index) const {
+        const auto complete = [&](const std::string& file) {
+            return image::isCompletePng(file, width(), height(), image::PngLayout::Grey16);
+        };
+        if (outputs_.depth && !complete(outputs_.depthName(index))) return false;
+        if (!outputs_.ids) return true;
+        std::error_code error;
+        return complete(outputs_.idsName(index)) &&
+               std::filesystem::is_regular_file(legendPath(outputs_.idsName(index)), error);
+    }
+
+    // The manifest's view of a done frame's depth and ID images and legend, read back.
+    std::vector<batch::ExtraFile> extraFilesOnDisk(std::size_t index) const {
+        std::vector<batch::ExtraFile> extras;
+        const auto add = [&](const char* key, const std::string& file) {
+            extras.push_back({key, file, io::sha256HexOfFile(file)});
+        };
+        if (outputs_.depth) add("depth", outputs_.depthName(index));
+        if (outputs_.ids) {
+            add("ids", outputs_.idsName(index));
+            add("legend", legendPath(outputs_.idsName(index)).string());
+        }
+        return extras;
+    }
+
     // --skip-existing: a done frame is not redone; listed in the manifest if an earlier
     // run was killed before listing it.
     bool skipped(std::size_t index) {
@@ -228,7 +294,8 @@ private:
         if (manifest_.wanted(index)) {
             const batch::FrameSpec spec = plan_.frame(index);
             poses_.apply(spec);
-            manifest_.append({index, file, poses_.parametersJson(), spec.time, io::sha256HexOfFile(file)});
+            manifest_.append({index, file, poses_.parametersJson(), spec.time, io::sha256HexOfFile(file),
+                              extraFilesOnDisk(index)});
         }
         progress_.finished(index, file, true);
         return true;
@@ -244,7 +311,10 @@ private:
         render::PreparedFrame frame = render::prepareFrame(scene_, pose, float(width()) / float(height()), shading_);
         frame.uniforms.frame = static_cast<uint32_t>(index);  // frame.frame: the frame's number, as in its name
 
-        InFlight info{index, outputs_.name(index), poses_.parametersJson(), spec.time, {}};
+        InFlight info{index, outputs_.name(index), poses_.parametersJson(), spec.time, {}, pose.camera.near,
+                      pose.camera.far, {}};
+        if (readbacks_) checkIdCapacity(frame.draws.size());
+        if (outputs_.ids) info.legend = idLegendJson(scene_, nodePaths_, frame.draws);
         if (!options_.noMetadata && !outputs_.raw) {
             CaptureProvenance origin = origin_;
             origin.time = spec.time;
@@ -253,6 +323,7 @@ private:
         }
         if (ring.full()) deliver(ring, encoders);
         ring.submit(renderer, frame.draws, frame.uniforms);
+        if (readbacks_) readbacks_->submit(renderer);
         inFlight_.push_back(std::move(info));
     }
 
@@ -270,13 +341,20 @@ private:
         }
         // Checked here, before the encoders take it, so a bad folder fails in order.
         io::OutputFile output = checkedOutput(info.file, options_.render);
+        std::optional<InstrumentJob> instruments;
+        if (readbacks_) {
+            const std::span<const glm::uvec2> ids = readbacks_->collect();
+            instruments.emplace(InstrumentJob{outputs_.instruments(info.index, options_.render),
+                                              {width(), height(), {ids.begin(), ids.end()}, info.near, info.far,
+                                               std::move(info.legend), info.text}});
+        }
         encoders.push({info.index, std::move(output), std::vector<uint8_t>(pixels.begin(), pixels.end()),
-                       std::move(info.text), std::move(info.parametersJson), info.time});
+                       std::move(info.text), std::move(info.parametersJson), info.time, std::move(instruments)});
     }
 
     void record(const std::vector<FrameDone>& done) {
         for (const FrameDone& frame : done) {
-            manifest_.append({frame.index, frame.file, frame.parametersJson, frame.time, frame.sha256});
+            manifest_.append({frame.index, frame.file, frame.parametersJson, frame.time, frame.sha256, frame.extras});
             progress_.finished(frame.index, frame.file, false);
         }
     }
@@ -294,6 +372,8 @@ private:
     BatchProgress progress_;
     std::vector<bool> done_;  // --skip-existing: by index - frames_.first
     std::deque<InFlight> inFlight_;
+    const std::vector<std::string> nodePaths_ = scene::nodePaths(scene_.root);  // the legend's names
+    std::optional<InstrumentReadbacks> readbacks_;  // --output-depth, --output-ids
 };
 
 // Parse errors of the batch library are bad usage, like CLI11's.
@@ -311,6 +391,7 @@ auto asUsage(F&& body) {
 int runBatchCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
+    checkInstrumentRequest(options.instruments, ro);
     if (!options.batch.manifest.empty()) checkReadableOutput(options.batch.manifest, Field::Manifest);
     scenefile::NodePaths paths;
     scene::Scene scene = loadSceneFile(ro, &paths);
@@ -320,6 +401,7 @@ int runBatchCapture(const CaptureOptions& options) {
     Outputs outputs = asUsage([&] { return checkedOutputs(options, frames); });
     render::RendererConfig config = captureRendererConfig(ro, scene);
     config.framesInFlight = kFramesInFlight;
+    config.instruments = options.instruments.requested();
     Batch job = asUsage([&] { return Batch(options, scene, paths, plan, frames, outputs); });
     refuseFramesOverInputs(outputs, frames);
     timer.mark("scene");

@@ -8,6 +8,16 @@
 
 namespace vkphong::capture {
 
+std::vector<batch::ExtraFile> writeFrameInstruments(const InstrumentJob& job) {
+    const WrittenInstruments written = writeInstruments(job.outputs, job.frame);
+    std::vector<batch::ExtraFile> extras;
+    const InstrumentOutputs& out = job.outputs;
+    if (out.depth) extras.push_back({"depth", out.depth->given().string(), written.depthSha256});
+    if (out.ids) extras.push_back({"ids", out.ids->given().string(), written.idsSha256});
+    if (out.legend) extras.push_back({"legend", out.legend->given().string(), written.legendSha256});
+    return extras;
+}
+
 FrameEncoders::FrameEncoders(uint32_t width, uint32_t height, unsigned threads)
     : width_(width), height_(height), capacity_(2 * std::max(1u, threads)) {
     for (unsigned i = 0; i < std::max(1u, threads); ++i) workers_.emplace_back([this] { work(); });
@@ -46,11 +56,16 @@ std::vector<FrameDone> FrameEncoders::finish() {
     return std::exchange(done_, {});
 }
 
+// The instruments first, so a frame whose colour image is on disk has them all
+// (--skip-existing checks each file anyway).
 FrameDone FrameEncoders::encodeAndWrite(const FrameJob& job) const {
+    std::vector<batch::ExtraFile> extras;
+    if (job.instruments) extras = writeFrameInstruments(*job.instruments);
     const std::vector<uint8_t> png = image::encodePng(width_, height_, job.rgba, job.text);
     job.output.write(png);
     const std::string_view bytes(reinterpret_cast<const char*>(png.data()), png.size());
-    return {job.index, job.output.given().string(), job.parametersJson, job.time, io::sha256Hex(bytes)};
+    return {job.index, job.output.given().string(), job.parametersJson, job.time, io::sha256Hex(bytes),
+            std::move(extras)};
 }
 
 // Stopping waits for the queue to empty: a frame that was pushed is written.

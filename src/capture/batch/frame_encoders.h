@@ -5,6 +5,8 @@
 // push() waits while it is full.
 #pragma once
 
+#include "capture/instrument_outputs.h"
+#include "capture/batch/manifest.h"
 #include "io/output_file.h"
 #include "image/png_file.h"
 
@@ -14,11 +16,18 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace vkphong::capture {
+
+// --output-depth / --output-ids of a frame: written before its colour image.
+struct InstrumentJob {
+    InstrumentOutputs outputs;
+    InstrumentFrame frame;
+};
 
 struct FrameJob {
     std::size_t index = 0;
@@ -27,7 +36,11 @@ struct FrameJob {
     std::vector<image::PngText> text;
     std::string parametersJson;  // for the manifest
     float time = 0.0f;
+    std::optional<InstrumentJob> instruments;
 };
+
+// Writes the job's files; the manifest's view of them.
+std::vector<batch::ExtraFile> writeFrameInstruments(const InstrumentJob& job);
 
 // A frame whose file is written.
 struct FrameDone {
@@ -36,6 +49,7 @@ struct FrameDone {
     std::string parametersJson;
     float time = 0.0f;
     std::string sha256;  // of the file's bytes
+    std::vector<batch::ExtraFile> extras;  // the depth and ID images and the legend, as written
 };
 
 class FrameEncoders {

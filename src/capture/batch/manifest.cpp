@@ -38,6 +38,17 @@ ListedLine listedLine(std::string_view line, const std::string& where) {
     return {entry["index"].get<std::size_t>(), entry["sha256"].get<std::string>(), std::string(line)};
 }
 
+// ,"depth":FILE,"depth_sha256":SHA for each extra file.
+std::string extraFilesJson(const std::vector<ExtraFile>& extras) {
+    std::string json;
+    for (const ExtraFile& extra : extras) {
+        json.append(",").append(jsonString(extra.key)).append(":").append(jsonString(extra.file));
+        if (!extra.sha256.empty())
+            json.append(",").append(jsonString(extra.key + "_sha256")).append(":").append(jsonString(extra.sha256));
+    }
+    return json;
+}
+
 }  // namespace
 
 std::string parametersJson(const std::vector<std::pair<std::string, float>>& values) {
@@ -58,6 +69,7 @@ std::string manifestLine(const ManifestEntry& entry) {
         .append(jsonNumber(entry.time))
         .append(",\"sha256\":")
         .append(jsonString(entry.sha256))
+        .append(extraFilesJson(entry.extras))
         .append("}");
 }
 

@@ -11,8 +11,8 @@ namespace {
 constexpr const char* kNeedsOne =
     "a batch output needs one %d or %0Nd (N 1..9) for the frame number, or - for raw frames";
 
-[[noreturn]] void fail(const std::string& text, const char* what) {
-    throw BatchError({capture::Field::Output, " " + text + ": " + what});
+[[noreturn]] void fail(capture::Field field, const std::string& text, const char* what) {
+    throw BatchError({field, " " + text + ": " + what});
 }
 
 // The conversion at text[at] == '%': its length and width (0 for %d), or 0 length when
@@ -31,7 +31,7 @@ Conversion conversionAt(std::string_view text, std::size_t at) {
 
 }  // namespace
 
-OutputPattern::OutputPattern(std::string text) : text_(std::move(text)) {
+OutputPattern::OutputPattern(std::string text, capture::Field field) : text_(std::move(text)) {
     bool found = false;
     std::string* part = &prefix_;
     for (std::size_t i = 0; i < text_.size(); ++i) {
@@ -45,15 +45,15 @@ OutputPattern::OutputPattern(std::string text) : text_(std::move(text)) {
             continue;
         }
         const Conversion conversion = conversionAt(text_, i);
-        if (conversion.length == 0) fail(text_, "only %d or %0Nd (N 1..9) may follow %; %% is a literal %");
-        if (found) fail(text_, "a batch output needs one %d or %0Nd, not two");
+        if (conversion.length == 0) fail(field, text_, "only %d or %0Nd (N 1..9) may follow %; %% is a literal %");
+        if (found) fail(field, text_, "a batch output needs one %d or %0Nd, not two");
         found = true;
         width_ = conversion.width;
         zeroPad_ = conversion.width > 0;
         part = &suffix_;
         i += conversion.length - 1;
     }
-    if (!found) fail(text_, kNeedsOne);
+    if (!found) fail(field, text_, kNeedsOne);
 }
 
 std::string OutputPattern::path(std::size_t index) const {

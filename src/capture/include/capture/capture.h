@@ -2,6 +2,7 @@
 // provenance as tEXt chunks, and optionally compare it with a reference (--ref).
 #pragma once
 
+#include "capture/instrument_outputs.h"
 #include "capture/reference_check.h"
 #include "capture/render_options.h"
 
@@ -38,6 +39,7 @@ struct CaptureOptions {
     std::vector<std::string> commandLine;  // argv, for vkphong.command
     BatchOptions batch;
     std::string pixel;                     // --pixel X,Y: shader printf of that pixel (pixel_printf.h)
+    InstrumentFiles instruments;           // --output-depth, --output-ids (instrument_outputs.h)
 };
 
 // One frame, or a batch (batch_capture.h) when options.batch asks for one.

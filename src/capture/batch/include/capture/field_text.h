@@ -16,7 +16,7 @@ namespace vkphong::capture {
 enum class Field {
     Width, Height, Assignments, Time, Shading, Interpolation, Term, Device, Samples, GltfCamera,
     Eye, Center, Up, Fovy, Ortho, Output, Frames, Fps, Sweeps, Params, Shard, ShardCount, Manifest, Progress,
-    Uniforms, Textures, Pixel, Animation, Color,
+    Uniforms, Textures, Pixel, Animation, Color, OutputDepth, OutputIds,
 };
 
 // The field's name in the request: "eye", "shardCount".

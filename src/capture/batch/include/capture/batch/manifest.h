@@ -10,12 +10,20 @@
 
 namespace vkphong::batch {
 
+// A file a frame writes beside its image: --output-depth's, --output-ids' and the legend.
+struct ExtraFile {
+    std::string key;     // "depth", "ids", "legend"
+    std::string file;
+    std::string sha256;  // listed as KEY_sha256 unless empty
+};
+
 struct ManifestEntry {
     std::size_t index = 0;
     std::string file;
     std::string parametersJson;  // an object, already JSON: {"theta":30,"phi":0}
     float time = 0.0f;
     std::string sha256;          // lowercase hex
+    std::vector<ExtraFile> extras;
 };
 
 // The `parameters` object of a frame's values, in their order, floats in their shortest
@@ -23,7 +31,8 @@ struct ManifestEntry {
 std::string parametersJson(const std::vector<std::pair<std::string, float>>& values);
 
 // {"index":7,"file":"out/0007.png","parameters":{...},"time":0.25,"sha256":"..."}
-// with floats in their shortest round-trip form; no newline.
+// with floats in their shortest round-trip form, then each extra file as
+// "depth":"d/0007.png","depth_sha256":"..."; no newline.
 std::string manifestLine(const ManifestEntry& entry);
 
 // A line of an existing manifest: the frame it lists, the sha256 it gives, its text

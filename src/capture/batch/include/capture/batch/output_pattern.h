@@ -2,6 +2,8 @@
 // number, `%%` for a literal percent sign (docs/cli.md, "Additions").
 #pragma once
 
+#include "capture/field_text.h"
+
 #include <cstddef>
 #include <string>
 
@@ -10,8 +12,8 @@ namespace vkphong::batch {
 class OutputPattern {
 public:
     // Throws BatchError when `text` holds no frame number, two of them, or another
-    // conversion ("frames/%s.png": "--output: ... only %d or %0Nd").
-    explicit OutputPattern(std::string text);
+    // conversion ("frames/%s.png": "--output: ... only %d or %0Nd"), naming `field`.
+    explicit OutputPattern(std::string text, capture::Field field = capture::Field::Output);
 
     std::string path(std::size_t index) const;  // "out/%04d.png", 7 -> "out/0007.png"
     const std::string& text() const { return text_; }
