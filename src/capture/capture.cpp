@@ -95,6 +95,7 @@ int runCapture(const CaptureOptions& options) {
     const io::OutputFile output = checkedOutput(options.output, ro);
     const InstrumentOutputs instrumentOutputs =
         checkedInstrumentOutputs(options.instruments.depth, options.instruments.ids, ro);
+    refuseSharedFiles(output, instrumentOutputs);
     std::optional<ReferenceCheck> reference;
     if (!options.reference.ref.empty()) reference.emplace(options.reference, ro, output);
     const std::optional<render::Pixel> pixel = pixelOption(options.pixel, ro);

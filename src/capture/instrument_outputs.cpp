@@ -68,6 +68,31 @@ InstrumentOutputs checkedInstrumentOutputs(const std::filesystem::path& depth, c
     return outputs;
 }
 
+void refuseSharedFiles(const io::OutputFile& output, const InstrumentOutputs& outputs) {
+    struct Named {
+        FieldText option;
+        const io::OutputFile* file;
+    };
+    std::vector<Named> files{{{Field::Output}, &output}};
+    if (outputs.depth) files.push_back({{Field::OutputDepth}, &*outputs.depth});
+    if (outputs.ids) files.push_back({{Field::OutputIds}, &*outputs.ids});
+    if (outputs.legend) files.push_back({{Field::OutputIds, "'s legend"}, &*outputs.legend});
+    // Absolute first: libstdc++ leaves a relative path whose first part is new as given.
+    const auto resolved = [](const io::OutputFile* file) {
+        std::error_code error;
+        return std::filesystem::weakly_canonical(std::filesystem::absolute(file->target(), error), error);
+    };
+    const auto same = [&](const io::OutputFile* a, const io::OutputFile* b) { return resolved(a) == resolved(b); };
+    for (std::size_t i = 0; i < files.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (same(files[i].file, files[j].file)) {
+                FieldText text = files[i].option;
+                text += FieldText{std::string(" ").append(files[i].file->given().string()).append(": the same file as ")};
+                text += files[j].option;
+                throw UsageError(text);
+            }
+}
+
 void checkIdCapacity(std::size_t draws) {
     if (draws <= kMaxSample) return;
     throw UsageError({Field::OutputIds, std::string(": the scene has ")

@@ -164,7 +164,7 @@ TEST_F(InstrumentOutputs, aMissingFolderForTheIdsFailsBeforeRenderingAndWritesNo
     EXPECT_EQ(filesInDir(), 1u);  // the scene alone
 }
 
-TEST_F(InstrumentOutputs, customShadersStandardOutputAndRawBatchesAreRefusedNamingTheOption) {
+TEST_F(InstrumentOutputs, customShadersStandardOutputRawBatchesAndSharedFilesAreRefusedNamingTheOption) {
     const fs::path abc = scene("abc.json", {"a"});
     const fs::path frag = write("f.frag", "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1); }\n");
     expectFailure(capture(abc, {"-o", path("c.png"), "--output-depth", path("d.png"), "--frag", frag.string()}), 2,
@@ -174,6 +174,13 @@ TEST_F(InstrumentOutputs, customShadersStandardOutputAndRawBatchesAreRefusedNami
                   "--output-depth: not with -o -");
     expectFailure(capture(abc, {"-o", path("c_%d.png"), "--frames", "0:1", "--output-ids", path("i.png")}), 2,
                   "--output-ids " + path("i.png") + ": a batch output needs one %d");
+    // One file for two outputs: one would overwrite the other.
+    expectFailure(capture(abc, {"-o", path("c.png"), "--output-ids", (dir / "." / "c.png").string()}), 2,
+                  "c.png: the same file as --output");
+    expectFailure(capture(abc, {"-o", path("c.json"), "--output-ids", path("c.png")}), 2,
+                  "--output-ids's legend " + path("c.json") + ": the same file as --output");
+    expectFailure(capture(abc, {"-o", path("c_%d.png"), "--frames", "0:1", "--output-depth", path("c_%d.png")}), 2,
+                  "--output-depth " + path("c_0.png") + ": the same file as --output");
     EXPECT_EQ(filesInDir(), 2u);  // the scene and the shader
 }
 

@@ -114,10 +114,9 @@ Outputs checkedOutputs(const CaptureOptions& options, batch::IndexRange frames) 
     // The first and last frames' folders and names are checked now; a pattern with the
     // number in a folder name has its other folders checked frame by frame.
     if (frames.first < frames.end) {
-        for (const std::size_t index : {frames.first, frames.end - 1}) {
-            checkedOutput(outputs.pattern->path(index), options.render);
-            outputs.instruments(index, options.render);
-        }
+        for (const std::size_t index : {frames.first, frames.end - 1})
+            refuseSharedFiles(checkedOutput(outputs.pattern->path(index), options.render),
+                              outputs.instruments(index, options.render));
     }
     return outputs;
 }

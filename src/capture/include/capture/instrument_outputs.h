@@ -44,6 +44,10 @@ struct InstrumentOutputs {
 InstrumentOutputs checkedInstrumentOutputs(const std::filesystem::path& depth, const std::filesystem::path& ids,
                                            const RenderOptions& options);
 
+// UsageError when two of the files are one (-o and --output-depth, the legend and -o, ...):
+// one would overwrite the other. `output`: -o's file (the frame's, in a batch).
+void refuseSharedFiles(const io::OutputFile& output, const InstrumentOutputs& outputs);
+
 // UsageError when the ID image's 16 bits cannot hold index + 1 of every draw.
 void checkIdCapacity(std::size_t draws);
 
