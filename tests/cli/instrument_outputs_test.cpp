@@ -10,8 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <map>
+#include <set>
+#include <sys/wait.h>
+#include <thread>
 
 namespace vkphong::test {
 namespace {
@@ -233,6 +238,46 @@ TEST_F(InstrumentBatch, skipExistingRedoesAFrameWhoseDepthImageIsMissing) {
     }
     EXPECT_EQ(skipped, (std::map<int, bool>{{0, true}, {1, false}})) << again.err;
     EXPECT_EQ(readGrey16(dir / "d_1.png").samples, image::decodeGrey16Png(depth1).samples);
+}
+
+// SIGINT part way: exit 130, and every file in the folder is one a manifest line lists
+// (colour, depth, ids, legend), each whole; no temporary or unlisted file is left.
+TEST_F(InstrumentBatch, sigintLeavesOnlyListedCompleteFramesWithTheirImagesAndLegends) {
+    const fs::path out = dir / "out", manifestFile = dir / "m.jsonl";
+    fs::create_directories(out);
+    const std::vector<std::string> args{"capture", kRobot, "--sweep", "theta=-180:180:600", "--width", "128",
+                                        "--height", "128", "-o", (out / "%04d.png").string(), "--output-depth",
+                                        (out / "d%04d.png").string(), "--output-ids", (out / "i%04d.png").string(),
+                                        "--manifest", manifestFile.string()};
+    const pid_t pid = spawn(VKPHONG_BINARY, args, {}, (dir / "out.txt").string(), (dir / "err.txt").string());
+    const auto listed = [&] {
+        const std::string text = readBytes(manifestFile);
+        return std::size_t(std::count(text.begin(), text.end(), '\n'));
+    };
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (listed() < 5 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << readBytes(dir / "err.txt");
+    EXPECT_EQ(WEXITSTATUS(status), 130) << readBytes(dir / "err.txt");
+    std::set<std::string> inManifest, inFolder;
+    for (const nlohmann::json& line : manifest(manifestFile))
+        for (const char* key : {"file", "depth", "ids", "legend"})
+            inManifest.insert(fs::path(line[key].get<std::string>()).filename().string());
+    for (const auto& entry : fs::directory_iterator(out)) inFolder.insert(entry.path().filename().string());
+    EXPECT_GE(inManifest.size(), 4u * 5u);
+    EXPECT_LT(inManifest.size(), 4u * 600u) << "finished before the signal: the test proves nothing";
+    EXPECT_EQ(inFolder, inManifest);
+    for (const std::string& name : inFolder) {
+        if (name.starts_with("d") || (name.starts_with("i") && name.ends_with(".png")))
+            EXPECT_EQ(readGrey16(out / name).samples.size(), 128u * 128u) << name;
+        else if (name.ends_with(".json"))
+            EXPECT_FALSE(nlohmann::json::parse(readBytes(out / name))["ids"].empty()) << name;
+        else
+            EXPECT_FALSE(readPng((out / name).string()).rgba.empty()) << name;
+    }
 }
 
 }  // namespace
