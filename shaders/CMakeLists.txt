@@ -2,6 +2,8 @@ vkphong_compile_shader(PHONG_VERT ${CMAKE_CURRENT_SOURCE_DIR}/phong.vert)
 vkphong_compile_shader(PHONG_FRAG ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag)
 # The playground's full-screen triangle: the post pass and the no-scene mode.
 vkphong_compile_shader(SCREEN_VERT ${CMAKE_CURRENT_SOURCE_DIR}/screen.vert)
+# The viewer's depth and ID views, tints and outlines over the instrument image.
+vkphong_compile_shader(INSTRUMENT_VIEW_FRAG ${CMAKE_CURRENT_SOURCE_DIR}/instrument_view.frag)
 
 # The lean built-in pairs (varyings.glsl): each without the varyings phong.frag does not
 # read for one interpolation mode ("lit": Phong and flat; "gouraud"), with or without
@@ -43,7 +45,7 @@ vkphong_compile_shader_variant(header ${CMAKE_CURRENT_SOURCE_DIR}/phong.frag pho
 list(APPEND lean_headers ${header})
 
 # The built-in shaders, embedded as SPIR-V arrays so the binary runs from anywhere.
-add_library(vkphong_builtin_shaders INTERFACE ${PHONG_VERT} ${PHONG_FRAG} ${SCREEN_VERT} ${lean_headers})
+add_library(vkphong_builtin_shaders INTERFACE ${PHONG_VERT} ${PHONG_FRAG} ${SCREEN_VERT} ${INSTRUMENT_VIEW_FRAG} ${lean_headers})
 target_include_directories(vkphong_builtin_shaders INTERFACE ${CMAKE_BINARY_DIR}/shaders)
-add_custom_target(vkphong_spirv DEPENDS ${PHONG_VERT} ${PHONG_FRAG} ${SCREEN_VERT} ${lean_headers})
+add_custom_target(vkphong_spirv DEPENDS ${PHONG_VERT} ${PHONG_FRAG} ${SCREEN_VERT} ${INSTRUMENT_VIEW_FRAG} ${lean_headers})
 add_dependencies(vkphong_builtin_shaders vkphong_spirv)

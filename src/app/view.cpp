@@ -51,6 +51,34 @@ std::vector<VkExtent2D> parseSizes(const std::string& text) {
     return sizes;
 }
 
+// --probe X,Y: two whole numbers inside the window.
+glm::uvec2 probePixel(const std::string& text, const RenderOptions& ro) {
+    const std::size_t comma = text.find(',');
+    glm::uvec2 at{0};
+    const auto whole = [](std::string_view part, uint32_t& out) {
+        const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), out);
+        return error == std::errc() && end == part.data() + part.size() && !part.empty();
+    };
+    if (comma == std::string::npos || !whole(std::string_view(text).substr(0, comma), at.x) ||
+        !whole(std::string_view(text).substr(comma + 1), at.y) || at.x >= ro.width || at.y >= ro.height)
+        throw UsageError(std::string("--probe ").append(text).append(": expected X,Y inside the ")
+                             .append(std::to_string(ro.width)).append("x").append(std::to_string(ro.height))
+                             .append(" window (0,0 is the top left pixel)"));
+    return at;
+}
+
+// The instruments draw with their own builds of the built-in shaders (docs/instruments.md).
+void setInstruments(const ViewOptions& options, viewer::ViewerConfig& config) {
+    const RenderOptions& ro = options.render;
+    config.view = *viewer::parseViewMode(options.view);  // CLI11 checked the name
+    config.draws = options.draws;
+    if (!options.probe.empty()) config.probe = probePixel(options.probe, ro);
+    const bool wanted = config.view != viewer::ViewMode::Color || config.probe;
+    if (wanted && (!ro.vert.empty() || !ro.frag.empty()))
+        throw UsageError(std::string("--view ").append(options.view).append(options.probe.empty() ? "" : " and --probe")
+                             .append(": the instruments need the built-in shaders, not --vert or --frag"));
+}
+
 viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
     const RenderOptions& ro = options.render;
     viewer::ViewerConfig config;
@@ -90,6 +118,7 @@ viewer::ViewerConfig viewerConfig(const ViewOptions& options) {
         };
     // `--screenshot -` puts the PNG on stdout: the progress lines go to stderr.
     config.info = options.screenshot == "-" ? stderr : stdout;
+    setInstruments(options, config);
     return config;
 }
 
@@ -123,6 +152,11 @@ CLI::App* addViewCommand(CLI::App& app, ViewOptions& view, std::filesystem::path
     addConfineOption(*cmd, confine);
     cmd->add_flag("--no-vsync", view.noVsync, "Present with MAILBOX or IMMEDIATE instead of FIFO");
     cmd->add_flag("--bench", view.bench, "Print median and p99 frame time at exit");
+    cmd->add_option("--view", view.view, "The image at the start: color (lit), depth (near white) or ids (a colour per draw); key V")
+        ->check(CLI::IsMember({"color", "depth", "ids"}));
+    cmd->add_option("--draws", view.draws, "Draw stepping: only the first K draws at the start (keys , and .)")
+        ->check(integerIn(0, 1 << 30));
+    cmd->add_option("--probe", view.probe, "Probe pixel X,Y once the first frame is up, as a click there does");
     cmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames")
         ->group("");  // hidden from --help
     cmd->add_option("--report-every", view.reportEvery, "Bench hook: frame count and resident memory every N frames")

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct ViewOptions {
     int reportEvery = 0;                 // bench hook: frame count and resident memory every N frames
     bool noMetadata = false;             // screenshots without provenance tEXt chunks
     std::vector<std::string> commandLine;  // argv, for vkphong.command
+    std::string view = "color";          // --view color|depth|ids: the image at the start
+    std::optional<std::size_t> draws;    // --draws K: draw stepping's first K draws at the start
+    std::string probe;                   // --probe X,Y: probe that pixel once the first frame is up
 };
 
 // The subcommand, with --confine into `confine`.

@@ -9,7 +9,7 @@ target_link_libraries(vkphong_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
 
 # The viewer's pure parts: sliders' values (controls), the panel's edits and the orbit
 # camera. Knows scene only; never sees files, GLFW or Vulkan, so their tests need no window.
-add_library(vkphong_viewer_controls STATIC controls.cpp edits.cpp orbit_camera.cpp)
+add_library(vkphong_viewer_controls STATIC controls.cpp edits.cpp orbit_camera.cpp instrument_colors.cpp tree_text.cpp)
 target_include_directories(vkphong_viewer_controls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vkphong_viewer_controls BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/cmake/forbid)
 target_link_libraries(vkphong_viewer_controls PUBLIC vkphong_scene PRIVATE vkphong_warnings)
@@ -32,12 +32,17 @@ add_library(vkphong_viewer STATIC
   light_marker_layer.cpp
   panel.cpp
   view_message.cpp
+  instrument_view.cpp
+  instrument_panel.cpp
+  probe_panel.cpp
+  tree_panel.cpp
   viewer.cpp
+  viewer_instruments.cpp
   view_window.cpp)
 target_include_directories(vkphong_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkphong_viewer
   PUBLIC vkphong_render vkphong_platform vkphong_viewer_controls
-  PRIVATE vkphong_imgui vkphong_warnings)
+  PRIVATE vkphong_imgui vkphong_builtin_shaders vkphong_warnings)
 # vkphong_viewer's internal headers, for the tests that read them (never for a library).
 add_library(vkphong_viewer_internals INTERFACE)
 target_include_directories(vkphong_viewer_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

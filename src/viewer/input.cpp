@@ -2,6 +2,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include <cmath>
+
 
 namespace vkphong::viewer {
 namespace {
@@ -27,7 +29,15 @@ void onMouseButton(GLFWwindow* window, int button, int action, int) {
     Input& in = inputOf(window);
     const bool pressed = action == GLFW_PRESS && !uiWantsMouse(in);
     glfwGetCursorPos(window, &in.lastX, &in.lastY);
-    if (button == GLFW_MOUSE_BUTTON_LEFT) in.rotating = pressed;
+    if (button == GLFW_MOUSE_BUTTON_LEFT) {
+        if (action == GLFW_RELEASE && in.rotating && !in.dragged) in.requests.push_back(Request::Probe);
+        if (pressed) {
+            in.pressX = in.lastX;
+            in.pressY = in.lastY;
+            in.dragged = false;
+        }
+        in.rotating = pressed;
+    }
     if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) in.panning = pressed;
 }
 
@@ -40,6 +50,7 @@ void onCursor(GLFWwindow* window, double x, double y) {
     glfwGetWindowSize(window, &width, &height);
     // Grab and turn: the scene follows the cursor, so the eye moves the other way.
     if (in.rotating) in.camera->orbit(-dx, -dy);
+    if (in.rotating && std::hypot(x - in.pressX, y - in.pressY) >= Input::kClickSlop) in.dragged = true;
     if (in.panning) in.camera->pan(dx, dy, static_cast<float>(height));
 }
 

@@ -191,7 +191,8 @@ void keepOnScreenAfterResize() {
 }  // namespace
 
 PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewState& view, AnimationClock& clock,
-                       glsl::UserValues& uniforms, const PanelStatus& status) {
+                       glsl::UserValues& uniforms, const PanelStatus& status,
+                       const std::function<void()>& instruments) {
     PanelChanges changes;
     ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize({360, 0}, ImGuiCond_FirstUseEver);
@@ -216,6 +217,7 @@ PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewStat
     uniformControls(uniforms);
     if (ImGui::CollapsingHeader("lights")) lightEditors(scene, view);
     if (ImGui::CollapsingHeader("materials")) changes.materials = materialEditors(scene);
+    if (instruments) instruments();
     keyHelp();
     ImGui::PopItemWidth();
     ImGui::PopAllowKeyboardFocus();

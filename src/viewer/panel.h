@@ -13,6 +13,7 @@
 #include "glsl/user_values.h"
 #include "scene/scene.h"
 
+#include <functional>
 #include <string>
 
 namespace vkphong::viewer {
@@ -30,8 +31,10 @@ struct PanelChanges {
     bool materials = false;  // the material buffer must be rewritten
 };
 
-// `uniforms`: the shaders' Params values, a control each (uniform_panel.h).
+// `uniforms`: the shaders' Params values, a control each (uniform_panel.h);
+// `instruments` draws the instruments' sections (instrument_panel.h) before the keys.
 PanelChanges drawPanel(scene::Scene& scene, viewer::Controls& controls, ViewState& view, AnimationClock& clock,
-                       glsl::UserValues& uniforms, const PanelStatus& status);
+                       glsl::UserValues& uniforms, const PanelStatus& status,
+                       const std::function<void()>& instruments = {});
 
 }  // namespace vkphong::viewer

@@ -23,7 +23,36 @@ void nudge(const ViewState& view, viewer::Controls& controls, float steps) {
     controls.setParameter(i, controls.parameterValues()[i] + steps * controls.step(i));
 }
 
+render::Term nextTerm(render::Term term) {
+    return static_cast<render::Term>((static_cast<std::uint32_t>(term) + 1) % 5);  // All, ke, ambient, diffuse, specular
+}
+
+ViewMode nextView(ViewMode mode) { return static_cast<ViewMode>((static_cast<std::uint32_t>(mode) + 1) % 3); }
+
+// One draw fewer or more; all of them is the end of the steps, and where they start.
+void stepDraws(ViewState& view, int delta) {
+    std::size_t k = view.drawLimit.value_or(view.drawCount);
+    if (delta < 0 && k > 0) --k;
+    if (delta > 0 && k < view.drawCount) ++k;
+    view.drawLimit = k >= view.drawCount ? std::nullopt : std::optional(k);
+}
+
 }  // namespace
+
+const char* viewModeName(ViewMode mode) {
+    switch (mode) {
+    case ViewMode::Color: return "color";
+    case ViewMode::Depth: return "depth";
+    case ViewMode::Ids: return "ids";
+    }
+    return "?";
+}
+
+std::optional<ViewMode> parseViewMode(std::string_view name) {
+    for (const ViewMode m : {ViewMode::Color, ViewMode::Depth, ViewMode::Ids})
+        if (name == viewModeName(m)) return m;
+    return std::nullopt;
+}
 
 Request apply(Action action, ViewState& view, viewer::Controls& controls) {
     switch (action) {
@@ -38,6 +67,10 @@ Request apply(Action action, ViewState& view, viewer::Controls& controls) {
     case Action::JointStepDown: nudge(view, controls, -1.0f); break;
     case Action::JointBigStepUp: nudge(view, controls, +10.0f); break;
     case Action::JointBigStepDown: nudge(view, controls, -10.0f); break;
+    case Action::NextTerm: view.term = nextTerm(view.term); break;
+    case Action::NextView: view.image = nextView(view.image); break;
+    case Action::FewerDraws: stepDraws(view, -1); break;
+    case Action::MoreDraws: stepDraws(view, +1); break;
     case Action::TogglePanel: view.panelVisible = !view.panelVisible; break;
     case Action::ToggleLightMarkers: view.lightMarkers = !view.lightMarkers; break;
     case Action::ResetCamera: return Request::ResetCamera;

@@ -10,6 +10,7 @@
 #include "io/output_file.h"
 #include "render/frame.h"
 #include "image/png_file.h"
+#include "scene/draw_names.h"
 #include "scene/pose.h"
 
 #include <chrono>
@@ -84,7 +85,7 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
       window_(window),
       scene_(std::move(posed.scene)),
       controls_(scene_, posed.pose),
-      view_{config_.shading.mode, config_.showPanel, 0},
+      view_{config_.shading.mode, config_.shading.term, config_.view, config_.draws, 0, config_.showPanel, false, 0},
       clock_(config_.time),
       camera_(posed.pose.camera),
       shaderFiles_(config_.shaders),
@@ -108,6 +109,9 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
     // flat over any number of resizes.
     keepLargeAllocationsMapped();
     renderer_.setScene(scene_);
+    nodePaths_ = scene::nodePaths(scene_.root);
+    instrumentPanel_.available = renderer_.hasInstruments();
+    instrumentPanel_.openInstruments = config_.view != ViewMode::Color || config_.draws.has_value();
     if (config_.noScene) clock_.togglePlaying();  // a shader alone: its clock runs from the start
     installInputCallbacks(window, input_);
     input_.ui = &ui_;
@@ -151,6 +155,7 @@ render::RendererConfig Viewer::rendererConfig() {
     }
     config.user = adoptPlayground(user, true);
     printerConfig_ = config;
+    config.instruments = instrumentsAllowed();
     return config;
 }
 
@@ -256,6 +261,7 @@ void Viewer::frame() {
     if (shaderWatch_.changed() || reloadAsked) reloadShaders();
     if (textureWatch_.changed()) reloadTextures();
     if (takeRequest(Request::TogglePlay)) clock_.togglePlaying();
+    takeProbeRequest();
     const auto now = std::chrono::steady_clock::now();
     clock_.advance(std::chrono::duration<float>(now - lastFrame_).count(), scene_, controls_);
     lastFrame_ = now;
@@ -266,7 +272,8 @@ void Viewer::frame() {
                                        {config_.scenePath.filename().string(), surfaceInfo_,
                                         sceneError_ + (sceneError_.empty() ? "" : "\n") + shaderError_,
                                         times_.recentMedianMs(), note_ + (note_.empty() ? "" : "\n") + glsl::errorLines(printed_),
-                                        cameraSummary(camera_.camera())})
+                                        cameraSummary(camera_.camera())},
+                                       [this] { drawInstrumentPanel(); })
                            : PanelChanges{};
     if (changes.materials) {
         waitForGpu();  // the material buffer is shared by the frames in flight
@@ -292,8 +299,13 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     const VkExtent2D extent = presenter_.swapchain().extent();
     render::ShadingOptions shading = config_.shading;
     shading.mode = view_.shading;
+    shading.term = view_.term;
     render::PreparedFrame prepared =
         render::prepareFrame(scene_, pose(), float(extent.width) / float(extent.height), shading);
+    // Draw stepping: the first k draws are exactly a scene of only those draws.
+    view_.drawCount = prepared.draws.size();
+    if (view_.panelVisible) lastDraws_ = prepared.draws;
+    if (view_.drawLimit && *view_.drawLimit < prepared.draws.size()) prepared.draws.resize(*view_.drawLimit);
     prepared.uniforms.frame = static_cast<uint32_t>(presented_);
     warnIgnoredModes(shading);
     printPixel(prepared);
@@ -305,10 +317,12 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
         drawLightMarkers(prepared.lights, prepared.uniforms.view, prepared.uniforms.projection, camera_.camera());
     const ComposeTarget target{presenter_.swapchain().images()[frame.image], frame.image,
                                presenter_.swapchain().format(), extent};
-    composer_.record(frame.cmd, renderer_.colorImage(), renderer_.colorFormat(), target,
-                     view_.panelVisible ? &ui_ : nullptr, config_.keepLastFrame || screenshot);
+    const auto [shown, shownFormat] = recordInstruments(frame, prepared);
+    composer_.record(frame.cmd, shown, shownFormat, target, view_.panelVisible ? &ui_ : nullptr,
+                     config_.keepLastFrame || screenshot);
     if (!view_.panelVisible) ui_.cancelFrame();
     presenter_.end(frame);
+    finishInstruments(prepared);
     ++presented_;
     if (config_.bench && presented_ == 1)
         viewMessage(config_.info, "first frame presented at %lld us", realtimeMicros());
@@ -348,6 +362,8 @@ void Viewer::reloadScene() {
                          config_.scenePath.string().c_str(), scene::colorEncodingName(encoding()),
                          scene::colorEncodingName(renderer_.encoding()));
         renderer_.setScene(scene_);
+        nodePaths_ = scene::nodePaths(scene_.root);
+        instrumentPanel_.selection.reset();  // the tree may have changed
         renewPrinter();
         sceneWatch_.watch(watchedSceneFiles(config_.scenePath, scene_));  // the OBJs may have changed
         sceneError_.clear();
@@ -432,6 +448,7 @@ std::vector<uint8_t> Viewer::screenshotPng() const {
     if (config_.metadata) {
         render::ShadingOptions shading = config_.shading;
         shading.mode = view_.shading;
+        shading.term = view_.term;
         text = config_.metadata(scene::posedParameters(scene_, pose()), shading, renderer_.encoding(), clock_.time(),
                                 device_.physical());
     }

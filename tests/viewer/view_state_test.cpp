@@ -59,6 +59,37 @@ TEST_F(Keys, digitKeysPickTheFiveShadingModes) {
     EXPECT_EQ(view.shading, ShadingMode::Blinn);
 }
 
+TEST_F(Keys, termKeyCyclesAllKeAmbientDiffuseSpecularAndBack) {
+    using render::Term;
+    for (const Term t : {Term::Emissive, Term::Ambient, Term::Diffuse, Term::Specular, Term::All}) {
+        EXPECT_EQ(press(GLFW_KEY_T), Request::None);
+        EXPECT_EQ(view.term, t);
+    }
+}
+
+TEST_F(Keys, viewKeyCyclesLitDepthIdsAndBack) {
+    for (const ViewMode m : {ViewMode::Depth, ViewMode::Ids, ViewMode::Color}) {
+        press(GLFW_KEY_V);
+        EXPECT_EQ(view.image, m);
+    }
+    EXPECT_EQ(parseViewMode("ids"), ViewMode::Ids);
+    EXPECT_EQ(parseViewMode("normals"), std::nullopt);
+}
+
+TEST_F(Keys, commaAndPeriodStepTheDrawsBetweenNoneAndAll) {
+    view.drawCount = 2;
+    press(GLFW_KEY_PERIOD);
+    EXPECT_EQ(view.drawLimit, std::nullopt) << "all of them is the end";
+    press(GLFW_KEY_COMMA);
+    EXPECT_EQ(view.drawLimit, 1u);
+    press(GLFW_KEY_COMMA);
+    press(GLFW_KEY_COMMA);
+    EXPECT_EQ(view.drawLimit, 0u) << "stops at none";
+    press(GLFW_KEY_PERIOD);
+    press(GLFW_KEY_PERIOD);
+    EXPECT_EQ(view.drawLimit, std::nullopt) << "back to all";
+}
+
 TEST_F(Keys, tabAndBracketsSelectTheNextAndPreviousParameterWrapping) {
     press(GLFW_KEY_TAB, true);
     EXPECT_EQ(view.selectedJoint, kH3) << "previous of the first is the last";
@@ -138,11 +169,12 @@ TEST_F(Keys, requestsLeaveTheStateAlone) {
     EXPECT_TRUE(view.panelVisible);
 }
 
-TEST_F(Keys, onlyArrowsRepeatWhenHeld) {
+TEST_F(Keys, onlyArrowsAndDrawSteppingRepeatWhenHeld) {
     for (const KeyBinding& b : keyBindings()) {
         const bool arrow = b.action == Action::JointStepUp || b.action == Action::JointStepDown ||
                            b.action == Action::JointBigStepUp || b.action == Action::JointBigStepDown;
-        EXPECT_EQ(b.repeats, arrow) << b.keys;
+        const bool step = b.action == Action::FewerDraws || b.action == Action::MoreDraws;
+        EXPECT_EQ(b.repeats, arrow || step) << b.keys;
     }
 }
 

@@ -72,6 +72,18 @@ protected:
     void TearDown() override { fs::remove_all(dir); }
 
     std::vector<std::string> env() const { return {"DISPLAY=" + xvfb.display()}; }
+    // xdotool is not ours: without the asan preset's preloads (LeakSanitizer would fail
+    // it for libX11's leaks), as Xvfb runs.
+    std::vector<std::string> xdotoolEnv() const { return {"DISPLAY=" + xvfb.display(), "LD_PRELOAD="}; }
+    // The viewer's window id, focused (xdotool search waits for it); empty on failure.
+    std::string focusedViewerWindow() const {
+        const RunResult found = runCommand("/usr/bin/xdotool", {"search", "--sync", "--name", "^vkphong"}, xdotoolEnv());
+        EXPECT_EQ(found.status, 0) << found.err;
+        const std::string window = found.out.substr(0, found.out.find('\n'));
+        const RunResult focused = runCommand("/usr/bin/xdotool", {"windowfocus", "--sync", window}, xdotoolEnv());
+        EXPECT_EQ(focused.status, 0) << focused.err;
+        return found.status == 0 && focused.status == 0 ? window : std::string();
+    }
     RunResult vkphong(std::vector<std::string> args) const {
         args.insert(args.end(), kSize.begin(), kSize.end());
         return runCommand(vkphongBinary(), args, env());

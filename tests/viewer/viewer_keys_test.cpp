@@ -22,15 +22,9 @@ protected:
         args.insert(args.end(), extra.begin(), extra.end());
         return Process(vkphongBinary(), args, env());
     }
-    // xdotool is not ours: without the asan preset's preloads (LeakSanitizer would fail
-    // it for libX11's leaks), as Xvfb runs.
-    std::vector<std::string> xdotoolEnv() const { return {"DISPLAY=" + xvfb.display(), "LD_PRELOAD="}; }
     // Focuses the viewer's window and types `keys` (xdotool names: Tab, shift+Tab, F12).
     void type(const std::vector<std::string>& keys) const {
-        const RunResult found = runCommand("/usr/bin/xdotool", {"search", "--sync", "--name", "^vkphong"}, xdotoolEnv());
-        ASSERT_EQ(found.status, 0) << found.err;
-        const std::string window = found.out.substr(0, found.out.find('\n'));
-        ASSERT_EQ(runCommand("/usr/bin/xdotool", {"windowfocus", "--sync", window}, xdotoolEnv()).status, 0);
+        ASSERT_FALSE(focusedViewerWindow().empty());
         std::vector<std::string> args{"key", "--delay", "40"};
         args.insert(args.end(), keys.begin(), keys.end());
         const RunResult typed = runCommand("/usr/bin/xdotool", args, xdotoolEnv());

@@ -23,6 +23,11 @@ struct Input {
     std::vector<Request> requests;    // for the frame loop, in the order pressed
     bool rotating = false, panning = false;
     double lastX = 0, lastY = 0;
+    // A left click without a drag (moved less than kClickSlop pixels): Request::Probe,
+    // with the pixel pressed.
+    static constexpr double kClickSlop = 3.0;
+    double pressX = 0, pressY = 0;
+    bool dragged = false;
 };
 
 // Stores `input` as the window's user pointer and installs the callbacks.

@@ -10,7 +10,8 @@
 namespace vkphong::viewer {
 
 enum class Action {
-    ShadingEmissive, ShadingAmbient, ShadingDiffuse, ShadingPhong, ShadingBlinn,
+    ShadingEmissive, ShadingAmbient, ShadingDiffuse, ShadingPhong, ShadingBlinn, NextTerm,
+    NextView, FewerDraws, MoreDraws,
     NextJoint, PreviousJoint,
     JointStepUp, JointStepDown, JointBigStepUp, JointBigStepDown,
     ResetCamera, FrameAll, ToggleProjection, TogglePlay, TogglePanel, ToggleLightMarkers, ReloadShaders, Screenshot, Quit,

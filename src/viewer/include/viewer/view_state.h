@@ -10,13 +10,27 @@
 #include "viewer/orbit_camera.h"
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 namespace vkphong::viewer {
 
+// What the image shows (docs/instruments.md): the lit scene, its eye depth as grey, or
+// each draw in its own colour.
+enum class ViewMode : std::uint32_t { Color = 0, Depth = 1, Ids = 2 };
+const char* viewModeName(ViewMode mode);  // "color", "depth", "ids"
+std::optional<ViewMode> parseViewMode(std::string_view name);
+
 struct ViewState {
     render::ShadingMode shading = render::ShadingMode::Diffuse;
+    render::Term term = render::Term::All;  // --term, then the T key
+    ViewMode image = ViewMode::Color;
+    // Draw stepping: only the first `drawLimit` draws of the frame's list (none: all of
+    // them); `drawCount` is the frame's whole count, kept up to date by the viewer.
+    std::optional<std::size_t> drawLimit;
+    std::size_t drawCount = 0;
     bool panelVisible = true;
     // Part of the UI layer, so drawn only with the panel; off at start so that the panel
     // alone is what a plain `view` adds to the frame.
@@ -25,7 +39,7 @@ struct ViewState {
 };
 
 // What an action asks of the viewer beyond the state changed here.
-enum class Request { None, ResetCamera, FrameAll, ToggleProjection, TogglePlay, ReloadShaders, Screenshot, Quit };
+enum class Request { None, ResetCamera, FrameAll, ToggleProjection, TogglePlay, ReloadShaders, Screenshot, Quit, Probe };
 
 // Carries out `action` on the view state and the parameters (clamped, as the sliders).
 Request apply(Action action, ViewState& view, viewer::Controls& controls);

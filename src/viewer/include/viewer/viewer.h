@@ -13,6 +13,8 @@
 #include "viewer/presenter.h"
 #include "viewer/pixel_printer.h"
 #include "viewer/view_state.h"
+#include "viewer/instrument_panel.h"
+#include "viewer/instrument_view.h"
 
 #include "gpu/device.h"
 #include "gpu/instance.h"
@@ -75,6 +77,11 @@ struct ViewerConfig {
     int reportEvery = 0;              // bench hook: "frame N, resident R KiB" every N frames
     float time = 0.0f;                // --time: where the animation clock starts (paused)
     std::FILE* info = stdout;         // progress lines ("surface format ...", "reloaded ...")
+    // The instruments at the start (docs/instruments.md): --view, --draws K (draw
+    // stepping's first k draws), --probe X,Y (as a click there on the first frames).
+    ViewMode view = ViewMode::Color;
+    std::optional<std::size_t> draws;
+    std::optional<glm::uvec2> probe;
     // The provenance tEXt chunks of a screenshot (docs/cli.md, "Additions"), from what is on
     // screen: the parameters' values, the shading, the animation time, the device. Unset:
     // screenshots carry none.
@@ -118,6 +125,16 @@ private:
     bool takeRequest(Request request);  // true, once, if a key asked for it
     void onSwapchainRecreated();
     void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
+    // The instruments (viewer_instruments.cpp): whether the renderer may have them (the
+    // built-in shaders and a scene), the image to present after the views and outlines,
+    // the pixel's pick and probe recorded after the frame, their results once it is done.
+    bool instrumentsAllowed() const;
+    void takeProbeRequest();
+    InstrumentOverlay overlayFor(const render::PreparedFrame& frame);
+    std::pair<VkImage, VkFormat> recordInstruments(const Presenter::Frame& frame, const render::PreparedFrame& prepared);
+    void finishInstruments(const render::PreparedFrame& prepared);
+    void reportProbe(ProbeReport report);
+    void drawInstrumentPanel();
     scene::Pose pose() const;  // what is on screen: the sliders, the clock, the orbit camera
     void writeScreenshot();
     std::vector<uint8_t> screenshotPng() const;  // the frame just presented
@@ -158,6 +175,18 @@ private:
     std::optional<render::Pixel> printedPixel_;
     std::vector<std::string> printed_;  // its last lines, shown in the panel
     FrameTimes times_;
+    std::optional<InstrumentView> instrumentView_;  // with the renderer's instruments
+    InstrumentPanel instrumentPanel_;
+    std::vector<std::string> nodePaths_;  // scene::nodePaths of scene_
+    scene::DrawList lastDraws_;           // the last frame's whole list, for the panel
+    std::optional<glm::uvec2> pickPending_;  // clicked: its instrument texel read this frame
+    struct PendingProbe {
+        glm::uvec2 pixel;
+        render::ProbeTarget target;
+        scene::DrawNames names;
+    };
+    std::optional<PendingProbe> probePending_;  // picked: probed this frame
+    bool depthAnnounced_ = false;               // "depth view: ..." said for this spell of it
     uint64_t generation_ = 0;
     int presented_ = 0;
 };
