@@ -11,6 +11,7 @@
 
 #include "image/image_limits.h"
 #include "io/sha256.h"
+#include "scene/draw_names.h"
 #include "viewer/view_window.h"
 
 #include <algorithm>
@@ -65,6 +66,16 @@ glm::uvec2 probePixel(const std::string& text, const RenderOptions& ro) {
                              .append(std::to_string(ro.width)).append("x").append(std::to_string(ro.height))
                              .append(" window (0,0 is the top left pixel)"));
     return at;
+}
+
+// --select PATH: a node path as inspect names it (scene/draw_names.h), e.g. world/base.
+uint32_t selectedNode(const std::string& path, const scene::Scene& scene) {
+    const std::vector<std::string> paths = scene::nodePaths(scene.root);
+    const auto found = std::find(paths.begin(), paths.end(), path);
+    if (found == paths.end())
+        throw UsageError(std::string("--select ").append(path).append(": no node of that path (the first is ")
+                             .append(paths.front()).append(")"));
+    return uint32_t(found - paths.begin());
 }
 
 // The instruments draw with their own builds of the built-in shaders (docs/instruments.md).
@@ -132,6 +143,7 @@ int runView(const ViewOptions& options) {
     const std::optional<io::OutputFile> screenshotFile =
         options.screenshot.empty() ? std::nullopt : std::optional(checkedOutput(options.screenshot, ro));
     scene::PosedScene posed = loadSceneWithOverrides(ro);  // a bad scene is refused before any window opens
+    if (!options.select.empty()) config.selectNode = selectedNode(options.select, posed.scene);
     const viewer::WindowRun run =
         viewer::runInWindow(std::move(config), std::move(posed), ro.width, ro.height, ro.validate, [&] {
             if (screenshotFile) screenshotFile->refuseInputs();  // the shaders are read now too
@@ -157,6 +169,7 @@ CLI::App* addViewCommand(CLI::App& app, ViewOptions& view, std::filesystem::path
     cmd->add_option("--draws", view.draws, "Draw stepping: only the first K draws at the start (keys , and .)")
         ->check(integerIn(0, 1 << 30));
     cmd->add_option("--probe", view.probe, "Probe pixel X,Y once the first frame is up, as a click there does");
+    cmd->add_option("--select", view.select, "Select the scene tree's node of this path (world/base): its draws tinted");
     cmd->add_option("--resize-script", view.resizes, "Test hook: window sizes WxH, applied one every 10 frames")
         ->group("");  // hidden from --help
     cmd->add_option("--report-every", view.reportEvery, "Bench hook: frame count and resident memory every N frames")

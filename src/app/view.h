@@ -27,6 +27,7 @@ struct ViewOptions {
     std::string view = "color";          // --view color|depth|ids: the image at the start
     std::optional<std::size_t> draws;    // --draws K: draw stepping's first K draws at the start
     std::string probe;                   // --probe X,Y: probe that pixel once the first frame is up
+    std::string select;                  // --select PATH: the scene tree's node of that path selected
 };
 
 // The subcommand, with --confine into `confine`.

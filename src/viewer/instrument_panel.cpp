@@ -47,6 +47,8 @@ void instrumentSections(InstrumentPanel& panel, ViewState& view, const scene::Sc
         if (panel.depth) ImGui::Text("depth: white at %.4g, black at %.4g (eye z)", double(panel.depth->near), double(panel.depth->far));
         drawStepping(view, scene, draws, paths);
         ImGui::Separator();
+        if (panel.showProbe) ImGui::SetScrollHereY(0.0f);
+        panel.showProbe = false;
         if (panel.probe) probeSection(*panel.probe, panel.probeLines);
         else ImGui::TextDisabled("click a pixel (no drag): the probe of its equation");
     }

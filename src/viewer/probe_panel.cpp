@@ -78,7 +78,7 @@ std::vector<std::string> probeLines(const ProbeReport& r) {
 }
 
 void probeSection(const ProbeReport& r, const std::vector<std::string>& lines) {
-    for (const std::string& line : lines) ImGui::TextUnformatted(line.c_str());
+    for (const std::string& line : lines) ImGui::TextWrapped("%s", line.c_str());
     if (!r.draw) return;
     bars("ke", r.probe.ke);
     bars("ka La", r.probe.ambient);

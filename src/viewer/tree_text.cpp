@@ -62,6 +62,23 @@ const scene::Node* nodeAt(const scene::Node& root, std::span<const std::size_t> 
     return node;
 }
 
+std::optional<std::vector<std::size_t>> childPathOf(const scene::Node& root, std::uint32_t index) {
+    std::vector<std::size_t> path;
+    const scene::Node* node = &root;
+    std::uint32_t at = 0;  // node's preorder index
+    while (at != index) {
+        std::uint32_t next = at + 1;  // the first child's
+        std::size_t child = 0;
+        while (child < node->children.size() && index >= next + subtreeSize(node->children[child]))
+            next += subtreeSize(node->children[child++]);
+        if (child == node->children.size()) return std::nullopt;
+        path.push_back(child);
+        node = &node->children[child];
+        at = next;
+    }
+    return path;
+}
+
 std::uint32_t subtreeSize(const scene::Node& node) {
     std::uint32_t n = 1;
     for (const scene::Node& child : node.children) n += subtreeSize(child);

@@ -11,6 +11,7 @@
 #include "render/frame.h"
 #include "image/png_file.h"
 #include "scene/draw_names.h"
+#include "viewer/tree_text.h"
 #include "scene/pose.h"
 
 #include <chrono>
@@ -112,6 +113,11 @@ Viewer::Viewer(const gpu::Instance& instance, platform::Window& window, ViewerCo
     nodePaths_ = scene::nodePaths(scene_.root);
     instrumentPanel_.available = renderer_.hasInstruments();
     instrumentPanel_.openInstruments = config_.view != ViewMode::Color || config_.draws.has_value();
+    if (config_.selectNode)
+        if (std::optional<std::vector<std::size_t>> path = childPathOf(scene_.root, *config_.selectNode)) {
+            instrumentPanel_.selection = TreeSelection{*config_.selectNode, std::move(*path)};
+            instrumentPanel_.openTree = true;
+        }
     if (config_.noScene) clock_.togglePlaying();  // a shader alone: its clock runs from the start
     installInputCallbacks(window, input_);
     input_.ui = &ui_;

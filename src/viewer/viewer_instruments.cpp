@@ -117,6 +117,7 @@ void Viewer::reportProbe(ProbeReport report) {
     instrumentPanel_.probe = std::move(report);
     instrumentPanel_.probeLines = std::move(lines);
     instrumentPanel_.openInstruments = true;
+    instrumentPanel_.showProbe = true;
 }
 
 void Viewer::drawInstrumentPanel() {

@@ -54,6 +54,14 @@ TEST(TreeText, aSubtreesDrawsAreTheRangeOfItsPreorderNodes) {
     EXPECT_EQ(drawRange(draws, 3, 1), (std::pair<std::size_t, std::size_t>{0, 0}));  // node 3 draws nothing
 }
 
+TEST(TreeText, childPathOfAPreorderIndexWalksDownToThatNode) {
+    const scene::Scene arm = robotArm();  // 0 world, 1 ground, 2 base, 3 upper_arm, 4 lower_arm
+    EXPECT_EQ(childPathOf(arm.root, 0), std::vector<std::size_t>{});
+    EXPECT_EQ(childPathOf(arm.root, 1), (std::vector<std::size_t>{0}));
+    EXPECT_EQ(childPathOf(arm.root, 4), (std::vector<std::size_t>{1, 0, 0}));
+    EXPECT_EQ(childPathOf(arm.root, 5), std::nullopt);
+}
+
 TEST(TreeText, subtreeSizeCountsTheNodeAndAllBelowIt) {
     scene::Node root;
     root.children.resize(2);

@@ -202,6 +202,24 @@ TEST_F(ViewerInstruments, termKeyCyclesTheImageThroughTheTermsAsCaptureTermShows
     EXPECT_EQ(viewer.stop(), 0) << viewer.err();
 }
 
+// --select tints the node's draws (instrument_view.frag: 40% of kTint over the lit
+// pixel) and leaves every other pixel outside the panel as capture draws it.
+TEST_F(ViewerInstruments, selectedNodesDrawsAreTintedAndNothingElseOutsideThePanel) {
+    const fs::path scene = write("two.json", sceneOf({box("left", -1.5f, 0), box("right", 1.5f, 0)}));
+    const fs::path shot = dir / "selected.png";
+    expectClean(vkphong({"view", scene.string(), "--select", "world/right", "--frames", "5", "--screenshot", shot.string()}));
+    const Image image = readPng(shot.string()), lit = capture(scene.string());
+    const Rgb before = at(lit, 480, 180), after = at(image, 480, 180);
+    const auto tinted = [](int c, int tint) { return int(std::lround(c * 0.6 + tint * 0.4)); };
+    EXPECT_NEAR(after.r, tinted(before.r, 255), 1);
+    EXPECT_NEAR(after.g, tinted(before.g, 115), 1);  // kTint (1, 0.45, 0): 0.45 * 255
+    EXPECT_NEAR(after.b, tinted(before.b, 0), 1);
+    for (const int x : {400, 630}) EXPECT_EQ(at(image, x, 5), at(lit, x, 5)) << x;  // the background
+    const RunResult unknown = vkphong({"view", scene.string(), "--select", "world/middle", "--frames", "2"});
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.err.find("--select world/middle: no node of that path"), std::string::npos) << unknown.err;
+}
+
 TEST_F(ViewerInstruments, viewsAndTheProbeAreRefusedWithACustomShader) {
     const fs::path scene = write("box.json", sceneOf({box("box", 0, 0)}));
     const RunResult r = vkphong({"view", scene.string(), "--frag", (fs::path(VKPHONG_SCENES) / "../../shaders/phong.frag").string(),

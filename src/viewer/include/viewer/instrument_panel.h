@@ -22,6 +22,7 @@ namespace vkphong::viewer {
 struct InstrumentPanel {
     bool available = true;  // false with custom shaders: the views and the probe are off
     bool openInstruments = false, openTree = false;  // opened once on the next frame (start options)
+    bool showProbe = false;                            // a new probe: the panel scrolls to it once
     std::optional<DepthRange> depth;                   // the depth view's range, when it shows
     std::optional<ProbeReport> probe;                  // the last probe
     std::vector<std::string> probeLines;

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -23,6 +24,10 @@ std::string opText(const scene::TransformOp& op, std::span<const scene::Paramete
 
 // The node reached by `childPath` (child indices from the root), or null.
 const scene::Node* nodeAt(const scene::Node& root, std::span<const std::size_t> childPath);
+
+// The child indices from the root to the node of preorder index `index` (the root 0:
+// an empty path); none past the last node.
+std::optional<std::vector<std::size_t>> childPathOf(const scene::Node& root, std::uint32_t index);
 
 // Nodes in the subtree of `node`, itself included (preorder indices run over it).
 std::uint32_t subtreeSize(const scene::Node& node);

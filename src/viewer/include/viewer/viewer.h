@@ -82,6 +82,7 @@ struct ViewerConfig {
     ViewMode view = ViewMode::Color;
     std::optional<std::size_t> draws;
     std::optional<glm::uvec2> probe;
+    std::optional<std::uint32_t> selectNode;  // --select PATH: that node's preorder index, selected in the tree
     // The provenance tEXt chunks of a screenshot (docs/cli.md, "Additions"), from what is on
     // screen: the parameters' values, the shading, the animation time, the device. Unset:
     // screenshots carry none.
