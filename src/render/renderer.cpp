@@ -383,7 +383,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList&
         beginRendering(cmd, background_, first, last);
         drawAll(cmd, slot, frame, draws, part);
         vkCmdEndRendering(cmd);
-        if (instrumentPipelines_) recordInstrumentPass(cmd, slot, frame, draws, part, first, last);
+        if (instrumentPipelines_ && instrumentPass_) recordInstrumentPass(cmd, slot, frame, draws, part, first, last);
     }
     if (last && screen_) drawScreen(cmd, slot);
 

@@ -317,13 +317,16 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     printPixel(prepared);
     renderer_.userSet().setParams(userValues_.bytes());  // the sliders' values, this frame on
     prepared.uniforms.mouse = mouse();
+    // The instrument pass only for the frames that read it (Renderer::setInstrumentPass).
+    const InstrumentOverlay overlay = renderer_.hasInstruments() ? overlayFor(prepared) : InstrumentOverlay{};
+    renderer_.setInstrumentPass(pickPending_ || probePending_ || !overlay.empty());
     renderer_.record(frame.cmd, frame.slot, prepared.draws, prepared.uniforms);
     // Into the UI layer's draw lists: never in what the viewer shows without the panel.
     if (view_.panelVisible && view_.lightMarkers)
         drawLightMarkers(prepared.lights, prepared.uniforms.view, prepared.uniforms.projection, camera_.camera());
     const ComposeTarget target{presenter_.swapchain().images()[frame.image], frame.image,
                                presenter_.swapchain().format(), extent};
-    const auto [shown, shownFormat] = recordInstruments(frame, prepared);
+    const auto [shown, shownFormat] = recordInstruments(frame, prepared, overlay);
     composer_.record(frame.cmd, shown, shownFormat, target, view_.panelVisible ? &ui_ : nullptr,
                      config_.keepLastFrame || screenshot);
     if (!view_.panelVisible) ui_.cancelFrame();

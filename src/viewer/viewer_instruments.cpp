@@ -64,13 +64,13 @@ InstrumentOverlay Viewer::overlayFor(const render::PreparedFrame& frame) {
 }
 
 std::pair<VkImage, VkFormat> Viewer::recordInstruments(const Presenter::Frame& frame,
-                                                       const render::PreparedFrame& prepared) {
+                                                       const render::PreparedFrame& prepared,
+                                                       const InstrumentOverlay& overlay) {
     if (!renderer_.hasInstruments()) return {renderer_.colorImage(), renderer_.colorFormat()};
     if (!instrumentView_) instrumentView_.emplace(device_, renderer_.colorFormat());
     if (pickPending_) instrumentView_->recordPick(frame.cmd, renderer_.instrumentImage(), *pickPending_);
     else if (probePending_)
         renderer_.recordProbe(frame.cmd, frame.slot, prepared.draws, prepared.uniforms, probePending_->target);
-    const InstrumentOverlay overlay = overlayFor(prepared);
     if (overlay.empty()) return {renderer_.colorImage(), renderer_.colorFormat()};
     instrumentView_->record(frame.cmd, renderer_.colorImage(), renderer_.instrumentImage(), renderer_.extent(), overlay);
     return {instrumentView_->image(), instrumentView_->format()};

@@ -121,6 +121,10 @@ public:
     // The instrument image (kInstrumentFormat) after record(), in TRANSFER_SRC_OPTIMAL.
     VkImage instrumentImage() const { return instruments_.get(); }
     bool hasInstruments() const { return instrumentPipelines_.has_value(); }
+    // With config.instruments: whether record() runs the ID and depth pass (on at first).
+    // The viewer turns it on only for the frames a view, an outline or a probe reads it:
+    // the pass costs a fifth to a third of a frame. Off, the image keeps the last pass's.
+    void setInstrumentPass(bool on) { instrumentPass_ = on; }
 
     // The primitives (triangles, lines, points) of `draws` in the scene's meshes.
     uint64_t primitiveCount(const scene::DrawList& draws) const;
@@ -193,6 +197,7 @@ private:
     gpu::Image depthResolve_;  // with a post pass and samples > 1: depth sample 0, sampled
     // The instruments (config.instruments): their pipelines, image and depth, one sample.
     std::optional<InstrumentPipelines> instrumentPipelines_;
+    bool instrumentPass_ = true;
     gpu::Image instruments_;
     gpu::Image instrumentDepth_;
     gpu::Buffer probe_;  // GpuProbe, host-visible; set 0's BINDING_PROBE in every slot

@@ -132,7 +132,9 @@ private:
     bool instrumentsAllowed() const;
     void takeProbeRequest();
     InstrumentOverlay overlayFor(const render::PreparedFrame& frame);
-    std::pair<VkImage, VkFormat> recordInstruments(const Presenter::Frame& frame, const render::PreparedFrame& prepared);
+    // `overlay` (overlayFor) is what the frame shows of the instruments; empty: the lit image.
+    std::pair<VkImage, VkFormat> recordInstruments(const Presenter::Frame& frame, const render::PreparedFrame& prepared,
+                                                   const InstrumentOverlay& overlay);
     void finishInstruments(const render::PreparedFrame& prepared);
     void reportProbe(ProbeReport report);
     void drawInstrumentPanel();
