@@ -6,6 +6,7 @@ add_library(vkphong_scene STATIC
   mesh.cpp
   scene.cpp
   traverse.cpp
+  traversal_trace.cpp
   draw_names.cpp
   camera_fit.cpp
   camera_projection.cpp
