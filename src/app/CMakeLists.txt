@@ -6,6 +6,7 @@ add_executable(vkphong
   common_options.cpp
   capture_command.cpp
   compare_command.cpp
+  inspect_command.cpp
   cli_checks.cpp
   option_names.cpp
   png_info.cpp

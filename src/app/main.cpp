@@ -5,6 +5,7 @@
 #include "compare_command.h"
 #include "confine_option.h"
 #include "info.h"
+#include "inspect_command.h"
 #include "option_names.h"
 #include "shader_check.h"
 #include "view.h"
@@ -34,12 +35,14 @@ int main(int argc, char** argv) {
     std::vector<std::filesystem::path> shaderFiles;
     InfoOptions info;
     CompareOptions compare;
+    InspectOptions inspect;
     // In the order --help and an unknown subcommand's message list them.
     CLI::App* captureCmd = addCaptureCommand(app, capture, confine);
     CLI::App* viewCmd = addViewCommand(app, view, confine);
     CLI::App* checkCmd = addShaderCommand(app, shaderFiles, confine);
     addInfoCommand(app, info, confine);
     CLI::App* compareCmd = addCompareCommand(app, compare, confine);
+    CLI::App* inspectCmd = addInspectCommand(app, inspect, confine);
 
     if (const auto unknown = unknownSubcommand(app, std::vector<std::string>(argv + 1, argv + argc))) {
         std::fprintf(stderr, "vkphong: error: %s\n", unknown->c_str());
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
         if (*viewCmd) return runView(view);
         if (*checkCmd) return runShaderCheck(shaderFiles);
         if (*compareCmd) return runCompare(compare);
+        if (*inspectCmd) return runInspect(inspect);
         return runInfo(info);
     });
 }

@@ -26,6 +26,11 @@ add_library(vkphong_capture STATIC
   pixel_printf.cpp
   playground_inputs.cpp
   compare.cpp
+  inspect.cpp
+  inspect_text.cpp
+  inspect_json.cpp
+  inspect_gl.cpp
+  inspect_gl_parts.cpp
   metadata.cpp
   reference_check.cpp
   output_check.cpp

@@ -77,11 +77,15 @@ private:
     void apply(const Transform& transform, MatrixStack& stack) {
         for (const TransformOp& op : transform) {
             scene::apply(Transform{op}, parameters_, stack);
+            MatrixStack alone;  // the op's own matrix
+            scene::apply(Transform{op}, parameters_, alone);
             for (const Value* v : {&op.angle, &op.vector[0], &op.vector[1], &op.vector[2]})
                 if (v->parameter) read_.push_back(*v->parameter);
             for (const Value& v : op.matrix)
                 if (op.kind == TransformOp::Kind::Matrix && v.parameter) read_.push_back(*v.parameter);
-            emit(TraceEvent::Kind::Op).op = resolved(op, parameters_);
+            TraceEvent& e = emit(TraceEvent::Kind::Op);
+            e.op = resolved(op, parameters_);
+            e.op.matrix = alone.top();
         }
     }
     void draw(const Geometry& g, std::uint32_t k, MatrixStack edge) {

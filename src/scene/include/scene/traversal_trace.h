@@ -30,6 +30,7 @@ struct TraceArgument {
 struct TraceOp {
     TransformOp::Kind kind = TransformOp::Kind::Translate;
     std::vector<TraceArgument> arguments;
+    glm::mat4 matrix{1.0f};  // what it multiplies the top by, on the right
 };
 
 struct TraceEvent {
