@@ -21,3 +21,5 @@ target_compile_definitions(confine_tests PRIVATE VKPHONG_SHADER_DIR="${CMAKE_SOU
 vkphong_add_binary_test(pixel_printf_tests pixel_printf_test.cpp)
 vkphong_add_binary_test(gltf_animation_cli_tests gltf_animation_cli_test.cpp)
 vkphong_add_binary_test(corpus_tests corpus_test.cpp)
+vkphong_add_binary_test(inspect_tests inspect_test.cpp)
+target_link_libraries(inspect_tests PRIVATE vkphong_unit_support vkphong_glm nlohmann_json::nlohmann_json)
