@@ -129,6 +129,7 @@ std::string lightCalls(const scene::Light& l, std::size_t index) {
     const char* kind = spot ? "spot" : positional ? "point" : "directional";
     std::string text = std::string("    {   /* light ") + std::to_string(index) + ": " + kind +
                        (l.followsCamera ? ", in eye space" : "") + " */\n";
+    text += "        static const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 1.0f};\n";
     text += "        static const GLfloat position[4] = " + cFloats(position, 4) + ";\n";
     text += "        static const GLfloat diffuse[4] = " + rgba(l.intensity) + ";\n";
     text += "        static const GLfloat direction[3] = " + cFloats(&l.direction.x, 3) + ";\n";
@@ -151,7 +152,7 @@ std::string lightCalls(const scene::Light& l, std::size_t index) {
 std::string lightsFunction(const scene::Scene& scene, const scene::Pose& pose) {
     std::string text = "/* La and the lights (GL places each by the modelview when it is set: call this after\n"
                        " * vkphong_camera, with the modelview holding the view). */\nvoid vkphong_lights(void)\n{\n";
-    text += "    static const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 1.0f}, La[4] = " + rgba(scene.ambient) + ";\n";
+    text += "    static const GLfloat La[4] = " + rgba(scene.ambient) + ";\n";
     text += "    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, La);\n";
     const std::vector<scene::Light> lights = scene::worldLights(scene, pose.parameters);
     for (std::size_t i = 0; i < lights.size(); ++i) text += lightCalls(lights[i], i);
