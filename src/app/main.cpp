@@ -5,6 +5,7 @@
 #include "compare_command.h"
 #include "confine_option.h"
 #include "info.h"
+#include "inspect_command.h"
 #include "option_names.h"
 #include "probe_command.h"
 #include "shader_check.h"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     std::vector<std::filesystem::path> shaderFiles;
     InfoOptions info;
     CompareOptions compare;
+    InspectOptions inspect;
     ProbeCommandOptions probe;
     // In the order --help and an unknown subcommand's message list them.
     CLI::App* captureCmd = addCaptureCommand(app, capture, confine);
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
     CLI::App* checkCmd = addShaderCommand(app, shaderFiles, confine);
     addInfoCommand(app, info, confine);
     CLI::App* compareCmd = addCompareCommand(app, compare, confine);
+    CLI::App* inspectCmd = addInspectCommand(app, inspect, confine);
     CLI::App* probeCmd = addProbeCommand(app, probe, confine);
 
     if (const auto unknown = unknownSubcommand(app, std::vector<std::string>(argv + 1, argv + argc))) {
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
         if (*viewCmd) return runView(view);
         if (*checkCmd) return runShaderCheck(shaderFiles);
         if (*compareCmd) return runCompare(compare);
+        if (*inspectCmd) return runInspect(inspect);
         if (*probeCmd) return runProbeCommand(probe);
         return runInfo(info);
     });
