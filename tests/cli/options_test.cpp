@@ -32,8 +32,7 @@ TEST_F(Options, negativeViewFramesAreRefused) {
 TEST_F(Options, anUnknownSubcommandIsNamed) {
     const RunResult r = vkphong({"bogus"});
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.err, "vkphong: error: unknown subcommand bogus (subcommands: capture, view, shader, info, compare, inspect, probe)
-");
+    EXPECT_EQ(r.err, "vkphong: error: unknown subcommand bogus (subcommands: capture, view, shader, info, compare, inspect, probe)\n");
     const RunResult nested = vkphong({"shader", "bogus", "x.frag"});
     EXPECT_EQ(nested.status, 2);
     EXPECT_EQ(nested.err, "vkphong: error: unknown subcommand shader bogus (subcommands: check)\n");
