@@ -42,8 +42,7 @@ add_library(vkphong_capture STATIC
   batch/batch_progress.cpp
   batch/manifest_file.cpp
   batch/frame_encoders.cpp
-  batch/interruption.cpp
-  batch/instrument_readbacks.cpp)
+  batch/interruption.cpp)
 add_dependencies(vkphong_capture vkphong_version)
 target_include_directories(vkphong_capture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkphong_capture

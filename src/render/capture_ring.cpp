@@ -15,13 +15,15 @@ CaptureRing::CaptureRing(const gpu::Device& device, const Renderer& renderer, ui
       commandPool_(gpu::makeCommandPool(device)),
       parts_(device, trianglesPerPart) {
     if (slots == 0) throw std::invalid_argument("CaptureRing: no slots");
-    const VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
+    const VkDeviceSize pixels = VkDeviceSize(extent_.width) * extent_.height;
+    const auto readback = [&](VkDeviceSize size) {
+        return gpu::allocateFor(gpu::readbackBufferName(extent_),
+                                [&] { return gpu::Buffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT); });
+    };
     for (uint32_t i = 0; i < slots; ++i)
         slots_.push_back({gpu::allocateCommandBuffer(device.get(), commandPool_.get()),
-                          gpu::makeFence(device.get(), false),
-                          gpu::allocateFor(gpu::readbackBufferName(extent_), [&] {
-                              return gpu::Buffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-                          })});
+                          gpu::makeFence(device.get(), false), readback(pixels * 4),
+                          renderer.hasInstruments() ? readback(pixels * sizeof(glm::uvec2)) : gpu::Buffer()});
 }
 
 void CaptureRing::submit(Renderer& renderer, const scene::DrawList& draws, const shader::FrameUniforms& frame) {
@@ -33,6 +35,7 @@ void CaptureRing::submit(Renderer& renderer, const scene::DrawList& draws, const
     gpu::beginCommands(slot.cmd);
     renderer.record(slot.cmd, index, draws, frame, last);
     gpu::copyToHost(slot.cmd, renderer.colorImage(), extent_, slot.readback.get());
+    if (slot.instruments.get()) gpu::copyToHost(slot.cmd, renderer.instrumentImage(), extent_, slot.instruments.get());
     gpu::endCommands(slot.cmd);
 
     gpu::submit(device_, slot.cmd, slot.fence.get());
@@ -45,7 +48,15 @@ std::span<const uint8_t> CaptureRing::collect() {
     Slot& slot = slots_[pending_.front()];
     pending_.pop_front();
     gpu::waitAndReset(device_.get(), slot.fence.get());
+    collected_ = &slot;
     return {reinterpret_cast<const uint8_t*>(slot.readback.data()), size_t(slot.readback.size())};
+}
+
+std::span<const glm::uvec2> CaptureRing::collectedInstruments() const {
+    if (!collected_ || !collected_->instruments.get())
+        throw std::logic_error("CaptureRing::collectedInstruments without instruments or a collected frame");
+    return {reinterpret_cast<const glm::uvec2*>(collected_->instruments.data()),
+            size_t(collected_->instruments.size() / sizeof(glm::uvec2))};
 }
 
 }  // namespace vkphong::render

@@ -4,7 +4,6 @@
 #include "capture_setup.h"
 #include "capture/errors.h"
 #include "batch/frame_encoders.h"
-#include "batch/instrument_readbacks.h"
 #include "batch/interruption.h"
 #include "batch/manifest_file.h"
 #include "capture/metadata.h"
@@ -33,7 +32,6 @@
 #include <cstdlib>
 #include <deque>
 #include <map>
-#include <memory>
 #include <optional>
 #include <set>
 #include <string_view>
@@ -192,10 +190,7 @@ public:
         render::Renderer renderer(device, config);
         renderer.setScene(scene_);
         render::CaptureRing ring(device, renderer, kFramesInFlight);
-        if (config.instruments) readbacks_.emplace(device, renderer, kFramesInFlight);
-        // Gone with the device's other objects here, not when the Batch goes after the device.
-        const std::unique_ptr<void, void (*)(void*)> releaseReadbacks(
-            &readbacks_, [](void* r) { static_cast<std::optional<InstrumentReadbacks>*>(r)->reset(); });
+        instruments_ = config.instruments;
         FrameEncoders encoders(config.extent.width, config.extent.height, encoderThreads());
         InterruptGuard guard;
         progress_.begin();
@@ -312,7 +307,7 @@ private:
 
         InFlight info{index, outputs_.name(index), poses_.parametersJson(), spec.time, {}, pose.camera.near,
                       pose.camera.far, {}};
-        if (readbacks_) checkIdCapacity(frame.draws.size());
+        if (instruments_) checkIdCapacity(frame.draws.size());
         if (outputs_.ids) info.legend = idLegendJson(scene_, nodePaths_, frame.draws);
         if (!options_.noMetadata && !outputs_.raw) {
             CaptureProvenance origin = origin_;
@@ -322,7 +317,6 @@ private:
         }
         if (ring.full()) deliver(ring, encoders);
         ring.submit(renderer, frame.draws, frame.uniforms);
-        if (readbacks_) readbacks_->submit(renderer);
         inFlight_.push_back(std::move(info));
     }
 
@@ -341,8 +335,8 @@ private:
         // Checked here, before the encoders take it, so a bad folder fails in order.
         io::OutputFile output = checkedOutput(info.file, options_.render);
         std::optional<InstrumentJob> instruments;
-        if (readbacks_) {
-            const std::span<const glm::uvec2> ids = readbacks_->collect();
+        if (instruments_) {
+            const std::span<const glm::uvec2> ids = ring.collectedInstruments();
             instruments.emplace(InstrumentJob{outputs_.instruments(info.index, options_.render),
                                               {width(), height(), {ids.begin(), ids.end()}, info.near, info.far,
                                                std::move(info.legend), info.text}});
@@ -372,7 +366,7 @@ private:
     std::vector<bool> done_;  // --skip-existing: by index - frames_.first
     std::deque<InFlight> inFlight_;
     const std::vector<std::string> nodePaths_ = scene::nodePaths(scene_.root);  // the legend's names
-    std::optional<InstrumentReadbacks> readbacks_;  // --output-depth, --output-ids
+    bool instruments_ = false;  // --output-depth, --output-ids: the ring reads them back too
 };
 
 // Parse errors of the batch library are bad usage, like CLI11's.

@@ -38,12 +38,17 @@ public:
     // Waits for the oldest submitted frame and returns its pixels (RGBA8, top row first,
     // rows tightly packed). They stay valid until the next submit.
     std::span<const uint8_t> collect();
+    // With a renderer made with config.instruments: the instrument image of the frame
+    // collect() returned last, read back in the same submission (Capture::readbackInstruments'
+    // layout), valid as long as its pixels.
+    std::span<const glm::uvec2> collectedInstruments() const;
 
 private:
     struct Slot {
         VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool
         gpu::UniqueFence fence;
         gpu::Buffer readback;
+        gpu::Buffer instruments;  // config.instruments only
     };
 
     const gpu::Device& device_;
@@ -53,6 +58,7 @@ private:
     PartSubmitter parts_;           // a frame's parts but the last (frame_parts.h)
     std::deque<uint32_t> pending_;  // submitted, oldest first
     uint32_t next_ = 0;             // the slot the next submit uses
+    const Slot* collected_ = nullptr;
 };
 
 }  // namespace vkphong::render
