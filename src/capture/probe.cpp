@@ -28,22 +28,13 @@ render::RendererConfig instrumentedConfig(const RenderOptions& options, const sc
     return config;
 }
 
-const char* lightTypeName(scene::Light::Type type) {
-    switch (type) {
-    case scene::Light::Type::Directional: return "directional";
-    case scene::Light::Type::Point: return "point";
-    case scene::Light::Type::Spot: return "spot";
-    }
-    return "light";
-}
-
 const char* primitiveName(scene::Primitive primitive) {
     return primitive == scene::Primitive::Lines ? "lines" : "points";
 }
 
 // L at P: towards a positional light, or a directional light's own direction.
 ProbeLight lightSeenFrom(const scene::Light& light, glm::vec3 P, glm::vec3 N) {
-    ProbeLight seen{lightTypeName(light.type), light.toLight, 0.0f};
+    ProbeLight seen{scene::lightTypeName(light.type), light.toLight, 0.0f};
     if (light.type != scene::Light::Type::Directional) {
         const glm::vec3 toLight = light.position - P;
         const float d = glm::length(toLight);

@@ -4,6 +4,15 @@
 
 namespace vkphong::scene {
 
+const char* lightTypeName(Light::Type type) {
+    switch (type) {
+    case Light::Type::Directional: return "directional";
+    case Light::Type::Point: return "point";
+    case Light::Type::Spot: return "spot";
+    }
+    return "light";
+}
+
 float Parameter::clamped(float v) const {
     if (min) v = std::max(v, *min);
     if (max) v = std::min(v, *max);

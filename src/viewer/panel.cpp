@@ -44,15 +44,6 @@ void shadingCombo(ViewState& view) {
     ImGui::EndCombo();
 }
 
-const char* typeName(scene::Light::Type type) {
-    switch (type) {
-    case scene::Light::Type::Directional: return "directional";
-    case scene::Light::Type::Point: return "point";
-    case scene::Light::Type::Spot: return "spot";
-    }
-    return "?";
-}
-
 // The spot's cone: cutoff 0..90 or, ticked, 180 (no cone), and the exponent.
 bool coneFields(scene::Light& light) {
     bool noCone = light.cutoff == scene::kNoCone;
@@ -95,7 +86,7 @@ std::optional<scene::Light> lightEditor(std::size_t number, const scene::Light& 
     std::string label = "light ";  // appended, not a + chain: GCC 12's false -Wrestrict
     label += std::to_string(number);
     label += " (";
-    label += typeName(light.type);
+    label += scene::lightTypeName(light.type);
     label += ")";
     label += holder;
     if (ImGui::TreeNode(label.c_str())) {

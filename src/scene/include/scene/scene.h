@@ -117,6 +117,9 @@ struct Light {
     bool followsCamera = false;
 };
 
+// "directional", "point" or "spot": a light type as the scene format writes it.
+const char* lightTypeName(Light::Type type);
+
 struct Camera {
     // gluPerspective(fovy, ...), or glOrtho with a view volume `height` high, as wide as
     // the image's aspect makes it, centred on the view axis (fovy then unused).
