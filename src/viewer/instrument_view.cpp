@@ -3,7 +3,6 @@
 #include "instrument_view.frag.h"
 #include "screen.vert.h"
 
-#include "gpu/check.h"
 #include "gpu/descriptors.h"
 #include "gpu/memory.h"
 #include "gpu/pipeline.h"
@@ -63,19 +62,11 @@ InstrumentView::InstrumentView(const gpu::Device& device, VkFormat format)
     pick_ = gpu::Buffer(device, sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 }
 
-// The renderer owns the instrument image: a view of it of our own, made again when a
-// resize gave it a new one; the output image sized with it.
-void InstrumentView::bindInstruments(VkImage instruments, VkExtent2D extent) {
+// The renderer owns the instrument image and its view: bound again when a resize gave
+// it new ones; the output image sized with it.
+void InstrumentView::bindInstruments(VkImageView instruments, VkExtent2D extent) {
     if (instruments == bound_ && extent.width == extent_.width && extent.height == extent_.height) return;
-    VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    info.image = instruments;
-    info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    info.format = VK_FORMAT_R32G32_UINT;  // render::kInstrumentFormat
-    info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView view;
-    VK_CHECK(vkCreateImageView(device_.get(), &info, nullptr, &view));
-    instrumentView_ = gpu::UniqueImageView(device_.get(), view);
-    gpu::writeImageDescriptor(device_.get(), set_, kInstrumentBinding, view, sampler_.get());
+    gpu::writeImageDescriptor(device_.get(), set_, kInstrumentBinding, instruments, sampler_.get());
     bound_ = instruments;
     extent_ = extent;
     output_ = gpu::allocateFor("the instrument view image", [&] {
@@ -85,9 +76,9 @@ void InstrumentView::bindInstruments(VkImage instruments, VkExtent2D extent) {
     });
 }
 
-void InstrumentView::record(VkCommandBuffer cmd, VkImage color, VkImage instruments, VkExtent2D extent,
-                            const InstrumentOverlay& overlay) {
-    bindInstruments(instruments, extent);
+void InstrumentView::record(VkCommandBuffer cmd, VkImage color, VkImage instruments, VkImageView instrumentView,
+                            VkExtent2D extent, const InstrumentOverlay& overlay) {
+    bindInstruments(instrumentView, extent);
     // The lit image first (UNDEFINED: last frame's contents, read by its copy out, are dropped).
     move(cmd, output_.get(), {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kTransfer, 0, kTransfer,
                               VK_ACCESS_2_TRANSFER_WRITE_BIT});

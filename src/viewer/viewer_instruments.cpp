@@ -72,7 +72,8 @@ std::pair<VkImage, VkFormat> Viewer::recordInstruments(const Presenter::Frame& f
     else if (probePending_)
         renderer_.recordProbe(frame.cmd, frame.slot, prepared.draws, prepared.uniforms, probePending_->target);
     if (overlay.empty()) return {renderer_.colorImage(), renderer_.colorFormat()};
-    instrumentView_->record(frame.cmd, renderer_.colorImage(), renderer_.instrumentImage(), renderer_.extent(), overlay);
+    instrumentView_->record(frame.cmd, renderer_.colorImage(), renderer_.instrumentImage(), renderer_.instrumentView(),
+                            renderer_.extent(), overlay);
     return {instrumentView_->image(), instrumentView_->format()};
 }
 

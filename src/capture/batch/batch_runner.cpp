@@ -308,7 +308,9 @@ private:
         InFlight info{index, outputs_.name(index), poses_.parametersJson(), spec.time, {}, pose.camera.near,
                       pose.camera.far, {}};
         if (instruments_) checkIdCapacity(frame.draws.size());
-        if (outputs_.ids) info.legend = idLegendJson(scene_, nodePaths_, frame.draws);
+        // The tree is the same in every frame, so are its draws' names: the legend is made once.
+        if (outputs_.ids && !legend_) legend_ = idLegendJson(scene_, scene::nodePaths(scene_.root), frame.draws);
+        if (legend_) info.legend = *legend_;
         if (!options_.noMetadata && !outputs_.raw) {
             CaptureProvenance origin = origin_;
             origin.time = spec.time;
@@ -365,7 +367,7 @@ private:
     BatchProgress progress_;
     std::vector<bool> done_;  // --skip-existing: by index - frames_.first
     std::deque<InFlight> inFlight_;
-    const std::vector<std::string> nodePaths_ = scene::nodePaths(scene_.root);  // the legend's names
+    std::optional<std::string> legend_;  // --output-ids: every frame's legend, made with the first
     bool instruments_ = false;  // --output-depth, --output-ids: the ring reads them back too
 };
 

@@ -120,6 +120,7 @@ public:
     const shader::GpuProbe& probeResult() const;
     // The instrument image (kInstrumentFormat) after record(), in TRANSFER_SRC_OPTIMAL.
     VkImage instrumentImage() const { return instruments_.get(); }
+    VkImageView instrumentView() const { return instruments_.view(); }  // for sampling it (the viewer)
     bool hasInstruments() const { return instrumentPipelines_.has_value(); }
     // With config.instruments: whether record() runs the ID and depth pass (on at first).
     // The viewer turns it on only for the frames a view, an outline or a probe reads it:

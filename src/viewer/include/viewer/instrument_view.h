@@ -36,11 +36,12 @@ public:
     // are copied as they are, and the views' greys are exact 8-bit values).
     InstrumentView(const gpu::Device& device, VkFormat format);
 
-    // After Renderer::record: `color` and `instruments` in TRANSFER_SRC_OPTIMAL, left so.
-    // The result, image(), is in TRANSFER_SRC_OPTIMAL too. `instruments` may change
-    // (a resize) only while the device is idle.
-    void record(VkCommandBuffer cmd, VkImage color, VkImage instruments, VkExtent2D extent,
-                const InstrumentOverlay& overlay);
+    // After Renderer::record: `color` and `instruments` in TRANSFER_SRC_OPTIMAL, left so;
+    // `instrumentView` the renderer's view of it. The result, image(), is in
+    // TRANSFER_SRC_OPTIMAL too. The instrument image may change (a resize) only while the
+    // device is idle.
+    void record(VkCommandBuffer cmd, VkImage color, VkImage instruments, VkImageView instrumentView,
+                VkExtent2D extent, const InstrumentOverlay& overlay);
     VkImage image() const { return output_.get(); }
     VkFormat format() const { return format_; }
 
@@ -50,7 +51,7 @@ public:
     glm::uvec2 picked() const;
 
 private:
-    void bindInstruments(VkImage instruments, VkExtent2D extent);
+    void bindInstruments(VkImageView instruments, VkExtent2D extent);
     void draw(VkCommandBuffer cmd, VkExtent2D extent, const InstrumentOverlay& overlay) const;
 
     const gpu::Device& device_;
@@ -62,8 +63,7 @@ private:
     gpu::UniqueSampler sampler_;
     gpu::UniqueDescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
-    VkImage bound_ = VK_NULL_HANDLE;  // the instrument image the set's view is of
-    gpu::UniqueImageView instrumentView_;
+    VkImageView bound_ = VK_NULL_HANDLE;  // the renderer's view of its instrument image, in the set
     gpu::Image output_;
     VkExtent2D extent_{};
     gpu::Buffer pick_;
