@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(VKPHONG_TESTS "Build the test suite" ON)
 option(VKPHONG_BENCH "Build the benchmarks" OFF)
+option(VKPHONG_PYTHON "Build the vkphong Python module (src/python, docs/python.md)" ON)
 # libFuzzer targets for the importers (fuzz/, cmake --preset fuzz, clang only). Only the
 # scene and io libraries are configured then: no Vulkan, renderer, app, tests or benches.
 option(VKPHONG_FUZZ "Build only the fuzz targets (clang, libFuzzer)" OFF)
@@ -42,6 +43,9 @@ find_package(Vulkan REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 include(cmake/Shaders.cmake)
+if(VKPHONG_PYTHON)
+  include(cmake/Python.cmake)
+endif()
 
 # The header shared by C++ and GLSL (shaders/shared.h).
 add_library(vkphong_shader_interface INTERFACE)
@@ -61,6 +65,9 @@ add_subdirectory(src/capture)
 add_subdirectory(src/platform)
 add_subdirectory(src/viewer)
 add_subdirectory(src/app)
+if(VKPHONG_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(VKPHONG_TESTS)
   enable_testing()

@@ -3,11 +3,12 @@
 # Idempotent: apt-get skips what is already installed. Why each package is here:
 # docs/dependencies.md.
 #
-#   scripts/install-deps.sh [--fuzz] [--model-bench]
+#   scripts/install-deps.sh [--fuzz] [--model-bench] [--python-bench]
 #
 # Optional extras, for tools no default build or test uses:
 #   --fuzz         clang with libFuzzer, for cmake --preset fuzz (scripts/fuzz-smoke.sh)
 #   --model-bench  f3d and GNU time, for bench/model_bench.py (docs/performance.md)
+#   --python-bench VTK's and moderngl's Python bindings, for bench/python_bench.py
 set -euo pipefail
 
 packages=(
@@ -20,13 +21,15 @@ packages=(
   xvfb xauth xdotool
   assimp-utils assimp-testmodels
   slurm-wlm munge ffmpeg
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 
 for option in "$@"; do
   case $option in
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
     --model-bench) packages+=(f3d time) ;;
-    *) echo "install-deps: unknown option $option (--fuzz, --model-bench)" >&2; exit 2 ;;
+    --python-bench) packages+=(python3-vtk9 python3-moderngl time) ;;
+    *) echo "install-deps: unknown option $option (--fuzz, --model-bench, --python-bench)" >&2; exit 2 ;;
   esac
 done
 

@@ -68,13 +68,12 @@ void checkProbeOptions(const RenderOptions& options) {
 }
 
 struct ProbeSession::State {
-    State(const gpu::Instance& instance, const RenderOptions& options)
-        : posed(loadSceneWithOverrides(options)),
+    State(const gpu::Device& device, scene::PosedScene scene, const RenderOptions& options)
+        : posed(std::move(scene)),
           shading(shadingFromOptions(options)),
           frame(render::prepareFrame(posed.scene, posed.pose, float(options.width) / float(options.height), shading)),
           config(instrumentedConfig(options, posed.scene)),
           paths(scene::nodePaths(posed.scene.root)),
-          device(instance, {options.device, {}}),
           renderer(device, config),
           capture(device) {
         renderer.setScene(posed.scene);
@@ -93,7 +92,6 @@ struct ProbeSession::State {
     render::PreparedFrame frame;
     render::RendererConfig config;
     std::vector<std::string> paths;
-    gpu::Device device;
     render::Renderer renderer;
     render::Capture capture;
     std::vector<std::uint8_t> rgba;
@@ -135,7 +133,11 @@ void ProbeSession::State::addSurfaceNotes(ProbeReport& report, const scene::Draw
 }
 
 ProbeSession::ProbeSession(const gpu::Instance& instance, const RenderOptions& options)
-    : state_(std::make_unique<State>(instance, options)) {}
+    : device_(std::make_unique<gpu::Device>(instance, gpu::DeviceOptions{options.device, {}})),
+      state_(std::make_unique<State>(*device_, loadSceneWithOverrides(options), options)) {}
+
+ProbeSession::ProbeSession(const gpu::Device& device, scene::PosedScene posed, const RenderOptions& options)
+    : state_(std::make_unique<State>(device, std::move(posed), options)) {}
 
 ProbeSession::~ProbeSession() = default;
 

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <stdexcept>
+#include <string>
 
 namespace vkphong::capture {
 
@@ -29,6 +30,22 @@ public:
 bool validationFailed(const gpu::Instance& instance);
 // The same from the count of messages.
 bool validationFailed(int validationMessages);
+
+// What went wrong, by the class of the error: what the input was (a scene or model file
+// and what it reads, a shader), the request itself (usage: options, sizes, names), or
+// the device and everything else (no device, device lost, an unwritable file).
+enum class ErrorKind { Scene, Shader, Usage, Device, Other };
+
+struct ErrorReport {
+    ErrorKind kind = ErrorKind::Other;
+    std::string message;  // what follows "vkphong: error: "
+    int status = kExitFailure;
+};
+
+// The report of the exception being handled (call inside a catch block); an exception
+// that is no std::exception is rethrown. The command line and the Python module say
+// the same thing about the same failure through this.
+ErrorReport currentErrorReport();
 
 // Runs `body`, turning exceptions into one "vkphong: error: ..." line on stderr
 // and the exit status their class calls for.

@@ -8,7 +8,9 @@
 
 #include "capture/render_options.h"
 
+#include "gpu/device.h"
 #include "gpu/instance.h"
+#include "scene/pose.h"
 #include "scene/draw_names.h"
 
 #include <array>
@@ -81,6 +83,9 @@ void checkProbeOptions(const RenderOptions& options);
 class ProbeSession {
 public:
     ProbeSession(const gpu::Instance& instance, const RenderOptions& options);
+    // `posed` (loaded and posed by the caller) on the caller's device, which must outlive
+    // the session; options.scene is not read again.
+    ProbeSession(const gpu::Device& device, scene::PosedScene posed, const RenderOptions& options);
     ~ProbeSession();
     ProbeSession(const ProbeSession&) = delete;
     ProbeSession& operator=(const ProbeSession&) = delete;
@@ -92,6 +97,7 @@ public:
 
 private:
     struct State;
+    std::unique_ptr<gpu::Device> device_;  // the session's own, unless the caller gave one
     std::unique_ptr<State> state_;
 };
 
