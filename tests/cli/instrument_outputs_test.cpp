@@ -8,6 +8,7 @@
 
 #include "image/png_grey16.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -209,7 +210,10 @@ TEST_F(InstrumentBatch, aSweepWritesEachFramesDepthIdsAndLegendAsSingleCapturesD
         EXPECT_EQ(readGrey16(dir / ("d_" + n + ".png")).samples, readGrey16(dir / "sd.png").samples) << frame;
         EXPECT_EQ(readGrey16(dir / ("i_" + n + ".png")).samples, readGrey16(dir / "si.png").samples) << frame;
         EXPECT_EQ(readBytes(dir / ("i_" + n + ".json")), readBytes(dir / "si.json")) << frame;
-        const nlohmann::json& line = lines[frame];
+        // The manifest lists frames as they finish, which two encoder threads may swap.
+        const auto listed = std::find_if(lines.begin(), lines.end(), [&](const nlohmann::json& l) { return l["index"] == frame; });
+        ASSERT_NE(listed, lines.end()) << frame;
+        const nlohmann::json& line = *listed;
         EXPECT_EQ(line["depth"], (dir / ("d_" + n + ".png")).string());
         EXPECT_EQ(line["ids"], (dir / ("i_" + n + ".png")).string());
         EXPECT_EQ(line["legend"], (dir / ("i_" + n + ".json")).string());
