@@ -10,7 +10,7 @@ import re
 
 import pytest
 
-from conftest import DATA_DIR, SCENES, cli, cli_error_message, cli_capture, assert_same_image, write_scene
+from conftest import DATA_DIR, SCENES, cli, cli_error_message, cli_capture, assert_same_image
 
 W, H = 64, 48
 ROBOT = SCENES / "robot_arm.json"

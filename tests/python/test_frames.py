@@ -12,8 +12,8 @@ import math
 import numpy as np
 import pytest
 
-from conftest import (SCENES, assert_same_image, cli_batch_raw, cli_capture, decode_grey16,
-                      decode_rgba, png_text, read_manifest)
+from conftest import (SCENES, assert_same_image, cli, cli_batch_raw, decode_grey16, decode_rgba, png_text,
+                      read_manifest)
 
 W, H = 64, 48
 ROBOT = SCENES / "robot_arm.json"
@@ -179,7 +179,6 @@ def test_frames_with_depth_and_ids_equal_cli_batch(vk, renderer_for, tmp_path):
     r = renderer_for(W, H)
     frames = collect(r.frames(scene, sweep={"theta": (0.0, 120.0, 3)}, outputs=("color", "depth", "ids")))
     cli_out = tmp_path / "f%02d.png"
-    from conftest import cli
     cli("capture", ROBOT, "-o", cli_out, "--width", W, "--height", H, "--sweep", "theta=0:120:3",
         "--output-depth", tmp_path / "d%02d.png", "--output-ids", tmp_path / "i%02d.png")
     assert len(frames) == 3

@@ -7,9 +7,7 @@ GIL). Every image must equal, byte for byte, the single-threaded render of the s
 
 import threading
 
-import numpy as np
-
-from conftest import DATA_DIR, SCENES, assert_same_image
+from conftest import SCENES, assert_same_image
 
 W, H = 80, 60
 JOBS = [
