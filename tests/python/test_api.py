@@ -302,19 +302,29 @@ def test_scene_animations(vk):
 
 # ----------------------------------------------------------------------------- docstrings
 
+def doc_body(obj, name):
+    """The docstring without the signature lines pybind11 writes on its own (`render(self: ...,
+    scene: ...) -> dict`), which name every keyword whether or not anyone wrote a word."""
+    short = name.split(".")[-1]
+    lines = [line for line in (obj.__doc__ or "").splitlines()
+             if not re.match(r"^\s*(\d+\. )?%s\(.*\)( -> .*)?\s*$" % re.escape(short), line)
+             and line.strip() != "Overloaded function."]
+    return "\n".join(lines).strip()
+
+
 @pytest.mark.parametrize("name", ["Renderer.render", "Renderer.frames", "Renderer.probe", "Renderer", "load",
                                   "compare"])
 def test_docstrings(vk, name):
     obj = vk
     for part in name.split("."):
         obj = getattr(obj, part)
-    doc = obj.__doc__ or ""
-    assert len(doc.strip()) > 40, "%s has no real docstring: %r" % (name, doc)
-    assert doc.strip() in pydoc.render_doc(obj) or doc.strip().splitlines()[0] in pydoc.render_doc(obj)
+    body = doc_body(obj, name)
+    assert len(body) > 40, "%s has no docstring beyond its signature: %r" % (name, obj.__doc__)
+    first = body.splitlines()[0].strip()
+    assert first in pydoc.render_doc(obj), "help() does not show %s's docstring" % name
 
 
-def test_render_docstring_names_its_keywords(vk):
-    text = pydoc.render_doc(vk.Renderer.render)
-    for keyword in ("set", "time", "camera", "fit", "shading", "interpolation", "term", "vert", "frag", "color",
-                    "outputs"):
-        assert re.search(r"\b%s\b" % keyword, text), "help(Renderer.render) does not mention %s" % keyword
+def test_render_docstring_describes_outputs(vk):
+    body = doc_body(vk.Renderer.render, "Renderer.render")
+    for word in ("outputs", "color", "depth", "ids"):
+        assert re.search(r"\b%s\b" % word, body), "Renderer.render's docstring does not mention %s" % word
