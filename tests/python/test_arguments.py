@@ -7,6 +7,8 @@ names the argument (at its start, as those do). Where the contract leaves the cl
 but something must be raised and it must name the argument.
 """
 
+import re
+
 import pytest
 
 from conftest import SCENES
@@ -44,7 +46,8 @@ def test_renderer_bad_size(vk, width, height, name):
 def test_renderer_negative_width_message(vk):
     with pytest.raises(ValueError) as info:
         vk.Renderer(-3, 32)
-    assert str(info.value) == "width: must be a positive integer, got -3"
+    # the contract's example, `width: must be a positive integer, got -3`, may say more between
+    assert re.match(r"width: must be a positive integer\b.*, got -3$", str(info.value)), str(info.value)
 
 
 @pytest.mark.parametrize("value", ["4", 4.0])
@@ -181,8 +184,12 @@ def test_probe_outside_the_image(r, scene, x, y):
     r.render(scene)
     with pytest.raises(ValueError) as info:
         r.probe(x, y)
-    # the CLI: `--pixel 640,3: outside the 640x360 image (X 0..639, Y 0..359)`
-    assert "%dx%d" % (W, H) in str(info.value)
+    # the CLI: `--pixel 640,3: outside the 640x360 image (X 0..639, Y 0..359)`; a negative
+    # coordinate may be refused as such, naming it
+    if x < 0:
+        assert_names(info, "x", "probe")
+    else:
+        assert "%dx%d" % (W, H) in str(info.value)
 
 
 def test_frames_bad_sweep(r, scene):

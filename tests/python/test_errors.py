@@ -143,7 +143,7 @@ def test_shader_error_in_frames(vk, renderer_for, tmp_path):
     assert str(info.value) == expected
 
 
-@pytest.mark.parametrize("device", ["no such gpu", "radv", 7])
+@pytest.mark.parametrize("device", ["no such gpu", "radv", "7"])
 def test_device_error_message(vk, tmp_path, device):
     expected = cli_capture_message(tmp_path, ROBOT, "--device", str(device))
     with pytest.raises(vk.DeviceError) as info:
@@ -156,7 +156,19 @@ def test_device_by_name_and_index_work(vk, renderer_for, tmp_path):
     # the counterpart of the above: the device the CLI finds by name or index is found
     scene = vk.load(str(ROBOT))
     expected = cli_capture(ROBOT, tmp_path, W, H)["color"]
-    for device in ("llvmpipe", 0):
+    for device in ("llvmpipe", "0", "LLVMPIPE"):
         r = vk.Renderer(W, H, device=device)
         assert "llvmpipe" in r.device_name
         assert_same_image(r.render(scene)["color"], expected, "device=%r" % (device,))
+
+
+def test_device_index_as_int(vk, renderer_for, tmp_path):
+    # `--device N|NAME`: an index as a Python int picks the device as "N" does, and one out
+    # of range raises the CLI's message for --device N
+    scene = vk.load(str(ROBOT))
+    r = vk.Renderer(W, H, device=0)
+    assert_same_image(r.render(scene)["color"], cli_capture(ROBOT, tmp_path, W, H)["color"], "device=0")
+    expected = cli_capture_message(tmp_path, ROBOT, "--device", "7")
+    with pytest.raises(vk.DeviceError) as info:
+        vk.Renderer(W, H, device=7)
+    assert str(info.value) == expected
