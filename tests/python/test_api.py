@@ -262,8 +262,9 @@ def test_scene_attributes_robot_arm(vk):
     scene = vk.load(str(ROBOT))
     data = json.loads(ROBOT.read_text())
     assert scene.path == str(ROBOT)
-    params = [(p.name, p.value, p.min, p.max) for p in scene.parameters]
-    assert params == [(name, float(p["value"]), float(p["min"]), float(p["max"]))
+    f32 = lambda v: None if v is None else np.float32(v)  # noqa: E731  the scene holds float32
+    params = [(p.name, f32(p.value), f32(p.min), f32(p.max)) for p in scene.parameters]
+    assert params == [(name, f32(p["value"]), f32(p["min"]), f32(p["max"]))
                       for name, p in data["parameters"].items()]
     cam = scene.camera
     assert tuple(cam["eye"]) == (6, 5, 9) and tuple(cam["center"]) == (0, 2, 0) and tuple(cam["up"]) == (0, 1, 0)
