@@ -44,12 +44,13 @@ def run_threads(vk, scenes, count, outputs=("color",), make=None):
             errors.append((k, repr(e)))
             barrier.abort()
 
-    threads = [threading.Thread(target=work, args=(k,)) for k in range(count)]
+    # daemon threads and a bounded join: a renderer that deadlocks fails the test, not the run
+    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(count)]
     for t in threads:
         t.start()
     for t in threads:
-        t.join(timeout=600)
-        assert not t.is_alive(), "a render thread did not finish"
+        t.join(timeout=120)
+        assert not t.is_alive(), "a render thread did not finish in 120 s"
     assert not errors, errors
     return results
 
@@ -101,11 +102,12 @@ def test_two_threads_frames_equal_one(vk):
             errors.append(repr(e))
             barrier.abort()
 
-    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
+    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(2)]
     for t in threads:
         t.start()
     for t in threads:
-        t.join(timeout=600)
+        t.join(timeout=120)
+        assert not t.is_alive(), "a render thread did not finish in 120 s"
     assert not errors, errors
     for k in range(2):
         assert [f[0] for f in results[k]] == [f[0] for f in single] == list(range(24))
@@ -115,12 +117,36 @@ def test_two_threads_frames_equal_one(vk):
 
 
 def test_one_renderer_shared_by_two_threads(vk):
-    # Not asked by the contract to be parallel, but it must not corrupt: two threads taking
-    # turns on one Renderer (serialised or not) each get the single-thread images.
+    # Beyond the contract, which gives each thread its own Renderer: render() releases the
+    # GIL, so two threads can be in one Renderer at once. That may be serialised or refused
+    # (a RuntimeError or vkphong.Error for the render that finds it busy), but must not
+    # corrupt or crash: every render that returns gives the single-thread image.
     scenes = [vk.load(str(SCENES / name)) for name, _ in JOBS]
-    shared = vk.Renderer(W, H)
     single = render_jobs(vk, vk.Renderer(W, H), scenes)
-    both = run_threads(vk, scenes, 2, make=lambda: shared)
-    for k, result in enumerate(both):
-        for j, (got, want) in enumerate(zip(result, single)):
-            assert_same_image(got["color"], want["color"], "shared renderer, thread %d job %d" % (k, j))
+    shared = vk.Renderer(W, H)
+    results, refused, errors = [[], []], [], []
+    barrier = threading.Barrier(2)
+
+    def work(k):
+        try:
+            barrier.wait(timeout=60)
+            for j in range(ROUNDS * len(JOBS)):
+                name, options = JOBS[j % len(JOBS)]
+                try:
+                    results[k].append((j, shared.render(scenes[j % len(JOBS)], **options)["color"]))
+                except (RuntimeError, vk.Error) as e:
+                    refused.append(repr(e))
+        except BaseException as e:  # noqa: B902
+            errors.append(repr(e))
+
+    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+        assert not t.is_alive(), "a render thread did not finish in 120 s"
+    assert not errors, errors
+    assert sum(len(r) for r in results) > 0, "every render was refused: %s" % refused[:3]
+    for k in range(2):
+        for j, got in results[k]:
+            assert_same_image(got, single[j]["color"], "shared renderer, thread %d job %d" % (k, j))
