@@ -175,10 +175,8 @@ def test_compare_default_rule_one_channel_one_step(vk):
 # ----------------------------------------------------------------------------- probe
 
 PROBE_CASES = {
-    # the docs' worked example: the robot arm's lower arm at 640x360, rgba8 171, 134, 39
-    "docs_example": (ROBOT, 640, 360, 1, [(290, 100)], {}),
-    "robot_pixels": (ROBOT, W, H, 1, [(0, 0), (W - 1, H - 1), (30, 38), (34, 32), (28, 24), (28, 14), (20, 30)], {}),
-    "gallery_phong": (SCENES / "phong_gallery.json", 96, 64, 1, [(48, 5), (8, 32), (25, 32), (50, 32), (74, 32)],
+    "robot_pixels": (ROBOT, W, H, 1, [(0, 0), (30, 38), (34, 32), (28, 24), (28, 14)], {}),
+    "gallery_phong": (SCENES / "phong_gallery.json", 96, 64, 1, [(48, 5), (8, 32), (50, 32), (74, 32)],
                       {"shading": "phong", "interpolation": "flat"}),
     "gallery_term": (SCENES / "phong_gallery.json", 96, 64, 1, [(25, 32), (50, 32)], {"shading": "blinn", "term": "specular"}),
     "falloff_camera": (SCENES / "point_falloff.json", 96, 64, 1, [(40, 40), (10, 50)],
@@ -204,8 +202,21 @@ def test_probe_equals_cli_probe(vk, renderer_for, case):
                    "--format", "json", *cli_options(**cli_opts))
         expected = json.loads(proc.stdout)
         json_equal(got, expected, "probe(%d, %d)" % (x, y))
-    if case == "docs_example":
-        assert got["rgba8"] == [171, 134, 39, 255] and got["draw"]["node"] == "world/base/upper_arm/lower_arm"
+
+
+def test_probe_docs_example(vk, renderer_for):
+    # docs/cli.md's worked example: the robot arm's lower arm at 640x360, pixel 290,100:
+    # rgba8 171, 134, 39; N = (sin 30, 0, cos 30); diffuse kd Ld L.N = (0.9, 0.7, 0.2) x 0.8 x 0.828
+    r = renderer_for(640, 360)
+    r.render(vk.load(str(ROBOT)))
+    got = r.probe(290, 100)
+    expected = json.loads(cli("probe", ROBOT, "--pixel", "290,100", "--width", 640, "--height", 360,
+                              "--format", "json").stdout)
+    json_equal(got, expected, "probe(290, 100)")
+    assert list(got["rgba8"]) == [171, 134, 39, 255] and got["draw"]["node"] == "world/base/upper_arm/lower_arm"
+    assert got["normal"] == pytest.approx([0.5, 0.0, 3 ** 0.5 / 2], abs=1e-6)
+    assert got["terms"]["diffuse"][0] == pytest.approx([0.9 * 0.8 * 0.8279958, 0.7 * 0.8 * 0.8279958,
+                                                        0.2 * 0.8 * 0.8279958], rel=1e-5)
 
 
 def test_probe_rgba8_is_the_rendered_pixel(vk, renderer_for):

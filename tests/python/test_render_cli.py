@@ -41,7 +41,7 @@ def test_scene_default(vk, renderer_for, out_dir, name):
     check_render_equals_capture(vk, renderer_for, out_dir, SCENES / name)
 
 
-CASES = {
+POSE_CASES = {
     # --set, two parameters, one of them clamped (theta=200 renders as 180, with a note)
     "robot_arm_set": ("robot_arm.json", dict(set={"theta": 60.0, "psi": -90})),
     "robot_arm_set_clamped": ("robot_arm.json", dict(set={"theta": 200.0, "h2": 0.75})),
@@ -54,6 +54,8 @@ CASES = {
     "robot_arm_ortho": ("robot_arm.json", dict(camera={"eye": (0, 2, 10), "center": (0, 2, 0), "ortho": 8.0})),
     "robot_arm_fit": ("robot_arm.json", dict(fit=True)),
     "human_fit_camera": ("human_figure.json", dict(camera={"eye": (-4, 2, 8)}, fit=True, set={"neck": 50})),
+}
+SHADING_CASES = {
     # shading, interpolation and term
     "gallery_phong": ("phong_gallery.json", dict(shading="phong")),
     "gallery_blinn_gouraud": ("phong_gallery.json", dict(shading="blinn", interpolation="gouraud")),
@@ -75,9 +77,15 @@ CASES = {
 }
 
 
-@pytest.mark.parametrize("case", sorted(CASES))
-def test_scene_options(vk, renderer_for, out_dir, case):
-    name, options = CASES[case]
+@pytest.mark.parametrize("case", sorted(POSE_CASES))
+def test_scene_set_and_camera(vk, renderer_for, out_dir, case):
+    name, options = POSE_CASES[case]
+    check_render_equals_capture(vk, renderer_for, out_dir, SCENES / name, **options)
+
+
+@pytest.mark.parametrize("case", sorted(SHADING_CASES))
+def test_scene_shading_time_shaders(vk, renderer_for, out_dir, case):
+    name, options = SHADING_CASES[case]
     check_render_equals_capture(vk, renderer_for, out_dir, SCENES / name, **options)
 
 
@@ -91,7 +99,7 @@ def test_samples_4_model(vk, renderer_for, out_dir):
     check_render_equals_capture(vk, renderer_for, out_dir, DATA_DIR / "gltf" / "hierarchy.gltf", samples=4)
 
 
-MODELS = {
+REPO_MODELS = {
     # glTF and OBJ files of this repository's test data, loaded directly (no scene file)
     "gltf_hierarchy": (DATA_DIR / "gltf" / "hierarchy.gltf", {}, {}),
     "gltf_hierarchy_camera": (DATA_DIR / "gltf" / "hierarchy.gltf", {"gltf_camera": 0}, {}),
@@ -101,6 +109,8 @@ MODELS = {
     "glb_cube_camera": (DATA_DIR / "gltf" / "cube.glb", {}, {"camera": {"eye": (2.0, -1.5, 3.0)}}),
     "obj_two_materials": (DATA_DIR / "obj" / "two_materials.obj", {}, {}),
     "obj_textured_linear": (DATA_DIR / "obj" / "textured.obj", {}, {"color": "linear"}),
+}
+ASSIMP_MODEL_FILES = {
     # third-party models: Debian's assimp-testmodels
     "assimp_box_textured_gltf": (ASSIMP_MODELS / "glTF2" / "BoxTextured-glTF" / "BoxTextured.gltf", {}, {}),
     "assimp_engine_glb": (ASSIMP_MODELS / "glTF2" / "2CylinderEngine-glTF-Binary" / "2CylinderEngine.glb",
@@ -109,9 +119,16 @@ MODELS = {
 }
 
 
-@pytest.mark.parametrize("case", sorted(MODELS))
+@pytest.mark.parametrize("case", sorted(REPO_MODELS))
 def test_model_file(vk, renderer_for, out_dir, case):
-    path, load, options = MODELS[case]
+    path, load, options = REPO_MODELS[case]
+    assert path.is_file(), "%s is missing (tests/data)" % path
+    check_render_equals_capture(vk, renderer_for, out_dir, path, load=load, **options)
+
+
+@pytest.mark.parametrize("case", sorted(ASSIMP_MODEL_FILES))
+def test_assimp_model_file(vk, renderer_for, out_dir, case):
+    path, load, options = ASSIMP_MODEL_FILES[case]
     assert path.is_file(), "%s is missing (assimp-testmodels or tests/data)" % path
     check_render_equals_capture(vk, renderer_for, out_dir, path, load=load, **options)
 
