@@ -18,6 +18,7 @@
 #include "scenefile/transform_check.h"
 
 #include <deque>
+#include <mutex>
 #include <stdexcept>
 
 namespace vkphong::capture {
@@ -79,7 +80,9 @@ struct CaptureSession::State {
     State(const SessionOptions& o)
         : instance({o.validate || gpu::validationRequestedByEnvironment(), {}, {}}),
           device(instance, {o.device, {}}),
-          capture(device) {}
+          capture(device) {
+        render::checkedSampleCount(device, o.samples);  // refused now, not at the first frame
+    }
 
     // The renderer for the request, made anew only when it would draw differently, with
     // `scene` uploaded.
@@ -120,6 +123,9 @@ struct CaptureSession::State {
         if (streaming) throw std::logic_error("a frames() stream is running on this renderer: finish or close it first");
     }
 
+    // One frame at a time: render(), probe() and a stream's frames take it, so two Python
+    // threads sharing a renderer take turns instead of recording into one command buffer.
+    std::mutex busy;
     gpu::Instance instance;
     gpu::Device device;
     render::Capture capture;
@@ -158,6 +164,7 @@ std::string CaptureSession::driver() const { return driverDescription(state_->de
 MemoryFrame CaptureSession::render(std::shared_ptr<const LoadedScene> scene, const FrameRequest& request,
                                    const FramePose& at) {
     State& s = *state_;
+    const std::lock_guard lock(s.busy);
     s.refuseWhileStreaming();
     const RenderOptions options = sessionOptions(request.options, options_);
     PreparedPose p = preparePose(*scene, request, at, float(options_.width) / float(options_.height));
@@ -184,6 +191,7 @@ MemoryFrame CaptureSession::render(std::shared_ptr<const LoadedScene> scene, con
 
 ProbeReport CaptureSession::probe(uint32_t x, uint32_t y) {
     State& s = *state_;
+    const std::lock_guard lock(s.busy);
     s.refuseWhileStreaming();
     if (!s.lastScene) throw std::logic_error("nothing rendered yet: probe() reports a pixel of the last render()");
     if (x >= options_.width || y >= options_.height)
@@ -230,6 +238,7 @@ struct FrameStream::Impl {
     }
 
     ~Impl() {
+        const std::lock_guard lock(state.busy);
         state.device.waitIdle();  // nothing in flight when the ring goes
         state.streaming = false;
     }
@@ -288,12 +297,16 @@ struct FrameStream::Impl {
 FrameStream::FrameStream(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 FrameStream::~FrameStream() = default;
 
-std::optional<FrameStream::Frame> FrameStream::next() { return impl_->take(); }
+std::optional<FrameStream::Frame> FrameStream::next() {
+    const std::lock_guard lock(impl_->state.busy);
+    return impl_->take();
+}
 
 std::unique_ptr<FrameStream> CaptureSession::stream(std::shared_ptr<const LoadedScene> scene,
                                                     const FrameRequest& request,
                                                     std::function<FramePose(std::size_t)> frameAt, std::size_t first,
                                                     std::size_t end) {
+    const std::lock_guard lock(state_->busy);
     state_->refuseWhileStreaming();
     return std::unique_ptr<FrameStream>(new FrameStream(
         std::make_unique<FrameStream::Impl>(*state_, options_, std::move(scene), request, std::move(frameAt), first, end)));

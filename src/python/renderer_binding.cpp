@@ -15,7 +15,9 @@ std::unique_ptr<PyRenderer> makeRenderer(py::handle width, py::handle height, py
     options.width = positiveInt(width, "width");
     options.height = positiveInt(height, "height");
     options.samples = positiveInt(samples, "samples");
-    options.device = word(device, "device", "");
+    // --device takes whole words of a name or an index: device="llvmpipe" or device=0.
+    if (py::isinstance<py::int_>(device) && !py::isinstance<py::bool_>(device)) options.device = py::str(device);
+    else options.device = word(device, "device", "");
     if (!py::isinstance<py::bool_>(validate)) throw py::type_error("validate: expected a bool");
     options.validate = validate.cast<bool>();
     auto renderer = std::make_unique<PyRenderer>();
@@ -83,7 +85,7 @@ void bindRenderer(py::module_& m) {
                            "Renderer(width, height, samples=1, device=None, validate=False)\n\n"
                            "A Vulkan instance and device kept for the object's lifetime, rendering width x height "
                            "images with `samples` samples per pixel (--samples). device: whole words of a device's "
-                           "name or its index (--device); validate: the validation layer (also on with "
+                           "name (a str) or its index (an int) (--device); validate: the validation layer (also on with "
                            "VKPHONG_VALIDATION=1), each frame then raising vkphong.ValidationError if it reported "
                            "anything. One Renderer per thread: two in two threads render independently.")
         .def(py::init(&makeRenderer), py::arg("width"), py::arg("height"), py::arg("samples") = 1,

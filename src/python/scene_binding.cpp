@@ -57,15 +57,25 @@ PyScene load(py::handle path, py::handle animation, py::handle gltfCamera) {
         py::gil_scoped_release release;
         scene.loaded = std::make_shared<const capture::LoadedScene>(capture::loadSessionScene(options));
     }
+    // The pose's camera is checked now, as capture checks it before rendering: a glTF camera
+    // the model does not have is refused by load, not by the first render.
+    options.gltfCamera = scene.gltfCamera;
+    scene::Pose pose;
+    capture::applyOverrides(options, scene.loaded->scene, 0.0f, {}, pose);
     warnAll(scene.loaded->scene.loadWarnings);
     return scene;
 }
 
-py::object inspect(const PyScene& self, py::handle set, py::handle time) {
-    const capture::LoadedScene& loaded = *self.loaded;
+py::object inspect(const PyScene& self, py::handle set, py::handle time, py::handle animation) {
     capture::RenderOptions options;
-    options.scene = loaded.scene.file;
+    options.scene = self.loaded->scene.file;
     options.gltfCamera = self.gltfCamera;
+    options.animation = indexArgument(animation, "animation");
+    // Another of the model's animations than load() chose: the file is read again with it,
+    // as `vkphong inspect --animation N` reads it.
+    const capture::LoadedScene again =
+        options.animation ? capture::loadSessionScene(options) : capture::LoadedScene{};
+    const capture::LoadedScene& loaded = options.animation ? again : *self.loaded;
     const float t = time.is_none() ? 0.0f : number(time, "time");
     scene::Pose pose;
     warnAll(capture::applyOverrides(options, loaded.scene, t, parameterValues(loaded, set, "set"), pose));
@@ -114,8 +124,11 @@ void bindScene(py::module_& m) {
                                "The animations: a model's glTF animations, or the scene file's own; each a dict of "
                                "name, duration (seconds) and loop.")
         .def("inspect", &inspect, py::arg("set") = py::none(), py::arg("time") = py::none(),
+             py::arg("animation") = py::none(),
+             "inspect(set=None, time=None, animation=None) -> dict\n\n"
              "The traversal at a pose, without rendering: the dict `vkphong inspect SCENE --format json` prints "
-             "({\"draws\": [...], ...}), with set= and time= as render() takes them.")
+             "({\"draws\": [...], ...}), with set= and time= as render() takes them; animation=N plays the "
+             "model's glTF animation N (--animation N) instead of the one load() chose.")
         .def("__repr__", [](const PyScene& s) {
             return "<vkphong.Scene " + s.loaded->scene.file.string() + ": " +
                    std::to_string(s.loaded->scene.parameters.size()) + " parameters>";

@@ -15,18 +15,6 @@
 namespace vkphong::render {
 namespace {
 
-VkSampleCountFlagBits sampleCount(const gpu::Device& device, uint32_t samples) {
-    const VkPhysicalDeviceLimits& limits = device.properties().limits;
-    const VkSampleCountFlags supported = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
-    std::string list;
-    for (uint32_t n = 1; n <= 64; n *= 2)
-        if (supported & n) list += (list.empty() ? "" : ", ") + std::to_string(n);
-    if (samples == 0 || (samples & (samples - 1)) != 0 || !(supported & samples))
-        throw SampleCountError(samples, std::string("not supported by ") + device.properties().deviceName +
-                                            " (supported: " + list + ")");
-    return static_cast<VkSampleCountFlagBits>(samples);
-}
-
 VkFormat chooseDepthFormat(const gpu::Device& device) {
     for (VkFormat format : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM}) {
         VkFormatProperties props;
@@ -79,10 +67,23 @@ shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided, std::size_t ind
 
 }  // namespace
 
+VkSampleCountFlagBits checkedSampleCount(const gpu::Device& device, uint32_t samples) {
+    const VkPhysicalDeviceLimits& limits = device.properties().limits;
+    const VkSampleCountFlags supported = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
+    std::string list;
+    for (uint32_t n = 1; n <= 64; n *= 2)
+        if (supported & n) list += (list.empty() ? "" : ", ") + std::to_string(n);
+    if (samples == 0 || (samples & (samples - 1)) != 0 || !(supported & samples))
+        throw SampleCountError(samples, std::string("not supported by ") + device.properties().deviceName +
+                                            " (supported: " + list + ")");
+    return static_cast<VkSampleCountFlagBits>(samples);
+}
+
+
 Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
     : device_(device),
       extent_(config.extent),
-      samples_(sampleCount(device, config.samples)),
+      samples_(checkedSampleCount(device, config.samples)),
       encoding_(config.encoding),
       colorFormat_(targetFormat(config.colorFormat, config.encoding)),
       depthFormat_(chooseDepthFormat(device)) {

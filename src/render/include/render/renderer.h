@@ -87,6 +87,9 @@ private:
     std::string problem_;
 };
 
+// `samples` as the device's flag; SampleCountError if the device cannot do it.
+VkSampleCountFlagBits checkedSampleCount(const gpu::Device& device, uint32_t samples);
+
 class Renderer {
 public:
     // Throws SampleCountError if the device cannot do `samples`.
