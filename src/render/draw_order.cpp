@@ -5,10 +5,15 @@
 
 namespace vkphong::render {
 
+std::vector<std::size_t> listOrder(std::size_t count) {
+    std::vector<std::size_t> order(count);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    return order;
+}
+
 std::vector<std::size_t> drawOrder(const scene::DrawList& draws, const std::function<bool(const scene::Draw&)>& blended,
                                    const std::function<glm::vec3(const scene::Draw&)>& centre, const glm::mat4& view) {
-    std::vector<std::size_t> order(draws.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::vector<std::size_t> order = listOrder(draws.size());
     const auto firstBlended =
         std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return !blended(draws[i]); });
     if (firstBlended == order.end()) return order;

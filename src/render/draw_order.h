@@ -20,4 +20,7 @@ namespace vkphong::render {
 std::vector<std::size_t> drawOrder(const scene::DrawList& draws, const std::function<bool(const scene::Draw&)>& blended,
                                    const std::function<glm::vec3(const scene::Draw&)>& centre, const glm::mat4& view);
 
+// 0, 1, ..., count - 1: the order when no draw blends.
+std::vector<std::size_t> listOrder(std::size_t count);
+
 }  // namespace vkphong::render

@@ -253,10 +253,17 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
     const ProgramKey frameKey = programKey(frame);
     std::optional<ProgramKey> boundKey;  // of the bound pipeline: looked up only when it changes
     std::optional<VkDescriptorSet> boundMaps;
+    // The winding and culling last set: set again only when a draw changes them (most
+    // draws do not), so the driver is not asked to revalidate state per draw.
+    std::optional<VkFrontFace> boundFront;
+    std::optional<VkCullModeFlags> boundCull;
     uint64_t next = 0;  // the list's primitives before this draw, in drawing order
     const auto blended = [&](const scene::Draw& d) { return scene_->material(d.material).alphaMode == ALPHA_BLEND; };
     const auto centre = [&](const scene::Draw& d) { return scene_->mesh(d.mesh).centre; };
-    for (const std::size_t index : drawOrder(draws, blended, centre, frame.view)) {
+    // With no blended material the order is the list's, found without a look-up per draw.
+    const std::vector<std::size_t> order =
+        scene_->anyBlended() ? drawOrder(draws, blended, centre, frame.view) : listOrder(draws.size());
+    for (const std::size_t index : order) {
         const scene::Draw& draw = draws[index];
         const MeshRange& mesh = scene_->mesh(draw.mesh);
         const uint64_t start = next;
@@ -282,8 +289,12 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
             boundMaps = maps;
         }
         // A mirrored model matrix (det < 0) reverses the winding on screen.
-        vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        vkCmdSetCullMode(cmd, mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        const VkFrontFace front = draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+        const VkCullModeFlags cull = mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+        if (boundFront != front) vkCmdSetFrontFace(cmd, front);
+        if (boundCull != cull) vkCmdSetCullMode(cmd, cull);
+        boundFront = front;
+        boundCull = cull;
         const shader::DrawPush push = pushFor(draw, mesh.twoSided, index);
         vkCmdPushConstants(cmd, pipelineLayout_.get(), kPushStages, 0, kPushSize, &push);
         const uint32_t n = mesh.perPrimitive;

@@ -8,6 +8,7 @@
 #include "gpu/buffer.h"
 #include "scene/scene.h"
 
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <vector>
@@ -45,6 +46,10 @@ public:
     const gpu::Buffer& materialMaps() const { return materialMaps_; }
     const MeshRange& mesh(uint32_t index) const { return ranges_.at(index); }
     const MaterialState& material(uint32_t material) const { return states_.at(material); }
+    // Whether any material blends (the draws then need drawOrder's sort).
+    bool anyBlended() const {
+        return std::any_of(states_.begin(), states_.end(), [](const MaterialState& m) { return m.alphaMode == ALPHA_BLEND; });
+    }
 
 private:
     std::vector<MeshRange> ranges_;
