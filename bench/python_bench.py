@@ -186,24 +186,25 @@ def child_vtk_orbit(spec):
 
 
 def read_obj(path):
-    """The torus OBJ that write_torus makes (v, vn, f a//a b//b c//c with one index for both)
-    as (positions float32 (N, 3), normals float32 (N, 3), triangles uint32 (M, 3))."""
+    """The torus OBJ that write_torus makes (a comment, "o", then all "v", all "vn", all
+    "f a//a b//b c//c" lines, one index for both) as (positions float32 (N, 3), normals
+    float32 (N, 3), triangles uint32 (M, 3)); parsed a section at a time with NumPy, so
+    this process holds the file's text and little else while parsing."""
     import numpy as np
-    v, vn, f = [], [], []
-    with open(path, "rb") as file:
-        for line in file:
-            if line.startswith(b"v "):
-                v.append(line[2:])
-            elif line.startswith(b"vn "):
-                vn.append(line[3:])
-            elif line.startswith(b"f "):
-                f.append(line[2:].replace(b"//", b" "))
-    positions = np.array(b" ".join(v).split(), dtype=np.float32).reshape(-1, 3)
-    normals = np.array(b" ".join(vn).split(), dtype=np.float32).reshape(-1, 3)
-    faces = np.array(b" ".join(f).split(), dtype=np.uint32).reshape(-1, 6)
+    data = pathlib.Path(path).read_bytes()
+    v, vn, f = data.index(b"\nv "), data.index(b"\nvn "), data.index(b"\nf ")
+
+    def numbers(text, dtype):  # the separator " " matches any run of white space, newlines too
+        return np.fromstring(text, dtype=dtype, sep=" ")
+
+    positions = numbers(data[v:vn].replace(b"\nv ", b"\n"), np.float32).reshape(-1, 3)
+    normals = numbers(data[vn:f].replace(b"\nvn ", b"\n"), np.float32).reshape(-1, 3)
+    faces = data[f:].replace(b"\nf ", b"\n").replace(b"//", b" ")
+    del data
+    faces = numbers(faces, np.int64).reshape(-1, 6)
     if not (faces[:, 0::2] == faces[:, 1::2]).all():
         raise ValueError(f"{path}: a face with different position and normal indices")
-    return positions, normals, faces[:, 0::2] - 1
+    return positions, normals, (faces[:, 0::2] - 1).astype(np.uint32)
 
 
 def look_at(eye, center, up):
@@ -467,6 +468,11 @@ def orbit_part(bench, args, models, display, mgl_way):
                    "setup": med(r[2]["setup"] for r in rs), "first": med(r[2]["first"] for r in rs)}
                for p, rs in results.items()}
         rows.append((name, triangles, glb.stat().st_size, frames, fig))
+        if len(rows) == 1:
+            devices = {p: rs[0][2]["device"] for p, rs in results.items()}
+            if "vtk" in results:
+                devices["vtk"] = f"VTK {results['vtk'][0][2]['vtk']}, GL on {devices['vtk']}"
+            print("  devices: " + "; ".join(f"{p} {d}" for p, d in devices.items()))
         print(f"\n  {name}: {triangles} triangles (GLB {glb.stat().st_size >> 10} KiB), {frames} timed frames "
               f"after {args.warmup} warm-up frames, medians of {args.runs} runs (peers rotating); "
               f"load average {os.getloadavg()[0]:.2f}")
@@ -523,7 +529,7 @@ def main():
     for tool in ("assimp", "Xvfb", "/usr/bin/time", args.binary):
         if not shutil.which(tool):
             sys.exit(f"python_bench: {tool} not found")
-    if not list(pathlib.Path(args.module_dir).glob("vkphong*.so")):
+    if not list(pathlib.Path(args.module_dir).glob("vkphong*")):
         sys.exit(f"python_bench: no vkphong module in {args.module_dir} "
                  f"(cmake --build build --target vkphong_python)")
     if args.keep:
