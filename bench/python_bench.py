@@ -427,6 +427,10 @@ def batch_part(bench, args):
     print(f"  {'Python, first frames() call to last frame':44} {p_loop:8.3f} {frames / p_loop:9.1f}")
     print(f"  Python process before the loop (medians): import {p_import * 1e3:.0f} ms, Renderer() "
           f"{p_renderer * 1e3:.0f} ms, load {p_load * 1e3:.1f} ms")
+    print("  every run, seconds: CLI whole " + " ".join(f"{r[0]:.3f}" for r in cli_runs)
+          + "; Python whole " + " ".join(f"{r[0]:.3f}" for r in py_runs)
+          + "; CLI frames phase " + " ".join(f"{r[2]['frames']:.3f}" for r in cli_runs)
+          + "; Python loop " + " ".join(f"{r[2]['loop']:.3f}" for r in py_runs))
     print(f"  ratio Python / CLI frames/s, whole process against whole process: {c_wall / p_wall:.2f}x "
           f"(target >= 0.9x)")
     print(f"  ratio Python / CLI frames/s, loop against the CLI's frames phase:  {c_loop / p_loop:.2f}x")
@@ -482,6 +486,8 @@ def orbit_part(bench, args, models, display, mgl_way):
             f = fig[p]
             print(f"  {p:10} {f['fps']:9.1f} {1e3 / f['fps']:9.1f} {f['peak']:7.1f} MiB {f['setup'] * 1e3:5.0f} ms "
                   f"{f['first'] * 1e3:6.0f} ms {f['wall']:7.2f}s")
+        print("  every run, frames/s: " + "; ".join(p + " " + " ".join(f"{r[2]['fps']:.1f}" for r in rs)
+                                                 for p, rs in results.items()))
         v = fig["vkphong"]
         for p in peers[1:]:
             print(f"  vkphong / {p}: frames/s {v['fps'] / fig[p]['fps']:.2f}x"
@@ -520,6 +526,15 @@ def main():
     args = ap.parse_args()
     if args.child:
         return child_main(args.child)
+    try:
+        import numpy  # noqa: F401 (Debian's python3-numpy, python3-vtk9, python3-moderngl)
+        import vtk  # noqa: F401
+    except ImportError as e:
+        system = "/usr/bin/python3"
+        if os.path.realpath(sys.executable) != os.path.realpath(system) and os.access(system, os.X_OK):
+            print(f"python_bench: {sys.executable} has no {e.name}: running again under {system}", flush=True)
+            os.execv(system, [system, str(pathlib.Path(__file__).resolve()), *sys.argv[1:]])
+        sys.exit(f"python_bench: {e} (Debian's python3-numpy and python3-vtk9 are needed)")
     if args.quick:
         args.frames, args.large_frames, args.warmup, args.runs = 24, 6, 2, 1
     if args.frames < 1 or args.large_frames < 1 or args.warmup < 1 or args.runs < 1:
