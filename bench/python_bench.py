@@ -28,20 +28,25 @@ All render on llvmpipe/lavapipe with LP_NUM_THREADS=--threads (default 2), print
 --keep DIR saves the first frame of each peer (and of the batch) there as PNG, to look at.
 --quick: few frames and one run, a smoke test of the whole command.
 """
-import argparse
 import hashlib
 import json
 import math
 import os
 import pathlib
-import shutil
-import statistics
 import struct
-import subprocess
 import sys
-import tempfile
 import time
 import zlib
+
+# A child (one peer's process, `python_bench.py --child SPEC`) imports no more than a user's
+# script would (these cost about 20 ms of a process's start here); the parent imports the rest.
+CHILD = __name__ == "__main__" and len(sys.argv) == 3 and sys.argv[1] == "--child"
+if not CHILD:
+    import argparse
+    import shutil
+    import statistics
+    import subprocess
+    import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCENE = ROOT / "assets" / "scenes" / "robot_arm.json"
@@ -81,6 +86,8 @@ def write_png(path, rgba):
 def child_frames(spec):
     """The batch through the module: r.frames over the sweep, every frame held, then dropped."""
     t_start = time.perf_counter()
+    import numpy  # noqa: F401 (as a user's script would, before its first array)
+    t_numpy = time.perf_counter()
     sys.path.insert(0, spec["module_dir"])
     import vkphong
     t_import = time.perf_counter()
@@ -101,7 +108,7 @@ def child_frames(spec):
     t1 = time.perf_counter()
     if first is not None:
         write_png(spec["keep"], first)
-    return {"frames": count, "loop": t1 - t0, "import": t_import - t_start, "renderer": t_renderer - t_import,
+    return {"frames": count, "loop": t1 - t0, "numpy": t_numpy - t_start, "import": t_import - t_numpy, "renderer": t_renderer - t_import,
             "load": t_load - t_renderer, "hashes": hashes, "device": r.device_name, "driver": r.driver}
 
 
@@ -126,6 +133,7 @@ def timed_loop(draw, frames, warmup, keep):
 def child_vkphong_orbit(spec):
     t_start = time.perf_counter()
     sys.path.insert(0, spec["module_dir"])
+    import numpy  # noqa: F401
     import vkphong
     r = vkphong.Renderer(SIZE, SIZE)
     scene = vkphong.load(spec["model"])
@@ -335,14 +343,14 @@ class Bench:
         self.env = env
         self.serial = 0
 
-    def run(self, cmd, env=None, stdout=subprocess.DEVNULL):
+    def run(self, cmd, env=None, stdout=None):
         """One process under GNU time: (wall seconds spawn to exit, peak RSS MiB, stderr text). The
         peak is time's %M (the child's own), not this process's wait4 of it."""
         usage = self.work / "time.txt"
         with tempfile.TemporaryFile() as err:
             start = time.perf_counter()
             proc = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", str(usage), *map(str, cmd)],
-                                  env=env or self.env, stdout=stdout, stderr=err)
+                                  env=env or self.env, stdout=stdout or subprocess.DEVNULL, stderr=err)
             wall = time.perf_counter() - start
             err.seek(0)
             text = err.read().decode(errors="replace")
@@ -416,7 +424,8 @@ def batch_part(bench, args):
     c_loop = med(r[2]["frames"] for r in cli_runs)
     p_wall, p_peak = med(r[0] for r in py_runs), med(r[1] for r in py_runs)
     p_loop = med(r[2]["loop"] for r in py_runs)
-    p_import, p_renderer, p_load = (med(r[2][k] for r in py_runs) for k in ("import", "renderer", "load"))
+    p_numpy, p_import, p_renderer, p_load = (med(r[2][k] for r in py_runs)
+                                             for k in ("numpy", "import", "renderer", "load"))
     print(f"\n  {frames} frames, medians of {args.runs} alternating runs after one warm-up each; "
           f"load average {os.getloadavg()[0]:.2f}")
     print(f"  {'':44} {'seconds':>8} {'frames/s':>9} {'peak RSS':>10}")
@@ -425,7 +434,8 @@ def batch_part(bench, args):
     print(f"  {'Python r.frames, whole process':44} {p_wall:8.3f} {frames / p_wall:9.1f} {p_peak:6.1f} MiB")
     print(f"  {'CLI batch, --timings frames phase':44} {c_loop:8.3f} {frames / c_loop:9.1f}")
     print(f"  {'Python, first frames() call to last frame':44} {p_loop:8.3f} {frames / p_loop:9.1f}")
-    print(f"  Python process before the loop (medians): import {p_import * 1e3:.0f} ms, Renderer() "
+    print(f"  Python process before the loop (medians): import numpy {p_numpy * 1e3:.0f} ms, import vkphong "
+          f"{p_import * 1e3:.0f} ms, Renderer() "
           f"{p_renderer * 1e3:.0f} ms, load {p_load * 1e3:.1f} ms")
     print("  every run, seconds: CLI whole " + " ".join(f"{r[0]:.3f}" for r in cli_runs)
           + "; Python whole " + " ".join(f"{r[0]:.3f}" for r in py_runs)
@@ -522,10 +532,7 @@ def main():
     ap.add_argument("--module-dir", default=str(ROOT / "build" / "python"), help="where vkphong*.so is")
     ap.add_argument("--quick", action="store_true", help="a smoke run: 24 frames, 6 of the large orbit, 1 run")
     ap.add_argument("--keep", help="save the first frame of each peer in this folder as PNG")
-    ap.add_argument("--child", help=argparse.SUPPRESS)
     args = ap.parse_args()
-    if args.child:
-        return child_main(args.child)
     try:
         import numpy  # noqa: F401 (Debian's python3-numpy, python3-vtk9, python3-moderngl)
         import vtk  # noqa: F401
@@ -584,4 +591,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    child_main(sys.argv[2]) if CHILD else main()
