@@ -28,6 +28,7 @@ All render on llvmpipe/lavapipe with LP_NUM_THREADS=--threads (default 2), print
 --keep DIR saves the first frame of each peer (and of the batch) there as PNG, to look at.
 --quick: few frames and one run, a smoke test of the whole command.
 """
+import contextlib
 import hashlib
 import json
 import math
@@ -44,6 +45,7 @@ CHILD = __name__ == "__main__" and len(sys.argv) == 3 and sys.argv[1] == "--chil
 if not CHILD:
     import argparse
     import shutil
+    import signal
     import statistics
     import subprocess
     import tempfile
@@ -349,8 +351,11 @@ class Bench:
         usage = self.work / "time.txt"
         with tempfile.TemporaryFile() as err:
             start = time.perf_counter()
-            proc = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", str(usage), *map(str, cmd)],
-                                  env=env or self.env, stdout=stdout or subprocess.DEVNULL, stderr=err)
+            proc = subprocess.Popen(["/usr/bin/time", "-f", "%M", "-o", str(usage), *map(str, cmd)],
+                                    env=env or self.env, stdout=stdout or subprocess.DEVNULL, stderr=err,
+                                    start_new_session=True)
+            with killed_on_exit(proc):
+                proc.wait()
             wall = time.perf_counter() - start
             err.seek(0)
             text = err.read().decode(errors="replace")
@@ -380,7 +385,8 @@ class Bench:
         cmd = [self.args.binary, "capture", SCENE, "--sweep", f"theta=-180:180:{frames}", "--width", SIZE,
                "--height", SIZE, "-o", "-", "--progress", "none"]
         out, size = {}, SIZE * SIZE * 4
-        with subprocess.Popen([str(c) for c in cmd], env=self.env, stdout=subprocess.PIPE) as proc:
+        with subprocess.Popen([str(c) for c in cmd], env=self.env, stdout=subprocess.PIPE,
+                              start_new_session=True) as proc, killed_on_exit(proc):
             for k in range(frames):
                 data = proc.stdout.read(size)
                 if len(data) != size:
@@ -390,6 +396,21 @@ class Bench:
         if proc.returncode != 0:
             raise RuntimeError(f"{' '.join(map(str, cmd))} failed ({proc.returncode})")
         return out
+
+
+@contextlib.contextmanager
+def killed_on_exit(proc):
+    """Kills the process group of proc (GNU time and the peer under it) when the block is left
+    by an exception (^C, SIGTERM, an error), so no peer outlives the bench."""
+    try:
+        yield proc
+    except BaseException:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait()
+        raise
 
 
 def med(values):
@@ -557,6 +578,7 @@ def main():
     if args.keep:
         os.makedirs(args.keep, exist_ok=True)
 
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # the cleanup below runs on SIGTERM too
     work = pathlib.Path(tempfile.mkdtemp(prefix="vkphong-python-bench-"))
     xvfb = None
     try:
