@@ -554,15 +554,14 @@ def main():
     ap.add_argument("--quick", action="store_true", help="a smoke run: 24 frames, 6 of the large orbit, 1 run")
     ap.add_argument("--keep", help="save the first frame of each peer in this folder as PNG")
     args = ap.parse_args()
-    try:
-        import numpy  # noqa: F401 (Debian's python3-numpy, python3-vtk9, python3-moderngl)
-        import vtk  # noqa: F401
-    except ImportError as e:
+    import importlib.util
+    missing = next((name for name in ("numpy", "vtk") if importlib.util.find_spec(name) is None), None)
+    if missing:  # Debian's python3-numpy and python3-vtk9 are in /usr/bin/python3 (moderngl: a peer if present)
         system = "/usr/bin/python3"
         if os.path.realpath(sys.executable) != os.path.realpath(system) and os.access(system, os.X_OK):
-            print(f"python_bench: {sys.executable} has no {e.name}: running again under {system}", flush=True)
+            print(f"python_bench: {sys.executable} has no {missing}: running again under {system}", flush=True)
             os.execv(system, [system, str(pathlib.Path(__file__).resolve()), *sys.argv[1:]])
-        sys.exit(f"python_bench: {e} (Debian's python3-numpy and python3-vtk9 are needed)")
+        sys.exit(f"python_bench: no {missing} module (Debian's python3-numpy and python3-vtk9 are needed)")
     if args.quick:
         args.frames, args.large_frames, args.warmup, args.runs = 24, 6, 2, 1
     if args.frames < 1 or args.large_frames < 1 or args.warmup < 1 or args.runs < 1:
