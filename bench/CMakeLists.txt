@@ -31,3 +31,11 @@ add_custom_target(batch_bench
   DEPENDS vkphong
   USES_TERMINAL
   COMMENT "bench/batch_bench.py: a batch in one process against one process per frame")
+# The Python module against the CLI batch, VTK and moderngl (docs/python.md): Debian's
+# /usr/bin/python3, where python3-vtk9 and python3-moderngl are (install-deps.sh --python-bench).
+add_custom_target(python_bench
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_bench.py --binary $<TARGET_FILE:vkphong>
+          --module-dir $<TARGET_FILE_DIR:vkphong_python>
+  DEPENDS vkphong vkphong_python
+  USES_TERMINAL
+  COMMENT "bench/python_bench.py: the Python module against the CLI batch, VTK and moderngl")
