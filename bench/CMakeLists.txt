@@ -31,3 +31,15 @@ add_custom_target(batch_bench
   DEPENDS vkphong
   USES_TERMINAL
   COMMENT "bench/batch_bench.py: a batch in one process against one process per frame")
+# bench/scale_bench.py's OSMesa side: a scene file drawn by tests/glref's fixed-function GL.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_executable(scale_gl scale_gl.cpp ${CMAKE_SOURCE_DIR}/tests/glref/gl_reference.cpp)
+target_include_directories(scale_gl PRIVATE ${CMAKE_SOURCE_DIR}/tests/glref)
+target_link_libraries(scale_gl PRIVATE vkphong_scenefile vkphong_image PkgConfig::OSMESA vkphong_warnings)
+# Generated grids, a chain and random trees: vkphong capture against scale_gl, the viewer, vkcube.
+add_custom_target(scale_bench
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale_bench.py --binary $<TARGET_FILE:vkphong>
+          --gl $<TARGET_FILE:scale_gl>
+  DEPENDS vkphong scale_gl
+  USES_TERMINAL
+  COMMENT "bench/scale_bench.py: vkphong capture against OSMesa at scale")
