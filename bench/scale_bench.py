@@ -239,7 +239,8 @@ def parse_args():
     ap.add_argument("--threads", default="2", help="LP_NUM_THREADS for every process")
     ap.add_argument("--keep", help="keep the first image of each tool and scene in this folder")
     args = ap.parse_args()
-    args.runs = args.runs or (3 if args.quick else 5)
+    if args.runs is None:
+        args.runs = 3 if args.quick else 5
     if args.runs < 1:
         fail("--runs must be at least 1")
     for what, path in (("--binary", args.binary), ("--baseline", args.baseline), ("--gl", args.gl)):
