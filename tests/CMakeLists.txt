@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Every test runs on lavapipe with the validation layer on (any message fails it).
-# The loader wants a private XDG_RUNTIME_DIR (PITFALLS.md).
+# The loader wants a private XDG_RUNTIME_DIR (PITFALLS.md). XDG_CACHE_HOME: the tests'
+# pipeline caches (vkphong's and Mesa's shader cache) stay in the build tree, not ~/.cache.
 set(VKPHONG_TEST_XDG ${CMAKE_BINARY_DIR}/test-xdg)
 file(MAKE_DIRECTORY ${VKPHONG_TEST_XDG})
 file(CHMOD ${VKPHONG_TEST_XDG} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
@@ -10,6 +11,7 @@ set(VKPHONG_TEST_ENV
   "VKPHONG_VALIDATION=1"
   "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
   "XDG_RUNTIME_DIR=${VKPHONG_TEST_XDG}"
+  "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache"
   "LP_NUM_THREADS=1")
 
 # A gtest binary that runs build/vkphong as outside tools do (tests/cli, tests/viewer).

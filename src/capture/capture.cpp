@@ -11,6 +11,7 @@
 
 #include "gpu/device.h"
 #include "gpu/instance.h"
+#include "gpu/pipeline_cache_file.h"
 #include "render/capture.h"
 #include "render/frame.h"
 #include "image/png_file.h"
@@ -70,6 +71,8 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
 
     capture.render(renderer, job.frame.draws, job.frame.uniforms);
     timer.mark("render");
+    renderer.savePipelineCache();  // the frame's pipelines are built now
+    timer.mark("cache");
     const std::span<const uint8_t> pixels = capture.readback(renderer);
     timer.mark("readback");
     const std::vector<image::PngText> metadata =
@@ -106,6 +109,7 @@ int runCapture(const CaptureOptions& options) {
         render::prepareFrame(posed.scene, posed.pose, float(ro.width) / float(ro.height), shading);
     render::RendererConfig config = captureRendererConfig(ro, posed.scene);
     config.instruments = options.instruments.requested();
+    config.pipelineCacheFolder = gpu::pipelineCacheFolder(gpu::cacheEnvironment());
     if (config.instruments) checkIdCapacity(frame.draws.size());
     const bool printing = pixel && pixelPrintfWanted(config, ro);
     // Every input is read now (imports, buffers, images, shader includes): none may be

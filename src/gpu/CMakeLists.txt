@@ -1,6 +1,7 @@
 # Headers: public in include/ (as "lib/x.h"), internal beside their .cpp (relative to this folder).
 # vkphong_gpu: Vulkan objects (instance, device, memory, buffers, images, shader modules,
-# pipelines, descriptors, commands). Never sees scenes, GLFW or glslang (src/glsl compiles).
+# pipelines and their cache on disk, descriptors, commands). Never sees scenes, GLFW or
+# glslang (src/glsl compiles).
 add_library(vkphong_gpu STATIC
   check.cpp
   instance.cpp
@@ -11,6 +12,8 @@ add_library(vkphong_gpu STATIC
   image.cpp
   shader.cpp
   pipeline.cpp
+  pipeline_cache.cpp
+  pipeline_cache_file.cpp
   descriptors.cpp
   commands.cpp
   texture_upload.cpp)

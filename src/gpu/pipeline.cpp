@@ -150,7 +150,7 @@ UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc) {
     info.pDynamicState = &dynamic;
     info.layout = desc.layout;
     VkPipeline pipeline;
-    VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    VK_CHECK(vkCreateGraphicsPipelines(device, desc.cache, 1, &info, nullptr, &pipeline));
     return UniquePipeline(device, pipeline);
 }
 

@@ -20,6 +20,7 @@ add_library(vkphong_render STATIC
   shader_check.cpp
   shader_interface_table.cpp
   screen_pass.cpp
+  shader_hash.cpp
   user_set.cpp)
 target_include_directories(vkphong_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkphong_render

@@ -22,6 +22,7 @@
 #include "phong_lit_textured.vert.h"
 #include "phong_lit_textured_colored.frag.h"
 #include "phong_lit_textured_colored.vert.h"
+#include "screen.vert.h"
 
 #include <algorithm>
 #include <array>
@@ -68,5 +69,15 @@ ShaderWords leanBuiltinPair(bool gouraud, bool textured, bool colored) {
 ShaderWords instrumentPair() { return pair(phong_lit_textured_colored_vert_spv, phong_instruments_frag_spv); }
 
 ShaderWords probePair() { return pair(phong_vert_spv, phong_probe_frag_spv); }
+
+std::vector<std::span<const uint32_t>> builtinStages() {
+    std::vector<std::span<const uint32_t>> stages{screen_vert_spv};
+    for (const ShaderWords pair : {instrumentPair(), probePair()}) stages.insert(stages.end(), {pair.vertex, pair.fragment});
+    for (int i = 0; i < 8; ++i) {
+        const ShaderWords lean = leanBuiltinPair(i & 4, i & 2, i & 1);
+        stages.insert(stages.end(), {lean.vertex, lean.fragment});
+    }
+    return stages;
+}
 
 }  // namespace vkphong::render

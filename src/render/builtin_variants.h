@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace vkphong::render {
 
@@ -29,5 +30,9 @@ ShaderWords leanBuiltinPair(bool gouraud, bool textured, bool colored);
 // phong.frag recording one pixel's terms (render/instruments.h).
 ShaderWords instrumentPair();
 ShaderWords probePair();
+
+// Every built-in stage a renderer may build a pipeline from besides its configured pair:
+// the lean pairs, the instruments' and shaders/screen.vert (the pipeline cache's key).
+std::vector<std::span<const uint32_t>> builtinStages();
 
 }  // namespace vkphong::render

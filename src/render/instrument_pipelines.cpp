@@ -21,8 +21,9 @@ ProgramKey coverageKey(const ProgramKey& key) {
 
 }  // namespace
 
-InstrumentPipelines::InstrumentPipelines(VkDevice device, VkPipelineLayout layout, VkFormat depthFormat)
-    : device_(device), layout_(layout), depthFormat_(depthFormat) {
+InstrumentPipelines::InstrumentPipelines(VkDevice device, VkPipelineLayout layout, VkFormat depthFormat,
+                                         VkPipelineCache cache)
+    : device_(device), layout_(layout), depthFormat_(depthFormat), cache_(cache) {
     const ShaderWords ids = instrumentPair(), probe = probePair();
     ids_ = {gpu::makeShaderModule(device, ids.vertex), gpu::makeShaderModule(device, ids.fragment)};
     probe_ = {gpu::makeShaderModule(device, probe.vertex), gpu::makeShaderModule(device, probe.fragment)};
@@ -44,6 +45,7 @@ gpu::UniquePipeline InstrumentPipelines::build(Kind kind, const ProgramKey& key)
                            kind == Kind::Ids ? depthFormat_ : VK_FORMAT_UNDEFINED};
     desc.specialization = specialization(key);
     desc.topology = topologyOf(key.primitive);
+    desc.cache = cache_;
     return gpu::makeGraphicsPipeline(device_, desc);
 }
 

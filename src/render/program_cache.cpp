@@ -61,6 +61,7 @@ gpu::UniquePipeline ProgramCache::build(const Program& program, const ProgramKey
     desc.specialization = specialization(key);
     desc.topology = topologyOf(key.primitive);
     desc.blend = key.alphaMode == ALPHA_BLEND;
+    desc.cache = target_.cache;
     return gpu::makeGraphicsPipeline(device_, desc);
 }
 

@@ -1,11 +1,13 @@
 #include "render/renderer.h"
 
 #include "draw_order.h"
+#include "shader_hash.h"
 #include "shader_interface_table.h"
 
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/memory.h"
+#include "gpu/pipeline_cache_file.h"
 
 #include <algorithm>
 #include <array>
@@ -67,6 +69,11 @@ gpu::UniqueSampler makePostSampler(VkDevice device) {
     return gpu::makeSampler(device, info);
 }
 
+std::optional<std::filesystem::path> pipelineCacheFile(const gpu::Device& device, const RendererConfig& config) {
+    if (!config.pipelineCacheFolder) return std::nullopt;
+    return *config.pipelineCacheFolder / gpu::pipelineCacheFileName(device.properties(), shaderHash(config));
+}
+
 shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided, std::size_t index) {
     shader::DrawPush push{};
     push.drawIndex = uint32_t(index);
@@ -100,8 +107,10 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
     const VkPushConstantRange push{kPushStages, 0, kPushSize};
     pipelineLayout_ = gpu::makePipelineLayout(vk, setLayouts, {&push, 1});
 
-    programs_.emplace(vk, PipelineTarget{pipelineLayout_.get(), colorFormat_, depthFormat_, samples_}, config.shaders,
-                      config.leanBuiltins);
+    pipelineCache_.emplace(device, pipelineCacheFile(device, config));
+    const VkPipelineCache cache = pipelineCache_->get();
+    programs_.emplace(vk, PipelineTarget{pipelineLayout_.get(), colorFormat_, depthFormat_, samples_, cache},
+                      config.shaders, config.leanBuiltins);
 
     descriptorPool_ = gpu::makeDescriptorPool(vk, bindings, config.framesInFlight);
     for (uint32_t i = 0; i < config.framesInFlight; ++i)
@@ -112,7 +121,7 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
 
     noScene_ = config.noScene;
     if (noScene_ && !config.screenShader) throw std::logic_error("a renderer with no scene needs a screen shader");
-    if (config.screenShader) screen_.emplace(vk, pipelineLayout_.get(), colorFormat_, *config.screenShader);
+    if (config.screenShader) screen_.emplace(vk, pipelineLayout_.get(), colorFormat_, *config.screenShader, cache);
     if (post()) {
         postSampler_ = makePostSampler(vk);
         const std::vector<gpu::Binding> post = descriptorBindings(kPostSet);
@@ -120,7 +129,7 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
         postSet_ = gpu::allocateDescriptorSet(vk, postPool_.get(), postSetLayout_.get());
     }
     probe_ = gpu::Buffer(device, sizeof(shader::GpuProbe), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    if (config.instruments) instrumentPipelines_.emplace(vk, pipelineLayout_.get(), depthFormat_);
+    if (config.instruments) instrumentPipelines_.emplace(vk, pipelineLayout_.get(), depthFormat_, cache);
     createTargets();
     if (noScene_) writeDescriptors();  // no setScene to write the frame's
 }

@@ -9,10 +9,12 @@
 
 namespace vkphong::render {
 
-ScreenPass::ScreenPass(VkDevice device, VkPipelineLayout layout, VkFormat color, const std::vector<uint32_t>& fragment)
+ScreenPass::ScreenPass(VkDevice device, VkPipelineLayout layout, VkFormat color, const std::vector<uint32_t>& fragment,
+                       VkPipelineCache cache)
     : device_(device),
       layout_(layout),
       color_(color),
+      cache_(cache),
       vertex_(gpu::makeShaderModule(device, screen_vert_spv)),
       program_(build(fragment)) {}
 
@@ -24,6 +26,7 @@ ScreenPass::Program ScreenPass::build(const std::vector<uint32_t>& fragment) con
     desc.fragment = program.fragment.get();
     desc.layout = layout_;
     desc.colorFormat = color_;  // no depth attachment: every pixel is written once
+    desc.cache = cache_;
     program.pipeline = gpu::makeGraphicsPipeline(device_, desc);
     return program;
 }

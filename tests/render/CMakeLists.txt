@@ -34,7 +34,9 @@ add_executable(render_tests
   material_maps_test.cpp
   alpha_test.cpp
   mesh_tangents_test.cpp
-  instruments_test.cpp)
+  instruments_test.cpp
+  pipeline_cache_file_test.cpp
+  pipeline_cache_test.cpp)
 target_link_libraries(render_tests PRIVATE vkphong_render_internals)  # its internal headers
 target_link_libraries(render_tests PRIVATE vkphong_render vkphong_scenefile GTest::gtest PkgConfig::STB vkphong_warnings)
 target_compile_definitions(render_tests PRIVATE VKPHONG_SHADERS_DOC="${CMAKE_SOURCE_DIR}/docs/shaders.md"

@@ -30,6 +30,8 @@ struct PipelineDesc {
     // Blended over what is drawn: colour mixed by the fragment's alpha (src-alpha,
     // one-minus-src-alpha), the image's alpha kept, depth tested but not written.
     bool blend = false;
+    // The driver's cache to look the pipeline up in and add it to (pipeline_cache.h); none: no cache.
+    VkPipelineCache cache = VK_NULL_HANDLE;
 };
 
 UniquePipeline makeGraphicsPipeline(VkDevice device, const PipelineDesc& desc);

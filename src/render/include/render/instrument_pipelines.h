@@ -22,7 +22,9 @@ class InstrumentPipelines {
 public:
     enum class Kind { Ids, Probe };
 
-    InstrumentPipelines(VkDevice device, VkPipelineLayout layout, VkFormat depthFormat);
+    // `cache`: the renderer's pipeline cache (or none).
+    InstrumentPipelines(VkDevice device, VkPipelineLayout layout, VkFormat depthFormat,
+                        VkPipelineCache cache = VK_NULL_HANDLE);
 
     // Ids: the draw's maps, alpha mode and primitive matter (coverage); Probe: the whole key.
     VkPipeline pipeline(Kind kind, const ProgramKey& key);
@@ -36,6 +38,7 @@ private:
     VkDevice device_;
     VkPipelineLayout layout_;
     VkFormat depthFormat_;
+    VkPipelineCache cache_;
     Modules ids_, probe_;
     std::map<std::pair<Kind, ProgramKey>, gpu::UniquePipeline> pipelines_;
 };

@@ -58,6 +58,7 @@ struct PipelineTarget {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkFormat color = VK_FORMAT_UNDEFINED, depth = VK_FORMAT_UNDEFINED;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineCache cache = VK_NULL_HANDLE;  // the renderer's (gpu/pipeline_cache.h)
 };
 
 class ProgramCache {

@@ -16,10 +16,12 @@
 #include "gpu/device.h"
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
+#include "gpu/pipeline_cache.h"
 #include "scene/traverse.h"
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -56,6 +58,10 @@ struct RendererConfig {
     // The instruments (docs/instruments.md): after the scene, an ID and depth pass at one
     // sample per pixel into instrumentImage(), and recordProbe. The built-in shaders only.
     bool instruments = false;
+    // The folder of the pipeline cache's file (gpu/pipeline_cache_file.h; capture gives
+    // gpu::pipelineCacheFolder's), named by the device and shaderHash(config): read when
+    // the renderer is made, written by savePipelineCache. None: the cache is in memory only.
+    std::optional<std::filesystem::path> pipelineCacheFolder;
 };
 
 // The pixel the probe reports (0,0 top left) and what the instrument pass found there.
@@ -135,6 +141,12 @@ public:
     scene::ColorEncoding encoding() const { return encoding_; }
     VkExtent2D extent() const { return extent_; }
 
+    // Writes the pipeline cache's file once a frame's pipelines are built (they are built
+    // by the first record() that draws with them); whether it wrote. Never throws.
+    bool savePipelineCache() const { return pipelineCache_->save(); }
+    // Whether the pipeline cache began with the file's data.
+    bool pipelineCacheLoaded() const { return pipelineCache_->loaded(); }
+
 private:
     void createTargets();
     void writeDescriptors();
@@ -177,6 +189,7 @@ private:
     gpu::UniqueDescriptorSetLayout userSetLayout_;     // set kUserSet: Params and --texture images
     gpu::UniqueDescriptorSetLayout postSetLayout_;     // set kPostSet: the post pass's inputs
     gpu::UniquePipelineLayout pipelineLayout_;
+    std::optional<gpu::PipelineCache> pipelineCache_;  // what every pipeline below is built through
     std::optional<ProgramCache> programs_;  // the pipelines, specialised per frame and draw
     gpu::UniqueDescriptorPool descriptorPool_;
     std::vector<Slot> slots_;

@@ -13,8 +13,10 @@ namespace vkphong::render {
 
 class ScreenPass {
 public:
-    // `layout`: the renderer's pipeline layout (sets 0-3); `color`: the target's format.
-    ScreenPass(VkDevice device, VkPipelineLayout layout, VkFormat color, const std::vector<uint32_t>& fragment);
+    // `layout`: the renderer's pipeline layout (sets 0-3); `color`: the target's format;
+    // `cache`: the renderer's pipeline cache (or none).
+    ScreenPass(VkDevice device, VkPipelineLayout layout, VkFormat color, const std::vector<uint32_t>& fragment,
+               VkPipelineCache cache = VK_NULL_HANDLE);
 
     // Builds the new shader's pipeline first: if that throws, the old one stays.
     void setShader(const std::vector<uint32_t>& fragment);
@@ -33,6 +35,7 @@ private:
     VkDevice device_;
     VkPipelineLayout layout_;
     VkFormat color_;
+    VkPipelineCache cache_;
     gpu::UniqueShaderModule vertex_;
     Program program_;
 };

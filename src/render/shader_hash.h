@@ -1,0 +1,16 @@
+// The pipeline cache's key for a renderer's shaders (gpu/pipeline_cache_file.h names the
+// file by it): the SHA-256 of the SPIR-V of every stage the renderer may build a pipeline
+// from, so a renderer with other shaders (--vert, --frag, --post, another build's
+// built-in ones) reads and writes another file.
+#pragma once
+
+#include "render/renderer.h"
+
+#include <string>
+
+namespace vkphong::render {
+
+// Lowercase hex. The configured pair, the screen shader if any, and the built-in stages.
+std::string shaderHash(const RendererConfig& config);
+
+}  // namespace vkphong::render
