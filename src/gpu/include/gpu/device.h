@@ -63,6 +63,7 @@ public:
     VkQueue queue() const { return queue_; }
     uint32_t queueFamily() const { return queueFamily_; }
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
+    const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memory_; }
 
     // A memory type index allowed by `typeBits` with all `flags`; throws if none.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const;
