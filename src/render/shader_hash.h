@@ -1,7 +1,7 @@
 // The pipeline cache's key for a renderer's shaders (gpu/pipeline_cache_file.h names the
-// file by it): the SHA-256 of the SPIR-V of every stage the renderer may build a pipeline
-// from, so a renderer with other shaders (--vert, --frag, --post, another build's
-// built-in ones) reads and writes another file.
+// file by it): a 64-bit hash of the SPIR-V of every stage the renderer may build a
+// pipeline from, so a renderer with other shaders (--vert, --frag, --post, another
+// build's built-in ones) reads and writes another file.
 #pragma once
 
 #include "render/renderer.h"
@@ -10,7 +10,7 @@
 
 namespace vkphong::render {
 
-// Lowercase hex. The configured pair, the screen shader if any, and the built-in stages.
+// 16 lowercase hex digits. The configured pair, the screen shader if any, and the built-in stages.
 std::string shaderHash(const RendererConfig& config);
 
 }  // namespace vkphong::render
