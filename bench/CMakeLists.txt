@@ -51,3 +51,9 @@ add_custom_target(scale_bench
   DEPENDS vkphong scale_gl
   USES_TERMINAL
   COMMENT "bench/scale_bench.py: vkphong capture against OSMesa at scale")
+# One capture's start-up (cold and warm caches) against the OSMesa program drawing the same scene.
+add_custom_target(startup_bench
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/startup_bench.py --binary $<TARGET_FILE:vkphong>
+  DEPENDS vkphong
+  USES_TERMINAL
+  COMMENT "bench/startup_bench.py: a capture's start-up against OSMesa")
