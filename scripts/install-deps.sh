@@ -17,6 +17,7 @@ packages=(
   libglm-dev libglfw3-dev nlohmann-json3-dev libcli11-dev libstb-dev
   libpng-dev nettle-dev libimgui-dev libtinygltf-dev libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
+  libsimdjson-dev
   xvfb xauth xdotool
   assimp-utils assimp-testmodels
   slurm-wlm munge ffmpeg

@@ -49,8 +49,8 @@ std::size_t chosenAnimation(const Reader& spec, const std::vector<scene::Animati
     for (std::size_t i = 0; i < animations.size(); ++i) names += (i ? ", " : "") + std::to_string(i) + " " + import::inQuotes(animations[i].name);
     const std::string have = animations.empty() ? "the model has no animations"
                                                 : "the model has " + std::to_string(animations.size()) + ": " + names;
-    if (spec.json().is_number_unsigned()) {
-        const auto i = spec.json().get<std::size_t>();
+    if (spec.json().isUnsigned()) {
+        const std::size_t i = spec.json().unsignedNumber();
         if (i < animations.size()) return i;
         spec.fail("no animation " + std::to_string(i) + " (" + have + ")");
     }

@@ -3,7 +3,8 @@
 // with "FILE: PATH: what is wrong".
 #pragma once
 
-#include "import/json_parse.h"
+#include "json_value.h"
+
 #include "import/json_path.h"
 #include "scenefile/loader.h"
 
@@ -22,20 +23,6 @@
 
 namespace vkphong::scenefile {
 
-inline std::string describe(const import::Json& j) {
-    switch (j.type()) {
-    case import::Json::value_t::null: return "null";
-    case import::Json::value_t::object: return "an object";
-    case import::Json::value_t::array: return "an array of " + std::to_string(j.size());
-    case import::Json::value_t::string: return "a string";
-    case import::Json::value_t::boolean: return "a boolean";
-    case import::Json::value_t::number_integer:
-    case import::Json::value_t::number_unsigned:
-    case import::Json::value_t::number_float: return "a number";
-    default: return "binary data";
-    }
-}
-
 // The shortest text that reads back as x: 0.1f prints as "0.1".
 inline std::string shortest(float x) {
     std::array<char, 32> text{};
@@ -51,37 +38,64 @@ std::string joined(const Names& names) {
 }
 
 // One element of the document with the file name and its JSON path, for messages of the
-// form "FILE: PATH: what is wrong". Getters check the type and fail with the path.
+// form "FILE: PATH: what is wrong". Getters check the type and fail with the path. On
+// the fast document (json_value.h) a failure throws FastPathRefused instead: the load
+// reads the file again from nlohmann's document, whose Readers write the message.
+//
+// A Reader made from another (at, find, items, members) refers to it for its path,
+// which is made only when asked for: keep the one it came from alive while it is used.
 class Reader {
 public:
-    Reader(const import::Json& json, const std::string& file, import::JsonPath path)
-        : json_(&json), file_(&file), path_(std::move(path)) {}
+    // The document's root.
+    Reader(JsonValue json, const std::string& file) : json_(json), file_(&file) {}
 
-    const import::Json& json() const { return *json_; }
+    const JsonValue& json() const { return json_; }
     const std::string& file() const { return *file_; }
-    const import::JsonPath& path() const { return path_; }
+    // Made on first use from the parent's, and kept.
+    const import::JsonPath& path() const {
+        if (!path_) {
+            if (!parent_) path_.emplace();
+            else path_ = isIndex_ ? parent_->path().index(index_) : parent_->path().key(std::string(key_));
+        }
+        return *path_;
+    }
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw import::SceneError(*file_ + ": " + (path_.empty() ? "" : path_.text() + ": ") + what);
+        if (json_.fast()) throw FastPathRefused{};
+        throw import::SceneError(*file_ + ": " + (path().empty() ? "" : path().text() + ": ") + what);
     }
     [[noreturn]] void expected(const std::string& what) const {
-        fail("expected " + what + ", got " + describe(json()));
+        if (json_.fast()) throw FastPathRefused{};
+        fail("expected " + what + ", got " + json().describe());
     }
 
     // Checks that this is an object with no keys but `known` ones and comments.
     void fields(std::initializer_list<std::string_view> known) const {
         if (!json().is_object()) expected("an object");
-        for (auto it = json().begin(); it != json().end(); ++it) {
-            if (import::isComment(it.key()) || std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
-            member(it.key(), it.value()).fail("unknown field (known: " + joined(known) + ")");
-        }
+        json().eachMember([&](std::string_view key, JsonValue value) {
+            if (import::isComment(key) || std::find(known.begin(), known.end(), key) != known.end()) return;
+            Reader(value, *this, key).fail("unknown field (known: " + joined(known) + ")");
+        });
     }
 
     std::optional<Reader> find(std::string_view key) const {
         if (!json().is_object()) expected("an object");
-        const auto it = json().find(std::string(key));
-        if (it == json().end()) return std::nullopt;
-        return member(std::string(key), *it);
+        std::string_view stored;
+        JsonValue value = json_;
+        if (!json().member(key, stored, value)) return std::nullopt;
+        return Reader(value, *this, stored);
+    }
+
+    // find() of each of `keys`, in one pass over the object.
+    template <std::size_t N>
+    std::array<std::optional<Reader>, N> findEach(const std::string_view (&keys)[N]) const {
+        if (!json().is_object()) expected("an object");
+        std::array<std::optional<Reader>, N> found;
+        json().eachMember([&](std::string_view key, JsonValue value) {
+            for (std::size_t i = 0; i < N; ++i)
+                if (!found[i] && key == keys[i]) found[i] = Reader(value, *this, key);  // the first, as find() takes
+        });
+        return found;
     }
 
     Reader at(std::string_view key) const {
@@ -93,10 +107,19 @@ public:
     std::vector<std::pair<std::string, Reader>> members() const {
         if (!json().is_object()) expected("an object");
         std::vector<std::pair<std::string, Reader>> out;
-        for (auto it = json().begin(); it != json().end(); ++it) {
-            if (!import::isComment(it.key())) out.emplace_back(it.key(), member(it.key(), it.value()));
-        }
+        json().eachMember([&](std::string_view key, JsonValue value) {
+            if (!import::isComment(key)) out.emplace_back(std::string(key), Reader(value, *this, key));
+        });
         return out;
+    }
+
+    // The same, each passed to visit(key, reader) with no vector made.
+    template <typename Visit>
+    void eachMember(Visit visit) const {
+        if (!json().is_object()) expected("an object");
+        json().eachMember([&](std::string_view key, JsonValue value) {
+            if (!import::isComment(key)) visit(key, Reader(value, *this, key));
+        });
     }
 
     std::vector<Reader> items() const {
@@ -105,14 +128,31 @@ public:
     }
 
     // An array of exactly `count` elements, described as `what` ("numbers", "values").
-    std::vector<Reader> items(std::size_t count, const std::string& what) const {
-        if (!json().is_array() || json().size() != count) expected(std::to_string(count) + " " + what);
+    std::vector<Reader> items(std::size_t count, std::string_view what) const {
+        checkCount(count, what);
         return elements();
+    }
+
+    // The same, each passed to visit(reader), or visit(index, reader), with no vector made.
+    template <typename Visit>
+    void eachItem(Visit visit) const {
+        if (!json().is_array()) expected("an array");
+        std::size_t i = 0;
+        json().eachElement([&](JsonValue value) { visit(Reader(value, *this, i++)); });
+    }
+    template <typename Visit>
+    void eachItem(std::size_t count, std::string_view what, Visit visit) const {
+        checkCount(count, what);
+        std::size_t i = 0;
+        json().eachElement([&](JsonValue value) {
+            visit(i, Reader(value, *this, i));
+            ++i;
+        });
     }
 
     std::string string() const {
         if (!json().is_string()) expected("a string");
-        return json().get<std::string>();
+        return std::string(json().string());
     }
 
     // The string as one of `choices` (name, value); another one fails with
@@ -130,7 +170,7 @@ public:
 
     float number() const {
         if (!json().is_number()) expected("a number");
-        const double d = json().get<double>();
+        const double d = json().number();
         if (!std::isfinite(d)) fail("expected a finite number");
         if (std::abs(d) > std::numeric_limits<float>::max()) {
             fail("number " + json().dump() + " is too large for a float");
@@ -140,38 +180,47 @@ public:
 
     bool boolean() const {
         if (!json().is_boolean()) expected("true or false");
-        return json().get<bool>();
+        return json().boolean();
     }
 
     glm::vec3 vec3() const {
-        const std::vector<Reader> v = items(3, "numbers");
-        return {v[0].number(), v[1].number(), v[2].number()};
+        glm::vec3 v{};
+        eachItem(3, "numbers", [&v](std::size_t i, const Reader& x) { v[glm::length_t(i)] = x.number(); });
+        return v;
     }
 
     glm::vec3 colour() const {
-        for (const Reader& c : items(3, "numbers")) {
+        eachItem(3, "numbers", [](std::size_t, const Reader& c) {
             const float x = c.number();
             if (x < 0.0f || x > 1.0f) c.fail("colour component must be in [0, 1], got " + c.json().dump());
-        }
+        });
         return vec3();
     }
 
 private:
-    Reader member(const std::string& key, const import::Json& value) const {
-        return Reader(value, *file_, path_.key(key));
+    Reader(JsonValue json, const Reader& parent, std::string_view key)
+        : json_(json), file_(parent.file_), parent_(&parent), key_(key) {}
+    Reader(JsonValue json, const Reader& parent, std::size_t index)
+        : json_(json), file_(parent.file_), parent_(&parent), index_(index), isIndex_(true) {}
+
+    void checkCount(std::size_t count, std::string_view what) const {
+        if (!json().is_array() || json().size() != count) expected(std::to_string(count) + " " + std::string(what));
     }
 
     std::vector<Reader> elements() const {
         std::vector<Reader> out;
-        for (std::size_t i = 0; i < json().size(); ++i) {
-            out.emplace_back(json()[i], *file_, path_.index(i));
-        }
+        out.reserve(json().size());
+        json().eachElement([&](JsonValue value) { out.push_back(Reader(value, *this, out.size())); });
         return out;
     }
 
-    const import::Json* json_;
+    JsonValue json_;
     const std::string* file_;
-    import::JsonPath path_;
+    const Reader* parent_ = nullptr;  // the array or object this is in; none for the root
+    std::string_view key_;            // in the document: its name as a member
+    std::size_t index_ = 0;           // or its index as an element
+    bool isIndex_ = false;
+    mutable std::optional<import::JsonPath> path_;
 };
 
 // A material's fields ke, ka, kd, ks and shininess, each optional, into `m`.

@@ -23,9 +23,12 @@
 #include "animation_reader.h"
 #include "camera_reader.h"
 #include "light_reader.h"
+#include "fast_document.h"
 #include "import_reader.h"
 #include "json_reader.h"
+#include "two_parses.h"
 
+#include "io/huge_pages.h"
 #include "io/input_file.h"
 
 #include <algorithm>
@@ -50,8 +53,8 @@ public:
         scene_.file = origin;
     }
 
-    scene::Scene read(const import::Json& document) {
-        const Reader top(document, file_, {});
+    scene::Scene read(JsonValue document) {
+        const Reader top(document, file_);
         top.fields({"format", "color", "camera", "background", "lighting", "parameters", "materials", "animation", "root"});
         readFormat(top.at("format"));
         const Reader camera = top.at("camera");
@@ -69,7 +72,10 @@ public:
         return std::move(scene_);
     }
 
-    NodePaths takePaths() { return std::move(paths_); }
+    NodePaths takePaths() {
+        paths_.nameFileNodes();  // the nodes readNode read, by their place (readNode's paths)
+        return std::move(paths_);
+    }
 
 private:
     static void readFormat(const Reader& r) {
@@ -133,28 +139,27 @@ private:
     scene::Node readNode(const Reader& r, int depth) {
         if (depth > scene::kMaxNodeDepth) r.fail("nodes nested deeper than " + std::to_string(scene::kMaxNodeDepth));
         if (++counts_.nodes > limits_.nodes) r.fail("at most " + std::to_string(limits_.nodes) + " nodes are supported");
-        const bool imports = r.find("import").has_value();
-        if (imports) r.fields({"name", "transform", "geometry", "lights", "import", "joints", "materials", "animation"});
+        const auto [import, name, transform, geometry, lights, children] =
+            r.findEach({"import", "name", "transform", "geometry", "lights", "children"});
+        if (import) r.fields({"name", "transform", "geometry", "lights", "import", "joints", "materials", "animation"});
         else r.fields({"name", "transform", "geometry", "lights", "children"});
         scene::Node node;
-        paths_.set(treePath_, r.path());
-        if (auto n = r.find("name")) node.name = n->string();
-        if (auto t = r.find("transform")) node.transform = readTransform(*t);
-        if (auto g = r.find("geometry")) {
-            for (const Reader& item : g->items()) node.geometry.push_back(readGeometry(item));
-        }
-        if (auto lights = r.find("lights")) {
+        if (name) node.name = name->string();
+        if (transform) node.transform = readTransform(*transform);
+        if (geometry) geometry->eachItem([&](const Reader& item) { node.geometry.push_back(readGeometry(item)); });
+        if (lights) {
             for (const Reader& light : lights->items()) {
                 node.lights.push_back(readLight(light));
                 countLight(light);
             }
         }
-        if (imports) imports_.read(r, node, depth, treePath_, counts_);
-        if (auto c = r.find("children")) {
-            const std::vector<Reader> children = c->items();
-            for (std::size_t i = 0; i < children.size(); ++i) {
+        if (import) imports_.read(r, node, depth, treePath_, counts_);
+        if (children) {
+            const std::vector<Reader> items = children->items();
+            node.children.reserve(items.size());  // no moves of the nodes read so far
+            for (std::size_t i = 0; i < items.size(); ++i) {
                 treePath_.push_back(i);
-                node.children.push_back(readNode(children[i], depth + 1));
+                node.children.push_back(readNode(items[i], depth + 1));
                 treePath_.pop_back();
             }
         }
@@ -166,10 +171,11 @@ private:
             r.fail("at most " + std::to_string(limits_.geometry) + " geometry items are supported");
         }
         r.fields({"mesh", "material", "transform"});
+        const auto [mesh, material, transform] = r.findEach({"mesh", "material", "transform"});
         scene::Geometry g;
-        g.mesh = readMesh(r.at("mesh"));
-        g.material = readMaterialName(r.at("material"));
-        if (auto t = r.find("transform")) g.transform = readTransform(*t);
+        g.mesh = readMesh(mesh ? *mesh : r.at("mesh"));  // at() for its message
+        g.material = readMaterialName(material ? *material : r.at("material"));
+        if (transform) g.transform = readTransform(*transform);
         return g;
     }
 
@@ -232,20 +238,28 @@ private:
 
     scene::Transform readTransform(const Reader& r) const {
         scene::Transform t;
-        for (const Reader& op : r.items()) t.push_back(readOp(op));
+        if (r.json().is_array()) t.reserve(r.json().size());
+        r.eachItem([&](const Reader& op) { t.push_back(readOp(op)); });
         return t;
     }
 
     scene::TransformOp readOp(const Reader& r) const {
         if (!r.json().is_object()) r.expected("an object like {\"translate\": [x, y, z]}");
-        std::vector<std::string> keys;
-        for (const auto& [key, value] : r.members()) keys.push_back(key);
-        if (keys.size() != 1) {
+        std::size_t count = 0;
+        std::string_view kind;  // the document's
+        std::optional<Reader> only;
+        r.eachMember([&](std::string_view key, const Reader& value) {
+            ++count;
+            kind = key;
+            only = value;
+        });
+        if (count != 1) {
+            std::vector<std::string> keys;
+            for (const auto& [key, value] : r.members()) keys.push_back(key);
             r.fail("expected exactly one of translate, rotate, scale, matrix; got " +
                    (keys.empty() ? std::string("none") : joined(keys)));
         }
-        const std::string& kind = keys.front();
-        const Reader arg = r.at(kind);
+        const Reader& arg = *only;
         scene::TransformOp op;
         if (kind == "translate" || kind == "scale") {
             op.kind = kind == "translate" ? scene::TransformOp::Kind::Translate : scene::TransformOp::Kind::Scale;
@@ -254,8 +268,8 @@ private:
             readRotate(arg, op);
         } else if (kind == "matrix") {
             op.kind = scene::TransformOp::Kind::Matrix;
-            const std::vector<Reader> v = arg.items(16, "values (a column-major 4x4 matrix)");
-            for (std::size_t i = 0; i < 16; ++i) op.matrix[i] = readValue(v[i]);
+            arg.eachItem(16, "values (a column-major 4x4 matrix)",
+                         [&](std::size_t i, const Reader& v) { op.matrix[i] = readValue(v); });
         } else {
             arg.fail("unknown transform (expected translate, rotate, scale or matrix)");
         }
@@ -264,9 +278,10 @@ private:
 
     void readRotate(const Reader& r, scene::TransformOp& op) const {
         r.fields({"angle", "axis"});
+        const auto [angle, axisFound] = r.findEach({"angle", "axis"});
         op.kind = scene::TransformOp::Kind::Rotate;
-        op.angle = readValue(r.at("angle"));
-        const Reader axis = r.at("axis");
+        op.angle = readValue(angle ? *angle : r.at("angle"));  // at() for its message
+        const Reader axis = axisFound ? *axisFound : r.at("axis");
         op.vector = readValues3(axis);
         const bool literalZero = std::all_of(op.vector.begin(), op.vector.end(),
                                              [](const scene::Value& v) { return !v.parameter && v.number == 0.0f; });
@@ -274,8 +289,9 @@ private:
     }
 
     std::array<scene::Value, 3> readValues3(const Reader& r) const {
-        const std::vector<Reader> v = r.items(3, "values");
-        return {readValue(v[0]), readValue(v[1]), readValue(v[2])};
+        std::array<scene::Value, 3> v;
+        r.eachItem(3, "values", [&](std::size_t i, const Reader& x) { v[i] = readValue(x); });
+        return v;
     }
 
     // A number, or a parameter name optionally prefixed with "-".
@@ -302,33 +318,72 @@ private:
     LoadCounts counts_;                            // read so far, against limits_
     std::size_t sceneMaterials_ = 0;               // the scene's own; imported ones follow
     std::vector<std::size_t> treePath_;            // child indices down to the node being read
-    NodePaths paths_;                              // each node's JSON path, by treePath_
+    NodePaths paths_;                              // the imported nodes' JSON paths (the file's are by place)
     ModelImports imports_{scene_, paths_, folder_, limits_, [this](const Reader& t) { return readTransform(t); }};
 };
 
-// The scene file's text; a file that is not regular or too large is refused unread.
+// The scene file's text; a file that is not regular or too large is refused unread. As
+// io::readInputFile reads it, with room for kFastPadding bytes after it: the fast parse
+// then reads it where it is, not a copy.
 std::string readSceneFile(const std::filesystem::path& file) {
+    std::string text;
     try {
-        return io::readInputFile(file);
+        io::readInputFileInPieces(file, [&text](std::string_view piece, std::uint64_t size) {
+            if (text.empty()) {
+                text.reserve(std::size_t(size) + kFastPadding);
+                io::adviseHugePages(text.data(), text.capacity());
+            }
+            text.append(piece);
+        });
     } catch (const io::InputFileError& e) {
         throw import::SceneError(e.what());
     }
+    return text;
+}
+
+scene::Scene parseText(std::string_view json, bool padded, const std::filesystem::path& origin,
+                       const scene::Limits& limits, NodePaths* paths) {
+    if (std::optional<scene::Scene> scene = parseSceneFast(json, origin, limits, paths, padded)) return *std::move(scene);
+    return parseSceneChecked(json, origin, limits, paths);
 }
 
 }  // namespace
 
 scene::Scene loadScene(const std::filesystem::path& file, const scene::Limits& limits, NodePaths* paths) {
-    scene::Scene scene = parseScene(readSceneFile(file), file, limits, paths);
+    const std::string text = readSceneFile(file);
+    scene::Scene scene = parseText(text, text.capacity() - text.size() >= kFastPadding, file, limits, paths);
     scene.inputFiles.insert(scene.inputFiles.begin(), file);
     return scene;
 }
 
-scene::Scene parseScene(std::string_view json, const std::filesystem::path& origin, const scene::Limits& limits, NodePaths* paths) {
+// The fast parse refuses any problem (FastPathRefused from a Reader, or another error
+// the same reading would raise again): the nlohmann parse then reads the file again and
+// alone says what is wrong, so every message is the one it always was.
+std::optional<scene::Scene> parseSceneFast(std::string_view json, const std::filesystem::path& origin,
+                                           const scene::Limits& limits, NodePaths* paths, bool padded) {
+    const FastDocument document(json, padded);
+    if (!document.root()) return std::nullopt;
+    try {
+        SceneReader reader(origin, limits);
+        scene::Scene scene = reader.read(*document.root());
+        if (paths) *paths = reader.takePaths();
+        return scene;
+    } catch (...) {
+        return std::nullopt;
+    }
+}
+
+scene::Scene parseSceneChecked(std::string_view json, const std::filesystem::path& origin, const scene::Limits& limits,
+                               NodePaths* paths) {
     const import::Json document = import::parseJson(json, origin.string());
     SceneReader reader(origin, limits);
-    scene::Scene scene = reader.read(document);
+    scene::Scene scene = reader.read(JsonValue(document));
     if (paths) *paths = reader.takePaths();
     return scene;
+}
+
+scene::Scene parseScene(std::string_view json, const std::filesystem::path& origin, const scene::Limits& limits, NodePaths* paths) {
+    return parseText(json, false, origin, limits, paths);
 }
 
 std::optional<std::string> setParameter(const scene::Scene& scene, scene::Pose& pose, std::string_view name,

@@ -17,10 +17,13 @@ void nameEach(const std::vector<scene::Node>& nodes, TreePath& at, std::size_t& 
 
 }  // namespace
 
-const import::JsonPath& NodePaths::of(const TreePath& node) const {
-    static const import::JsonPath kNone;
-    const auto found = paths_.find(node);
-    return found == paths_.end() ? kNone : found->second;
+import::JsonPath NodePaths::of(const TreePath& node) const {
+    if (const auto found = paths_.find(node); found != paths_.end()) return found->second;
+    if (!fileNodes_) return {};
+    // As the loader reads them: the root, then each level's "children" array.
+    import::JsonPath path = import::JsonPath().key("root");
+    for (const std::size_t i : node) path = path.key("children").index(i);
+    return path;
 }
 
 void NodePaths::addImported(const TreePath& parent, const import::ImportedModel& model, const import::JsonPath& base, bool again) {

@@ -36,21 +36,11 @@ const char* keyOf(scene::TransformOp::Kind kind) {
     return "";
 }
 
-// An operation to blame: its JSON path and its own determinant.
+// An operation to blame: its index in its transform list and its own determinant.
 struct Culprit {
-    import::JsonPath path;
+    std::size_t op = 0;
     double determinant = 0.0;
 };
-
-// The first operation of `t` (at `path`, the transform list) that is singular by itself.
-std::optional<Culprit> firstSingular(const scene::Transform& t, const import::JsonPath& path, std::span<const float> parameters) {
-    for (std::size_t i = 0; i < t.size(); ++i) {
-        scene::MatrixStack alone;
-        scene::apply(scene::Transform{t[i]}, parameters, alone);
-        if (isSingular(alone.top())) return Culprit{path.index(i).key(keyOf(t[i].kind)), determinant3(alone.top())};
-    }
-    return std::nullopt;
-}
 
 // Walks the tree as traverse() does, keeping one stack, and collects the messages.
 class Check {
@@ -66,19 +56,19 @@ public:
 private:
     // True if some geometry at or below `node` is drawn flat. `blamed`: an edge above
     // is singular and has been (or will be) named for it.
+    // Paths are made for messages only: most nodes have none.
     bool visit(const scene::Node& node, bool blamed) {
         const std::size_t at = warnings_.size();
-        const import::JsonPath& path = paths_.of(at_);
-        const std::optional<Culprit> edge = firstSingular(node.transform, path.key("transform"), parameters_);
+        const std::optional<Culprit> edge = firstSingular(node.transform);
         stack_.push();
         scene::apply(node.transform, parameters_, stack_);
         bool flat = false, overflows = false;
         for (std::size_t i = 0; i < node.geometry.size(); ++i) {
-            flat = drawsFlat(node.geometry[i], path.key("geometry").index(i), blamed || edge) || flat;
+            flat = drawsFlat(node.geometry[i], i, blamed || edge) || flat;
             overflows = overflows || overflowsFloat(node.geometry[i]);
         }
         if (overflows) {
-            std::string where = file_ + ": " + path.text();
+            std::string where = file_ + ": " + paths_.of(at_).text();
             if (!node.name.empty()) where.append(" ").append(import::inQuotes(node.name));  // not " " + ...: GCC 12 warns falsely
             warnings_.push_back(where + ": its transform moves its geometry past the float range, or so far from the origin that "
                                 "float positions cannot resolve it: it cannot be drawn");
@@ -90,19 +80,33 @@ private:
         }
         stack_.pop();
         if (flat && edge) {  // before the messages from below it: file order
-            warnings_.insert(warnings_.begin() + std::ptrdiff_t(at), message(*edge, "geometry below is flat"));
+            warnings_.insert(warnings_.begin() + std::ptrdiff_t(at),
+                             message(paths_.of(at_).key("transform"), node.transform, *edge, "geometry below is flat"));
         }
         return flat;
     }
 
-    bool drawsFlat(const scene::Geometry& g, const import::JsonPath& path, bool blamed) {
+    // The first operation of `t` that is singular by itself.
+    std::optional<Culprit> firstSingular(const scene::Transform& t) {
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            alone_.loadIdentity();
+            one_.front() = t[i];
+            scene::apply(one_, parameters_, alone_);
+            if (isSingular(alone_.top())) return Culprit{i, determinant3(alone_.top())};
+        }
+        return std::nullopt;
+    }
+
+    // Geometry `index` of the node being visited.
+    bool drawsFlat(const scene::Geometry& g, std::size_t index, bool blamed) {
         stack_.push();
         scene::apply(g.transform, parameters_, stack_);
         const glm::mat4 model = stack_.top();
         stack_.pop();
         if (!isSingular(model)) return false;
-        if (auto own = firstSingular(g.transform, path.key("transform"), parameters_)) {
-            warnings_.push_back(message(*own, "this geometry is flat"));
+        const import::JsonPath path = paths_.of(at_).key("geometry").index(index);
+        if (auto own = firstSingular(g.transform)) {
+            warnings_.push_back(message(path.key("transform"), g.transform, *own, "this geometry is flat"));
         } else if (!blamed) {
             warnings_.push_back(file_ + ": " + path.text() + ": singular model matrix (determinant " +
                                 determinantText(determinant3(model)) + "): this geometry is flat");
@@ -155,9 +159,11 @@ private:
         return box;
     }
 
-    std::string message(const Culprit& c, const std::string& consequence) const {
-        return file_ + ": " + c.path.text() + ": singular transform (determinant " + determinantText(c.determinant) +
-               "): " + consequence;
+    // `list` is the path of the transform list `t` that holds the culprit.
+    std::string message(const import::JsonPath& list, const scene::Transform& t, const Culprit& c,
+                        const std::string& consequence) const {
+        return file_ + ": " + list.index(c.op).key(keyOf(t[c.op].kind)).text() + ": singular transform (determinant " +
+               determinantText(c.determinant) + "): " + consequence;
     }
 
     const scene::Scene& scene_;
@@ -167,6 +173,8 @@ private:
     std::span<const float> parameters_;
     std::vector<Box> boxes_;  // by mesh, made when first drawn
     scene::MatrixStack stack_;
+    scene::MatrixStack alone_;               // firstSingular's, for one operation
+    scene::Transform one_ = scene::Transform(1);  // and the operation
     std::vector<std::string> warnings_;
 };
 

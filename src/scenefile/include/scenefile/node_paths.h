@@ -17,9 +17,13 @@ using TreePath = std::vector<std::size_t>;  // child indices from the root: {} i
 class NodePaths {
 public:
     void set(const TreePath& node, import::JsonPath path) { paths_[node] = std::move(path); }
+    // The tree is a scene file's: a node not set names its place, root.children[1] for
+    // {1} (kept as a rule, not a path per node: a file may hold 100,000).
+    void nameFileNodes() { fileNodes_ = true; }
 
-    // The node's JSON path; the empty path for one no file names (a model's root).
-    const import::JsonPath& of(const TreePath& node) const;
+    // The node's JSON path (of a node in the tree); the empty path for one no file names
+    // (a model's root).
+    import::JsonPath of(const TreePath& node) const;
 
     // The nodes of `model`, placed under `parent` (the importing node, or the root of a
     // model given alone), as the import at `base` names them: base.nodes[N] by glTF
@@ -29,6 +33,7 @@ public:
 
 private:
     std::map<TreePath, import::JsonPath> paths_;
+    bool fileNodes_ = false;
 };
 
 }  // namespace vkphong::scenefile

@@ -1,0 +1,61 @@
+#include "fast_document.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace vkphong::scenefile {
+namespace {
+
+// What import::parseJson refuses in a document nlohmann parses (its DocumentCheck), on
+// simdjson's document: containers nested deeper than kMaxJsonDepth, and a key given
+// twice in one object, except comment keys and anything inside a comment's value.
+class Check {
+public:
+    bool accepts(simdjson::dom::element e, std::size_t level, bool ignored) {
+        if (e.is_array()) {
+            if (level >= import::kMaxJsonDepth) return false;
+            const simdjson::dom::array array = e.get_array().value_unsafe();  // held: see JsonValue::each
+            for (const simdjson::dom::element item : array)
+                if (!accepts(item, level + 1, ignored)) return false;
+            return true;
+        }
+        if (!e.is_object()) return true;
+        if (level >= import::kMaxJsonDepth) return false;
+        const simdjson::dom::object object = e.get_object().value_unsafe();
+        if (!ignored && repeatsAKey(object)) return false;
+        for (const simdjson::dom::key_value_pair m : object)
+            if (!accepts(m.value, level + 1, ignored || import::isComment(m.key))) return false;
+        return true;
+    }
+
+private:
+    // Short objects (a node's five keys) compare pairwise; long ones (a thousand
+    // materials) sort. `keys_` is reused, so no object allocates.
+    bool repeatsAKey(const simdjson::dom::object& object) {
+        keys_.clear();
+        for (const simdjson::dom::key_value_pair m : object)
+            if (!import::isComment(m.key)) keys_.push_back(m.key);
+        if (keys_.size() > kPairwise) {
+            std::sort(keys_.begin(), keys_.end());
+            return std::adjacent_find(keys_.begin(), keys_.end()) != keys_.end();
+        }
+        for (auto a = keys_.begin(); a != keys_.end(); ++a)
+            if (std::find(a + 1, keys_.end(), *a) != keys_.end()) return true;
+        return false;
+    }
+
+    static constexpr std::size_t kPairwise = 16;
+    std::vector<std::string_view> keys_;
+};
+
+}  // namespace
+
+FastDocument::FastDocument(std::string_view text, bool padded) {
+    // simdjson's own depth limit above the check's, so that the check alone decides.
+    if (parser_.allocate(text.size(), import::kMaxJsonDepth + 1) != simdjson::SUCCESS) return;
+    simdjson::dom::element root;
+    if (parser_.parse(text.data(), text.size(), !padded).get(root) != simdjson::SUCCESS) return;
+    if (Check().accepts(root, 0, false)) root_.emplace(root);
+}
+
+}  // namespace vkphong::scenefile
