@@ -1,6 +1,7 @@
 #include "fast_document.h"
 
 #include <algorithm>
+#include <array>
 #include <vector>
 
 namespace vkphong::scenefile {
@@ -29,18 +30,27 @@ public:
     }
 
 private:
-    // Short objects (a node's five keys) compare pairwise; long ones (a thousand
-    // materials) sort. `keys_` is reused, so no object allocates.
+    // Short objects (a node's five keys) compare pairwise in a local array; long ones (a
+    // thousand materials) sort in `keys_`, which is reused.
     bool repeatsAKey(const simdjson::dom::object& object) {
+        if (object.size() < 2) return false;
+        std::array<std::string_view, kPairwise> shortKeys;
+        std::size_t n = 0;
         keys_.clear();
-        for (const simdjson::dom::key_value_pair m : object)
-            if (!import::isComment(m.key)) keys_.push_back(m.key);
-        if (keys_.size() > kPairwise) {
+        for (const simdjson::dom::key_value_pair m : object) {
+            if (import::isComment(m.key)) continue;
+            if (n < kPairwise) shortKeys[n] = m.key;
+            else keys_.push_back(m.key);
+            ++n;
+        }
+        if (n > kPairwise) {
+            keys_.insert(keys_.end(), shortKeys.begin(), shortKeys.end());
             std::sort(keys_.begin(), keys_.end());
             return std::adjacent_find(keys_.begin(), keys_.end()) != keys_.end();
         }
-        for (auto a = keys_.begin(); a != keys_.end(); ++a)
-            if (std::find(a + 1, keys_.end(), *a) != keys_.end()) return true;
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = i + 1; j < n; ++j)
+                if (shortKeys[i] == shortKeys[j]) return true;
         return false;
     }
 
