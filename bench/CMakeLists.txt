@@ -57,3 +57,10 @@ add_custom_target(startup_bench
   DEPENDS vkphong
   USES_TERMINAL
   COMMENT "bench/startup_bench.py: a capture's start-up against OSMesa")
+# Scene loading in ms per MB against another build (capture's scene phase of generated
+# scenes): `cmake --build --preset bench --target load_bench`, or bench/load_bench.py --baseline OLD.
+add_custom_target(load_bench
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_bench.py --binary $<TARGET_FILE:vkphong>
+  DEPENDS vkphong
+  USES_TERMINAL
+  COMMENT "bench/load_bench.py: scene loading, ms per MB")
