@@ -527,20 +527,6 @@ def orbit_part(bench, args, models, display, mgl_way):
     return rows
 
 
-def start_xvfb():
-    for n in range(91, 100):
-        if not os.path.exists(f"/tmp/.X{n}-lock") and not os.path.exists(f"/tmp/.X11-unix/X{n}"):
-            xvfb = subprocess.Popen(["Xvfb", f":{n}", "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            for _ in range(100):
-                if os.path.exists(f"/tmp/.X11-unix/X{n}"):
-                    return xvfb, f":{n}"
-                time.sleep(0.05)
-            xvfb.kill()
-            xvfb.wait()
-    sys.exit("python_bench: could not start Xvfb on :91-:99")
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5, help="alternating runs of each peer (default 5)")
@@ -590,6 +576,7 @@ def main():
         print("\n2. an orbit of a glTF model: vkphong r.render in a loop against VTK"
               " (and moderngl when a context works)")
         models = make_models(work)
+        from model_bench import start_xvfb  # an Xvfb of its own on a free display :91-:99
         xvfb, display = start_xvfb()
         _, _, probe = bench.child("moderngl-probe", ways=["default", "egl"])
         _, _, probe_x = bench.child("moderngl-probe", env=dict(bench.env, DISPLAY=display), ways=["default"])

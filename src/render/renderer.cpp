@@ -72,6 +72,26 @@ shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided, std::size_t ind
     return push;
 }
 
+// What drawAll last set on the command buffer: each is set again only when a draw
+// changes it (most draws change none), so the driver is not asked to revalidate state
+// per draw.
+struct BoundState {
+    std::optional<ProgramKey> key;  // of the bound pipeline
+    std::optional<VkDescriptorSet> maps;
+    std::optional<VkFrontFace> front;
+    std::optional<VkCullModeFlags> cull;
+
+    void setWinding(VkCommandBuffer cmd, bool mirrored, bool twoSided) {
+        // A mirrored model matrix (det < 0) reverses the winding on screen.
+        const VkFrontFace f = mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+        const VkCullModeFlags c = twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+        if (front != f) vkCmdSetFrontFace(cmd, f);
+        if (cull != c) vkCmdSetCullMode(cmd, c);
+        front = f;
+        cull = c;
+    }
+};
+
 }  // namespace
 
 VkSampleCountFlagBits checkedSampleCount(const gpu::Device& device, uint32_t samples) {
@@ -247,9 +267,7 @@ uint64_t Renderer::primitiveCount(const scene::DrawList& draws) const {
     return count;
 }
 
-void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,
-                       const scene::DrawList& draws, FramePart part, DrawPass pass) {
-    bindFrameSets(cmd, slot);
+void Renderer::bindGeometry(VkCommandBuffer cmd) const {
     const VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
     const VkRect2D scissor = scissor_.value_or(VkRect2D{{0, 0}, extent_});
     vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -258,14 +276,15 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, scene_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
+}
+
+void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,
+                       const scene::DrawList& draws, FramePart part, DrawPass pass) {
+    bindFrameSets(cmd, slot);
+    bindGeometry(cmd);
 
     const ProgramKey frameKey = programKey(frame);
-    std::optional<ProgramKey> boundKey;  // of the bound pipeline: looked up only when it changes
-    std::optional<VkDescriptorSet> boundMaps;
-    // The winding and culling last set: set again only when a draw changes them (most
-    // draws do not), so the driver is not asked to revalidate state per draw.
-    std::optional<VkFrontFace> boundFront;
-    std::optional<VkCullModeFlags> boundCull;
+    BoundState bound;
     uint64_t next = 0;  // the list's primitives before this draw, in drawing order
     const auto blended = [&](const scene::Draw& d) { return scene_->material(d.material).alphaMode == ALPHA_BLEND; };
     const auto centre = [&](const scene::Draw& d) { return scene_->mesh(d.mesh).centre; };
@@ -284,26 +303,20 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
         key.alphaMode = scene_->material(draw.material).alphaMode;
         key.colored = mesh.colored;
         key.primitive = mesh.primitive;
-        if (boundKey != key) {
+        if (bound.key != key) {  // the pipeline is looked up only when the key changes
             const VkPipeline pipeline = pass.instrument ? instrumentPipelines_->pipeline(*pass.instrument, key)
                                                         : programs_->pipeline(key);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            boundKey = key;
+            bound.key = key;
         }
         // Draws without maps share the neutral set: fewer binds, as before the maps.
         const VkDescriptorSet maps = textures_->set(key.maps ? std::optional(draw.material) : std::nullopt);
-        if (boundMaps != maps) {
+        if (bound.maps != maps) {
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), kTextureSet, 1, &maps,
                                     0, nullptr);
-            boundMaps = maps;
+            bound.maps = maps;
         }
-        // A mirrored model matrix (det < 0) reverses the winding on screen.
-        const VkFrontFace front = draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-        const VkCullModeFlags cull = mesh.twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
-        if (boundFront != front) vkCmdSetFrontFace(cmd, front);
-        if (boundCull != cull) vkCmdSetCullMode(cmd, cull);
-        boundFront = front;
-        boundCull = cull;
+        bound.setWinding(cmd, draw.mirrored, mesh.twoSided);
         const shader::DrawPush push = pushFor(draw, mesh.twoSided, index);
         vkCmdPushConstants(cmd, pipelineLayout_.get(), kPushStages, 0, kPushSize, &push);
         const uint32_t n = mesh.perPrimitive;

@@ -162,6 +162,7 @@ private:
         std::optional<InstrumentPipelines::Kind> instrument;
         std::optional<std::size_t> only;
     };
+    void bindGeometry(VkCommandBuffer cmd) const;  // viewport, scissor, the vertex and index buffers
     void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws,
                  FramePart part, DrawPass pass = {});
     void createInstrumentTargets(const std::string& size);
