@@ -22,6 +22,17 @@ JOBS = [
 ROUNDS = 3  # each thread renders the job list three times over
 
 
+def start_and_join(work, count, errors):
+    """work(0) .. work(count - 1) on threads of their own, all finished; none raised."""
+    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(count)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+        assert not t.is_alive(), "a render thread did not finish in 120 s"
+    assert not errors, errors
+
+
 def render_jobs(vk, r, scenes, outputs=("color",)):
     out = []
     for _ in range(ROUNDS):
@@ -45,13 +56,7 @@ def run_threads(vk, scenes, count, outputs=("color",), make=None):
             barrier.abort()
 
     # daemon threads and a bounded join: a renderer that deadlocks fails the test, not the run
-    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(count)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join(timeout=120)
-        assert not t.is_alive(), "a render thread did not finish in 120 s"
-    assert not errors, errors
+    start_and_join(work, count, errors)
     return results
 
 
@@ -102,13 +107,7 @@ def test_two_threads_frames_equal_one(vk):
             errors.append(repr(e))
             barrier.abort()
 
-    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join(timeout=120)
-        assert not t.is_alive(), "a render thread did not finish in 120 s"
-    assert not errors, errors
+    start_and_join(work, 2, errors)
     for k in range(2):
         assert [f[0] for f in results[k]] == [f[0] for f in single] == list(range(24))
         for (i, v, got), (_, w, want) in zip(results[k], single):
@@ -139,13 +138,7 @@ def test_one_renderer_shared_by_two_threads(vk):
         except BaseException as e:  # noqa: B902
             errors.append(repr(e))
 
-    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join(timeout=120)
-        assert not t.is_alive(), "a render thread did not finish in 120 s"
-    assert not errors, errors
+    start_and_join(work, 2, errors)
     assert sum(len(r) for r in results) > 0, "every render was refused: %s" % refused[:3]
     for k in range(2):
         for j, got in results[k]:
