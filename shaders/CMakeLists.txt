@@ -7,30 +7,40 @@ vkphong_compile_shader(INSTRUMENT_VIEW_FRAG ${CMAKE_CURRENT_SOURCE_DIR}/instrume
 
 # The lean built-in pairs (varyings.glsl): each without the varyings phong.frag does not
 # read for one interpolation mode ("lit": Phong and flat; "gouraud"), with or without
-# material maps ("textured") and with or without vertex colours ("colored").
+# material maps ("textured") and with or without vertex colours ("colored"). Without maps
+# there is also the vertex-fed pair ("fed", VERTEX_FED): its fragment shader reads no push
+# constant or storage buffer, the lit one taking the flat material (render/vertex_fed.h).
 # src/render/builtin_variants.cpp picks one per pipeline when both stages are built in.
 set(lean_headers)
+function(vkphong_lean_pair suffix defines)
+  foreach(stage vert frag)
+    vkphong_compile_shader_variant(header ${CMAKE_CURRENT_SOURCE_DIR}/phong.${stage}
+                                   phong_${suffix}.${stage} "${defines}")
+    list(APPEND lean_headers ${header})
+  endforeach()
+  set(lean_headers ${lean_headers} PARENT_SCOPE)
+endfunction()
 foreach(mode lit gouraud)
   foreach(textured 0 1)
     foreach(colored 0 1)
       if(mode STREQUAL "lit")
-        set(defines VARY_LIT=1 VARY_GOURAUD=0 VARY_MATERIAL=0)
+        set(defines VARY_LIT=1 VARY_GOURAUD=0)
       else()
         set(defines VARY_LIT=0 VARY_GOURAUD=1)
       endif()
       list(APPEND defines VARY_TEXCOORD=${textured} VARY_COLOR=${colored})
-      set(suffix ${mode})
+      set(textures "")
+      set(colors "")
       if(textured)
-        string(APPEND suffix _textured)
+        set(textures _textured)
       endif()
       if(colored)
-        string(APPEND suffix _colored)
+        set(colors _colored)
       endif()
-      foreach(stage vert frag)
-        vkphong_compile_shader_variant(header ${CMAKE_CURRENT_SOURCE_DIR}/phong.${stage}
-                                       phong_${suffix}.${stage} "${defines}")
-        list(APPEND lean_headers ${header})
-      endforeach()
+      vkphong_lean_pair(${mode}${textures}${colors} "${defines};VARY_MATERIAL=0")
+      if(NOT textured)
+        vkphong_lean_pair(${mode}_fed${colors} "${defines};VARY_MATERIAL=1;VERTEX_FED=1")
+      endif()
     endforeach()
   endforeach()
 endforeach()

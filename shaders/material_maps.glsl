@@ -11,6 +11,23 @@ bool hasMap(uint bit) {
     return (MAPS & bit) != 0u;
 }
 
+// The Blinn-Phong exponent with the width of the Beckmann distribution for glTF's
+// alpha = roughness^2 (import/gltf/gltf_material.cpp's shininessFor, at most 1000).
+float shininessForRoughness(float roughness) {
+    float alpha = roughness * roughness;
+    if (alpha <= 0.0) return 1000.0;
+    return clamp(2.0 / (alpha * alpha) - 2.0, 0.0, 1000.0);
+}
+
+#if defined(VERTEX_FED) && VERTEX_FED
+// A vertex-fed draw (varyings.glsl) has no maps: every factor is neutral, and nothing
+// here reads the MaterialMaps buffer or the push constants.
+vec4 baseColorTexel(vec2 uv0, vec2 uv1) { return vec4(1.0); }
+float occlusionFactor(vec2 uv0, vec2 uv1) { return 1.0; }
+vec3 emissiveTexel(vec2 uv0, vec2 uv1) { return vec3(1.0); }
+GpuMaterial withMetallicRoughness(GpuMaterial m, vec2 uv0, vec2 uv1) { return m; }
+vec3 normalMapped(vec3 N, vec4 tangent, vec2 uv0, vec2 uv1) { return N; }
+#else
 // `map` sampled at the uv of its texCoord set through its KHR_texture_transform (the
 // identity without one). The level of detail comes from the varyings' own derivatives
 // carried through the transform's linear part, not from derivatives of the transformed
@@ -44,14 +61,6 @@ vec3 emissiveTexel(vec2 uv0, vec2 uv1) {
     return sampleMap(emissiveTexture, materialMaps[draw.material].emissive, uv0, uv1).rgb;
 }
 
-// The Blinn-Phong exponent with the width of the Beckmann distribution for glTF's
-// alpha = roughness^2 (import/gltf/gltf_material.cpp's shininessFor, at most 1000).
-float shininessForRoughness(float roughness) {
-    float alpha = roughness * roughness;
-    if (alpha <= 0.0) return 1000.0;
-    return clamp(2.0 / (alpha * alpha) - 2.0, 0.0, 1000.0);
-}
-
 // kd, ks and n per texel, by the formulas the importer uses for the factors alone
 // (metallic m = factor * B, roughness r = factor * G): kd = base (1 - m / 2), ka = kd
 // where it follows kd, ks = mix(0.04, base, m), n from r.
@@ -67,15 +76,6 @@ GpuMaterial withMetallicRoughness(GpuMaterial m, vec2 uv0, vec2 uv1) {
     return m;
 }
 
-// The material a fragment sees, every map but the normal map applied: metallic-roughness,
-// then the vertex colour and base texel (kd, ka following it), occlusion (ka), emissive (ke).
-GpuMaterial mappedMaterial(GpuMaterial m, vec4 color, vec3 base, vec2 uv0, vec2 uv1) {
-    m = withTexel(withColor(withMetallicRoughness(m, uv0, uv1), color.rgb), base);
-    m.ka.rgb *= occlusionFactor(uv0, uv1);
-    m.ke.rgb *= emissiveTexel(uv0, uv1);
-    return m;
-}
-
 // N turned by the normal map: the texel's tangent-space normal (rgb * 2 - 1, xy times
 // the map's scale) in the frame T, B = cross(N, T) w (glTF's rule), N. T is the vertex's
 // tangent: the mesh's, or made from its UVs when it was uploaded (render/mesh_tangents.h);
@@ -88,6 +88,17 @@ vec3 normalMapped(vec3 N, vec4 tangent, vec2 uv0, vec2 uv1) {
     vec3 T = normalize(tangent.xyz - N * dot(N, tangent.xyz));
     vec3 B = cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);
     return normalize(T * t.x + B * t.y + N * t.z);
+}
+
+#endif  // VERTEX_FED
+
+// The material a fragment sees, every map but the normal map applied: metallic-roughness,
+// then the vertex colour and base texel (kd, ka following it), occlusion (ka), emissive (ke).
+GpuMaterial mappedMaterial(GpuMaterial m, vec4 color, vec3 base, vec2 uv0, vec2 uv1) {
+    m = withTexel(withColor(withMetallicRoughness(m, uv0, uv1), color.rgb), base);
+    m.ka.rgb *= occlusionFactor(uv0, uv1);
+    m.ke.rgb *= emissiveTexel(uv0, uv1);
+    return m;
 }
 
 #endif

@@ -1,5 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#if defined(VERTEX_FED) && VERTEX_FED
+#define VKPHONG_NO_DRAW_DATA 1  // shared.h: no push constants, no material buffers
+#endif
 #include "shared.h"
 #include "lighting.glsl"
 #include "unlit.glsl"
@@ -28,6 +31,9 @@ layout(location = 9) in vec4 vertexColor;
 #endif
 #if VARY_LIT && VARY_TEXCOORD
 layout(location = 11) in vec4 worldTangent;
+#endif
+#if VARY_LIT && VERTEX_FED
+layout(location = 12) flat in uint drawTwoSided;  // draw.twoSided, from the vertex shader
 #endif
 
 // The instrument pass (-DINSTRUMENTS=1) and the probe (-DPROBE=1) write the draw's index
@@ -62,12 +68,14 @@ vec3 gouraudLight(Surface s) {
 #if VARY_TEXCOORD
     I += gouraudTextured * (s.base.rgb - 1.0);  // untextured: base - 1.0 is zero
 #endif
+#if !VERTEX_FED
     if (hasMap(MAP_EMISSIVE | MAP_OCCLUSION)) {
         GpuMaterial m = withTexel(withColor(materials[draw.material], s.color.rgb), s.base.rgb);
         if (shows(TERM_EMISSIVE)) I += emissive(m) * (emissiveTexel(s.uv0, s.uv1) - 1.0);
         if (SHADING_MODE >= SHADING_AMBIENT && shows(TERM_AMBIENT))
             I += ambient(m, frame.ambient.rgb) * (occlusionFactor(s.uv0, s.uv1) - 1.0);
     }
+#endif
     return I;
 #else
     return vec3(0.0);  // a lean variant for the other modes: never reached
@@ -84,7 +92,11 @@ vec3 fragmentLight(Surface s) {
         vec3 face = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
         N = dot(face, N) < 0.0 ? -face : face;
     }
+#if VERTEX_FED
+    if (drawTwoSided != 0u) N = facingEye(N, V);
+#else
     if (draw.twoSided != 0u) N = facingEye(N, V);
+#endif
 #if VARY_TEXCOORD
     N = normalMapped(N, worldTangent, s.uv0, s.uv1);
 #endif
@@ -145,8 +157,10 @@ void main() {
     Surface s = surface();
     // Alpha: the material's times the texel's times the vertex's; Opaque ignores it.
     float alpha = 1.0;
+#if !VERTEX_FED  // opaque: the alpha is not read
     if (ALPHA_MODE != ALPHA_OPAQUE) alpha = materialMaps[draw.material].base.a * s.base.a * s.color.a;
     if (ALPHA_MODE == ALPHA_MASK && alpha < materialMaps[draw.material].factors.z) discard;
+#endif
 #if INSTRUMENTS || PROBE
     // A blended fragment of alpha 0 leaves the image as it was: it covers nothing.
     if (ALPHA_MODE == ALPHA_BLEND && alpha <= 0.0) discard;

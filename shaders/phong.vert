@@ -41,6 +41,9 @@ layout(location = 8) out vec3 gouraudTextured;
 // following it), a the alpha.
 layout(location = 9) out vec4 vertexColor;
 #endif
+#if VARY_LIT && VERTEX_FED
+layout(location = 12) flat out uint drawTwoSided;  // the fragment shader reads no push constant
+#endif
 #if VARY_LIT && VARY_TEXCOORD
 // The world tangent (xyz) and the bitangent's sign (w), mirrored models included; all 0
 // where the mesh has none and its UVs give none (the normal map then leaves N as it is).
@@ -57,6 +60,9 @@ void main() {
     worldNormal = normal;
 #if VARY_MATERIAL
     material = materials[draw.material];
+#endif
+#if VERTEX_FED
+    drawTwoSided = draw.twoSided;
 #endif
 #endif
 #if VARY_TEXCOORD

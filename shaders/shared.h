@@ -208,6 +208,10 @@ static_assert(offsetof(FrameUniforms, mouse) == offsetof(FrameUniforms, time) + 
 static_assert(sizeof(FrameUniforms) == 176 + 64 * VKPHONG_MAX_LIGHTS + 32);
 }  // namespace vkphong::shader
 #else
+// A vertex-fed fragment shader (varyings.glsl's VERTEX_FED) defines VKPHONG_NO_DRAW_DATA:
+// it declares neither the push constants nor the material buffers, so a read of them is
+// a compile error rather than a per-draw cost.
+#if !defined(VKPHONG_NO_DRAW_DATA)
 layout(push_constant, std430) uniform DrawPush {
     layout(offset = 0) mat4 model;
     layout(offset = 64) mat3 normalMatrix;
@@ -215,6 +219,7 @@ layout(push_constant, std430) uniform DrawPush {
     layout(offset = 116) uint twoSided;
     layout(offset = 120) uint drawIndex;
 } draw;
+#endif
 
 layout(constant_id = SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 layout(constant_id = SPEC_SHADING_MODE) const uint SHADING_MODE = SHADING_DIFFUSE;
@@ -230,6 +235,7 @@ layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
     FrameUniforms frame;
 };
 
+#if !defined(VKPHONG_NO_DRAW_DATA)
 layout(set = 0, binding = BINDING_MATERIALS, std430) readonly buffer Materials {
     GpuMaterial materials[];
 };
@@ -237,6 +243,7 @@ layout(set = 0, binding = BINDING_MATERIALS, std430) readonly buffer Materials {
 layout(set = 0, binding = BINDING_MATERIAL_MAPS, std430) readonly buffer MaterialMaps {
     GpuMaterialMaps materialMaps[];
 };
+#endif
 
 #if defined(PROBE) && PROBE
 layout(set = 0, binding = BINDING_PROBE, std430) buffer Probe {

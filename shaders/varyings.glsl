@@ -25,5 +25,19 @@
 #ifndef VARY_MATERIAL
 #define VARY_MATERIAL 1
 #endif
+// 1: the fragment shader reads no push constant and no storage buffer; what it needs of
+// the draw comes from the vertex shader (the flat material, drawTwoSided), so the host can
+// push to the vertex stage alone (render/vertex_fed.h: on lavapipe a fragment push, or a
+// storage buffer the fragment stage may read, rebuilds 33 KB of fragment state per draw).
+// Only for draws without maps and opaque: those read the MaterialMaps buffer.
+#ifndef VERTEX_FED
+#define VERTEX_FED 0
+#endif
+#if VERTEX_FED && VARY_LIT && !VARY_MATERIAL
+#error "VERTEX_FED needs the flat material (VARY_MATERIAL 1)"
+#endif
+#if VERTEX_FED && VARY_TEXCOORD
+#error "VERTEX_FED draws have no maps (VARY_TEXCOORD 0)"
+#endif
 
 #endif

@@ -44,6 +44,7 @@ bool sameRenderer(const render::RendererConfig& a, const render::RendererConfig&
     return a.shaders.vertex == b.shaders.vertex && a.shaders.fragment == b.shaders.fragment &&
            a.shaders.vertexInputs == b.shaders.vertexInputs && a.encoding == b.encoding &&
            a.instruments == b.instruments && a.screenShader == b.screenShader && a.noScene == b.noScene &&
+           a.plainMaterials == b.plainMaterials &&
            a.user.params == b.user.params && a.user.textures.empty() && b.user.textures.empty();
 }
 

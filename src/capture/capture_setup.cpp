@@ -1,5 +1,7 @@
 #include "capture_setup.h"
 
+#include "render/vertex_fed.h"
+
 #include "capture/errors.h"
 #include "capture/playground_inputs.h"
 
@@ -73,6 +75,7 @@ render::RendererConfig captureRendererConfig(const RenderOptions& options, const
     if (config.noScene) warnIgnoredModes(options, screenUser, options.frag);
     else if (!options.frag.empty()) warnIgnoredModes(options, scene.user, options.frag);
     config.user = userSetContents(playgroundInputs(options, scene.user, loaded.parameters));
+    config.plainMaterials = !config.noScene && render::plainMaterials(loaded);
     return config;
 }
 

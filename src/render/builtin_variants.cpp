@@ -7,6 +7,10 @@
 #include "phong_instruments.frag.h"
 #include "phong_probe.frag.h"
 #include "phong_gouraud.frag.h"
+#include "phong_gouraud_fed.frag.h"
+#include "phong_gouraud_fed.vert.h"
+#include "phong_gouraud_fed_colored.frag.h"
+#include "phong_gouraud_fed_colored.vert.h"
 #include "phong_gouraud.vert.h"
 #include "phong_gouraud_colored.frag.h"
 #include "phong_gouraud_colored.vert.h"
@@ -15,6 +19,10 @@
 #include "phong_gouraud_textured_colored.frag.h"
 #include "phong_gouraud_textured_colored.vert.h"
 #include "phong_lit.frag.h"
+#include "phong_lit_fed.frag.h"
+#include "phong_lit_fed.vert.h"
+#include "phong_lit_fed_colored.frag.h"
+#include "phong_lit_fed_colored.vert.h"
 #include "phong_lit.vert.h"
 #include "phong_lit_colored.frag.h"
 #include "phong_lit_colored.vert.h"
@@ -66,6 +74,16 @@ ShaderWords leanBuiltinPair(bool gouraud, bool textured, bool colored) {
     return pairs[(gouraud ? 4 : 0) + (textured ? 2 : 0) + (colored ? 1 : 0)];
 }
 
+ShaderWords vertexFedPair(bool gouraud, bool colored) {
+    // By gouraud * 2 + colored, as shaders/CMakeLists.txt names them.
+    static const std::array<ShaderWords, 4> pairs{
+        pair(phong_lit_fed_vert_spv, phong_lit_fed_frag_spv),
+        pair(phong_lit_fed_colored_vert_spv, phong_lit_fed_colored_frag_spv),
+        pair(phong_gouraud_fed_vert_spv, phong_gouraud_fed_frag_spv),
+        pair(phong_gouraud_fed_colored_vert_spv, phong_gouraud_fed_colored_frag_spv)};
+    return pairs[(gouraud ? 2 : 0) + (colored ? 1 : 0)];
+}
+
 ShaderWords instrumentPair() { return pair(phong_lit_textured_colored_vert_spv, phong_instruments_frag_spv); }
 
 ShaderWords probePair() { return pair(phong_vert_spv, phong_probe_frag_spv); }
@@ -76,6 +94,10 @@ std::vector<std::span<const uint32_t>> builtinStages() {
     for (int i = 0; i < 8; ++i) {
         const ShaderWords lean = leanBuiltinPair(i & 4, i & 2, i & 1);
         stages.insert(stages.end(), {lean.vertex, lean.fragment});
+    }
+    for (int i = 0; i < 4; ++i) {
+        const ShaderWords fed = vertexFedPair(i & 2, i & 1);
+        stages.insert(stages.end(), {fed.vertex, fed.fragment});
     }
     return stages;
 }

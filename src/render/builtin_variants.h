@@ -25,6 +25,10 @@ bool isBuiltinPair(std::span<const uint32_t> vertex, std::span<const uint32_t> f
 // same varyings), with material maps or not, with vertex colours or not.
 ShaderWords leanBuiltinPair(bool gouraud, bool textured, bool colored);
 
+// The vertex-fed pair (render/vertex_fed.h): lit or Gouraud, without maps, with vertex
+// colours or not; its fragment shader reads no push constant and no storage buffer.
+ShaderWords vertexFedPair(bool gouraud, bool colored);
+
 // The instruments' pairs (shaders/CMakeLists.txt): the lit textured coloured vertex shader
 // with phong.frag writing draw index and eye depth; the full vertex shader with
 // phong.frag recording one pixel's terms (render/instruments.h).
@@ -32,7 +36,8 @@ ShaderWords instrumentPair();
 ShaderWords probePair();
 
 // Every built-in stage a renderer may build a pipeline from besides its configured pair:
-// the lean pairs, the instruments' and shaders/screen.vert (the pipeline cache's key).
+// the lean and vertex-fed pairs, the instruments' and shaders/screen.vert (the pipeline
+// cache's key).
 std::vector<std::span<const uint32_t>> builtinStages();
 
 }  // namespace vkphong::render

@@ -5,6 +5,8 @@
 
 #include "gpu/shader.h"
 
+#include <stdexcept>
+
 namespace vkphong::render {
 
 ProgramKey programKey(const shader::FrameUniforms& frame) {
@@ -31,14 +33,20 @@ std::vector<uint32_t> specialization(const ProgramKey& key) {
 }
 
 ProgramCache::ProgramCache(VkDevice device, const PipelineTarget& target, const ShaderCode& shaders,
-                           bool leanBuiltins)
-    : device_(device), target_(target), leanBuiltins_(leanBuiltins), program_(makeProgram(shaders)) {}
+                           bool leanBuiltins, bool vertexFed)
+    : device_(device),
+      target_(target),
+      leanBuiltins_(leanBuiltins),
+      vertexFed_(vertexFed),
+      program_(makeProgram(shaders)) {}
 
 ProgramCache::Program ProgramCache::makeProgram(const ShaderCode& shaders) const {
     Program program;
     program.modules = {gpu::makeShaderModule(device_, shaders.vertex), gpu::makeShaderModule(device_, shaders.fragment)};
     program.vertexLayout = vertexLayout(shaders.vertexInputs);
     program.lean = leanBuiltins_ && isBuiltinPair(shaders.vertex, shaders.fragment);
+    // A custom stage may read the push constants and buffers the vertex-fed layout hides.
+    if (vertexFed_ && !program.lean) throw std::logic_error("a vertex-fed renderer draws the built-in shaders only");
     return program;
 }
 
@@ -47,7 +55,9 @@ const ProgramCache::ModulePair& ProgramCache::leanModules(const ProgramKey& key)
     const LeanChoice choice{key.interpolation == INTERPOLATION_GOURAUD, key.maps != 0, key.colored};
     auto found = leanModules_.find(choice);
     if (found == leanModules_.end()) {
-        const ShaderWords words = leanBuiltinPair(choice.gouraud, choice.textured, choice.colored);
+        if (vertexFed_ && choice.textured) throw std::logic_error("a vertex-fed renderer draws no maps");
+        const ShaderWords words = vertexFed_ ? vertexFedPair(choice.gouraud, choice.colored)
+                                             : leanBuiltinPair(choice.gouraud, choice.textured, choice.colored);
         ModulePair modules{gpu::makeShaderModule(device_, words.vertex), gpu::makeShaderModule(device_, words.fragment)};
         found = leanModules_.emplace(choice, std::move(modules)).first;
     }

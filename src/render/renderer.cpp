@@ -1,5 +1,7 @@
 #include "render/renderer.h"
+#include "render/vertex_fed.h"
 
+#include "builtin_variants.h"
 #include "draw_order.h"
 #include "shader_hash.h"
 #include "shader_interface_table.h"
@@ -72,6 +74,21 @@ shader::DrawPush pushFor(const scene::Draw& draw, bool twoSided, std::size_t ind
     return push;
 }
 
+// Vertex-fed (render/vertex_fed.h) when nothing the fragment stage draws with reads the
+// push constants or the material buffers: the built-in lean pairs over plain materials.
+bool vertexFedConfig(const RendererConfig& c) {
+    return c.plainMaterials && c.leanBuiltins && isBuiltinPair(c.shaders.vertex, c.shaders.fragment) &&
+           !c.screenShader && !c.noScene && !c.instruments;
+}
+
+// Set 0's layout; vertex-fed, its storage buffers are the vertex stage's alone.
+std::vector<gpu::Binding> frameSetBindings(bool vertexFed) {
+    std::vector<gpu::Binding> bindings = descriptorBindings(kDescriptorSet);
+    for (gpu::Binding& b : bindings)
+        if (vertexFed && b.type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) b.stages = VK_SHADER_STAGE_VERTEX_BIT;
+    return bindings;
+}
+
 // What drawAll last set on the command buffer: each is set again only when a draw
 // changes it (most draws change none), so the driver is not asked to revalidate state
 // per draw.
@@ -113,9 +130,11 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
       samples_(checkedSampleCount(device, config.samples)),
       encoding_(config.encoding),
       colorFormat_(targetFormat(config.colorFormat, config.encoding)),
-      depthFormat_(chooseDepthFormat(device)) {
+      depthFormat_(chooseDepthFormat(device)),
+      vertexFed_(vertexFedConfig(config)),
+      pushStages_(vertexFed_ ? VkShaderStageFlags{VK_SHADER_STAGE_VERTEX_BIT} : kPushStages) {
     VkDevice vk = device.get();
-    const std::vector<gpu::Binding> bindings = descriptorBindings(kDescriptorSet);
+    const std::vector<gpu::Binding> bindings = frameSetBindings(vertexFed_);
     setLayout_ = gpu::makeDescriptorSetLayout(vk, bindings);
     textureSetLayout_ = gpu::makeDescriptorSetLayout(vk, descriptorBindings(kTextureSet));
     userSetLayout_ = gpu::makeDescriptorSetLayout(vk, descriptorBindings(kUserSet));
@@ -125,13 +144,13 @@ Renderer::Renderer(const gpu::Device& device, const RendererConfig& config)
                   "the pipeline layout lists the sets in order");
     const std::array<VkDescriptorSetLayout, 4> setLayouts{setLayout, textureSetLayout_.get(), userSetLayout_.get(),
                                                           postSetLayout_.get()};
-    const VkPushConstantRange push{kPushStages, 0, kPushSize};
+    const VkPushConstantRange push{pushStages_, 0, kPushSize};
     pipelineLayout_ = gpu::makePipelineLayout(vk, setLayouts, {&push, 1});
 
     pipelineCache_.emplace(device, pipelineCacheFile(device, config));
     const VkPipelineCache cache = pipelineCache_->get();
     programs_.emplace(vk, PipelineTarget{pipelineLayout_.get(), colorFormat_, depthFormat_, samples_, cache},
-                      config.shaders, config.leanBuiltins);
+                      config.shaders, config.leanBuiltins, vertexFed_);
 
     descriptorPool_ = gpu::makeDescriptorPool(vk, bindings, config.framesInFlight);
     for (uint32_t i = 0; i < config.framesInFlight; ++i)
@@ -200,6 +219,8 @@ void Renderer::resize(VkExtent2D extent) {
 
 void Renderer::setScene(const scene::Scene& scene) {
     if (noScene_) return;  // the screen shader is the image
+    if (vertexFed_ && !plainMaterials(scene))
+        throw std::logic_error("a vertex-fed renderer was given a scene with maps or alpha (RendererConfig::plainMaterials)");
     scene_.reset();  // the device is idle between frames here; free the old buffers first
     textures_.reset();
     scene_.emplace(device_, scene);
@@ -318,7 +339,7 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
         }
         bound.setWinding(cmd, draw.mirrored, mesh.twoSided);
         const shader::DrawPush push = pushFor(draw, mesh.twoSided, index);
-        vkCmdPushConstants(cmd, pipelineLayout_.get(), kPushStages, 0, kPushSize, &push);
+        vkCmdPushConstants(cmd, pipelineLayout_.get(), pushStages_, 0, kPushSize, &push);
         const uint32_t n = mesh.perPrimitive;
         vkCmdDrawIndexed(cmd, uint32_t(n * (to - from)), 1, mesh.firstIndex + uint32_t(n * (from - start)),
                          mesh.vertexOffset, 0);

@@ -21,6 +21,7 @@ add_executable(render_tests
   shader_safety_test.cpp
   texture_test.cpp
   lean_shaders_test.cpp
+  vertex_fed_test.cpp
   model_render_test.cpp
   orthographic_test.cpp
   frame_parts_test.cpp

@@ -45,6 +45,7 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     config.samples = request.samples;
     config.shaders = request.shaders;
     config.leanBuiltins = request.leanBuiltins;
+    config.plainMaterials = request.plainMaterials;
     config.encoding = request.color.value_or(scene.color);
     render::Renderer renderer(device(), config);
     renderer.setScene(scene);
@@ -55,6 +56,20 @@ Pixels renderScene(const scene::Scene& scene, const RenderRequest& request) {
     capture.render(renderer, frame.draws, frame.uniforms);
     const std::span<const uint8_t> rgba = capture.readback(renderer);
     return {request.width, request.height, {rgba.begin(), rgba.end()}};
+}
+
+void forEveryMode(const std::function<void(const RenderRequest&, const std::string&)>& check) {
+    for (const auto interpolation :
+         {render::Interpolation::Phong, render::Interpolation::Gouraud, render::Interpolation::Flat}) {
+        for (std::uint32_t mode = 0; mode < render::kShadingModeCount; ++mode) {
+            RenderRequest request;
+            request.width = request.height = 96;
+            request.interpolation = interpolation;
+            request.mode = static_cast<render::ShadingMode>(mode);
+            check(request, "interpolation " + std::to_string(std::uint32_t(interpolation)) + ", mode " +
+                               std::to_string(mode));
+        }
+    }
 }
 
 Pixels renderJson(const std::string& json, const RenderRequest& request) {

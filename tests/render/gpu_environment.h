@@ -10,6 +10,7 @@
 #include "scene/scene.h"
 
 #include <filesystem>
+#include <functional>
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 #include <string>
@@ -36,9 +37,14 @@ struct RenderRequest {
     render::Term term = render::Term::All;
     render::ShaderCode shaders = render::builtinShaders();
     bool leanBuiltins = true;  // RendererConfig::leanBuiltins
+    bool plainMaterials = false;  // RendererConfig::plainMaterials: vertex-fed where it can be
     uint64_t trianglesPerPart = render::kTrianglesPerPart;  // render/frame_parts.h
     std::optional<scene::ColorEncoding> color;  // --color; none: the scene's, as capture does
 };
+
+// Calls `check` with a 96 x 96 request in every interpolation and shading mode, and a
+// name for it ("interpolation I, mode M").
+void forEveryMode(const std::function<void(const RenderRequest&, const std::string&)>& check);
 
 Pixels renderJson(const std::string& json, const RenderRequest& request = {});
 Pixels renderScene(const scene::Scene& scene, const RenderRequest& request = {});

@@ -24,18 +24,9 @@ void expectLeanEqualsFull(const scene::Scene& scene, RenderRequest request, cons
 
 // Every interpolation and shading mode of `scene`.
 void expectLeanEqualsFullInEveryMode(const scene::Scene& scene, const std::string& name) {
-    for (const auto interpolation :
-         {render::Interpolation::Phong, render::Interpolation::Gouraud, render::Interpolation::Flat}) {
-        for (std::uint32_t mode = 0; mode < render::kShadingModeCount; ++mode) {
-            RenderRequest request;
-            request.width = request.height = 96;
-            request.interpolation = interpolation;
-            request.mode = static_cast<render::ShadingMode>(mode);
-            expectLeanEqualsFull(scene, request,
-                                 name + ", interpolation " + std::to_string(std::uint32_t(interpolation)) +
-                                     ", mode " + std::to_string(mode));
-        }
-    }
+    forEveryMode([&](const RenderRequest& request, const std::string& what) {
+        expectLeanEqualsFull(scene, request, name + ", " + what);
+    });
 }
 
 class LeanShaders : public ValidatedTest {};

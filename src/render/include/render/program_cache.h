@@ -64,7 +64,11 @@ struct PipelineTarget {
 class ProgramCache {
 public:
     // `leanBuiltins` false: the built-in pair draws with its full interface (tests compare).
-    ProgramCache(VkDevice device, const PipelineTarget& target, const ShaderCode& shaders, bool leanBuiltins);
+    // `vertexFed` (render/vertex_fed.h): every pipeline is a vertex-fed pair's; `target`'s
+    // layout gives the fragment stage no push constants or storage buffers, and shaders
+    // other than the built-in pair are refused (std::logic_error).
+    ProgramCache(VkDevice device, const PipelineTarget& target, const ShaderCode& shaders, bool leanBuiltins,
+                 bool vertexFed = false);
 
     VkPipeline pipeline(const ProgramKey& key);  // built on first use, kept
 
@@ -96,6 +100,7 @@ private:
     VkDevice device_;
     PipelineTarget target_;
     bool leanBuiltins_;
+    bool vertexFed_;
     std::map<LeanChoice, ModulePair> leanModules_;  // made on first use
     Program program_;
     std::optional<ProgramKey> lastKey_;  // the last pipeline asked for

@@ -62,6 +62,11 @@ struct RendererConfig {
     // gpu::pipelineCacheFolder's), named by the device and shaderHash(config): read when
     // the renderer is made, written by savePipelineCache. None: the cache is in memory only.
     std::optional<std::filesystem::path> pipelineCacheFolder;
+    // Every scene this renderer is given has plainMaterials (render/vertex_fed.h; capture
+    // sets it from the scene). With the built-in shaders, the lean pairs, no screen shader
+    // and no instruments, the renderer is then vertex-fed: its push constants and material
+    // buffers are the vertex stage's alone, and setScene refuses a scene with maps or alpha.
+    bool plainMaterials = false;
 };
 
 // The pixel the probe reports (0,0 top left) and what the instrument pass found there.
@@ -149,6 +154,8 @@ public:
     bool savePipelineCache() const { return pipelineCache_->save(); }
     // Whether the pipeline cache began with the file's data.
     bool pipelineCacheLoaded() const { return pipelineCache_->loaded(); }
+    // Whether the draws push to the vertex stage alone (RendererConfig::plainMaterials).
+    bool vertexFed() const { return vertexFed_; }
 
 private:
     void createTargets();
@@ -188,6 +195,8 @@ private:
     scene::ColorEncoding encoding_;
     VkFormat colorFormat_;
     VkFormat depthFormat_;
+    bool vertexFed_;                 // render/vertex_fed.h
+    VkShaderStageFlags pushStages_;  // the stages the draws push to: the vertex's alone when vertex-fed
     gpu::UniqueDescriptorSetLayout setLayout_;         // set kDescriptorSet: frame, materials
     gpu::UniqueDescriptorSetLayout textureSetLayout_;  // set kTextureSet: one texture
     gpu::UniqueDescriptorSetLayout userSetLayout_;     // set kUserSet: Params and --texture images
