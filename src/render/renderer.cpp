@@ -299,6 +299,24 @@ void Renderer::bindGeometry(VkCommandBuffer cmd) const {
     vkCmdBindIndexBuffer(cmd, scene_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
 }
 
+// Made at a frame's first part (and whenever the list is not the one it was made for),
+// kept for the frame's later parts: a 100,000-box frame is drawn in 73 parts, and walking
+// the whole list in each of them was most of our own recording time.
+const Renderer::DrawSchedule& Renderer::scheduleFor(const scene::DrawList& draws, const shader::FrameUniforms& frame,
+                                                    bool firstPart) {
+    if (!firstPart && schedule_.draws == &draws && schedule_.order.size() == draws.size()) return schedule_;
+    const auto blended = [&](const scene::Draw& d) { return scene_->material(d.material).alphaMode == ALPHA_BLEND; };
+    const auto centre = [&](const scene::Draw& d) { return scene_->mesh(d.mesh).centre; };
+    // With no blended material the order is the list's, found without a look-up per draw.
+    schedule_.order = scene_->anyBlended() ? drawOrder(draws, blended, centre, frame.view) : listOrder(draws.size());
+    schedule_.starts.assign(1, 0);
+    schedule_.starts.reserve(draws.size() + 1);
+    for (const std::size_t index : schedule_.order)
+        schedule_.starts.push_back(schedule_.starts.back() + scene_->mesh(draws[index].mesh).primitiveCount());
+    schedule_.draws = &draws;
+    return schedule_;
+}
+
 void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame,
                        const scene::DrawList& draws, FramePart part, DrawPass pass) {
     bindFrameSets(cmd, slot);
@@ -306,19 +324,17 @@ void Renderer::drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUn
 
     const ProgramKey frameKey = programKey(frame);
     BoundState bound;
-    uint64_t next = 0;  // the list's primitives before this draw, in drawing order
-    const auto blended = [&](const scene::Draw& d) { return scene_->material(d.material).alphaMode == ALPHA_BLEND; };
-    const auto centre = [&](const scene::Draw& d) { return scene_->mesh(d.mesh).centre; };
-    // With no blended material the order is the list's, found without a look-up per draw.
-    const std::vector<std::size_t> order =
-        scene_->anyBlended() ? drawOrder(draws, blended, centre, frame.view) : listOrder(draws.size());
-    for (const std::size_t index : order) {
+    const DrawSchedule& schedule = scheduleFor(draws, frame, false);  // made by record() or recordProbe()
+    // The first draw in drawing order that ends after the part's first primitive.
+    std::size_t k = std::size_t(std::upper_bound(schedule.starts.begin() + 1, schedule.starts.end(), part.first) -
+                                (schedule.starts.begin() + 1));
+    for (; k < schedule.order.size() && schedule.starts[k] < part.end; ++k) {
+        const std::size_t index = schedule.order[k];
         const scene::Draw& draw = draws[index];
         const MeshRange& mesh = scene_->mesh(draw.mesh);
-        const uint64_t start = next;
-        next += mesh.primitiveCount();
-        const uint64_t from = std::max(start, part.first), to = std::min(next, part.end);
-        if (from >= to || (pass.only && *pass.only != index)) continue;  // wholly in another part
+        const uint64_t start = schedule.starts[k];
+        const uint64_t from = std::max(start, part.first), to = std::min(schedule.starts[k + 1], part.end);
+        if (from >= to || (pass.only && *pass.only != index)) continue;  // empty, or not the probed draw
         ProgramKey key = frameKey;
         key.maps = scene_->material(draw.material).maps;
         key.alphaMode = scene_->material(draw.material).alphaMode;
@@ -425,7 +441,8 @@ void Renderer::drawScreen(VkCommandBuffer cmd, uint32_t slot) const {
 void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
                       const shader::FrameUniforms& frame, FramePart part) {
     if (!scene_ && !noScene_) throw std::logic_error("Renderer::record before setScene");
-    const bool first = part.first == 0, last = part.end >= primitiveCount(draws);
+    const bool first = part.first == 0;
+    const bool last = noScene_ || part.end >= scheduleFor(draws, frame, first).starts.back();
     if (first) {
         shader::FrameUniforms written = frame;
         written.resolution = glm::vec2(float(extent_.width), float(extent_.height));

@@ -96,6 +96,7 @@ void Renderer::recordProbe(VkCommandBuffer cmd, uint32_t slot, const scene::Draw
     beginInstrumentRendering(cmd, VK_ATTACHMENT_LOAD_OP_LOAD, false);
     const std::optional<VkRect2D> scissor = scissor_;
     scissor_ = VkRect2D{target.pixel, {1, 1}};
+    scheduleFor(draws, frame, true);  // a frame of its own
     drawAll(cmd, slot, frame, draws, {}, DrawPass{InstrumentPipelines::Kind::Probe, target.drawIndex});
     scissor_ = scissor;
     vkCmdEndRendering(cmd);

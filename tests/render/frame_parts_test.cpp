@@ -2,6 +2,7 @@
 // drawn whole, pixel for pixel: parts cut inside a draw and between draws, one triangle
 // a part, multisampled, textured, and frames in flight in a batch's ring.
 #include "gpu_environment.h"
+#include "material_scene.h"
 
 #include "gpu/check.h"
 #include "render/capture.h"
@@ -55,6 +56,20 @@ TEST_F(FrameParts, texturedAndVertexColouredModelsInPartsAreTheWholeFrame) {
     for (const char* file : {"mipmapped_checker.gltf", "vertex_colors.gltf", "strips_and_fans.gltf"}) {
         expectPartsEqualWhole(scenefile::sceneForModel(fs::path(VKPHONG_TEST_DATA_DIR) / "gltf" / file), {}, 1, file);
     }
+}
+
+TEST_F(FrameParts, blendedDrawsInPartsKeepTheirBackToFrontOrder) {
+    // Three overlapping half-transparent squares listed front first: drawn back to front,
+    // the order the renderer works out once per frame and each part follows.
+    scene::Material glass = diffuseOnly(glm::vec3(0.8f, 0.3f, 0.1f));
+    glass.alphaMode = scene::AlphaMode::Blend;
+    glass.alpha = 0.5f;
+    scene::Material blue = glass, green = glass;
+    blue.kd = glm::vec3(0.1f, 0.3f, 0.9f);
+    green.kd = glm::vec3(0.2f, 0.9f, 0.2f);
+    const scene::Scene s = squareScene({square(0.0f), square(-0.2f), square(-0.4f)}, {glass, blue, green},
+                                       {0.0f, 0.0f, 1.0f}, 0.2f);
+    for (const uint64_t size : {1u, 3u, 5u}) expectPartsEqualWhole(s, {}, size, "blended squares");
 }
 
 // The part the caller draws itself: the triangles after the last whole part.

@@ -169,6 +169,13 @@ private:
         std::optional<InstrumentPipelines::Kind> instrument;
         std::optional<std::size_t> only;
     };
+    // A frame's draws in drawing order, and where each begins among its primitives.
+    struct DrawSchedule {
+        const scene::DrawList* draws = nullptr;  // the list it was made for
+        std::vector<std::size_t> order;           // indices into the list, in drawing order
+        std::vector<uint64_t> starts;  // starts[k]: the primitives before order[k]; back(): all
+    };
+    const DrawSchedule& scheduleFor(const scene::DrawList& draws, const shader::FrameUniforms& frame, bool firstPart);
     void bindGeometry(VkCommandBuffer cmd) const;  // viewport, scissor, the vertex and index buffers
     void drawAll(VkCommandBuffer cmd, uint32_t slot, const shader::FrameUniforms& frame, const scene::DrawList& draws,
                  FramePart part, DrawPass pass = {});
@@ -217,6 +224,7 @@ private:
     VkDescriptorSet postSet_ = VK_NULL_HANDLE;
     glm::vec3 background_{0.0f};
     std::optional<VkRect2D> scissor_;
+    DrawSchedule schedule_;  // of the frame being recorded (scheduleFor)
     gpu::Image color_;  // single-sampled: what is read back or presented
     gpu::Image msaa_;   // samples > 1 only: resolved into color_ (or lit_)
     gpu::Image depth_;
