@@ -57,6 +57,9 @@ add_custom_target(startup_bench
   DEPENDS vkphong
   USES_TERMINAL
   COMMENT "bench/startup_bench.py: a capture's start-up against OSMesa")
+# The scene loader alone in a loop (bench/load_bench.py --loader): a file that builds against older trees too.
+add_executable(load_loop load_loop.cpp)
+target_link_libraries(load_loop PRIVATE vkphong_scenefile vkphong_warnings)
 # Scene loading in ms per MB against another build (capture's scene phase of generated
 # scenes): `cmake --build --preset bench --target load_bench`, or bench/load_bench.py --baseline OLD.
 add_custom_target(load_bench

@@ -23,7 +23,17 @@ the scene's transforms, before any Vulkan object exists. The process is stopped 
 pid) once the phase is printed, so the render of 100,000 boxes is not waited for.
 Medians per build and scene, ms per MB, and the ratio to the baseline are printed.
 
+The loader alone, without capture's traversal: with --loader (build/bench/load_loop by
+default, where it was built: cmake --preset bench) and --baseline-loader (the same
+program, bench/load_loop.cpp, built in the other tree), the same alternation times
+
+    load_loop SCENE 1
+
+one scenefile::loadScene in a fresh process, as a capture's, and prints its medians,
+ms per MB and minor page faults.
+
     bench/load_bench.py [--runs N] [--binary build/vkphong] [--baseline OTHER_VKPHONG]
+                        [--loader build/bench/load_loop] [--baseline-loader OTHER_LOAD_LOOP]
                         [--threads T] [--keep DIR]
 
 --keep DIR writes the generated scenes there (and keeps them) instead of a temporary
@@ -149,18 +159,66 @@ def scene_phase(binary: str, scene: pathlib.Path, out: pathlib.Path, env) -> flo
     sys.exit(f"load_bench: {' '.join(cmd)} printed no scene phase ({proc.returncode}):\n{''.join(lines)}")
 
 
+def loader_load(binary: str, scene: pathlib.Path, env):
+    """One load_loop run of one load: (seconds, minor page faults)."""
+    cmd = [binary, str(scene), "1"]
+    done = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    words = done.stdout.split()
+    if done.returncode != 0 or len(words) != 3 or words[0] != "load":
+        sys.exit(f"load_bench: {' '.join(cmd)} failed ({done.returncode}):\n{done.stdout}{done.stderr}")
+    return float(words[1]) / 1e3, int(words[2])
+
+
+def alternate(builds, runs, time_one):
+    """Each build's results of `runs` runs of time_one(binary), after one warm-up each (the
+    file cache), alternating: the order turns each round."""
+    for binary in builds.values():
+        time_one(binary)
+    results = {b: [] for b in builds}
+    order = list(builds)
+    for round_ in range(runs):
+        turn = round_ % len(order)
+        for b in order[turn:] + order[:turn]:
+            results[b].append(time_one(builds[b]))
+    return results
+
+
+def print_table(rows, builds, baseline, faults=False):
+    """rows: (scene, bytes, {build: median seconds}[, {build: median faults}])."""
+    print(f"\n{'scene':12} {'MB':>6}  " + "  ".join(f"{b + ' ms':>12} {'ms/MB':>6}" + (f" {'faults':>7}" if faults else "")
+                                                 for b in builds) + ("   ratio" if baseline else ""))
+    for name, size, med, *fault_med in rows:
+        cells = "  ".join(f"{med[b] * 1e3:12.1f} {med[b] * 1e3 / (size / MB):6.1f}" +
+                          (f" {fault_med[0][b]:7.0f}" if faults else "") for b in builds)
+        ratio = f"   {med[builds[0]] / med[builds[1]]:.3f}x" if baseline else ""
+        print(f"{name:12} {size / MB:6.2f}  {cells}{ratio}")
+
+
+def checked(named):
+    """The builds given (name: binary), each an executable file."""
+    for name, binary in named.items():
+        if not os.access(binary, os.X_OK):
+            sys.exit(f"load_bench: {name} binary {binary} is not an executable file")
+    return named
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=7)
     ap.add_argument("--binary", default=str(ROOT / "build" / "vkphong"))
     ap.add_argument("--baseline", help="another vkphong binary timed in the same alternation (A/B)")
+    default_loader = ROOT / "build" / "bench" / "load_loop"
+    ap.add_argument("--loader", default=str(default_loader) if default_loader.exists() else None,
+                    help="bench/load_loop.cpp built with this tree: the loader alone (default build/bench/load_loop)")
+    ap.add_argument("--baseline-loader", help="bench/load_loop.cpp built with the baseline's tree")
     ap.add_argument("--threads", default="2", help="LP_NUM_THREADS")
     ap.add_argument("--keep", help="write the scenes into this folder and keep them")
     args = ap.parse_args()
-    builds = {"vkphong": args.binary, **({"baseline": args.baseline} if args.baseline else {})}
-    for name, binary in builds.items():
-        if not os.access(binary, os.X_OK):
-            sys.exit(f"load_bench: {name} binary {binary} is not an executable file")
+    builds = checked({"vkphong": args.binary, **({"baseline": args.baseline} if args.baseline else {})})
+    if args.baseline_loader and not args.loader:
+        sys.exit("load_bench: --baseline-loader needs --loader (no build/bench/load_loop: cmake --preset bench)")
+    loaders = checked({"loader": args.loader, **({"baseline": args.baseline_loader} if args.baseline_loader else {})}
+                      if args.loader else {})
 
     work = pathlib.Path(args.keep) if args.keep else pathlib.Path(tempfile.mkdtemp(prefix="vkphong-load-bench-"))
     work.mkdir(parents=True, exist_ok=True)
@@ -169,31 +227,28 @@ def main():
         scenes = [("grid_10k", lambda p: write_grid(p, 100)), ("grid_100k", lambda p: write_grid(p, 316)),
                   ("chain_1000", lambda p: write_chain(p, 1000)), ("tree_60k", lambda p: write_tree(p, 60_000))]
         env = dict(os.environ, LP_NUM_THREADS=args.threads, XDG_RUNTIME_DIR=str(xdg))
-        print(f"load_bench: capture --timings, its \"scene\" phase; {args.runs} runs of each build per scene, "
-              f"alternating, after one warm-up each; LP_NUM_THREADS={args.threads}")
-        for b, binary in builds.items():
+        print(f"load_bench: capture --timings, its \"scene\" phase{', and load_loop' if loaders else ''}; "
+              f"{args.runs} runs of each build per scene, alternating, after one warm-up each; "
+              f"LP_NUM_THREADS={args.threads}; load average {os.getloadavg()[0]:.2f}")
+        for b, binary in {**builds, **loaders}.items():
             print(f"  {b + ':':9} {binary}")
-        rows = []
+        rows, loader_rows = [], []
         for name, write in scenes:
             path = work / f"{name}.json"
             write(path)
             size = path.stat().st_size
-            for binary in builds.values():
-                scene_phase(binary, path, work / "out.png", env)  # warm-up: the file cache
-            times = {b: [] for b in builds}
-            order = list(builds)
-            for round_ in range(args.runs):
-                turn = round_ % len(order)
-                for b in order[turn:] + order[:turn]:
-                    times[b].append(scene_phase(builds[b], path, work / "out.png", env))
+            times = alternate(builds, args.runs, lambda binary: scene_phase(binary, path, work / "out.png", env))
             rows.append((name, size, {b: statistics.median(t) for b, t in times.items()}))
-
-        print(f"\n{'scene':12} {'MB':>6}  " + "  ".join(f"{b + ' ms':>12} {'ms/MB':>6}" for b in builds) +
-              ("   ratio" if args.baseline else ""))
-        for name, size, med in rows:
-            cells = "  ".join(f"{med[b] * 1e3:12.1f} {med[b] * 1e3 / (size / MB):6.1f}" for b in builds)
-            ratio = f"   {med['vkphong'] / med['baseline']:.3f}x" if args.baseline else ""
-            print(f"{name:12} {size / MB:6.2f}  {cells}{ratio}")
+            if loaders:
+                loads = alternate(loaders, args.runs, lambda binary: loader_load(binary, path, env))
+                loader_rows.append((name, size, {b: statistics.median(t for t, _ in r) for b, r in loads.items()},
+                                    {b: statistics.median(f for _, f in r) for b, r in loads.items()}))
+        print("\ncapture's scene phase (the load and prepareFrame's traversal):", end="")
+        print_table(rows, list(builds), args.baseline)
+        if loaders:
+            print("\nthe loader alone (load_loop: scenefile::loadScene, minor page faults):", end="")
+            print_table(loader_rows, list(loaders), args.baseline_loader, faults=True)
+        print(f"\nload average at the end {os.getloadavg()[0]:.2f}")
     finally:
         shutil.rmtree(xdg, ignore_errors=True)
         if not args.keep:
