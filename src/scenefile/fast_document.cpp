@@ -1,5 +1,7 @@
 #include "fast_document.h"
 
+#include "io/huge_pages.h"
+
 #include <algorithm>
 #include <array>
 #include <vector>
@@ -58,11 +60,26 @@ private:
     std::vector<std::string_view> keys_;
 };
 
+// The parser's three buffers for a text of `bytes`, allocated before the parse (which
+// then keeps them) so that they get huge pages: simdjson sizes them from the text and
+// writes them as it parses, for a 10 MB scene some 45 MB, 11,000 small-page faults (the
+// largest part of the fast parse's). The sizes advised are lower bounds of what
+// simdjson::dom::document::allocate and stage 1 allocate (an index and a tape word per
+// byte, 5/3 of a byte of strings per byte), so each advice stays inside its buffer.
+bool allocate(simdjson::dom::parser& parser, std::size_t bytes) {
+    // simdjson's own depth limit above the check's, so that the check alone decides.
+    if (parser.allocate(bytes, import::kMaxJsonDepth + 1) != simdjson::SUCCESS) return false;
+    if (parser.doc.allocate(bytes) != simdjson::SUCCESS) return false;
+    io::adviseHugePages(parser.doc.tape.get(), bytes * sizeof(std::uint64_t));
+    io::adviseHugePages(parser.doc.string_buf.get(), bytes / 3 * 5);
+    io::adviseHugePages(parser.implementation->structural_indexes.get(), bytes * sizeof(std::uint32_t));
+    return true;
+}
+
 }  // namespace
 
 FastDocument::FastDocument(std::string_view text, bool padded) {
-    // simdjson's own depth limit above the check's, so that the check alone decides.
-    if (parser_.allocate(text.size(), import::kMaxJsonDepth + 1) != simdjson::SUCCESS) return;
+    if (!allocate(parser_, text.size())) return;
     simdjson::dom::element root;
     if (parser_.parse(text.data(), text.size(), !padded).get(root) != simdjson::SUCCESS) return;
     if (Check().accepts(root, 0, false)) root_.emplace(root);
