@@ -155,13 +155,16 @@ private:
         }
         if (import) imports_.read(r, node, depth, treePath_, counts_);
         if (children) {
-            const std::vector<Reader> items = children->items();
-            node.children.reserve(items.size());  // no moves of the nodes read so far
-            for (std::size_t i = 0; i < items.size(); ++i) {
-                treePath_.push_back(i);
-                node.children.push_back(readNode(items[i], depth + 1));
+            // One child's Reader at a time: a vector of them all was 12 MB for a
+            // 100,000-node grid, written once and thrown away.
+            if (!children->json().is_array()) children->expected("an array");
+            node.children.reserve(children->json().size());  // no moves of the nodes read so far
+            io::adviseHugePages(node.children);                // 13 MB for 100,000 children
+            children->eachItem([&](const Reader& item) {
+                treePath_.push_back(node.children.size());
+                node.children.push_back(readNode(item, depth + 1));
                 treePath_.pop_back();
-            }
+            });
         }
         return node;
     }
