@@ -23,7 +23,7 @@ glm::mat4 resolveQuaternion(const TransformOp& op, std::span<const float> parame
     return glm::mat4_cast(q / length);
 }
 
-glm::mat4 resolveMatrix(const std::array<Value, 16>& v, std::span<const float> parameters) {
+glm::mat4 resolveMatrix(const MatrixValues<Value>& v, std::span<const float> parameters) {
     glm::mat4 m(1.0f);
     for (int column = 0; column < 4; ++column) {
         for (int row = 0; row < 4; ++row) m[column][row] = resolve(v[4 * column + row], parameters);

@@ -38,7 +38,8 @@ void offsetParameters(std::vector<scene::Node>& roots, std::uint32_t base) {
         for (scene::TransformOp& op : n.transform) {
             for (scene::Value& v : op.vector) move(v);
             move(op.angle);
-            for (scene::Value& v : op.matrix) move(v);
+            if (op.matrix.held())  // (writing to one that is not would allocate it)
+                for (scene::Value& v : op.matrix) move(v);
         }
     });
 }

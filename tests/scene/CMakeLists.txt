@@ -4,5 +4,5 @@
 vkphong_add_unit_test(scene_tests
   SOURCES matrix_stack_test.cpp mesh_test.cpp traverse_test.cpp light_placement_test.cpp
           animation_test.cpp camera_fit_test.cpp orthographic_test.cpp pose_test.cpp draw_names_test.cpp
-          traversal_trace_test.cpp
+          traversal_trace_test.cpp transform_op_test.cpp
   LIBS vkphong_scenefile vkphong_viewer_controls nlohmann_json::nlohmann_json)

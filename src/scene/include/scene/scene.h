@@ -5,6 +5,7 @@
 
 #include "scene/color_encoding.h"
 #include "scene/limits.h"
+#include "scene/matrix_values.h"
 #include "scene/mesh.h"
 #include "scene/texture.h"
 
@@ -33,7 +34,7 @@ struct TransformOp {
     Kind kind = Kind::Translate;
     std::array<Value, 3> vector{};   // translate, scale: x y z; rotate: the axis; quaternion: x y z
     Value angle{};                   // rotate: degrees; quaternion: w
-    std::array<Value, 16> matrix{};  // matrix: column-major
+    MatrixValues<Value> matrix{};    // matrix: column-major (out of line: held by matrices alone)
 };
 using Transform = std::vector<TransformOp>;
 
