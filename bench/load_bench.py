@@ -230,8 +230,9 @@ def main():
         print(f"load_bench: capture --timings, its \"scene\" phase{', and load_loop' if loaders else ''}; "
               f"{args.runs} runs of each build per scene, alternating, after one warm-up each; "
               f"LP_NUM_THREADS={args.threads}; load average {os.getloadavg()[0]:.2f}")
-        for b, binary in {**builds, **loaders}.items():
-            print(f"  {b + ':':9} {binary}")
+        for group, named in (("capture", builds), ("load_loop", loaders)):
+            for b, binary in named.items():
+                print(f"  {group} {b + ':':9} {binary}")
         rows, loader_rows = [], []
         for name, write in scenes:
             path = work / f"{name}.json"
