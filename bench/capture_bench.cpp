@@ -98,7 +98,9 @@ void print(const char* label, const Summary& s, const Summary* baseline) {
     std::printf("%-10s wall %7.1f ms", label, s.wall * 1e3);
     if (baseline) std::printf(" (%.2fx baseline)", s.wall / baseline->wall);
     std::printf("   peak RSS %6.1f MiB\n", s.peak);
-    for (const char* phase : {"scene", "instance", "device", "pipeline", "render", "readback", "png", "teardown", "write"})
+    // capture --timings' phases in order; "scene" and "render" are a baseline's from before they were split.
+    for (const char* phase : {"load", "traversal", "setup", "scene", "instance", "device", "pipeline", "record", "gpu",
+                              "render", "cache", "readback", "png", "teardown", "write"})
         if (s.phases.count(phase)) std::printf("    %-14s %7.1f ms\n", phase, s.phases.at(phase) * 1e3);
 }
 

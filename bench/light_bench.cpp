@@ -101,8 +101,9 @@ void runOnce(Variant& v, const Settings& s) {
     const auto capture = runCommand(s.binary, {"capture", v.file.string(), "-o", s.png.string(), "--width", "1280",
                                                "--height", "720", "--timings"}, s.env);
     v.wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    static const std::regex render("vkphong-timing render ([0-9.e+-]+)");
-    v.render.push_back(1e3 * number(capture.err, render));
+    // The render: its recording and the device's part (--timings' "record" and "gpu").
+    static const std::regex record("vkphong-timing record ([0-9.e+-]+)"), gpu("vkphong-timing gpu ([0-9.e+-]+)");
+    v.render.push_back(1e3 * (number(capture.err, record) + number(capture.err, gpu)));
     const auto view = runCommand(s.binary, {"view", v.file.string(), "--frames", std::to_string(s.frames), "--no-vsync",
                                             "--bench", "--no-ui", "--width", "1280", "--height", "720"}, s.env);
     static const std::regex frame("frames, median ([0-9.]+) ms");

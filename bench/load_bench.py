@@ -17,10 +17,11 @@ round), after one warm-up each:
 
     vkphong capture SCENE -o OUT.png --width 64 --height 64 --timings
 
-reading its "scene" phase (vkphong-timing scene, printed to stderr as it ends): reading,
+reading its phases before any Vulkan object exists, summed (vkphong-timing load, traversal
+and setup, printed to stderr as each ends; "scene" from a build before the split): reading,
 parsing and checking the file, the traversal that prepares the frame, and the checks of
-the scene's transforms, before any Vulkan object exists. The process is stopped (by its
-pid) once the phase is printed, so the render of 100,000 boxes is not waited for.
+the scene's transforms. The process is stopped (by its pid) once the last is printed, so
+the render of 100,000 boxes is not waited for.
 Medians per build and scene, ms per MB, and the ratio to the baseline are printed.
 
     bench/load_bench.py [--runs N] [--binary build/vkphong] [--baseline OTHER_VKPHONG]
@@ -131,17 +132,24 @@ def write_tree(path: pathlib.Path, nodes: int, seed: int = 23):
         f.write("\n}\n")
 
 
+# capture --timings' phases before any Vulkan object, in order; the last ends them. A
+# build from before they were split prints them as one "scene" phase.
+SCENE_PHASES = ["load", "traversal", "setup"]
+
+
 def scene_phase(binary: str, scene: pathlib.Path, out: pathlib.Path, env) -> float:
-    """One capture's "scene" phase in seconds; the process is killed once it is printed."""
+    """One capture's scene phases in seconds, summed; the process is killed once they are printed."""
     cmd = [binary, "capture", str(scene), "-o", str(out), "--width", "64", "--height", "64", "--timings"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    lines = []
+    lines, seconds = [], 0.0
     try:
         for line in proc.stderr:
             lines.append(line)
             words = line.split()
-            if len(words) == 3 and words[:2] == ["vkphong-timing", "scene"]:
-                return float(words[2])
+            if len(words) == 3 and words[0] == "vkphong-timing" and words[1] in SCENE_PHASES + ["scene"]:
+                seconds += float(words[2])
+                if words[1] in ("scene", SCENE_PHASES[-1]):
+                    return seconds
     finally:
         if proc.poll() is None:
             proc.kill()
@@ -169,8 +177,8 @@ def main():
         scenes = [("grid_10k", lambda p: write_grid(p, 100)), ("grid_100k", lambda p: write_grid(p, 316)),
                   ("chain_1000", lambda p: write_chain(p, 1000)), ("tree_60k", lambda p: write_tree(p, 60_000))]
         env = dict(os.environ, LP_NUM_THREADS=args.threads, XDG_RUNTIME_DIR=str(xdg))
-        print(f"load_bench: capture --timings, its \"scene\" phase; {args.runs} runs of each build per scene, "
-              f"alternating, after one warm-up each; LP_NUM_THREADS={args.threads}")
+        print(f"load_bench: capture --timings, its load + traversal + setup phases; {args.runs} runs of each build "
+              f"per scene, alternating, after one warm-up each; LP_NUM_THREADS={args.threads}")
         for b, binary in builds.items():
             print(f"  {b + ':':9} {binary}")
         rows = []

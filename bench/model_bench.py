@@ -184,7 +184,8 @@ def main():
         for name, what, _, _ in rows:
             print(f"  {name:18} {what}")
         print("\nvkphong phases (medians, ms; --timings):")
-        order = ["scene", "instance", "device", "pipeline", "upload", "render", "readback", "png", "teardown", "write"]
+        order = ["load", "traversal", "setup", "scene", "instance", "device", "pipeline", "record", "gpu", "render",
+                 "cache", "readback", "png", "teardown", "write"]
         for name, _, _, by_tool in rows:
             for tool, ph in by_tool.items():
                 keys = [k for k in order if k in ph] + sorted(k for k in ph if k not in order)

@@ -45,7 +45,9 @@ from model_bench import start_xvfb  # an Xvfb of its own on a free display :91-:
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SIZE = 1024
-PHASES = ["scene", "instance", "device", "pipeline", "render", "readback", "png", "teardown", "write"]
+# capture --timings, in order (docs/cli.md); "scene" and "render" are a baseline's from before the split.
+PHASES = ["load", "traversal", "setup", "scene", "instance", "device", "pipeline", "record", "gpu", "render", "cache",
+          "readback", "png", "teardown", "write"]
 GL_PHASES = ["load", "draw", "png", "write"]
 VKCUBE_FRAMES = (50, 450)
 
@@ -199,8 +201,10 @@ def print_capture(capture, draws, binary):
 
 
 def print_phases(capture):
-    print("\nphases, medians (ms). vkphong --timings: scene = load + traversal (prepareFrame), "
-          "pipeline = renderer and mesh upload,\n  render = record + submit + GPU wait, png = encode. "
+    print("\nphases, medians (ms). vkphong --timings (docs/cli.md): load = read and check the scene, traversal = "
+          "prepareFrame,\n  setup = shaders and the last checks, pipeline = renderer and mesh upload, record = "
+          "command recording with\n  the pipelines' first builds, gpu = submit to fence, png = encode (a baseline from "
+          "before the split: scene = load\n  + traversal + setup, render = record + gpu). "
           "OSMesa: load, draw = context + traversal + draws + glFinish, png = encode")
     for scene in capture.scenes:
         for tool in capture.builds:

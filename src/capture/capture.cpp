@@ -70,7 +70,7 @@ Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::I
     timer.mark("pipeline");
 
     capture.render(renderer, job.frame.draws, job.frame.uniforms);
-    timer.mark("render");
+    timer.markSplit("record", capture.lastRender().record, "gpu");
     renderer.savePipelineCache();  // the frame's pipelines are built now
     timer.mark("cache");
     const std::span<const uint8_t> pixels = capture.readback(renderer);
@@ -105,8 +105,10 @@ int runCapture(const CaptureOptions& options) {
     const render::ShadingOptions shading = shadingFromOptions(ro);
     std::future<CaptureProvenance> hashing = startCaptureProvenance(options);
     scene::PosedScene posed = loadSceneWithOverrides(ro);
+    timer.mark("load");
     const render::PreparedFrame frame =
         render::prepareFrame(posed.scene, posed.pose, float(ro.width) / float(ro.height), shading);
+    timer.mark("traversal");
     render::RendererConfig config = captureRendererConfig(ro, posed.scene);
     config.instruments = options.instruments.requested();
     config.pipelineCacheFolder = gpu::pipelineCacheFolder(gpu::cacheEnvironment());
@@ -119,7 +121,7 @@ int runCapture(const CaptureOptions& options) {
         if (*file) (*file)->refuseInputs();
     if (reference) reference->refuseInputs();
     const CaptureProvenance origin = hashing.get();
-    timer.mark("scene");
+    timer.mark("setup");  // the renderer's configuration, the last checks, the wait for the hash
 
     // Before the normal pass, which releases the scene's meshes once uploaded.
     const bool validating = ro.validate || gpu::validationRequestedByEnvironment();

@@ -4,6 +4,7 @@
 #include "gpu/image.h"
 #include "gpu/memory.h"
 
+#include <chrono>
 #include <stdexcept>
 
 namespace vkphong::render {
@@ -15,11 +16,18 @@ Capture::Capture(const gpu::Device& device, uint64_t trianglesPerPart)
       parts_(device, trianglesPerPart) {}
 
 void Capture::render(Renderer& renderer, const scene::DrawList& draws, const shader::FrameUniforms& frame) {
+    using Clock = std::chrono::steady_clock;
+    const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+    const auto start = Clock::now();
     const FramePart last = parts_.submitLeading(renderer, 0, draws, frame);
+    const auto leading = Clock::now();
     gpu::beginCommands(cmd_);
     renderer.record(cmd_, 0, draws, frame, last);
     gpu::endCommands(cmd_);
+    const auto recorded = Clock::now();
     gpu::submitAndWait(device_, cmd_);
+    lastRender_.record = parts_.recordSeconds() + seconds(recorded - leading);
+    lastRender_.gpu = seconds(Clock::now() - start) - lastRender_.record;
 }
 
 std::span<const uint8_t> Capture::readback(const Renderer& renderer) {

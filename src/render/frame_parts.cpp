@@ -2,6 +2,7 @@
 
 #include "gpu/commands.h"
 
+#include <chrono>
 #include <stdexcept>
 
 namespace vkphong::render {
@@ -28,6 +29,7 @@ void PartSubmitter::waitFor(uint32_t buffer) {
 
 FramePart PartSubmitter::submitLeading(Renderer& renderer, uint32_t slot, const scene::DrawList& draws,
                                        const shader::FrameUniforms& frame) {
+    recordSeconds_ = 0;
     const uint64_t total = renderer.primitiveCount(draws);
     if (total <= trianglesPerPart_) return {};
     if (!commandPool_) {
@@ -42,9 +44,11 @@ FramePart PartSubmitter::submitLeading(Renderer& renderer, uint32_t slot, const 
         const uint32_t index = uint32_t(part % buffers_.size());
         waitFor(index);  // the part before the previous one: at most two queued
         Buffer& b = buffers_[index];
+        const auto start = std::chrono::steady_clock::now();
         gpu::beginCommands(b.cmd);
         renderer.record(b.cmd, slot, draws, frame, {part * trianglesPerPart_, (part + 1) * trianglesPerPart_});
         gpu::endCommands(b.cmd);
+        recordSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         gpu::submit(device_, b.cmd, b.fence.get());
         b.pending = true;
     }

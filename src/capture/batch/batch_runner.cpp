@@ -391,6 +391,7 @@ int runBatchCapture(const CaptureOptions& options) {
     scenefile::NodePaths paths;
     scene::Scene scene = loadSceneFile(ro, &paths);
     for (const std::string& warning : scene.loadWarnings) std::fprintf(stderr, "vkphong: warning: %s\n", warning.c_str());
+    timer.mark("load");
     const batch::FramePlan plan = asUsage([&] { return batch::FramePlan(batchRequest(options), parameterNames(scene)); });
     const batch::IndexRange frames = asUsage([&] { return shardFrames(options.batch, plan.count()); });
     Outputs outputs = asUsage([&] { return checkedOutputs(options, frames); });
@@ -399,9 +400,10 @@ int runBatchCapture(const CaptureOptions& options) {
     config.instruments = options.instruments.requested();
     Batch job = asUsage([&] { return Batch(options, scene, paths, plan, frames, outputs); });
     refuseFramesOverInputs(outputs, frames);
-    timer.mark("scene");
+    timer.mark("setup");  // the frame plan, the outputs' checks, the renderer's configuration
 
     gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
+    timer.mark("instance");
     bool interrupted = false;
     {
         gpu::Device device(instance, {ro.device, {}});

@@ -24,6 +24,15 @@ public:
     // and waits for it.
     void render(Renderer& renderer, const scene::DrawList& draws, const shader::FrameUniforms& frame);
 
+    // The last render() in two, seconds: recording its command buffers (pipelines made
+    // on first use included) and the rest, submitting and waiting for the device. A
+    // frame in parts records a part while the device draws the one before, so the
+    // device's time hidden behind recording counts as recording.
+    struct RenderTimes {
+        double record = 0, gpu = 0;
+    };
+    const RenderTimes& lastRender() const { return lastRender_; }
+
     // `renderer`'s colour target after render(): its bytes (RGBA8 with the default
     // format), top row first, rows tightly packed. A step of its own so that capture's
     // --timings reports rendering and reading back apart. The bytes live in a host
@@ -47,6 +56,7 @@ private:
     PartSubmitter parts_;
     gpu::Buffer readback_;                  // made on first readback, again when the size changes
     gpu::Buffer instrumentReadback_;        // the same, for the instrument image
+    RenderTimes lastRender_;
 };
 
 }  // namespace vkphong::render

@@ -38,6 +38,9 @@ public:
     // buffer with what follows the drawing and submits after these.
     FramePart submitLeading(Renderer& renderer, uint32_t slot, const scene::DrawList& draws,
                             const shader::FrameUniforms& frame);
+    // Seconds the last submitLeading spent recording (the rest was submitting and
+    // waiting): capture's --timings tells recording and the device apart with it.
+    double recordSeconds() const { return recordSeconds_; }
 
 private:
     void waitFor(uint32_t buffer);
@@ -52,6 +55,7 @@ private:
     uint64_t trianglesPerPart_;
     gpu::UniqueCommandPool commandPool_;
     std::array<Buffer, 2> buffers_;  // made on the first frame with more than one part
+    double recordSeconds_ = 0;
 };
 
 }  // namespace vkphong::render
