@@ -18,8 +18,12 @@ anything. Warm: one XDG_CACHE_HOME per variant, filled by its warm-up run. "warm
 vkphong cache" is warm with VKPHONG_PIPELINE_CACHE=0: Mesa's cache alone. --baseline adds
 another vkphong binary (a build of the commit before a change) in the same alternation.
 
-Wall time is spawn to exit; peak RSS from wait4 (this Python process is smaller than
-either program, so its peak does not leak into theirs). LP_NUM_THREADS is set for every
+Wall time is spawn to exit; CPU time (user + system, every thread) and peak RSS from wait4
+(this Python process is smaller than either program, so its peak does not leak into
+theirs). On a busy machine the CPU time is the steadier figure, but it does not show what
+threads gain: vkphong makes its Vulkan instance and device while it loads the scene.
+VK_ICD_FILENAMES is passed on as set (printed): unset, the loader opens every installed
+driver, which on Debian's Mesa adds about half to the instance phase. LP_NUM_THREADS is set for every
 process (default 2: both programs rasterize on llvmpipe). The GL programs are compiled
 first with cc against OSMesa (libosmesa6-dev) and libpng, from `vkphong inspect SCENE
 --format gl`, tests/glref/inspect_harness.c and bench/startup_gl.c. Both images are compared once
@@ -63,7 +67,7 @@ def build_gl_programs(binary, scene, work: pathlib.Path, cc):
 
 
 def run_once(cmd, env):
-    """(wall seconds, peak RSS MiB, stderr) of one process."""
+    """(wall seconds, peak RSS MiB, stderr, CPU seconds) of one process."""
     with tempfile.TemporaryFile() as err:
         start = time.perf_counter()
         proc = subprocess.Popen([str(c) for c in cmd], env=env, stdout=subprocess.DEVNULL, stderr=err)
@@ -74,7 +78,7 @@ def run_once(cmd, env):
         text = err.read().decode(errors="replace")
     if proc.returncode != 0:
         sys.exit(f"startup_bench: {' '.join(map(str, cmd))} exited {proc.returncode}:\n{text}")
-    return wall, usage.ru_maxrss / 1024.0, text
+    return wall, usage.ru_maxrss / 1024.0, text, usage.ru_utime + usage.ru_stime
 
 
 def phases_of(stderr):
@@ -89,17 +93,18 @@ def phases_of(stderr):
 class Variant:
     def __init__(self, name, cmd, cold, env=None):
         self.name, self.cmd, self.cold, self.env = name, cmd, cold, env or {}
-        self.walls, self.rss, self.phases = [], [], []
+        self.walls, self.rss, self.phases, self.cpu = [], [], [], []
         self.warm_home = None
 
     def run(self, base_env, scratch: pathlib.Path, record=True):
         home = pathlib.Path(tempfile.mkdtemp(prefix="cold-", dir=scratch)) if self.cold else self.warm_home
-        wall, rss, err = run_once(self.cmd, dict(base_env, XDG_CACHE_HOME=str(home), **self.env))
+        wall, rss, err, cpu = run_once(self.cmd, dict(base_env, XDG_CACHE_HOME=str(home), **self.env))
         if self.cold:
             shutil.rmtree(home)
         if record:
             self.walls.append(wall)
             self.rss.append(rss)
+            self.cpu.append(cpu)
             self.phases.append(phases_of(err))
 
 
@@ -128,16 +133,20 @@ def variants_for(args, out_dir, gl_programs):
 def report(variants, args):
     med = {v.name: statistics.median(v.walls) for v in variants}
     print(f"\n{args.scene.name} at {args.size[0]} x {args.size[1]}, LP_NUM_THREADS={args.threads}, "
-          f"medians of {args.runs} (wall time, spawn to exit):\n")
-    print(f"  {'variant':34s} {'median':>9s} {'min':>9s} {'peak RSS':>10s} {'/ OSMesa':>9s} {'/ harness':>9s}")
+          f"VK_ICD_FILENAMES={os.environ.get('VK_ICD_FILENAMES', '(unset)')}, load average "
+          f"{os.getloadavg()[0]:.2f}, medians of {args.runs} (wall time, spawn to exit; CPU, user + system):\n")
+    print(f"  {'variant':34s} {'median':>9s} {'min':>9s} {'CPU':>9s} {'peak RSS':>10s} {'/ OSMesa':>9s} "
+          f"{'/ harness':>9s}")
     for v in variants:
         state = "cold" if v.cold else "warm"
         ours, theirs = med[f"OSMesa {state}"], med[f"OSMesa {state}, harness's PNG"]
         print(f"  {v.name:34s} {med[v.name] * 1e3:7.1f} ms {min(v.walls) * 1e3:7.1f} ms "
-              f"{statistics.median(v.rss):6.1f} MiB {med[v.name] / ours:8.2f}x {med[v.name] / theirs:8.2f}x")
+              f"{statistics.median(v.cpu) * 1e3:6.1f} ms {statistics.median(v.rss):6.1f} MiB {med[v.name] / ours:8.2f}x {med[v.name] / theirs:8.2f}x")
     if args.baseline:
         for state in ("cold", "warm"):
-            print(f"  vkphong / baseline, {state}: {med[f'vkphong {state}'] / med[f'baseline {state}']:.3f}x")
+            cpu = {v.name: statistics.median(v.cpu) for v in variants}
+            print(f"  vkphong / baseline, {state}: {med[f'vkphong {state}'] / med[f'baseline {state}']:.3f}x wall, "
+                  f"{cpu[f'vkphong {state}'] / cpu[f'baseline {state}']:.3f}x CPU")
     for v in variants:
         if v.phases and v.phases[0]:
             names = list(v.phases[0])

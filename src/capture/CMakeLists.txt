@@ -23,6 +23,7 @@ add_library(vkphong_capture STATIC
   scene_input.cpp
   capture.cpp
   capture_setup.cpp
+  capture_gpu.cpp
   capture_session.cpp
   pixel_printf.cpp
   probe.cpp

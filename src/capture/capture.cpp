@@ -1,6 +1,7 @@
 #include "capture/capture.h"
 
 #include "batch/batch_runner.h"
+#include "capture_gpu.h"
 #include "capture_setup.h"
 #include "pixel_printf.h"
 #include "capture/errors.h"
@@ -33,7 +34,7 @@ struct Rendered {
     InstrumentFrame instruments;
 };
 
-// What the device is given, all made and checked before it exists.
+// What the device is given, all made and checked before it is used.
 struct Job {
     scene::Scene& scene;  // its meshes are released once uploaded
     const scene::Pose& pose;
@@ -55,12 +56,8 @@ InstrumentFrame instrumentFrame(const Job& job, std::span<const glm::uvec2> pixe
             metadata};
 }
 
-// Device, pipeline, one frame, readback and PNG; every device object is gone when it
-// returns, so the validation layer has reported any leak by then.
-Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::Instance& instance,
-                     PhaseTimer& timer) {
-    gpu::Device device(instance, {options.render.device, {}});
-    timer.mark("device");
+// Pipeline, one frame, readback and PNG on `device`.
+Rendered renderFrame(const CaptureOptions& options, const Job& job, const gpu::Device& device, PhaseTimer& timer) {
     render::Renderer renderer(device, job.config);
     renderer.setScene(job.scene);
     // The device holds its own copy now, in host memory on lavapipe: the CPU one would
@@ -93,7 +90,12 @@ int runCapture(const CaptureOptions& options) {
     if (options.batch.requested()) return runBatchCapture(options);
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
-    // Everything about the input and the output is checked before any Vulkan object exists.
+    const bool validating = ro.validate || gpu::validationRequestedByEnvironment();
+    // Made while the scene loads, unless the layer is on: its messages come after the
+    // scene's checks, and --pixel's pass makes and ends its instance first.
+    CaptureGpu gpu({validating, {}, {}}, {ro.device, {}}, !validating && options.pixel.empty());
+    // Everything about the input and the output is checked before any Vulkan object is
+    // used or any error of making them is reported (capture_gpu.h).
     checkInstrumentRequest(options.instruments, ro);
     const io::OutputFile output = checkedOutput(options.output, ro);
     const InstrumentOutputs instrumentOutputs =
@@ -124,15 +126,16 @@ int runCapture(const CaptureOptions& options) {
     timer.mark("setup");  // the renderer's configuration, the last checks, the wait for the hash
 
     // Before the normal pass, which releases the scene's meshes once uploaded.
-    const bool validating = ro.validate || gpu::validationRequestedByEnvironment();
     const int printfMessages = printing ? printPixel(ro, posed.scene, frame, config, *pixel) : 0;
     if (printing) timer.mark("printf");
     if (validating && validationFailed(printfMessages)) return kExitFailure;
-    gpu::Instance instance({validating, {}, {}});
-    timer.mark("instance");
-    const Rendered rendered = renderFrame(options, {posed.scene, posed.pose, frame, config, shading, origin}, instance, timer);
+    gpu.wait(timer);
+    const Rendered rendered =
+        renderFrame(options, {posed.scene, posed.pose, frame, config, shading, origin}, gpu.device(), timer);
+    // Every device object is gone before the verdict, so the layer has reported any leak.
+    gpu.releaseDevice();
     timer.mark("teardown");
-    if (validationFailed(instance)) return kExitFailure;
+    if (validationFailed(gpu.instance())) return kExitFailure;
 
     // The instruments first: the colour image, the one always asked for, is written last.
     writeInstruments(instrumentOutputs, rendered.instruments);
