@@ -9,7 +9,8 @@ add_executable(capture_tests
   camera_placement_test.cpp
   scene_input_test.cpp
   field_text_test.cpp
-  instrument_outputs_test.cpp)
+  instrument_outputs_test.cpp
+  phase_timer_test.cpp)
 target_link_libraries(capture_tests PRIVATE vkphong_capture_internals)  # its internal headers
 target_link_libraries(capture_tests PRIVATE vkphong_capture vkphong_unit_support GTest::gtest_main vkphong_warnings)
 # No Vulkan environment: a test here that reached for a device would fail.
