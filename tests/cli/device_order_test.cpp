@@ -34,6 +34,17 @@ TEST_F(DeviceOrder, aBrokenSceneGivesItsOwnMessageWithNoDriverOrNoMatchingDevice
     EXPECT_EQ(filesInDir(), 1u);  // only broken.json
 }
 
+TEST_F(DeviceOrder, aBatchOfAnUnknownParameterGivesItsOwnMessageWithNoDriver) {
+    const std::vector<std::string> args{"capture", kRobot, "--sweep", "nope=0:1:2", "-o", (dir / "%d.png").string()};
+    const RunResult withDevice = vkphong(args);
+    ASSERT_EQ(withDevice.status, 2) << withDevice.err;
+    ASSERT_NE(withDevice.err.find("nope"), std::string::npos) << withDevice.err;
+    const RunResult r = vkphong(args, noDriver());
+    EXPECT_EQ(r.status, withDevice.status) << r.err;
+    EXPECT_EQ(r.err, withDevice.err);
+    EXPECT_EQ(filesInDir(), 0u);
+}
+
 TEST_F(DeviceOrder, anUnwritableOutputIsReportedBeforeAMissingDriver) {
     const std::string out = (dir / "missing" / "x.png").string();
     const RunResult r = vkphong({"capture", kRobot, "-o", out}, noDriver());

@@ -68,7 +68,8 @@ TEST_F(Timings, captureSplitsLoadTraversalRecordAndGpuInOrder) {
 TEST_F(Timings, aBatchSaysTheSameWhereItApplies) {
     const auto [phases, wall] = timed({"capture", kRobot, "--sweep", "theta=0:90:2", "-o",
                                        (dir / "%d.png").string(), "--width", "32", "--height", "32"});
-    const std::vector<std::string> expected{"load", "setup", "instance", "device", "frames", "frames-per-second"};
+    const std::vector<std::string> expected{"load",   "setup",    "instance",
+                                            "device", "frames",   "teardown", "frames-per-second"};
     EXPECT_EQ(namesOf(phases), expected);
     const double total = totalOf(phases, phases.size() - 1);  // not the rate
     EXPECT_LE(total, wall);

@@ -1,6 +1,7 @@
 #include "batch/batch_runner.h"
 
 #include "batch/batch_progress.h"
+#include "capture_gpu.h"
 #include "capture_setup.h"
 #include "capture/errors.h"
 #include "batch/frame_encoders.h"
@@ -386,6 +387,9 @@ auto asUsage(F&& body) {
 int runBatchCapture(const CaptureOptions& options) {
     PhaseTimer timer(options.timings);
     const RenderOptions& ro = options.render;
+    const bool validating = ro.validate || gpu::validationRequestedByEnvironment();
+    // Made while the scene loads (capture_gpu.h), unless the layer is on.
+    CaptureGpu gpu({validating, {}, {}}, {ro.device, {}}, !validating);
     checkInstrumentRequest(options.instruments, ro);
     if (!options.batch.manifest.empty()) checkReadableOutput(options.batch.manifest, Field::Manifest);
     scenefile::NodePaths paths;
@@ -402,17 +406,13 @@ int runBatchCapture(const CaptureOptions& options) {
     refuseFramesOverInputs(outputs, frames);
     timer.mark("setup");  // the frame plan, the outputs' checks, the renderer's configuration
 
-    gpu::Instance instance({ro.validate || gpu::validationRequestedByEnvironment(), {}});
-    timer.mark("instance");
-    bool interrupted = false;
-    {
-        gpu::Device device(instance, {ro.device, {}});
-        timer.mark("device");
-        interrupted = job.run(device, config);
-        timer.mark("frames");
-    }
+    gpu.wait(timer);
+    const bool interrupted = job.run(gpu.device(), config);
+    timer.mark("frames");
+    gpu.releaseDevice();  // before the verdict: the layer reports any leak
+    timer.mark("teardown");
     if (options.timings) std::fprintf(stderr, "vkphong-timing frames-per-second %.3f\n", job.framesPerSecond());
-    if (validationFailed(instance)) return kExitFailure;
+    if (validationFailed(gpu.instance())) return kExitFailure;
     return interrupted ? kExitInterrupted : kExitOk;
 }
 
