@@ -23,7 +23,9 @@ Wall time is spawn to exit; CPU time (user + system, every thread) and peak RSS 
 theirs). On a busy machine the CPU time is the steadier figure, but it does not show what
 threads gain: vkphong makes its Vulkan instance and device while it loads the scene.
 VK_ICD_FILENAMES is passed on as set (printed): unset, the loader opens every installed
-driver, which on Debian's Mesa adds about half to the instance phase. LP_NUM_THREADS is set for every
+driver, which on Debian's Mesa adds about half to the instance phase. Each variant's
+--timings phases are printed as medians, with its time to the device: the phases through
+"device", what making the instance and device beside the scene's loading shortens. LP_NUM_THREADS is set for every
 process (default 2: both programs rasterize on llvmpipe). The GL programs are compiled
 first with cc against OSMesa (libosmesa6-dev) and libpng, from `vkphong inspect SCENE
 --format gl`, tests/glref/inspect_harness.c and bench/startup_gl.c. Both images are compared once
@@ -151,7 +153,15 @@ def report(variants, args):
         if v.phases and v.phases[0]:
             names = list(v.phases[0])
             print(f"\n  phases of {v.name} (medians, ms): " +
-                  " ".join(f"{n} {statistics.median(p.get(n, 0.0) for p in v.phases) * 1e3:.1f}" for n in names))
+                  " ".join(f"{n} {statistics.median(p.get(n, 0.0) for p in v.phases) * 1e3:.1f}" for n in names) +
+                  f"; to the device {statistics.median(to_device(p) for p in v.phases) * 1e3:.1f}")
+
+
+def to_device(phases):
+    """Seconds from the capture's start to its device made: the phases through "device" (the
+    instance and device are made while the scene loads, so this is what start-up gains)."""
+    names = list(phases)
+    return sum(phases[n] for n in names[:names.index("device") + 1]) if "device" in phases else 0.0
 
 
 def compare_images(binary, out_dir):
