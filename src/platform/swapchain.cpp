@@ -74,7 +74,8 @@ void Swapchain::create(VkExtent2D wanted, VkSwapchainKHR old) {
     info.imageColorSpace = format_.colorSpace;
     info.imageExtent = extent_;
     info.imageArrayLayers = 1;
-    // Written by a copy from the renderer's target and by the UI pass; read for screenshots.
+    // Drawn into by the renderer, or written by a copy from its target; then by the UI
+    // pass; read for screenshots.
     info.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;

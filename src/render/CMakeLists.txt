@@ -8,6 +8,7 @@ add_library(vkphong_render STATIC
   mesh_tangents.cpp
   draw_order.cpp
   renderer.cpp
+  renderer_target.cpp
   renderer_instruments.cpp
   instrument_pipelines.cpp
   program_cache.cpp

@@ -227,14 +227,14 @@ void Renderer::beginRendering(VkCommandBuffer cmd, const glm::vec3& background, 
     const bool resolve = samples_ != VK_SAMPLE_COUNT_1_BIT;
     const VkAttachmentLoadOp load = first ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = resolve ? msaa_.view() : sceneColor().view();
+    color.imageView = resolve ? msaa_.view() : sceneColorView();
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = load;
     color.storeOp = resolve && last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     color.clearValue.color = {{background.r, background.g, background.b, 1.0f}};
     if (resolve && last) {
         color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-        color.resolveImageView = sceneColor().view();
+        color.resolveImageView = sceneColorView();
         color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     }
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -334,7 +334,7 @@ void Renderer::prepareTargets(VkCommandBuffer cmd, bool first) const {
         VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
     const VkImageLayout colorLayout = first ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     if (!msaa_.get() || first)
-        gpu::transition(cmd, sceneColor().get(), VK_IMAGE_ASPECT_COLOR_BIT,
+        gpu::transition(cmd, sceneColorImage(), VK_IMAGE_ASPECT_COLOR_BIT,
                         {colorLayout, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                          first ? VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT : attachmentStages,
                          first ? VkAccessFlags2{0} : VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, attachmentStages,
@@ -421,7 +421,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList&
     }
     if (last && screen_) drawScreen(cmd, slot);
 
-    if (last)
+    if (last && !target_)  // recordInto's target stays an attachment
         gpu::transition(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
                         {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,

@@ -44,7 +44,16 @@ void FrameComposer::record(VkCommandBuffer cmd, VkImage source, VkFormat sourceF
     // semaphore's wait stage, so the copy waits for the image to be ours.
     move(cmd, target.image, {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0}, kCopiedInto);
     copyIn(cmd, source, sourceFormat, target);
-    Use last = kCopiedInto;
+    finish(cmd, target, true, ui, readback);
+}
+
+void FrameComposer::recordDrawn(VkCommandBuffer cmd, const ComposeTarget& target, ImguiLayer* ui, bool readback) {
+    finish(cmd, target, false, ui, readback);
+}
+
+void FrameComposer::finish(VkCommandBuffer cmd, const ComposeTarget& target, bool copiedIn, ImguiLayer* ui,
+                           bool readback) {
+    Use last = copiedIn ? kCopiedInto : kDrawnOn;
     if (ui) {
         move(cmd, target.image, last, kDrawnOn);
         ui->record(cmd, target.index, target.extent);

@@ -60,7 +60,8 @@ void Presenter::end(const Frame& frame) {
 
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     wait.semaphore = slot.acquired.get();
-    // The copy into the swapchain image is the first thing that touches it.
+    // The first thing that touches the swapchain image: the copy into it, or the scene
+    // pass drawing into it (Viewer::recordFrame).
     wait.stageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
     VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     signal.semaphore = rendered_[frame.image].get();

@@ -320,15 +320,7 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     // The instrument pass only for the frames that read it (Renderer::setInstrumentPass).
     const InstrumentOverlay overlay = renderer_.hasInstruments() ? overlayFor(prepared) : InstrumentOverlay{};
     renderer_.setInstrumentPass(pickPending_ || probePending_ || !overlay.empty());
-    renderer_.record(frame.cmd, frame.slot, prepared.draws, prepared.uniforms);
-    // Into the UI layer's draw lists: never in what the viewer shows without the panel.
-    if (view_.panelVisible && view_.lightMarkers)
-        drawLightMarkers(prepared.lights, prepared.uniforms.view, prepared.uniforms.projection, camera_.camera());
-    const ComposeTarget target{presenter_.swapchain().images()[frame.image], frame.image,
-                               presenter_.swapchain().format(), extent};
-    const auto [shown, shownFormat] = recordInstruments(frame, prepared, overlay);
-    composer_.record(frame.cmd, shown, shownFormat, target, view_.panelVisible ? &ui_ : nullptr,
-                     config_.keepLastFrame || screenshot);
+    recordFrame(frame, prepared, overlay, screenshot);
     if (!view_.panelVisible) ui_.cancelFrame();
     presenter_.end(frame);
     finishInstruments(prepared);
@@ -341,6 +333,28 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     times_.tick(presented_);
     if (config_.reportEvery > 0 && presented_ % config_.reportEvery == 0)
         viewMessage(config_.info, "frame %d, resident %ld KiB", presented_, residentKiB());
+}
+
+// Straight into the swapchain image when nothing but the window reads the frame (an
+// instrument view reads the renderer's image) and the formats agree (an srgb scene's
+// target is the SRGB twin of the UNORM surface): no copy then (docs/performance.md).
+void Viewer::recordFrame(const Presenter::Frame& frame, const render::PreparedFrame& prepared,
+                         const InstrumentOverlay& overlay, bool screenshot) {
+    const platform::Swapchain& swapchain = presenter_.swapchain();
+    const ComposeTarget target{swapchain.images()[frame.image], frame.image, swapchain.format(), swapchain.extent()};
+    const render::Renderer::ColorTarget image{target.image, swapchain.views()[frame.image].get(), target.format,
+                                              target.extent};
+    const bool straight = overlay.empty() && renderer_.canRecordInto(image);
+    if (straight) renderer_.recordInto(frame.cmd, frame.slot, prepared.draws, prepared.uniforms, image);
+    else renderer_.record(frame.cmd, frame.slot, prepared.draws, prepared.uniforms);
+    // Into the UI layer's draw lists: never in what the viewer shows without the panel.
+    if (view_.panelVisible && view_.lightMarkers)
+        drawLightMarkers(prepared.lights, prepared.uniforms.view, prepared.uniforms.projection, camera_.camera());
+    const auto [shown, shownFormat] = recordInstruments(frame, prepared, overlay);
+    ImguiLayer* ui = view_.panelVisible ? &ui_ : nullptr;
+    const bool readback = config_.keepLastFrame || screenshot;
+    if (straight) composer_.recordDrawn(frame.cmd, target, ui, readback);
+    else composer_.record(frame.cmd, shown, shownFormat, target, ui, readback);
 }
 
 scene::Pose Viewer::pose() const { return {controls_.parameterValues(), clock_.time(), camera_.camera()}; }

@@ -204,6 +204,19 @@ TEST_F(Viewer, aModelCaptureDrawsInPartsPresentsWhatCaptureWrites) {
     EXPECT_EQ(compare(readPng(shot.string()), capture(model), 0).pixels, 0);
 }
 
+// The renderer draws straight into the swapchain image when nothing else reads the
+// frame (Renderer::recordInto): with --samples 4 it resolves into it, still capture's.
+TEST_F(Viewer, aMultisampledViewPresentsWhatCaptureWrites) {
+    const std::string scene = kScenes + "/robot_arm.json";
+    const fs::path shot = dir / "view.png";
+    expectClean(vkphong({"view", scene, "--samples", "4", "--frames", "5", "--no-ui", "--screenshot", shot.string()}));
+    std::vector<std::string> options = kSize;
+    options.insert(options.end(), {"--samples", "4"});
+    const Image viewed = readPng(shot.string()), captured = capture(scene, options);
+    EXPECT_EQ(compare(viewed, captured, 0).pixels, 0);
+    EXPECT_GT(compare(viewed, capture(scene), 0).pixels, 0);  // the samples show at the edges
+}
+
 // --fit on view is the camera capture --fit uses (one code path: scene_input).
 TEST_F(Viewer, fitOptionFramesTheViewAsCaptureDoes) {
     const std::string scene = kScenes + "/robot_arm.json";

@@ -139,6 +139,24 @@ public:
     // The primitives (triangles, lines, points) of `draws` in the scene's meshes.
     uint64_t primitiveCount(const scene::DrawList& draws) const;
 
+    // An image of colorFormat() and extent() that recordInto draws into instead of the
+    // renderer's own: the viewer's swapchain image, so no copy is needed to show it.
+    struct ColorTarget {
+        VkImage image = VK_NULL_HANDLE;
+        VkImageView view = VK_NULL_HANDLE;
+        VkFormat format = VK_FORMAT_UNDEFINED;
+        VkExtent2D extent{};
+    };
+    // Whether recordInto can draw into `target`: the same format and extent, and no
+    // screen pass (it reads and writes the renderer's own images).
+    bool canRecordInto(const ColorTarget& target) const;
+    // record() of a whole frame with `target` as the colour image: its old contents are
+    // discarded, and it is left in COLOR_ATTACHMENT_OPTIMAL, written by the
+    // COLOR_ATTACHMENT_OUTPUT stage. colorImage() keeps the last frame record() drew.
+    // Throws std::logic_error unless canRecordInto(target). renderer_target.cpp.
+    void recordInto(VkCommandBuffer cmd, uint32_t slot, const scene::DrawList& draws,
+                    const shader::FrameUniforms& frame, const ColorTarget& target);
+
     VkImage colorImage() const { return color_.get(); }
     VkFormat colorFormat() const { return colorFormat_; }  // SRGB when encoding is srgb
     scene::ColorEncoding encoding() const { return encoding_; }
@@ -175,6 +193,9 @@ private:
     bool post() const { return screen_.has_value() && !noScene_; }
     // What the scene pass renders into: color_, or with a post pass the image it reads.
     const gpu::Image& sceneColor() const { return post() ? lit_ : color_; }
+    // The single-sampled image the scene pass writes: recordInto's target while it records.
+    VkImage sceneColorImage() const { return target_ ? target_->image : sceneColor().get(); }
+    VkImageView sceneColorView() const { return target_ ? target_->view : sceneColor().view(); }
     const gpu::Image& postDepth() const { return msaa_.get() ? depthResolve_ : depth_; }
 
     struct Slot {
@@ -208,6 +229,7 @@ private:
     VkDescriptorSet postSet_ = VK_NULL_HANDLE;
     glm::vec3 background_{0.0f};
     std::optional<VkRect2D> scissor_;
+    std::optional<ColorTarget> target_;  // recordInto's, while it records
     gpu::Image color_;  // single-sampled: what is read back or presented
     gpu::Image msaa_;   // samples > 1 only: resolved into color_ (or lit_)
     gpu::Image depth_;

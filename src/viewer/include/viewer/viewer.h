@@ -126,6 +126,9 @@ private:
     bool takeRequest(Request request);  // true, once, if a key asked for it
     void onSwapchainRecreated();
     void recordAndPresent(const Presenter::Frame& frame, bool screenshot);
+    // The renderer's record and the composer's: the frame into the swapchain image.
+    void recordFrame(const Presenter::Frame& frame, const render::PreparedFrame& prepared,
+                     const InstrumentOverlay& overlay, bool screenshot);
     // The instruments (viewer_instruments.cpp): whether the renderer may have them (the
     // built-in shaders and a scene), the image to present after the views and outlines,
     // the pixel's pick and probe recorded after the frame, their results once it is done.
