@@ -132,15 +132,30 @@ void ImguiLayer::onSwapchainRecreated(const platform::Swapchain& swapchain) {
 }
 
 void ImguiLayer::newFrame() {
+    if (!live_) {  // what came while idle, as each frame's end cleared it then
+        ImGuiIO& io = ImGui::GetIO();
+        io.ClearInputCharacters();
+        io.MouseWheel = io.MouseWheelH = 0.0f;
+    }
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    open_ = live_ = true;
 }
 
-void ImguiLayer::cancelFrame() { ImGui::EndFrame(); }
+void ImguiLayer::cancelFrame() {
+    if (open_) ImGui::EndFrame();
+    open_ = false;
+}
+
+void ImguiLayer::idle() {
+    cancelFrame();
+    live_ = false;
+}
 
 void ImguiLayer::record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent) {
     ImGui::Render();
+    open_ = false;
     VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
     begin.renderPass = renderPass_.get();
     begin.framebuffer = framebuffers_.at(image).get();
@@ -150,7 +165,7 @@ void ImguiLayer::record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent) 
     vkCmdEndRenderPass(cmd);
 }
 
-bool ImguiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
-bool ImguiLayer::typing() const { return ImGui::GetIO().WantTextInput; }
+bool ImguiLayer::wantsMouse() const { return live_ && ImGui::GetIO().WantCaptureMouse; }
+bool ImguiLayer::typing() const { return live_ && ImGui::GetIO().WantTextInput; }
 
 }  // namespace vkphong::viewer

@@ -272,7 +272,8 @@ void Viewer::frame() {
     clock_.advance(std::chrono::duration<float>(now - lastFrame_).count(), scene_, controls_);
     lastFrame_ = now;
 
-    ui_.newFrame();
+    if (view_.panelVisible) ui_.newFrame();
+    else ui_.idle();
     const PanelChanges changes =
         view_.panelVisible ? drawPanel(scene_, controls_, view_, clock_, userValues_,
                                        {config_.scenePath.filename().string(), surfaceInfo_,
@@ -321,7 +322,6 @@ void Viewer::recordAndPresent(const Presenter::Frame& frame, bool screenshot) {
     const InstrumentOverlay overlay = renderer_.hasInstruments() ? overlayFor(prepared) : InstrumentOverlay{};
     renderer_.setInstrumentPass(pickPending_ || probePending_ || !overlay.empty());
     recordFrame(frame, prepared, overlay, screenshot);
-    if (!view_.panelVisible) ui_.cancelFrame();
     presenter_.end(frame);
     finishInstruments(prepared);
     ++presented_;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 namespace vkphong::test {
 namespace {
@@ -103,6 +104,28 @@ TEST_F(ViewerKeys, f12WritesNumberedScreenshotsBesideTheSceneAndSaysWhere) {
     const Image captured = capture(scene.string());
     EXPECT_EQ(compare(readPng((dir / "arm-0002.png").string()), captured, 0).pixels, 0);
     EXPECT_EQ(compare(readPng((dir / "arm-0003.png").string()), captured, 0).pixels, 0);
+}
+
+// With the panel hidden no ImGui frame runs (ImguiLayer::idle): F1 brings it back drawn
+// over the scene in its own box, and a second F1 is capture's image again. F12 comes a
+// while after F1: ImGui draws a window that has never been shown from its second frame on.
+TEST_F(ViewerKeys, aPanelHiddenFromTheStartComesBackAndGoesAgain) {
+    Process viewer = start({"--no-ui"});
+    ASSERT_TRUE(viewer.waitForOutput("surface format", 30)) << viewer.err();
+    type({"F1"});
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    type({"F12"});
+    ASSERT_TRUE(viewer.waitForOutput("screenshot written to", 20)) << viewer.out() << viewer.err();
+    type({"F1", "F12"});
+    ASSERT_TRUE(waitForOutputCount(viewer, "screenshot written to", 2, 20)) << viewer.out() << viewer.err();
+    EXPECT_EQ(viewer.stop(), 0) << viewer.err();
+    const Image captured = capture(scene.string());
+    const Difference shown = compare(readPng((dir / "arm-0001.png").string()), captured, 0);
+    EXPECT_GT(shown.pixels, 20000);  // the panel is there, in its box at the top left
+    EXPECT_GE(shown.minX, 8);
+    EXPECT_LT(shown.maxX, 8 + 360 + 2);
+    EXPECT_LT(shown.maxY, 360);
+    EXPECT_EQ(compare(readPng((dir / "arm-0002.png").string()), captured, 0).pixels, 0);
 }
 
 TEST_F(ViewerKeys, editingAnIncludeOfACustomShaderReloadsIt) {

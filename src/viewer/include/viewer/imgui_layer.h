@@ -25,7 +25,11 @@ public:
 
     void onSwapchainRecreated(const platform::Swapchain& swapchain);
     void newFrame();     // then build widgets with ImGui::...
-    void cancelFrame();  // a frame that will not be drawn (no swapchain image this time)
+    void cancelFrame();  // a frame begun that will not be drawn (no swapchain image); else nothing
+    // No frames while the panel is hidden: ImGui's GLFW backend asks the X server for the
+    // window's size, focus and pointer at every new frame, round trips a hidden panel
+    // does not need. Until the next newFrame, ImGui wants neither the mouse nor the keys.
+    void idle();
     // Draws the frame's widgets over swapchain image `image`, which must be in
     // COLOR_ATTACHMENT_OPTIMAL and stays there (FrameComposer owns the layouts).
     void record(VkCommandBuffer cmd, uint32_t image, VkExtent2D extent);
@@ -42,6 +46,8 @@ private:
     gpu::UniqueDescriptorPool pool_;
     UniqueRenderPass renderPass_;
     std::vector<UniqueFramebuffer> framebuffers_;
+    bool open_ = false;  // a frame begun, not yet drawn or ended
+    bool live_ = false;  // frames run since the last idle()
 };
 
 }  // namespace vkphong::viewer
