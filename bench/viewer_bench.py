@@ -203,7 +203,7 @@ def main():
         with tempfile.TemporaryDirectory(prefix="vkphong-viewer-bench-") as work:
             bench_all(args, builds, pathlib.Path(work), display, xvfb.pid)
     finally:
-        xvfb.kill()  # nothing of its state is kept
+        xvfb.terminate()  # not kill(): Xvfb then leaves its lock file, and the display looks taken
         xvfb.wait()
 
 
