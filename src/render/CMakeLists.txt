@@ -9,6 +9,7 @@ add_library(vkphong_render STATIC
   draw_order.cpp
   renderer.cpp
   vertex_fed.cpp
+  renderer_target.cpp
   renderer_instruments.cpp
   instrument_pipelines.cpp
   program_cache.cpp
