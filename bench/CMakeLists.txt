@@ -60,10 +60,17 @@ add_custom_target(startup_bench
 # The scene loader alone in a loop (bench/load_bench.py --loader): a file that builds against older trees too.
 add_executable(load_loop load_loop.cpp)
 target_link_libraries(load_loop PRIVATE vkphong_scenefile vkphong_warnings)
-# Scene loading in ms per MB against another build (capture's scene phase of generated
-# scenes): `cmake --build --preset bench --target load_bench`, or bench/load_bench.py --baseline OLD.
+# Scene loading in ms per MB against another build (capture's load, traversal and setup
+# phases of generated scenes, and load_loop's loader alone): `cmake --build --preset bench --target load_bench`, or bench/load_bench.py --baseline OLD.
 add_custom_target(load_bench
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_bench.py --binary $<TARGET_FILE:vkphong>
-  DEPENDS vkphong
+          --loader $<TARGET_FILE:load_loop>
+  DEPENDS vkphong load_loop
   USES_TERMINAL
   COMMENT "bench/load_bench.py: scene loading, ms per MB")
+# The viewer's frame against vkcube's at 1280 x 720 under Xvfb (issue 23, part 4); the torus needs assimp.
+add_custom_target(viewer_bench
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_bench.py --binary $<TARGET_FILE:vkphong>
+  DEPENDS vkphong
+  USES_TERMINAL
+  COMMENT "bench/viewer_bench.py: the viewer's frame against vkcube's")
