@@ -2,6 +2,10 @@
 # built into build/python (PYTHONPATH=build/python) and installed into the system
 # Python's dist-packages by `cmake --install`. Built against Debian's /usr/bin/python3,
 # where python3-numpy is (PITFALLS.md: python3 on PATH may be a version manager's shim).
+# No link-time optimisation: pybind11 adds a bare -flto, whose link GCC runs serially with
+# a warning under ninja; the module's own files are thin bindings over static libraries
+# built without it, so it gains nothing.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(vkphong_python MODULE
   module.cpp
   errors.cpp
