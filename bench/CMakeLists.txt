@@ -20,17 +20,19 @@ target_link_libraries(light_bench PRIVATE nlohmann_json::nlohmann_json)
 # run on demand with `cmake --build --preset bench --target model_bench` or directly as
 # bench/model_bench.py. Needs f3d: scripts/install-deps.sh --model-bench.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-add_custom_target(model_bench
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/model_bench.py --binary $<TARGET_FILE:vkphong>
-  DEPENDS vkphong
-  USES_TERMINAL
-  COMMENT "bench/model_bench.py: vkphong capture against f3d")
+# A benchmark script, bench/NAME.py, run on demand (`cmake --build --preset bench --target
+# NAME`) against the built vkphong; ARGS: more of its options, DEPENDS: the targets they name.
+function(vkphong_script_bench name comment)
+  cmake_parse_arguments(bench "" "" "ARGS;DEPENDS" ${ARGN})
+  add_custom_target(${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py --binary $<TARGET_FILE:vkphong> ${bench_ARGS}
+    DEPENDS vkphong ${bench_DEPENDS}
+    USES_TERMINAL
+    COMMENT "bench/${name}.py: ${comment}")
+endfunction()
+vkphong_script_bench(model_bench "vkphong capture against f3d")
 # One process against one per frame for a 240-frame batch; memory at 240 and 2400 frames.
-add_custom_target(batch_bench
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_bench.py --binary $<TARGET_FILE:vkphong>
-  DEPENDS vkphong
-  USES_TERMINAL
-  COMMENT "bench/batch_bench.py: a batch in one process against one process per frame")
+vkphong_script_bench(batch_bench "a batch in one process against one process per frame")
 # The Python module against the CLI batch, VTK and moderngl (docs/python.md): Debian's
 # /usr/bin/python3, where python3-vtk9 and python3-moderngl are (install-deps.sh --python-bench).
 add_custom_target(python_bench
@@ -45,32 +47,16 @@ add_executable(scale_gl scale_gl.cpp ${CMAKE_SOURCE_DIR}/tests/glref/gl_referenc
 target_include_directories(scale_gl PRIVATE ${CMAKE_SOURCE_DIR}/tests/glref)
 target_link_libraries(scale_gl PRIVATE vkphong_scenefile vkphong_image PkgConfig::OSMESA vkphong_warnings)
 # Generated grids, a chain and random trees: vkphong capture against scale_gl, the viewer, vkcube.
-add_custom_target(scale_bench
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale_bench.py --binary $<TARGET_FILE:vkphong>
-          --gl $<TARGET_FILE:scale_gl>
-  DEPENDS vkphong scale_gl
-  USES_TERMINAL
-  COMMENT "bench/scale_bench.py: vkphong capture against OSMesa at scale")
+vkphong_script_bench(scale_bench "vkphong capture against OSMesa at scale"
+  ARGS --gl $<TARGET_FILE:scale_gl> DEPENDS scale_gl)
 # One capture's start-up (cold and warm caches) against the OSMesa program drawing the same scene.
-add_custom_target(startup_bench
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/startup_bench.py --binary $<TARGET_FILE:vkphong>
-  DEPENDS vkphong
-  USES_TERMINAL
-  COMMENT "bench/startup_bench.py: a capture's start-up against OSMesa")
+vkphong_script_bench(startup_bench "a capture's start-up against OSMesa")
 # The scene loader alone in a loop (bench/load_bench.py --loader): a file that builds against older trees too.
 add_executable(load_loop load_loop.cpp)
 target_link_libraries(load_loop PRIVATE vkphong_scenefile vkphong_warnings)
 # Scene loading in ms per MB against another build (capture's load, traversal and setup
-# phases of generated scenes, and load_loop's loader alone): `cmake --build --preset bench --target load_bench`, or bench/load_bench.py --baseline OLD.
-add_custom_target(load_bench
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_bench.py --binary $<TARGET_FILE:vkphong>
-          --loader $<TARGET_FILE:load_loop>
-  DEPENDS vkphong load_loop
-  USES_TERMINAL
-  COMMENT "bench/load_bench.py: scene loading, ms per MB")
+# phases of generated scenes, and load_loop's loader alone), or bench/load_bench.py --baseline OLD.
+vkphong_script_bench(load_bench "scene loading, ms per MB"
+  ARGS --loader $<TARGET_FILE:load_loop> DEPENDS load_loop)
 # The viewer's frame against vkcube's at 1280 x 720 under Xvfb (issue 23, part 4); the torus needs assimp.
-add_custom_target(viewer_bench
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_bench.py --binary $<TARGET_FILE:vkphong>
-  DEPENDS vkphong
-  USES_TERMINAL
-  COMMENT "bench/viewer_bench.py: the viewer's frame against vkcube's")
+vkphong_script_bench(viewer_bench "the viewer's frame against vkcube's")
